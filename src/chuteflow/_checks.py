@@ -1,0 +1,42 @@
+"""Input checks shared by the models: each error names the parameter, its value and the valid range."""
+
+import math
+
+
+def require_finite(name: str, value: float) -> float:
+    """Return ``float(value)``, or raise ``ValueError`` if it is not a finite number."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not a number") from None
+    if not math.isfinite(number):
+        raise ValueError(f"{name} = {number!r} is not finite")
+    return number
+
+
+def require_in_range(
+    name: str,
+    value: float,
+    low: float,
+    high: float,
+    *,
+    low_open: bool = True,
+    high_open: bool = True,
+    why: str = "",
+) -> float:
+    """Return ``value`` if it lies in the interval from ``low`` to ``high``, else raise ``ValueError``.
+
+    The interval is open or closed at each end as ``low_open``/``high_open`` say; ``why`` is
+    appended to the message to tell the user what goes wrong outside the range.
+    """
+    number = require_finite(name, value)
+    below = number <= low if low_open else number < low
+    above = number >= high if high_open else number > high
+    if below or above:
+        left = "(" if low_open else "["
+        right = ")" if high_open else "]"
+        reason = f": {why}" if why else ""
+        raise ValueError(
+            f"{name} = {number:g} is outside the valid range {left}{low:g}, {high:g}{right}{reason}"
+        )
+    return number
