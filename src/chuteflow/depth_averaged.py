@@ -1,0 +1,460 @@
+r"""Steady depth-averaged flow between parallel walls: the boundary-value problem (4.17)–(4.21).
+
+The scaled downslope velocity û(ŷ) solves
+
+.. math::
+
+    \varepsilon^2 \hat u'' = F(\hat u) = \frac{9}{\tan\zeta}\big(\mu_b(\hat u) - \tan\zeta\big)
+    = K\,\frac{\hat u - 1}{\gamma + \hat u},
+    \qquad K = \frac{9(\mu_2-\mu_1)\gamma}{(1+\gamma)\tan\zeta},
+
+with no-slip walls (4.19), û(0) = û(1) = 0, or Coulomb walls (4.20)–(4.21),
+ε û'(0) = S sgn(û_w) with S = 9 tan ζ_w / (2 tan ζ).
+
+How it is solved
+----------------
+The ODE is autonomous and the solution is symmetric about ŷ = 1/2, so it has the first
+integral ε² û'²/2 = ΔG(û) = G(û) − G(û_c), where û_c = 1 − δ is the centreline velocity
+and G' = F has the closed form used in :meth:`_Slope.potential_drop`.  Writing
+1 − û = δ cosh²σ maps the half channel onto 0 ≤ σ ≤ σ_w, with σ = 0 at the centre, and
+
+.. math::
+
+    \frac{1}{\varepsilon}\Big|\frac{d\hat y}{d\sigma}\Big|
+    = g(\sigma) = \frac{2(\gamma + \hat u)}
+      {\sqrt{2K\,[\gamma + \hat u - (1+\gamma)\,\varphi(x)\tanh^2\sigma]}},
+    \quad x = \frac{\delta\sinh^2\sigma}{\gamma + \hat u},
+    \quad \varphi(x) = \frac{x - \ln(1+x)}{x^2},
+
+a smooth bounded integrand, even in the thin wall layers of ε → 0.  The whole
+problem reduces to one scalar equation for λ = ln δ, the half-width condition
+ε ∫₀^{σ_w} g dσ = 1/2, where the wall position σ_w follows from û_w = 0 (no slip) or from
+the Coulomb condition ε û'(0) = S, i.e. 2ΔG(û_w) = S².  All quantities are evaluated in
+terms of λ, so δ may be far below the smallest double (ε = 0.001 needs δ ≈ e⁻⁹⁰⁰).
+
+The sign functions of (4.17)–(4.21) are handled as the paper explains after Figure 3:
+the right-hand side of (4.17) is negative for |û| ≤ 1, so û is concave and the wall
+velocity cannot be negative.  The no-slip solution fixes the largest wall shear the
+flow can carry, S*; when S ≥ S* (ζ_w ≥ ζ_w*) the walls stick and the solution is the
+no-slip one with û_w = 0 exactly.  ζ_w* = atan(2 S* tan ζ / 9) is therefore computed
+directly from the no-slip solution (:func:`critical_wall_friction_deg`).
+
+The integrals use composite Gauss–Legendre quadrature; each solve is repeated with
+twice as many panels, and the change in ū_f is the reported error estimate.
+"""
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import brentq
+
+from chuteflow._checks import require_in_range
+from chuteflow.materials import TABLE1, Material
+
+GAUSS_POINTS = 8
+"""Gauss–Legendre points per quadrature panel."""
+
+DEFAULT_TOLERANCE = 1e-10
+"""Target for the quadrature error estimate of ū_f and ζ_w*."""
+
+ROUNDOFF_FLOOR = 1e-14
+"""Smallest error estimate reported: the root finders stop at about this level."""
+
+_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_POINTS)
+_INITIAL_PANELS = 16
+_MAX_PANELS = 2**14
+_LOG_DELTA_FLOOR = -1.0e5
+
+
+class DepthAveragedConvergenceError(RuntimeError):
+    """The quadrature did not reach its tolerance; the message lists the error history."""
+
+
+def check_aspect_ratio(eps: float) -> float:
+    """Return ε = h₀/W if it is a positive finite number, else raise ``ValueError``."""
+    return require_in_range("eps", eps, 0.0, math.inf)
+
+
+def check_wall_friction(zeta_w_deg: float | None) -> float | None:
+    """Return ζ_w in [0°, 90°), or ``None`` (no-slip walls); else raise ``ValueError``."""
+    if zeta_w_deg is None:
+        return None
+    return require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False)
+
+
+def wall_shear(zeta_deg: float, zeta_w_deg: float) -> float:
+    """S = 9 tan ζ_w / (2 tan ζ), the scaled wall shear ε dû/dŷ of (4.20)–(4.21)."""
+    return 9.0 * math.tan(math.radians(zeta_w_deg)) / (2.0 * math.tan(math.radians(zeta_deg)))
+
+
+def _log1p_minus_x_over_x2(x: np.ndarray) -> np.ndarray:
+    """φ(x) = (x − ln(1 + x))/x² for x ≥ 0, accurate as x → 0 (φ(0) = 1/2)."""
+    x = np.asarray(x, dtype=float)
+    small = x < 0.05
+    xs = np.where(small, x, 0.0)
+    series = np.zeros_like(xs)
+    for k in range(14, 0, -1):  # φ(x) = Σ_{k≥0} (−x)^k / (k + 2)
+        series = 1.0 / (k + 2) - xs * series
+    series = 0.5 - xs * series
+    xl = np.where(small, 1.0, x)
+    return np.where(small, series, (xl - np.log1p(xl)) / xl**2)
+
+
+def _log_cosh(sigma: np.ndarray) -> np.ndarray:
+    return sigma + np.log1p(np.exp(-2.0 * sigma)) - math.log(2.0)
+
+
+def _log_sinh(sigma: np.ndarray) -> np.ndarray:
+    with np.errstate(divide="ignore"):
+        return sigma + np.log1p(-np.exp(-2.0 * sigma)) - math.log(2.0)
+
+
+def _acosh_of_exp(log_c: float) -> float:
+    """acosh(e^L) for L ≥ 0 without overflow."""
+    return log_c + math.log1p(math.sqrt(-math.expm1(-2.0 * log_c)))
+
+
+@dataclass(frozen=True)
+class _Slope:
+    """Coefficients of (4.17) at one slope angle."""
+
+    gamma: float
+    K: float
+
+    @classmethod
+    def at(cls, zeta_deg: float, material: Material) -> "_Slope":
+        gamma = material.gamma(zeta_deg)
+        tan_zeta = math.tan(math.radians(zeta_deg))
+        K = 9.0 * (material.mu2 - material.mu1) * gamma / ((1.0 + gamma) * tan_zeta)
+        return cls(gamma=gamma, K=K)
+
+    def dy_dsigma(self, sigma: np.ndarray, log_delta: float) -> np.ndarray:
+        """g(σ) = |dŷ/dσ|/ε of the module docstring."""
+        b = np.exp(log_delta + 2.0 * _log_cosh(sigma))  # 1 − û
+        gamma_u = self.gamma + (1.0 - b)
+        x = np.exp(log_delta + 2.0 * _log_sinh(sigma)) / gamma_u
+        bracket = gamma_u - (1.0 + self.gamma) * _log1p_minus_x_over_x2(x) * np.tanh(sigma) ** 2
+        return 2.0 * gamma_u / np.sqrt(2.0 * self.K * bracket)
+
+    def potential_drop(self, log_b: float, log_delta: float) -> float:
+        """ΔG = G(û) − G(û_c) = ε²û'²/2 at a point where 1 − û = e^{log_b} ≥ δ = e^{log_delta}."""
+        b = math.exp(log_b)
+        u = 1.0 - b
+        x = -math.expm1(log_delta - log_b) * b / (self.gamma + u)  # (û_c − û)/(γ + û)
+        return self.K * x * (b - (1.0 + self.gamma) * x * float(_log1p_minus_x_over_x2(x)))
+
+
+def _panel_edges(sigma_w: float, panels: int) -> np.ndarray:
+    """Panel edges on [0, σ_w]: equal panels in a centre, a middle and a wall segment.
+
+    The segment ends move continuously with σ_w, so the quadrature is a smooth function
+    of ln δ and the root finder sees no jumps.
+    """
+    centre = min(4.0, sigma_w / 3.0)
+    wall = max(sigma_w - 4.0, 2.0 * sigma_w / 3.0)
+    return np.concatenate(
+        [
+            np.linspace(0.0, centre, panels + 1)[:-1],
+            np.linspace(centre, wall, panels + 1)[:-1],
+            np.linspace(wall, sigma_w, panels + 1),
+        ]
+    )
+
+
+def _nodes_and_weights(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    half = 0.5 * np.diff(edges)[:, None]
+    mid = 0.5 * (edges[1:] + edges[:-1])[:, None]
+    return (mid + half * _NODES).ravel(), (half * _WEIGHTS).ravel()
+
+
+@dataclass(frozen=True)
+class _HalfChannel:
+    """One candidate solution: centreline deficit δ = e^λ and wall position σ_w."""
+
+    slope: _Slope
+    log_delta: float
+    sigma_w: float
+    panels: int
+
+    def integrals(self) -> tuple[float, float]:
+        """(∫ g dσ, ∫ (1 − û) g dσ) over the half channel."""
+        sigma, weight = _nodes_and_weights(_panel_edges(self.sigma_w, self.panels))
+        g = self.slope.dy_dsigma(sigma, self.log_delta) * weight
+        deficit = np.exp(self.log_delta + 2.0 * _log_cosh(sigma))
+        return float(g.sum()), float((deficit * g).sum())
+
+
+def _wall_position(slope: _Slope, log_delta: float, shear: float | None) -> tuple[float, float]:
+    """(ln(1 − û_w), σ_w) for no-slip (``shear=None``) or the Coulomb wall shear S."""
+    if shear is None:
+        log_b_wall = 0.0
+    else:
+        def excess(log_b: float) -> float:
+            return 2.0 * slope.potential_drop(log_b, log_delta) - shear**2
+
+        if excess(0.0) <= 0.0:  # even û_w = 0 carries less than S: the wall sticks
+            log_b_wall = 0.0
+        else:
+            log_b_wall = brentq(excess, log_delta, 0.0, xtol=1e-15, rtol=1e-15)
+    return log_b_wall, _acosh_of_exp(0.5 * (log_b_wall - log_delta))
+
+
+def _solve_log_delta(
+    slope: _Slope, eps: float, shear: float | None, panels: int, upper: float
+) -> float:
+    """The λ = ln δ for which the half channel is 1/2 wide: ε ∫₀^{σ_w} g dσ = 1/2."""
+
+    def misfit(log_delta: float) -> float:
+        sigma_w = _wall_position(slope, log_delta, shear)[1]
+        width = _HalfChannel(slope, log_delta, sigma_w, panels).integrals()[0]
+        return eps * width - 0.5
+
+    lower = min(-1.0, 2.0 * upper)
+    while misfit(lower) < 0.0:
+        if lower < _LOG_DELTA_FLOOR:
+            raise DepthAveragedConvergenceError(
+                f"no centreline velocity found for eps = {eps:g}: ln(1 - u_c) < {lower:g}"
+            )
+        lower *= 2.0
+    if misfit(upper) > 0.0:
+        raise DepthAveragedConvergenceError(
+            f"half-width bracket failed for eps = {eps:g} at ln(1 - u_c) = {upper:g}"
+        )
+    return brentq(misfit, lower, upper, xtol=1e-13, rtol=1e-15, maxiter=200)
+
+
+@dataclass(frozen=True)
+class _Solve:
+    """A converged solve at one quadrature resolution."""
+
+    log_delta: float
+    log_b_wall: float
+    sigma_w: float
+    panels: int
+    u_f: float
+    critical_shear: float
+    width_error: float
+
+
+def _solve_at(slope: _Slope, eps: float, shear: float | None, panels: int) -> _Solve:
+    no_slip_log_delta = _solve_log_delta(slope, eps, None, panels, upper=0.0)
+    critical_shear = math.sqrt(2.0 * slope.potential_drop(0.0, no_slip_log_delta))
+    if shear is None or shear >= critical_shear:
+        log_delta = no_slip_log_delta
+    else:
+        log_delta = _solve_log_delta(slope, eps, shear, panels, upper=no_slip_log_delta)
+    log_b_wall, sigma_w = _wall_position(slope, log_delta, shear)
+    width, deficit = _HalfChannel(slope, log_delta, sigma_w, panels).integrals()
+    return _Solve(
+        log_delta=log_delta,
+        log_b_wall=log_b_wall,
+        sigma_w=sigma_w,
+        panels=panels,
+        u_f=1.0 - deficit / width,
+        critical_shear=critical_shear,
+        width_error=abs(2.0 * eps * width - 1.0),
+    )
+
+
+@dataclass(frozen=True)
+class DepthAveragedSolution:
+    """Solution of (4.17) with no-slip (4.19) or Coulomb-slip (4.20)–(4.21) walls.
+
+    Velocities are scaled with ū₀ (4.8) and ŷ = y/W (4.16).
+    """
+
+    eps: float
+    """ε = h₀/W, the channel aspect ratio."""
+    zeta_deg: float
+    """ζ [deg], the slope angle."""
+    zeta_w_deg: float | None
+    """ζ_w [deg], the wall-friction angle; ``None`` for no-slip walls."""
+    u_f: float
+    """û_f, the mean velocity (5.5) scaled with ū₀."""
+    u_centre: float
+    """û(1/2), the centreline velocity."""
+    u_wall: float
+    """û_w = û(0) = û(1), the wall slip velocity (0 when the walls stick)."""
+    wall_condition: str
+    """``"slip"`` or ``"no-slip"``: the condition the solution has at the walls."""
+    zeta_w_star_deg: float
+    """ζ_w* [deg], the critical wall-friction angle above which the walls stick."""
+    error_estimate: float
+    """Error estimate of û_f (and of S*): the change on doubling the panels, at least
+    :data:`ROUNDOFF_FLOOR`."""
+    panels: int
+    """Gauss–Legendre panels per segment of the converged quadrature."""
+    error_history: tuple[float, ...]
+    """Error estimates of the successive panel doublings."""
+    material: Material = field(default=TABLE1, repr=False)
+    _log_delta: float = field(default=-math.inf, repr=False)
+    _sigma_w: float = field(default=0.0, repr=False)
+
+    def velocity(self, y_hat) -> np.ndarray:
+        """û(ŷ) at the points ``y_hat`` in [0, 1]."""
+        y = np.asarray(y_hat, dtype=float)
+        if np.any((y < 0.0) | (y > 1.0)) or not np.all(np.isfinite(y)):
+            raise ValueError("y_hat must lie in [0, 1]")
+        if self._log_delta == -math.inf:  # frictionless walls: û ≡ 1
+            return np.ones_like(y)
+        slope = _Slope.at(self.zeta_deg, self.material)
+        edges = _panel_edges(self._sigma_w, self.panels)
+
+        def integral(a: float, b: float) -> float:
+            sigma, weight = _nodes_and_weights(np.array([a, b]))
+            return float((slope.dy_dsigma(sigma, self._log_delta) * weight).sum())
+
+        cumulative = np.concatenate(
+            [[0.0], np.cumsum([integral(a, b) for a, b in zip(edges[:-1], edges[1:])])]
+        )
+        half_width = cumulative[-1]
+        # distance from the nearer wall, in units of ε
+        targets = half_width - np.minimum(y, 1.0 - y).ravel() / self.eps
+        sigma = np.empty_like(targets)
+        for i, target in enumerate(np.clip(targets, 0.0, half_width)):
+            k = min(int(np.searchsorted(cumulative, target, side="right")) - 1, len(edges) - 2)
+            lo, hi = edges[k], edges[k + 1]
+            gap = target - cumulative[k]
+            if gap <= 0.0:
+                sigma[i] = lo
+            elif target >= cumulative[k + 1]:
+                sigma[i] = hi
+            else:
+                sigma[i] = brentq(lambda s: integral(lo, s) - gap, lo, hi, xtol=1e-14)
+        deficit = np.exp(self._log_delta + 2.0 * _log_cosh(sigma))
+        return (1.0 - deficit).reshape(y.shape)
+
+
+def solve_depth_averaged(
+    eps: float,
+    zeta_deg: float,
+    zeta_w_deg: float | None = None,
+    *,
+    material: Material = TABLE1,
+    tolerance: float = DEFAULT_TOLERANCE,
+) -> DepthAveragedSolution:
+    """Solve (4.17)–(4.21) for aspect ratio ε, slope ζ and wall friction ζ_w (``None``: no slip).
+
+    Raises ``ValueError`` for ε ≤ 0, ζ outside (ζ₁, ζ₂), ζ_w outside [0°, 90°) or non-finite
+    input, and :class:`DepthAveragedConvergenceError` if the quadrature error estimate does not
+    fall below ``tolerance``.
+    """
+    eps = check_aspect_ratio(eps)
+    zeta_deg = material.check_slope(zeta_deg)
+    zeta_w_deg = check_wall_friction(zeta_w_deg)
+    tolerance = require_in_range("tolerance", tolerance, 0.0, 1.0)
+    slope = _Slope.at(zeta_deg, material)
+    shear = None if zeta_w_deg is None else wall_shear(zeta_deg, zeta_w_deg)
+
+    if shear == 0.0:  # frictionless walls: the inviscid solution û ≡ 1 is exact
+        no_slip = _converged(slope, eps, None, tolerance)
+        return DepthAveragedSolution(
+            eps=eps,
+            zeta_deg=zeta_deg,
+            zeta_w_deg=zeta_w_deg,
+            u_f=1.0,
+            u_centre=1.0,
+            u_wall=1.0,
+            wall_condition="slip",
+            zeta_w_star_deg=_critical_angle_deg(zeta_deg, no_slip[0].critical_shear),
+            error_estimate=no_slip[1][-1],
+            panels=no_slip[0].panels,
+            error_history=no_slip[1],
+            material=material,
+        )
+
+    result, history = _converged(slope, eps, shear, tolerance)
+    sticks = result.log_b_wall == 0.0
+    return DepthAveragedSolution(
+        eps=eps,
+        zeta_deg=zeta_deg,
+        zeta_w_deg=zeta_w_deg,
+        u_f=result.u_f,
+        u_centre=-math.expm1(result.log_delta),
+        u_wall=0.0 if sticks else -math.expm1(result.log_b_wall),
+        wall_condition="no-slip" if sticks else "slip",
+        zeta_w_star_deg=_critical_angle_deg(zeta_deg, result.critical_shear),
+        error_estimate=history[-1],
+        panels=result.panels,
+        error_history=history,
+        material=material,
+        _log_delta=result.log_delta,
+        _sigma_w=result.sigma_w,
+    )
+
+
+def _critical_angle_deg(zeta_deg: float, critical_shear: float) -> float:
+    return math.degrees(math.atan(2.0 * critical_shear * math.tan(math.radians(zeta_deg)) / 9.0))
+
+
+def _converged(
+    slope: _Slope, eps: float, shear: float | None, tolerance: float
+) -> tuple[_Solve, tuple[float, ...]]:
+    """Double the panels until ū_f and S* change by less than ``tolerance``."""
+    history: list[float] = []
+    coarse = _solve_at(slope, eps, shear, _INITIAL_PANELS)
+    panels = _INITIAL_PANELS
+    while panels < _MAX_PANELS:
+        panels *= 2
+        fine = _solve_at(slope, eps, shear, panels)
+        change = max(
+            abs(fine.u_f - coarse.u_f),
+            abs(fine.critical_shear - coarse.critical_shear),
+            fine.width_error,
+            ROUNDOFF_FLOOR,
+        )
+        history.append(change)
+        if change < tolerance:
+            return fine, tuple(history)
+        coarse = fine
+    raise DepthAveragedConvergenceError(
+        f"depth-averaged quadrature did not converge for eps = {eps:g}: "
+        f"error estimates on doubling the panels were {history}"
+    )
+
+
+def critical_wall_friction_deg(
+    eps: float, zeta_deg: float, *, material: Material = TABLE1, tolerance: float = DEFAULT_TOLERANCE
+) -> tuple[float, float]:
+    """ζ_w*(ε, ζ) [deg] and its error estimate [deg], from the no-slip solution directly.
+
+    ζ_w* = atan(2 S* tan ζ / 9), where S* = ε dû/dŷ(0) is the wall shear of the no-slip
+    solution (4.19): walls with ζ_w ≥ ζ_w* stick, walls with ζ_w < ζ_w* slip (§4, Figure 4).
+    """
+    eps = check_aspect_ratio(eps)
+    zeta_deg = material.check_slope(zeta_deg)
+    result, history = _converged(_Slope.at(zeta_deg, material), eps, None, tolerance)
+    angle = _critical_angle_deg(zeta_deg, result.critical_shear)
+    return angle, math.degrees(history[-1])
+
+
+def quadrature_refinement(
+    eps: float,
+    zeta_deg: float,
+    zeta_w_deg: float | None = None,
+    *,
+    panels: tuple[int, ...] = (1, 2, 4, 8, 16, 32),
+    material: Material = TABLE1,
+) -> list[dict[str, float]]:
+    """û_f and ζ_w* solved at each quadrature resolution in ``panels``: the convergence evidence.
+
+    Each row holds ``panels`` (per segment, three segments of ``GAUSS_POINTS`` points each),
+    ``u_f`` and ``zeta_w_star_deg``.
+    """
+    eps = check_aspect_ratio(eps)
+    zeta_deg = material.check_slope(zeta_deg)
+    zeta_w_deg = check_wall_friction(zeta_w_deg)
+    slope = _Slope.at(zeta_deg, material)
+    shear = None if zeta_w_deg is None else wall_shear(zeta_deg, zeta_w_deg)
+    rows = []
+    for count in panels:
+        result = _solve_at(slope, eps, shear, count)
+        rows.append(
+            {
+                "panels": count,
+                "u_f": 1.0 if shear == 0.0 else result.u_f,
+                "zeta_w_star_deg": _critical_angle_deg(zeta_deg, result.critical_shear),
+            }
+        )
+    return rows
