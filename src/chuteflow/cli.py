@@ -1,0 +1,94 @@
+"""The ``chuteflow`` command line: single cases and checks.
+
+Misuse and out-of-range values print one line on stderr naming the parameter and exit
+with status 2; a solver that fails to converge exits with status 1.
+"""
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+
+from chuteflow.depth_averaged import solve_depth_averaged
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are a single line on stderr and exit status 2."""
+
+    def error(self, message: str) -> None:  # noqa: D102 - argparse hook
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--eps", type=float, required=True, help="aspect ratio ε = h₀/W (> 0)")
+    parser.add_argument(
+        "--zeta", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)"
+    )
+    wall = parser.add_mutually_exclusive_group(required=True)
+    wall.add_argument("--no-slip", action="store_true", help="no-slip walls (4.19)")
+    wall.add_argument(
+        "--zeta-w", type=float, help="Coulomb wall-friction angle ζ_w in degrees, in [0, 90)"
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _depth_averaged(args: argparse.Namespace) -> dict:
+    solution = solve_depth_averaged(args.eps, args.zeta, None if args.no_slip else args.zeta_w)
+    return {
+        "theory": "depth-averaged",
+        "eps": solution.eps,
+        "zeta_deg": solution.zeta_deg,
+        "zeta_w_deg": solution.zeta_w_deg,
+        "u_f": solution.u_f,
+        "u_centre": solution.u_centre,
+        "u_wall": solution.u_wall,
+        "wall_condition": solution.wall_condition,
+        "zeta_w_star_deg": solution.zeta_w_star_deg,
+        "error_estimate": solution.error_estimate,
+    }
+
+
+COMMANDS: dict[str, tuple[str, Callable[[argparse.Namespace], dict]]] = {
+    "depth-averaged": ("solve the depth-averaged problem (4.17)-(4.21) for one case", _depth_averaged),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with one sub-command per entry of :data:`COMMANDS`."""
+    parser = _Parser(
+        prog="chuteflow",
+        description="Steady granular chute flow between walls (Baker, Barker & Gray 2016).",
+    )
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name, (help_text, _) in COMMANDS.items():
+        _add_case_arguments(commands.add_parser(name, help=help_text, description=help_text))
+    return parser
+
+
+def _print_report(result: dict) -> None:
+    width = max(map(len, result))
+    for key, value in result.items():
+        text = f"{value:.6g}" if isinstance(value, float) else str(value)
+        print(f"{key:<{width}}  {text}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        result = COMMANDS[args.command][1](args)
+    except ValueError as error:
+        print(f"chuteflow {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except RuntimeError as error:
+        print(f"chuteflow {args.command}: solver failed: {error}", file=sys.stderr)
+        return 1
+    if args.json:
+        print(json.dumps(result))
+    else:
+        _print_report(result)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
