@@ -1,0 +1,16 @@
+# Reproduces the figures and numbers of Baker, Barker & Gray (2016), J. Fluid Mech. 787, 367-395.
+# `snakemake -j2` builds everything; `snakemake -j2 results/figures/fig03.pdf` builds one figure.
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/depth_averaged.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    input:
+        all_outputs(),
+    default_target: True

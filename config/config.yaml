@@ -1,0 +1,49 @@
+# Parameters of every table and figure. Validated against workflow/schemas/config.schema.yaml.
+# Angles in degrees; eps = h0/W is the channel aspect ratio.
+
+# Overrides of the Table 1 material (chuteflow.materials.Material), e.g. {beta: 0.136, gravity_m_s2: 1.62}.
+material: {}
+
+fig02:
+  zeta_deg: 26.0
+  # The paper does not list the aspect ratios of its Figure 2; this set spans wide to narrow channels.
+  eps: [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
+  y_points: 201
+
+fig03:
+  zeta_deg: 26.0
+  eps: 0.1
+  zeta_w_deg: [0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
+  y_points: 201
+  inset_zeta_w_max_deg: 20.0
+  inset_points: 201
+
+fig04a:
+  zeta_deg: 26.0
+  eps_min: 0.005
+  eps_max: 1.0
+  points: 61
+
+fig04b:
+  eps: 0.1
+  # The solver reaches the whole of (zeta_1, zeta_2) = (18.9, 29.0); the paper's Figure 4(b) does not.
+  zeta_min_deg: 18.95
+  zeta_max_deg: 28.95
+  points: 201
+
+# The two channels of Figures 5-8, both at zeta = 26 degrees.
+cross_sections:
+  zeta_deg: 26.0
+  cases:
+    - {name: wide_slip, eps: 0.01, zeta_w_deg: 7.0}
+    - {name: narrow_no_slip, eps: 0.1, zeta_w_deg: null}
+  y_points: 201
+  z_points: 51
+  profile_y_hat: [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+
+depth_averaged_convergence:
+  panels: [1, 2, 4, 8, 16, 32, 64]
+
+uf_checks:
+  # |reproduced - paper| <= agreement counts as agreement: the paper quotes three decimals.
+  agreement: 0.001

@@ -1,0 +1,161 @@
+"""Figures 2–5 of the paper, drawn from the pipeline's tables only.
+
+Each ``figure_NN`` takes the paths of its tables and returns a matplotlib figure; nothing
+here solves an equation.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+plt.rcParams.update(
+    {
+        "font.family": "DejaVu Sans",
+        "font.size": 9,
+        "axes.labelsize": 10,
+        "legend.fontsize": 8,
+        "figure.dpi": 100,
+        "savefig.bbox": "tight",
+        "svg.hashsalt": "chuteflow",
+    }
+)
+
+INVISCID_STYLE = {"color": "0.4", "linestyle": "--", "linewidth": 1.0}
+
+
+def _inviscid_line(axis) -> None:
+    axis.axhline(1.0, label="inviscid, $\\hat u = 1$", **INVISCID_STYLE)
+
+
+def figure_02(profiles: str):
+    """Figure 2: û(ŷ) with no-slip walls for several ε at fixed ζ."""
+    table = pd.read_csv(profiles)
+    figure, axis = plt.subplots(figsize=(6.0, 3.6))
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, table["eps"].nunique()))
+    for colour, (eps, group) in zip(colours, table.groupby("eps")):
+        axis.plot(group["y_hat"], group["u_hat"], color=colour, label=f"$\\varepsilon = {eps:g}$")
+    _inviscid_line(axis)
+    axis.set(
+        xlabel="$\\hat y$",
+        ylabel="$\\hat u$",
+        xlim=(0, 1),
+        ylim=(0, 1.1),
+        title=f"no-slip walls, $\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$",
+    )
+    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    return figure
+
+
+def figure_03(profiles: str, slip_velocity: str):
+    """Figure 3: û(ŷ) with Coulomb walls for several ζ_w; inset û_w(ζ_w) with ζ_w* marked."""
+    table = pd.read_csv(profiles)
+    inset_table = pd.read_csv(slip_velocity)
+    figure, axis = plt.subplots(figsize=(6.0, 3.8))
+    colours = plt.cm.plasma(np.linspace(0.0, 0.85, table["zeta_w_deg"].nunique()))
+    for colour, (angle, group) in zip(colours, table.groupby("zeta_w_deg")):
+        axis.plot(
+            group["y_hat"], group["u_hat"], color=colour, label=f"$\\zeta_w = {angle:g}^\\circ$"
+        )
+    _inviscid_line(axis)
+    axis.set(
+        xlabel="$\\hat y$",
+        ylabel="$\\hat u$",
+        xlim=(0, 1),
+        ylim=(0, 1.1),
+        title=(
+            f"Coulomb walls, $\\varepsilon = {table['eps'].iloc[0]:g}$, "
+            f"$\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$"
+        ),
+    )
+    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    inset = axis.inset_axes([0.33, 0.1, 0.34, 0.4])
+    inset.plot(inset_table["zeta_w_deg"], inset_table["u_wall"], color="k", linewidth=1.2)
+    critical = inset_table["zeta_w_star_deg"].iloc[0]
+    inset.axvline(critical, color="tab:red", linestyle=":", linewidth=1.0)
+    inset.annotate(
+        f"$\\zeta_w^* = {critical:.2f}^\\circ$",
+        xy=(critical, 0.55),
+        xytext=(3, 0),
+        textcoords="offset points",
+        fontsize=7,
+        color="tab:red",
+    )
+    inset.set_xlabel("$\\zeta_w$ (deg)", fontsize=7, labelpad=1)
+    inset.set_ylabel("$\\hat u_w$", fontsize=7, labelpad=1)
+    inset.tick_params(labelsize=6)
+    inset.set_ylim(-0.02, 1.02)
+    return figure
+
+
+def _phase_panel(axis, x, critical, xlabel: str, log_x: bool) -> None:
+    top = max(1.25 * np.nanmax(critical), 1.0)
+    axis.fill_between(x, critical, top, color="0.8", linewidth=0, label="no slip")
+    axis.plot(x, critical, color="k", label="$\\zeta_w = \\zeta_w^*$")
+    axis.set(xlabel=xlabel, ylabel="$\\zeta_w$ (deg)", ylim=(0, top), xlim=(x.min(), x.max()))
+    if log_x:
+        axis.set_xscale("log")
+    axis.text(0.5, 0.12, "slip", transform=axis.transAxes, ha="center")
+    axis.text(0.5, 0.88, "no slip", transform=axis.transAxes, ha="center")
+
+
+def figure_04(against_eps: str, against_slope: str):
+    """Figure 4: slip (white) and no-slip (shaded) regions bounded by ζ_w*(ε, ζ)."""
+    by_eps = pd.read_csv(against_eps).sort_values("eps")
+    by_slope = pd.read_csv(against_slope).sort_values("zeta_deg")
+    figure, (left, right) = plt.subplots(1, 2, figsize=(7.5, 3.2), constrained_layout=True)
+    _phase_panel(left, by_eps["eps"].to_numpy(), by_eps["zeta_w_star_deg"].to_numpy(),
+                 "$\\varepsilon$", log_x=True)
+    left.set_title(f"(a) $\\zeta = {by_eps['zeta_deg'].iloc[0]:g}^\\circ$")
+    _phase_panel(right, by_slope["zeta_deg"].to_numpy(), by_slope["zeta_w_star_deg"].to_numpy(),
+                 "$\\zeta$ (deg)", log_x=False)
+    right.set_title(f"(b) $\\varepsilon = {by_slope['eps'].iloc[0]:g}$")
+    return figure
+
+
+def _case_title(case: pd.Series) -> str:
+    wall = "no slip" if case["wall"] == "no-slip" else f"slip, $\\zeta_w = {case['zeta_w_deg']:g}^\\circ$"
+    return f"$\\varepsilon = {case['eps']:g}$, {wall}"
+
+
+def cross_section_figure(fields: str, profiles: str, cases: str, theory: str):
+    """Figures 5 and 6: û(ŷ, ẑ) with the û = û_f contour, and vertical profiles at ŷ = 0 … 0.5.
+
+    One row per case: (left) the field, (right) û(ẑ) at the listed ŷ, the wall ŷ = 0 and the
+    centreline ŷ = 0.5 solid and bold, the others dashed.
+    """
+    field_table = pd.read_csv(fields)
+    profile_table = pd.read_csv(profiles)
+    case_table = pd.read_csv(cases)
+    figure, axes = plt.subplots(
+        len(case_table), 2, figsize=(7.5, 2.9 * len(case_table)), squeeze=False,
+        gridspec_kw={"width_ratios": [1.6, 1.0]}, constrained_layout=True,
+    )
+    for (field_axis, profile_axis), (_, case) in zip(axes, case_table.iterrows()):
+        grid = field_table[field_table["case"] == case["case"]].pivot(
+            index="z_hat", columns="y_hat", values="u_hat"
+        )
+        mesh = field_axis.pcolormesh(
+            grid.columns, grid.index, grid.to_numpy(), shading="gouraud", cmap="viridis",
+            vmin=0.0, rasterized=True,
+        )
+        field_axis.contour(grid.columns, grid.index, grid.to_numpy(), levels=[case["u_f"]],
+                           colors="k", linewidths=1.0)
+        figure.colorbar(mesh, ax=field_axis, label="$\\hat u$")
+        field_axis.set(xlabel="$\\hat y$", ylabel="$\\hat z$",
+                       title=f"{theory}: {_case_title(case)}, $\\hat u_f = {case['u_f']:.3f}$")
+        for y_hat, group in profile_table[profile_table["case"] == case["case"]].groupby("y_hat"):
+            edge = np.isclose(y_hat, 0.0) or np.isclose(y_hat, 0.5)
+            profile_axis.plot(group["u_hat"], group["z_hat"], color="k",
+                              linestyle="-" if edge else "--", linewidth=1.8 if edge else 0.8)
+        profile_axis.set(xlabel="$\\hat u$", ylabel="$\\hat z$", ylim=(0, 1), xlim=(0, None),
+                         title="$\\hat y = 0, 0.05, \\ldots, 0.5$")
+    return figure
+
+
+def figure_05(fields: str, profiles: str, cases: str):
+    """Figure 5: the Bagnold reconstruction (5.1), (5.3) of the depth-averaged solutions."""
+    return cross_section_figure(fields, profiles, cases, theory="depth-averaged")

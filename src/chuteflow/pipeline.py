@@ -1,0 +1,110 @@
+"""Glue between the Snakemake rules and the package.
+
+``build_tables(rule, settings, material, inputs)`` runs the sweep behind one table rule and
+``draw_figure(name, inputs)`` draws one figure from its tables.  The rules stay a few lines
+long and every computation lives in a tested module.
+"""
+
+from collections.abc import Callable, Mapping
+
+import pandas as pd
+
+from chuteflow import figures, sweeps
+from chuteflow.materials import Material
+
+Tables = dict[str, pd.DataFrame]
+
+
+def material_from_config(overrides: Mapping[str, float]) -> Material:
+    """Table 1 with the overrides of the config's ``material`` section."""
+    return Material(**overrides)
+
+
+def _fig02(settings, material, inputs) -> Tables:
+    return {
+        "profiles": sweeps.profiles_by_aspect_ratio(
+            settings["eps"], settings["zeta_deg"], settings["y_points"], material
+        )
+    }
+
+
+def _fig03(settings, material, inputs) -> Tables:
+    return {
+        "profiles": sweeps.profiles_by_wall_friction(
+            settings["eps"], settings["zeta_deg"], settings["zeta_w_deg"], settings["y_points"], material
+        ),
+        "slip_velocity": sweeps.slip_velocity_curve(
+            settings["eps"],
+            settings["zeta_deg"],
+            settings["inset_zeta_w_max_deg"],
+            settings["inset_points"],
+            material,
+        ),
+    }
+
+
+def _fig04a(settings, material, inputs) -> Tables:
+    eps = sweeps.log_spaced(settings["eps_min"], settings["eps_max"], settings["points"])
+    return {"critical": sweeps.critical_wall_friction_table(eps, [settings["zeta_deg"]], material)}
+
+
+def _fig04b(settings, material, inputs) -> Tables:
+    slopes = sweeps.evenly_spaced(settings["zeta_min_deg"], settings["zeta_max_deg"], settings["points"])
+    return {"critical": sweeps.critical_wall_friction_table([settings["eps"]], slopes, material)}
+
+
+def _fig05(settings, material, inputs) -> Tables:
+    return sweeps.reconstructed_cross_sections(
+        settings["cases"],
+        settings["zeta_deg"],
+        settings["y_points"],
+        settings["z_points"],
+        settings["profile_y_hat"],
+        material,
+    )
+
+
+def _depth_averaged_convergence(settings, material, inputs) -> Tables:
+    return {
+        "convergence": sweeps.depth_averaged_convergence(
+            settings["cases"], settings["zeta_deg"], settings["panels"], material
+        )
+    }
+
+
+def _uf_checks(settings, material, inputs) -> Tables:
+    quoted = pd.read_csv(inputs["quoted"])
+    return {"checks": sweeps.uf_checks(quoted, material, settings["agreement"])}
+
+
+TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
+    "fig02_profiles": _fig02,
+    "fig03_profiles": _fig03,
+    "fig04a_critical_wall_friction": _fig04a,
+    "fig04b_critical_wall_friction": _fig04b,
+    "fig05_cross_sections": _fig05,
+    "depth_averaged_convergence": _depth_averaged_convergence,
+    "uf_checks": _uf_checks,
+}
+
+
+FIGURES: dict[str, Callable[..., object]] = {
+    "fig02": figures.figure_02,
+    "fig03": figures.figure_03,
+    "fig04": figures.figure_04,
+    "fig05": figures.figure_05,
+}
+
+
+def build_tables(rule: str, settings: Mapping, material: Mapping, inputs: Mapping[str, str]) -> Tables:
+    """The tables of the table rule ``rule``, keyed like the rule's named outputs."""
+    if rule not in TABLE_BUILDERS:
+        raise ValueError(f"rule = {rule!r} is not one of {sorted(TABLE_BUILDERS)}")
+    return TABLE_BUILDERS[rule](settings, material_from_config(material), inputs)
+
+
+def draw_figure(name: str, inputs: Mapping[str, str]):
+    """The figure ``name`` drawn from the tables ``inputs`` (keyword → path)."""
+    if name not in FIGURES:
+        raise ValueError(f"figure = {name!r} is not one of {sorted(FIGURES)}")
+    return FIGURES[name](**inputs)

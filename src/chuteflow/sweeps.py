@@ -1,0 +1,232 @@
+"""Parameter sweeps of the depth-averaged theory: the tables behind Figures 2–5.
+
+Each function returns a :class:`pandas.DataFrame` in long format; the pipeline writes it
+to ``results/tables/`` and the figure code only reads it.
+"""
+
+from collections.abc import Sequence
+
+import numpy as np
+import pandas as pd
+
+from chuteflow.bagnold import bagnold_shape
+from chuteflow.depth_averaged import (
+    critical_wall_friction_deg,
+    quadrature_refinement,
+    solve_depth_averaged,
+)
+from chuteflow.materials import TABLE1, Material
+
+
+def wall_label(zeta_w_deg: float | None) -> str:
+    """``"no-slip"`` or ``"slip"``: the wall condition imposed (not the one the solution has)."""
+    return "no-slip" if zeta_w_deg is None else "slip"
+
+
+def uniform_grid(points: int) -> np.ndarray:
+    """``points`` equally spaced values of ŷ or ẑ on [0, 1]."""
+    return np.linspace(0.0, 1.0, points)
+
+
+def profiles_by_aspect_ratio(
+    eps: Sequence[float], zeta_deg: float, points: int, material: Material = TABLE1
+) -> pd.DataFrame:
+    """û(ŷ) with no-slip walls for each ε (Figure 2)."""
+    y = uniform_grid(points)
+    frames = []
+    for aspect in eps:
+        solution = solve_depth_averaged(aspect, zeta_deg, None, material=material)
+        frames.append(
+            pd.DataFrame(
+                {
+                    "eps": aspect,
+                    "zeta_deg": zeta_deg,
+                    "y_hat": y,
+                    "u_hat": solution.velocity(y),
+                    "error_estimate": solution.error_estimate,
+                }
+            )
+        )
+    return pd.concat(frames, ignore_index=True)
+
+
+def profiles_by_wall_friction(
+    eps: float,
+    zeta_deg: float,
+    zeta_w_deg: Sequence[float],
+    points: int,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """û(ŷ) with Coulomb walls for each ζ_w (Figure 3, main panel)."""
+    y = uniform_grid(points)
+    frames = []
+    for angle in zeta_w_deg:
+        solution = solve_depth_averaged(eps, zeta_deg, angle, material=material)
+        frames.append(
+            pd.DataFrame(
+                {
+                    "eps": eps,
+                    "zeta_deg": zeta_deg,
+                    "zeta_w_deg": angle,
+                    "wall_condition": solution.wall_condition,
+                    "y_hat": y,
+                    "u_hat": solution.velocity(y),
+                    "error_estimate": solution.error_estimate,
+                }
+            )
+        )
+    return pd.concat(frames, ignore_index=True)
+
+
+def slip_velocity_curve(
+    eps: float,
+    zeta_deg: float,
+    zeta_w_max_deg: float,
+    points: int,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """û_w against ζ_w on [0, ζ_w,max], with ζ_w* of the same ε and ζ (Figure 3, inset)."""
+    rows = []
+    for angle in np.linspace(0.0, zeta_w_max_deg, points):
+        solution = solve_depth_averaged(eps, zeta_deg, float(angle), material=material)
+        rows.append(
+            {
+                "eps": eps,
+                "zeta_deg": zeta_deg,
+                "zeta_w_deg": float(angle),
+                "u_wall": solution.u_wall,
+                "wall_condition": solution.wall_condition,
+                "zeta_w_star_deg": solution.zeta_w_star_deg,
+                "error_estimate": solution.error_estimate,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def critical_wall_friction_table(
+    eps: Sequence[float], zeta_deg: Sequence[float], material: Material = TABLE1
+) -> pd.DataFrame:
+    """ζ_w*(ε, ζ) on the product of ``eps`` and ``zeta_deg`` (Figure 4)."""
+    rows = []
+    for aspect in eps:
+        for angle in zeta_deg:
+            value, error = critical_wall_friction_deg(aspect, angle, material=material)
+            rows.append(
+                {
+                    "eps": aspect,
+                    "zeta_deg": angle,
+                    "zeta_w_star_deg": value,
+                    "error_estimate_deg": error,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def log_spaced(low: float, high: float, points: int) -> list[float]:
+    """``points`` values spaced evenly in log between ``low`` and ``high``."""
+    return list(np.geomspace(low, high, points))
+
+
+def evenly_spaced(low: float, high: float, points: int) -> list[float]:
+    """``points`` values spaced evenly between ``low`` and ``high``."""
+    return list(np.linspace(low, high, points))
+
+
+def reconstructed_cross_sections(
+    cases: Sequence[dict],
+    zeta_deg: float,
+    y_points: int,
+    z_points: int,
+    profile_y_hat: Sequence[float],
+    material: Material = TABLE1,
+) -> dict[str, pd.DataFrame]:
+    """The Bagnold reconstruction û(ŷ)f(ẑ) (5.1), (5.3) of each case (Figure 5).
+
+    ``cases`` holds dicts with ``name``, ``eps`` and ``zeta_w_deg`` (``None`` for no slip).
+    Returns the tables ``fields`` (û on a ŷ × ẑ grid), ``profiles`` (û(ẑ) at each ŷ of
+    ``profile_y_hat``) and ``cases`` (one row per case with û_f and its error estimate).
+    """
+    y, z = uniform_grid(y_points), uniform_grid(z_points)
+    fields, profiles, summary = [], [], []
+    for case in cases:
+        solution = solve_depth_averaged(case["eps"], zeta_deg, case["zeta_w_deg"], material=material)
+        fields.append(_grid_frame(case["name"], y, z, solution.velocity(y)))
+        profiles.append(_grid_frame(case["name"], np.asarray(profile_y_hat, float), z,
+                                    solution.velocity(profile_y_hat)))
+        summary.append(case_summary(case, zeta_deg, solution.u_f, solution.error_estimate))
+    return {
+        "fields": pd.concat(fields, ignore_index=True),
+        "profiles": pd.concat(profiles, ignore_index=True),
+        "cases": pd.DataFrame(summary),
+    }
+
+
+def _grid_frame(name: str, y: np.ndarray, z: np.ndarray, u_of_y: np.ndarray) -> pd.DataFrame:
+    """Long table of û(ŷ)f(ẑ) on the grid ``y`` × ``z``."""
+    zz, yy = np.meshgrid(z, y, indexing="ij")
+    field = bagnold_shape(z)[:, None] * u_of_y[None, :]
+    return pd.DataFrame({"case": name, "y_hat": yy.ravel(), "z_hat": zz.ravel(), "u_hat": field.ravel()})
+
+
+def case_summary(case: dict, zeta_deg: float, u_f: float, error_estimate: float) -> dict:
+    """One row describing a named case and its mean velocity û_f."""
+    return {
+        "case": case["name"],
+        "eps": case["eps"],
+        "zeta_deg": zeta_deg,
+        "wall": wall_label(case["zeta_w_deg"]),
+        "zeta_w_deg": case["zeta_w_deg"],
+        "u_f": u_f,
+        "error_estimate": error_estimate,
+    }
+
+
+def depth_averaged_convergence(
+    cases: Sequence[dict], zeta_deg: float, panels: Sequence[int], material: Material = TABLE1
+) -> pd.DataFrame:
+    """û_f of each case against the number of quadrature panels, with the observed order.
+
+    ``error_vs_finest`` is |û_f − û_f(finest)| and ``observed_order`` is
+    log₂ of the ratio of successive errors (panels double at each level).
+    """
+    frames = []
+    for case in cases:
+        rows = pd.DataFrame(
+            quadrature_refinement(
+                case["eps"], zeta_deg, case["zeta_w_deg"], panels=tuple(panels), material=material
+            )
+        )
+        error = (rows["u_f"] - rows["u_f"].iloc[-1]).abs()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            order = np.log2(error.shift(1) / error)
+        rows["error_vs_finest"] = error
+        rows["observed_order"] = order.where(np.isfinite(order))
+        rows.insert(0, "case", case["name"])
+        frames.append(rows)
+    return pd.concat(frames, ignore_index=True)
+
+
+def uf_checks(quoted: pd.DataFrame, material: Material = TABLE1, agreement: float = 1e-3) -> pd.DataFrame:
+    """Reproduce each quoted û_f; ``status`` is ``agree`` when |reproduced − paper| ≤ ``agreement``.
+
+    ``quoted`` has the columns ``case``, ``theory``, ``eps``, ``zeta_deg``, ``wall``,
+    ``zeta_w_deg`` and ``paper`` (see ``data/paper/quoted_uf.csv``).
+    """
+    rows = []
+    for row in quoted.itertuples(index=False):
+        zeta_w = None if row.wall == "no-slip" else float(row.zeta_w_deg)
+        if row.theory != "depth-averaged":
+            raise ValueError(f"theory = {row.theory!r} is not one of ['depth-averaged']")
+        solution = solve_depth_averaged(row.eps, row.zeta_deg, zeta_w, material=material)
+        difference = abs(solution.u_f - row.paper)
+        rows.append(
+            {
+                **row._asdict(),
+                "reproduced": solution.u_f,
+                "error_estimate": solution.error_estimate,
+                "abs_diff": difference,
+                "status": "agree" if difference <= agreement else "differs",
+            }
+        )
+    return pd.DataFrame(rows)
+

@@ -1,0 +1,90 @@
+# Tables of the depth-averaged theory, Sections 4-5: Figures 2-5 and the u_f checks.
+
+
+rule fig02_profiles:
+    output:
+        profiles=f"{TABLES}/fig02_profiles.csv",
+    params:
+        settings=config["fig02"],
+        material=config["material"],
+    log:
+        "logs/tables/fig02_profiles.log",
+    script:
+        "../scripts/make_tables.py"
+
+
+rule fig03_profiles:
+    output:
+        profiles=f"{TABLES}/fig03_profiles.csv",
+        slip_velocity=f"{TABLES}/fig03_slip_velocity.csv",
+    params:
+        settings=config["fig03"],
+        material=config["material"],
+    log:
+        "logs/tables/fig03_profiles.log",
+    script:
+        "../scripts/make_tables.py"
+
+
+rule fig04a_critical_wall_friction:
+    output:
+        critical=f"{TABLES}/fig04a_critical_wall_friction.csv",
+    params:
+        settings=config["fig04a"],
+        material=config["material"],
+    log:
+        "logs/tables/fig04a_critical_wall_friction.log",
+    script:
+        "../scripts/make_tables.py"
+
+
+rule fig04b_critical_wall_friction:
+    output:
+        critical=f"{TABLES}/fig04b_critical_wall_friction.csv",
+    params:
+        settings=config["fig04b"],
+        material=config["material"],
+    log:
+        "logs/tables/fig04b_critical_wall_friction.log",
+    script:
+        "../scripts/make_tables.py"
+
+
+rule fig05_cross_sections:
+    output:
+        fields=f"{TABLES}/fig05_fields.csv",
+        profiles=f"{TABLES}/fig05_profiles.csv",
+        cases=f"{TABLES}/fig05_cases.csv",
+    params:
+        settings=config["cross_sections"],
+        material=config["material"],
+    log:
+        "logs/tables/fig05_cross_sections.log",
+    script:
+        "../scripts/make_tables.py"
+
+
+rule depth_averaged_convergence:
+    output:
+        convergence=f"{TABLES}/depth_averaged_convergence.csv",
+    params:
+        settings={**config["depth_averaged_convergence"], **config["cross_sections"]},
+        material=config["material"],
+    log:
+        "logs/tables/depth_averaged_convergence.log",
+    script:
+        "../scripts/make_tables.py"
+
+
+rule uf_checks:
+    input:
+        quoted="data/paper/quoted_uf.csv",
+    output:
+        checks=f"{TABLES}/uf_checks.csv",
+    params:
+        settings=config["uf_checks"],
+        material=config["material"],
+    log:
+        "logs/tables/uf_checks.log",
+    script:
+        "../scripts/make_tables.py"

@@ -1,0 +1,31 @@
+# Figures: each is drawn from tables only, and written as PDF and PNG.
+
+FIGURE_TABLES = {
+    "fig02": {"profiles": rules.fig02_profiles.output.profiles},
+    "fig03": dict(rules.fig03_profiles.output.items()),
+    "fig04": {
+        "against_eps": rules.fig04a_critical_wall_friction.output.critical,
+        "against_slope": rules.fig04b_critical_wall_friction.output.critical,
+    },
+    "fig05": dict(rules.fig05_cross_sections.output.items()),
+}
+
+SUMMARY_TABLES = [
+    rules.uf_checks.output.checks,
+    rules.depth_averaged_convergence.output.convergence,
+]
+
+
+rule figure:
+    input:
+        unpack(figure_tables),
+    output:
+        multiext(f"{FIGURES}/{{figure}}", ".pdf", ".png"),
+    params:
+        commit=git_commit(),
+    log:
+        "logs/figures/{figure}.log",
+    wildcard_constraints:
+        figure="fig[0-9][0-9]",
+    script:
+        "../scripts/make_figure.py"

@@ -1,0 +1,122 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the chuteflow pipeline (Baker, Barker & Gray 2016, Figures 2-11).
+type: object
+additionalProperties: false
+definitions:
+  slope_deg:
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 90
+    description: slope angle zeta in degrees; the theory needs zeta_1 < zeta < zeta_2 (checked by the solver)
+  eps:
+    type: number
+    exclusiveMinimum: 0
+    description: channel aspect ratio h0/W
+  wall_deg:
+    type: number
+    minimum: 0
+    exclusiveMaximum: 90
+    description: Coulomb wall-friction angle zeta_w in degrees
+  points:
+    type: integer
+    minimum: 2
+    description: number of sample points
+properties:
+  material:
+    type: object
+    description: overrides of the Table 1 material parameters (chuteflow.materials.Material fields)
+    additionalProperties: false
+    default: {}
+    properties:
+      zeta1_deg: {type: number, description: "zeta_1 in degrees"}
+      zeta2_deg: {type: number, description: "zeta_2 in degrees"}
+      beta: {type: number, description: "beta of the friction law (2.5)"}
+      length_scale_m: {type: number, description: "L of the friction law (2.5), in metres"}
+      grain_diameter_m: {type: number, description: "grain diameter d in metres"}
+      solid_fraction: {type: number, description: "solids volume fraction Phi"}
+      grain_density_kg_m3: {type: number, description: "intrinsic grain density rho* in kg/m^3"}
+      gravity_m_s2: {type: number, description: "gravitational acceleration g in m/s^2"}
+  fig02:
+    type: object
+    description: Figure 2, no-slip profiles for several aspect ratios
+    additionalProperties: false
+    required: [zeta_deg, eps, y_points]
+    properties:
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      eps: {type: array, minItems: 1, items: {$ref: "#/definitions/eps"}, description: aspect ratios}
+      y_points: {$ref: "#/definitions/points"}
+  fig03:
+    type: object
+    description: Figure 3, Coulomb-wall profiles and the slip-velocity inset
+    additionalProperties: false
+    required: [zeta_deg, eps, zeta_w_deg, y_points, inset_zeta_w_max_deg, inset_points]
+    properties:
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      eps: {$ref: "#/definitions/eps"}
+      zeta_w_deg: {type: array, minItems: 1, items: {$ref: "#/definitions/wall_deg"}, description: wall-friction angles}
+      y_points: {$ref: "#/definitions/points"}
+      inset_zeta_w_max_deg: {$ref: "#/definitions/wall_deg"}
+      inset_points: {$ref: "#/definitions/points"}
+  fig04a:
+    type: object
+    description: Figure 4(a), critical wall friction against aspect ratio
+    additionalProperties: false
+    required: [zeta_deg, eps_min, eps_max, points]
+    properties:
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      eps_min: {$ref: "#/definitions/eps"}
+      eps_max: {$ref: "#/definitions/eps"}
+      points: {$ref: "#/definitions/points"}
+  fig04b:
+    type: object
+    description: Figure 4(b), critical wall friction against slope angle
+    additionalProperties: false
+    required: [eps, zeta_min_deg, zeta_max_deg, points]
+    properties:
+      eps: {$ref: "#/definitions/eps"}
+      zeta_min_deg: {$ref: "#/definitions/slope_deg"}
+      zeta_max_deg: {$ref: "#/definitions/slope_deg"}
+      points: {$ref: "#/definitions/points"}
+  cross_sections:
+    type: object
+    description: the two channels of Figures 5-8
+    additionalProperties: false
+    required: [zeta_deg, cases, y_points, z_points, profile_y_hat]
+    properties:
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      cases:
+        type: array
+        minItems: 1
+        description: named channels; zeta_w_deg null means no-slip walls
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, eps, zeta_w_deg]
+          properties:
+            name: {type: string, pattern: "^[a-z0-9_]+$", description: case name used in tables}
+            eps: {$ref: "#/definitions/eps"}
+            zeta_w_deg:
+              description: wall-friction angle in degrees, or null for no-slip walls
+              oneOf: [{type: "null"}, {$ref: "#/definitions/wall_deg"}]
+      y_points: {$ref: "#/definitions/points"}
+      z_points: {$ref: "#/definitions/points"}
+      profile_y_hat:
+        type: array
+        minItems: 1
+        description: cross-slope positions of the vertical profiles
+        items: {type: number, minimum: 0, maximum: 1}
+  depth_averaged_convergence:
+    type: object
+    description: quadrature refinement study of the depth-averaged solver
+    additionalProperties: false
+    required: [panels]
+    properties:
+      panels: {type: array, minItems: 3, items: {type: integer, minimum: 1}, description: panels per segment, doubling}
+  uf_checks:
+    type: object
+    description: comparison of the reproduced mean velocities with the paper's
+    additionalProperties: false
+    required: [agreement]
+    properties:
+      agreement: {type: number, exclusiveMinimum: 0, description: largest |reproduced - paper| counted as agreement}
+required: [material, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]
