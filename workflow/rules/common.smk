@@ -2,7 +2,6 @@ import subprocess
 
 from snakemake.utils import validate
 
-
 validate(config, schema="../schemas/config.schema.yaml")
 
 TABLES = "results/tables"
@@ -29,5 +28,9 @@ def figure_tables(wildcards):
 
 def all_outputs():
     """Every figure (PDF and PNG) and the summary tables."""
-    figures = expand(f"{FIGURES}/{{figure}}.{{ext}}", figure=sorted(FIGURE_TABLES), ext=["pdf", "png"])
+    figures = expand(
+        f"{FIGURES}/{{figure}}.{{ext}}",
+        figure=sorted(FIGURE_TABLES),
+        ext=["pdf", "png"],
+    )
     return figures + SUMMARY_TABLES

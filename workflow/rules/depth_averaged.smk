@@ -4,11 +4,13 @@
 rule fig02_profiles:
     output:
         profiles=f"{TABLES}/fig02_profiles.csv",
+    log:
+        "logs/tables/fig02_profiles.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings=config["fig02"],
         material=config["material"],
-    log:
-        "logs/tables/fig02_profiles.log",
     script:
         "../scripts/make_tables.py"
 
@@ -17,11 +19,13 @@ rule fig03_profiles:
     output:
         profiles=f"{TABLES}/fig03_profiles.csv",
         slip_velocity=f"{TABLES}/fig03_slip_velocity.csv",
+    log:
+        "logs/tables/fig03_profiles.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings=config["fig03"],
         material=config["material"],
-    log:
-        "logs/tables/fig03_profiles.log",
     script:
         "../scripts/make_tables.py"
 
@@ -29,11 +33,13 @@ rule fig03_profiles:
 rule fig04a_critical_wall_friction:
     output:
         critical=f"{TABLES}/fig04a_critical_wall_friction.csv",
+    log:
+        "logs/tables/fig04a_critical_wall_friction.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings=config["fig04a"],
         material=config["material"],
-    log:
-        "logs/tables/fig04a_critical_wall_friction.log",
     script:
         "../scripts/make_tables.py"
 
@@ -41,11 +47,13 @@ rule fig04a_critical_wall_friction:
 rule fig04b_critical_wall_friction:
     output:
         critical=f"{TABLES}/fig04b_critical_wall_friction.csv",
+    log:
+        "logs/tables/fig04b_critical_wall_friction.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings=config["fig04b"],
         material=config["material"],
-    log:
-        "logs/tables/fig04b_critical_wall_friction.log",
     script:
         "../scripts/make_tables.py"
 
@@ -55,11 +63,13 @@ rule fig05_cross_sections:
         fields=f"{TABLES}/fig05_fields.csv",
         profiles=f"{TABLES}/fig05_profiles.csv",
         cases=f"{TABLES}/fig05_cases.csv",
+    log:
+        "logs/tables/fig05_cross_sections.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings=config["cross_sections"],
         material=config["material"],
-    log:
-        "logs/tables/fig05_cross_sections.log",
     script:
         "../scripts/make_tables.py"
 
@@ -67,11 +77,13 @@ rule fig05_cross_sections:
 rule depth_averaged_convergence:
     output:
         convergence=f"{TABLES}/depth_averaged_convergence.csv",
+    log:
+        "logs/tables/depth_averaged_convergence.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings={**config["depth_averaged_convergence"], **config["cross_sections"]},
         material=config["material"],
-    log:
-        "logs/tables/depth_averaged_convergence.log",
     script:
         "../scripts/make_tables.py"
 
@@ -81,10 +93,12 @@ rule uf_checks:
         quoted="data/paper/quoted_uf.csv",
     output:
         checks=f"{TABLES}/uf_checks.csv",
+    log:
+        "logs/tables/uf_checks.log",
+    conda:
+        "../envs/chuteflow.yaml"
     params:
         settings=config["uf_checks"],
         material=config["material"],
-    log:
-        "logs/tables/uf_checks.log",
     script:
         "../scripts/make_tables.py"

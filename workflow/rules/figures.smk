@@ -21,11 +21,13 @@ rule figure:
         unpack(figure_tables),
     output:
         multiext(f"{FIGURES}/{{figure}}", ".pdf", ".png"),
-    params:
-        commit=git_commit(),
     log:
         "logs/figures/{figure}.log",
     wildcard_constraints:
         figure="fig[0-9][0-9]",
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        commit=git_commit(),
     script:
         "../scripts/make_figure.py"
