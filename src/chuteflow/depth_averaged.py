@@ -323,7 +323,8 @@ class DepthAveragedSolution:
             else:
                 sigma[i] = brentq(lambda s: integral(lo, s) - gap, lo, hi, xtol=1e-14)
         deficit = np.exp(self._log_delta + 2.0 * _log_cosh(sigma))
-        return (1.0 - deficit).reshape(y.shape)
+        # û ≥ 0 exactly; at a sticking wall 1 − deficit may round to −4e-16
+        return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
 
 
 def solve_depth_averaged(
