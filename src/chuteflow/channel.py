@@ -1,0 +1,233 @@
+"""The dimensional layer: one chute channel in SI units, its fluxes and surface velocity (§5, §7).
+
+The depth-averaged theory is solved in scaled variables, ū = ū₀ û and y = W ŷ (4.16), with
+ū₀ the steady uniform velocity (4.8).  A :class:`Channel` fixes W, h₀, ζ and ζ_w and turns
+the scaled solution into the quantities measured in §7: the mass flux M (5.6)–(5.7), its
+inviscid value M₀ (5.8) and the surface velocity u_s (5.9).
+
+Scaled surface velocities û_s = u_s/ū₀ are scaled with ū₀, as on the axes of Figures 10–11.
+The table functions return long :class:`pandas.DataFrame` objects whose column names carry
+their units (``_mm``, ``_m_s``, ``_kg_s``); unsuffixed columns are dimensionless.
+"""
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import pandas as pd
+
+from chuteflow._checks import require_in_range
+from chuteflow.bagnold import SURFACE_FACTOR
+from chuteflow.depth_averaged import (
+    DepthAveragedSolution,
+    check_wall_friction,
+    solve_depth_averaged,
+)
+from chuteflow.materials import TABLE1, Material
+
+MM = 1.0e-3
+"""One millimetre in metres: the tables and measurement files use millimetres."""
+
+DEPTH_AVERAGED = "depth-averaged"
+"""Value of the ``model`` column for the reconstructed depth-averaged theory (5.9)."""
+
+
+@dataclass(frozen=True)
+class Channel:
+    """A steady uniform flow of thickness h₀ in a channel of width W inclined at ζ (§4, §5).
+
+    The depth-averaged solution is computed on first use and cached on the instance.
+    """
+
+    width_m: float
+    """W [m]: the distance between the sidewalls (> 0)."""
+    thickness_m: float
+    """h₀ [m]: the uniform flow thickness (> 0)."""
+    zeta_deg: float
+    """ζ [deg]: the chute inclination, in (ζ₁, ζ₂) of ``material``."""
+    zeta_w_deg: float | None = None
+    """ζ_w [deg]: the sidewall friction angle of the Coulomb condition (4.14)–(4.15), in
+    [0, 90); ``None`` for no-slip walls (4.9)."""
+    material: Material = field(default=TABLE1, repr=False)
+    """The granular material and base (Table 1)."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(
+            self, "width_m", require_in_range("width_m", self.width_m, 0.0, math.inf)
+        )
+        object.__setattr__(
+            self, "thickness_m", require_in_range("thickness_m", self.thickness_m, 0.0, math.inf)
+        )
+        object.__setattr__(self, "zeta_deg", self.material.check_slope(self.zeta_deg))
+        object.__setattr__(self, "zeta_w_deg", check_wall_friction(self.zeta_w_deg))
+
+    @classmethod
+    def from_mm(
+        cls,
+        width_mm: float,
+        thickness_mm: float,
+        zeta_deg: float,
+        zeta_w_deg: float | None = None,
+        material: Material = TABLE1,
+    ) -> "Channel":
+        """The channel of width W = ``width_mm`` [mm] and thickness h₀ = ``thickness_mm`` [mm]."""
+        width = require_in_range("width_mm", width_mm, 0.0, math.inf)
+        thickness = require_in_range("thickness_mm", thickness_mm, 0.0, math.inf)
+        return cls(width * MM, thickness * MM, zeta_deg, zeta_w_deg, material)
+
+    @property
+    def eps(self) -> float:
+        """ε = h₀/W [-], the channel aspect ratio (§4.1)."""
+        return self.thickness_m / self.width_m
+
+    @property
+    def uniform_velocity_m_s(self) -> float:
+        """ū₀ = β√(g cos ζ) h₀^{3/2}/(𝓛γ) [m s⁻¹], the inviscid depth-averaged velocity (4.8)."""
+        return self.material.uniform_velocity_m_s(self.zeta_deg, self.thickness_m)
+
+    @cached_property
+    def solution(self) -> DepthAveragedSolution:
+        """The scaled depth-averaged solution û(ŷ) of (4.17)–(4.21) at ε, ζ and ζ_w."""
+        return solve_depth_averaged(
+            self.eps, self.zeta_deg, self.zeta_w_deg, material=self.material
+        )
+
+    def _y_hat(self, y_m) -> np.ndarray:
+        """ŷ = y/W (4.16b), after checking that every y lies in [0, W]."""
+        y = np.asarray(y_m, dtype=float)
+        if not np.all(np.isfinite(y)) or np.any((y < 0.0) | (y > self.width_m)):
+            bad = y[~(np.isfinite(y) & (y >= 0.0) & (y <= self.width_m))].ravel()[0]
+            raise ValueError(
+                f"y_m = {bad:g} is outside the channel [0, W = {self.width_m:g} m]"
+            )
+        return y / self.width_m
+
+    def depth_averaged_velocity_m_s(self, y_m) -> np.ndarray:
+        """ū(y) = ū₀ û(y/W) [m s⁻¹] at the cross-slope positions ``y_m`` [m] in [0, W] (4.16)."""
+        return self.uniform_velocity_m_s * self.solution.velocity(self._y_hat(y_m))
+
+    def surface_velocity_hat(self, y_hat) -> np.ndarray:
+        """û_s(ŷ) = (5/3) û(ŷ) = u_s/ū₀ [-], the scaled surface velocity (5.9) at ŷ in [0, 1]."""
+        return SURFACE_FACTOR * self.solution.velocity(y_hat)
+
+    def surface_velocity_m_s(self, y_m) -> np.ndarray:
+        """u_s(y) = ū(y) f(1) = (5/3) ū(y) [m s⁻¹], the surface velocity (5.9) at ``y_m`` [m]."""
+        return SURFACE_FACTOR * self.depth_averaged_velocity_m_s(y_m)
+
+    @property
+    def inviscid_surface_velocity_m_s(self) -> float:
+        """(5/3) ū₀ [m s⁻¹]: the surface velocity (5.9) of the inviscid solution û ≡ 1."""
+        return SURFACE_FACTOR * self.uniform_velocity_m_s
+
+    @property
+    def mean_velocity_m_s(self) -> float:
+        """u_f = ū₀ û_f [m s⁻¹], the width- and depth-averaged velocity (5.5)."""
+        return self.uniform_velocity_m_s * self.solution.u_f
+
+    @property
+    def volume_flux_m3_s(self) -> float:
+        """Q = h₀ W u_f = h₀ W ū₀ û_f [m³ s⁻¹], the volume flux (5.6)."""
+        return self.thickness_m * self.width_m * self.mean_velocity_m_s
+
+    @property
+    def mass_flux_kg_s(self) -> float:
+        """M = ρ*Φ Q [kg s⁻¹], the mass flux (5.7)."""
+        return self.material.bulk_density_kg_m3 * self.volume_flux_m3_s
+
+    @property
+    def inviscid_mass_flux_kg_s(self) -> float:
+        """M₀ = ρ*Φ W β√(g cos ζ) h₀^{5/2}/(𝓛γ) [kg s⁻¹], the inviscid mass flux (5.8).
+
+        Evaluated from the closed form of (5.8), not from ū₀, so that M₀ = ρ*Φ h₀ W ū₀ is a
+        check of (4.8); M/M₀ = û_f.
+        """
+        m = self.material
+        return (
+            m.grain_density_kg_m3
+            * m.solid_fraction
+            * self.width_m
+            * m.beta
+            * math.sqrt(m.gravity_m_s2 * math.cos(math.radians(self.zeta_deg)))
+            * self.thickness_m**2.5
+            / (m.length_scale_m * m.gamma(self.zeta_deg))
+        )
+
+
+def mass_flux_table(
+    series: Sequence[tuple[float, float]],
+    h0_mm: Sequence[float],
+    zeta_w_deg: float | None,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """M (5.6)–(5.7) and M₀ (5.8) against h₀ for each channel in ``series`` (Figure 9).
+
+    ``series`` holds (W [mm], ζ [deg]) pairs and ``h0_mm`` the thicknesses [mm] at which
+    each is evaluated; ``zeta_w_deg`` is the sidewall friction angle (10° in Figure 9,
+    ``None`` for no-slip walls).  Columns: ``W_mm``, ``zeta_deg``, ``zeta_w_deg`` (NaN for
+    no slip), ``h0_mm``, ``eps``, ``u_f`` (= M/M₀), ``u_f_error`` (quadrature error
+    estimate of û_f), ``wall_condition``, ``M_kg_s`` and ``M0_kg_s``.
+    """
+    rows = []
+    for width_mm, zeta_deg in series:
+        for thickness_mm in h0_mm:
+            channel = Channel.from_mm(width_mm, thickness_mm, zeta_deg, zeta_w_deg, material)
+            rows.append(
+                {
+                    "W_mm": float(width_mm),
+                    "zeta_deg": channel.zeta_deg,
+                    "zeta_w_deg": math.nan if zeta_w_deg is None else channel.zeta_w_deg,
+                    "h0_mm": float(thickness_mm),
+                    "eps": channel.eps,
+                    "u_f": channel.solution.u_f,
+                    "u_f_error": channel.solution.error_estimate,
+                    "wall_condition": channel.solution.wall_condition,
+                    "M_kg_s": channel.mass_flux_kg_s,
+                    "M0_kg_s": channel.inviscid_mass_flux_kg_s,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def surface_velocity_table(
+    width_mm: float,
+    h0_mm: float,
+    zeta_deg: float,
+    zeta_w_deg: Sequence[float | None],
+    points: int,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """Depth-averaged surface velocity (5.9) across one channel for each ζ_w (Figures 10–11).
+
+    Figure 10 is W = 100 mm, h₀ = 4.55 mm, ζ = 26°; Figure 11 is W = 15 mm, h₀ = 3.01 mm,
+    ζ = 28°; both use ζ_w = 10° and 3.3°.  ``points`` equally spaced ŷ on [0, 1].
+    Columns: ``W_mm``, ``h0_mm``, ``zeta_deg``, ``eps``, ``model`` (``"depth-averaged"``),
+    ``zeta_w_deg`` (NaN for no slip), ``wall_condition``, ``y_hat``, ``y_mm``, ``us_hat``
+    (= u_s/ū₀), ``us_m_s`` and ``u_f_error``.
+    """
+    count = int(require_in_range("points", points, 2.0, math.inf, low_open=False))
+    y_hat = np.linspace(0.0, 1.0, count)
+    frames = []
+    for angle in zeta_w_deg:
+        channel = Channel.from_mm(width_mm, h0_mm, zeta_deg, angle, material)
+        us_hat = channel.surface_velocity_hat(y_hat)
+        frames.append(
+            pd.DataFrame(
+                {
+                    "W_mm": float(width_mm),
+                    "h0_mm": float(h0_mm),
+                    "zeta_deg": channel.zeta_deg,
+                    "eps": channel.eps,
+                    "model": DEPTH_AVERAGED,
+                    "zeta_w_deg": math.nan if angle is None else channel.zeta_w_deg,
+                    "wall_condition": channel.solution.wall_condition,
+                    "y_hat": y_hat,
+                    "y_mm": y_hat * float(width_mm),
+                    "us_hat": us_hat,
+                    "us_m_s": us_hat * channel.uniform_velocity_m_s,
+                    "u_f_error": channel.solution.error_estimate,
+                }
+            )
+        )
+    return pd.concat(frames, ignore_index=True)
