@@ -8,7 +8,9 @@ import argparse
 import json
 import sys
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
+from chuteflow import reference
 from chuteflow.depth_averaged import solve_depth_averaged
 
 
@@ -48,8 +50,38 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     }
 
 
-COMMANDS: dict[str, tuple[str, Callable[[argparse.Namespace], dict]]] = {
-    "depth-averaged": ("solve the depth-averaged problem (4.17)-(4.21) for one case", _depth_averaged),
+def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--results", type=Path, default=reference.RESULTS_DIR, help="new tables")
+    parser.add_argument("--reference", type=Path, default=reference.REFERENCE_DIR, help="reference tables")
+    parser.add_argument("--update", action="store_true", help="replace the references by the new tables")
+
+
+def _check(args: argparse.Namespace) -> int:
+    if args.update:
+        names = reference.update(args.results, args.reference)
+        print(f"updated {len(names)} reference tables in {args.reference}")
+        return 0
+    problems = reference.check(args.results, args.reference)
+    for line in problems:
+        print(line)
+    if problems:
+        print(f"{len(problems)} difference(s) from the reference tables", file=sys.stderr)
+        return 1
+    print(f"all tables in {args.results} match {args.reference}")
+    return 0
+
+
+COMMANDS: dict[str, tuple[str, Callable, Callable]] = {
+    "depth-averaged": (
+        "solve the depth-averaged problem (4.17)-(4.21) for one case",
+        _add_case_arguments,
+        _depth_averaged,
+    ),
+    "check": (
+        "compare results/tables with the reference tables (per-column tolerances)",
+        _add_check_arguments,
+        _check,
+    ),
 }
 
 
@@ -60,8 +92,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Steady granular chute flow between walls (Baker, Barker & Gray 2016).",
     )
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name, (help_text, _) in COMMANDS.items():
-        _add_case_arguments(commands.add_parser(name, help=help_text, description=help_text))
+    for name, (help_text, add_arguments, _) in COMMANDS.items():
+        add_arguments(commands.add_parser(name, help=help_text, description=help_text))
     return parser
 
 
@@ -76,13 +108,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = build_parser().parse_args(argv)
     try:
-        result = COMMANDS[args.command][1](args)
+        result = COMMANDS[args.command][2](args)
     except ValueError as error:
         print(f"chuteflow {args.command}: error: {error}", file=sys.stderr)
         return 2
     except RuntimeError as error:
         print(f"chuteflow {args.command}: solver failed: {error}", file=sys.stderr)
         return 1
+    if isinstance(result, int):
+        return result
     if args.json:
         print(json.dumps(result))
     else:

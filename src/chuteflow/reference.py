@@ -1,0 +1,153 @@
+"""Comparison of the pipeline's tables with the committed reference tables.
+
+``chuteflow check`` compares every CSV under ``results/tables/`` with its namesake under
+``tests/reference/tables/``, column by column, with the tolerances of :data:`TOLERANCES`.
+A drift, a missing table or an extra table is reported and makes the check fail;
+``chuteflow check --update`` copies the new tables over the references after a deliberate
+change.
+"""
+
+import fnmatch
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+RESULTS_DIR = Path("results/tables")
+REFERENCE_DIR = Path("tests/reference/tables")
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """|new − reference| ≤ absolute + relative·|reference| passes; ``None`` skips the column."""
+
+    absolute: float | None
+    relative: float = 0.0
+
+    def describe(self) -> str:
+        return "not compared" if self.absolute is None else f"atol={self.absolute:g}, rtol={self.relative:g}"
+
+
+TOLERANCES: tuple[tuple[str, Tolerance], ...] = (
+    # Wall times differ from run to run and machine to machine.
+    ("seconds*", Tolerance(None)),
+    ("*_seconds", Tolerance(None)),
+    # Error estimates near round-off, and observed orders computed from them, are noise.
+    ("error*", Tolerance(1e-8, 0.5)),
+    ("*_error*", Tolerance(1e-8, 0.5)),
+    ("observed_order", Tolerance(None)),
+    ("abs_diff", Tolerance(1e-7)),
+    # Iteration counts may change by one with the last bits of a residual.
+    ("newton_iterations", Tolerance(2.0)),
+    # Everything else: the solvers converge to ~1e-10; finite-element fields to their
+    # linear-solver tolerance. 1e-7 relative catches any change of method or parameter.
+    ("*", Tolerance(1e-9, 1e-7)),
+)
+"""(column pattern, tolerance), first match wins: the one place where tolerances are defined."""
+
+
+KEY_COLUMNS = (
+    "case", "theory", "model", "quantity", "wall", "eps", "zeta_deg", "zeta_w_deg",
+    "W_mm", "h0_mm", "y_hat", "z_hat", "y_mm", "panels", "level", "regularisation",
+)
+"""Columns that identify a row in a drift report."""
+
+
+def tolerance_for(column: str) -> Tolerance:
+    """The tolerance of ``column``: the first pattern of :data:`TOLERANCES` it matches."""
+    for pattern, tolerance in TOLERANCES:
+        if fnmatch.fnmatchcase(column, pattern):
+            return tolerance
+    raise AssertionError("the last pattern '*' matches every column")
+
+
+@dataclass(frozen=True)
+class Drift:
+    """One difference between a new table and its reference."""
+
+    table: str
+    column: str
+    row: str
+    reference: object
+    new: object
+    tolerance: str
+
+    def __str__(self) -> str:
+        return (
+            f"{self.table}: column {self.column!r}, row {self.row}: "
+            f"reference {self.reference!r}, new {self.new!r} ({self.tolerance})"
+        )
+
+
+def _plain(value: object) -> object:
+    """A numpy scalar as the Python number it holds, for readable reports."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def _row_key(frame: pd.DataFrame, index: int) -> str:
+    keys = [c for c in KEY_COLUMNS if c in frame.columns]
+    if not keys:
+        return f"#{index + 1}"
+    values = ", ".join(f"{c}={_plain(frame[c].iloc[index])!r}" for c in keys)
+    return f"#{index + 1} ({values})"
+
+
+def compare_tables(name: str, reference: pd.DataFrame, new: pd.DataFrame, limit: int = 20) -> list[Drift]:
+    """The drifts of ``new`` from ``reference``: changed shape, columns, or values out of tolerance.
+
+    At most ``limit`` value drifts are listed per column.
+    """
+    if list(reference.columns) != list(new.columns):
+        return [Drift(name, "<columns>", "-", list(reference.columns), list(new.columns), "must be equal")]
+    if len(reference) != len(new):
+        return [Drift(name, "<rows>", "-", len(reference), len(new), "must be equal")]
+    drifts = []
+    for column in reference.columns:
+        tolerance = tolerance_for(column)
+        ref, got = reference[column], new[column]
+        if tolerance.absolute is None:
+            continue
+        if pd.api.types.is_numeric_dtype(ref) and pd.api.types.is_numeric_dtype(got):
+            a, b = ref.to_numpy(float), got.to_numpy(float)
+            both_nan = np.isnan(a) & np.isnan(b)
+            within = np.abs(b - a) <= tolerance.absolute + tolerance.relative * np.abs(a)
+            bad = np.flatnonzero(~(within | both_nan))
+            description = tolerance.describe()
+        else:
+            bad = np.flatnonzero(~((ref == got) | (ref.isna() & got.isna())).to_numpy())
+            description = "must be equal"
+        for index in bad[:limit]:
+            drifts.append(
+                Drift(name, column, _row_key(reference, index), _plain(ref.iloc[index]),
+                      _plain(got.iloc[index]), description)
+            )
+    return drifts
+
+
+def check(results: Path = RESULTS_DIR, reference: Path = REFERENCE_DIR) -> list[str]:
+    """Report lines for every drift, missing table and extra table; empty when all match."""
+    new_names = {p.name for p in Path(results).glob("*.csv")}
+    reference_names = {p.name for p in Path(reference).glob("*.csv")}
+    if not reference_names:
+        return [f"{reference}: holds no reference tables (run chuteflow check --update)"]
+    problems = [f"{name}: missing from {results} (it has a reference)" for name in sorted(reference_names - new_names)]
+    problems += [f"{name}: extra in {results} (no reference; run with --update)" for name in sorted(new_names - reference_names)]
+    for name in sorted(new_names & reference_names):
+        drifts = compare_tables(name, pd.read_csv(Path(reference) / name), pd.read_csv(Path(results) / name))
+        problems += [str(d) for d in drifts]
+    return problems
+
+
+def update(results: Path = RESULTS_DIR, reference: Path = REFERENCE_DIR) -> list[str]:
+    """Replace the reference tables by the new ones; return the names written."""
+    tables = sorted(Path(results).glob("*.csv"))
+    if not tables:
+        raise ValueError(f"results = {str(results)!r} holds no tables: run snakemake first")
+    Path(reference).mkdir(parents=True, exist_ok=True)
+    for stale in Path(reference).glob("*.csv"):
+        stale.unlink()
+    for table in tables:
+        shutil.copyfile(table, Path(reference) / table.name)
+    return [t.name for t in tables]
