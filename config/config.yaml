@@ -47,3 +47,22 @@ depth_averaged_convergence:
 uf_checks:
   # |reproduced - paper| <= agreement counts as agreement: the paper quotes three decimals.
   agreement: 0.001
+
+# Figure 9: the paper does not list its series; these span its widths (15-600 mm) and slopes.
+fig09:
+  zeta_w_deg: 10.0
+  series:
+    - {W_mm: 15.0, zeta_deg: 26.0}
+    - {W_mm: 15.0, zeta_deg: 28.0}
+    - {W_mm: 50.0, zeta_deg: 26.0}
+    - {W_mm: 100.0, zeta_deg: 26.0}
+    - {W_mm: 600.0, zeta_deg: 26.0}
+  h0_min_mm: 0.5
+  h0_max_mm: 10.0
+  points: 40
+
+# Measured data (see data/experiments/README.md): used when the files exist.
+experiments:
+  mass_flux: data/experiments/mass_flux.csv
+  surface_velocity: data/experiments/surface_velocity.csv
+  zeta_w_deg: 10.0

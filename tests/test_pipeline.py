@@ -22,6 +22,7 @@ def small_config() -> dict:
     config["fig04b"]["points"] = 5
     config["cross_sections"].update(y_points=21, z_points=11)
     config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
+    config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
     return config
 
 
@@ -46,7 +47,7 @@ def snakemake(workdir, *arguments):
 def test_full_run_builds_every_figure_and_the_uf_checks(workdir):
     run = snakemake(workdir)
     assert run.returncode == 0, run.stderr[-3000:]
-    for figure in ("fig02", "fig03", "fig04", "fig05"):
+    for figure in ("fig02", "fig03", "fig04", "fig05", "fig09"):
         for extension in ("pdf", "png"):
             assert (workdir / "results" / "figures" / f"{figure}.{extension}").stat().st_size > 1000
     checks = pd.read_csv(workdir / "results" / "tables" / "uf_checks.csv")
@@ -92,3 +93,32 @@ def test_workflow_is_lint_clean_and_formatted():
         cwd=REPOSITORY, capture_output=True, text=True,
     )
     assert formatted.returncode == 0, formatted.stderr
+
+
+MASS_FLUX_ROWS = "W_mm,zeta_deg,h0_mm,M_kg_s,M_err_kg_s\n50,27,3.0,0.02,0.001\n50,27,5.0,0.07,0.002\n"
+
+
+@pytest.mark.pipeline
+def test_a_measured_file_adds_points_theory_and_misfit(workdir):
+    assert snakemake(workdir, "results/tables/experiment_misfit.csv").returncode == 0
+    empty = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
+    assert empty.empty
+    (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
+    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/figures/fig09.pdf")
+    assert run.returncode == 0, run.stderr[-3000:]
+    misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
+    assert misfit[["quantity", "W_mm", "zeta_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
+    assert misfit["rms_rel_misfit_viscous"].iloc[0] > 0
+    flux = pd.read_csv(workdir / "results" / "tables" / "fig09_mass_flux.csv")
+    assert ((flux["W_mm"] == 50.0) & (flux["zeta_deg"] == 27.0)).any()  # theory for the measured series
+
+
+@pytest.mark.pipeline
+def test_a_malformed_measured_file_stops_the_pipeline_naming_row_and_column(workdir):
+    bad = MASS_FLUX_ROWS.replace("5.0,0.07", "-5.0,0.07")
+    (workdir / "data" / "experiments" / "mass_flux.csv").write_text(bad)
+    run = snakemake(workdir, "results/tables/experiment_misfit.csv")
+    assert run.returncode != 0
+    log = (workdir / "logs" / "tables" / "measurements.log").read_text()
+    assert "mass_flux.csv: data row 2" in log and "'h0_mm'" in log
+    assert not (workdir / "results" / "tables" / "measured_mass_flux.csv").exists()

@@ -250,6 +250,12 @@ def load_optional(path: str | Path, schema: Schema | str) -> pd.DataFrame | None
     return load_measurements(path, schema)
 
 
+def empty_measurements(schema: Schema | str) -> pd.DataFrame:
+    """A table with the columns :func:`load_measurements` returns and no rows (no data supplied)."""
+    schema = _schema(schema)
+    return pd.DataFrame({name: pd.Series(dtype=float) for name in (*(c.name for c in schema.columns), ROW_COLUMN)})
+
+
 def load_mass_flux(path: str | Path) -> pd.DataFrame:
     """Load ``mass_flux.csv`` (:data:`MASS_FLUX_SCHEMA`); see :func:`load_measurements`."""
     return load_measurements(path, MASS_FLUX_SCHEMA)

@@ -159,3 +159,45 @@ def cross_section_figure(fields: str, profiles: str, cases: str, theory: str):
 def figure_05(fields: str, profiles: str, cases: str):
     """Figure 5: the Bagnold reconstruction (5.1), (5.3) of the depth-averaged solutions."""
     return cross_section_figure(fields, profiles, cases, theory="depth-averaged")
+
+
+NO_DATA_NOTE = "no measured data supplied"
+
+
+def _no_data_note(axis) -> None:
+    axis.text(0.98, 0.02, NO_DATA_NOTE, transform=axis.transAxes, ha="right", va="bottom",
+              fontsize=7, color="0.4", style="italic")
+
+
+def figure_09(flux: str, measured: str):
+    """Figure 9: mass flux M against h₀, viscous theory with Coulomb walls (solid, 5.6–5.7) and
+    inviscid theory (dashed, 5.8); (a) linear axes, (b) log–log with a 5/2 slope guide."""
+    theory = pd.read_csv(flux)
+    data = pd.read_csv(measured)
+    figure, (linear, logarithmic) = plt.subplots(1, 2, figsize=(8.0, 3.6), constrained_layout=True)
+    series = list(theory.groupby(["W_mm", "zeta_deg"], sort=False))
+    colours = plt.cm.tab10(np.arange(len(series)) % 10)
+    for colour, ((width, zeta), group) in zip(colours, series):
+        label = f"W = {width:g} mm, $\\zeta = {zeta:g}^\\circ$"
+        points = data[(data["W_mm"] == width) & (data["zeta_deg"] == zeta)]
+        for axis in (linear, logarithmic):
+            axis.plot(group["h0_mm"], group["M_kg_s"], color=colour, label=label)
+            axis.plot(group["h0_mm"], group["M0_kg_s"], color=colour, linestyle="--", linewidth=0.9)
+            if len(points):
+                axis.errorbar(points["h0_mm"], points["M_kg_s"], yerr=points.get("M_err_kg_s"),
+                              xerr=points.get("h0_err_mm"), fmt="x", color=colour, markersize=4,
+                              linewidth=0.8)
+    h0 = np.array([theory["h0_mm"].min(), theory["h0_mm"].max()])
+    anchor = theory["M0_kg_s"].min()
+    logarithmic.plot(h0, anchor * (h0 / h0[0]) ** 2.5 * 0.5, color="k", linewidth=0.8, linestyle=":",
+                     label="slope 5/2")
+    walls = theory["zeta_w_deg"].iloc[0]
+    linear.set(xlabel="$h_0$ (mm)", ylabel="$M$ (kg s$^{-1}$)",
+               title=f"(a) solid: $\\zeta_w = {walls:g}^\\circ$, dashed: inviscid (5.8)")
+    logarithmic.set(xscale="log", yscale="log", xlabel="$h_0$ (mm)", ylabel="$M$ (kg s$^{-1}$)",
+                    title="(b) log–log")
+    logarithmic.legend(loc="upper left", frameon=False, fontsize=7)
+    if data.empty:
+        for axis in (linear, logarithmic):
+            _no_data_note(axis)
+    return figure

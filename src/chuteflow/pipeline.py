@@ -9,7 +9,7 @@ from collections.abc import Callable, Mapping
 
 import pandas as pd
 
-from chuteflow import figures, sweeps
+from chuteflow import channel, experiments, figures, sweeps
 from chuteflow.materials import Material
 
 Tables = dict[str, pd.DataFrame]
@@ -77,6 +77,41 @@ def _uf_checks(settings, material, inputs) -> Tables:
     return {"checks": sweeps.uf_checks(quoted, material, settings["agreement"])}
 
 
+def _measurements(settings, material, inputs) -> Tables:
+    """Validated copies of the measured-data files; empty tables where none is supplied."""
+    return {
+        name: experiments.load_measurements(inputs[name], name)
+        if name in inputs
+        else experiments.empty_measurements(name)
+        for name in experiments.SCHEMAS
+    }
+
+
+def _fig09(settings, material, inputs) -> Tables:
+    measured = pd.read_csv(inputs["measured"])
+    series = [(s["W_mm"], s["zeta_deg"]) for s in settings["series"]]
+    series += [
+        pair for pair in measured[["W_mm", "zeta_deg"]].drop_duplicates().itertuples(index=False, name=None)
+        if pair not in series
+    ]
+    h0_mm = sweeps.evenly_spaced(settings["h0_min_mm"], settings["h0_max_mm"], settings["points"])
+    return {"flux": channel.mass_flux_table(series, h0_mm, settings["zeta_w_deg"], material)}
+
+
+def _experiment_misfit(settings, material, inputs) -> Tables:
+    misfits = [
+        misfit(table, material, settings["zeta_w_deg"])
+        for misfit, table in (
+            (experiments.mass_flux_misfit, pd.read_csv(inputs["mass_flux"])),
+            (experiments.surface_velocity_misfit, pd.read_csv(inputs["surface_velocity"])),
+        )
+        if len(table)
+    ]
+    columns = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
+               "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
+    return {"misfit": pd.concat(misfits, ignore_index=True) if misfits else pd.DataFrame(columns=columns)}
+
+
 TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
     "fig02_profiles": _fig02,
     "fig03_profiles": _fig03,
@@ -85,6 +120,9 @@ TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
     "fig05_cross_sections": _fig05,
     "depth_averaged_convergence": _depth_averaged_convergence,
     "uf_checks": _uf_checks,
+    "measurements": _measurements,
+    "fig09_mass_flux": _fig09,
+    "experiment_misfit": _experiment_misfit,
 }
 
 
@@ -93,6 +131,7 @@ FIGURES: dict[str, Callable[..., object]] = {
     "fig03": figures.figure_03,
     "fig04": figures.figure_04,
     "fig05": figures.figure_05,
+    "fig09": figures.figure_09,
 }
 
 

@@ -1,4 +1,5 @@
 import subprocess
+from pathlib import Path
 
 from snakemake.utils import validate
 
@@ -19,6 +20,14 @@ def git_commit():
         ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
+
+
+def measured_files(wildcards):
+    """The measured-data files of the config that exist: {"mass_flux": path, ...}."""
+    files = {
+        name: config["experiments"][name] for name in ("mass_flux", "surface_velocity")
+    }
+    return {name: path for name, path in files.items() if Path(path).is_file()}
 
 
 def figure_tables(wildcards):

@@ -8,11 +8,16 @@ FIGURE_TABLES = {
         "against_slope": rules.fig04b_critical_wall_friction.output.critical,
     },
     "fig05": dict(rules.fig05_cross_sections.output.items()),
+    "fig09": {
+        "flux": rules.fig09_mass_flux.output.flux,
+        "measured": rules.measurements.output.mass_flux,
+    },
 }
 
 SUMMARY_TABLES = [
     rules.uf_checks.output.checks,
     rules.depth_averaged_convergence.output.convergence,
+    rules.experiment_misfit.output.misfit,
 ]
 
 

@@ -119,4 +119,34 @@ properties:
     required: [agreement]
     properties:
       agreement: {type: number, exclusiveMinimum: 0, description: largest |reproduced - paper| counted as agreement}
-required: [material, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]
+  fig09:
+    type: object
+    description: Figure 9, mass flux against thickness
+    additionalProperties: false
+    required: [zeta_w_deg, series, h0_min_mm, h0_max_mm, points]
+    properties:
+      zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      series:
+        type: array
+        minItems: 1
+        description: channels (width, slope) drawn as curves
+        items:
+          type: object
+          additionalProperties: false
+          required: [W_mm, zeta_deg]
+          properties:
+            W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
+            zeta_deg: {$ref: "#/definitions/slope_deg"}
+      h0_min_mm: {type: number, exclusiveMinimum: 0, description: smallest thickness in mm}
+      h0_max_mm: {type: number, exclusiveMinimum: 0, description: largest thickness in mm}
+      points: {$ref: "#/definitions/points"}
+  experiments:
+    type: object
+    description: measured-data files (optional) and the wall friction of the theory compared with them
+    additionalProperties: false
+    required: [mass_flux, surface_velocity, zeta_w_deg]
+    properties:
+      mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
+      surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
+      zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+required: [material, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]
