@@ -15,3 +15,4 @@ rule all:
     default_target: True
     input:
         all_outputs(),
+        rules.manifest.output,

@@ -39,7 +39,7 @@ def timed(function, repeats: int = 20) -> float:
 def pipeline_seconds() -> float:
     repository = Path(__file__).resolve().parents[1]
     with tempfile.TemporaryDirectory() as scratch:
-        for name in ("Snakefile", "workflow", "config", "data"):
+        for name in ("Snakefile", "workflow", "config", "data", "src"):
             source = repository / name
             (shutil.copytree if source.is_dir() else shutil.copy)(source, Path(scratch) / name)
         start = time.perf_counter()

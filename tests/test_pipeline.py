@@ -29,7 +29,7 @@ def small_config() -> dict:
 @pytest.fixture
 def workdir(tmp_path):
     """A copy of the workflow, its config (shrunk) and data, outside the repository."""
-    for name in ("Snakefile", "workflow", "config", "data"):
+    for name in ("Snakefile", "workflow", "config", "data", "src"):
         source = REPOSITORY / name
         target = tmp_path / name
         (shutil.copytree if source.is_dir() else shutil.copy)(source, target)

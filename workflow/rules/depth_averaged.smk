@@ -2,10 +2,14 @@
 
 
 rule fig02_profiles:
+    input:
+        code=DEPTH_AVERAGED_CODE,
     output:
         profiles=f"{TABLES}/fig02_profiles.csv",
     log:
         "logs/tables/fig02_profiles.log",
+    benchmark:
+        benchmark_file("fig02_profiles")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -16,11 +20,15 @@ rule fig02_profiles:
 
 
 rule fig03_profiles:
+    input:
+        code=DEPTH_AVERAGED_CODE,
     output:
         profiles=f"{TABLES}/fig03_profiles.csv",
         slip_velocity=f"{TABLES}/fig03_slip_velocity.csv",
     log:
         "logs/tables/fig03_profiles.log",
+    benchmark:
+        benchmark_file("fig03_profiles")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -31,10 +39,14 @@ rule fig03_profiles:
 
 
 rule fig04a_critical_wall_friction:
+    input:
+        code=DEPTH_AVERAGED_CODE,
     output:
         critical=f"{TABLES}/fig04a_critical_wall_friction.csv",
     log:
         "logs/tables/fig04a_critical_wall_friction.log",
+    benchmark:
+        benchmark_file("fig04a_critical_wall_friction")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -45,10 +57,14 @@ rule fig04a_critical_wall_friction:
 
 
 rule fig04b_critical_wall_friction:
+    input:
+        code=DEPTH_AVERAGED_CODE,
     output:
         critical=f"{TABLES}/fig04b_critical_wall_friction.csv",
     log:
         "logs/tables/fig04b_critical_wall_friction.log",
+    benchmark:
+        benchmark_file("fig04b_critical_wall_friction")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -59,12 +75,16 @@ rule fig04b_critical_wall_friction:
 
 
 rule fig05_cross_sections:
+    input:
+        code=DEPTH_AVERAGED_CODE,
     output:
         fields=f"{TABLES}/fig05_fields.csv",
         profiles=f"{TABLES}/fig05_profiles.csv",
         cases=f"{TABLES}/fig05_cases.csv",
     log:
         "logs/tables/fig05_cross_sections.log",
+    benchmark:
+        benchmark_file("fig05_cross_sections")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -75,10 +95,14 @@ rule fig05_cross_sections:
 
 
 rule depth_averaged_convergence:
+    input:
+        code=DEPTH_AVERAGED_CODE,
     output:
         convergence=f"{TABLES}/depth_averaged_convergence.csv",
     log:
         "logs/tables/depth_averaged_convergence.log",
+    benchmark:
+        benchmark_file("depth_averaged_convergence")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -90,11 +114,14 @@ rule depth_averaged_convergence:
 
 rule uf_checks:
     input:
+        code=DEPTH_AVERAGED_CODE,
         quoted="data/paper/quoted_uf.csv",
     output:
         checks=f"{TABLES}/uf_checks.csv",
     log:
         "logs/tables/uf_checks.log",
+    benchmark:
+        benchmark_file("uf_checks")
     conda:
         "../envs/chuteflow.yaml"
     params:

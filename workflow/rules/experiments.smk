@@ -4,11 +4,14 @@
 rule measurements:
     input:
         unpack(measured_files),
+        code=EXPERIMENT_CODE,
     output:
         mass_flux=f"{TABLES}/measured_mass_flux.csv",
         surface_velocity=f"{TABLES}/measured_surface_velocity.csv",
     log:
         "logs/tables/measurements.log",
+    benchmark:
+        benchmark_file("measurements")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -20,11 +23,14 @@ rule measurements:
 
 rule fig09_mass_flux:
     input:
+        code=EXPERIMENT_CODE,
         measured=rules.measurements.output.mass_flux,
     output:
         flux=f"{TABLES}/fig09_mass_flux.csv",
     log:
         "logs/tables/fig09_mass_flux.log",
+    benchmark:
+        benchmark_file("fig09_mass_flux")
     conda:
         "../envs/chuteflow.yaml"
     params:
@@ -37,10 +43,13 @@ rule fig09_mass_flux:
 rule experiment_misfit:
     input:
         **rules.measurements.output,
+        code=EXPERIMENT_CODE,
     output:
         misfit=f"{TABLES}/experiment_misfit.csv",
     log:
         "logs/tables/experiment_misfit.log",
+    benchmark:
+        benchmark_file("experiment_misfit")
     conda:
         "../envs/chuteflow.yaml"
     params:

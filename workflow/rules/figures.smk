@@ -23,16 +23,33 @@ SUMMARY_TABLES = [
 
 rule figure:
     input:
+        FIGURE_CODE,
         unpack(figure_tables),
     output:
         multiext(f"{FIGURES}/{{figure}}", ".pdf", ".png"),
     log:
         "logs/figures/{figure}.log",
+    benchmark:
+        benchmark_file("figure_{figure}")
     wildcard_constraints:
         figure="fig[0-9][0-9]",
     conda:
         "../envs/chuteflow.yaml"
-    params:
-        commit=git_commit(),
     script:
         "../scripts/make_figure.py"
+
+
+rule manifest:
+    input:
+        all_outputs(),
+        [job["benchmark"] for job in manifest_jobs()],
+    output:
+        "results/manifest.json",
+    log:
+        "logs/manifest.log",
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        jobs=manifest_jobs(),
+    script:
+        "../scripts/make_manifest.py"

@@ -4,10 +4,11 @@ import sys
 
 from chuteflow.artefacts import save_figure
 from chuteflow.pipeline import draw_figure
+from chuteflow.provenance import git_commit
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 
 figure = draw_figure(snakemake.wildcards.figure, dict(snakemake.input.items()))
 for path in snakemake.output:
-    save_figure(figure, path, commit=snakemake.params.commit)
+    save_figure(figure, path, commit=git_commit())
     print(f"wrote {path}")
