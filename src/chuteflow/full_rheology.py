@@ -1,0 +1,280 @@
+"""Steady uniform channel flow under the full μ(I)-rheology (§6, eqs 6.24–6.30, figures 6–8).
+
+The scaled problem on the cross-section 0 < ŷ < 1, 0 < ẑ < 1 is
+
+.. math::
+
+    \\varepsilon^2 \\partial_{\\hat y}(\\hat\\eta\\, \\partial_{\\hat y}\\hat u)
+    + \\partial_{\\hat z}(\\hat\\eta\\, \\partial_{\\hat z}\\hat u) = -\\tan\\zeta, \\qquad
+    \\hat\\eta = \\frac{\\mu(I)(1 - \\hat z)}{q}, \\quad
+    q = (\\varepsilon^2 \\hat u_{\\hat y}^2 + \\hat u_{\\hat z}^2)^{1/2}, \\quad
+    I = \\frac{2 I_0 q}{5\\gamma\\sqrt{1 - \\hat z}},
+
+with û = 0 at the base (6.27), a traction-free surface, and either no-slip (6.28) or Coulomb
+slip (6.29)–(6.30) walls. I₀ cancels: μ = μ₁ + (μ₂ − μ₁) q/(a + q), a(ẑ) = (5γ/2)√(1 − ẑ).
+
+**Reformulation.** With Y = ŷ/ε the operator is div(η∇û) in (Y, ẑ) and q = |∇û|; by symmetry
+only the half channel 0 < Y < 1/(2ε) is solved (natural condition on Y = 1/(2ε)). The PDE is
+the Euler–Lagrange equation of the strictly convex energy
+
+    E(u) = ∫ Ψ(ẑ, |∇u|) − tan ζ u dY dẑ + ∫_{Y=0} μ_w (1 − ẑ) |u| dẑ,
+    Ψ(ẑ, q) = (1 − ẑ)[μ₂ q − (μ₂ − μ₁) a ln(1 + q/a)],  ∂Ψ/∂q = (1 − ẑ) μ(q),
+
+and the wall integral is the weak form of (6.29): η ∂ₙu = −sgn(u) μ_w (1 − ẑ), where
+μ_w = tan ζ_w (so a wall sticks wherever the bulk cannot supply μ_w(1 − ẑ)).
+
+**Regularisation.** Ψ grows like μ₁(1 − ẑ)|∇u| at small strain rate (a yield stress), and |u|
+on the wall is not differentiable. Both are smoothed with one parameter r (dimensionless, in
+units of ū₀/h₀): q is replaced by q_r = √(q² + r²) in Ψ (hence in η and I), and |u| by
+√(u² + r²) on the wall (velocity unit ū₀). The degeneracy at ẑ = 1 (η → 0) is not
+regularised: quadrature points lie inside the cells, where 1 − ẑ > 0. E is minimised by
+Newton's method with Armijo backtracking for r = 1, 10⁻¹, … down to ``regularisation``,
+each stage starting from the previous one. Where the full Newton step is rejected the
+p⊗p part of the Hessian is damped towards the lagged-viscosity (Kačanov) matrix η𝟙 and
+restored as steps are accepted (:mod:`chuteflow.full_rheology_fem`).
+
+**Discretisation.** Q2 elements on a tensor-product mesh with ``2·resolution`` cells in depth
+(graded towards base and surface) and ``m·resolution`` cells across the half channel (graded
+quadratically into the wall, then growing exponentially when 1/(2ε) > 1; m = 1 + ⌈ln(1/2ε)⌉).
+:func:`convergence_study` measures the error in û_f over resolution.
+"""
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from chuteflow._checks import require_finite, require_in_range
+from chuteflow.full_rheology_fem import CrossSection, NewtonConvergenceError, TensorField, solve_section
+from chuteflow.materials import TABLE1, Material
+
+DEFAULT_RESOLUTION = 8
+"""Mesh level of :func:`solve_full_rheology`: 16 cells in depth."""
+DEFAULT_REGULARISATION = 1e-4
+"""Final r of the strain-rate and wall-slip regularisation (units ū₀/h₀ and ū₀)."""
+
+__all__ = [
+    "ConvergenceLevel",
+    "ConvergenceStudy",
+    "DimensionalSolution",
+    "FullRheologySolution",
+    "NewtonConvergenceError",
+    "convergence_study",
+    "solve_dimensional",
+    "solve_full_rheology",
+]
+
+
+@dataclass(frozen=True)
+class FullRheologySolution:
+    """Scaled downslope velocity û(ŷ, ẑ) of (6.24)–(6.30) and summary numbers."""
+
+    eps: float
+    """ε = h₀/W, the channel aspect ratio."""
+    zeta_deg: float
+    """ζ [deg], the chute inclination."""
+    zeta_w_deg: float | None
+    """ζ_w [deg], the wall-friction angle; ``None`` for no-slip walls (6.28)."""
+    u_f: float
+    """Mean velocity (5.5) scaled with ū₀: ∫∫ û dŷ dẑ over the unit cross-section."""
+    u_surface_centre: float
+    """û(1/2, 1)."""
+    u_wall_surface: float
+    """û(0, 1), the slip velocity at the top of the wall (0 for no-slip)."""
+    dofs: int
+    elements: int
+    newton_iterations: int
+    seconds: float
+    regularisation: float
+    """Final regularisation r."""
+    residual_history: tuple[float, ...]
+    """‖∂E/∂u‖/‖load‖ at every Newton iterate, all continuation stages in order."""
+    resolution: int
+    """Mesh level."""
+    assembly_seconds: float = 0.0
+    linear_solve_seconds: float = 0.0
+    line_search_seconds: float = 0.0
+    full_width: bool = False
+    """True if the whole channel was solved instead of the half with symmetry."""
+    _field: TensorField | None = field(default=None, repr=False, compare=False)
+
+    def _Y(self, y_hat):
+        y_hat = np.asarray(y_hat, dtype=float)
+        if np.any((y_hat < 0.0) | (y_hat > 1.0)):
+            raise ValueError("y_hat must lie in [0, 1]")
+        return (y_hat if self.full_width else np.minimum(y_hat, 1.0 - y_hat)) / self.eps
+
+    def velocity(self, y_hat, z_hat) -> np.ndarray:
+        """û at points (ŷ, ẑ) in [0, 1]², broadcast; ŷ > 1/2 by symmetry unless full width."""
+        z_hat = np.asarray(z_hat, dtype=float)
+        if np.any((z_hat < 0.0) | (z_hat > 1.0)):
+            raise ValueError("z_hat must lie in [0, 1]")
+        return self._field(self._Y(y_hat), z_hat)
+
+    def depth_averaged(self, y_hat) -> np.ndarray:
+        """∫₀¹ û dẑ at ŷ (figure 7)."""
+        return self._field.integral_over_z(self._Y(y_hat))
+
+    def width_averaged(self, z_hat) -> np.ndarray:
+        """û_w(ẑ) = ∫₀¹ û dŷ, (5.4) scaled with (6.23) (figure 8)."""
+        extent = self._field.y_nodes[-1]
+        return self._field.integral_over_y(np.asarray(z_hat, dtype=float)) / extent
+
+
+def _check_inputs(eps, zeta_deg, zeta_w_deg, material: Material):
+    eps = require_in_range("eps", eps, 0.0, math.inf, why="ε = h₀/W must be positive")
+    zeta_deg = material.check_slope(require_finite("zeta_deg", zeta_deg))
+    if zeta_w_deg is not None:
+        zeta_w_deg = require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False,
+                                      why="ζ_w is an angle of friction, tan ζ_w ≥ 0")
+    return eps, zeta_deg, zeta_w_deg
+
+
+def _check_numerics(resolution, regularisation):
+    level = require_in_range("resolution", resolution, 1, 4096, low_open=False)
+    if level != int(level):
+        raise ValueError(f"resolution = {resolution!r} must be an integer mesh level")
+    r = require_in_range("regularisation", regularisation, 0.0, 1.0, high_open=False)
+    return int(level), r
+
+
+def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=False):
+    """The scaled problem (6.24)–(6.30) in stretched coordinates (Y = ŷ/ε, ẑ)."""
+    mu_w = None if zeta_w_deg is None else math.tan(math.radians(zeta_w_deg))
+    return CrossSection(
+        width=(1.0 if full_width else 0.5) / eps, depth=1.0,
+        tan_zeta=math.tan(math.radians(zeta_deg)), mu1=material.mu1, mu2=material.mu2,
+        a_coeff=2.5 * material.gamma(zeta_deg), mu_w=mu_w, symmetric=not full_width)
+
+
+def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+                        resolution: int = DEFAULT_RESOLUTION,
+                        regularisation: float = DEFAULT_REGULARISATION,
+                        full_width: bool = False, max_newton_iterations: int = 100
+                        ) -> FullRheologySolution:
+    """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``zeta_deg`` and wall friction.
+
+    ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29).
+    ``resolution`` is the mesh level (16 cells in depth at the default 8); ``regularisation``
+    the final r (see the module docstring). ``full_width=True`` solves the whole channel
+    instead of using the symmetry about ŷ = 1/2. Raises ``ValueError`` for bad input and
+    :class:`NewtonConvergenceError` (a ``RuntimeError``) with the residual history if a Newton
+    stage needs more than ``max_newton_iterations`` iterations.
+    """
+    eps, zeta_deg, zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
+    level, r = _check_numerics(resolution, regularisation)
+    start = time.perf_counter()
+    section = scaled_section(eps, zeta_deg, zeta_w_deg, material, full_width=full_width)
+    model, u, report = solve_section(section, level, regularisation=r, strain_scale=1.0,
+                                     max_newton_iterations=max_newton_iterations)
+    grid = TensorField(model.basis, u)
+    solution = FullRheologySolution(
+        eps=eps, zeta_deg=zeta_deg, zeta_w_deg=zeta_w_deg, u_f=grid.integral() / section.width,
+        u_surface_centre=float(grid(0.5 / eps, 1.0)), u_wall_surface=float(grid(0.0, 1.0)),
+        dofs=int(model.basis.N), elements=int(model.basis.mesh.nelements),
+        newton_iterations=report.iterations, seconds=time.perf_counter() - start,
+        regularisation=r, residual_history=report.residual_history, resolution=level,
+        assembly_seconds=report.assembly_seconds, linear_solve_seconds=report.solve_seconds,
+        line_search_seconds=report.energy_seconds, full_width=full_width, _field=grid)
+    return solution
+
+
+@dataclass(frozen=True)
+class DimensionalSolution:
+    """Velocity u(y, z) [m s⁻¹] of (6.13)–(6.22) on 0 < y < W, 0 < z < h₀ [m]."""
+
+    width_m: float
+    h0_m: float
+    _field: TensorField = field(repr=False, compare=False)
+
+    def velocity(self, y_m, z_m) -> np.ndarray:
+        """u [m s⁻¹] at (y, z) [m], using the symmetry about y = W/2."""
+        y = np.asarray(y_m, dtype=float)
+        return self._field(np.minimum(y, self.width_m - y), np.asarray(z_m, dtype=float))
+
+
+def solve_dimensional(width_m, h0_m, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+                      resolution: int = DEFAULT_RESOLUTION,
+                      regularisation: float = DEFAULT_REGULARISATION) -> DimensionalSolution:
+    """Solve the unscaled problem (6.13)–(6.22) in metres and seconds.
+
+    η' = μ(I)(h₀ − z)/|∇u| (6.14) with I = d|∇u|/√(Φ g cos ζ (h₀ − z)) (6.15), so in the core
+    a(z) = I₀√(Φ g cos ζ (h₀ − z))/d. Only the regularisation is expressed in scaled units
+    (r ū₀/h₀ for the strain rate, r ū₀ for the wall slip), so that the same ``regularisation``
+    means the same thing at every physical size.
+    """
+    width = require_in_range("width_m", width_m, 0.0, math.inf)
+    h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
+    _, zeta_deg, zeta_w_deg = _check_inputs(h0 / width, zeta_deg, zeta_w_deg, material)
+    level, r = _check_numerics(resolution, regularisation)
+    zeta = math.radians(zeta_deg)
+    pressure_scale = math.sqrt(material.solid_fraction * material.gravity_m_s2 * math.cos(zeta))
+    section = CrossSection(
+        width=0.5 * width, depth=h0, tan_zeta=math.tan(zeta), mu1=material.mu1, mu2=material.mu2,
+        a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
+        mu_w=None if zeta_w_deg is None else math.tan(math.radians(zeta_w_deg)), symmetric=True)
+    strain_scale = material.uniform_velocity_m_s(zeta_deg, h0) / h0
+    model, u, _ = solve_section(section, level, regularisation=r, strain_scale=strain_scale)
+    return DimensionalSolution(width_m=width, h0_m=h0, _field=TensorField(model.basis, u))
+
+
+@dataclass(frozen=True)
+class ConvergenceLevel:
+    """One row of a :class:`ConvergenceStudy`."""
+
+    resolution: int
+    elements: int
+    dofs: int
+    regularisation: float
+    u_f: float
+    newton_iterations: int
+    seconds: float
+
+
+@dataclass(frozen=True)
+class ConvergenceStudy:
+    """û_f over mesh levels, with Richardson extrapolation from the three finest."""
+
+    eps: float
+    zeta_deg: float
+    zeta_w_deg: float | None
+    rows: tuple[ConvergenceLevel, ...]
+    u_f_extrapolated: float
+    observed_order: float
+    """p from (u₂ − u₁)/(u₃ − u₂) = ρ^p, ρ the level ratio; NaN if the differences change sign."""
+    error_estimate: float
+    """|u_f(finest) − u_f_extrapolated|, or the last difference if p is undefined."""
+
+    @property
+    def differences(self) -> tuple[float, ...]:
+        """Successive changes of û_f between levels."""
+        values = [row.u_f for row in self.rows]
+        return tuple(b - a for a, b in zip(values, values[1:]))
+
+
+def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
+                      material: Material = TABLE1,
+                      regularisation: float = DEFAULT_REGULARISATION) -> ConvergenceStudy:
+    """Solve at each mesh level (the last three must have a common ratio) and extrapolate."""
+    levels = tuple(int(level) for level in levels)
+    if len(levels) < 3:
+        raise ValueError(f"levels = {levels!r} must hold at least three mesh levels")
+    ratio = levels[-1] / levels[-2]
+    if ratio <= 1.0 or not math.isclose(levels[-2] / levels[-3], ratio):
+        raise ValueError(f"levels = {levels!r}: the three finest must grow by a common ratio > 1")
+    rows = []
+    for level in levels:
+        s = solve_full_rheology(eps, zeta_deg, zeta_w_deg, material=material, resolution=level,
+                                regularisation=regularisation)
+        rows.append(ConvergenceLevel(level, s.elements, s.dofs, s.regularisation, s.u_f,
+                                     s.newton_iterations, s.seconds))
+    u1, u2, u3 = (row.u_f for row in rows[-3:])
+    d1, d2 = u2 - u1, u3 - u2
+    if d1 != 0.0 and d2 != 0.0 and d1 / d2 > 1.0:
+        order = math.log(d1 / d2) / math.log(ratio)
+        extrapolated = u3 + d2 / (ratio**order - 1.0)
+        error = abs(extrapolated - u3)
+    else:
+        order, extrapolated, error = math.nan, u3, abs(d2)
+    return ConvergenceStudy(eps, zeta_deg, zeta_w_deg, tuple(rows), extrapolated, order, error)

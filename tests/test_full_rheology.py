@@ -1,0 +1,120 @@
+"""Tests of the full μ(I)-rheology cross-channel solver (§6, eqs 6.13–6.30)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from chuteflow.full_rheology import (
+    NewtonConvergenceError,
+    convergence_study,
+    solve_dimensional,
+    solve_full_rheology,
+)
+from chuteflow.materials import TABLE1
+
+Y = np.array([0.0, 0.02, 0.1, 0.3, 0.5, 0.7, 0.95, 1.0])
+Z = np.linspace(0.0, 1.0, 11)
+
+
+def bagnold(z):
+    """f(ẑ) = (5/3)(1 − (1 − ẑ)^{3/2}), the scaled Bagnold profile (5.3)."""
+    return 5.0 / 3.0 * (1.0 - (1.0 - z) ** 1.5)
+
+
+@pytest.fixture(scope="module")
+def no_slip():
+    """ε = 0.1, ζ = 26°, no-slip walls (the case of figure 6c,d) on a coarse mesh."""
+    return solve_full_rheology(0.1, 26.0, None, resolution=4)
+
+
+def test_frictionless_walls_give_bagnold_profile_everywhere():
+    solution = solve_full_rheology(0.1, 26.0, 0.0, resolution=4)
+    yy, zz = np.meshgrid(Y, Z)
+    np.testing.assert_allclose(solution.velocity(yy, zz), bagnold(zz), atol=5e-4)
+    np.testing.assert_allclose(solution.depth_averaged(Y), 1.0, atol=1e-5)
+    assert solution.u_f == pytest.approx(1.0, abs=1e-5)
+    assert solution.u_wall_surface == pytest.approx(5.0 / 3.0, abs=5e-4)
+
+
+def test_half_channel_matches_full_width_solve(no_slip):
+    full = solve_full_rheology(0.1, 26.0, None, resolution=4, full_width=True)
+    yy, zz = np.meshgrid(Y, Z)
+    np.testing.assert_allclose(full.velocity(yy, zz), full.velocity(1.0 - yy, zz), atol=1e-7)
+    np.testing.assert_allclose(full.velocity(yy, zz), no_slip.velocity(yy, zz), atol=1e-7)
+    assert full.u_f == pytest.approx(no_slip.u_f, abs=1e-9)
+    np.testing.assert_allclose(full.width_averaged(Z), no_slip.width_averaged(Z), atol=1e-8)
+
+
+@pytest.mark.parametrize(
+    "zeta_w_deg", [pytest.param(None, id="no-slip"), pytest.param(7.0, id="slip-7deg")]
+)
+def test_dimensional_problem_is_scale_invariant(zeta_w_deg):
+    """(6.13)–(6.22) in metres at two sizes with ε = 0.1 reproduce the scaled û (6.23)."""
+    scaled = solve_full_rheology(0.1, 26.0, zeta_w_deg, resolution=3)
+    yy, zz = np.meshgrid(Y, Z)
+    for width, h0 in [(0.05, 0.005), (2.0, 0.2)]:
+        u0 = TABLE1.uniform_velocity_m_s(26.0, h0)
+        physical = solve_dimensional(width, h0, 26.0, zeta_w_deg, resolution=3)
+        u_hat = physical.velocity(yy * width, zz * h0) / u0
+        np.testing.assert_allclose(u_hat, scaled.velocity(yy, zz), atol=1e-6)
+
+
+def test_no_slip_solution_lies_below_frictionless_one(no_slip):
+    yy, zz = np.meshgrid(np.linspace(0.0, 1.0, 41), np.linspace(0.0, 1.0, 41))
+    u = no_slip.velocity(yy, zz)
+    assert np.all(u <= bagnold(zz) + 1e-9)
+    assert np.all(no_slip.velocity(0.0, Z) == 0.0)
+    assert no_slip.u_f < 0.8
+
+
+def test_mesh_convergence_is_monotone_with_positive_order():
+    study = convergence_study(0.1, 26.0, None, levels=(2, 4, 8))
+    d1, d2 = study.differences
+    assert abs(d2) < abs(d1)
+    assert study.observed_order > 0.5, study
+    assert study.error_estimate < abs(d2)
+
+
+def test_regularisation_converges_as_r_goes_to_zero():
+    values = [solve_full_rheology(0.1, 26.0, 7.0, resolution=3, regularisation=r).u_f
+              for r in (1e-2, 1e-3, 1e-4, 1e-5)]
+    changes = np.abs(np.diff(values))
+    assert np.all(changes[1:] < 0.3 * changes[:-1]), values
+
+
+def test_large_wall_friction_sticks(no_slip):
+    """tan ζ_w > μ₂: the wall cannot slip anywhere, so the no-slip solution is recovered."""
+    sticking = solve_full_rheology(0.1, 26.0, 60.0, resolution=4)
+    assert abs(sticking.u_wall_surface) < 1e-3
+    assert np.max(np.abs(sticking.velocity(0.0, Z))) < 1e-3
+    assert sticking.u_f == pytest.approx(no_slip.u_f, abs=2e-3)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        pytest.param({"eps": 0.0}, "eps", id="eps-zero"),
+        pytest.param({"eps": -0.1}, "eps", id="eps-negative"),
+        pytest.param({"eps": math.nan}, "eps", id="eps-nan"),
+        pytest.param({"zeta_deg": 18.0}, "zeta_deg", id="zeta-below-zeta1"),
+        pytest.param({"zeta_deg": 29.5}, "zeta_deg", id="zeta-above-zeta2"),
+        pytest.param({"zeta_w_deg": -1.0}, "zeta_w_deg", id="zeta_w-negative"),
+        pytest.param({"zeta_w_deg": 90.0}, "zeta_w_deg", id="zeta_w-90"),
+        pytest.param({"resolution": 0}, "resolution", id="resolution-zero"),
+        pytest.param({"regularisation": 0.0}, "regularisation", id="regularisation-zero"),
+    ],
+)
+def test_bad_input_names_the_parameter(kwargs, name):
+    arguments = {"eps": 0.1, "zeta_deg": 26.0, "zeta_w_deg": 7.0} | kwargs
+    with pytest.raises(ValueError, match=name):
+        solve_full_rheology(**arguments)
+
+
+def test_non_convergence_reports_residual_history():
+    with pytest.raises(NewtonConvergenceError, match="history") as info:
+        solve_full_rheology(0.1, 26.0, None, resolution=3, max_newton_iterations=1)
+    assert isinstance(info.value, RuntimeError)
+    history = info.value.residual_history
+    assert len(history) >= 2
+    assert f"{history[-1]:.3e}" in str(info.value)
