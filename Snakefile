@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/depth_averaged.smk"
 include: "workflow/rules/experiments.smk"
+include: "workflow/rules/full_rheology.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -48,6 +48,30 @@ uf_checks:
   # |reproduced - paper| <= agreement counts as agreement: the paper quotes three decimals.
   agreement: 0.001
 
+# Full mu(I) solves (Figures 6-8, 10-11): one job per channel. The mesh study gives the
+# Richardson error estimate of the finest level; the regularisation study shows u_f as r -> 0.
+full_rheology:
+  levels: [4, 8, 16]
+  regularisation: 1.0e-4
+  regularisation_study: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5]
+  regularisation_study_level: 8
+
+# Figures 10-11: depth-averaged surface velocity at each zeta_w, full rheology at full_zeta_w_deg.
+fig10:
+  W_mm: 100.0
+  h0_mm: 4.55
+  zeta_deg: 26.0
+  zeta_w_deg: [10.0, 3.3]
+  full_zeta_w_deg: 10.0
+  y_points: 201
+fig11:
+  W_mm: 15.0
+  h0_mm: 3.01
+  zeta_deg: 28.0
+  zeta_w_deg: [10.0, 3.3]
+  full_zeta_w_deg: 10.0
+  y_points: 201
+
 # Figure 9: the paper does not list its series; these span its widths (15-600 mm) and slopes.
 fig09:
   zeta_w_deg: 10.0

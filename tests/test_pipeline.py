@@ -23,6 +23,10 @@ def small_config() -> dict:
     config["cross_sections"].update(y_points=21, z_points=11)
     config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
     config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
+    config["full_rheology"].update(
+        levels=[1, 2, 4], regularisation_study=[1e-2, 1e-4], regularisation_study_level=2
+    )
+    config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
     return config
 
 
@@ -47,11 +51,14 @@ def snakemake(workdir, *arguments):
 def test_full_run_builds_every_figure_and_the_uf_checks(workdir):
     run = snakemake(workdir)
     assert run.returncode == 0, run.stderr[-3000:]
-    for figure in ("fig02", "fig03", "fig04", "fig05", "fig09"):
+    for figure in ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"):
         for extension in ("pdf", "png"):
             assert (workdir / "results" / "figures" / f"{figure}.{extension}").stat().st_size > 1000
     checks = pd.read_csv(workdir / "results" / "tables" / "uf_checks.csv")
-    assert set(checks["case"]) >= {"wide_slip", "narrow_no_slip"}
+    assert sorted(zip(checks["case"], checks["theory"])) == [
+        ("narrow_no_slip", "depth-averaged"), ("narrow_no_slip", "full"),
+        ("wide_slip", "depth-averaged"), ("wide_slip", "full"),
+    ]
     assert set(checks["status"]) <= {"agree", "differs"}
     assert all((workdir / "logs" / "tables").glob("*.log"))
     again = snakemake(workdir, "--dry-run")

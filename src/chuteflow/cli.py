@@ -10,7 +10,7 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from chuteflow import reference
+from chuteflow import full_rheology, reference
 from chuteflow.depth_averaged import solve_depth_averaged
 
 
@@ -50,6 +50,41 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     }
 
 
+def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
+    _add_case_arguments(parser)
+    parser.add_argument(
+        "--resolution", type=int, default=full_rheology.DEFAULT_RESOLUTION,
+        help="finest mesh level, a multiple of 4; levels /4 and /2 give the error estimate "
+        f"(default {full_rheology.DEFAULT_RESOLUTION})",
+    )
+
+
+def _full(args: argparse.Namespace) -> dict:
+    if args.resolution < 4 or args.resolution % 4:
+        raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
+    study = full_rheology.convergence_study(
+        args.eps, args.zeta, None if args.no_slip else args.zeta_w,
+        levels=(args.resolution // 4, args.resolution // 2, args.resolution),
+    )
+    solution = study.finest
+    return {
+        "theory": "full",
+        "eps": solution.eps,
+        "zeta_deg": solution.zeta_deg,
+        "zeta_w_deg": solution.zeta_w_deg,
+        "u_f": solution.u_f,
+        "u_surface_centre": solution.u_surface_centre,
+        "u_wall_surface": solution.u_wall_surface,
+        "error_estimate": study.error_estimate,
+        "observed_order": study.observed_order,
+        "u_f_extrapolated": study.u_f_extrapolated,
+        "dofs": solution.dofs,
+        "newton_iterations": solution.newton_iterations,
+        "seconds": solution.seconds,
+        "seconds_all_levels": sum(row.seconds for row in study.rows),
+    }
+
+
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--results", type=Path, default=reference.RESULTS_DIR, help="new tables")
     parser.add_argument("--reference", type=Path, default=reference.REFERENCE_DIR, help="reference tables")
@@ -76,6 +111,11 @@ COMMANDS: dict[str, tuple[str, Callable, Callable]] = {
         "solve the depth-averaged problem (4.17)-(4.21) for one case",
         _add_case_arguments,
         _depth_averaged,
+    ),
+    "full": (
+        "solve the full mu(I) cross-section (6.24)-(6.30) for one case, with an error estimate",
+        _add_full_arguments,
+        _full,
     ),
     "check": (
         "compare results/tables with the reference tables (per-column tolerances)",

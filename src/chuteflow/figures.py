@@ -201,3 +201,75 @@ def figure_09(flux: str, measured: str):
         for axis in (linear, logarithmic):
             _no_data_note(axis)
     return figure
+
+
+def figure_06(fields: str, profiles: str, cases: str):
+    """Figure 6: the full μ(I) solution of (6.24)–(6.30), laid out as Figure 5."""
+    return cross_section_figure(fields, profiles, cases, theory="full $\\mu(I)$")
+
+
+THEORY_STYLE = {"depth-averaged": "-", "full": "--"}
+
+
+def _theory_comparison(profiles: str, x: str, xlabel: str, ylabel: str, vertical: bool):
+    table = pd.read_csv(profiles)
+    figure, axis = plt.subplots(figsize=(5.5, 3.8))
+    cases = list(dict.fromkeys(table["case"]))
+    colours = dict(zip(cases, plt.cm.tab10(np.arange(len(cases)))))
+    for (case, theory), group in table.groupby(["case", "theory"], sort=False):
+        values = (group["u_hat"], group[x]) if vertical else (group[x], group["u_hat"])
+        axis.plot(*values, color=colours[case], linestyle=THEORY_STYLE[theory],
+                  label=f"{case.replace('_', ' ')}, {theory}")
+    axis.set(xlabel=xlabel, ylabel=ylabel)
+    axis.legend(frameon=False, fontsize=7)
+    return figure
+
+
+def figure_07(profiles: str):
+    """Figure 7: depth-averaged û(ŷ), depth-averaged theory (solid) against full μ(I) (dashed)."""
+    figure = _theory_comparison(profiles, "y_hat", "$\\hat y$", "$\\hat u$", vertical=False)
+    figure.axes[0].set(xlim=(0, 1), ylim=(0, 1.1))
+    return figure
+
+
+def figure_08(profiles: str):
+    """Figure 8: width-averaged û_w(ẑ) (5.4), depth-averaged theory (solid) against full μ(I) (dashed)."""
+    figure = _theory_comparison(profiles, "z_hat", "$\\hat u_w$", "$\\hat z$", vertical=True)
+    figure.axes[0].set(ylim=(0, 1), xlim=(0, None))
+    return figure
+
+
+SURFACE_STYLE = {("depth-averaged", 0): "-", ("depth-averaged", 1): "-.", ("full", 0): "--"}
+
+
+def _surface_figure(surface: str):
+    table = pd.read_csv(surface)
+    figure, axis = plt.subplots(figsize=(5.5, 3.6))
+    for model in ("depth-averaged", "full"):
+        rows = table[table["model"] == model]
+        for rank, (angle, group) in enumerate(rows.groupby("zeta_w_deg", sort=False)):
+            axis.plot(group["y_hat"], group["us_hat"], color="k",
+                      linestyle=SURFACE_STYLE.get((model, rank), ":"),
+                      label=f"{model}, $\\zeta_w = {angle:g}^\\circ$")
+    measured = table[table["model"] == "measured"]
+    if len(measured):
+        axis.errorbar(measured["y_hat"], measured["us_hat"], yerr=measured["us_err_hat"], fmt="x",
+                      color="tab:red", markersize=4, linewidth=0.8, label="measured")
+    else:
+        _no_data_note(axis)
+    first = table.iloc[0]
+    axis.set(xlabel="$\\hat y$", ylabel="$\\hat u_s$", xlim=(0, 1), ylim=(0, None),
+             title=(f"W = {first['W_mm']:g} mm, $h_0$ = {first['h0_mm']:g} mm "
+                    f"($\\varepsilon = {first['eps']:.3g}$), $\\zeta = {first['zeta_deg']:g}^\\circ$"))
+    axis.legend(frameon=False, fontsize=7, loc="lower center")
+    return figure
+
+
+def figure_10(surface: str):
+    """Figure 10: surface velocity û_s(ŷ) of a wide channel, theories and measurements."""
+    return _surface_figure(surface)
+
+
+def figure_11(surface: str):
+    """Figure 11: surface velocity û_s(ŷ) of a narrow channel, theories and measurements."""
+    return _surface_figure(surface)

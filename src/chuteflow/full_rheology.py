@@ -245,6 +245,8 @@ class ConvergenceStudy:
     """p from (u₂ − u₁)/(u₃ − u₂) = ρ^p, ρ the level ratio; NaN if the differences change sign."""
     error_estimate: float
     """|u_f(finest) − u_f_extrapolated|, or the last difference if p is undefined."""
+    finest: FullRheologySolution = field(repr=False, compare=False)
+    """The solution on the finest level, whose û_f the error estimate refers to."""
 
     @property
     def differences(self) -> tuple[float, ...]:
@@ -269,6 +271,7 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
                                 regularisation=regularisation)
         rows.append(ConvergenceLevel(level, s.elements, s.dofs, s.regularisation, s.u_f,
                                      s.newton_iterations, s.seconds))
+    finest = s
     u1, u2, u3 = (row.u_f for row in rows[-3:])
     d1, d2 = u2 - u1, u3 - u2
     if d1 != 0.0 and d2 != 0.0 and d1 / d2 > 1.0:
@@ -277,4 +280,5 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
         error = abs(extrapolated - u3)
     else:
         order, extrapolated, error = math.nan, u3, abs(d2)
-    return ConvergenceStudy(eps, zeta_deg, zeta_w_deg, tuple(rows), extrapolated, order, error)
+    return ConvergenceStudy(eps, zeta_deg, zeta_w_deg, tuple(rows), extrapolated, order, error,
+                            finest)

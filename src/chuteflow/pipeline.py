@@ -9,10 +9,13 @@ from collections.abc import Callable, Mapping
 
 import pandas as pd
 
-from chuteflow import channel, experiments, figures, sweeps
+from chuteflow import channel, comparison, experiments, figures, sweeps
 from chuteflow.materials import Material
 
 Tables = dict[str, pd.DataFrame]
+
+CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
+"""The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
 
 
 def material_from_config(overrides: Mapping[str, float]) -> Material:
@@ -74,7 +77,74 @@ def _depth_averaged_convergence(settings, material, inputs) -> Tables:
 
 def _uf_checks(settings, material, inputs) -> Tables:
     quoted = pd.read_csv(inputs["quoted"])
-    return {"checks": sweeps.uf_checks(quoted, material, settings["agreement"])}
+    full = _concat(inputs["full"])
+    return {"checks": comparison.uf_checks(quoted, full, material, settings["agreement"])}
+
+
+def cross_section_cases(sections: Mapping) -> list[dict]:
+    """The channels of Figures 5–8 (config ``cross_sections``), each with its slope."""
+    return [{**case, "zeta_deg": sections["zeta_deg"]} for case in sections["cases"]]
+
+
+def full_rheology_cases(config: Mapping) -> dict[str, dict]:
+    """The channels solved with the full rheology: those of Figures 5–8, 10 and 11, by name."""
+    cases = {case["name"]: case for case in cross_section_cases(config["cross_sections"])}
+    for figure in ("fig10", "fig11"):
+        surface = config[figure]
+        cases[figure] = {
+            "name": figure,
+            "eps": surface["h0_mm"] / surface["W_mm"],
+            "zeta_deg": surface["zeta_deg"],
+            "zeta_w_deg": surface["full_zeta_w_deg"],
+        }
+    return cases
+
+
+def _concat(paths) -> pd.DataFrame:
+    return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)
+
+
+def _full_rheology_case(settings, material, inputs) -> Tables:
+    return comparison.full_rheology_case(settings["case"], material=material, **settings["numerics"])
+
+
+def _fig06(settings, material, inputs) -> Tables:
+    return {name: _concat(inputs[name]) for name in ("fields", "profiles", "cases")}
+
+
+def _fig07(settings, material, inputs) -> Tables:
+    full = [pd.read_csv(path) for path in inputs["full"]]
+    return {
+        "profiles": comparison.depth_averaged_comparison(
+            cross_section_cases(settings), full, "y_hat", settings["y_points"], material
+        )
+    }
+
+
+def _fig08(settings, material, inputs) -> Tables:
+    full = [pd.read_csv(path) for path in inputs["full"]]
+    return {
+        "profiles": comparison.depth_averaged_comparison(
+            cross_section_cases(settings), full, "z_hat", settings["z_points"], material
+        )
+    }
+
+
+def _full_rheology_convergence(settings, material, inputs) -> Tables:
+    return {"convergence": _concat(inputs["convergence"])}
+
+
+def _surface_velocity(settings, material, inputs) -> Tables:
+    depth_averaged = channel.surface_velocity_table(
+        settings["W_mm"], settings["h0_mm"], settings["zeta_deg"], settings["zeta_w_deg"],
+        settings["y_points"], material,
+    )
+    return {
+        "surface": comparison.surface_velocity_comparison(
+            depth_averaged, pd.read_csv(inputs["full"]), settings["full_zeta_w_deg"],
+            pd.read_csv(inputs["measured"]), material,
+        )
+    }
 
 
 def _measurements(settings, material, inputs) -> Tables:
@@ -121,6 +191,12 @@ TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
     "depth_averaged_convergence": _depth_averaged_convergence,
     "uf_checks": _uf_checks,
     "measurements": _measurements,
+    "full_rheology_case": _full_rheology_case,
+    "fig06_cross_sections": _fig06,
+    "fig07_depth_averaged": _fig07,
+    "fig08_width_averaged": _fig08,
+    "full_rheology_convergence": _full_rheology_convergence,
+    "surface_velocity": _surface_velocity,
     "fig09_mass_flux": _fig09,
     "experiment_misfit": _experiment_misfit,
 }
@@ -131,7 +207,12 @@ FIGURES: dict[str, Callable[..., object]] = {
     "fig03": figures.figure_03,
     "fig04": figures.figure_04,
     "fig05": figures.figure_05,
+    "fig06": figures.figure_06,
+    "fig07": figures.figure_07,
+    "fig08": figures.figure_08,
     "fig09": figures.figure_09,
+    "fig10": figures.figure_10,
+    "fig11": figures.figure_11,
 }
 
 

@@ -204,29 +204,3 @@ def depth_averaged_convergence(
         rows.insert(0, "case", case["name"])
         frames.append(rows)
     return pd.concat(frames, ignore_index=True)
-
-
-def uf_checks(quoted: pd.DataFrame, material: Material = TABLE1, agreement: float = 1e-3) -> pd.DataFrame:
-    """Reproduce each quoted û_f; ``status`` is ``agree`` when |reproduced − paper| ≤ ``agreement``.
-
-    ``quoted`` has the columns ``case``, ``theory``, ``eps``, ``zeta_deg``, ``wall``,
-    ``zeta_w_deg`` and ``paper`` (see ``data/paper/quoted_uf.csv``).
-    """
-    rows = []
-    for row in quoted.itertuples(index=False):
-        zeta_w = None if row.wall == "no-slip" else float(row.zeta_w_deg)
-        if row.theory != "depth-averaged":
-            raise ValueError(f"theory = {row.theory!r} is not one of ['depth-averaged']")
-        solution = solve_depth_averaged(row.eps, row.zeta_deg, zeta_w, material=material)
-        difference = abs(solution.u_f - row.paper)
-        rows.append(
-            {
-                **row._asdict(),
-                "reproduced": solution.u_f,
-                "error_estimate": solution.error_estimate,
-                "abs_diff": difference,
-                "status": "agree" if difference <= agreement else "differs",
-            }
-        )
-    return pd.DataFrame(rows)
-

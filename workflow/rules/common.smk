@@ -2,11 +2,16 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from chuteflow.pipeline import CASE_TABLES, full_rheology_cases
+
 validate(config, schema="../schemas/config.schema.yaml")
 
 TABLES = "results/tables"
 FIGURES = "results/figures"
 BENCHMARKS = "logs/benchmarks"
+CASES = "results/cases"
+FULL_CASES = full_rheology_cases(config)
+CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
 
 
 def package_code(*modules):
@@ -18,7 +23,34 @@ def package_code(*modules):
 
 DEPTH_AVERAGED_CODE = package_code("friction", "depth_averaged", "bagnold", "sweeps")
 EXPERIMENT_CODE = DEPTH_AVERAGED_CODE + package_code("channel", "experiments")
+FULL_RHEOLOGY_CODE = DEPTH_AVERAGED_CODE + package_code(
+    "full_rheology", "full_rheology_fem", "comparison"
+)
 FIGURE_CODE = package_code("figures", "artefacts")
+
+
+def case_tables(table, cases=CROSS_SECTION_CASES):
+    """The per-case full-rheology table ``table`` of each of ``cases``."""
+    return expand(f"{CASES}/{{case}}/{table}.csv", case=cases)
+
+
+def full_case_settings(wildcards):
+    """Parameters of the full-rheology solve of channel ``wildcards.case``."""
+    return case_settings(wildcards.case)
+
+
+def case_settings(case):
+    """Parameters of the full-rheology solve of channel ``case``."""
+    sections = config["cross_sections"]
+    return {
+        "case": FULL_CASES[case],
+        "numerics": {
+            **config["full_rheology"],
+            "y_points": sections["y_points"],
+            "z_points": sections["z_points"],
+            "profile_y_hat": sections["profile_y_hat"],
+        },
+    }
 
 
 def benchmark_file(rule_name):
@@ -49,12 +81,15 @@ def all_outputs():
     return figures + SUMMARY_TABLES
 
 
+WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity"}
+
+
 def table_rules():
-    """Names of the rules that write tables (all but the figure, manifest and target rules)."""
+    """Names of the table rules without wildcards (one job each)."""
     return sorted(
         job_rule.name
         for job_rule in workflow.rules
-        if job_rule.name not in {"all", "figure", "manifest"}
+        if job_rule.name not in WILDCARD_RULES | {"all", "manifest"}
     )
 
 
@@ -71,6 +106,24 @@ def manifest_jobs():
             "benchmark": benchmark_file(name),
         }
         for name in table_rules()
+    ]
+    jobs += [
+        {
+            "rule": "full_rheology_case",
+            "outputs": expand(list(rules.full_rheology_case.output), case=case),
+            "settings": case_settings(case),
+            "benchmark": benchmark_file(f"full_rheology_case_{case}"),
+        }
+        for case in FULL_CASES
+    ]
+    jobs += [
+        {
+            "rule": "surface_velocity",
+            "outputs": expand(list(rules.surface_velocity.output), figure=figure),
+            "settings": config[figure],
+            "benchmark": benchmark_file(f"surface_velocity_{figure}"),
+        }
+        for figure in ("fig10", "fig11")
     ]
     jobs += [
         {

@@ -116,6 +116,7 @@ rule uf_checks:
     input:
         code=DEPTH_AVERAGED_CODE,
         quoted="data/paper/quoted_uf.csv",
+        full=case_tables("summary"),
     output:
         checks=f"{TABLES}/uf_checks.csv",
     log:

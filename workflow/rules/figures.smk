@@ -8,6 +8,11 @@ FIGURE_TABLES = {
         "against_slope": rules.fig04b_critical_wall_friction.output.critical,
     },
     "fig05": dict(rules.fig05_cross_sections.output.items()),
+    "fig06": dict(rules.fig06_cross_sections.output.items()),
+    "fig07": {"profiles": rules.fig07_depth_averaged.output.profiles},
+    "fig08": {"profiles": rules.fig08_width_averaged.output.profiles},
+    "fig10": {"surface": f"{TABLES}/fig10_surface_velocity.csv"},
+    "fig11": {"surface": f"{TABLES}/fig11_surface_velocity.csv"},
     "fig09": {
         "flux": rules.fig09_mass_flux.output.flux,
         "measured": rules.measurements.output.mass_flux,
@@ -18,6 +23,7 @@ SUMMARY_TABLES = [
     rules.uf_checks.output.checks,
     rules.depth_averaged_convergence.output.convergence,
     rules.experiment_misfit.output.misfit,
+    rules.full_rheology_convergence.output.convergence,
 ]
 
 

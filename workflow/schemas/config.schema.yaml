@@ -21,6 +21,18 @@ definitions:
     type: integer
     minimum: 2
     description: number of sample points
+  surface_velocity:
+    type: object
+    description: a surface-velocity figure (10 or 11)
+    additionalProperties: false
+    required: [W_mm, h0_mm, zeta_deg, zeta_w_deg, full_zeta_w_deg, y_points]
+    properties:
+      W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
+      h0_mm: {type: number, exclusiveMinimum: 0, description: flow thickness in mm}
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      zeta_w_deg: {type: array, minItems: 1, items: {$ref: "#/definitions/wall_deg"}, description: wall friction of the depth-averaged curves}
+      full_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      y_points: {$ref: "#/definitions/points"}
 properties:
   material:
     type: object
@@ -119,6 +131,26 @@ properties:
     required: [agreement]
     properties:
       agreement: {type: number, exclusiveMinimum: 0, description: largest |reproduced - paper| counted as agreement}
+  full_rheology:
+    type: object
+    description: numerics of the full mu(I) solves
+    additionalProperties: false
+    required: [levels, regularisation, regularisation_study, regularisation_study_level]
+    properties:
+      levels:
+        type: array
+        minItems: 3
+        items: {type: integer, minimum: 1}
+        description: mesh levels of the convergence study; the three finest grow by a common ratio
+      regularisation: {type: number, exclusiveMinimum: 0, maximum: 1, description: final regularisation r of the solves}
+      regularisation_study:
+        type: array
+        minItems: 2
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        description: regularisations r of the regularisation study
+      regularisation_study_level: {type: integer, minimum: 1, description: mesh level of the regularisation study}
+  fig10: {$ref: "#/definitions/surface_velocity"}
+  fig11: {$ref: "#/definitions/surface_velocity"}
   fig09:
     type: object
     description: Figure 9, mass flux against thickness
@@ -149,4 +181,4 @@ properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
-required: [material, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]
+required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]

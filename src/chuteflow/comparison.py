@@ -1,0 +1,197 @@
+"""The full μ(I)-rheology against the depth-averaged theory: the tables behind Figures 6–8, 10–11.
+
+:func:`full_rheology_case` solves one channel with the full rheology (6.24)–(6.30) at several
+mesh levels and regularisations and returns its tables; the other functions put the cases
+side by side with the depth-averaged theory (§4, §5).
+"""
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from chuteflow.bagnold import bagnold_shape
+from chuteflow.depth_averaged import solve_depth_averaged
+from chuteflow.full_rheology import convergence_study, solve_full_rheology
+from chuteflow.materials import TABLE1, Material
+from chuteflow.sweeps import case_summary, uniform_grid
+
+FULL = "full"
+DEPTH_AVERAGED = "depth-averaged"
+
+
+def _grid(name: str, y: np.ndarray, z: np.ndarray, u: np.ndarray) -> pd.DataFrame:
+    zz, yy = np.meshgrid(z, y, indexing="ij")
+    return pd.DataFrame({"case": name, "y_hat": yy.ravel(), "z_hat": zz.ravel(), "u_hat": u.ravel()})
+
+
+def full_rheology_case(
+    case: Mapping,
+    *,
+    levels: Sequence[int],
+    regularisation: float,
+    regularisation_study: Sequence[float],
+    regularisation_study_level: int,
+    y_points: int,
+    z_points: int,
+    profile_y_hat: Sequence[float],
+    material: Material = TABLE1,
+) -> dict[str, pd.DataFrame]:
+    """Tables of one channel ``case`` (``name``, ``eps``, ``zeta_deg``, ``zeta_w_deg``).
+
+    The solution on the finest of ``levels`` is tabulated; its û_f carries the Richardson
+    error estimate of the mesh study. ``convergence`` also holds û_f at the mesh level
+    ``regularisation_study_level`` for each regularisation r of ``regularisation_study``.
+    """
+    name, eps, zeta, zeta_w = case["name"], case["eps"], case["zeta_deg"], case["zeta_w_deg"]
+    study = convergence_study(eps, zeta, zeta_w, levels=tuple(levels), material=material,
+                              regularisation=regularisation)
+    mesh_rows = pd.DataFrame([dataclasses.asdict(row) for row in study.rows]).rename(columns={"resolution": "level"})
+    mesh_rows.insert(0, "study", "mesh")
+    mesh_rows["observed_order"] = study.observed_order
+    mesh_rows["u_f_extrapolated"] = study.u_f_extrapolated
+    mesh_rows["error_estimate"] = np.nan
+    mesh_rows.loc[mesh_rows.index[-1], "error_estimate"] = study.error_estimate
+    regularisation_rows = pd.DataFrame(
+        [
+            {"study": "regularisation", "level": s.resolution, "elements": s.elements, "dofs": s.dofs,
+             "regularisation": s.regularisation, "u_f": s.u_f, "newton_iterations": s.newton_iterations,
+             "seconds": s.seconds}
+            for s in (
+                solve_full_rheology(eps, zeta, zeta_w, material=material,
+                                    resolution=regularisation_study_level, regularisation=r)
+                for r in regularisation_study
+            )
+        ]
+    )
+    convergence = pd.concat([mesh_rows, regularisation_rows], ignore_index=True)
+    convergence.insert(0, "case", name)
+
+    solution = study.finest
+    y, z = uniform_grid(y_points), uniform_grid(z_points)
+    profile_y = np.asarray(profile_y_hat, dtype=float)
+    summary = case_summary(case, zeta, solution.u_f, study.error_estimate)
+    summary.update(
+        observed_order=study.observed_order,
+        u_surface_centre=solution.u_surface_centre,
+        u_wall_surface=solution.u_wall_surface,
+        dofs=solution.dofs,
+    )
+    return {
+        "convergence": convergence,
+        "summary": pd.DataFrame([summary]),
+        "fields": _grid(name, y, z, solution.velocity(y[None, :], z[:, None])),
+        "profiles": _grid(name, profile_y, z, solution.velocity(profile_y[None, :], z[:, None])),
+        "depth_averaged": pd.DataFrame(
+            {"case": name, "theory": FULL, "y_hat": y, "u_hat": solution.depth_averaged(y)}
+        ),
+        "width_averaged": pd.DataFrame(
+            {"case": name, "theory": FULL, "z_hat": z, "u_hat": solution.width_averaged(z)}
+        ),
+        "surface": pd.DataFrame(
+            {"case": name, "y_hat": y, "us_hat": solution.velocity(y, np.ones_like(y))}
+        ),
+    }
+
+
+def depth_averaged_comparison(
+    cases: Sequence[Mapping], full: Sequence[pd.DataFrame], column: str, points: int,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """Depth-averaged û(ŷ) (``column="y_hat"``, Figure 7) or width-averaged û_w(ẑ) (5.4)
+    (``column="z_hat"``, Figure 8) of both theories, one block per case and theory."""
+    x = uniform_grid(points)
+    frames = []
+    for case in cases:
+        solution = solve_depth_averaged(case["eps"], case["zeta_deg"], case["zeta_w_deg"], material=material)
+        u = solution.velocity(x) if column == "y_hat" else solution.u_f * bagnold_shape(x)
+        frames.append(pd.DataFrame({"case": case["name"], "theory": DEPTH_AVERAGED, column: x, "u_hat": u}))
+    return pd.concat([*frames, *full], ignore_index=True)
+
+
+MEASURED = "measured"
+
+
+def surface_velocity_comparison(
+    depth_averaged: pd.DataFrame, full: pd.DataFrame, zeta_w_deg: float, measured: pd.DataFrame,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """Surface velocity û_s(ŷ) of the depth-averaged theory (5.9), the full rheology û(ŷ, 1)
+    and any measured points of the same channel, scaled with ū₀ (4.8) (Figures 10–11).
+
+    Columns ``y_hat``, ``model`` (``depth-averaged``, ``full`` or ``measured``),
+    ``zeta_w_deg``, ``us_hat`` and ``us_err_hat`` (measured uncertainty, else NaN).
+    ``measured`` is a validated surface-velocity table; rows of other channels are ignored.
+    """
+    channel = depth_averaged.iloc[0]
+    width, thickness, zeta = channel["W_mm"], channel["h0_mm"], channel["zeta_deg"]
+    same = (
+        np.isclose(measured["W_mm"], width) & np.isclose(measured["h0_mm"], thickness)
+        & np.isclose(measured["zeta_deg"], zeta)
+    )
+    points = measured[same]
+    scale = material.uniform_velocity_m_s(zeta, thickness * 1e-3) if len(points) else np.nan
+    measured_rows = pd.DataFrame(
+        {
+            "y_hat": points["y_mm"] / width,
+            "model": MEASURED,
+            "zeta_w_deg": np.nan,
+            "us_hat": points["us_m_s"] / scale,
+            "us_err_hat": points.get("us_err_m_s", np.nan) / scale,
+        }
+    )
+    columns = ["y_hat", "model", "zeta_w_deg", "us_hat"]
+    table = pd.concat(
+        [depth_averaged[columns], full.assign(model=FULL, zeta_w_deg=zeta_w_deg)[columns], measured_rows],
+        ignore_index=True,
+    )
+    return table.assign(W_mm=width, h0_mm=thickness, zeta_deg=zeta, eps=thickness / width)
+
+
+def uf_checks(
+    quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Material = TABLE1,
+    agreement: float = 1e-3,
+) -> pd.DataFrame:
+    """Reproduce each quoted û_f; ``status`` is ``agree`` when |reproduced − paper| ≤ ``agreement``.
+
+    ``quoted`` has the columns ``case``, ``theory`` (``depth-averaged`` or ``full``), ``eps``,
+    ``zeta_deg``, ``wall``, ``zeta_w_deg`` and ``paper`` (``data/paper/quoted_uf.csv``).
+    Depth-averaged values are solved here; full-rheology values are looked up by case in
+    ``full_summary`` (the pipeline's per-case solves), whose parameters must match.
+    """
+    rows = []
+    for row in quoted.itertuples(index=False):
+        zeta_w = None if row.wall == "no-slip" else float(row.zeta_w_deg)
+        if row.theory == DEPTH_AVERAGED:
+            solution = solve_depth_averaged(row.eps, row.zeta_deg, zeta_w, material=material)
+            value, error = solution.u_f, solution.error_estimate
+        elif row.theory == FULL:
+            value, error = _full_value(full_summary, row, zeta_w)
+        else:
+            raise ValueError(f"theory = {row.theory!r} is not one of {[DEPTH_AVERAGED, FULL]}")
+        difference = abs(value - row.paper)
+        rows.append(
+            {
+                **row._asdict(),
+                "reproduced": value,
+                "error_estimate": error,
+                "abs_diff": difference,
+                "status": "agree" if difference <= agreement else "differs",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def _full_value(summary: pd.DataFrame, row, zeta_w: float | None) -> tuple[float, float]:
+    match = summary[summary["case"] == row.case]
+    if len(match) != 1:
+        raise ValueError(f"case = {row.case!r} has no full-rheology solve (cases: {list(summary['case'])})")
+    solved = match.iloc[0]
+    same = (
+        np.isclose(solved["eps"], row.eps) and np.isclose(solved["zeta_deg"], row.zeta_deg)
+        and solved["wall"] == row.wall and (zeta_w is None or np.isclose(solved["zeta_w_deg"], zeta_w))
+    )
+    if not same:
+        raise ValueError(f"case = {row.case!r}: the quoted parameters differ from the solved ones")
+    return float(solved["u_f"]), float(solved["error_estimate"])
