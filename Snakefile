@@ -5,11 +5,19 @@
 configfile: "config/config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/depth_averaged.smk"
 include: "workflow/rules/experiments.smk"
 include: "workflow/rules/full_rheology.smk"
 include: "workflow/rules/figures.smk"
+
+
+localrules:
+    all,
+    manifest,
 
 
 rule all:

@@ -2,6 +2,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from chuteflow.figures import caption
 from chuteflow.pipeline import CASE_TABLES, full_rheology_cases
 
 validate(config, schema="../schemas/config.schema.yaml")
@@ -23,9 +24,8 @@ def package_code(*modules):
 
 DEPTH_AVERAGED_CODE = package_code("friction", "depth_averaged", "bagnold", "sweeps")
 EXPERIMENT_CODE = DEPTH_AVERAGED_CODE + package_code("channel", "experiments")
-FULL_RHEOLOGY_CODE = DEPTH_AVERAGED_CODE + package_code(
-    "full_rheology", "full_rheology_fem", "comparison"
-)
+FULL_SOLVER_CODE = package_code("full_rheology", "full_rheology_fem", "comparison")
+FULL_RHEOLOGY_CODE = DEPTH_AVERAGED_CODE + FULL_SOLVER_CODE
 FIGURE_CODE = package_code("figures", "artefacts")
 
 

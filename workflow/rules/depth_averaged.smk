@@ -118,7 +118,11 @@ rule uf_checks:
         quoted="data/paper/quoted_uf.csv",
         full=case_tables("summary"),
     output:
-        checks=f"{TABLES}/uf_checks.csv",
+        checks=report(
+            f"{TABLES}/uf_checks.csv",
+            caption="../report/uf_checks.rst",
+            category="Tables",
+        ),
     log:
         "logs/tables/uf_checks.log",
     benchmark:

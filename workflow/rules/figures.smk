@@ -32,7 +32,13 @@ rule figure:
         FIGURE_CODE,
         unpack(figure_tables),
     output:
-        multiext(f"{FIGURES}/{{figure}}", ".pdf", ".png"),
+        pdf=f"{FIGURES}/{{figure}}.pdf",
+        png=report(
+            f"{FIGURES}/{{figure}}.png",
+            caption="../report/figure.rst",
+            category="Figures",
+            labels={"figure": "{figure}"},
+        ),
     log:
         "logs/figures/{figure}.log",
     benchmark:
@@ -41,6 +47,8 @@ rule figure:
         figure="fig[0-9][0-9]",
     conda:
         "../envs/chuteflow.yaml"
+    params:
+        caption=lambda wildcards: caption(wildcards.figure, config),
     script:
         "../scripts/make_figure.py"
 

@@ -3,7 +3,7 @@
 
 rule full_rheology_case:
     input:
-        code=FULL_RHEOLOGY_CODE,
+        code=FULL_SOLVER_CODE,
     output:
         **{name: f"{CASES}/{{case}}/{name}.csv" for name in CASE_TABLES},
     log:
@@ -87,7 +87,11 @@ rule full_rheology_convergence:
         code=FULL_RHEOLOGY_CODE,
         convergence=case_tables("convergence", FULL_CASES),
     output:
-        convergence=f"{TABLES}/full_rheology_convergence.csv",
+        convergence=report(
+            f"{TABLES}/full_rheology_convergence.csv",
+            caption="../report/convergence.rst",
+            category="Tables",
+        ),
     log:
         "logs/tables/full_rheology_convergence.log",
     benchmark:

@@ -1,0 +1,5 @@
+# Local runs (Snakemake picks this profile up by itself): two cores, as on the reference machine.
+cores: 2
+# A killed run leaves its jobs marked incomplete; re-run them instead of stopping.
+rerun-incomplete: true
+printshellcmds: true
