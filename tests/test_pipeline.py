@@ -32,7 +32,7 @@ def small_config() -> dict:
     config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
     config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
     config["full_rheology"].update(
-        levels=[1, 2, 4], regularisation_study=[1e-2, 1e-4], regularisation_study_level=2
+        levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
     )
     config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
     return config

@@ -40,9 +40,10 @@ def full_rheology_case(
 ) -> dict[str, pd.DataFrame]:
     """Tables of one channel ``case`` (``name``, ``eps``, ``zeta_deg``, ``zeta_w_deg``).
 
-    The solution on the finest of ``levels`` is tabulated; its û_f carries the Richardson
-    error estimate of the mesh study. ``convergence`` also holds û_f at the mesh level
-    ``regularisation_study_level`` for each regularisation r of ``regularisation_study``.
+    The solution on the finest of ``levels`` is tabulated. ``convergence`` holds û_f at each
+    mesh level and, at the level ``regularisation_study_level``, for each regularisation r of
+    ``regularisation_study``. The error estimate of û_f is the Richardson estimate of the mesh
+    study plus the change of û_f from r = ``regularisation`` to the next smaller r studied.
     """
     name, eps, zeta, zeta_w = case["name"], case["eps"], case["zeta_deg"], case["zeta_w_deg"]
     study = convergence_study(eps, zeta, zeta_w, levels=tuple(levels), material=material,
@@ -67,12 +68,14 @@ def full_rheology_case(
     )
     convergence = pd.concat([mesh_rows, regularisation_rows], ignore_index=True)
     convergence.insert(0, "case", name)
+    error = study.error_estimate + _regularisation_error(regularisation_rows, regularisation)
 
     solution = study.finest
     y, z = uniform_grid(y_points), uniform_grid(z_points)
     profile_y = np.asarray(profile_y_hat, dtype=float)
-    summary = case_summary(case, zeta, solution.u_f, study.error_estimate)
+    summary = case_summary(case, zeta, solution.u_f, error)
     summary.update(
+        mesh_error_estimate=study.error_estimate,
         observed_order=study.observed_order,
         u_surface_centre=solution.u_surface_centre,
         u_wall_surface=solution.u_wall_surface,
@@ -93,6 +96,19 @@ def full_rheology_case(
             {"case": name, "y_hat": y, "us_hat": solution.velocity(y, np.ones_like(y))}
         ),
     }
+
+
+def _regularisation_error(rows: pd.DataFrame, regularisation: float) -> float:
+    """|û_f(r) − û_f(r')| with r' the largest studied regularisation below r."""
+    used = rows[np.isclose(rows["regularisation"], regularisation)]
+    smaller = rows[rows["regularisation"] < regularisation * (1 - 1e-9)]
+    if used.empty or smaller.empty:
+        raise ValueError(
+            f"regularisation_study = {list(rows['regularisation'])} must include regularisation = "
+            f"{regularisation:g} and a smaller value, to estimate the regularisation error"
+        )
+    next_smaller = smaller.loc[smaller["regularisation"].idxmax()]
+    return abs(float(used["u_f"].iloc[0]) - float(next_smaller["u_f"]))
 
 
 def depth_averaged_comparison(
