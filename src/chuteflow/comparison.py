@@ -15,15 +15,10 @@ from chuteflow.bagnold import bagnold_shape
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.full_rheology import convergence_study, solve_full_rheology
 from chuteflow.materials import TABLE1, Material
-from chuteflow.sweeps import case_summary, uniform_grid
+from chuteflow.sweeps import case_summary, grid_table, uniform_grid
 
 FULL = "full"
 DEPTH_AVERAGED = "depth-averaged"
-
-
-def _grid(name: str, y: np.ndarray, z: np.ndarray, u: np.ndarray) -> pd.DataFrame:
-    zz, yy = np.meshgrid(z, y, indexing="ij")
-    return pd.DataFrame({"case": name, "y_hat": yy.ravel(), "z_hat": zz.ravel(), "u_hat": u.ravel()})
 
 
 def full_rheology_case(
@@ -84,8 +79,8 @@ def full_rheology_case(
     return {
         "convergence": convergence,
         "summary": pd.DataFrame([summary]),
-        "fields": _grid(name, y, z, solution.velocity(y[None, :], z[:, None])),
-        "profiles": _grid(name, profile_y, z, solution.velocity(profile_y[None, :], z[:, None])),
+        "fields": grid_table(name, y, z, solution.velocity(y[None, :], z[:, None])),
+        "profiles": grid_table(name, profile_y, z, solution.velocity(profile_y[None, :], z[:, None])),
         "depth_averaged": pd.DataFrame(
             {"case": name, "theory": FULL, "y_hat": y, "u_hat": solution.depth_averaged(y)}
         ),

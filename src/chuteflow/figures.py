@@ -27,8 +27,11 @@ plt.rcParams.update(
 INVISCID_STYLE = {"color": "0.4", "linestyle": "--", "linewidth": 1.0}
 
 
-def _inviscid_line(axis) -> None:
+def _profile_axes(axis, title: str) -> None:
+    """Axes of a û(ŷ) plot with the inviscid solution û = 1 dashed and the legend outside."""
     axis.axhline(1.0, label="inviscid, $\\hat u = 1$", **INVISCID_STYLE)
+    axis.set(xlabel="$\\hat y$", ylabel="$\\hat u$", xlim=(0, 1), ylim=(0, 1.1), title=title)
+    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
 
 
 def figure_02(profiles: str):
@@ -38,15 +41,7 @@ def figure_02(profiles: str):
     colours = plt.cm.viridis(np.linspace(0.0, 0.9, table["eps"].nunique()))
     for colour, (eps, group) in zip(colours, table.groupby("eps")):
         axis.plot(group["y_hat"], group["u_hat"], color=colour, label=f"$\\varepsilon = {eps:g}$")
-    _inviscid_line(axis)
-    axis.set(
-        xlabel="$\\hat y$",
-        ylabel="$\\hat u$",
-        xlim=(0, 1),
-        ylim=(0, 1.1),
-        title=f"no-slip walls, $\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$",
-    )
-    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    _profile_axes(axis, f"no-slip walls, $\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$")
     return figure
 
 
@@ -60,18 +55,11 @@ def figure_03(profiles: str, slip_velocity: str):
         axis.plot(
             group["y_hat"], group["u_hat"], color=colour, label=f"$\\zeta_w = {angle:g}^\\circ$"
         )
-    _inviscid_line(axis)
-    axis.set(
-        xlabel="$\\hat y$",
-        ylabel="$\\hat u$",
-        xlim=(0, 1),
-        ylim=(0, 1.1),
-        title=(
-            f"Coulomb walls, $\\varepsilon = {table['eps'].iloc[0]:g}$, "
-            f"$\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$"
-        ),
+    _profile_axes(
+        axis,
+        f"Coulomb walls, $\\varepsilon = {table['eps'].iloc[0]:g}$, "
+        f"$\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$",
     )
-    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     inset = axis.inset_axes([0.33, 0.1, 0.34, 0.4])
     inset.plot(inset_table["zeta_w_deg"], inset_table["u_wall"], color="k", linewidth=1.2)
     critical = inset_table["zeta_w_star_deg"].iloc[0]

@@ -11,6 +11,7 @@ import pandas as pd
 
 from chuteflow.bagnold import bagnold_shape
 from chuteflow.depth_averaged import (
+    DepthAveragedSolution,
     critical_wall_friction_deg,
     quadrature_refinement,
     solve_depth_averaged,
@@ -28,26 +29,30 @@ def uniform_grid(points: int) -> np.ndarray:
     return np.linspace(0.0, 1.0, points)
 
 
+def _profile_table(solution: DepthAveragedSolution, y: np.ndarray) -> pd.DataFrame:
+    """û(ŷ) of one solution, with its parameters, wall condition and error estimate."""
+    return pd.DataFrame(
+        {
+            "eps": solution.eps,
+            "zeta_deg": solution.zeta_deg,
+            "zeta_w_deg": np.nan if solution.zeta_w_deg is None else solution.zeta_w_deg,
+            "wall_condition": solution.wall_condition,
+            "y_hat": y,
+            "u_hat": solution.velocity(y),
+            "error_estimate": solution.error_estimate,
+        }
+    )
+
+
 def profiles_by_aspect_ratio(
     eps: Sequence[float], zeta_deg: float, points: int, material: Material = TABLE1
 ) -> pd.DataFrame:
     """û(ŷ) with no-slip walls for each ε (Figure 2)."""
     y = uniform_grid(points)
-    frames = []
-    for aspect in eps:
-        solution = solve_depth_averaged(aspect, zeta_deg, None, material=material)
-        frames.append(
-            pd.DataFrame(
-                {
-                    "eps": aspect,
-                    "zeta_deg": zeta_deg,
-                    "y_hat": y,
-                    "u_hat": solution.velocity(y),
-                    "error_estimate": solution.error_estimate,
-                }
-            )
-        )
-    return pd.concat(frames, ignore_index=True)
+    return pd.concat(
+        [_profile_table(solve_depth_averaged(a, zeta_deg, None, material=material), y) for a in eps],
+        ignore_index=True,
+    )
 
 
 def profiles_by_wall_friction(
@@ -59,23 +64,10 @@ def profiles_by_wall_friction(
 ) -> pd.DataFrame:
     """û(ŷ) with Coulomb walls for each ζ_w (Figure 3, main panel)."""
     y = uniform_grid(points)
-    frames = []
-    for angle in zeta_w_deg:
-        solution = solve_depth_averaged(eps, zeta_deg, angle, material=material)
-        frames.append(
-            pd.DataFrame(
-                {
-                    "eps": eps,
-                    "zeta_deg": zeta_deg,
-                    "zeta_w_deg": angle,
-                    "wall_condition": solution.wall_condition,
-                    "y_hat": y,
-                    "u_hat": solution.velocity(y),
-                    "error_estimate": solution.error_estimate,
-                }
-            )
-        )
-    return pd.concat(frames, ignore_index=True)
+    return pd.concat(
+        [_profile_table(solve_depth_averaged(eps, zeta_deg, w, material=material), y) for w in zeta_w_deg],
+        ignore_index=True,
+    )
 
 
 def slip_velocity_curve(
@@ -150,9 +142,10 @@ def reconstructed_cross_sections(
     fields, profiles, summary = [], [], []
     for case in cases:
         solution = solve_depth_averaged(case["eps"], zeta_deg, case["zeta_w_deg"], material=material)
-        fields.append(_grid_frame(case["name"], y, z, solution.velocity(y)))
-        profiles.append(_grid_frame(case["name"], np.asarray(profile_y_hat, float), z,
-                                    solution.velocity(profile_y_hat)))
+        shape = bagnold_shape(z)[:, None]
+        fields.append(grid_table(case["name"], y, z, shape * solution.velocity(y)[None, :]))
+        profile_y = np.asarray(profile_y_hat, dtype=float)
+        profiles.append(grid_table(case["name"], profile_y, z, shape * solution.velocity(profile_y)[None, :]))
         summary.append(case_summary(case, zeta_deg, solution.u_f, solution.error_estimate))
     return {
         "fields": pd.concat(fields, ignore_index=True),
@@ -161,11 +154,10 @@ def reconstructed_cross_sections(
     }
 
 
-def _grid_frame(name: str, y: np.ndarray, z: np.ndarray, u_of_y: np.ndarray) -> pd.DataFrame:
-    """Long table of û(ŷ)f(ẑ) on the grid ``y`` × ``z``."""
+def grid_table(name: str, y: np.ndarray, z: np.ndarray, u: np.ndarray) -> pd.DataFrame:
+    """Long table of the field ``u`` (shape (len z, len y)) on the grid ŷ = ``y``, ẑ = ``z``."""
     zz, yy = np.meshgrid(z, y, indexing="ij")
-    field = bagnold_shape(z)[:, None] * u_of_y[None, :]
-    return pd.DataFrame({"case": name, "y_hat": yy.ravel(), "z_hat": zz.ravel(), "u_hat": field.ravel()})
+    return pd.DataFrame({"case": name, "y_hat": yy.ravel(), "z_hat": zz.ravel(), "u_hat": u.ravel()})
 
 
 def case_summary(case: dict, zeta_deg: float, u_f: float, error_estimate: float) -> dict:
