@@ -1,0 +1,52 @@
+"""Atomic, reproducible writing of tables and figures, and the provenance helpers."""
+
+import matplotlib.pyplot as plt
+import pandas as pd
+import pytest
+
+from chuteflow.artefacts import save_figure, write_table
+from chuteflow.provenance import git_commit, package_versions
+
+
+def test_a_failed_table_write_leaves_no_file(tmp_path, monkeypatch):
+    target = tmp_path / "tables" / "t.csv"
+
+    def broken(self, path, **_):
+        with open(path, "w") as handle:
+            handle.write("a,b\n1,")  # a truncated table
+        raise OSError("disk full")
+
+    monkeypatch.setattr(pd.DataFrame, "to_csv", broken)
+    with pytest.raises(OSError, match="disk full"):
+        write_table(pd.DataFrame({"a": [1], "b": [2]}), target)
+    assert list(target.parent.iterdir()) == []
+
+
+def test_tables_are_written_with_twelve_significant_digits(tmp_path):
+    write_table(pd.DataFrame({"u": [1 / 3]}), tmp_path / "t.csv")
+    assert (tmp_path / "t.csv").read_text() == "u\n0.333333333333\n"
+
+
+@pytest.mark.parametrize("suffix", [".png", ".pdf"])
+def test_the_same_figure_gives_the_same_bytes_and_records_the_commit(tmp_path, suffix):
+    figure, axis = plt.subplots()
+    axis.plot([0, 1], [0, 1])
+    save_figure(figure, tmp_path / f"a{suffix}", commit="abc123")
+    save_figure(figure, tmp_path / f"b{suffix}", commit="abc123")
+    first, second = (tmp_path / f"a{suffix}").read_bytes(), (tmp_path / f"b{suffix}").read_bytes()
+    assert first == second
+    assert b"abc123" in first
+    plt.close(figure)
+
+
+def test_unknown_figure_format_is_rejected(tmp_path):
+    figure, _ = plt.subplots()
+    with pytest.raises(ValueError, match="must end in .pdf or .png"):
+        save_figure(figure, tmp_path / "figure.svg")
+    plt.close(figure)
+
+
+def test_provenance_outside_git_and_versions(tmp_path):
+    assert git_commit(tmp_path) == "unknown"
+    versions = package_versions()
+    assert versions["numpy"][0].isdigit() and versions["scikit-fem"][0].isdigit()
