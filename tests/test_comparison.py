@@ -71,4 +71,7 @@ def test_cli_full_reports_a_converged_value_with_its_error_estimate(capsys):
     assert keys <= set(result)
     assert result["u_wall_surface"] == 0.0
     assert 0 < result["error_estimate"] < 1e-2
-    assert abs(result["u_f"] - result["u_f_extrapolated"]) == pytest.approx(result["error_estimate"])
+    assert abs(result["u_f"] - result["u_f_extrapolated"]) == pytest.approx(result["mesh_error_estimate"])
+    assert result["error_estimate"] == pytest.approx(
+        result["mesh_error_estimate"] + result["regularisation_error_estimate"]
+    )

@@ -57,16 +57,28 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
         help="finest mesh level, a multiple of 4; levels /4 and /2 give the error estimate "
         f"(default {full_rheology.DEFAULT_RESOLUTION})",
     )
+    parser.add_argument(
+        "--regularisation", type=float, default=full_rheology.DEFAULT_REGULARISATION,
+        help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
+        f"(default {full_rheology.DEFAULT_REGULARISATION:g})",
+    )
 
 
 def _full(args: argparse.Namespace) -> dict:
     if args.resolution < 4 or args.resolution % 4:
         raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
+    zeta_w = None if args.no_slip else args.zeta_w
     study = full_rheology.convergence_study(
-        args.eps, args.zeta, None if args.no_slip else args.zeta_w,
+        args.eps, args.zeta, zeta_w,
         levels=(args.resolution // 4, args.resolution // 2, args.resolution),
+        regularisation=args.regularisation,
     )
     solution = study.finest
+    finer = full_rheology.solve_full_rheology(
+        args.eps, args.zeta, zeta_w, resolution=args.resolution,
+        regularisation=args.regularisation / 10.0,
+    )
+    regularisation_error = abs(finer.u_f - solution.u_f)
     return {
         "theory": "full",
         "eps": solution.eps,
@@ -75,13 +87,15 @@ def _full(args: argparse.Namespace) -> dict:
         "u_f": solution.u_f,
         "u_surface_centre": solution.u_surface_centre,
         "u_wall_surface": solution.u_wall_surface,
-        "error_estimate": study.error_estimate,
+        "error_estimate": study.error_estimate + regularisation_error,
+        "mesh_error_estimate": study.error_estimate,
+        "regularisation_error_estimate": regularisation_error,
         "observed_order": study.observed_order,
         "u_f_extrapolated": study.u_f_extrapolated,
         "dofs": solution.dofs,
         "newton_iterations": solution.newton_iterations,
         "seconds": solution.seconds,
-        "seconds_all_levels": sum(row.seconds for row in study.rows),
+        "seconds_all_solves": sum(row.seconds for row in study.rows) + finer.seconds,
     }
 
 
