@@ -111,7 +111,7 @@ def test_walls_stick_exactly_at_and_above_the_critical_wall_friction(eps):
     no_slip = solve_depth_averaged(eps, 26.0, None)
     below = solve_depth_averaged(eps, 26.0, critical - 1e-3)
     assert below.wall_condition == "slip" and 0.0 < below.u_wall < 1e-3
-    for angle in (critical + 1e-6, critical + 1.0, 45.0, 89.0):
+    for angle in (critical, critical + 1e-6, critical + 1.0, 45.0, 89.0):
         above = solve_depth_averaged(eps, 26.0, angle)
         assert above.wall_condition == "no-slip"
         assert above.u_wall == 0.0

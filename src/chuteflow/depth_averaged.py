@@ -49,7 +49,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from chuteflow._checks import require_in_range
+from chuteflow._checks import require_in_range, require_within
 from chuteflow.materials import TABLE1, Material
 
 GAUSS_POINTS = 8
@@ -61,10 +61,14 @@ DEFAULT_TOLERANCE = 1e-10
 ROUNDOFF_FLOOR = 1e-14
 """Smallest error estimate reported: the root finders stop at about this level."""
 
+STICKING_TOLERANCE = 1e-12
+"""Walls whose Coulomb shear is within this relative distance below S* stick: ζ_w = ζ_w*
+computed by this module, fed back in, must give the no-slip solution despite round-off."""
+
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_POINTS)
 _INITIAL_PANELS = 16
 _MAX_PANELS = 2**14
-_LOG_DELTA_FLOOR = -1.0e5
+_LOG_DELTA_FLOOR = -1.0e12
 
 
 class DepthAveragedConvergenceError(RuntimeError):
@@ -217,7 +221,10 @@ def _solve_log_delta(
                 f"no centreline velocity found for eps = {eps:g}: ln(1 - u_c) < {lower:g}"
             )
         lower *= 2.0
-    if misfit(upper) > 0.0:
+    upper_misfit = misfit(upper)
+    if 0.0 < upper_misfit <= ROUNDOFF_FLOOR:  # the root is at the bracket end, up to round-off
+        return upper
+    if upper_misfit > 0.0:
         raise DepthAveragedConvergenceError(
             f"half-width bracket failed for eps = {eps:g} at ln(1 - u_c) = {upper:g}"
         )
@@ -240,11 +247,12 @@ class _Solve:
 def _solve_at(slope: _Slope, eps: float, shear: float | None, panels: int) -> _Solve:
     no_slip_log_delta = _solve_log_delta(slope, eps, None, panels, upper=0.0)
     critical_shear = math.sqrt(2.0 * slope.potential_drop(0.0, no_slip_log_delta))
-    if shear is None or shear >= critical_shear:
+    if shear is None or shear >= critical_shear * (1.0 - STICKING_TOLERANCE):
         log_delta = no_slip_log_delta
+        log_b_wall, sigma_w = _wall_position(slope, log_delta, None)
     else:
         log_delta = _solve_log_delta(slope, eps, shear, panels, upper=no_slip_log_delta)
-    log_b_wall, sigma_w = _wall_position(slope, log_delta, shear)
+        log_b_wall, sigma_w = _wall_position(slope, log_delta, shear)
     width, deficit = _HalfChannel(slope, log_delta, sigma_w, panels).integrals()
     return _Solve(
         log_delta=log_delta,
@@ -293,9 +301,7 @@ class DepthAveragedSolution:
 
     def velocity(self, y_hat) -> np.ndarray:
         """û(ŷ) at the points ``y_hat`` in [0, 1]."""
-        y = np.asarray(y_hat, dtype=float)
-        if np.any((y < 0.0) | (y > 1.0)) or not np.all(np.isfinite(y)):
-            raise ValueError("y_hat must lie in [0, 1]")
+        y = require_within("y_hat", y_hat, 0.0, 1.0)
         if self._log_delta == -math.inf:  # frictionless walls: û ≡ 1
             return np.ones_like(y)
         slope = _Slope.at(self.zeta_deg, self.material)
@@ -327,6 +333,15 @@ class DepthAveragedSolution:
         return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
 
 
+def _case(eps, zeta_deg, zeta_w_deg, material: Material):
+    """Checked (ε, ζ, ζ_w), the coefficients of (4.17) and the wall shear S (``None``: no slip)."""
+    eps = check_aspect_ratio(eps)
+    zeta_deg = material.check_slope(zeta_deg)
+    zeta_w_deg = check_wall_friction(zeta_w_deg)
+    shear = None if zeta_w_deg is None else wall_shear(zeta_deg, zeta_w_deg)
+    return eps, zeta_deg, zeta_w_deg, _Slope.at(zeta_deg, material), shear
+
+
 def solve_depth_averaged(
     eps: float,
     zeta_deg: float,
@@ -341,12 +356,8 @@ def solve_depth_averaged(
     input, and :class:`DepthAveragedConvergenceError` if the quadrature error estimate does not
     fall below ``tolerance``.
     """
-    eps = check_aspect_ratio(eps)
-    zeta_deg = material.check_slope(zeta_deg)
-    zeta_w_deg = check_wall_friction(zeta_w_deg)
+    eps, zeta_deg, zeta_w_deg, slope, shear = _case(eps, zeta_deg, zeta_w_deg, material)
     tolerance = require_in_range("tolerance", tolerance, 0.0, 1.0)
-    slope = _Slope.at(zeta_deg, material)
-    shear = None if zeta_w_deg is None else wall_shear(zeta_deg, zeta_w_deg)
 
     if shear == 0.0:  # frictionless walls: the inviscid solution û ≡ 1 is exact
         no_slip = _converged(slope, eps, None, tolerance)
@@ -423,11 +434,12 @@ def critical_wall_friction_deg(
     ζ_w* = atan(2 S* tan ζ / 9), where S* = ε dû/dŷ(0) is the wall shear of the no-slip
     solution (4.19): walls with ζ_w ≥ ζ_w* stick, walls with ζ_w < ζ_w* slip (§4, Figure 4).
     """
-    eps = check_aspect_ratio(eps)
-    zeta_deg = material.check_slope(zeta_deg)
-    result, history = _converged(_Slope.at(zeta_deg, material), eps, None, tolerance)
+    eps, zeta_deg, _, slope, _ = _case(eps, zeta_deg, None, material)
+    result, history = _converged(slope, eps, None, tolerance)
     angle = _critical_angle_deg(zeta_deg, result.critical_shear)
-    return angle, math.degrees(history[-1])
+    # history bounds the change of S*; dζ_w*/dS* = (2 tan ζ / 9) cos² ζ_w*
+    per_unit_shear = 2.0 * math.tan(math.radians(zeta_deg)) / 9.0 * math.cos(math.radians(angle)) ** 2
+    return angle, math.degrees(per_unit_shear * history[-1])
 
 
 def quadrature_refinement(
@@ -443,11 +455,7 @@ def quadrature_refinement(
     Each row holds ``panels`` (per segment, three segments of ``GAUSS_POINTS`` points each),
     ``u_f`` and ``zeta_w_star_deg``.
     """
-    eps = check_aspect_ratio(eps)
-    zeta_deg = material.check_slope(zeta_deg)
-    zeta_w_deg = check_wall_friction(zeta_w_deg)
-    slope = _Slope.at(zeta_deg, material)
-    shear = None if zeta_w_deg is None else wall_shear(zeta_deg, zeta_w_deg)
+    eps, zeta_deg, zeta_w_deg, slope, shear = _case(eps, zeta_deg, zeta_w_deg, material)
     rows = []
     for count in panels:
         result = _solve_at(slope, eps, shear, count)
