@@ -1,5 +1,6 @@
 """Tests of the full μ(I)-rheology cross-channel solver (§6, eqs 6.13–6.30)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -8,9 +9,11 @@ import pytest
 from chuteflow.full_rheology import (
     NewtonConvergenceError,
     convergence_study,
+    scaled_section,
     solve_dimensional,
     solve_full_rheology,
 )
+from chuteflow.full_rheology_fem import TensorField, solve_section
 from chuteflow.materials import TABLE1
 
 Y = np.array([0.0, 0.02, 0.1, 0.3, 0.5, 0.7, 0.95, 1.0])
@@ -84,11 +87,22 @@ def test_regularisation_converges_as_r_goes_to_zero():
 
 
 def test_large_wall_friction_sticks(no_slip):
-    """tan ζ_w > μ₂: the wall cannot slip anywhere, so the no-slip solution is recovered."""
+    """tan ζ_w ≥ μ₂: the wall shear μ(I)p < μ₂p cannot reach μ_w p, so the walls stick exactly."""
     sticking = solve_full_rheology(0.1, 26.0, 60.0, resolution=4)
-    assert abs(sticking.u_wall_surface) < 1e-3
-    assert np.max(np.abs(sticking.velocity(0.0, Z))) < 1e-3
-    assert sticking.u_f == pytest.approx(no_slip.u_f, abs=2e-3)
+    assert sticking.u_wall_surface == 0.0
+    assert sticking.u_f == no_slip.u_f
+
+
+def test_coulomb_term_alone_makes_a_high_friction_wall_stick_up_to_the_regularisation():
+    """Without the μ_w ≥ μ₂ shortcut the wall-friction term still sticks the wall: the
+    remaining slip is a regularisation artefact that falls in proportion to r."""
+    section = dataclasses.replace(scaled_section(0.1, 26.0, None, TABLE1), mu_w=math.tan(math.radians(60.0)))
+    slips = []
+    for r in (1e-3, 1e-4):
+        model, u, _ = solve_section(section, 4, regularisation=r, strain_scale=1.0)
+        slips.append(float(TensorField(model.basis, u)(0.0, 1.0)))
+    assert 0.0 <= slips[1] < 10 * 1e-4
+    assert slips[1] < 0.2 * slips[0]
 
 
 @pytest.mark.parametrize(

@@ -45,7 +45,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from chuteflow._checks import require_finite, require_in_range
+from chuteflow._checks import require_in_range, require_within
+from chuteflow.depth_averaged import check_aspect_ratio, check_wall_friction
 from chuteflow.full_rheology_fem import CrossSection, NewtonConvergenceError, TensorField, solve_section
 from chuteflow.materials import TABLE1, Material
 
@@ -100,17 +101,12 @@ class FullRheologySolution:
     _field: TensorField | None = field(default=None, repr=False, compare=False)
 
     def _Y(self, y_hat):
-        y_hat = np.asarray(y_hat, dtype=float)
-        if np.any((y_hat < 0.0) | (y_hat > 1.0)):
-            raise ValueError("y_hat must lie in [0, 1]")
+        y_hat = require_within("y_hat", y_hat, 0.0, 1.0)
         return (y_hat if self.full_width else np.minimum(y_hat, 1.0 - y_hat)) / self.eps
 
     def velocity(self, y_hat, z_hat) -> np.ndarray:
         """û at points (ŷ, ẑ) in [0, 1]², broadcast; ŷ > 1/2 by symmetry unless full width."""
-        z_hat = np.asarray(z_hat, dtype=float)
-        if np.any((z_hat < 0.0) | (z_hat > 1.0)):
-            raise ValueError("z_hat must lie in [0, 1]")
-        return self._field(self._Y(y_hat), z_hat)
+        return self._field(self._Y(y_hat), require_within("z_hat", z_hat, 0.0, 1.0))
 
     def depth_averaged(self, y_hat) -> np.ndarray:
         """∫₀¹ û dẑ at ŷ (figure 7)."""
@@ -119,16 +115,11 @@ class FullRheologySolution:
     def width_averaged(self, z_hat) -> np.ndarray:
         """û_w(ẑ) = ∫₀¹ û dŷ, (5.4) scaled with (6.23) (figure 8)."""
         extent = self._field.y_nodes[-1]
-        return self._field.integral_over_y(np.asarray(z_hat, dtype=float)) / extent
+        return self._field.integral_over_y(require_within("z_hat", z_hat, 0.0, 1.0)) / extent
 
 
 def _check_inputs(eps, zeta_deg, zeta_w_deg, material: Material):
-    eps = require_in_range("eps", eps, 0.0, math.inf, why="ε = h₀/W must be positive")
-    zeta_deg = material.check_slope(require_finite("zeta_deg", zeta_deg))
-    if zeta_w_deg is not None:
-        zeta_w_deg = require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False,
-                                      why="ζ_w is an angle of friction, tan ζ_w ≥ 0")
-    return eps, zeta_deg, zeta_w_deg
+    return check_aspect_ratio(eps), material.check_slope(zeta_deg), check_wall_friction(zeta_w_deg)
 
 
 def _check_numerics(resolution, regularisation):
@@ -139,9 +130,22 @@ def _check_numerics(resolution, regularisation):
     return int(level), r
 
 
+def wall_friction(zeta_w_deg: float | None, material: Material) -> float | None:
+    """μ_w = tan ζ_w of the Coulomb walls (6.29), or ``None`` for walls that cannot slip.
+
+    Those are no-slip walls, and walls with μ_w ≥ μ₂: the wall shear stress is at most
+    |τ| = μ(I)p < μ₂p, so it can never reach the sliding value μ_w p and the walls stick
+    exactly (solving them as Coulomb walls would only give an O(r) regularisation slip).
+    """
+    if zeta_w_deg is None:
+        return None
+    mu_w = math.tan(math.radians(zeta_w_deg))
+    return None if mu_w >= material.mu2 else mu_w
+
+
 def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=False):
     """The scaled problem (6.24)–(6.30) in stretched coordinates (Y = ŷ/ε, ẑ)."""
-    mu_w = None if zeta_w_deg is None else math.tan(math.radians(zeta_w_deg))
+    mu_w = wall_friction(zeta_w_deg, material)
     return CrossSection(
         width=(1.0 if full_width else 0.5) / eps, depth=1.0,
         tan_zeta=math.tan(math.radians(zeta_deg)), mu1=material.mu1, mu2=material.mu2,
@@ -213,7 +217,7 @@ def solve_dimensional(width_m, h0_m, zeta_deg, zeta_w_deg=None, *, material: Mat
     section = CrossSection(
         width=0.5 * width, depth=h0, tan_zeta=math.tan(zeta), mu1=material.mu1, mu2=material.mu2,
         a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
-        mu_w=None if zeta_w_deg is None else math.tan(math.radians(zeta_w_deg)), symmetric=True)
+        mu_w=wall_friction(zeta_w_deg, material), symmetric=True)
     strain_scale = material.uniform_velocity_m_s(zeta_deg, h0) / h0
     model, u, _ = solve_section(section, level, regularisation=r, strain_scale=strain_scale)
     return DimensionalSolution(width_m=width, h0_m=h0, _field=TensorField(model.basis, u))

@@ -298,7 +298,7 @@ def _armijo(model: _Model, u, step, slope: float, r: float, r_w: float):
         if e1 <= e0 + 1e-4 * t * slope or abs(e1 - e0) <= 1e-13 * abs(e0):
             return trial, t
         t *= 0.5
-    return u + t * step, t
+    return u, 0.0  # no acceptable step: keep u; Newton damps the Hessian and tries again
 
 
 def initial_guess(section: CrossSection, x):
