@@ -2,6 +2,8 @@
 
 import math
 
+import numpy as np
+
 
 def require_finite(name: str, value: float) -> float:
     """Return ``float(value)``, or raise ``ValueError`` if it is not a finite number."""
@@ -12,6 +14,20 @@ def require_finite(name: str, value: float) -> float:
     if not math.isfinite(number):
         raise ValueError(f"{name} = {number!r} is not finite")
     return number
+
+
+def require_within(name: str, values, low: float, high: float) -> np.ndarray:
+    """Return ``values`` as a float array if every entry is finite and in [``low``, ``high``].
+
+    Otherwise raise ``ValueError`` naming the parameter, the first bad value and the range.
+    """
+    array = np.asarray(values, dtype=float)
+    bad = ~np.isfinite(array) | (array < low) | (array > high)
+    if np.any(bad):
+        raise ValueError(
+            f"{name} = {array[bad].ravel()[0]:g} is outside the valid range [{low:g}, {high:g}]"
+        )
+    return array
 
 
 def require_in_range(

@@ -6,6 +6,7 @@ Dimensional fluxes (5.6)–(5.8) live in :mod:`chuteflow.channel`.
 
 import numpy as np
 
+from chuteflow._checks import require_within
 from chuteflow.depth_averaged import DepthAveragedSolution
 
 SURFACE_FACTOR = 5.0 / 3.0
@@ -14,9 +15,7 @@ SURFACE_FACTOR = 5.0 / 3.0
 
 def bagnold_shape(z_hat) -> np.ndarray:
     """f(ẑ) = (5/3)(1 − (1 − ẑ)^{3/2}), the Bagnold shape (5.3), with ∫₀¹ f dẑ = 1 (5.2)."""
-    z = np.asarray(z_hat, dtype=float)
-    if np.any((z < 0.0) | (z > 1.0)) or not np.all(np.isfinite(z)):
-        raise ValueError("z_hat must lie in [0, 1]")
+    z = require_within("z_hat", z_hat, 0.0, 1.0)
     return SURFACE_FACTOR * (1.0 - (1.0 - z) ** 1.5)
 
 

@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from chuteflow._checks import require_in_range
-from chuteflow.bagnold import SURFACE_FACTOR
+from chuteflow.bagnold import SURFACE_FACTOR, surface_velocity
 from chuteflow.depth_averaged import (
     DepthAveragedSolution,
     check_wall_friction,
@@ -110,7 +110,7 @@ class Channel:
 
     def surface_velocity_hat(self, y_hat) -> np.ndarray:
         """û_s(ŷ) = (5/3) û(ŷ) = u_s/ū₀ [-], the scaled surface velocity (5.9) at ŷ in [0, 1]."""
-        return SURFACE_FACTOR * self.solution.velocity(y_hat)
+        return surface_velocity(self.solution, y_hat)
 
     def surface_velocity_m_s(self, y_m) -> np.ndarray:
         """u_s(y) = ū(y) f(1) = (5/3) ū(y) [m s⁻¹], the surface velocity (5.9) at ``y_m`` [m]."""

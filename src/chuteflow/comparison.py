@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from chuteflow.bagnold import bagnold_shape
+from chuteflow.bagnold import width_averaged_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.full_rheology import convergence_study, solve_full_rheology
 from chuteflow.materials import TABLE1, Material
@@ -116,7 +116,7 @@ def depth_averaged_comparison(
     frames = []
     for case in cases:
         solution = solve_depth_averaged(case["eps"], case["zeta_deg"], case["zeta_w_deg"], material=material)
-        u = solution.velocity(x) if column == "y_hat" else solution.u_f * bagnold_shape(x)
+        u = solution.velocity(x) if column == "y_hat" else width_averaged_velocity(solution, x)
         frames.append(pd.DataFrame({"case": case["name"], "theory": DEPTH_AVERAGED, column: x, "u_hat": u}))
     return pd.concat([*frames, *full], ignore_index=True)
 

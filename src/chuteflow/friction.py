@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from chuteflow._checks import require_within
 from chuteflow.materials import TABLE1, Material
 
 
@@ -26,7 +27,5 @@ def scaled_basal_friction(u_hat, zeta_deg: float, material: Material = TABLE1):
 
 def mu_of_inertial_number(inertial_number, material: Material = TABLE1):
     """μ(I) = μ₁ + (μ₂ − μ₁)/(I₀/I + 1) (2.13); μ(0) = μ₁ and μ(∞) = μ₂."""
-    i = np.asarray(inertial_number, dtype=float)
-    if np.any(i < 0):
-        raise ValueError("inertial_number must be non-negative")
+    i = require_within("inertial_number", inertial_number, 0.0, np.inf)
     return material.mu1 + (material.mu2 - material.mu1) * i / (material.I0 + i)

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow._checks import require_finite, require_in_range
+from chuteflow._checks import require_finite, require_in_range, require_within
 
 
 @dataclass(frozen=True)
@@ -138,9 +138,7 @@ class Material:
     def bagnold_velocity_m_s(self, zeta_deg: float, h0_m: float, z_m):
         """u(z) = (2I_ζ/3d)√(Φ g cos ζ)(h₀^{3/2} − (h₀ − z)^{3/2}) [m s⁻¹], the Bagnold profile (2.18)."""
         h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
-        z = np.asarray(z_m, dtype=float)
-        if np.any((z < 0) | (z > h0)):
-            raise ValueError(f"z_m must lie in [0, h0_m = {h0:g}]")
+        z = require_within("z_m", z_m, 0.0, h0)
         zeta = math.radians(self.check_slope(zeta_deg))
         prefactor = (
             2.0

@@ -9,7 +9,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from chuteflow.bagnold import bagnold_shape
+from chuteflow.bagnold import reconstructed_velocity
 from chuteflow.depth_averaged import (
     DepthAveragedSolution,
     critical_wall_friction_deg,
@@ -142,10 +142,9 @@ def reconstructed_cross_sections(
     fields, profiles, summary = [], [], []
     for case in cases:
         solution = solve_depth_averaged(case["eps"], zeta_deg, case["zeta_w_deg"], material=material)
-        shape = bagnold_shape(z)[:, None]
-        fields.append(grid_table(case["name"], y, z, shape * solution.velocity(y)[None, :]))
+        fields.append(grid_table(case["name"], y, z, reconstructed_velocity(solution, y, z)))
         profile_y = np.asarray(profile_y_hat, dtype=float)
-        profiles.append(grid_table(case["name"], profile_y, z, shape * solution.velocity(profile_y)[None, :]))
+        profiles.append(grid_table(case["name"], profile_y, z, reconstructed_velocity(solution, profile_y, z)))
         summary.append(case_summary(case, zeta_deg, solution.u_f, solution.error_estimate))
     return {
         "fields": pd.concat(fields, ignore_index=True),
