@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -59,16 +60,17 @@ def exit_status(argv):
         return stop.code
 
 
+INSTALLED = str(Path(sys.executable).with_name("chuteflow"))  # the script pip put beside python
+
+
 def test_installed_entry_point_exit_codes():
     ok = subprocess.run(
-        [sys.executable, "-m", "chuteflow.cli", "depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip"],
-        capture_output=True, text=True,
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip"], capture_output=True, text=True
     )
     assert ok.returncode == 0, ok.stderr
     bad = subprocess.run(
-        [sys.executable, "-m", "chuteflow.cli", "depth-averaged", "--eps", "0.1", "--zeta", "40", "--no-slip"],
-        capture_output=True, text=True,
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--zeta", "40", "--no-slip"], capture_output=True, text=True
     )
-    assert bad.returncode == 2 and "zeta_deg = 40" in bad.stderr
-    helped = subprocess.run([sys.executable, "-m", "chuteflow.cli", "--help"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "--zeta: zeta_deg = 40" in bad.stderr
+    helped = subprocess.run([INSTALLED, "--help"], capture_output=True, text=True)
     assert helped.returncode == 0 and "depth-averaged" in helped.stdout

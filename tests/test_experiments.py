@@ -14,6 +14,7 @@ from chuteflow.experiments import (
     MASS_FLUX_SCHEMA,
     SURFACE_VELOCITY_SCHEMA,
     MeasurementFileError,
+    check_slopes,
     load_mass_flux,
     load_measurements,
     load_optional,
@@ -296,3 +297,10 @@ def test_surface_velocity_theory_columns(tmp_path):
     np.testing.assert_allclose(table["us_inviscid_m_s"], 5.0 / 3.0 * u0, rtol=1e-14)
     assert (table["us_viscous_m_s"] < table["us_inviscid_m_s"]).all()
     np.testing.assert_allclose(table["y_hat"], [0.1, 0.5, 0.1, 0.5], rtol=1e-14)
+
+
+def test_a_slope_outside_the_theory_is_reported_with_file_row_and_column(tmp_path):
+    path = tmp_path / "mass_flux.csv"
+    path.write_text("W_mm,zeta_deg,h0_mm,M_kg_s\n15,26,2.0,0.01\n15,35,3.0,0.02\n")
+    with pytest.raises(MeasurementFileError, match=r"mass_flux.csv: data row 2, column 'zeta_deg': zeta_deg = 35"):
+        check_slopes(load_mass_flux(path), TABLE1)

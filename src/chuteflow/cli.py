@@ -158,13 +158,30 @@ def _print_report(result: dict) -> None:
         print(f"{key:<{width}}  {text}")
 
 
+OPTION_OF_PARAMETER = {
+    "eps": "--eps",
+    "zeta_deg": "--zeta",
+    "zeta_w_deg": "--zeta-w",
+    "resolution": "--resolution",
+    "regularisation": "--regularisation",
+}
+"""The command-line option through which each solver parameter arrives."""
+
+
+def _error_line(command: str, error: ValueError) -> str:
+    """One line naming the option the user typed and the solver's message."""
+    message = str(error)
+    option = OPTION_OF_PARAMETER.get(message.split(" ", 1)[0])
+    return f"chuteflow {command}: error: {option + ': ' if option else ''}{message}"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     args = build_parser().parse_args(argv)
     try:
         result = COMMANDS[args.command][2](args)
     except ValueError as error:
-        print(f"chuteflow {args.command}: error: {error}", file=sys.stderr)
+        print(_error_line(args.command, error), file=sys.stderr)
         return 2
     except RuntimeError as error:
         print(f"chuteflow {args.command}: solver failed: {error}", file=sys.stderr)

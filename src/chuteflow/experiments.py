@@ -250,6 +250,20 @@ def load_optional(path: str | Path, schema: Schema | str) -> pd.DataFrame | None
     return load_measurements(path, schema)
 
 
+def check_slopes(measured: pd.DataFrame, material: Material) -> pd.DataFrame:
+    """``measured`` unchanged if every ζ lies in (ζ₁, ζ₂) of ``material``; else raise
+    :class:`MeasurementFileError` naming the file, the data row and the column."""
+    source = measured.attrs.get("source", "measured table")
+    for _, row in measured.iterrows():
+        try:
+            material.check_slope(row["zeta_deg"])
+        except ValueError as error:
+            raise MeasurementFileError(
+                f"{source}: data row {int(row[ROW_COLUMN])}, column 'zeta_deg': {error}"
+            ) from None
+    return measured
+
+
 def empty_measurements(schema: Schema | str) -> pd.DataFrame:
     """A table with the columns :func:`load_measurements` returns and no rows (no data supplied)."""
     schema = _schema(schema)

@@ -1,4 +1,4 @@
-"""Figures 2–5 of the paper, drawn from the pipeline's tables only.
+"""Figures 2–11 of the paper, drawn from the pipeline's tables only.
 
 Each ``figure_NN`` takes the paths of its tables and returns a matplotlib figure; nothing
 here solves an equation.
@@ -286,7 +286,7 @@ CAPTIONS = {
     ),
     "fig06": (
         "Paper Figure 6. Full μ(I)-rheology solution of (6.24)–(6.30) for the channels of Figure 5, "
-        "finest mesh level of {full_rheology[levels]}, regularisation r = {full_rheology[regularisation]}; "
+        "on the finest of the mesh levels {full_rheology[levels]}, regularisation r = {full_rheology[regularisation]:g}; "
         "black line: û = û_f. Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}."
     ),
     "fig07": (
@@ -319,6 +319,30 @@ CAPTIONS = {
 """Report caption of each figure, filled in from the config."""
 
 
+def _channels(cases: list[dict]) -> str:
+    return "; ".join(
+        f"ε = {c['eps']:g}, " + ("no-slip walls" if c["zeta_w_deg"] is None else f"ζ_w = {c['zeta_w_deg']:g}°")
+        for c in cases
+    )
+
+
+def _listing(values) -> str:
+    return ", ".join(f"{v:g}" if isinstance(v, float | int) else str(v) for v in values)
+
+
 def caption(name: str, config: dict) -> str:
-    """The caption of figure ``name`` with the parameters of ``config``."""
-    return CAPTIONS[name].format(**config)
+    """The caption of figure ``name`` with the parameters of ``config``, lists written out."""
+    sections = config["cross_sections"]
+    readable = {
+        **config,
+        "cross_sections": {**sections, "cases": _channels(sections["cases"]),
+                           "profile_y_hat": _listing(sections["profile_y_hat"])},
+        "fig02": {**config["fig02"], "eps": _listing(config["fig02"]["eps"])},
+        "fig03": {**config["fig03"], "zeta_w_deg": _listing(config["fig03"]["zeta_w_deg"])},
+        "fig09": {**config["fig09"], "series": "; ".join(
+            f"W = {s['W_mm']:g} mm at ζ = {s['zeta_deg']:g}°" for s in config["fig09"]["series"])},
+        "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
+        "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
+        "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
+    }
+    return CAPTIONS[name].format(**readable)

@@ -150,7 +150,7 @@ def _surface_velocity(settings, material, inputs) -> Tables:
 def _measurements(settings, material, inputs) -> Tables:
     """Validated copies of the measured-data files; empty tables where none is supplied."""
     return {
-        name: experiments.load_measurements(inputs[name], name)
+        name: experiments.check_slopes(experiments.load_measurements(inputs[name], name), material)
         if name in inputs
         else experiments.empty_measurements(name)
         for name in experiments.SCHEMAS
