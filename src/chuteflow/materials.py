@@ -7,7 +7,6 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-import numpy as np
 
 from chuteflow._checks import require_finite, require_in_range, require_within
 
