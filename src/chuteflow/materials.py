@@ -7,7 +7,6 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-
 from chuteflow._checks import require_finite, require_in_range, require_within
 
 
