@@ -37,6 +37,12 @@ def test_status_follows_the_paper_rounding(paper_offset, status):
     assert row["status"] == status
 
 
+def test_a_difference_equal_to_the_agreement_counts_as_agreement():
+    summary = FULL_SUMMARY.assign(u_f=0.75)
+    row = uf_checks(quoted("full", 0.5), summary, agreement=0.25).iloc[0]
+    assert (row["abs_diff"], row["status"]) == (0.25, "agree")
+
+
 def test_full_rows_come_from_the_solved_case_and_must_match_its_parameters():
     row = uf_checks(quoted("full", 0.755), FULL_SUMMARY).iloc[0]
     assert (row["reproduced"], row["error_estimate"], row["status"]) == (0.7578, 1e-5, "differs")

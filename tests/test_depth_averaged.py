@@ -111,6 +111,8 @@ def test_walls_stick_exactly_at_and_above_the_critical_wall_friction(eps):
     no_slip = solve_depth_averaged(eps, 26.0, None)
     below = solve_depth_averaged(eps, 26.0, critical - 1e-3)
     assert below.wall_condition == "slip" and 0.0 < below.u_wall < 1e-3
+    within_round_off = solve_depth_averaged(eps, 26.0, critical * (1.0 - 1e-13))
+    assert (within_round_off.wall_condition, within_round_off.u_wall) == ("no-slip", 0.0)
     for angle in (critical, critical + 1e-6, critical + 1.0, 45.0, 89.0):
         above = solve_depth_averaged(eps, 26.0, angle)
         assert above.wall_condition == "no-slip"

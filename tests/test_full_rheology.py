@@ -9,6 +9,7 @@ import pytest
 from chuteflow.full_rheology import (
     NewtonConvergenceError,
     convergence_study,
+    regularisation_error,
     scaled_section,
     solve_dimensional,
     solve_full_rheology,
@@ -132,3 +133,26 @@ def test_non_convergence_reports_residual_history():
     history = info.value.residual_history
     assert len(history) >= 2
     assert f"{history[-1]:.3e}" in str(info.value)
+
+
+def test_regularisation_error_is_the_change_to_the_next_smaller_r():
+    values = {1e-3: 0.80, 1e-4: 0.76, 1e-5: 0.75, 1e-6: 0.7499}
+    assert regularisation_error(values, 1e-4) == pytest.approx(0.01)
+    assert regularisation_error({1e-4: 0.5, 1e-5: 0.7}, 1e-4) == pytest.approx(0.2)
+    with pytest.raises(ValueError, match="must include regularisation = 1e-06 and a smaller value"):
+        regularisation_error(values, 1e-6)
+
+
+def test_field_quadrature_is_exact_for_polynomials_of_the_element_degree():
+    section = scaled_section(0.1, 26.0, None, TABLE1)
+    model, _, _ = solve_section(section, 2, regularisation=1e-2, strain_scale=1.0)
+    y, z = model.basis.doflocs
+    field = TensorField(model.basis, y**2 * z + z**2)  # Q2 interpolates it exactly
+    width = section.width
+    assert field.integral() == pytest.approx(width**3 / 6 + width / 3, rel=1e-12)
+    np.testing.assert_allclose(field.integral_over_y(Z), width**3 / 3 * Z + width * Z**2, rtol=1e-12)
+
+
+def test_frictionless_width_average_is_the_bagnold_profile():
+    frictionless = solve_full_rheology(0.1, 26.0, 0.0, resolution=4)
+    np.testing.assert_allclose(frictionless.width_averaged(Z), bagnold(Z), atol=5e-4)

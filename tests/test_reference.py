@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.reference import check, compare_tables, tolerance_for, update
+from chuteflow.reference import Tolerance, check, compare_tables, tolerance_for, update
 
 TABLE = pd.DataFrame(
     {"case": ["a", "a", "b"], "y_hat": [0.0, 0.5, 0.0], "u_hat": [0.1, 0.9, 0.2],
@@ -46,6 +46,16 @@ def test_wall_times_are_not_compared_and_error_estimates_loosely(tables):
     assert check(results, reference) == []
     assert tolerance_for("seconds").absolute is None
     assert tolerance_for("u_f").relative == 1e-7
+
+
+def test_the_relative_tolerance_admits_small_proportional_changes(tables):
+    results, reference = tables
+    TABLE.assign(u_hat=TABLE["u_hat"] * (1 + 5e-8)).to_csv(results / "profiles.csv", index=False)
+    assert check(results, reference) == []
+    TABLE.assign(u_hat=TABLE["u_hat"] * (1 + 5e-7)).to_csv(results / "profiles.csv", index=False)
+    assert len(check(results, reference)) == 3
+    assert tolerance_for("abs_diff") == Tolerance(1e-7)
+    assert tolerance_for("error_estimate") == Tolerance(1e-8, 0.5)
 
 
 def test_missing_extra_and_reshaped_tables_fail(tables):

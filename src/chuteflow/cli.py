@@ -78,7 +78,9 @@ def _full(args: argparse.Namespace) -> dict:
         args.eps, args.zeta, zeta_w, resolution=args.resolution,
         regularisation=args.regularisation / 10.0,
     )
-    regularisation_error = abs(finer.u_f - solution.u_f)
+    regularisation_error = full_rheology.regularisation_error(
+        {args.regularisation: solution.u_f, finer.regularisation: finer.u_f}, args.regularisation
+    )
     return {
         "theory": "full",
         "eps": solution.eps,

@@ -13,7 +13,7 @@ import pandas as pd
 
 from chuteflow.bagnold import width_averaged_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.full_rheology import convergence_study, solve_full_rheology
+from chuteflow.full_rheology import convergence_study, regularisation_error, solve_full_rheology
 from chuteflow.materials import TABLE1, Material
 from chuteflow.sweeps import case_summary, grid_table, uniform_grid
 
@@ -63,7 +63,9 @@ def full_rheology_case(
     )
     convergence = pd.concat([mesh_rows, regularisation_rows], ignore_index=True)
     convergence.insert(0, "case", name)
-    error = study.error_estimate + _regularisation_error(regularisation_rows, regularisation)
+    error = study.error_estimate + regularisation_error(
+        dict(zip(regularisation_rows["regularisation"], regularisation_rows["u_f"])), regularisation
+    )
 
     solution = study.finest
     y, z = uniform_grid(y_points), uniform_grid(z_points)
@@ -91,19 +93,6 @@ def full_rheology_case(
             {"case": name, "y_hat": y, "us_hat": solution.velocity(y, np.ones_like(y))}
         ),
     }
-
-
-def _regularisation_error(rows: pd.DataFrame, regularisation: float) -> float:
-    """|û_f(r) − û_f(r')| with r' the largest studied regularisation below r."""
-    used = rows[np.isclose(rows["regularisation"], regularisation)]
-    smaller = rows[rows["regularisation"] < regularisation * (1 - 1e-9)]
-    if used.empty or smaller.empty:
-        raise ValueError(
-            f"regularisation_study = {list(rows['regularisation'])} must include regularisation = "
-            f"{regularisation:g} and a smaller value, to estimate the regularisation error"
-        )
-    next_smaller = smaller.loc[smaller["regularisation"].idxmax()]
-    return abs(float(used["u_f"].iloc[0]) - float(next_smaller["u_f"]))
 
 
 def depth_averaged_comparison(

@@ -41,6 +41,7 @@ quadratically into the wall, then growing exponentially when 1/(2ε) > 1; m = 1 
 
 import math
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -62,6 +63,7 @@ __all__ = [
     "FullRheologySolution",
     "NewtonConvergenceError",
     "convergence_study",
+    "regularisation_error",
     "solve_dimensional",
     "solve_full_rheology",
 ]
@@ -221,6 +223,22 @@ def solve_dimensional(width_m, h0_m, zeta_deg, zeta_w_deg=None, *, material: Mat
     strain_scale = material.uniform_velocity_m_s(zeta_deg, h0) / h0
     model, u, _ = solve_section(section, level, regularisation=r, strain_scale=strain_scale)
     return DimensionalSolution(width_m=width, h0_m=h0, _field=TensorField(model.basis, u))
+
+
+def regularisation_error(u_f_by_regularisation: Mapping[float, float], regularisation: float) -> float:
+    """|û_f(r) − û_f(r')|, r' the largest regularisation below r = ``regularisation`` solved.
+
+    ``u_f_by_regularisation`` maps each solved r to its û_f on one mesh. Raises ``ValueError``
+    if r or a smaller value is missing, since the estimate then cannot be made.
+    """
+    smaller = [value for value in u_f_by_regularisation if value < regularisation * (1.0 - 1e-9)]
+    used = [value for value in u_f_by_regularisation if math.isclose(value, regularisation)]
+    if not used or not smaller:
+        raise ValueError(
+            f"regularisations = {sorted(u_f_by_regularisation)} must include regularisation = "
+            f"{regularisation:g} and a smaller value, to estimate the regularisation error"
+        )
+    return abs(u_f_by_regularisation[used[0]] - u_f_by_regularisation[max(smaller)])
 
 
 @dataclass(frozen=True)
