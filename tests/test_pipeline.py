@@ -180,6 +180,12 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
         pytest.param(lambda c: c["fig03"].update(eps="wide"), "wide", id="wrong-type"),
         pytest.param(lambda c: c["fig03"].update(zeta_w_deg=[95.0]), "95.0", id="angle-out-of-range"),
         pytest.param(lambda c: c["material"].update(bta=0.1), "bta", id="misspelled-material"),
+        pytest.param(lambda c: c["fig03"].update(zeta_deg=30.0), "config key fig03.zeta_deg: zeta_deg = 30",
+                     id="ill-posed-slope"),
+        pytest.param(lambda c: c["fig09"]["series"][0].update(zeta_deg=18.0), "fig09.series[0].zeta_deg",
+                     id="ill-posed-series-slope"),
+        pytest.param(lambda c: c["material"].update(solid_fraction=1.5), "config key material: solid_fraction",
+                     id="material-out-of-range"),
     ],
 )
 def test_invalid_config_fails_before_any_job_naming_the_key(workdir, change, named):

@@ -23,6 +23,39 @@ def material_from_config(overrides: Mapping[str, float]) -> Material:
     return Material(**overrides)
 
 
+def configured_slopes(config: Mapping) -> dict[str, float]:
+    """Every slope angle of the config, keyed by where it is (``"fig03.zeta_deg"``, …)."""
+    slopes = {
+        f"{section}.{key}": config[section][key]
+        for section, keys in {
+            "fig02": ["zeta_deg"], "fig03": ["zeta_deg"], "fig04a": ["zeta_deg"],
+            "fig04b": ["zeta_min_deg", "zeta_max_deg"], "cross_sections": ["zeta_deg"],
+            "fig10": ["zeta_deg"], "fig11": ["zeta_deg"],
+        }.items()
+        for key in keys
+    }
+    slopes.update(
+        {f"fig09.series[{i}].zeta_deg": s["zeta_deg"] for i, s in enumerate(config["fig09"]["series"])}
+    )
+    return slopes
+
+
+def check_config(config: Mapping) -> None:
+    """Check what the schema cannot: the material, and every slope within its (ζ₁, ζ₂).
+
+    Raises ``ValueError`` naming the config key, so a bad config stops before any job runs.
+    """
+    try:
+        material = material_from_config(config["material"])
+    except ValueError as error:
+        raise ValueError(f"config key material: {error}") from None
+    for key, slope in configured_slopes(config).items():
+        try:
+            material.check_slope(slope)
+        except ValueError as error:
+            raise ValueError(f"config key {key}: {error}") from None
+
+
 def _fig02(settings, material, inputs) -> Tables:
     return {
         "profiles": sweeps.profiles_by_aspect_ratio(

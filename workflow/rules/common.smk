@@ -3,9 +3,10 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from chuteflow.figures import caption
-from chuteflow.pipeline import CASE_TABLES, full_rheology_cases
+from chuteflow.pipeline import CASE_TABLES, check_config, full_rheology_cases
 
 validate(config, schema="../schemas/config.schema.yaml")
+check_config(config)
 
 TABLES = "results/tables"
 FIGURES = "results/figures"
