@@ -13,7 +13,12 @@ import pandas as pd
 
 from chuteflow.bagnold import width_averaged_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.full_rheology import convergence_study, regularisation_error, solve_full_rheology
+from chuteflow.full_rheology import (
+    ConvergenceLevel,
+    convergence_study,
+    regularisation_error,
+    solve_full_rheology,
+)
 from chuteflow.materials import TABLE1, Material
 from chuteflow.sweeps import case_summary, grid_table, uniform_grid
 
@@ -49,18 +54,20 @@ def full_rheology_case(
     mesh_rows["u_f_extrapolated"] = study.u_f_extrapolated
     mesh_rows["error_estimate"] = np.nan
     mesh_rows.loc[mesh_rows.index[-1], "error_estimate"] = study.error_estimate
+    # The mesh study already solved (regularisation_study_level, regularisation): reuse that row.
+    solved = {(row.resolution, row.regularisation): row for row in study.rows}
     regularisation_rows = pd.DataFrame(
         [
-            {"study": "regularisation", "level": s.resolution, "elements": s.elements, "dofs": s.dofs,
-             "regularisation": s.regularisation, "u_f": s.u_f, "newton_iterations": s.newton_iterations,
-             "seconds": s.seconds}
-            for s in (
-                solve_full_rheology(eps, zeta, zeta_w, material=material,
-                                    resolution=regularisation_study_level, regularisation=r)
-                for r in regularisation_study
+            dataclasses.asdict(
+                solved.get((regularisation_study_level, r))
+                or ConvergenceLevel.of(solve_full_rheology(eps, zeta, zeta_w, material=material,
+                                                  resolution=regularisation_study_level,
+                                                  regularisation=r))
             )
+            for r in regularisation_study
         ]
-    )
+    ).rename(columns={"resolution": "level"})
+    regularisation_rows.insert(0, "study", "regularisation")
     convergence = pd.concat([mesh_rows, regularisation_rows], ignore_index=True)
     convergence.insert(0, "case", name)
     error = study.error_estimate + regularisation_error(

@@ -311,9 +311,9 @@ class DepthAveragedSolution:
             sigma, weight = _nodes_and_weights(np.array([a, b]))
             return float((slope.dy_dsigma(sigma, self._log_delta) * weight).sum())
 
-        cumulative = np.concatenate(
-            [[0.0], np.cumsum([integral(a, b) for a, b in zip(edges[:-1], edges[1:])])]
-        )
+        nodes, weights = _nodes_and_weights(edges)
+        per_panel = (slope.dy_dsigma(nodes, self._log_delta) * weights).reshape(-1, GAUSS_POINTS)
+        cumulative = np.concatenate([[0.0], np.cumsum(per_panel.sum(axis=1))])
         half_width = cumulative[-1]
         # distance from the nearer wall, in units of ε
         targets = half_width - np.minimum(y, 1.0 - y).ravel() / self.eps

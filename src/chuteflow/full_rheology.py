@@ -253,6 +253,12 @@ class ConvergenceLevel:
     newton_iterations: int
     seconds: float
 
+    @classmethod
+    def of(cls, solution: FullRheologySolution) -> "ConvergenceLevel":
+        """The row of one solve."""
+        return cls(solution.resolution, solution.elements, solution.dofs, solution.regularisation,
+                   solution.u_f, solution.newton_iterations, solution.seconds)
+
 
 @dataclass(frozen=True)
 class ConvergenceStudy:
@@ -291,8 +297,7 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
     for level in levels:
         s = solve_full_rheology(eps, zeta_deg, zeta_w_deg, material=material, resolution=level,
                                 regularisation=regularisation)
-        rows.append(ConvergenceLevel(level, s.elements, s.dofs, s.regularisation, s.u_f,
-                                     s.newton_iterations, s.seconds))
+        rows.append(ConvergenceLevel.of(s))
     finest = s
     u1, u2, u3 = (row.u_f for row in rows[-3:])
     d1, d2 = u2 - u1, u3 - u2
