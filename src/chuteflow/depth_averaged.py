@@ -47,9 +47,9 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import brentq
 
 from chuteflow._checks import require_in_range, require_within
+from chuteflow._roots import brentq
 from chuteflow.materials import TABLE1, Material
 
 GAUSS_POINTS = 8
