@@ -11,10 +11,6 @@ import pytest
 
 from chuteflow.channel import Channel
 from chuteflow.experiments import (
-    MASS_FLUX_SCHEMA,
-    SURFACE_VELOCITY_SCHEMA,
-    MeasurementFileError,
-    check_slopes,
     load_mass_flux,
     load_measurements,
     load_optional,
@@ -26,6 +22,12 @@ from chuteflow.experiments import (
     surface_velocity_theory,
 )
 from chuteflow.materials import TABLE1
+from chuteflow.measurements import (
+    MASS_FLUX_SCHEMA,
+    SURFACE_VELOCITY_SCHEMA,
+    MeasurementFileError,
+    file_problems,
+)
 
 MASS_HEADER = "W_mm,zeta_deg,h0_mm,M_kg_s"
 SURFACE_HEADER = "W_mm,h0_mm,zeta_deg,y_mm,us_m_s"
@@ -79,52 +81,52 @@ def test_valid_surface_velocity_file_loads(tmp_path):
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},h0_mm\n15,26,3,0.01,3\n",
                      r"header: duplicate column\(s\) \['h0_mm'\]", id="duplicate-column"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,0.01\n15,26,3 mm,0.02\n",
-                     r"data row 2 \(line 3\), column 'h0_mm': '3 mm' is not a number",
+                     r"data row 2 \(line 3\), column 'h0_mm': value '3 mm': is not a number",
                      id="non-numeric-thickness"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,heavy\n",
-                     r"data row 1 \(line 2\), column 'M_kg_s': 'heavy' is not a number",
+                     r"data row 1 \(line 2\), column 'M_kg_s': value 'heavy': is not a number",
                      id="non-numeric-flux"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,twenty-six,3,0.01\n",
-                     r"data row 1 \(line 2\), column 'zeta_deg': 'twenty-six' is not a number",
+                     r"data row 1 \(line 2\), column 'zeta_deg': value 'twenty-six': is not a number",
                      id="non-numeric-slope"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,0,0.01\n",
-                     r"data row 1 \(line 2\), column 'h0_mm': 0 is invalid; .* must be > 0",
+                     r"data row 1 \(line 2\), column 'h0_mm': value '0': .* must be > 0",
                      id="zero-thickness"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,0.01\n15,26,-2,0.01\n",
-                     r"data row 2 \(line 3\), column 'h0_mm': -2 is invalid",
+                     r"data row 2 \(line 3\), column 'h0_mm': value '-2': ",
                      id="negative-thickness"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n0,26,3,0.01\n",
-                     r"data row 1 \(line 2\), column 'W_mm': 0 is invalid", id="zero-width"),
+                     r"data row 1 \(line 2\), column 'W_mm': value '0': ", id="zero-width"),
         pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n-15,3,28,0,0.5\n",
-                     r"data row 1 \(line 2\), column 'W_mm': -15 is invalid", id="negative-width"),
+                     r"data row 1 \(line 2\), column 'W_mm': value '-15': ", id="negative-width"),
         pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,0,28,0,0.5\n",
-                     r"data row 1 \(line 2\), column 'h0_mm': 0 is invalid",
+                     r"data row 1 \(line 2\), column 'h0_mm': value '0': ",
                      id="zero-thickness-surface"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,0\n",
-                     r"data row 1 \(line 2\), column 'M_kg_s': 0 is invalid", id="zero-flux"),
+                     r"data row 1 \(line 2\), column 'M_kg_s': value '0': ", id="zero-flux"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,-0.01\n",
-                     r"data row 1 \(line 2\), column 'M_kg_s': -0.01 is invalid", id="negative-flux"),
+                     r"data row 1 \(line 2\), column 'M_kg_s': value '-0.01': ", id="negative-flux"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},M_err_kg_s\n15,26,3,0.01,-0.001\n",
-                     r"column 'M_err_kg_s': -0.001 is invalid; .* must be >= 0",
+                     r"column 'M_err_kg_s': value '-0.001': .* must be >= 0",
                      id="negative-flux-error"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},h0_err_mm\n15,26,3,0.01,-1\n",
-                     r"column 'h0_err_mm': -1 is invalid", id="negative-thickness-error"),
+                     r"column 'h0_err_mm': value '-1': ", id="negative-thickness-error"),
         pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,3,28,7,-0.1\n",
-                     r"column 'us_m_s': -0.1 is invalid", id="negative-surface-velocity"),
+                     r"column 'us_m_s': value '-0.1': ", id="negative-surface-velocity"),
         pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER},us_err_m_s\n15,3,28,7,0.5,-0.1\n",
-                     r"column 'us_err_m_s': -0.1 is invalid", id="negative-velocity-error"),
+                     r"column 'us_err_m_s': value '-0.1': ", id="negative-velocity-error"),
         pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,3,28,15.5,0.5\n",
-                     r"data row 1 \(line 2\), column 'y_mm': y_mm = 15.5 lies outside the channel "
+                     r"data row 1 \(line 2\), column 'y_mm': value '15.5': lies outside the channel "
                      r"\[0, W_mm = 15\]", id="position-beyond-wall"),
         pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,3,28,-1,0.5\n",
-                     r"column 'y_mm': -1 is invalid", id="negative-position"),
+                     r"column 'y_mm': value '-1': ", id="negative-position"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,,0.01\n",
-                     r"data row 1 \(line 2\), column 'h0_mm': empty value in a required column",
+                     r"data row 1 \(line 2\), column 'h0_mm': value '': empty value in a required column",
                      id="empty-required-value"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,inf,0.01\n",
-                     r"column 'h0_mm': 'inf' is not finite", id="infinite-thickness"),
+                     r"column 'h0_mm': value 'inf': is not finite", id="infinite-thickness"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,nan,0.01\n",
-                     r"column 'h0_mm': 'nan' is not finite", id="nan-thickness"),
+                     r"column 'h0_mm': value 'nan': is not finite", id="nan-thickness"),
         pytest.param(MASS_FLUX_SCHEMA, f"# comment\n{MASS_HEADER}\n\n15,26,3,0.01\n15,26,3\n",
                      r"data row 2 \(line 5\): 3 fields, the header has 4", id="short-row"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n", "header but no data rows", id="header-only"),
@@ -302,5 +304,28 @@ def test_surface_velocity_theory_columns(tmp_path):
 def test_a_slope_outside_the_theory_is_reported_with_file_row_and_column(tmp_path):
     path = tmp_path / "mass_flux.csv"
     path.write_text("W_mm,zeta_deg,h0_mm,M_kg_s\n15,26,2.0,0.01\n15,35,3.0,0.02\n")
-    with pytest.raises(MeasurementFileError, match=r"mass_flux.csv: data row 2, column 'zeta_deg': zeta_deg = 35"):
-        check_slopes(load_mass_flux(path), TABLE1)
+    with pytest.raises(
+        MeasurementFileError, match=r"mass_flux.csv: data row 2 \(line 3\), column 'zeta_deg': value '35': zeta_deg = 35"
+    ):
+        load_mass_flux(path, TABLE1)
+
+
+def test_every_bad_cell_is_reported_at_once(tmp_path):
+    """Not only the first problem: every cell, with its row, line, column, value and the rule it breaks."""
+    path = write(
+        tmp_path,
+        f"{MASS_HEADER},M_err_kg_s\n15,26,-2,0.01,\n15,35,3,abc,\n\n15,26,3,0.01,-1\n15,26,3\n",
+    )
+    problems = [str(p) for p in file_problems(path, MASS_FLUX_SCHEMA, TABLE1)]
+    assert problems == [
+        f"{path}: data row 1 (line 2), column 'h0_mm': value '-2': h₀ [mm]: measured flow thickness must be > 0",
+        f"{path}: data row 2 (line 3), column 'M_kg_s': value 'abc': is not a number",
+        f"{path}: data row 2 (line 3), column 'zeta_deg': value '35': zeta_deg = 35 is outside the valid range "
+        "(18.9, 29): outside (ζ₁, ζ₂) the viscosity ν (2.27) is negative and the theory is ill-posed",
+        f"{path}: data row 3 (line 5), column 'M_err_kg_s': value '-1': uncertainty of M [kg s⁻¹] must be >= 0",
+        f"{path}: data row 4 (line 6): 3 fields, the header has 5",
+    ]
+    with pytest.raises(MeasurementFileError) as caught:
+        load_mass_flux(path, TABLE1)
+    assert str(caught.value) == "\n".join(problems)
+    assert file_problems(tmp_path / "absent.csv", MASS_FLUX_SCHEMA) == []

@@ -1,31 +1,12 @@
-"""Measured data of §7 (Figures 9–11): file schemas, loading with validation, and misfits.
+"""Measured data of §7 (Figures 9–11) against the theory: loading, theory columns and misfits.
 
-Two CSV files may be supplied under ``data/experiments/`` (schemas in its ``README.md``):
-
-* ``mass_flux.csv`` — balance mass flux M against flow thickness h₀ (Figure 9);
-* ``surface_velocity.csv`` — PIV surface velocity u_s across the channel (Figures 10–11).
-
-Rules shared by both files:
-
-* a header row names the columns; their order is free;
-* blank lines and lines whose first non-blank character is ``#`` are skipped (provenance
-  notes);
-* every required column must be present and hold a finite number in every row; an
-  optional column may be absent, or empty in some rows (read as NaN);
-* a column that is neither in the schema nor the free-text ``note`` column is an error, so
-  a misspelt column (``M_error_kg_s``) cannot pass silently;
-* rows are counted from 1 at the first data row (header, blank and comment lines not
-  counted); every error names the file, that data row, its line in the file and the column.
-
-A missing file is not an error here: :func:`load_optional` returns ``None`` and the caller
-decides.  The slope ζ is checked against (ζ₁, ζ₂) only when the theory is computed
-(:func:`mass_flux_theory`, :func:`surface_velocity_theory`), again naming the row.
+The file schemas and their validation are in :mod:`chuteflow.measurements`; this module loads
+validated files as tables, adds the depth-averaged theory at each measured channel and
+computes the misfits of the viscous and inviscid theories.
 """
 
-import csv
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -33,251 +14,51 @@ import pandas as pd
 
 from chuteflow.channel import MM, Channel
 from chuteflow.materials import Material
-
-NOTE_COLUMN = "note"
-"""Optional free-text column allowed in every file and kept as text (e.g. the run id)."""
-
-ROW_COLUMN = "data_row"
-"""Column added on loading: the 1-based data row of the file each measurement came from."""
-
-MASS_FLUX = "mass_flux"
-"""Name of the mass-flux schema and value of the ``quantity`` column of the misfit table."""
-
-SURFACE_VELOCITY = "surface_velocity"
-"""Name of the surface-velocity schema and value of the ``quantity`` column of the misfits."""
-
-
-class MeasurementFileError(ValueError):
-    """A measurement file is malformed; the message names the file, row and column."""
-
-
-@dataclass(frozen=True)
-class Column:
-    """One numeric column of a measurement file."""
-
-    name: str
-    """Header name, with its unit as suffix (``_mm``, ``_deg``, ``_kg_s``, ``_m_s``)."""
-    description: str
-    """What the column holds, with symbol and unit."""
-    required: bool = True
-    """Whether the column must be present (and filled in every row)."""
-    lower: float = -math.inf
-    """Lower bound of the valid values."""
-    lower_open: bool = True
-    """Whether ``lower`` itself is excluded (``True``: values must exceed it)."""
-
-
-@dataclass(frozen=True)
-class Schema:
-    """The columns of one measurement file and how its rows group into series."""
-
-    name: str
-    """Short name: ``"mass_flux"`` or ``"surface_velocity"``."""
-    filename: str
-    """Conventional file name under ``data/experiments/``."""
-    columns: tuple[Column, ...]
-    """The numeric columns, required first."""
-    series: tuple[str, ...]
-    """Columns whose values identify one experimental series (one curve of a figure)."""
-
-    @property
-    def required(self) -> tuple[str, ...]:
-        """Names of the required columns."""
-        return tuple(c.name for c in self.columns if c.required)
-
-    @property
-    def allowed(self) -> tuple[str, ...]:
-        """Every column name the file may contain."""
-        return tuple(c.name for c in self.columns) + (NOTE_COLUMN,)
-
-
-_POSITIVE = {"lower": 0.0, "lower_open": True}
-_NON_NEGATIVE = {"lower": 0.0, "lower_open": False}
-
-MASS_FLUX_SCHEMA = Schema(
-    name=MASS_FLUX,
-    filename="mass_flux.csv",
-    columns=(
-        Column("W_mm", "W [mm]: channel width", **_POSITIVE),
-        Column("zeta_deg", "ζ [deg]: chute inclination"),
-        Column("h0_mm", "h₀ [mm]: measured flow thickness", **_POSITIVE),
-        Column("M_kg_s", "M [kg s⁻¹]: measured mass flux", **_POSITIVE),
-        Column("M_err_kg_s", "uncertainty of M [kg s⁻¹]", required=False, **_NON_NEGATIVE),
-        Column("h0_err_mm", "uncertainty of h₀ [mm]", required=False, **_NON_NEGATIVE),
-    ),
-    series=("W_mm", "zeta_deg"),
+from chuteflow.measurements import (
+    MASS_FLUX,
+    MASS_FLUX_SCHEMA,
+    ROW_COLUMN,
+    SURFACE_VELOCITY,
+    SURFACE_VELOCITY_SCHEMA,
+    MeasurementFileError,
+    Problem,
+    Schema,
+    read_measurements,
+    schema_named,
 )
-"""``mass_flux.csv``: one row per experiment of Figure 9."""
-
-SURFACE_VELOCITY_SCHEMA = Schema(
-    name=SURFACE_VELOCITY,
-    filename="surface_velocity.csv",
-    columns=(
-        Column("W_mm", "W [mm]: channel width", **_POSITIVE),
-        Column("h0_mm", "h₀ [mm]: measured flow thickness", **_POSITIVE),
-        Column("zeta_deg", "ζ [deg]: chute inclination"),
-        Column("y_mm", "y [mm]: cross-slope position from one sidewall, in [0, W]",
-               **_NON_NEGATIVE),
-        Column("us_m_s", "u_s [m s⁻¹]: measured surface velocity", **_NON_NEGATIVE),
-        Column("us_err_m_s", "uncertainty of u_s [m s⁻¹]", required=False, **_NON_NEGATIVE),
-    ),
-    series=("W_mm", "zeta_deg", "h0_mm"),
-)
-"""``surface_velocity.csv``: one row per cross-slope position of Figures 10–11."""
-
-SCHEMAS = {MASS_FLUX: MASS_FLUX_SCHEMA, SURFACE_VELOCITY: SURFACE_VELOCITY_SCHEMA}
-"""The schemas by name."""
 
 
-def _schema(schema: Schema | str) -> Schema:
-    if isinstance(schema, Schema):
-        return schema
-    if schema not in SCHEMAS:
-        raise ValueError(f"schema = {schema!r} is not one of {sorted(SCHEMAS)}")
-    return SCHEMAS[schema]
+def load_measurements(path: str | Path, schema: Schema | str, material: Material | None = None) -> pd.DataFrame:
+    """The validated measurement file at ``path`` as a table (see :func:`~chuteflow.measurements.read_measurements`).
 
-
-def _where(path: Path, row: int, line: int, column: str) -> str:
-    return f"{path}: data row {row} (line {line}), column {column!r}"
-
-
-def _read_rows(path: Path) -> tuple[list[str], list[tuple[int, list[str]]]]:
-    """Header and (line number, fields) of each data row, skipping blank and ``#`` lines."""
-    try:
-        with path.open(newline="", encoding="utf-8-sig") as handle:
-            lines = [
-                (number, text)
-                for number, text in enumerate(handle, start=1)
-                if text.strip() and not text.lstrip().startswith("#")
-            ]
-    except UnicodeDecodeError as error:
-        raise MeasurementFileError(f"{path}: not a UTF-8 text file ({error})") from None
-    if not lines:
-        raise MeasurementFileError(f"{path}: no header row (the file is empty)")
-    parsed = list(csv.reader([text for _, text in lines], skipinitialspace=True))
-    header = [name.strip() for name in parsed[0]]
-    return header, [(lines[k][0], parsed[k]) for k in range(1, len(lines))]
-
-
-def _check_header(path: Path, header: list[str], schema: Schema) -> None:
-    duplicates = sorted({name for name in header if header.count(name) > 1})
-    if duplicates:
-        raise MeasurementFileError(f"{path}: header: duplicate column(s) {duplicates}")
-    unknown = [name for name in header if name not in schema.allowed]
-    if unknown:
-        raise MeasurementFileError(
-            f"{path}: header: unknown column(s) {unknown}; "
-            f"the {schema.name} schema allows {list(schema.allowed)}"
-        )
-    missing = [name for name in schema.required if name not in header]
-    if missing:
-        raise MeasurementFileError(
-            f"{path}: header: missing required column(s) {missing}; "
-            f"the {schema.name} schema requires {list(schema.required)}"
-        )
-
-
-def _parse_value(text: str, column: Column, where: str) -> float:
-    if text == "":
-        if column.required:
-            raise MeasurementFileError(f"{where}: empty value in a required column")
-        return math.nan
-    try:
-        value = float(text)
-    except ValueError:
-        raise MeasurementFileError(f"{where}: {text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise MeasurementFileError(f"{where}: {text!r} is not finite")
-    too_low = value <= column.lower if column.lower_open else value < column.lower
-    if too_low:
-        bound = "> " if column.lower_open else ">= "
-        raise MeasurementFileError(
-            f"{where}: {value:g} is invalid; {column.description} must be {bound}{column.lower:g}"
-        )
-    return value
-
-
-def load_measurements(path: str | Path, schema: Schema | str) -> pd.DataFrame:
-    """Read and validate one measurement file against ``schema`` (a :class:`Schema` or its name).
-
-    Returns one row per data row with the schema's columns (absent optional ones as NaN),
-    ``note`` if the file has it, and :data:`ROW_COLUMN`; ``attrs["source"]`` is the path.
-    Raises ``FileNotFoundError`` if the file does not exist and :class:`MeasurementFileError`
-    if it is malformed (see the module docstring).
+    One row per data row; ``attrs["source"]`` is the path.
     """
-    schema = _schema(schema)
-    path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{schema.name} measurement file {path} does not exist")
-    header, rows = _read_rows(path)
-    _check_header(path, header, schema)
-    if not rows:
-        raise MeasurementFileError(f"{path}: header but no data rows")
-    position = {name: k for k, name in enumerate(header)}
-    records = []
-    for row, (line, fields) in enumerate(rows, start=1):
-        if len(fields) != len(header):
-            raise MeasurementFileError(
-                f"{path}: data row {row} (line {line}): {len(fields)} fields, "
-                f"the header has {len(header)}"
-            )
-        record: dict[str, float | str | int] = {}
-        for column in schema.columns:
-            if column.name in position:
-                text = fields[position[column.name]].strip()
-                where = _where(path, row, line, column.name)
-                record[column.name] = _parse_value(text, column, where)
-            else:
-                record[column.name] = math.nan
-        if NOTE_COLUMN in position:
-            record[NOTE_COLUMN] = fields[position[NOTE_COLUMN]].strip()
-        if "y_mm" in record and record["y_mm"] > record["W_mm"]:
-            raise MeasurementFileError(
-                f"{_where(path, row, line, 'y_mm')}: y_mm = {record['y_mm']:g} lies outside "
-                f"the channel [0, W_mm = {record['W_mm']:g}]"
-            )
-        record[ROW_COLUMN] = row
-        records.append(record)
-    frame = pd.DataFrame(records)
+    frame = pd.DataFrame(read_measurements(path, schema, material))
     frame.attrs["source"] = str(path)
     return frame
 
 
-def load_optional(path: str | Path, schema: Schema | str) -> pd.DataFrame | None:
+def load_optional(path: str | Path, schema: Schema | str, material: Material | None = None) -> pd.DataFrame | None:
     """:func:`load_measurements`, or ``None`` if ``path`` does not exist (no data supplied)."""
     if not Path(path).exists():
         return None
-    return load_measurements(path, schema)
-
-
-def check_slopes(measured: pd.DataFrame, material: Material) -> pd.DataFrame:
-    """``measured`` unchanged if every ζ lies in (ζ₁, ζ₂) of ``material``; else raise
-    :class:`MeasurementFileError` naming the file, the data row and the column."""
-    source = measured.attrs.get("source", "measured table")
-    for _, row in measured.iterrows():
-        try:
-            material.check_slope(row["zeta_deg"])
-        except ValueError as error:
-            raise MeasurementFileError(
-                f"{source}: data row {int(row[ROW_COLUMN])}, column 'zeta_deg': {error}"
-            ) from None
-    return measured
+    return load_measurements(path, schema, material)
 
 
 def empty_measurements(schema: Schema | str) -> pd.DataFrame:
     """A table with the columns :func:`load_measurements` returns and no rows (no data supplied)."""
-    schema = _schema(schema)
+    schema = schema_named(schema)
     return pd.DataFrame({name: pd.Series(dtype=float) for name in (*(c.name for c in schema.columns), ROW_COLUMN)})
 
 
-def load_mass_flux(path: str | Path) -> pd.DataFrame:
-    """Load ``mass_flux.csv`` (:data:`MASS_FLUX_SCHEMA`); see :func:`load_measurements`."""
-    return load_measurements(path, MASS_FLUX_SCHEMA)
+def load_mass_flux(path: str | Path, material: Material | None = None) -> pd.DataFrame:
+    """Load ``mass_flux.csv`` (:data:`~chuteflow.measurements.MASS_FLUX_SCHEMA`)."""
+    return load_measurements(path, MASS_FLUX_SCHEMA, material)
 
 
-def load_surface_velocity(path: str | Path) -> pd.DataFrame:
-    """Load ``surface_velocity.csv`` (:data:`SURFACE_VELOCITY_SCHEMA`); see :func:`load_measurements`."""
-    return load_measurements(path, SURFACE_VELOCITY_SCHEMA)
+def load_surface_velocity(path: str | Path, material: Material | None = None) -> pd.DataFrame:
+    """Load ``surface_velocity.csv`` (:data:`~chuteflow.measurements.SURFACE_VELOCITY_SCHEMA`)."""
+    return load_measurements(path, SURFACE_VELOCITY_SCHEMA, material)
 
 
 def _channel_for_row(
@@ -288,7 +69,7 @@ def _channel_for_row(
         return Channel.from_mm(row["W_mm"], row["h0_mm"], row["zeta_deg"], zeta_w_deg, material)
     except ValueError as error:
         data_row = int(row[ROW_COLUMN]) if ROW_COLUMN in row else position
-        raise MeasurementFileError(f"{source}: data row {data_row}: {error}") from None
+        raise MeasurementFileError([Problem(source, str(error), row=data_row)]) from None
 
 
 def _with_theory(
