@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.comparison import surface_velocity_comparison, uf_checks
+from chuteflow.comparison import quoted_agreement, surface_velocity_comparison, uf_checks
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.materials import TABLE1
 
@@ -26,25 +26,33 @@ FULL_SUMMARY = pd.DataFrame(
 
 
 @pytest.mark.parametrize(
-    ("paper_offset", "status"),
-    [pytest.param(0.0009, "agree", id="within-rounding"), pytest.param(0.0011, "differs", id="beyond-rounding")],
+    ("value", "quoted_text", "rounds", "status"),
+    [
+        pytest.param(0.811186, "0.811", True, "agree", id="rounds-down-to-paper"),
+        pytest.param(0.75949, "0.759", True, "agree", id="just-below-half-unit"),
+        pytest.param(0.982474, "0.983", False, "last digit", id="rounds-to-0.982"),
+        pytest.param(0.9970, "0.998", False, "last digit", id="one-unit-off"),
+        pytest.param(0.757781, "0.755", False, "differs", id="three-units-off"),
+        pytest.param(0.8106, "0.810", False, "last digit", id="trailing-zero-is-a-digit"),
+        pytest.param(0.8106, "0.81", True, "agree", id="same-value-two-digits"),
+        
+    ],
 )
-def test_status_follows_the_paper_rounding(paper_offset, status):
-    value = solve_depth_averaged(0.1, 26.0, None).u_f
-    row = uf_checks(quoted("depth-averaged", value + paper_offset), FULL_SUMMARY).iloc[0]
-    assert row["reproduced"] == value
-    assert row["abs_diff"] == pytest.approx(paper_offset)
-    assert row["status"] == status
+def test_status_follows_the_digits_the_paper_quotes(value, quoted_text, rounds, status):
+    assert quoted_agreement(value, quoted_text) == (rounds, status)
 
 
-def test_a_difference_equal_to_the_agreement_counts_as_agreement():
-    summary = FULL_SUMMARY.assign(u_f=0.75)
-    row = uf_checks(quoted("full", 0.5), summary, agreement=0.25).iloc[0]
-    assert (row["abs_diff"], row["status"]) == (0.25, "agree")
+def test_uf_checks_reads_the_paper_digits_from_the_text():
+    value = solve_depth_averaged(0.1, 26.0, None).u_f  # 0.811186...
+    row = uf_checks(quoted("depth-averaged", "0.811"), FULL_SUMMARY).iloc[0]
+    assert (row["reproduced"], row["rounds_to_paper"], row["status"]) == (value, True, "agree")
+    assert row["abs_diff"] == pytest.approx(value - 0.811)
+    row = uf_checks(quoted("depth-averaged", "0.8120"), FULL_SUMMARY).iloc[0]
+    assert (row["rounds_to_paper"], row["status"]) == (False, "differs")  # 0.8112 is 8 units of 1e-4 off
 
 
 def test_full_rows_come_from_the_solved_case_and_must_match_its_parameters():
-    row = uf_checks(quoted("full", 0.755), FULL_SUMMARY).iloc[0]
+    row = uf_checks(quoted("full", "0.755"), FULL_SUMMARY).iloc[0]
     assert (row["reproduced"], row["error_estimate"], row["status"]) == (0.7578, 1e-5, "differs")
     mismatched = FULL_SUMMARY.assign(eps=0.2)
     with pytest.raises(ValueError, match="differ from the solved ones"):

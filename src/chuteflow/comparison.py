@@ -6,6 +6,7 @@ side by side with the depth-averaged theory (§4, §5).
 """
 
 import dataclasses
+from decimal import ROUND_HALF_EVEN, Decimal
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -156,16 +157,35 @@ def surface_velocity_comparison(
     return table.assign(W_mm=width, h0_mm=thickness, zeta_deg=zeta, eps=thickness / width)
 
 
-def uf_checks(
-    quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Material = TABLE1,
-    agreement: float = 1e-3,
-) -> pd.DataFrame:
-    """Reproduce each quoted û_f; ``status`` is ``agree`` when |reproduced − paper| ≤ ``agreement``.
+UF_STATUS = ("agree", "last digit", "differs")
+"""The values of the ``status`` column of :func:`uf_checks`, closest first."""
+
+
+def quoted_agreement(value: float, quoted: str) -> tuple[bool, str]:
+    """(``rounds_to_paper``, ``status``) of a reproduced ``value`` against the paper's ``quoted`` text.
+
+    ``quoted`` is the number as printed (e.g. ``"0.983"``), so its digits say how it was
+    rounded.  ``rounds_to_paper`` is true when ``value`` rounded to those digits is the quoted
+    number; ``status`` is ``"agree"`` then, ``"last digit"`` when ``value`` is within one unit of
+    the last quoted digit, and ``"differs"`` otherwise.
+    """
+    paper = Decimal(quoted.strip())
+    unit = Decimal(1).scaleb(paper.as_tuple().exponent)
+    reproduced = Decimal(repr(float(value)))
+    rounds = reproduced.quantize(unit, rounding=ROUND_HALF_EVEN) == paper
+    if rounds:
+        return True, "agree"
+    return False, "last digit" if abs(reproduced - paper) <= unit else "differs"
+
+
+def uf_checks(quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Material = TABLE1) -> pd.DataFrame:
+    """Reproduce each quoted û_f, with ``rounds_to_paper`` and ``status`` from :func:`quoted_agreement`.
 
     ``quoted`` has the columns ``case``, ``theory`` (``depth-averaged`` or ``full``), ``eps``,
-    ``zeta_deg``, ``wall``, ``zeta_w_deg`` and ``paper`` (``data/paper/quoted_uf.csv``).
-    Depth-averaged values are solved here; full-rheology values are looked up by case in
-    ``full_summary`` (the pipeline's per-case solves), whose parameters must match.
+    ``zeta_deg``, ``wall``, ``zeta_w_deg`` and ``paper`` (``data/paper/quoted_uf.csv``, with
+    ``paper`` read as text so that its printed digits are kept).  Depth-averaged values are
+    solved here; full-rheology values are looked up by case in ``full_summary`` (the pipeline's
+    per-case solves), whose parameters must match.
     """
     rows = []
     for row in quoted.itertuples(index=False):
@@ -177,14 +197,15 @@ def uf_checks(
             value, error = _full_value(full_summary, row, zeta_w)
         else:
             raise ValueError(f"theory = {row.theory!r} is not one of {[DEPTH_AVERAGED, FULL]}")
-        difference = abs(value - row.paper)
+        rounds, status = quoted_agreement(value, str(row.paper))
         rows.append(
             {
                 **row._asdict(),
                 "reproduced": value,
                 "error_estimate": error,
-                "abs_diff": difference,
-                "status": "agree" if difference <= agreement else "differs",
+                "abs_diff": abs(value - float(row.paper)),
+                "rounds_to_paper": rounds,
+                "status": status,
             }
         )
     return pd.DataFrame(rows)
