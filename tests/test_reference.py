@@ -39,13 +39,30 @@ def test_a_changed_reference_value_fails_naming_file_column_and_row(tables, caps
     assert "column 'u_hat', row #2" in capsys.readouterr().out
 
 
-def test_wall_times_are_not_compared_and_error_estimates_loosely(tables):
+def test_wall_times_are_not_compared_and_error_estimates_by_ratio(tables):
     results, reference = tables
-    noisy = TABLE.assign(seconds=[9.0, 9.0, 9.0], error_estimate=[1.5e-12, 2e-12, 3e-12])
+    noisy = TABLE.assign(seconds=[9.0, 9.0, 9.0], error_estimate=[1.9e-12, 1.1e-12, 3e-12])
     noisy.to_csv(results / "profiles.csv", index=False)
     assert check(results, reference) == []
     assert tolerance_for("seconds").absolute is None
     assert tolerance_for("u_f").relative == 1e-7
+
+
+@pytest.mark.parametrize(
+    "changed",
+    [
+        pytest.param([2.1e-12, 2e-12, 3e-12], id="twice-and-more-larger"),
+        pytest.param([1e-12, 0.9e-12, 3e-12], id="more-than-twice-smaller"),
+        pytest.param([1e-12, 2e-12, 0.0], id="zero"),
+        pytest.param([1e-12, -2e-12, 3e-12], id="sign"),
+    ],
+)
+def test_error_estimates_are_compared_however_small(tables, changed):
+    """Error estimates of order 1e-12 are far below any absolute floor; their ratio is compared."""
+    results, reference = tables
+    TABLE.assign(error_estimate=changed).to_csv(results / "profiles.csv", index=False)
+    (problem,) = check(results, reference)
+    assert "column 'error_estimate'" in problem and "within a factor 2" in problem
 
 
 def test_the_relative_tolerance_admits_small_proportional_changes(tables):
@@ -55,7 +72,7 @@ def test_the_relative_tolerance_admits_small_proportional_changes(tables):
     TABLE.assign(u_hat=TABLE["u_hat"] * (1 + 5e-7)).to_csv(results / "profiles.csv", index=False)
     assert len(check(results, reference)) == 3
     assert tolerance_for("abs_diff") == Tolerance(1e-7)
-    assert tolerance_for("error_estimate") == Tolerance(1e-8, 0.5)
+    assert tolerance_for("error_estimate") == Tolerance(0.0, factor=2.0)
 
 
 def test_missing_extra_and_reshaped_tables_fail(tables):

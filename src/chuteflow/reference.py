@@ -21,22 +21,44 @@ REFERENCE_DIR = Path("tests/reference/tables")
 
 @dataclass(frozen=True)
 class Tolerance:
-    """|new − reference| ≤ absolute + relative·|reference| passes; ``None`` skips the column."""
+    """|new − reference| ≤ absolute + relative·|reference| passes; ``None`` skips the column.
+
+    With ``factor``, the values are compared by ratio instead: new and reference must have the
+    same sign and differ by at most that factor (zero matches only zero).  That is how error
+    estimates are compared: their size matters, however small, not their last digits.
+    """
 
     absolute: float | None
     relative: float = 0.0
+    factor: float | None = None
 
     def describe(self) -> str:
+        if self.factor is not None:
+            return f"within a factor {self.factor:g}"
         return "not compared" if self.absolute is None else f"atol={self.absolute:g}, rtol={self.relative:g}"
+
+    def within(self, reference: np.ndarray, new: np.ndarray) -> np.ndarray:
+        """Which entries of ``new`` pass against ``reference`` (NaN passes only against NaN)."""
+        both_nan = np.isnan(reference) & np.isnan(new)
+        if self.factor is None:
+            close = np.abs(new - reference) <= self.absolute + self.relative * np.abs(reference)
+        else:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = new / reference
+            close = ((ratio > 0) & (ratio <= self.factor) & (ratio >= 1.0 / self.factor)) | (
+                (new == 0) & (reference == 0)
+            )
+        return close | both_nan
 
 
 TOLERANCES: tuple[tuple[str, Tolerance], ...] = (
     # Wall times differ from run to run and machine to machine.
     ("seconds*", Tolerance(None)),
     ("*_seconds", Tolerance(None)),
-    # Error estimates near round-off, and observed orders computed from them, are noise.
-    ("error*", Tolerance(1e-8, 0.5)),
-    ("*_error*", Tolerance(1e-8, 0.5)),
+    # Error estimates: their size is compared, however small, within a factor of 2. Observed
+    # orders computed from differences near round-off are noise.
+    ("error*", Tolerance(0.0, factor=2.0)),
+    ("*_error*", Tolerance(0.0, factor=2.0)),
     ("observed_order", Tolerance(None)),
     ("abs_diff", Tolerance(1e-7)),
     # Iteration counts may change by one with the last bits of a residual.
@@ -110,10 +132,7 @@ def compare_tables(name: str, reference: pd.DataFrame, new: pd.DataFrame, limit:
         if tolerance.absolute is None:
             continue
         if pd.api.types.is_numeric_dtype(ref) and pd.api.types.is_numeric_dtype(got):
-            a, b = ref.to_numpy(float), got.to_numpy(float)
-            both_nan = np.isnan(a) & np.isnan(b)
-            within = np.abs(b - a) <= tolerance.absolute + tolerance.relative * np.abs(a)
-            bad = np.flatnonzero(~(within | both_nan))
+            bad = np.flatnonzero(~tolerance.within(ref.to_numpy(float), got.to_numpy(float)))
             description = tolerance.describe()
         else:
             bad = np.flatnonzero(~((ref == got) | (ref.isna() & got.isna())).to_numpy())
