@@ -44,10 +44,6 @@ cross_sections:
 depth_averaged_convergence:
   panels: [1, 2, 4, 8, 16, 32, 64]
 
-uf_checks:
-  # |reproduced - paper| <= agreement counts as agreement: the paper quotes three decimals.
-  agreement: 0.001
-
 # Full mu(I) solves (Figures 6-8, 10-11): one job per channel. The mesh study gives the
 # Richardson error estimate of the finest level; the regularisation study shows u_f as r -> 0.
 full_rheology:

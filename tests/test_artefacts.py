@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.artefacts import save_figure, write_table
-from chuteflow.provenance import git_commit, package_versions
+from chuteflow.provenance import code_hash, git_commit, package_versions
 
 
 def test_a_failed_table_write_leaves_no_file(tmp_path, monkeypatch):
@@ -27,12 +27,30 @@ def test_tables_are_written_with_twelve_significant_digits(tmp_path):
     assert (tmp_path / "t.csv").read_text() == "u\n0.333333333333\n"
 
 
+def test_numbers_held_as_objects_get_the_same_format(tmp_path):
+    """Concatenating with an empty table leaves object columns; their floats must not print 17 digits."""
+    mixed = pd.concat([pd.DataFrame({"u": pd.Series(dtype=object)}), pd.DataFrame({"u": [0.1 + 0.2]})])
+    assert mixed["u"].dtype == object
+    write_table(mixed, tmp_path / "t.csv")
+    assert (tmp_path / "t.csv").read_text() == "u\n0.3\n"
+
+
+def test_code_hash_covers_every_file_and_not_their_order(tmp_path):
+    (tmp_path / "a.py").write_text("a = 1\n")
+    (tmp_path / "b.py").write_text("b = 2\n")
+    paths = [tmp_path / "a.py", tmp_path / "b.py"]
+    combined, files = code_hash(paths)
+    assert code_hash(paths[::-1])[0] == combined and set(files) == {str(p) for p in paths}
+    (tmp_path / "b.py").write_text("b = 3\n")
+    assert code_hash(paths)[0] != combined
+
+
 @pytest.mark.parametrize("suffix", [".png", ".pdf"])
-def test_the_same_figure_gives_the_same_bytes_and_records_the_commit(tmp_path, suffix):
+def test_the_same_figure_gives_the_same_bytes_and_records_the_code_version(tmp_path, suffix):
     figure, axis = plt.subplots()
     axis.plot([0, 1], [0, 1])
-    save_figure(figure, tmp_path / f"a{suffix}", commit="abc123")
-    save_figure(figure, tmp_path / f"b{suffix}", commit="abc123")
+    save_figure(figure, tmp_path / f"a{suffix}", code_version="abc123")
+    save_figure(figure, tmp_path / f"b{suffix}", code_version="abc123")
     first, second = (tmp_path / f"a{suffix}").read_bytes(), (tmp_path / f"b{suffix}").read_bytes()
     assert first == second
     assert b"abc123" in first

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from chuteflow.bagnold import surface_velocity
-from chuteflow.channel import Channel, mass_flux_table, surface_velocity_table
+from chuteflow.channel import Channel
+from chuteflow.sweeps import mass_flux_table, surface_velocity_table
 from chuteflow.materials import TABLE1
 
 

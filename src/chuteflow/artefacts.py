@@ -1,4 +1,4 @@
-"""Writing tables and figures: atomically, and byte-for-byte reproducibly."""
+"""Reading and writing tables, and writing figures: atomically, and byte-for-byte reproducibly."""
 
 import os
 import tempfile
@@ -24,23 +24,34 @@ def _atomic_replace(path: Path, write) -> None:
 
 
 def write_table(frame: pd.DataFrame, path: str | os.PathLike) -> None:
-    """Write ``frame`` as CSV with :data:`FLOAT_FORMAT`, atomically."""
-    _atomic_replace(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
+    """Write ``frame`` as CSV with :data:`FLOAT_FORMAT`, atomically.
+
+    Columns of Python objects that hold numbers (e.g. after concatenating an empty table) are
+    written as numbers too, so every float of every table has the same format.
+    """
+    numeric = frame.infer_objects()
+    _atomic_replace(Path(path), lambda tmp: numeric.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
 
 
-def save_figure(figure, path: str | os.PathLike, *, commit: str = "unknown") -> None:
+def read_tables(paths) -> pd.DataFrame:
+    """The CSV tables at ``paths``, one after the other."""
+    return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)
+
+
+def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown") -> None:
     """Save ``figure`` to ``path`` (.pdf or .png) with fixed metadata, atomically.
 
     The creation date and software version are left out, so the same data give the same bytes;
-    ``commit`` is recorded in the file's metadata.
+    ``code_version`` (the hash of the code that drew it, see :mod:`chuteflow.provenance`) is
+    recorded in the file's metadata.
     """
     path = Path(path)
     if path.suffix == ".png":
-        metadata = {"Software": None, "Comment": f"chuteflow commit {commit}"}
+        metadata = {"Software": None, "Comment": f"chuteflow code {code_version}"}
         options = {"dpi": 200}
     elif path.suffix == ".pdf":
         metadata = {"CreationDate": None, "ModDate": None, "Producer": None,
-                    "Creator": None, "Subject": f"chuteflow commit {commit}"}
+                    "Creator": None, "Subject": f"chuteflow code {code_version}"}
         options = {}
     else:
         raise ValueError(f"figure path = {str(path)!r} must end in .pdf or .png")

@@ -1,4 +1,4 @@
-"""Parameter sweeps of the depth-averaged theory: the tables behind Figures 2–5.
+"""Parameter sweeps of the depth-averaged theory: the tables behind Figures 2–5 and 9–11.
 
 Each function returns a :class:`pandas.DataFrame` in long format; the pipeline writes it
 to ``results/tables/`` and the figure code only reads it.
@@ -6,10 +6,14 @@ to ``results/tables/`` and the figure code only reads it.
 
 from collections.abc import Sequence
 
+import math
+
 import numpy as np
 import pandas as pd
 
+from chuteflow._checks import require_in_range
 from chuteflow.bagnold import reconstructed_velocity
+from chuteflow.channel import DEPTH_AVERAGED, Channel
 from chuteflow.depth_averaged import (
     DepthAveragedSolution,
     critical_wall_friction_deg,
@@ -194,4 +198,82 @@ def depth_averaged_convergence(
         rows["observed_order"] = order.where(np.isfinite(order))
         rows.insert(0, "case", case["name"])
         frames.append(rows)
+    return pd.concat(frames, ignore_index=True)
+
+
+def mass_flux_table(
+    series: Sequence[tuple[float, float]],
+    h0_mm: Sequence[float],
+    zeta_w_deg: float | None,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """M (5.6)–(5.7) and M₀ (5.8) against h₀ for each channel in ``series`` (Figure 9).
+
+    ``series`` holds (W [mm], ζ [deg]) pairs and ``h0_mm`` the thicknesses [mm] at which
+    each is evaluated; ``zeta_w_deg`` is the sidewall friction angle (10° in Figure 9,
+    ``None`` for no-slip walls).  Columns: ``W_mm``, ``zeta_deg``, ``zeta_w_deg`` (NaN for
+    no slip), ``h0_mm``, ``eps``, ``u_f`` (= M/M₀), ``u_f_error`` (quadrature error
+    estimate of û_f), ``wall_condition``, ``M_kg_s`` and ``M0_kg_s``.
+    """
+    rows = []
+    for width_mm, zeta_deg in series:
+        for thickness_mm in h0_mm:
+            channel = Channel.from_mm(width_mm, thickness_mm, zeta_deg, zeta_w_deg, material)
+            rows.append(
+                {
+                    "W_mm": float(width_mm),
+                    "zeta_deg": channel.zeta_deg,
+                    "zeta_w_deg": math.nan if zeta_w_deg is None else channel.zeta_w_deg,
+                    "h0_mm": float(thickness_mm),
+                    "eps": channel.eps,
+                    "u_f": channel.solution.u_f,
+                    "u_f_error": channel.solution.error_estimate,
+                    "wall_condition": channel.solution.wall_condition,
+                    "M_kg_s": channel.mass_flux_kg_s,
+                    "M0_kg_s": channel.inviscid_mass_flux_kg_s,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def surface_velocity_table(
+    width_mm: float,
+    h0_mm: float,
+    zeta_deg: float,
+    zeta_w_deg: Sequence[float | None],
+    points: int,
+    material: Material = TABLE1,
+) -> pd.DataFrame:
+    """Depth-averaged surface velocity (5.9) across one channel for each ζ_w (Figures 10–11).
+
+    Figure 10 is W = 100 mm, h₀ = 4.55 mm, ζ = 26°; Figure 11 is W = 15 mm, h₀ = 3.01 mm,
+    ζ = 28°; both use ζ_w = 10° and 3.3°.  ``points`` equally spaced ŷ on [0, 1].
+    Columns: ``W_mm``, ``h0_mm``, ``zeta_deg``, ``eps``, ``model`` (``"depth-averaged"``),
+    ``zeta_w_deg`` (NaN for no slip), ``wall_condition``, ``y_hat``, ``y_mm``, ``us_hat``
+    (= u_s/ū₀), ``us_m_s`` and ``u_f_error``.
+    """
+    count = int(require_in_range("points", points, 2.0, math.inf, low_open=False))
+    y_hat = np.linspace(0.0, 1.0, count)
+    frames = []
+    for angle in zeta_w_deg:
+        channel = Channel.from_mm(width_mm, h0_mm, zeta_deg, angle, material)
+        us_hat = channel.surface_velocity_hat(y_hat)
+        frames.append(
+            pd.DataFrame(
+                {
+                    "W_mm": float(width_mm),
+                    "h0_mm": float(h0_mm),
+                    "zeta_deg": channel.zeta_deg,
+                    "eps": channel.eps,
+                    "model": DEPTH_AVERAGED,
+                    "zeta_w_deg": math.nan if angle is None else channel.zeta_w_deg,
+                    "wall_condition": channel.solution.wall_condition,
+                    "y_hat": y_hat,
+                    "y_mm": y_hat * float(width_mm),
+                    "us_hat": us_hat,
+                    "us_m_s": us_hat * channel.uniform_velocity_m_s,
+                    "u_f_error": channel.solution.error_estimate,
+                }
+            )
+        )
     return pd.concat(frames, ignore_index=True)

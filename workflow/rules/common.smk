@@ -1,33 +1,57 @@
+import sys
 from pathlib import Path
 
 from snakemake.utils import validate
 
-from chuteflow.figures import caption
-from chuteflow.pipeline import CASE_TABLES, check_config, full_rheology_cases
+# Jobs and the workflow itself run the package from this repository's src/, the same files
+# that the rules list as code inputs.
+SOURCES = "src"
+sys.path.insert(0, str(Path(workflow.basedir) / SOURCES))
 
+from chuteflow.captions import caption
+from chuteflow.import_graph import module_files, script_imports
+from chuteflow.provenance import code_hash
+from chuteflow.pipeline import (
+    CASE_TABLES,
+    builder_module,
+    check_config,
+    coerce_config_values,
+    full_rheology_cases,
+    measured_data_problems,
+)
+
+coerce_config_values(config)
 validate(config, schema="../schemas/config.schema.yaml")
 check_config(config)
+MEASURED_DATA_PROBLEMS = measured_data_problems(config)
+if MEASURED_DATA_PROBLEMS:
+    raise ValueError("\n".join(MEASURED_DATA_PROBLEMS))
 
 TABLES = "results/tables"
 FIGURES = "results/figures"
 BENCHMARKS = "logs/benchmarks"
 CASES = "results/cases"
+SCRIPTS = "workflow/scripts"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
 
 
-def package_code(*modules):
-    """Source files of chuteflow modules: a rule that lists them re-runs when they change."""
-    return [
-        f"src/chuteflow/{module}.py" for module in ("_checks", "materials", *modules)
-    ]
+def code(script, *modules):
+    """The code a job runs: ``script`` and the package sources it and ``modules`` import, directly or not.
+
+    Derived from the import graph, so a job re-runs exactly when code it runs changes.
+    """
+    path = f"{SCRIPTS}/{script}"
+    return [path] + module_files(script_imports(path, SOURCES) + list(modules), SOURCES)
 
 
-DEPTH_AVERAGED_CODE = package_code("friction", "depth_averaged", "bagnold", "sweeps")
-EXPERIMENT_CODE = DEPTH_AVERAGED_CODE + package_code("channel", "experiments")
-FULL_SOLVER_CODE = package_code("full_rheology", "full_rheology_fem", "comparison")
-FULL_RHEOLOGY_CODE = DEPTH_AVERAGED_CODE + FULL_SOLVER_CODE
-FIGURE_CODE = package_code("figures", "artefacts")
+def table_code(rule_name):
+    """The package sources of a job of the table rule ``rule_name``."""
+    return code("make_tables.py", builder_module(rule_name))
+
+
+FIGURE_CODE = code("make_figure.py")
+MANIFEST_CODE = code("make_manifest.py")
 
 
 def case_tables(table, cases=CROSS_SECTION_CASES):
@@ -104,6 +128,7 @@ def manifest_jobs():
                 "settings": getattr(rules, name).params.settings,
                 "material": getattr(rules, name).params.material,
             },
+            "code": table_code(name),
             "benchmark": benchmark_file(name),
         }
         for name in table_rules()
@@ -113,6 +138,7 @@ def manifest_jobs():
             "rule": "full_rheology_case",
             "outputs": expand(list(rules.full_rheology_case.output), case=case),
             "settings": case_settings(case),
+            "code": table_code("full_rheology_case"),
             "benchmark": benchmark_file(f"full_rheology_case_{case}"),
         }
         for case in FULL_CASES
@@ -122,6 +148,7 @@ def manifest_jobs():
             "rule": "surface_velocity",
             "outputs": expand(list(rules.surface_velocity.output), figure=figure),
             "settings": config[figure],
+            "code": table_code("surface_velocity"),
             "benchmark": benchmark_file(f"surface_velocity_{figure}"),
         }
         for figure in ("fig10", "fig11")
@@ -135,6 +162,7 @@ def manifest_jobs():
                     key: str(path) for key, path in FIGURE_TABLES[figure].items()
                 }
             },
+            "code": FIGURE_CODE,
             "benchmark": benchmark_file(f"figure_{figure}"),
         }
         for figure in sorted(FIGURE_TABLES)

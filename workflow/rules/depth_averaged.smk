@@ -3,7 +3,7 @@
 
 rule fig02_profiles:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("fig02_profiles"),
     output:
         profiles=f"{TABLES}/fig02_profiles.csv",
     log:
@@ -21,7 +21,7 @@ rule fig02_profiles:
 
 rule fig03_profiles:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("fig03_profiles"),
     output:
         profiles=f"{TABLES}/fig03_profiles.csv",
         slip_velocity=f"{TABLES}/fig03_slip_velocity.csv",
@@ -40,7 +40,7 @@ rule fig03_profiles:
 
 rule fig04a_critical_wall_friction:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("fig04a_critical_wall_friction"),
     output:
         critical=f"{TABLES}/fig04a_critical_wall_friction.csv",
     log:
@@ -58,7 +58,7 @@ rule fig04a_critical_wall_friction:
 
 rule fig04b_critical_wall_friction:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("fig04b_critical_wall_friction"),
     output:
         critical=f"{TABLES}/fig04b_critical_wall_friction.csv",
     log:
@@ -76,7 +76,7 @@ rule fig04b_critical_wall_friction:
 
 rule fig05_cross_sections:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("fig05_cross_sections"),
     output:
         fields=f"{TABLES}/fig05_fields.csv",
         profiles=f"{TABLES}/fig05_profiles.csv",
@@ -96,7 +96,7 @@ rule fig05_cross_sections:
 
 rule depth_averaged_convergence:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("depth_averaged_convergence"),
     output:
         convergence=f"{TABLES}/depth_averaged_convergence.csv",
     log:
@@ -114,7 +114,7 @@ rule depth_averaged_convergence:
 
 rule uf_checks:
     input:
-        code=DEPTH_AVERAGED_CODE,
+        code=table_code("uf_checks"),
         quoted="data/paper/quoted_uf.csv",
         full=case_tables("summary"),
     output:
@@ -130,7 +130,7 @@ rule uf_checks:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["uf_checks"],
+        settings={},
         material=config["material"],
     script:
         "../scripts/make_tables.py"

@@ -4,7 +4,7 @@
 rule measurements:
     input:
         unpack(measured_files),
-        code=EXPERIMENT_CODE,
+        code=table_code("measurements"),
     output:
         mass_flux=f"{TABLES}/measured_mass_flux.csv",
         surface_velocity=f"{TABLES}/measured_surface_velocity.csv",
@@ -23,7 +23,7 @@ rule measurements:
 
 rule fig09_mass_flux:
     input:
-        code=EXPERIMENT_CODE,
+        code=table_code("fig09_mass_flux"),
         measured=rules.measurements.output.mass_flux,
     output:
         flux=f"{TABLES}/fig09_mass_flux.csv",
@@ -43,7 +43,7 @@ rule fig09_mass_flux:
 rule experiment_misfit:
     input:
         **rules.measurements.output,
-        code=EXPERIMENT_CODE,
+        code=table_code("experiment_misfit"),
     output:
         misfit=f"{TABLES}/experiment_misfit.csv",
     log:

@@ -49,12 +49,14 @@ rule figure:
         "../envs/chuteflow.yaml"
     params:
         caption=lambda wildcards: caption(wildcards.figure, config),
+        code_version=code_hash(FIGURE_CODE)[0],
     script:
         "../scripts/make_figure.py"
 
 
 rule manifest:
     input:
+        MANIFEST_CODE,
         all_outputs(),
         [job["benchmark"] for job in manifest_jobs()],
     output:

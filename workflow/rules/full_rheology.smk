@@ -3,7 +3,7 @@
 
 rule full_rheology_case:
     input:
-        code=FULL_SOLVER_CODE,
+        code=table_code("full_rheology_case"),
     output:
         **{name: f"{CASES}/{{case}}/{name}.csv" for name in CASE_TABLES},
     log:
@@ -23,7 +23,7 @@ rule full_rheology_case:
 
 rule fig06_cross_sections:
     input:
-        code=FULL_RHEOLOGY_CODE,
+        code=table_code("fig06_cross_sections"),
         fields=case_tables("fields"),
         profiles=case_tables("profiles"),
         cases=case_tables("summary"),
@@ -46,7 +46,7 @@ rule fig06_cross_sections:
 
 rule fig07_depth_averaged:
     input:
-        code=FULL_RHEOLOGY_CODE,
+        code=table_code("fig07_depth_averaged"),
         full=case_tables("depth_averaged"),
     output:
         profiles=f"{TABLES}/fig07_depth_averaged.csv",
@@ -65,7 +65,7 @@ rule fig07_depth_averaged:
 
 rule fig08_width_averaged:
     input:
-        code=FULL_RHEOLOGY_CODE,
+        code=table_code("fig08_width_averaged"),
         full=case_tables("width_averaged"),
     output:
         profiles=f"{TABLES}/fig08_width_averaged.csv",
@@ -84,7 +84,7 @@ rule fig08_width_averaged:
 
 rule full_rheology_convergence:
     input:
-        code=FULL_RHEOLOGY_CODE,
+        code=table_code("full_rheology_convergence"),
         convergence=case_tables("convergence", FULL_CASES),
     output:
         convergence=report(
@@ -107,7 +107,7 @@ rule full_rheology_convergence:
 
 rule surface_velocity:
     input:
-        code=FULL_RHEOLOGY_CODE + EXPERIMENT_CODE,
+        code=table_code("surface_velocity"),
         full=f"{CASES}/{{figure}}/surface.csv",
         measured=rules.measurements.output.surface_velocity,
     output:

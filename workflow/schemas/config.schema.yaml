@@ -124,13 +124,6 @@ properties:
     required: [panels]
     properties:
       panels: {type: array, minItems: 3, items: {type: integer, minimum: 1}, description: panels per segment, doubling}
-  uf_checks:
-    type: object
-    description: comparison of the reproduced mean velocities with the paper's
-    additionalProperties: false
-    required: [agreement]
-    properties:
-      agreement: {type: number, exclusiveMinimum: 0, description: largest |reproduced - paper| counted as agreement}
   full_rheology:
     type: object
     description: numerics of the full mu(I) solves
@@ -181,4 +174,4 @@ properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
-required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]
+required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence]

@@ -1,15 +1,15 @@
 """Snakemake adapter: draw one figure from its tables and save it as PDF and PNG."""
 
 import sys
-
-from chuteflow.artefacts import save_figure
-from chuteflow.pipeline import draw_figure
-from chuteflow.provenance import git_commit
+from pathlib import Path
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
+sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # this repository's package
+
+from chuteflow.artefacts import save_figure  # noqa: E402
+from chuteflow.pipeline.figures import draw_figure  # noqa: E402
 
 figure = draw_figure(snakemake.wildcards.figure, dict(snakemake.input.items()))
-commit = git_commit()
 for path in snakemake.output:
-    save_figure(figure, path, commit=commit)
+    save_figure(figure, path, code_version=snakemake.params.code_version)
     print(f"wrote {path}")

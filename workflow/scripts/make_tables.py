@@ -1,11 +1,13 @@
 """Snakemake adapter: build the tables of one rule with chuteflow and write them atomically."""
 
 import sys
-
-from chuteflow.artefacts import write_table
-from chuteflow.pipeline import build_tables
+from pathlib import Path
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
+sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # this repository's package
+
+from chuteflow.artefacts import write_table  # noqa: E402
+from chuteflow.pipeline import build_tables  # noqa: E402
 
 tables = build_tables(
     snakemake.rule, snakemake.params.settings, snakemake.params.material, dict(snakemake.input.items())

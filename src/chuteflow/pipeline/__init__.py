@@ -1,26 +1,86 @@
 """Glue between the Snakemake rules and the package.
 
-``build_tables(rule, settings, material, inputs)`` runs the sweep behind one table rule and
-``draw_figure(name, inputs)`` draws one figure from its tables.  The rules stay a few lines
-long and every computation lives in a tested module.
+Each table rule ``R`` is built by the function ``R(settings, material, inputs)`` of one module of
+this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.full_rheology`,
+:mod:`.comparison` and :mod:`.experiments`; figures are drawn by :mod:`.figures`.  The module of
+a rule is found from the sources (:func:`builder_module`), so the workflow can list as each
+job's code exactly the modules that job imports (:mod:`chuteflow.import_graph`).
+
+This module itself is light (no pandas, scipy or matplotlib): the workflow imports it when it
+is parsed, to validate the config and to plan the jobs.
 """
 
-from collections.abc import Callable, Mapping
+import ast
+import importlib
+from collections.abc import Mapping
+from functools import cache
+from pathlib import Path
 
-import pandas as pd
+import yaml
 
-from chuteflow import channel, comparison, experiments, figures, sweeps
 from chuteflow.materials import Material
-
-Tables = dict[str, pd.DataFrame]
+from chuteflow.measurements import SCHEMAS, file_problems
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
 """The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
+
+BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments")
+"""The modules of this subpackage that hold table builders, one function per table rule."""
+
+FIGURE_MODULE = f"{__name__}.figures"
+"""The module that draws the figures."""
 
 
 def material_from_config(overrides: Mapping[str, float]) -> Material:
     """Table 1 with the overrides of the config's ``material`` section."""
     return Material(**overrides)
+
+
+def coerce_config_values(config: dict) -> dict:
+    """Turn the numbers, booleans and nulls that arrived as text back into values, in place.
+
+    ``snakemake --config 'fig03={"zeta_deg": 28.0}'`` hands nested values over as strings
+    (``'28.0'``); each string that YAML reads as a number, a boolean or null is replaced by that
+    value, so that a command-line override validates like the same value in the config file.
+    Other strings (paths, case names) are left alone.  Returns ``config``.
+    """
+
+    def coerce(value):
+        if isinstance(value, dict):
+            return {key: coerce(item) for key, item in value.items()}
+        if isinstance(value, list):
+            return [coerce(item) for item in value]
+        if isinstance(value, str):
+            try:
+                parsed = yaml.safe_load(value)
+            except yaml.YAMLError:
+                return value
+            return parsed if parsed is None or isinstance(parsed, (bool, int, float)) else value
+        return value
+
+    config.update(coerce(dict(config)))
+    return config
+
+
+def measured_data_problems(config: Mapping) -> list[str]:
+    """Every bad cell of the measured-data files of the config, one line each; empty if all are valid.
+
+    Absent files are not a problem (no data supplied).  Slopes are checked against the
+    configured material.  The first line says which files and rules are affected.
+    """
+    material = material_from_config(config["material"])
+    problems = [
+        str(problem)
+        for name in SCHEMAS
+        for problem in file_problems(config["experiments"][name], name, material)
+    ]
+    if not problems:
+        return []
+    heading = (
+        f"measured data: {len(problems)} problem(s) in the files of config key experiments "
+        "(read by rule measurements for Figures 9-11 and the misfit table); fix every one:"
+    )
+    return [heading, *problems]
 
 
 def configured_slopes(config: Mapping) -> dict[str, float]:
@@ -56,64 +116,6 @@ def check_config(config: Mapping) -> None:
             raise ValueError(f"config key {key}: {error}") from None
 
 
-def _fig02(settings, material, inputs) -> Tables:
-    return {
-        "profiles": sweeps.profiles_by_aspect_ratio(
-            settings["eps"], settings["zeta_deg"], settings["y_points"], material
-        )
-    }
-
-
-def _fig03(settings, material, inputs) -> Tables:
-    return {
-        "profiles": sweeps.profiles_by_wall_friction(
-            settings["eps"], settings["zeta_deg"], settings["zeta_w_deg"], settings["y_points"], material
-        ),
-        "slip_velocity": sweeps.slip_velocity_curve(
-            settings["eps"],
-            settings["zeta_deg"],
-            settings["inset_zeta_w_max_deg"],
-            settings["inset_points"],
-            material,
-        ),
-    }
-
-
-def _fig04a(settings, material, inputs) -> Tables:
-    eps = sweeps.log_spaced(settings["eps_min"], settings["eps_max"], settings["points"])
-    return {"critical": sweeps.critical_wall_friction_table(eps, [settings["zeta_deg"]], material)}
-
-
-def _fig04b(settings, material, inputs) -> Tables:
-    slopes = sweeps.evenly_spaced(settings["zeta_min_deg"], settings["zeta_max_deg"], settings["points"])
-    return {"critical": sweeps.critical_wall_friction_table([settings["eps"]], slopes, material)}
-
-
-def _fig05(settings, material, inputs) -> Tables:
-    return sweeps.reconstructed_cross_sections(
-        settings["cases"],
-        settings["zeta_deg"],
-        settings["y_points"],
-        settings["z_points"],
-        settings["profile_y_hat"],
-        material,
-    )
-
-
-def _depth_averaged_convergence(settings, material, inputs) -> Tables:
-    return {
-        "convergence": sweeps.depth_averaged_convergence(
-            settings["cases"], settings["zeta_deg"], settings["panels"], material
-        )
-    }
-
-
-def _uf_checks(settings, material, inputs) -> Tables:
-    quoted = pd.read_csv(inputs["quoted"])
-    full = _concat(inputs["full"])
-    return {"checks": comparison.uf_checks(quoted, full, material, settings["agreement"])}
-
-
 def cross_section_cases(sections: Mapping) -> list[dict]:
     """The channels of Figures 5–8 (config ``cross_sections``), each with its slope."""
     return [{**case, "zeta_deg": sections["zeta_deg"]} for case in sections["cases"]]
@@ -133,131 +135,35 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
     return cases
 
 
-def _concat(paths) -> pd.DataFrame:
-    return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)
-
-
-def _full_rheology_case(settings, material, inputs) -> Tables:
-    return comparison.full_rheology_case(settings["case"], material=material, **settings["numerics"])
-
-
-def _fig06(settings, material, inputs) -> Tables:
-    return {name: _concat(inputs[name]) for name in ("fields", "profiles", "cases")}
-
-
-def _fig07(settings, material, inputs) -> Tables:
-    full = [pd.read_csv(path) for path in inputs["full"]]
+def _public_functions(module: str) -> set[str]:
+    source = Path(__file__).with_name(f"{module}.py").read_text(encoding="utf-8")
     return {
-        "profiles": comparison.depth_averaged_comparison(
-            cross_section_cases(settings), full, "y_hat", settings["y_points"], material
-        )
+        node.name for node in ast.parse(source).body
+        if isinstance(node, ast.FunctionDef) and not node.name.startswith("_")
     }
 
 
-def _fig08(settings, material, inputs) -> Tables:
-    full = [pd.read_csv(path) for path in inputs["full"]]
-    return {
-        "profiles": comparison.depth_averaged_comparison(
-            cross_section_cases(settings), full, "z_hat", settings["z_points"], material
-        )
-    }
+@cache
+def _builders() -> dict[str, str]:
+    """Table rule name → the module of this subpackage that defines its builder."""
+    found: dict[str, str] = {}
+    for module in BUILDER_MODULES:
+        for name in _public_functions(module):
+            if name in found:
+                raise AssertionError(f"table rule {name!r} is built in both {found[name]} and {module}")
+            found[name] = f"{__name__}.{module}"
+    return found
 
 
-def _full_rheology_convergence(settings, material, inputs) -> Tables:
-    return {"convergence": _concat(inputs["convergence"])}
+def builder_module(rule: str) -> str:
+    """The module whose function ``rule`` builds the tables of the table rule ``rule``."""
+    builders = _builders()
+    if rule not in builders:
+        raise ValueError(f"rule = {rule!r} is not one of {sorted(builders)}")
+    return builders[rule]
 
 
-def _surface_velocity(settings, material, inputs) -> Tables:
-    depth_averaged = channel.surface_velocity_table(
-        settings["W_mm"], settings["h0_mm"], settings["zeta_deg"], settings["zeta_w_deg"],
-        settings["y_points"], material,
-    )
-    return {
-        "surface": comparison.surface_velocity_comparison(
-            depth_averaged, pd.read_csv(inputs["full"]), settings["full_zeta_w_deg"],
-            pd.read_csv(inputs["measured"]), material,
-        )
-    }
-
-
-def _measurements(settings, material, inputs) -> Tables:
-    """Validated copies of the measured-data files; empty tables where none is supplied."""
-    return {
-        name: experiments.check_slopes(experiments.load_measurements(inputs[name], name), material)
-        if name in inputs
-        else experiments.empty_measurements(name)
-        for name in experiments.SCHEMAS
-    }
-
-
-def _fig09(settings, material, inputs) -> Tables:
-    measured = pd.read_csv(inputs["measured"])
-    series = [(s["W_mm"], s["zeta_deg"]) for s in settings["series"]]
-    series += [
-        pair for pair in measured[["W_mm", "zeta_deg"]].drop_duplicates().itertuples(index=False, name=None)
-        if pair not in series
-    ]
-    h0_mm = sweeps.evenly_spaced(settings["h0_min_mm"], settings["h0_max_mm"], settings["points"])
-    return {"flux": channel.mass_flux_table(series, h0_mm, settings["zeta_w_deg"], material)}
-
-
-def _experiment_misfit(settings, material, inputs) -> Tables:
-    misfits = [
-        misfit(table, material, settings["zeta_w_deg"])
-        for misfit, table in (
-            (experiments.mass_flux_misfit, pd.read_csv(inputs["mass_flux"])),
-            (experiments.surface_velocity_misfit, pd.read_csv(inputs["surface_velocity"])),
-        )
-        if len(table)
-    ]
-    columns = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
-               "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
-    return {"misfit": pd.concat(misfits, ignore_index=True) if misfits else pd.DataFrame(columns=columns)}
-
-
-TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
-    "fig02_profiles": _fig02,
-    "fig03_profiles": _fig03,
-    "fig04a_critical_wall_friction": _fig04a,
-    "fig04b_critical_wall_friction": _fig04b,
-    "fig05_cross_sections": _fig05,
-    "depth_averaged_convergence": _depth_averaged_convergence,
-    "uf_checks": _uf_checks,
-    "measurements": _measurements,
-    "full_rheology_case": _full_rheology_case,
-    "fig06_cross_sections": _fig06,
-    "fig07_depth_averaged": _fig07,
-    "fig08_width_averaged": _fig08,
-    "full_rheology_convergence": _full_rheology_convergence,
-    "surface_velocity": _surface_velocity,
-    "fig09_mass_flux": _fig09,
-    "experiment_misfit": _experiment_misfit,
-}
-
-
-FIGURES: dict[str, Callable[..., object]] = {
-    "fig02": figures.figure_02,
-    "fig03": figures.figure_03,
-    "fig04": figures.figure_04,
-    "fig05": figures.figure_05,
-    "fig06": figures.figure_06,
-    "fig07": figures.figure_07,
-    "fig08": figures.figure_08,
-    "fig09": figures.figure_09,
-    "fig10": figures.figure_10,
-    "fig11": figures.figure_11,
-}
-
-
-def build_tables(rule: str, settings: Mapping, material: Mapping, inputs: Mapping[str, str]) -> Tables:
+def build_tables(rule: str, settings: Mapping, material: Mapping, inputs: Mapping[str, str]) -> dict:
     """The tables of the table rule ``rule``, keyed like the rule's named outputs."""
-    if rule not in TABLE_BUILDERS:
-        raise ValueError(f"rule = {rule!r} is not one of {sorted(TABLE_BUILDERS)}")
-    return TABLE_BUILDERS[rule](settings, material_from_config(material), inputs)
-
-
-def draw_figure(name: str, inputs: Mapping[str, str]):
-    """The figure ``name`` drawn from the tables ``inputs`` (keyword → path)."""
-    if name not in FIGURES:
-        raise ValueError(f"figure = {name!r} is not one of {sorted(FIGURES)}")
-    return FIGURES[name](**inputs)
+    builder = getattr(importlib.import_module(builder_module(rule)), rule)
+    return builder(settings, material_from_config(material), inputs)

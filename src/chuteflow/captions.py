@@ -1,0 +1,89 @@
+"""Captions of the figures, filled in with the parameters of the config (for the Snakemake report).
+
+Kept apart from :mod:`chuteflow.figures` so that the workflow can build them when it is parsed
+without importing matplotlib.
+"""
+
+CAPTIONS = {
+    "fig02": (
+        "Paper Figure 2. Depth-averaged velocity û(ŷ) solving (4.17)–(4.18) with no-slip walls "
+        "(4.19) at ζ = {fig02[zeta_deg]}°, for ε = {fig02[eps]}; dashed: the inviscid solution û = 1."
+    ),
+    "fig03": (
+        "Paper Figure 3. û(ŷ) solving (4.17) with Coulomb walls (4.20)–(4.21) at ε = {fig03[eps]}, "
+        "ζ = {fig03[zeta_deg]}°, for ζ_w = {fig03[zeta_w_deg]}°. Inset: wall velocity û_w against ζ_w "
+        "on [0°, {fig03[inset_zeta_w_max_deg]}°]; the walls stick (û_w = 0) for ζ_w ≥ ζ_w*, marked."
+    ),
+    "fig04": (
+        "Paper Figure 4. Critical wall friction ζ_w* of (4.17)–(4.21), above which the walls stick "
+        "(shaded) and below which they slip (white): (a) against ε in [{fig04a[eps_min]}, "
+        "{fig04a[eps_max]}] at ζ = {fig04a[zeta_deg]}°; (b) against ζ in [{fig04b[zeta_min_deg]}°, "
+        "{fig04b[zeta_max_deg]}°] at ε = {fig04b[eps]}."
+    ),
+    "fig05": (
+        "Paper Figure 5. Bagnold reconstruction û(ŷ)f(ẑ) (5.1), (5.3) of the depth-averaged solution "
+        "at ζ = {cross_sections[zeta_deg]}° for the channels {cross_sections[cases]}; black line: "
+        "û = û_f (5.5). Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}."
+    ),
+    "fig06": (
+        "Paper Figure 6. Full μ(I)-rheology solution of (6.24)–(6.30) for the channels of Figure 5, "
+        "on the finest of the mesh levels {full_rheology[levels]}, regularisation r = {full_rheology[regularisation]:g}; "
+        "black line: û = û_f. Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}."
+    ),
+    "fig07": (
+        "Paper Figure 7. Depth-averaged velocity û(ŷ): depth-averaged theory (4.17) (solid) against the "
+        "depth average of the full μ(I) solution (6.24)–(6.30) (dashed), channels {cross_sections[cases]}."
+    ),
+    "fig08": (
+        "Paper Figure 8. Width-averaged velocity û_w(ẑ) (5.4): reconstructed depth-averaged theory "
+        "(solid) against the full μ(I) solution (dashed), channels {cross_sections[cases]}."
+    ),
+    "fig09": (
+        "Paper Figure 9. Mass flux M (5.6)–(5.7) against h₀ in [{fig09[h0_min_mm]}, {fig09[h0_max_mm]}] mm "
+        "for the channels {fig09[series]}: viscous theory with Coulomb walls at ζ_w = {fig09[zeta_w_deg]}° "
+        "(solid) and inviscid M₀ (5.8) (dashed); (b) log–log with a 5/2 slope. Measured points from "
+        "{experiments[mass_flux]} when that file exists."
+    ),
+    "fig10": (
+        "Paper Figure 10. Surface velocity û_s(ŷ) for W = {fig10[W_mm]} mm, h₀ = {fig10[h0_mm]} mm, "
+        "ζ = {fig10[zeta_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig10[zeta_w_deg]}° (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) at ζ_w = {fig10[full_zeta_w_deg]}° (dashed). Measured points from "
+        "{experiments[surface_velocity]} when that file exists."
+    ),
+    "fig11": (
+        "Paper Figure 11. Surface velocity û_s(ŷ) for W = {fig11[W_mm]} mm, h₀ = {fig11[h0_mm]} mm, "
+        "ζ = {fig11[zeta_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
+        "{experiments[surface_velocity]} when that file exists."
+    ),
+}
+"""Report caption of each figure, filled in from the config."""
+
+
+def _channels(cases: list[dict]) -> str:
+    return "; ".join(
+        f"ε = {c['eps']:g}, " + ("no-slip walls" if c["zeta_w_deg"] is None else f"ζ_w = {c['zeta_w_deg']:g}°")
+        for c in cases
+    )
+
+
+def _listing(values) -> str:
+    return ", ".join(f"{v:g}" if isinstance(v, float | int) else str(v) for v in values)
+
+
+def caption(name: str, config: dict) -> str:
+    """The caption of figure ``name`` with the parameters of ``config``, lists written out."""
+    sections = config["cross_sections"]
+    readable = {
+        **config,
+        "cross_sections": {**sections, "cases": _channels(sections["cases"]),
+                           "profile_y_hat": _listing(sections["profile_y_hat"])},
+        "fig02": {**config["fig02"], "eps": _listing(config["fig02"]["eps"])},
+        "fig03": {**config["fig03"], "zeta_w_deg": _listing(config["fig03"]["zeta_w_deg"])},
+        "fig09": {**config["fig09"], "series": "; ".join(
+            f"W = {s['W_mm']:g} mm at ζ = {s['zeta_deg']:g}°" for s in config["fig09"]["series"])},
+        "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
+        "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
+        "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
+    }
+    return CAPTIONS[name].format(**readable)
