@@ -1,17 +1,30 @@
-"""The ``chuteflow`` command line: single cases and checks.
+"""The ``chuteflow`` command line: single cases of either theory, and the reference check.
 
-Misuse and out-of-range values print one line on stderr naming the parameter and exit
-with status 2; a solver that fails to converge exits with status 1.
+Misuse and out-of-range values print one line on stderr naming the option and exit with
+status 2; a solver that fails to converge exits with status 1.  ``--json`` prints exactly one
+JSON object on stdout; progress of long solves goes to stderr.
+
+Each command imports its solver only when it runs, so ``chuteflow --help`` and the quick
+commands do not pay for the imports of the others.
 """
 
 import argparse
 import json
 import sys
+import time
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from importlib import metadata
 from pathlib import Path
 
-from chuteflow import full_rheology, reference
-from chuteflow.depth_averaged import solve_depth_averaged
+MM = 1.0e-3
+"""Metres per millimetre."""
+
+DEFAULT_PROFILE_POINTS = 101
+"""Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
+
+PROGRESS_DELAY_S = 2.0
+"""Solves report progress on stderr once they have run this long."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -21,8 +34,27 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+class UsageError(ValueError):
+    """Options that do not fit together; the message names them."""
+
+
+def _material_override(text: str) -> tuple[str, float]:
+    key, separator, value = text.partition("=")
+    if not separator or not key:
+        raise argparse.ArgumentTypeError(f"{text!r} is not KEY=VALUE")
+    try:
+        return key.strip(), float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{key}={value!r}: the value is not a number") from None
+
+
 def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--eps", type=float, required=True, help="aspect ratio ε = h₀/W (> 0)")
+    channel = parser.add_mutually_exclusive_group(required=True)
+    channel.add_argument("--eps", type=float, help="aspect ratio ε = h₀/W (> 0)")
+    channel.add_argument(
+        "--width-mm", type=float, help="channel width W in mm (with --thickness-mm, instead of --eps)"
+    )
+    parser.add_argument("--thickness-mm", type=float, help="flow thickness h₀ in mm (with --width-mm)")
     parser.add_argument(
         "--zeta", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)"
     )
@@ -31,11 +63,96 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     wall.add_argument(
         "--zeta-w", type=float, help="Coulomb wall-friction angle ζ_w in degrees, in [0, 90)"
     )
+    parser.add_argument(
+        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
+        help="override a Table 1 value (repeatable), e.g. --material beta=0.136; "
+        "keys are the fields of chuteflow.materials.Material",
+    )
+    parser.add_argument(
+        "--profile", type=Path, metavar="FILE.csv",
+        help=f"write û(ŷ) at {DEFAULT_PROFILE_POINTS} equally spaced ŷ in [0, 1] "
+        "(and û_s(ŷ), the surface velocity); in m/s too with --width-mm",
+    )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
 
 
+@dataclass(frozen=True)
+class Case:
+    """One channel as given on the command line."""
+
+    eps: float
+    zeta_deg: float
+    zeta_w_deg: float | None
+    material: object
+    channel: object | None
+    """The :class:`~chuteflow.channel.Channel` when W and h₀ were given, else ``None``."""
+
+
+def _case(args: argparse.Namespace) -> Case:
+    from chuteflow.channel import Channel
+    from chuteflow.materials import Material
+
+    overrides = dict(args.material)
+    try:
+        material = Material(**overrides)
+    except TypeError:
+        known = sorted(Material.__dataclass_fields__)
+        unknown = sorted(set(overrides) - set(known))
+        raise UsageError(f"--material: unknown key(s) {unknown}; the keys are {known}") from None
+    except ValueError as error:
+        raise UsageError(f"--material: {error}") from None
+    zeta_w = None if args.no_slip else args.zeta_w
+    if args.width_mm is None:
+        if args.thickness_mm is not None:
+            raise UsageError("--thickness-mm needs --width-mm (or give --eps alone)")
+        return Case(args.eps, args.zeta, zeta_w, material, None)
+    if args.thickness_mm is None:
+        raise UsageError("--width-mm needs --thickness-mm")
+    channel = Channel.from_mm(args.width_mm, args.thickness_mm, args.zeta, zeta_w, material)
+    return Case(channel.eps, args.zeta, zeta_w, material, channel)
+
+
+def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
+    """Dimensional values (4.8), (5.5)–(5.7), (5.9) of a scaled solution, when W and h₀ are known."""
+    if case.channel is None:
+        return {}
+    channel = case.channel
+    return {
+        "width_mm": channel.width_m / MM,
+        "thickness_mm": channel.thickness_m / MM,
+        "u0_m_s": channel.uniform_velocity_m_s,
+        "mean_velocity_m_s": channel.uniform_velocity_m_s * u_f,
+        "mass_flux_kg_s": channel.mass_flux_of(u_f),
+        "surface_velocity_centre_m_s": channel.uniform_velocity_m_s * u_surface_centre,
+    }
+
+
+def _write_profile(path: Path, case: Case, y_hat, columns: dict) -> None:
+    """The profile table: ŷ, the scaled columns, and the same in SI units when W and h₀ are known."""
+    import pandas as pd
+
+    from chuteflow.artefacts import write_table
+
+    table = {"y_hat": y_hat, **columns}
+    if case.channel is not None:
+        u0 = case.channel.uniform_velocity_m_s
+        table["y_mm"] = y_hat * case.channel.width_m / MM
+        table.update({name.replace("_hat", "_m_s"): u0 * values for name, values in columns.items()})
+    write_table(pd.DataFrame(table), path)
+
+
 def _depth_averaged(args: argparse.Namespace) -> dict:
-    solution = solve_depth_averaged(args.eps, args.zeta, None if args.no_slip else args.zeta_w)
+    import numpy as np
+
+    from chuteflow.bagnold import surface_velocity
+    from chuteflow.depth_averaged import solve_depth_averaged
+
+    case = _case(args)
+    solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material)
+    if args.profile:
+        y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
+        _write_profile(args.profile, case, y_hat,
+                       {"u_hat": solution.velocity(y_hat), "us_hat": surface_velocity(solution, y_hat)})
     return {
         "theory": "depth-averaged",
         "eps": solution.eps,
@@ -47,40 +164,68 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
         "wall_condition": solution.wall_condition,
         "zeta_w_star_deg": solution.zeta_w_star_deg,
         "error_estimate": solution.error_estimate,
+        **_si_quantities(case, solution.u_f, float(surface_velocity(solution, 0.5))),
     }
 
 
 def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
+    from chuteflow.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION
+
     _add_case_arguments(parser)
     parser.add_argument(
-        "--resolution", type=int, default=full_rheology.DEFAULT_RESOLUTION,
+        "--resolution", type=int, default=DEFAULT_RESOLUTION,
         help="finest mesh level, a multiple of 4; levels /4 and /2 give the error estimate "
-        f"(default {full_rheology.DEFAULT_RESOLUTION})",
+        f"(default {DEFAULT_RESOLUTION})",
     )
     parser.add_argument(
-        "--regularisation", type=float, default=full_rheology.DEFAULT_REGULARISATION,
+        "--regularisation", type=float, default=DEFAULT_REGULARISATION,
         help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
-        f"(default {full_rheology.DEFAULT_REGULARISATION:g})",
+        f"(default {DEFAULT_REGULARISATION:g})",
     )
+
+
+class _Progress:
+    """Prints solver progress on stderr, once a solve has run :data:`PROGRESS_DELAY_S` seconds."""
+
+    def __init__(self, command: str, delay: float = PROGRESS_DELAY_S) -> None:
+        self.command = command
+        self.start = time.perf_counter()
+        self.delay = delay
+        self.last = -1.0
+
+    def __call__(self, level: int, iteration: int, residual: float) -> None:
+        now = time.perf_counter() - self.start
+        if now >= self.delay and now - self.last >= 0.5:
+            self.last = now
+            print(f"chuteflow {self.command}: {now:5.1f} s, mesh level {level}, Newton iteration "
+                  f"{iteration}, residual {residual:.2e}", file=sys.stderr, flush=True)
 
 
 def _full(args: argparse.Namespace) -> dict:
+    import numpy as np
+
+    from chuteflow import full_rheology
+
     if args.resolution < 4 or args.resolution % 4:
         raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
-    zeta_w = None if args.no_slip else args.zeta_w
+    case = _case(args)
     study = full_rheology.convergence_study(
-        args.eps, args.zeta, zeta_w,
+        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
         levels=(args.resolution // 4, args.resolution // 2, args.resolution),
         regularisation=args.regularisation,
     )
     solution = study.finest
     finer = full_rheology.solve_full_rheology(
-        args.eps, args.zeta, zeta_w, resolution=args.resolution,
+        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, resolution=args.resolution,
         regularisation=args.regularisation / 10.0,
     )
     regularisation_error = full_rheology.regularisation_error(
         {args.regularisation: solution.u_f, finer.regularisation: finer.u_f}, args.regularisation
     )
+    if args.profile:
+        y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
+        _write_profile(args.profile, case, y_hat,
+                       {"u_hat": solution.depth_averaged(y_hat), "us_hat": solution.velocity(y_hat, 1.0)})
     return {
         "theory": "full",
         "eps": solution.eps,
@@ -98,72 +243,112 @@ def _full(args: argparse.Namespace) -> dict:
         "newton_iterations": solution.newton_iterations,
         "seconds": solution.seconds,
         "seconds_all_solves": sum(row.seconds for row in study.rows) + finer.seconds,
+        **_si_quantities(case, solution.u_f, solution.u_surface_centre),
     }
 
 
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--results", type=Path, default=reference.RESULTS_DIR, help="new tables")
-    parser.add_argument("--reference", type=Path, default=reference.REFERENCE_DIR, help="reference tables")
+    parser.add_argument("--results", type=Path, default=Path("results/tables"), help="new tables")
+    parser.add_argument(
+        "--reference", type=Path, default=Path("tests/reference/tables"), help="reference tables"
+    )
     parser.add_argument("--update", action="store_true", help="replace the references by the new tables")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def _check(args: argparse.Namespace) -> int:
+def _check(args: argparse.Namespace) -> dict:
+    from chuteflow import reference
+
     if args.update:
         names = reference.update(args.results, args.reference)
-        print(f"updated {len(names)} reference tables in {args.reference}")
-        return 0
+        return {"updated": names, "reference": str(args.reference),
+                "message": f"updated {len(names)} reference tables in {args.reference}"}
     problems = reference.check(args.results, args.reference)
-    for line in problems:
+    return {
+        "ok": not problems,
+        "results": str(args.results),
+        "reference": str(args.reference),
+        "problems": problems,
+        "message": f"{len(problems)} difference(s) from the reference tables" if problems
+        else f"all tables in {args.results} match {args.reference}",
+    }
+
+
+def _print_check(result: dict) -> int:
+    for line in result.get("problems", []):
         print(line)
-    if problems:
-        print(f"{len(problems)} difference(s) from the reference tables", file=sys.stderr)
-        return 1
-    print(f"all tables in {args.results} match {args.reference}")
-    return 0
+    print(result["message"], file=sys.stderr if result.get("problems") else sys.stdout)
+    return 0 if result.get("ok", True) else 1
 
 
-COMMANDS: dict[str, tuple[str, Callable, Callable]] = {
-    "depth-averaged": (
-        "solve the depth-averaged problem (4.17)-(4.21) for one case",
-        _add_case_arguments,
-        _depth_averaged,
+@dataclass(frozen=True)
+class Command:
+    """One sub-command: its help, its arguments, what it runs and how a result is printed."""
+
+    help: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], dict]
+    print_result: Callable[[dict], int] | None = None
+    """Plain-text printer returning the exit status; ``None``: a key-value table, status 0."""
+    failed: Callable[[dict], bool] = lambda result: False
+    """Whether a result (also printed with ``--json``) means exit status 1."""
+
+
+COMMANDS: dict[str, Command] = {
+    "depth-averaged": Command(
+        "solve the depth-averaged problem (4.17)-(4.21) for one case", _add_case_arguments, _depth_averaged
     ),
-    "full": (
+    "full": Command(
         "solve the full mu(I) cross-section (6.24)-(6.30) for one case, with an error estimate",
-        _add_full_arguments,
-        _full,
+        _add_full_arguments, _full,
     ),
-    "check": (
+    "check": Command(
         "compare results/tables with the reference tables (per-column tolerances)",
-        _add_check_arguments,
-        _check,
+        _add_check_arguments, _check, _print_check, lambda result: not result.get("ok", True),
     ),
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser with one sub-command per entry of :data:`COMMANDS`."""
+def _version() -> str:
+    try:
+        return metadata.version("chuteflow")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"
+
+
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The argument parser, with the arguments of sub-command ``command`` only.
+
+    The other sub-commands are listed but not built (building ``full`` imports its solver), so
+    ``chuteflow --help`` stays fast; ``None`` builds none of them.
+    """
     parser = _Parser(
         prog="chuteflow",
         description="Steady granular chute flow between walls (Baker, Barker & Gray 2016).",
     )
+    parser.add_argument("--version", action="version", version=f"chuteflow {_version()}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name, (help_text, add_arguments, _) in COMMANDS.items():
-        add_arguments(commands.add_parser(name, help=help_text, description=help_text))
+    for name, entry in COMMANDS.items():
+        subparser = commands.add_parser(name, help=entry.help, description=entry.help)
+        if name == command:
+            entry.add_arguments(subparser)
     return parser
 
 
-def _print_report(result: dict) -> None:
+def _print_report(result: dict) -> int:
     width = max(map(len, result))
     for key, value in result.items():
         text = f"{value:.6g}" if isinstance(value, float) else str(value)
         print(f"{key:<{width}}  {text}")
+    return 0
 
 
 OPTION_OF_PARAMETER = {
     "eps": "--eps",
     "zeta_deg": "--zeta",
     "zeta_w_deg": "--zeta-w",
+    "width_mm": "--width-mm",
+    "thickness_mm": "--thickness-mm",
     "resolution": "--resolution",
     "regularisation": "--regularisation",
 }
@@ -172,29 +357,29 @@ OPTION_OF_PARAMETER = {
 
 def _error_line(command: str, error: ValueError) -> str:
     """One line naming the option the user typed and the solver's message."""
-    message = str(error)
+    message = " ".join(str(error).split())
     option = OPTION_OF_PARAMETER.get(message.split(" ", 1)[0])
     return f"chuteflow {command}: error: {option + ': ' if option else ''}{message}"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
-    args = build_parser().parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    named = next((word for word in argv if word in COMMANDS), None)
+    args = build_parser(named).parse_args(argv)
+    entry = COMMANDS[args.command]
     try:
-        result = COMMANDS[args.command][2](args)
+        result = entry.run(args)
     except ValueError as error:
         print(_error_line(args.command, error), file=sys.stderr)
         return 2
     except RuntimeError as error:
         print(f"chuteflow {args.command}: solver failed: {error}", file=sys.stderr)
         return 1
-    if isinstance(result, int):
-        return result
     if args.json:
         print(json.dumps(result))
-    else:
-        _print_report(result)
-    return 0
+        return 1 if entry.failed(result) else 0
+    return (entry.print_result or _print_report)(result)
 
 
 if __name__ == "__main__":

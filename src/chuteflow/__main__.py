@@ -1,0 +1,7 @@
+"""``python -m chuteflow``: the command line of :mod:`chuteflow.cli`."""
+
+import sys
+
+from chuteflow.cli import main
+
+sys.exit(main())
