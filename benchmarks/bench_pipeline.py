@@ -33,7 +33,7 @@ PARTS = {
 def cold_run_seconds(targets: list[str]) -> float:
     """Seconds of ``snakemake -j2 targets`` in a fresh copy of the workflow."""
     with tempfile.TemporaryDirectory() as scratch:
-        for name in ("Snakefile", "workflow", "config", "data", "src"):
+        for name in ("workflow", "config", "data", "src"):
             source = REPOSITORY / name
             (shutil.copytree if source.is_dir() else shutil.copy)(source, Path(scratch) / name)
         start = time.perf_counter()

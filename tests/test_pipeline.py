@@ -6,71 +6,28 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pandas as pd
 import pytest
 import yaml
 
 from chuteflow.reference import tolerance_for
-
-REPOSITORY = Path(__file__).resolve().parents[1]
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11")
+from workflow_runs import (
+    FIGURES,
+    REPOSITORY,
+    SNAKEMAKE,
+    make_workdir,
+    planned_jobs,
+    small_config,
+    snakemake,
+)
 
 pytestmark = pytest.mark.pipeline
 
 
-def small_config() -> dict:
-    """The shipped config with every sweep shrunk, so a run takes seconds."""
-    config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
-    config["fig02"].update(eps=[0.05, 0.5], y_points=21)
-    config["fig03"].update(zeta_w_deg=[0.0, 6.0], y_points=21, inset_points=9)
-    config["fig04a"]["points"] = 5
-    config["fig04b"]["points"] = 5
-    config["cross_sections"].update(y_points=21, z_points=11)
-    config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
-    config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
-    config["full_rheology"].update(
-        levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
-    )
-    config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
-    return config
-
-
-def make_workdir(path: Path, config: dict) -> Path:
-    """A copy of the workflow, package sources, config and data, outside the repository."""
-    for name in ("Snakefile", "workflow", "config", "data", "src"):
-        source = REPOSITORY / name
-        (shutil.copytree if source.is_dir() else shutil.copy)(source, path / name)
-    (path / "config" / "config.yaml").write_text(yaml.safe_dump(config))
-    return path
-
-
-def snakemake(workdir, *arguments):
-    return subprocess.run([*SNAKEMAKE, "--cores", "2", *arguments], cwd=workdir, capture_output=True, text=True)
-
-
-def planned_rules(workdir, *targets) -> set[str]:
-    """The rules a dry run would execute."""
-    run = snakemake(workdir, "--dry-run", *targets)
-    assert run.returncode == 0, run.stderr
-    return {line.split()[1].rstrip(":") for line in run.stdout.splitlines() if line.startswith(("rule ", "localrule "))}
-
-
-@pytest.fixture(scope="module")
-def completed(tmp_path_factory):
-    """A workdir after a complete cold run, and the seconds it took."""
-    workdir = make_workdir(tmp_path_factory.mktemp("complete"), small_config())
-    start = time.perf_counter()
-    run = snakemake(workdir)
-    assert run.returncode == 0, run.stderr[-3000:]
-    return workdir, time.perf_counter() - start
-
-
 @pytest.fixture
 def workdir(tmp_path):
-    return make_workdir(tmp_path, small_config())
+    return make_workdir(tmp_path / "workdir", small_config())
 
 
 def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
@@ -83,11 +40,15 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
         ("narrow_no_slip", "depth-averaged"), ("narrow_no_slip", "full"),
         ("wide_slip", "depth-averaged"), ("wide_slip", "full"),
     ]
-    assert set(checks["status"]) <= {"agree", "differs"}
+    assert set(checks["status"]) <= {"agree", "last digit", "differs"}
+    assert checks["rounds_to_paper"].dtype == bool
     manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
     entry = manifest["artefacts"]["results/tables/fig02_profiles.csv"]
     assert entry["config"]["settings"]["eps"] == [0.05, 0.5]
     assert entry["wall_seconds"] > 0
+    assert "src/chuteflow/depth_averaged.py" in entry["code_files"]
+    assert "src/chuteflow/full_rheology.py" not in entry["code_files"]
+    assert len(entry["code_sha256"]) == 64
     assert set(manifest["packages"]) >= {"numpy", "scipy", "scikit-fem", "snakemake"}
     assert all(f"results/figures/{f}.png" in manifest["artefacts"] for f in FIGURES)
 
@@ -101,50 +62,34 @@ def test_a_no_op_run_does_nothing_in_seconds(completed):
     assert time.perf_counter() - start < 20
 
 
-def test_editing_code_reruns_only_what_depends_on_it(completed):
-    """Snakemake compares checksums, so an edit (not a touch) is what triggers a re-run."""
-    workdir, _ = completed
-    sources = workdir / "src" / "chuteflow"
 
-    def planned_after_editing(name):
-        original = (sources / name).read_text()
-        (sources / name).write_text(original + "\n# an edit\n")
-        try:
-            return planned_rules(workdir)
-        finally:
-            (sources / name).write_text(original)
-
-    assert planned_after_editing("figures.py") == {"figure", "manifest", "all"}
-    planned = planned_after_editing("depth_averaged.py")
-    assert {"fig02_profiles", "fig05_cross_sections", "fig07_depth_averaged", "uf_checks", "figure"} <= planned
-    assert "full_rheology_case" not in planned  # the full solves do not use the depth-averaged solver
-    planned = planned_after_editing("full_rheology_fem.py")
-    assert "full_rheology_case" in planned and "fig02_profiles" not in planned
-    assert planned_rules(workdir) == set()
 
 
 def test_two_cold_runs_give_identical_tables_and_figures(completed, tmp_path):
-    """Every table entry is the same to the last digit, except the wall times (``seconds``)."""
+    """Every table entry is the same to the last digit, except the wall times, and figures byte for byte.
+
+    The second cold run builds one depth-averaged and one full-rheology figure (each with all
+    its tables), which exercises every kind of job; the first run built everything.
+    """
     first, _ = completed
-    second = make_workdir(tmp_path, small_config())
-    run = snakemake(second)
+    second = make_workdir(tmp_path / "second", small_config())
+    targets = [f"results/figures/{figure}.{extension}" for figure in ("fig03", "fig07") for extension in ("png", "pdf")]
+    run = snakemake(second, *targets)
     assert run.returncode == 0, run.stderr[-3000:]
-    for table in (first / "results" / "tables").glob("*.csv"):
-        a, b = pd.read_csv(table), pd.read_csv(second / "results" / "tables" / table.name)
+    tables = sorted((second / "results").rglob("*.csv"))
+    assert len(tables) >= 8
+    for table in tables:
+        a, b = pd.read_csv(first / table.relative_to(second)), pd.read_csv(table)
         timings = [c for c in a.columns if tolerance_for(c).absolute is None and "seconds" in c]
         pd.testing.assert_frame_equal(a.drop(columns=timings), b.drop(columns=timings), check_exact=True)
-    for figure in FIGURES:
-        for extension in ("png", "pdf"):
-            name = f"{figure}.{extension}"
-            assert (first / "results" / "figures" / name).read_bytes() == (
-                second / "results" / "figures" / name
-            ).read_bytes(), name
+    for target in targets:
+        assert (first / target).read_bytes() == (second / target).read_bytes(), target
 
 
 def test_one_figure_target_builds_only_what_it_needs(workdir):
-    assert planned_rules(workdir, "results/figures/fig03.pdf") == {"fig03_profiles", "figure"}
-    assert planned_rules(workdir, "results/figures/fig07.pdf") == {
-        "full_rheology_case", "fig07_depth_averaged", "figure"
+    assert planned_jobs(workdir, "results/figures/fig03.pdf") == {"fig03_profiles": 1, "figure": 1}
+    assert planned_jobs(workdir, "results/figures/fig07.pdf") == {
+        "full_rheology_case": 2, "fig07_depth_averaged": 1, "figure": 1
     }
 
 
@@ -165,7 +110,7 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     process.wait()
     case_dir = workdir / "results" / "cases" / "narrow_no_slip"
     assert not any(case_dir.glob("*.csv")) if case_dir.exists() else True
-    assert "full_rheology_case" in planned_rules(workdir, target)
+    assert "full_rheology_case" in planned_jobs(workdir, target)
     assert snakemake(workdir, "--unlock").returncode == 0  # a hard kill leaves the lock behind
     rerun = snakemake(workdir, target)
     assert rerun.returncode == 0, rerun.stderr[-3000:]
@@ -207,7 +152,7 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed, tmp_path):
     empty = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert empty.empty
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
-    run = snakemake(workdir)
+    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv")
     assert run.returncode == 0, run.stderr[-3000:]
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert misfit[["quantity", "W_mm", "zeta_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
@@ -216,14 +161,33 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed, tmp_path):
     assert ((flux["W_mm"] == 50.0) & (flux["zeta_deg"] == 27.0)).any()  # theory for the measured series
 
 
-def test_a_malformed_measured_file_stops_the_pipeline_naming_row_and_column(workdir):
-    bad = MASS_FLUX_ROWS.replace("5.0,0.07", "-5.0,0.07")
+def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(completed, tmp_path):
+    """Checked when the workflow is parsed: every run fails, the console lists every bad cell,
+    no job runs, and the tables of the last good run stay; a fixed file runs again."""
+    workdir = tmp_path / "copy"
+    shutil.copytree(completed[0], workdir)
+    bad = MASS_FLUX_ROWS.replace("5.0,0.07", "-5.0,0.07").replace("50,27,3.0", "50,35,3.0")
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(bad)
-    run = snakemake(workdir, "results/tables/experiment_misfit.csv")
+    for attempt in ("first", "second", "dry"):
+        run = snakemake(workdir, *(["--dry-run"] if attempt == "dry" else []))
+        assert run.returncode != 0, attempt
+        console = run.stdout + run.stderr
+        assert "mass_flux.csv: data row 1 (line 2), column 'zeta_deg': value '35'" in console, attempt
+        assert "mass_flux.csv: data row 2 (line 3), column 'h0_mm': value '-5.0'" in console, attempt
+        assert "2 problem(s)" in console
+    assert (workdir / "results" / "tables" / "measured_mass_flux.csv").exists()
+    (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
+    assert "measurements" in planned_jobs(workdir)
+
+
+def test_a_failing_jobs_log_reaches_the_console(workdir):
+    """The default profile sets show-failed-logs: the traceback is printed, not only the log's path."""
+    builders = workdir / "src" / "chuteflow" / "pipeline" / "depth_averaged.py"
+    header = "def fig02_profiles(settings, material, inputs):\n"
+    builders.write_text(builders.read_text().replace(header, header + "    raise RuntimeError('a deliberate failure')\n"))
+    run = snakemake(workdir, "results/tables/fig02_profiles.csv")
     assert run.returncode != 0
-    log = (workdir / "logs" / "tables" / "measurements.log").read_text()
-    assert "mass_flux.csv: data row 2" in log and "'h0_mm'" in log
-    assert not (workdir / "results" / "tables" / "measured_mass_flux.csv").exists()
+    assert "RuntimeError: a deliberate failure" in run.stdout + run.stderr
 
 
 def test_the_report_builds_with_every_figure_captioned(completed):
@@ -249,7 +213,18 @@ def test_workflow_is_lint_clean_and_formatted():
     lint = subprocess.run([*SNAKEMAKE, "--lint"], cwd=REPOSITORY, capture_output=True, text=True)
     assert lint.returncode == 0, lint.stdout + lint.stderr
     formatted = subprocess.run(
-        [sys.executable, "-m", "snakefmt", "--check", "Snakefile", "workflow"],
+        [sys.executable, "-m", "snakefmt", "--check", "workflow"],
         cwd=REPOSITORY, capture_output=True, text=True,
     )
     assert formatted.returncode == 0, formatted.stderr
+
+
+def test_nested_command_line_overrides_are_read_as_values(workdir):
+    """``--config`` hands nested values over as text; they validate like the same values in the file."""
+    override = 'fig03={"zeta_deg": 28.0, "eps": 0.2, "zeta_w_deg": [0, 3, 6], "y_points": 21, ' \
+        '"inset_zeta_w_max_deg": 20, "inset_points": 9}'
+    assert planned_jobs(workdir, "results/tables/fig03_profiles.csv", "--config", override) == {"fig03_profiles": 1}
+    bad = snakemake(workdir, "--dry-run", "--config", override.replace("28.0", "31.0"))
+    assert bad.returncode != 0 and "config key fig03.zeta_deg: zeta_deg = 31" in bad.stdout + bad.stderr
+    text = snakemake(workdir, "--dry-run", "--config", 'material={"beta": "steep"}')
+    assert text.returncode != 0 and "steep" in text.stdout + text.stderr

@@ -6,6 +6,9 @@ from pathlib import Path
 
 import pandas as pd
 
+_UMASK = os.umask(0o022)
+os.umask(_UMASK)
+
 FLOAT_FORMAT = "%.12g"
 """Digits written for floating-point table entries."""
 
@@ -17,6 +20,7 @@ def _atomic_replace(path: Path, write) -> None:
     os.close(handle)
     try:
         write(temporary)
+        os.chmod(temporary, 0o666 & ~_UMASK)  # mkstemp makes it private; give it a new file's mode
         os.replace(temporary, path)
     except BaseException:
         Path(temporary).unlink(missing_ok=True)

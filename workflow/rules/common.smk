@@ -6,17 +6,15 @@ from snakemake.utils import validate
 # Jobs and the workflow itself run the package from this repository's src/, the same files
 # that the rules list as code inputs.
 SOURCES = "src"
-sys.path.insert(0, str(Path(workflow.basedir) / SOURCES))
+sys.path.insert(0, str(Path(workflow.basedir).parent / SOURCES))
 
 from chuteflow.captions import caption
 from chuteflow.import_graph import module_files, script_imports
 from chuteflow.provenance import code_hash
-from chuteflow.pipeline import (
-    CASE_TABLES,
-    builder_module,
+from chuteflow.pipeline import CASE_TABLES, builder_module, full_rheology_cases
+from chuteflow.pipeline.config import (
     check_config,
     coerce_config_values,
-    full_rheology_cases,
     measured_data_problems,
 )
 

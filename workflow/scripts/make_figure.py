@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # this repository's package
+sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
 from chuteflow.artefacts import save_figure  # noqa: E402
 from chuteflow.pipeline.figures import draw_figure  # noqa: E402

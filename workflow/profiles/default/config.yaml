@@ -1,4 +1,5 @@
-# Local runs (Snakemake picks this profile up by itself): two cores, as on the reference machine.
+# Local runs: Snakemake uses this profile by itself (it sits beside workflow/Snakefile).
+# Two cores, as on the reference machine.
 cores: 2
 # A killed run leaves its jobs marked incomplete; re-run them instead of stopping.
 rerun-incomplete: true

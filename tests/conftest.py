@@ -1,0 +1,20 @@
+"""Shared fixtures: one cold run of the workflow on a small config, used by every end-to-end test."""
+
+import time
+
+import pytest
+
+from workflow_runs import make_workdir, small_config, snakemake
+
+
+@pytest.fixture(scope="session")
+def completed(tmp_path_factory):
+    """A workdir after a complete cold run of the small config, and the seconds it took.
+
+    Tests that change it work on a copy (``shutil.copytree``), or restore what they edit.
+    """
+    workdir = make_workdir(tmp_path_factory.mktemp("complete"), small_config())
+    start = time.perf_counter()
+    run = snakemake(workdir)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir, time.perf_counter() - start

@@ -1,0 +1,131 @@
+"""Rebuild dependencies: an edit of any package module re-runs exactly the jobs whose code imports it.
+
+The workflow derives each job's code inputs from the import graph (:mod:`chuteflow.import_graph`,
+read with ``ast``).  The expectation here comes from an independent reader of the same graph,
+the standard library's bytecode-scanning ``modulefinder``, and from the job graph: editing a
+module must re-run the jobs that import it, directly or indirectly, and every job downstream of
+them, and nothing else.  Snakemake's own planning is asked in-process (the same computation
+as a dry run, without a second of start-up per module); two real dry runs tie it to the CLI.
+"""
+
+from collections import Counter
+from functools import cache
+from modulefinder import ModuleFinder
+from pathlib import Path
+
+import pytest
+from snakemake.api import SnakemakeApi
+from snakemake.settings.types import OutputSettings, Quietness, ResourceSettings
+
+from chuteflow.import_graph import module_path
+from chuteflow.pipeline import builder_module
+from workflow_runs import planned_jobs
+
+pytestmark = pytest.mark.pipeline
+
+
+class PackageFinder(ModuleFinder):
+    """``modulefinder`` restricted to the chuteflow package (numpy and the rest are not followed)."""
+
+    def import_module(self, partname, fqname, parent):
+        if fqname.split(".")[0] != "chuteflow":
+            return None
+        return super().import_module(partname, fqname, parent)
+
+
+@cache
+def modules_run_by(script: Path, entry_module: str | None, source_root: Path) -> frozenset[str]:
+    """The chuteflow modules a job runs: its script's imports and its builder module's, by bytecode."""
+    finder = PackageFinder(path=[str(source_root)])
+    finder.run_script(str(script))
+    found = set(finder.modules)
+    if entry_module is not None:
+        finder.run_script(str(module_path(entry_module, source_root)))
+        found |= set(finder.modules) | {entry_module}
+    parents = {".".join(m.split(".")[: k + 1]) for m in found for k in range(m.count("."))}
+    return frozenset(m for m in found | parents if m.startswith("chuteflow"))
+
+
+def workflow_dag(workdir: Path):
+    """Snakemake's job graph of ``workdir``, built in this process."""
+    with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+        workflow_api = api.workflow(
+            resource_settings=ResourceSettings(cores=1), snakefile=workdir / "workflow" / "Snakefile", workdir=workdir
+        )
+        workflow_api.dag()
+        workflow = workflow_api._workflow
+        workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True)
+        workflow._build_dag()
+        return workflow.dag
+
+
+def planned(dag) -> Counter:
+    return Counter(job.rule.name for job in dag.needrun_jobs())
+
+
+def package_modules(source_root: Path) -> list[str]:
+    return sorted(
+        ".".join(path.relative_to(source_root).with_suffix("").parts).removesuffix(".__init__")
+        for path in (source_root / "chuteflow").rglob("*.py")
+    )
+
+
+def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
+    """Jobs whose code runs ``module``, and every job downstream of one of them."""
+    source_root = workdir / "src"
+    runs_it = set()
+    for job in dag.jobs:
+        script = job.rule.script
+        if script is None:
+            continue
+        entry = builder_module(job.rule.name) if Path(script).name == "make_tables.py" else None
+        if module in modules_run_by(workdir / "workflow" / "rules" / script, entry, source_root):
+            runs_it.add(job)
+    pending, affected = list(runs_it), set(runs_it)
+    while pending:
+        for downstream in dag.depending[pending.pop()]:
+            if downstream not in affected:
+                affected.add(downstream)
+                pending.append(downstream)
+    return Counter(job.rule.name for job in affected)
+
+
+def test_every_module_edit_reruns_exactly_the_jobs_that_import_it(completed, tmp_path):
+    workdir = Path(completed[0])
+    dag = workflow_dag(workdir)
+    assert planned(dag) == Counter(), "the completed run must be up to date"
+    mismatches = {}
+    for module in package_modules(workdir / "src"):
+        path = module_path(module, workdir / "src")
+        original = path.read_text()
+        path.write_text(original + "\n# an edit\n")
+        try:
+            got = planned(workflow_dag(workdir))
+        finally:
+            path.write_text(original)
+        expected = expected_after_editing(module, dag, workdir)
+        if got != expected:
+            mismatches[module] = {"planned": dict(got), "expected": dict(expected)}
+    assert mismatches == {}
+    assert planned(workflow_dag(workdir)) == Counter()
+
+
+def test_a_dry_run_on_the_command_line_plans_the_same(completed):
+    """The in-process planning above is what ``snakemake --dry-run`` prints."""
+    workdir = Path(completed[0])
+    sources = workdir / "src" / "chuteflow"
+    for name, expected in [
+        ("figures.py", {"figure": 10, "manifest": 1, "all": 1}),
+        ("full_rheology_fem.py", None),
+    ]:
+        original = (sources / name).read_text()
+        (sources / name).write_text(original + "\n# an edit\n")
+        try:
+            jobs = planned_jobs(workdir)
+            assert jobs == dict(planned(workflow_dag(workdir)))
+            if expected is not None:
+                assert jobs == expected
+            else:  # the full solves re-run, the depth-averaged figures do not
+                assert jobs["full_rheology_case"] == 4 and "fig02_profiles" not in jobs
+        finally:
+            (sources / name).write_text(original)

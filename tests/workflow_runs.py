@@ -1,0 +1,67 @@
+"""Helpers of the end-to-end tests: copies of the workflow with a small config, and Snakemake runs."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11")
+WORKFLOW_FILES = ("workflow", "config", "data", "src")
+
+
+def small_config() -> dict:
+    """The shipped config with every sweep shrunk, so a run takes seconds."""
+    config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
+    config["fig02"].update(eps=[0.05, 0.5], y_points=21)
+    config["fig03"].update(zeta_w_deg=[0.0, 6.0], y_points=21, inset_points=9)
+    config["fig04a"]["points"] = 5
+    config["fig04b"]["points"] = 5
+    config["cross_sections"].update(y_points=21, z_points=11)
+    config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
+    config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
+    config["full_rheology"].update(
+        levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
+    )
+    config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
+    return config
+
+
+def make_workdir(path: Path, config: dict | None = None) -> Path:
+    """A copy of the workflow, package sources, config and data, outside the repository."""
+    path.mkdir(parents=True, exist_ok=True)
+    for name in WORKFLOW_FILES:
+        source = REPOSITORY / name
+        (shutil.copytree if source.is_dir() else shutil.copy)(
+            source, path / name, **({"ignore": shutil.ignore_patterns("__pycache__")} if source.is_dir() else {})
+        )
+    if config is not None:
+        (path / "config" / "config.yaml").write_text(yaml.safe_dump(config))
+    return path
+
+
+def snakemake(workdir, *arguments, cores: int = 2):
+    """``snakemake --cores N arguments`` in ``workdir``, output captured."""
+    return subprocess.run(
+        [*SNAKEMAKE, "--cores", str(cores), *arguments], cwd=workdir, capture_output=True, text=True
+    )
+
+
+def planned_jobs(workdir, *arguments) -> dict[str, int]:
+    """Rule → number of jobs that a dry run would execute (from Snakemake's job table)."""
+    run = snakemake(workdir, "--dry-run", *arguments)
+    assert run.returncode == 0, run.stderr[-3000:]
+    lines = run.stdout.splitlines()
+    if "Nothing to be done" in run.stdout + run.stderr:
+        return {}
+    start = next(k for k, line in enumerate(lines) if line.split() == ["job", "count"])
+    counts = {}
+    for line in lines[start + 2:]:
+        fields = line.split()
+        if len(fields) != 2 or fields[0] == "total":
+            break
+        counts[fields[0]] = int(fields[1])
+    return counts
