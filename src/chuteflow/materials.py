@@ -14,7 +14,7 @@ from chuteflow._checks import require_finite, require_in_range, require_within
 class Material:
     """Glass ballotini on the roughened chute of Baker, Barker & Gray (2016), Table 1.
 
-    Any field can be overridden, e.g. ``Material(beta=0.136)`` or ``TABLE1.replace(g=1.62)``.
+    Any field can be overridden, e.g. ``Material(beta=0.136)`` or ``TABLE1.replace(gravity_m_s2=1.62)``.
     """
 
     zeta1_deg: float = 18.9
