@@ -5,6 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import pandas as pd
 import pytest
 
 from chuteflow.cli import main
@@ -74,3 +76,82 @@ def test_installed_entry_point_exit_codes():
     assert bad.returncode == 2 and "--zeta: zeta_deg = 40" in bad.stderr
     helped = subprocess.run([INSTALLED, "--help"], capture_output=True, text=True)
     assert helped.returncode == 0 and "depth-averaged" in helped.stdout
+
+
+def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
+    """--width-mm/--thickness-mm is --eps = h0/W, and adds u0, the mean velocity, M and u_s in SI units."""
+    from chuteflow.channel import Channel
+
+    argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--zeta", "26", "--zeta-w", "3.3",
+            "--json", "--profile", str(tmp_path / "profile.csv")]
+    assert main(argv) == 0
+    result = json.loads(capsys.readouterr().out)
+    channel = Channel.from_mm(100.0, 4.55, 26.0, 3.3)
+    assert result["eps"] == pytest.approx(0.0455, rel=1e-14)
+    assert result["u_f"] == channel.solution.u_f
+    assert result["u0_m_s"] == channel.uniform_velocity_m_s
+    assert result["mass_flux_kg_s"] == pytest.approx(channel.mass_flux_kg_s, rel=1e-14)
+    assert result["mean_velocity_m_s"] == pytest.approx(channel.mean_velocity_m_s, rel=1e-14)
+    assert result["surface_velocity_centre_m_s"] == pytest.approx(channel.surface_velocity_m_s(0.05), rel=1e-12)
+    profile = pd.read_csv(tmp_path / "profile.csv")
+    assert list(profile.columns) == ["y_hat", "u_hat", "us_hat", "y_mm", "u_m_s", "us_m_s"]
+    assert len(profile) == 101 and profile["y_mm"].iloc[-1] == 100.0
+    np.testing.assert_allclose(profile["us_hat"], 5.0 / 3.0 * profile["u_hat"], rtol=1e-11)  # 12 digits written
+    np.testing.assert_allclose(profile["u_m_s"], channel.depth_averaged_velocity_m_s(profile["y_mm"] * 1e-3))
+
+
+def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys):
+    from chuteflow.materials import Material
+
+    assert main(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip", "--json",
+                 "--material", "zeta1_deg=20", "--material", "zeta2_deg=30"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    expected = solve_depth_averaged(0.1, 26.0, None, material=Material(zeta1_deg=20.0, zeta2_deg=30.0))
+    assert result["u_f"] == expected.u_f != solve_depth_averaged(0.1, 26.0, None).u_f
+    for bad, named in [("bta=0.1", "unknown key(s) ['bta']"), ("beta=-1", "--material: beta = -1"),
+                       ("beta", "is not KEY=VALUE")]:
+        assert exit_status(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip", "--material", bad]) == 2
+        error = capsys.readouterr().err
+        assert named in error and error.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    ("arguments", "named"),
+    [
+        pytest.param(["--width-mm", "100"], "--width-mm needs --thickness-mm", id="width-alone"),
+        pytest.param(["--eps", "0.1", "--thickness-mm", "3"], "--thickness-mm needs --width-mm", id="thickness-with-eps"),
+        pytest.param(["--eps", "0.1", "--width-mm", "100", "--thickness-mm", "3"], "not allowed with", id="both"),
+        pytest.param(["--width-mm", "-1", "--thickness-mm", "3"], "--width-mm: width_mm = -1", id="negative-width"),
+    ],
+)
+def test_channel_options_that_do_not_fit_exit_2(arguments, named, capsys):
+    assert exit_status(["depth-averaged", *arguments, "--zeta", "26", "--no-slip"]) == 2
+    assert named in capsys.readouterr().err
+
+
+def test_version_and_module_entry_point():
+    version = subprocess.run([INSTALLED, "--version"], capture_output=True, text=True)
+    assert version.returncode == 0 and version.stdout.startswith("chuteflow ")
+    module = subprocess.run([sys.executable, "-m", "chuteflow", "--help"], capture_output=True, text=True)
+    assert module.returncode == 0 and "depth-averaged" in module.stdout
+
+
+def test_the_help_does_not_import_the_solvers():
+    probe = "import sys; from chuteflow.cli import build_parser; build_parser(None); " \
+        "print(sorted(m for m in ('numpy', 'scipy', 'pandas', 'skfem') if m in sys.modules))"
+    run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+    assert run.stdout.strip() == "[]", run.stderr
+
+
+def test_check_json_is_one_object_with_the_verdict(tmp_path, capsys):
+    results = tmp_path / "results"
+    results.mkdir()
+    pd.DataFrame({"u_f": [0.5]}).to_csv(results / "t.csv", index=False)
+    assert main(["check", "--update", "--results", str(results), "--reference", str(tmp_path / "ref")]) == 0
+    capsys.readouterr()
+    assert main(["check", "--json", "--results", str(results), "--reference", str(tmp_path / "ref")]) == 0
+    assert json.loads(capsys.readouterr().out)["ok"] is True
+    pd.DataFrame({"u_f": [0.6]}).to_csv(results / "t.csv", index=False)
+    assert main(["check", "--json", "--results", str(results), "--reference", str(tmp_path / "ref")]) == 1
+    report = json.loads(capsys.readouterr().out)
+    assert report["ok"] is False and len(report["problems"]) == 1 and "column 'u_f'" in report["problems"][0]
