@@ -1,13 +1,16 @@
-"""Wall time of cold ``snakemake -j2`` runs of the pipeline, by part (a benchmark, not a test).
+"""Wall and CPU time of cold and no-op ``snakemake -j2`` runs of the pipeline (a benchmark, not a test).
 
-    .venv/bin/python benchmarks/bench_pipeline.py
+    .venv/bin/python benchmarks/bench_pipeline.py [--parts]
 
-Each part is built from clean in its own temporary copy of the workflow: the depth-averaged
-figures (2–5) with their tables, the full-rheology tables (per-channel solves and Figures 6–8,
-10–11 tables), and everything. Per-job wall times are in ``logs/benchmarks/`` of a normal run.
+A fresh copy of the workflow (as after a clone) is built from clean: everything, and then a
+no-op re-run of the same copy; with ``--parts`` also each part on its own: the depth-averaged
+figures (2–5) with their tables, and the full-rheology tables. CPU time is user + system time of
+Snakemake and all its jobs. Per-job wall times are in ``logs/benchmarks/`` of a normal run.
 """
 
+import argparse
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -17,7 +20,7 @@ from pathlib import Path
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 PARTS = {
-    "depth-averaged (Figures 2-5, uf checks, convergence)": [
+    "depth-averaged (Figures 2-5, convergence)": [
         *(f"results/figures/fig0{n}.pdf" for n in range(2, 6)),
         "results/tables/depth_averaged_convergence.csv",
     ],
@@ -26,26 +29,40 @@ PARTS = {
         "results/tables/fig08_width_averaged.csv", "results/tables/fig10_surface_velocity.csv",
         "results/tables/fig11_surface_velocity.csv", "results/tables/full_rheology_convergence.csv",
     ],
-    "everything": [],
 }
 
 
-def cold_run_seconds(targets: list[str]) -> float:
-    """Seconds of ``snakemake -j2 targets`` in a fresh copy of the workflow."""
-    with tempfile.TemporaryDirectory() as scratch:
-        for name in ("workflow", "config", "data", "src"):
-            source = REPOSITORY / name
-            (shutil.copytree if source.is_dir() else shutil.copy)(source, Path(scratch) / name)
-        start = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "snakemake", "-j2", *targets], cwd=scratch, check=True,
-                       capture_output=True)
-        return time.perf_counter() - start
+def timed_run(workdir: Path, targets: list[str]) -> tuple[float, float]:
+    """(wall seconds, CPU seconds) of ``snakemake -j2 targets`` in ``workdir``."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "snakemake", "-j2", *targets], cwd=workdir, check=True,
+                   capture_output=True)
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def fresh_copy(scratch: Path) -> Path:
+    for name in ("workflow", "config", "data", "src"):
+        shutil.copytree(REPOSITORY / name, scratch / name, ignore=shutil.ignore_patterns("__pycache__"))
+    return scratch
 
 
 def main() -> None:
-    print(f"machine: {os.cpu_count()} cores")
-    for part, targets in PARTS.items():
-        print(f"cold snakemake -j2, {part}: {cold_run_seconds(targets):.1f} s")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--parts", action="store_true", help="also time each part on its own")
+    args = parser.parse_args()
+    print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+    with tempfile.TemporaryDirectory() as scratch:
+        workdir = fresh_copy(Path(scratch))
+        print("cold snakemake -j2, everything: {:.1f} s wall, {:.1f} s CPU".format(*timed_run(workdir, [])))
+        print("no-op snakemake -j2:            {:.2f} s wall, {:.2f} s CPU".format(*timed_run(workdir, [])))
+    if args.parts:
+        for part, targets in PARTS.items():
+            with tempfile.TemporaryDirectory() as scratch:
+                wall, cpu = timed_run(fresh_copy(Path(scratch)), targets)
+                print(f"cold snakemake -j2, {part}: {wall:.1f} s wall, {cpu:.1f} s CPU")
 
 
 if __name__ == "__main__":

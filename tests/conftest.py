@@ -7,6 +7,13 @@ import pytest
 from workflow_runs import make_workdir, small_config, snakemake
 
 
+def pytest_collection_modifyitems(items):
+    """Tests that use the shared cold run go to one xdist worker, so the run is made once."""
+    for item in items:
+        if "completed" in item.fixturenames:
+            item.add_marker(pytest.mark.xdist_group("completed"))
+
+
 @pytest.fixture(scope="session")
 def completed(tmp_path_factory):
     """A workdir after a complete cold run of the small config, and the seconds it took.

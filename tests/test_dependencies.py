@@ -14,12 +14,10 @@ from modulefinder import ModuleFinder
 from pathlib import Path
 
 import pytest
-from snakemake.api import SnakemakeApi
-from snakemake.settings.types import OutputSettings, Quietness, ResourceSettings
 
 from chuteflow.import_graph import module_path
 from chuteflow.pipeline import builder_module
-from workflow_runs import planned_jobs
+from workflow_runs import planned_jobs, workflow_dag
 
 pytestmark = pytest.mark.pipeline
 
@@ -44,19 +42,6 @@ def modules_run_by(script: Path, entry_module: str | None, source_root: Path) ->
         found |= set(finder.modules) | {entry_module}
     parents = {".".join(m.split(".")[: k + 1]) for m in found for k in range(m.count("."))}
     return frozenset(m for m in found | parents if m.startswith("chuteflow"))
-
-
-def workflow_dag(workdir: Path):
-    """Snakemake's job graph of ``workdir``, built in this process."""
-    with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
-        workflow_api = api.workflow(
-            resource_settings=ResourceSettings(cores=1), snakefile=workdir / "workflow" / "Snakefile", workdir=workdir
-        )
-        workflow_api.dag()
-        workflow = workflow_api._workflow
-        workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True)
-        workflow._build_dag()
-        return workflow.dag
 
 
 def planned(dag) -> Counter:

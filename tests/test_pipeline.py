@@ -1,6 +1,7 @@
 """End-to-end runs of the Snakemake workflow on a small configuration in temporary directories."""
 
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -17,6 +18,7 @@ from workflow_runs import (
     REPOSITORY,
     SNAKEMAKE,
     make_workdir,
+    parsed_workflow,
     planned_jobs,
     small_config,
     snakemake,
@@ -94,8 +96,10 @@ def test_one_figure_target_builds_only_what_it_needs(workdir):
 
 
 def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
+    """Killed with SIGKILL as soon as the job has started (its log exists; imports alone take longer)."""
+    small = small_config()
     config = small_config()
-    config["full_rheology"].update(levels=[4, 8, 16])  # seconds long, so it can be killed mid-solve
+    config["full_rheology"].update(levels=[4, 8, 16])
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     target = "results/cases/narrow_no_slip/summary.csv"
     process = subprocess.Popen([*SNAKEMAKE, "--cores", "1", target], cwd=workdir, start_new_session=True,
@@ -103,8 +107,7 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     log = workdir / "logs" / "cases" / "narrow_no_slip.log"
     deadline = time.monotonic() + 60
     while not log.exists() and time.monotonic() < deadline:
-        time.sleep(0.1)
-    time.sleep(1.0)
+        time.sleep(0.02)
     assert process.poll() is None, "the solve finished before it could be killed"
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
@@ -112,6 +115,7 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     assert not any(case_dir.glob("*.csv")) if case_dir.exists() else True
     assert "full_rheology_case" in planned_jobs(workdir, target)
     assert snakemake(workdir, "--unlock").returncode == 0  # a hard kill leaves the lock behind
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(small))  # a quicker re-run
     rerun = snakemake(workdir, target)
     assert rerun.returncode == 0, rerun.stderr[-3000:]
     summary = pd.read_csv(workdir / target)
@@ -133,13 +137,22 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
                      id="material-out-of-range"),
     ],
 )
-def test_invalid_config_fails_before_any_job_naming_the_key(workdir, change, named):
+def test_invalid_config_fails_when_the_workflow_is_parsed_naming_the_key(workdir, change, named):
+    """The workflow is parsed in-process here; the console of a real run is checked below."""
     config = small_config()
     change(config)
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
+    with pytest.raises(Exception, match=re.escape(named)):
+        parsed_workflow(workdir)
+
+
+def test_an_invalid_config_stops_a_run_before_any_job_naming_the_key(workdir):
+    config = small_config()
+    config["fig03"]["zeta_deg"] = 30.0
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     run = snakemake(workdir)
     assert run.returncode != 0
-    assert named in run.stderr
+    assert "config key fig03.zeta_deg: zeta_deg = 30" in run.stdout + run.stderr
     assert not (workdir / "results").exists()
 
 

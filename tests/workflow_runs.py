@@ -6,6 +6,8 @@ import sys
 from pathlib import Path
 
 import yaml
+from snakemake.api import SnakemakeApi
+from snakemake.settings.types import ConfigSettings, OutputSettings, Quietness, ResourceSettings
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -65,3 +67,28 @@ def planned_jobs(workdir, *arguments) -> dict[str, int]:
             break
         counts[fields[0]] = int(fields[1])
     return counts
+
+
+def parsed_workflow(workdir: Path, configfile: Path | None = None):
+    """The workflow of ``workdir`` parsed in this process (about 0.2 s, against 1.7 s for a
+    ``snakemake`` process); errors of the parse-time checks are raised as they are."""
+    settings = ConfigSettings(configfiles=[configfile]) if configfile else ConfigSettings()
+    search_path = list(sys.path)  # the Snakefile puts the workdir's src/ first; take it off again
+    try:
+        with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+            workflow_api = api.workflow(
+                resource_settings=ResourceSettings(cores=1), config_settings=settings,
+                snakefile=Path(workdir) / "workflow" / "Snakefile", workdir=Path(workdir),
+            )
+            workflow_api.dag()
+            return workflow_api._workflow
+    finally:
+        sys.path[:] = search_path
+
+
+def workflow_dag(workdir: Path):
+    """Snakemake's job graph of ``workdir``, built in this process, as a dry run builds it."""
+    workflow = parsed_workflow(workdir)
+    workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True)
+    workflow._build_dag()
+    return workflow.dag
