@@ -3,8 +3,9 @@
 import matplotlib.pyplot as plt
 import pandas as pd
 import pytest
+from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
-from chuteflow.artefacts import save_figure, write_table
+from chuteflow.artefacts import save_figure, save_figures, write_table
 from chuteflow.provenance import code_hash, git_commit, package_versions
 
 
@@ -68,3 +69,20 @@ def test_provenance_outside_git_and_versions(tmp_path):
     assert git_commit(tmp_path) == "unknown"
     versions = package_versions()
     assert versions["numpy"][0].isdigit() and versions["scikit-fem"][0].isdigit()
+
+
+def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path):
+    def drawn():
+        figure, axis = plt.subplots(layout="constrained")
+        axis.plot([0, 1], [0, 1])
+        axis.set(xlabel="$\\hat y$", title="a title")
+        return figure
+
+    for name in ("a", "b"):
+        figure = drawn()
+        save_figures(figure, [tmp_path / f"{name}.pdf", tmp_path / f"{name}.png"], code_version="abc123")
+        assert isinstance(figure.get_layout_engine(), PlaceHolderLayoutEngine)  # frozen after the one layout
+        plt.close(figure)
+    for suffix in (".pdf", ".png"):
+        assert (tmp_path / f"a{suffix}").read_bytes() == (tmp_path / f"b{suffix}").read_bytes()
+        assert b"abc123" in (tmp_path / f"a{suffix}").read_bytes()

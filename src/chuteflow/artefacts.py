@@ -63,3 +63,15 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
         path,
         lambda tmp: figure.savefig(tmp, format=path.suffix[1:], metadata=metadata, **options),
     )
+
+
+def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
+    """Save ``figure`` to each of ``paths`` (see :func:`save_figure`), laying it out only once.
+
+    The layout engine (constrained layout) would otherwise run again for every file, and it
+    is most of the time of saving; its result does not depend on the file format.
+    """
+    figure.draw_without_rendering()
+    figure.set_layout_engine("none")
+    for path in paths:
+        save_figure(figure, path, code_version=code_version)
