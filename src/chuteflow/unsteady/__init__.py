@@ -1,0 +1,34 @@
+"""Time-dependent two-dimensional depth-averaged μ(I) flow: equations (3.7)–(3.9) with walls.
+
+``simulate(scenario)`` runs a scenario (a :class:`Scenario`, a mapping in the schema of
+:mod:`chuteflow.unsteady.scenario`, or the path of a YAML file) and returns an
+``xarray.Dataset``.  The modules, one job each: ``scenario`` (YAML → validated frozen
+dataclass), ``grid`` (cells and state), ``boundaries`` (ghost cells), ``flux``
+(central-upwind transport), ``viscous`` (the stress (3.1) and the wall traction (4.11)),
+``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the SSP-RK2
+time loop), ``output`` (Dataset, netCDF, summary), ``stability`` (the linear dispersion
+relation) and ``command`` (the ``chuteflow simulate`` sub-command).
+"""
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import xarray as xr
+
+from chuteflow.unsteady.output import summary, to_dataset, write_netcdf
+from chuteflow.unsteady.scenario import Scenario, load_scenario, scenario_from_mapping
+from chuteflow.unsteady.solver import ProgressCallback, SolverFailure, run
+
+__all__ = [
+    "Scenario", "SolverFailure", "load_scenario", "scenario_from_mapping", "simulate", "summary",
+    "write_netcdf",
+]
+
+
+def simulate(scenario: Scenario | Mapping | str | Path, progress: ProgressCallback | None = None) -> xr.Dataset:
+    """Run ``scenario`` and return its frames as an ``xarray.Dataset`` (see :mod:`.output`)."""
+    if isinstance(scenario, str | Path):
+        scenario = load_scenario(scenario)
+    elif not isinstance(scenario, Scenario):
+        scenario = scenario_from_mapping(scenario)
+    return to_dataset(run(scenario, progress), scenario)

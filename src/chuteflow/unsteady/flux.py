@@ -1,0 +1,130 @@
+r"""The hyperbolic part of (3.7)–(3.9): a central-upwind finite-volume flux divergence.
+
+The transport terms are, with g' = g cos ζ and χ = 1,
+
+.. math::
+
+    \partial_t \mathbf q + \partial_x \mathbf F(\mathbf q) + \partial_y \mathbf G(\mathbf q) = \dots,
+    \quad \mathbf q = (h, h\bar u, h\bar v),
+    \quad \mathbf F = (h\bar u,\ h\bar u^2 + \tfrac12 g' h^2,\ h\bar u\bar v),
+
+and G the same with the roles of ū and v̄ exchanged.
+
+Reconstruction
+    Piecewise linear in the primitive variables (h, ū, v̄) with the generalised minmod
+    limiter of parameter θ = :data:`THETA`: second order where the fields are smooth,
+    first order at extrema and fronts.  A limited face value of h lies between the two
+    neighbouring cell values, so it is never negative.  The incline is flat (the slope
+    enters only as the source g h sin ζ), so the hydrostatic reconstruction of
+    Kurganov & Petrova (2007) reduces to this one and there is no bed-slope term to
+    balance: a uniform state has identical fluxes on every face and stays uniform to the
+    last bit (the steady uniform flows of test (b)).
+
+Flux
+    The central-upwind flux of Kurganov, Noelle & Petrova (2001) / Kurganov & Petrova
+    (2007) for h and the normal momentum, with the one-sided local speeds
+    a⁺ = max(u⁻ + c⁻, u⁺ + c⁺, 0), a⁻ = min(u⁻ − c⁻, u⁺ − c⁺, 0), c = √(g'h),
+
+    .. math:: F = \frac{a^+ F(q^-) - a^- F(q^+) + a^+ a^-(q^+ - q^-)}{a^+ - a^-}.
+
+    With face values h ≥ 0 the scheme keeps h ≥ 0 under the Courant condition
+    Δt (max a_x/Δx + max a_y/Δy) ≤ 1/2 (Kurganov & Petrova 2007, Theorem 2.1), which
+    holds for ``cfl`` ≤ 0.5; the time loop retries a step with half the Δt if h < 0.
+    The tangential momentum is carried by the mass flux and upwinded by its sign, the
+    contact (shear) wave of the HLLC solver.  The plain central-upwind flux would
+    instead diffuse the tangential velocity with a numerical viscosity ≈ c Δy, which
+    near a sidewall is several times the physical ν h^{1/2} of (3.1) and would spoil
+    the cross-channel profile of (4.17); with contact upwinding a flow ū(y), v̄ = 0,
+    h = h₀ has zero flux across every y-face, exactly.
+"""
+
+import numpy as np
+
+from chuteflow.unsteady.boundaries import GHOSTS
+from chuteflow.unsteady.grid import velocities
+
+THETA = 1.5
+"""θ of the generalised minmod limiter: 1 is minmod, 2 the monotonised central limiter."""
+
+_TINY = np.finfo(float).tiny
+
+
+def _take(array: np.ndarray, start: int, stop: int | None, axis: int) -> np.ndarray:
+    index = [slice(None)] * array.ndim
+    index[axis] = slice(start, stop)
+    return array[tuple(index)]
+
+
+def limited_slopes(values: np.ndarray, axis: int) -> np.ndarray:
+    """Generalised-minmod slopes (per cell, in units of the cell value) of all but the end cells."""
+    diff = np.diff(values, axis=axis)
+    left, right = _take(diff, 0, -1, axis), _take(diff, 1, None, axis)
+    size = np.minimum(THETA * np.minimum(np.abs(left), np.abs(right)), 0.5 * np.abs(left + right))
+    return np.where(left * right > 0.0, np.copysign(size, left), 0.0)
+
+
+def central_upwind_flux(left, right, g_normal: float):
+    """Fluxes (h, normal momentum, tangential momentum) and |speed| at faces.
+
+    ``left`` and ``right`` are (h, normal velocity, tangential velocity) on the two sides.
+    """
+    h_l, n_l, t_l = left
+    h_r, n_r, t_r = right
+    c_l = np.sqrt(g_normal * h_l)
+    c_r = np.sqrt(g_normal * h_r)
+    a_plus = np.maximum(np.maximum(n_l + c_l, n_r + c_r), 0.0)
+    a_minus = np.minimum(np.minimum(n_l - c_l, n_r - c_r), 0.0)
+    inverse_span = 1.0 / np.maximum(a_plus - a_minus, _TINY)
+    q_l = h_l * n_l
+    q_r = h_r * n_r
+    product = a_plus * a_minus
+    mass = (a_plus * q_l - a_minus * q_r + product * (h_r - h_l)) * inverse_span
+    normal = (
+        a_plus * (q_l * n_l + 0.5 * g_normal * h_l * h_l)
+        - a_minus * (q_r * n_r + 0.5 * g_normal * h_r * h_r)
+        + product * (q_r - q_l)
+    ) * inverse_span
+    tangential = mass * np.where(mass >= 0.0, t_l, t_r)
+    return mass, normal, tangential, np.maximum(a_plus, -a_minus)
+
+
+def _face_fluxes(primitive: np.ndarray, axis: int, g_normal: float):
+    """Fluxes at the faces between the interior cells and their first ghosts along ``axis``.
+
+    ``primitive`` is (h, normal velocity, tangential velocity) with :data:`GHOSTS` cells on
+    each side along ``axis``; the result has one more entry than interior cells.
+    """
+    slopes = 0.5 * limited_slopes(primitive, axis + 1)  # cells 1 … n + 2G − 2
+    inner = _take(primitive, 1, -1, axis + 1)
+    left = _take(inner, 0, -1, axis + 1) + _take(slopes, 0, -1, axis + 1)
+    right = _take(inner, 1, None, axis + 1) - _take(slopes, 1, None, axis + 1)
+    return central_upwind_flux(left, right, g_normal)
+
+
+def flux_divergence(padded: np.ndarray, dx: float, dy: float, two_dimensional: bool, g_normal: float):
+    """−∂F/∂x − ∂G/∂y on the interior cells of the ghost-padded state.
+
+    Returns (rate of q, max speed on x-faces, max speed on y-faces, mass flux per unit
+    width through the x = 0 and x = L faces per row).
+    """
+    g = GHOSTS
+    u, v = velocities(padded)
+    h = padded[0]
+    rows = slice(g, -g) if two_dimensional else slice(None)
+    x_prim = np.stack([h[rows], u[rows], v[rows]])
+    mass, normal, tangential, speed = _face_fluxes(x_prim, 1, g_normal)
+    rate = np.empty((3,) + mass[:, 1:].shape)
+    rate[0] = (mass[:, :-1] - mass[:, 1:]) / dx
+    rate[1] = (normal[:, :-1] - normal[:, 1:]) / dx
+    rate[2] = (tangential[:, :-1] - tangential[:, 1:]) / dx
+    boundary_mass = (mass[:, 0], mass[:, -1])
+    speed_x = float(speed.max())
+    speed_y = 0.0
+    if two_dimensional:
+        y_prim = np.stack([h[:, g:-g], v[:, g:-g], u[:, g:-g]])
+        mass, normal, tangential, speed = _face_fluxes(y_prim, 0, g_normal)
+        rate[0] += (mass[:-1] - mass[1:]) / dy
+        rate[2] += (normal[:-1] - normal[1:]) / dy
+        rate[1] += (tangential[:-1] - tangential[1:]) / dy
+        speed_y = float(speed.max())
+    return rate, speed_x, speed_y, boundary_mass

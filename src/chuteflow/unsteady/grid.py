@@ -1,0 +1,84 @@
+"""The structured grid of cell centres and the conserved state q = (h, hū, hv̄) on it.
+
+The state is one array of shape (3, ny, nx): thickness h [m] and the momenta per unit
+area and density hū, hv̄ [m² s⁻¹] of the mass and momentum balances (3.7)–(3.9).  A
+one-dimensional run has ny = 1 and v̄ ≡ 0.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from chuteflow.unsteady.scenario import Domain, Initial
+
+DRY_THICKNESS_M = 1e-10
+"""Below this thickness a cell is dry: its velocity is zero."""
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Cells of size dx × dy covering the domain; in one dimension dy = 1 m (per unit width)."""
+
+    nx: int
+    ny: int
+    dx: float
+    dy: float
+    two_dimensional: bool
+
+    @classmethod
+    def of(cls, domain: Domain) -> "Grid":
+        """The grid of ``domain``."""
+        two_d = domain.two_dimensional
+        return cls(
+            nx=domain.cells_x,
+            ny=domain.cells_y,
+            dx=domain.length_m / domain.cells_x,
+            dy=domain.width_m / domain.cells_y if two_d else 1.0,
+            two_dimensional=two_d,
+        )
+
+    @property
+    def x(self) -> np.ndarray:
+        """Cell-centre x [m]."""
+        return (np.arange(self.nx) + 0.5) * self.dx
+
+    @property
+    def y(self) -> np.ndarray:
+        """Cell-centre y [m] (two dimensions)."""
+        return (np.arange(self.ny) + 0.5) * self.dy
+
+    @property
+    def cell_area(self) -> float:
+        """dx dy [m²] (dx [m] per metre of width in one dimension)."""
+        return self.dx * self.dy
+
+
+def velocities(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(ū, v̄) = (hū/h, hv̄/h), zero in dry cells."""
+    h = q[0]
+    wet = h > DRY_THICKNESS_M
+    inverse = np.divide(1.0, h, out=np.zeros_like(h), where=wet)
+    return q[1] * inverse, q[2] * inverse
+
+
+def initial_state(grid: Grid, initial: Initial) -> np.ndarray:
+    """q at t = 0 for the ``initial`` section of the scenario."""
+    x = grid.x[None, :]
+    y = grid.y[:, None]
+    h = np.full((grid.ny, grid.nx), initial.thickness_m)
+    u = np.zeros_like(h)
+    if initial.kind == "uniform":
+        if initial.amplitude:
+            h = h * (1.0 + initial.amplitude * np.sin(2.0 * math.pi * x / initial.wavelength_m))
+        u[:] = initial.velocity_m_s
+    elif initial.kind == "dam_break":
+        h = np.where(x < initial.dam_position_m, h, 0.0)
+    else:
+        x0, x1 = initial.box_x_m
+        inside = (x >= x0) & (x <= x1)
+        if initial.box_y_m is not None:
+            y0, y1 = initial.box_y_m
+            inside = inside & (y >= y0) & (y <= y1)
+        h = np.where(inside, h, 0.0)
+    return np.stack([h, h * u, np.zeros_like(h)])

@@ -1,0 +1,339 @@
+"""A time-dependent run described in YAML, checked into a frozen :class:`Scenario`.
+
+Every key, type and range is checked before any time step; a bad one raises
+``ValueError`` naming the dotted key (``domain.cells_x``), the value and the valid range.
+
+Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional key)::
+
+    slope_deg: 26.0            # ζ in (0, 90); in (ζ₁, ζ₂) when viscous or velocity "steady"
+    [material]: {}             # overrides of any Table 1 field of chuteflow.materials.Material
+    [basal_friction]: pouliquen          # (2.5), the default; or {coulomb_deg: δ in [0, 90)}
+    [viscous]: true            # the depth-integrated stress ν h^{3/2} D̄ (3.1) with ν (2.27)
+    domain:
+      length_m: 1.0            # > 0
+      [width_m]: 0.1           # > 0, or null / absent for a one-dimensional run
+      cells_x: 400             # integer ≥ 4
+      cells_y: 40              # integer ≥ 4, two-dimensional runs only
+      [x_boundary]: periodic   # periodic | closed |
+                               # {inflow: {mass_flux_kg_s: M > 0, thickness_m: h_in > 0}}
+      walls: no-slip           # two-dimensional runs only: no-slip (4.19) | frictionless |
+                               # {coulomb_deg: ζ_w in [0, 90)} (4.11)
+    initial:
+      kind: uniform            # uniform | dam_break | box
+      thickness_m: 0.005       # ≥ 0
+      [velocity_m_s]: steady   # uniform only: a number, or "steady" = ū₀ of (4.8); default 0
+      [perturbation]: {amplitude: 1.0e-3, wavelength_m: 0.1}  # uniform only:
+                               # h ← h (1 + a sin 2πx/λ), a in [0, 1), λ > 0
+      dam_position_m: 0.3      # dam_break only, in (0, length_m): h = thickness_m for x < it
+      x0_m: 0.1                # box only: 0 ≤ x0_m < x1_m ≤ length_m
+      x1_m: 0.2
+      [y0_m]: 0.0              # box in two dimensions: 0 ≤ y0_m < y1_m ≤ width_m
+      [y1_m]: 0.1              #   (default: the whole width)
+    end_time_s: 5.0            # > 0
+    output_interval_s: 0.05    # in (0, end_time_s]
+    [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.5 guarantees h ≥ 0
+
+A one-dimensional run is per metre of width: its mass is in kg m⁻¹ and an inflow's
+``mass_flux_kg_s`` is per metre of width (kg s⁻¹ m⁻¹).  In two dimensions the inflow mass
+flux is spread uniformly over the width.  No-slip walls need the viscous term: without it
+the equations carry no shear stress to the walls.
+"""
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+import yaml
+
+from chuteflow._checks import require_in_range
+from chuteflow.materials import Material
+
+X_BOUNDARIES = ("periodic", "closed", "inflow")
+WALLS = ("no-slip", "frictionless", "coulomb")
+INITIAL_KINDS = ("uniform", "dam_break", "box")
+MIN_CELLS = 4
+
+
+@dataclass(frozen=True)
+class Domain:
+    """The rectangle 0 ≤ x ≤ L (downslope), 0 ≤ y ≤ W (across) and its boundaries."""
+
+    length_m: float
+    """L [m], the downslope length."""
+    width_m: float | None
+    """W [m], the distance between the walls; ``None`` in one dimension."""
+    cells_x: int
+    """Cells along x."""
+    cells_y: int
+    """Cells along y (1 in one dimension)."""
+    x_boundary: str
+    """``"periodic"``, ``"closed"`` or ``"inflow"`` (with free outflow at x = L)."""
+    walls: str | None
+    """``"no-slip"``, ``"frictionless"`` or ``"coulomb"``; ``None`` in one dimension."""
+    wall_friction_deg: float | None = None
+    """ζ_w [deg] of Coulomb walls (4.11)."""
+    inflow_mass_flux_kg_s: float | None = None
+    """M [kg s⁻¹] entering at x = 0 (per metre of width in one dimension)."""
+    inflow_thickness_m: float | None = None
+    """h_in [m], the inflow thickness imposed where the inflow is supercritical."""
+
+    @property
+    def two_dimensional(self) -> bool:
+        """Whether the run resolves y."""
+        return self.width_m is not None
+
+
+@dataclass(frozen=True)
+class Initial:
+    """The state at t = 0."""
+
+    kind: str
+    """``"uniform"``, ``"dam_break"`` or ``"box"``."""
+    thickness_m: float
+    """h [m] of the uniform layer, of the reservoir behind the dam, or inside the box."""
+    velocity_m_s: float = 0.0
+    """ū [m s⁻¹] of a uniform layer (resolved from ``"steady"``); the others start at rest."""
+    amplitude: float = 0.0
+    """a, the relative amplitude of the sinusoidal thickness perturbation."""
+    wavelength_m: float | None = None
+    """λ [m] of the perturbation."""
+    dam_position_m: float | None = None
+    """x [m] of the dam."""
+    box_x_m: tuple[float, float] | None = None
+    """(x0, x1) [m] of the box."""
+    box_y_m: tuple[float, float] | None = None
+    """(y0, y1) [m] of the box (two dimensions)."""
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated time-dependent run: build it with :func:`scenario_from_mapping`."""
+
+    slope_deg: float
+    """ζ [deg], the slope of the incline."""
+    material: Material
+    """Table 1 with the scenario's overrides."""
+    coulomb_deg: float | None
+    """δ [deg] of a constant Coulomb basal friction μ = tan δ; ``None``: Pouliquen's law (2.5)."""
+    viscous: bool
+    """Whether the depth-integrated viscous stress (3.1) is included."""
+    domain: Domain
+    initial: Initial
+    end_time_s: float
+    output_interval_s: float
+    cfl: float
+    mapping_json: str
+    """The scenario as given (JSON), recorded in the output."""
+
+    @property
+    def viscosity(self) -> float:
+        """ν [m^{1/2} s⁻¹] of (2.27), or 0 for an inviscid run."""
+        return self.material.viscosity_coefficient(self.slope_deg) if self.viscous else 0.0
+
+
+def _key_error(key: str, message: str) -> ValueError:
+    return ValueError(f"scenario key {key}: {message}")
+
+
+def _check_keys(mapping, where: str, required: set[str], optional: set[str]) -> None:
+    if not isinstance(mapping, Mapping):
+        raise _key_error(where or "(top level)", f"{mapping!r} is not a mapping")
+    prefix = f"{where}." if where else ""
+    for key in mapping:
+        if key not in required | optional:
+            allowed = ", ".join(sorted(required | optional))
+            raise _key_error(f"{prefix}{key}", f"unknown key; allowed here: {allowed}")
+    for key in sorted(required - set(mapping)):
+        raise _key_error(f"{prefix}{key}", "missing")
+
+
+def _number(key: str, value, low: float, high: float, **interval) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise _key_error(key, f"{value!r} is not a number")
+    try:
+        return require_in_range(key, value, low, high, **interval)
+    except ValueError as error:
+        raise _key_error(key, str(error)) from None
+
+
+def _integer(key: str, value, low: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise _key_error(key, f"{value!r} is not an integer")
+    if value < low:
+        raise _key_error(key, f"{key} = {value} is outside the valid range [{low}, ∞)")
+    return value
+
+
+def _choice(key: str, value, choices: tuple[str, ...]) -> str:
+    if value not in choices:
+        raise _key_error(key, f"{value!r} is not one of {', '.join(choices)}")
+    return value
+
+
+def _angle(key: str, value) -> float:
+    return _number(key, value, 0.0, 90.0, low_open=False)
+
+
+def _single_key(key: str, value, name: str) -> Mapping:
+    """The mapping under ``name`` of a one-key mapping such as ``{coulomb_deg: 20}``."""
+    if not isinstance(value, Mapping) or set(value) != {name}:
+        raise _key_error(key, f"{value!r} must be a keyword or a mapping with the one key {name}")
+    return value[name]
+
+
+def _material(value) -> Material:
+    names = {field.name for field in fields(Material)}
+    _check_keys(value, "material", set(), names)
+    for name, number in value.items():
+        _number(f"material.{name}", number, -math.inf, math.inf)
+    try:
+        return Material(**value)
+    except ValueError as error:
+        raise _key_error("material", str(error)) from None
+
+
+def _domain(value) -> Domain:
+    _check_keys(
+        value, "domain", {"length_m", "cells_x"}, {"width_m", "cells_y", "x_boundary", "walls"}
+    )
+    length = _number("domain.length_m", value["length_m"], 0.0, math.inf)
+    cells_x = _integer("domain.cells_x", value["cells_x"], MIN_CELLS)
+    width = value.get("width_m")
+    if width is None:
+        for key in ("cells_y", "walls"):
+            if value.get(key) is not None:
+                raise _key_error(f"domain.{key}", "only for a two-dimensional run (give width_m)")
+        cells_y, walls, wall_friction = 1, None, None
+    else:
+        width = _number("domain.width_m", width, 0.0, math.inf)
+        for key in ("cells_y", "walls"):
+            if key not in value:
+                raise _key_error(f"domain.{key}", "missing (required with width_m)")
+        cells_y = _integer("domain.cells_y", value["cells_y"], MIN_CELLS)
+        walls, wall_friction = value["walls"], None
+        if isinstance(walls, Mapping):
+            wall_friction = _angle(
+                "domain.walls.coulomb_deg", _single_key("domain.walls", walls, "coulomb_deg")
+            )
+            walls = "coulomb"
+        else:
+            _choice("domain.walls", walls, ("no-slip", "frictionless"))
+    boundary = value.get("x_boundary", "periodic")
+    flux = thickness = None
+    if isinstance(boundary, Mapping):
+        inflow = _single_key("domain.x_boundary", boundary, "inflow")
+        _check_keys(inflow, "domain.x_boundary.inflow", {"mass_flux_kg_s", "thickness_m"}, set())
+        flux = _number("domain.x_boundary.inflow.mass_flux_kg_s", inflow["mass_flux_kg_s"], 0.0, math.inf)
+        thickness = _number("domain.x_boundary.inflow.thickness_m", inflow["thickness_m"], 0.0, math.inf)
+        boundary = "inflow"
+    else:
+        _choice("domain.x_boundary", boundary, ("periodic", "closed"))
+    return Domain(
+        length_m=length, width_m=width, cells_x=cells_x, cells_y=cells_y, x_boundary=boundary,
+        walls=walls, wall_friction_deg=wall_friction, inflow_mass_flux_kg_s=flux,
+        inflow_thickness_m=thickness,
+    )
+
+
+_INITIAL_KEYS = {
+    "uniform": {"velocity_m_s", "perturbation"},
+    "dam_break": {"dam_position_m"},
+    "box": {"x0_m", "x1_m", "y0_m", "y1_m"},
+}
+
+
+def _initial(value, domain: Domain, steady_velocity) -> Initial:
+    if not isinstance(value, Mapping):
+        raise _key_error("initial", f"{value!r} is not a mapping")
+    kind = _choice("initial.kind", value.get("kind"), INITIAL_KINDS)
+    required = {"kind", "thickness_m"} | {"dam_break": {"dam_position_m"}, "box": {"x0_m", "x1_m"}}.get(kind, set())
+    _check_keys(value, "initial", required, _INITIAL_KEYS[kind])
+    thickness = _number("initial.thickness_m", value["thickness_m"], 0.0, math.inf, low_open=False)
+    if kind == "uniform":
+        velocity = value.get("velocity_m_s", 0.0)
+        if velocity == "steady":
+            velocity = steady_velocity(thickness)
+        else:
+            velocity = _number("initial.velocity_m_s", velocity, -math.inf, math.inf)
+        amplitude, wavelength = 0.0, None
+        if "perturbation" in value:
+            perturbation = value["perturbation"]
+            _check_keys(perturbation, "initial.perturbation", {"amplitude", "wavelength_m"}, set())
+            amplitude = _number(
+                "initial.perturbation.amplitude", perturbation["amplitude"], 0.0, 1.0, low_open=False
+            )
+            wavelength = _number(
+                "initial.perturbation.wavelength_m", perturbation["wavelength_m"], 0.0, math.inf
+            )
+        return Initial(kind, thickness, velocity, amplitude, wavelength)
+    if kind == "dam_break":
+        dam = _number("initial.dam_position_m", value["dam_position_m"], 0.0, domain.length_m)
+        return Initial(kind, thickness, dam_position_m=dam)
+    x0 = _number("initial.x0_m", value["x0_m"], 0.0, domain.length_m, low_open=False)
+    x1 = _number("initial.x1_m", value["x1_m"], x0, domain.length_m, high_open=False)
+    box_y = None
+    if domain.two_dimensional:
+        y0 = _number("initial.y0_m", value.get("y0_m", 0.0), 0.0, domain.width_m, low_open=False)
+        y1 = _number("initial.y1_m", value.get("y1_m", domain.width_m), y0, domain.width_m, high_open=False)
+        box_y = (y0, y1)
+    else:
+        for key in ("y0_m", "y1_m"):
+            if key in value:
+                raise _key_error(f"initial.{key}", "only for a two-dimensional run")
+    return Initial(kind, thickness, box_x_m=(x0, x1), box_y_m=box_y)
+
+
+def scenario_from_mapping(mapping: Mapping) -> Scenario:
+    """Check ``mapping`` (the parsed YAML) against the schema of this module; return the scenario."""
+    _check_keys(
+        mapping, "", {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
+        {"material", "basal_friction", "viscous", "cfl"},
+    )
+    material = _material(mapping.get("material", {}) or {})
+    slope = _number("slope_deg", mapping["slope_deg"], 0.0, 90.0)
+    viscous = mapping.get("viscous", True)
+    if not isinstance(viscous, bool):
+        raise _key_error("viscous", f"{viscous!r} is not true or false")
+    basal = mapping.get("basal_friction", "pouliquen")
+    coulomb = None
+    if basal != "pouliquen":
+        coulomb = _angle("basal_friction.coulomb_deg", _single_key("basal_friction", basal, "coulomb_deg"))
+    if viscous:
+        try:
+            material.check_slope(slope)
+        except ValueError as error:
+            raise _key_error("slope_deg", f"{error}; with viscous: true ζ must lie in (ζ₁, ζ₂)") from None
+    domain = _domain(mapping["domain"])
+    if domain.walls == "no-slip" and not viscous:
+        raise _key_error("domain.walls", "no-slip walls need viscous: true (no shear stress without it)")
+
+    def steady_velocity(thickness: float) -> float:
+        if coulomb is not None:
+            raise _key_error("initial.velocity_m_s", "'steady' needs basal_friction: pouliquen")
+        try:
+            return material.uniform_velocity_m_s(slope, thickness)
+        except ValueError as error:
+            raise _key_error("initial.velocity_m_s", f"'steady': {error}") from None
+
+    initial = _initial(mapping["initial"], domain, steady_velocity)
+    end_time = _number("end_time_s", mapping["end_time_s"], 0.0, math.inf)
+    interval = _number("output_interval_s", mapping["output_interval_s"], 0.0, end_time, high_open=False)
+    cfl = _number("cfl", mapping.get("cfl", 0.4), 0.0, 1.0)
+    return Scenario(
+        slope_deg=slope, material=material, coulomb_deg=coulomb, viscous=viscous, domain=domain,
+        initial=initial, end_time_s=end_time, output_interval_s=interval, cfl=cfl,
+        mapping_json=json.dumps(mapping, sort_keys=True),
+    )
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and check the YAML scenario file at ``path``."""
+    try:
+        mapping = yaml.safe_load(Path(path).read_text())
+    except yaml.YAMLError as error:
+        raise ValueError(f"scenario file {path}: not valid YAML: {error}".replace("\n", " ")) from None
+    except OSError as error:
+        raise ValueError(f"scenario file {path}: {error.strerror}") from None
+    return scenario_from_mapping(mapping)

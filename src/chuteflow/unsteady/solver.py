@@ -1,0 +1,226 @@
+r"""The time loop: SSP-RK2 stages of flux, viscous stress and implicit sources; frames at fixed times.
+
+One step of size Δt is Heun's strong-stability-preserving Runge–Kutta method
+(Shu & Osher 1988) with the implicit source update S_Δt of
+:mod:`chuteflow.unsteady.sources` closing each forward-Euler stage,
+
+.. math::
+
+    q^{(1)} = S_{\Delta t}\big(q^n + \Delta t\,R(q^n)\big),\quad
+    q^{(2)} = S_{\Delta t}\big(q^{(1)} + \Delta t\,R(q^{(1)})\big),\quad
+    q^{n+1} = \tfrac12\big(q^n + q^{(2)}\big),
+
+where R is the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate of
+:mod:`chuteflow.unsteady.viscous`.  A state with R(q) = 0 and S_Δt(q) = q (a steady
+uniform flow) is a fixed point for every Δt.  Each stage is a convex combination of
+forward-Euler steps, so positivity of h carries over from the single stage; the sources
+conserve h, so mass changes only through the boundary fluxes (none in periodic and
+closed runs: there it is conserved to round-off).  Second order in time for the flux
+and viscous terms; the source update is first order, but its relaxation time
+1/(g cos ζ ∂μ_b/∂ū) ≈ 1 s (Table 1, h = 5 mm) is thousands of steps.
+
+Time step
+    Δt = cfl / (max a_x/Δx + max a_y/Δy) from the one-sided speeds of the first stage,
+    capped by the viscous limit and by the next output time.  If a stage produces h < 0,
+    a non-finite value, or speeds for which Δt breaks the Courant condition (cfl ≥ 1),
+    the step is retried with half the Δt; after :data:`MAX_RETRIES` halvings the run
+    stops with :class:`SolverFailure`, naming the time, step and cell.
+"""
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from chuteflow.unsteady import viscous
+from chuteflow.unsteady.boundaries import Boundaries, pad
+from chuteflow.unsteady.flux import flux_divergence
+from chuteflow.unsteady.grid import Grid, initial_state
+from chuteflow.unsteady.scenario import Scenario
+from chuteflow.unsteady.sources import Sources
+
+MAX_RETRIES = 10
+"""Δt halvings before a step is given up."""
+
+NEGATIVE_ROUNDOFF = 1e-14
+"""h above −NEGATIVE_ROUNDOFF·max h is taken as round-off and set to 0."""
+
+
+class SolverFailure(RuntimeError):
+    """The solver produced NaN or negative thickness it could not recover from."""
+
+
+@dataclass(frozen=True)
+class Model:
+    """Everything a time step needs, built from a scenario by :meth:`of`."""
+
+    grid: Grid
+    boundaries: Boundaries
+    sources: Sources
+    nu: float
+    walls: str | None
+    wall_mu_g: float
+    cfl: float
+
+    @classmethod
+    def of(cls, scenario: Scenario) -> "Model":
+        """The model of ``scenario``."""
+        material = scenario.material
+        zeta = math.radians(scenario.slope_deg)
+        g = material.gravity_m_s2
+        g_normal = g * math.cos(zeta)
+        domain = scenario.domain
+        grid = Grid.of(domain)
+        flux = 0.0
+        if domain.x_boundary == "inflow":
+            flux = domain.inflow_mass_flux_kg_s / (material.bulk_density_kg_m3 * grid.dy * grid.ny)
+        boundaries = Boundaries(
+            domain.x_boundary, grid.two_dimensional, g_normal, flux, domain.inflow_thickness_m or 0.0
+        )
+        wall_mu_g = 0.0
+        if domain.walls == "coulomb":
+            wall_mu_g = math.tan(math.radians(domain.wall_friction_deg)) * g_normal
+        if scenario.coulomb_deg is None:
+            mu1, mu2 = material.mu1, material.mu2
+            speed_scale = material.beta * math.sqrt(g_normal) / material.length_scale_m
+        else:
+            mu1 = mu2 = math.tan(math.radians(scenario.coulomb_deg))
+            speed_scale = 0.0
+        sources = Sources(
+            g_normal=g_normal, g_along=g * math.sin(zeta), mu1=mu1, mu2=mu2,
+            speed_scale=speed_scale,
+            wall_mu_g_over_2dy=wall_mu_g / (2.0 * grid.dy) if not scenario.viscous else 0.0,
+        )
+        return cls(grid, boundaries, sources, scenario.viscosity, domain.walls, wall_mu_g, scenario.cfl)
+
+    def rate(self, q: np.ndarray):
+        """(R(q), max x-speed, max y-speed, boundary mass flux [m² s⁻¹ summed over rows × Δy])."""
+        grid = self.grid
+        padded = pad(q, self.boundaries)
+        rate, speed_x, speed_y, (left, right) = flux_divergence(
+            padded, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal
+        )
+        viscous_dt = np.inf
+        if self.nu:
+            rate[1:] += viscous.viscous_rate(
+                padded, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
+            )
+            viscous_dt = viscous.viscous_time_step(
+                padded[0], self.nu, grid.dx, grid.dy, grid.two_dimensional
+            )
+        net_inflow = float((left.sum() - right.sum()) * grid.dy)
+        return rate, speed_x, speed_y, net_inflow, viscous_dt
+
+    def courant(self, speed_x: float, speed_y: float, dt: float) -> float:
+        """Δt (a_x/Δx + a_y/Δy)."""
+        return dt * (speed_x / self.grid.dx + speed_y / self.grid.dy)
+
+    def stable_time_step(self, speed_x: float, speed_y: float, viscous_dt: float) -> float:
+        """The Δt of the Courant number ``cfl``, capped by the viscous limit."""
+        rate = speed_x / self.grid.dx + speed_y / self.grid.dy
+        return min(self.cfl / rate if rate > 0.0 else np.inf, viscous_dt)
+
+    def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> np.ndarray:
+        """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources."""
+        new = q + dt * rate
+        self.sources.apply(new, dt)
+        return new
+
+
+def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
+    """Where q is non-finite or h is negative beyond round-off, or ``None``."""
+    bad = ~np.isfinite(q).all(axis=0) | (q[0] < -NEGATIVE_ROUNDOFF * max(float(np.nanmax(q[0])), 0.0))
+    if not bad.any():
+        return None
+    j, i = np.argwhere(bad)[0]
+    where = f"x = {grid.x[i]:.6g} m" + (f", y = {grid.y[j]:.6g} m" if grid.two_dimensional else "")
+    kind = "non-finite value" if not np.isfinite(q[:, j, i]).all() else f"h = {q[0, j, i]:.3g} m"
+    return f"{kind} at {where}"
+
+
+@dataclass
+class Step:
+    """The outcome of one accepted time step."""
+
+    q: np.ndarray
+    dt: float
+    net_inflow: float
+    """Volume through the x-boundaries during the step [m³, or m² per metre of width]."""
+
+
+def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: int) -> Step:
+    """One SSP-RK2 step of at most ``max_dt`` (module docstring), retried with half Δt on failure."""
+    rate0, speed_x, speed_y, inflow0, viscous_dt = model.rate(q)
+    dt = min(model.stable_time_step(speed_x, speed_y, viscous_dt), max_dt)
+    problem = "no stable time step"
+    for _ in range(MAX_RETRIES + 1):
+        first = model.stage(q, rate0, dt)
+        problem = _bad_cell(first, model.grid)
+        if problem is None:
+            rate1, speed_x1, speed_y1, inflow1, viscous_dt1 = model.rate(first)
+            if model.courant(speed_x1, speed_y1, dt) >= 1.0 or dt > viscous_dt1 / viscous.VISCOUS_SAFETY:
+                problem = "Courant condition broken in the second stage"
+            else:
+                new = 0.5 * (q + model.stage(first, rate1, dt))
+                problem = _bad_cell(new, model.grid)
+                if problem is None:
+                    np.maximum(new[0], 0.0, out=new[0])
+                    return Step(new, dt, 0.5 * dt * (inflow0 + inflow1))
+        dt *= 0.5
+    raise SolverFailure(
+        f"step {step_number} at t = {t:.6g} s: {problem} after {MAX_RETRIES} halvings of the time "
+        f"step (last dt = {2.0 * dt:.3g} s)"
+    )
+
+
+@dataclass
+class Run:
+    """Frames of a finished run and its statistics."""
+
+    times: np.ndarray
+    frames: np.ndarray
+    """q at each output time, shape (frames, 3, ny, nx)."""
+    net_inflow: np.ndarray
+    """Cumulative volume in through the x-boundaries at each output time."""
+    steps: int
+    seconds: float
+    grid: Grid
+
+
+def output_times(scenario: Scenario) -> np.ndarray:
+    """0, Δ, 2Δ, … up to and including ``end_time_s``."""
+    count = int(math.floor(scenario.end_time_s / scenario.output_interval_s * (1.0 + 1e-12)))
+    times = scenario.output_interval_s * np.arange(count + 1)
+    if scenario.end_time_s - times[-1] > 1e-9 * scenario.end_time_s:
+        times = np.append(times, scenario.end_time_s)
+    return times
+
+
+ProgressCallback = Callable[[float, int, float], None]
+
+
+def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
+    """Integrate ``scenario`` to its end time; ``progress(t, steps, dt)`` is called after each step."""
+    model = Model.of(scenario)
+    grid = model.grid
+    q = initial_state(grid, scenario.initial)
+    if not np.any(q[0] > 0.0) and scenario.domain.x_boundary != "inflow":
+        raise ValueError("scenario key initial: the initial state has no material in any cell")
+    times = output_times(scenario)
+    frames = [q.copy()]
+    inflow = [0.0]
+    total_inflow, t, steps = 0.0, 0.0, 0
+    start = time.perf_counter()
+    for target in times[1:]:
+        while target - t > 1e-12 * target:
+            result = advance(model, q, t, target - t, steps)
+            q, steps = result.q, steps + 1
+            total_inflow += result.net_inflow
+            t = target if target - (t + result.dt) <= 1e-12 * target else t + result.dt
+            if progress is not None:
+                progress(t, steps, result.dt)
+        frames.append(q.copy())
+        inflow.append(total_inflow)
+    return Run(times, np.array(frames), np.array(inflow), steps, time.perf_counter() - start, grid)

@@ -1,0 +1,88 @@
+r"""Gravity and basal friction g h S of (2.4): an implicit per-cell update that can stop the flow.
+
+In velocity form the source of (3.8)–(3.9) is
+
+.. math::
+
+    \partial_t \bar{\mathbf u} = g\sin\zeta\,\mathbf i
+        - g\cos\zeta\,\mu_b(h, |\bar{\mathbf u}|)\,\frac{\bar{\mathbf u}}{|\bar{\mathbf u}|},
+
+with μ_b Pouliquen's law (2.5)–(2.6) or a constant Coulomb μ = tan δ.  After each
+explicit stage the predicted velocity w = ū* + Δt g sin ζ i is corrected implicitly,
+
+.. math:: \bar{\mathbf u}^{new} + \Delta t\, g\cos\zeta\,\mu_b(h, s)\,\frac{\bar{\mathbf u}^{new}}{s} = \mathbf w,
+    \qquad s = |\bar{\mathbf u}^{new}|.
+
+The friction is parallel to ū^new, so ū^new = s w/|w|: the update never reverses a
+velocity, only shortens it.  The speed solves s + D μ_b(h, s) = |w| with D = Δt g cos ζ,
+whose left side increases with s, so there is one root, and none with s > 0 when
+|w| ≤ D μ_b(h, 0): the cell stops, and it stays stopped while the driving force is below
+the static friction (tan ζ ≤ μ₁ for an isolated cell).  For Coulomb friction
+s = max(|w| − D tan δ, 0).  For (2.5), μ_b = μ₁ + (μ₂ − μ₁) s/(s + a) with
+a = β h √(g h cos ζ)/𝓛 (so that βh/(𝓛 Fr) = a/s), and the root is that of the quadratic
+
+.. math:: s^2 + (a + D\mu_2 - |w|)\,s + a(D\mu_1 - |w|) = 0,
+
+taken in the cancellation-free form.  No iteration and no time-step limit: the update is
+unconditionally stable.  At a steady uniform state (μ_b(h₀, ū₀) = tan ζ, (4.8)) the root is
+ū₀ itself, to round-off, for every Δt: the scheme keeps the steady uniform flow of each
+basal law steady.
+
+Coulomb sidewalls without the viscous term apply the wall traction (4.11),
+½ tan ζ_w g cos ζ h², as the same kind of stopping update on ū of the cells next to a
+wall: ū ← sgn(ū) max(|ū| − Δt tan ζ_w g cos ζ h/(2Δy), 0).  With the viscous term the
+wall traction is part of :mod:`chuteflow.unsteady.viscous`.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from chuteflow.unsteady.grid import DRY_THICKNESS_M
+
+
+@dataclass(frozen=True)
+class Sources:
+    """Gravity along the slope and the basal friction law, with the inviscid wall traction."""
+
+    g_normal: float
+    """g cos ζ [m s⁻²]."""
+    g_along: float
+    """g sin ζ [m s⁻²]."""
+    mu1: float
+    """μ₁ of (2.5), or tan δ of Coulomb friction."""
+    mu2: float
+    """μ₂ of (2.5), or tan δ of Coulomb friction."""
+    speed_scale: float
+    """β √(g cos ζ)/𝓛 [m^{-1/2} s⁻¹]: a = speed_scale h^{3/2}; 0 for Coulomb friction."""
+    wall_mu_g_over_2dy: float = 0.0
+    """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (two dimensions), else 0."""
+
+    def apply(self, q: np.ndarray, dt: float) -> None:
+        """Add Δt of gravity and friction to q in place (the implicit update above)."""
+        h = q[0]
+        wet = h > DRY_THICKNESS_M
+        inverse = np.divide(1.0, h, out=np.zeros_like(h), where=wet)
+        u = q[1] * inverse + dt * self.g_along
+        v = q[2] * inverse
+        drive = np.hypot(u, v)
+        damping = dt * self.g_normal
+        if self.speed_scale == 0.0:
+            speed = np.maximum(drive - damping * self.mu1, 0.0)
+        else:
+            a = self.speed_scale * h**1.5
+            b = a + damping * self.mu2 - drive
+            c = a * (damping * self.mu1 - drive)
+            with np.errstate(divide="ignore", invalid="ignore"):  # stopped cells: c ≥ 0
+                root = np.sqrt(b * b - 4.0 * c)
+                speed = np.where(b > 0.0, -2.0 * c / (b + root), 0.5 * (root - b))
+            speed = np.where(drive > damping * self.mu1, speed, 0.0)
+        ratio = np.divide(speed, drive, out=np.zeros_like(drive), where=(drive > 0.0) & wet)
+        u *= ratio
+        v *= ratio
+        if self.wall_mu_g_over_2dy:
+            for row in (0, -1):
+                loss = dt * self.wall_mu_g_over_2dy * h[row]
+                u[row] = np.copysign(np.maximum(np.abs(u[row]) - loss, 0.0), u[row])
+        q[1] = h * u
+        q[2] = h * v

@@ -1,0 +1,135 @@
+r"""The depth-integrated viscous stress ν h^{3/2} D̄ of (3.1) in (3.8)–(3.9), and the wall traction.
+
+Divided by ρ, the stress has components
+
+.. math::
+
+    \sigma_{xx} = \nu h^{3/2}\,\partial_x\bar u, \quad
+    \sigma_{xy} = \tfrac12\nu h^{3/2}(\partial_y\bar u + \partial_x\bar v), \quad
+    \sigma_{yy} = \nu h^{3/2}\,\partial_y\bar v,
+
+with ν from (2.27), and the momentum rates are ∂_x σ_xx + ∂_y σ_xy and
+∂_x σ_xy + ∂_y σ_yy, the right-hand sides of (3.8)–(3.9).
+
+Discretisation
+    Conservative: the stresses are evaluated on the cell faces (normal derivatives by the
+    two-point difference, tangential ones by the average of the two cells' central
+    differences), so the scheme is second order and conserves momentum up to the wall
+    traction.  The face coefficient h^{3/2} uses the harmonic mean of the two cells'
+    thicknesses: second order where h is smooth, and at most 2^{3/2} h_cell^{3/2}
+    next to a front, so the effective kinematic viscosity ν h^{1/2} of a thin cell stays
+    bounded as h → 0 and the term degenerates at the front as the paper says (§2.2).
+
+Sidewall traction (the tangential stress on y = 0, W)
+    The stress on a wall is hτ̄_w = ∓σ_xy (4.12)–(4.13).  With the wall velocity
+    extrapolated linearly from the first cell, the no-slip (4.19) stress is
+    σ_ns = ν h₁^{3/2} ū₁/(Δy/2)/2 = ν h₁^{3/2} ū₁/Δy (outward sign).  Coulomb walls
+    (4.11) carry at most ½ tan ζ_w g h₁² cos ζ: the wall stress is
+    sgn(ū₁) min(|σ_ns|, ½ tan ζ_w g cos ζ h₁²).  Where the Coulomb bound exceeds σ_ns the
+    wall holds the flow (it sticks, û_w = 0, as in the steady theory for ζ_w ≥ ζ_w*);
+    otherwise it slips with the full Coulomb traction, the discrete form of (4.14)–(4.15)
+    and of its scaled form (4.20)–(4.21).  A steady ū(y), v̄ = 0, h = h₀ of the discrete
+    scheme therefore solves a second-order finite-volume form of (4.17)–(4.21).
+
+Stability (explicit, measured to be the faster choice)
+    Forward-Euler stages of the viscous operator are stable, and create no new velocity
+    extrema, when Δt Σ_faces ν H^{3/2} / (Δ² h) ≤ 1 in every cell, summing over the
+    four faces with the normal coefficient 1 in both directions (the largest eigenvalue of
+    the operator's symbol, 2νh^{1/2}k² for k_x = k_y, is covered by it).
+    :func:`viscous_time_step` returns :data:`VISCOUS_SAFETY` times that bound.  For the
+    Table 1 material ν h^{1/2} ≈ 7·10⁻⁵ m² s⁻¹ at h = 5 mm, ζ = 26°, so the viscous
+    limit Δx²/(4νh^{1/2}) equals the advective one Δx/(2(|ū| + c)) only at
+    Δx ≈ 0.5 mm; on coarser grids the viscous term costs no extra steps, and an
+    implicit solve (a sparse system with h-dependent coefficients per stage) would cost
+    more than the ≈ 30 array operations of this explicit update.  The benchmark
+    ``benchmarks/bench_unsteady.py`` reports both limits.
+"""
+
+import numpy as np
+
+from chuteflow.unsteady.boundaries import GHOSTS
+from chuteflow.unsteady.grid import velocities
+
+VISCOUS_SAFETY = 0.5
+"""Fraction of the forward-Euler stability bound used as the viscous time-step limit."""
+
+
+def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    total = a + b
+    return np.divide(2.0 * a * b, total, out=np.zeros_like(total), where=total > 0.0)
+
+
+def wall_stress(h1: np.ndarray, u1: np.ndarray, nu: float, dy: float, walls: str, wall_mu: float):
+    """σ_xy at a wall (outward sign: positive decelerates positive ū₁); see the module docstring."""
+    if walls == "frictionless":
+        return np.zeros_like(u1)
+    no_slip = nu * h1**1.5 * u1 / dy
+    if walls == "no-slip":
+        return no_slip
+    bound = 0.5 * wall_mu * h1**2
+    return np.clip(no_slip, -bound, bound)
+
+
+def viscous_rate(padded: np.ndarray, nu: float, dx: float, dy: float, two_dimensional: bool,
+                 walls: str | None, wall_mu_g: float) -> np.ndarray:
+    """The viscous rates of (hū, hv̄) on the interior cells, shape (2, ny, nx).
+
+    ``wall_mu_g`` is tan ζ_w g cos ζ of Coulomb walls.
+    """
+    g = GHOSTS
+    u, v = velocities(padded)
+    h = padded[0]
+    rows = slice(g, -g) if two_dimensional else slice(None)
+    if walls == "no-slip":  # the ghost velocity of a wall at rest, for the tangential derivatives
+        u = u.copy()
+        u[:g] *= -1.0
+        u[-g:] *= -1.0
+    # x-faces between columns g-1 … nx+g-1 and their right neighbours
+    h_l, h_r = h[rows, g - 1 : -g], h[rows, g : -g + 1]
+    coefficient = nu * _harmonic_mean(h_l, h_r) ** 1.5
+    du_dx = (u[rows, g : -g + 1] - u[rows, g - 1 : -g]) / dx
+    rate = np.zeros((2,) + (h_l.shape[0], h_l.shape[1] - 1))
+    sigma_xx = coefficient * du_dx
+    rate[0] = (sigma_xx[:, 1:] - sigma_xx[:, :-1]) / dx
+    if not two_dimensional:
+        return rate
+    dv_dx = (v[rows, g : -g + 1] - v[rows, g - 1 : -g]) / dx
+    central_u_y = (u[2:, :] - u[:-2, :]) / (2.0 * dy)  # rows 1 … ny+2g-2
+    du_dy_x = 0.5 * (central_u_y[g - 1 : -g + 1, g - 1 : -g] + central_u_y[g - 1 : -g + 1, g : -g + 1])
+    sigma_xy = 0.5 * coefficient * (du_dy_x + dv_dx)
+    rate[1] = (sigma_xy[:, 1:] - sigma_xy[:, :-1]) / dx
+    # y-faces between rows g-1 … ny+g-1 and their upper neighbours
+    cols = slice(g, -g)
+    h_b, h_t = h[g - 1 : -g, cols], h[g : -g + 1, cols]
+    coefficient = nu * _harmonic_mean(h_b, h_t) ** 1.5
+    du_dy = (u[g : -g + 1, cols] - u[g - 1 : -g, cols]) / dy
+    dv_dy = (v[g : -g + 1, cols] - v[g - 1 : -g, cols]) / dy
+    central_v_x = (v[:, 2:] - v[:, :-2]) / (2.0 * dx)
+    dv_dx_y = 0.5 * (central_v_x[g - 1 : -g, g - 1 : -g + 1] + central_v_x[g : -g + 1, g - 1 : -g + 1])
+    sigma_yx = 0.5 * coefficient * (du_dy + dv_dx_y)
+    bottom = wall_stress(h[g, cols], u[g, cols], nu, dy, walls, wall_mu_g)
+    top = wall_stress(h[-g - 1, cols], u[-g - 1, cols], nu, dy, walls, wall_mu_g)
+    sigma_yx[0], sigma_yx[-1] = bottom, -top
+    sigma_yy = coefficient * dv_dy
+    rate[0] += (sigma_yx[1:] - sigma_yx[:-1]) / dy
+    rate[1] += (sigma_yy[1:] - sigma_yy[:-1]) / dy
+    return rate
+
+
+def viscous_time_step(padded_h: np.ndarray, nu: float, dx: float, dy: float, two_dimensional: bool) -> float:
+    """The viscous Δt limit of the module docstring for the ghost-padded thickness, or ∞ if ν = 0."""
+    if nu == 0.0:
+        return np.inf
+    g = GHOSTS
+    rows = slice(g, -g) if two_dimensional else slice(None)
+    h = padded_h[rows]
+    faces = _harmonic_mean(h[:, g - 1 : -g], h[:, g : -g + 1]) ** 1.5
+    total = (faces[:, :-1] + faces[:, 1:]) / dx**2
+    if two_dimensional:
+        h = padded_h[:, g:-g]
+        faces = _harmonic_mean(h[g - 1 : -g], h[g : -g + 1]) ** 1.5
+        total += (faces[:-1] + faces[1:]) / dy**2
+    interior = padded_h[rows, g:-g]
+    wet = interior > 0.0
+    worst = float(np.max(total[wet] / interior[wet])) if np.any(wet) else 0.0
+    return VISCOUS_SAFETY / (nu * worst) if worst > 0.0 else np.inf
