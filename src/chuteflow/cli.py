@@ -12,6 +12,7 @@ from pathlib import Path
 
 from chuteflow import full_rheology, reference
 from chuteflow.depth_averaged import solve_depth_averaged
+from chuteflow.unsteady import command as simulate_command
 
 
 class _Parser(argparse.ArgumentParser):
@@ -133,6 +134,7 @@ COMMANDS: dict[str, tuple[str, Callable, Callable]] = {
         _add_full_arguments,
         _full,
     ),
+    "simulate": (simulate_command.HELP, simulate_command.add_arguments, simulate_command.run),
     "check": (
         "compare results/tables with the reference tables (per-column tolerances)",
         _add_check_arguments,

@@ -21,9 +21,11 @@ Discretisation
     bounded as h → 0 and the term degenerates at the front as the paper says (§2.2).
 
 Sidewall traction (the tangential stress on y = 0, W)
-    The stress on a wall is hτ̄_w = ∓σ_xy (4.12)–(4.13).  With the wall velocity
-    extrapolated linearly from the first cell, the no-slip (4.19) stress is
-    σ_ns = ν h₁^{3/2} ū₁/(Δy/2)/2 = ν h₁^{3/2} ū₁/Δy (outward sign).  Coulomb walls
+    The stress on a wall is hτ̄_w = ∓σ_xy (4.12)–(4.13).  The no-slip (4.19) stress
+    takes ∂ū/∂y at the wall from the parabola through ū = 0 on the wall and the first two
+    cell values, ∂ū/∂y = (9ū₁ − ū₂)/(3Δy) (second order; the two-point (ū₁ − 0)/(Δy/2)
+    would make the whole profile first order): σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy),
+    with the outward sign.  Coulomb walls
     (4.11) carry at most ½ tan ζ_w g h₁² cos ζ: the wall stress is
     sgn(ū₁) min(|σ_ns|, ½ tan ζ_w g cos ζ h₁²).  Where the Coulomb bound exceeds σ_ns the
     wall holds the flow (it sticks, û_w = 0, as in the steady theory for ζ_w ≥ ζ_w*);
@@ -59,11 +61,15 @@ def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.divide(2.0 * a * b, total, out=np.zeros_like(total), where=total > 0.0)
 
 
-def wall_stress(h1: np.ndarray, u1: np.ndarray, nu: float, dy: float, walls: str, wall_mu: float):
-    """σ_xy at a wall (outward sign: positive decelerates positive ū₁); see the module docstring."""
+def wall_stress(h1: np.ndarray, u1: np.ndarray, u2: np.ndarray, nu: float, dy: float, walls: str,
+                wall_mu: float):
+    """σ_xy at a wall from the first two cells' ū₁, ū₂ (outward sign: positive decelerates ū₁ > 0).
+
+    See the module docstring; ``wall_mu`` is tan ζ_w g cos ζ.
+    """
     if walls == "frictionless":
         return np.zeros_like(u1)
-    no_slip = nu * h1**1.5 * u1 / dy
+    no_slip = nu * h1**1.5 * (9.0 * u1 - u2) / (6.0 * dy)
     if walls == "no-slip":
         return no_slip
     bound = 0.5 * wall_mu * h1**2
@@ -107,8 +113,8 @@ def viscous_rate(padded: np.ndarray, nu: float, dx: float, dy: float, two_dimens
     central_v_x = (v[:, 2:] - v[:, :-2]) / (2.0 * dx)
     dv_dx_y = 0.5 * (central_v_x[g - 1 : -g, g - 1 : -g + 1] + central_v_x[g : -g + 1, g - 1 : -g + 1])
     sigma_yx = 0.5 * coefficient * (du_dy + dv_dx_y)
-    bottom = wall_stress(h[g, cols], u[g, cols], nu, dy, walls, wall_mu_g)
-    top = wall_stress(h[-g - 1, cols], u[-g - 1, cols], nu, dy, walls, wall_mu_g)
+    bottom = wall_stress(h[g, cols], u[g, cols], u[g + 1, cols], nu, dy, walls, wall_mu_g)
+    top = wall_stress(h[-g - 1, cols], u[-g - 1, cols], u[-g - 2, cols], nu, dy, walls, wall_mu_g)
     sigma_yx[0], sigma_yx[-1] = bottom, -top
     sigma_yy = coefficient * dv_dy
     rate[0] += (sigma_yx[1:] - sigma_yx[:-1]) / dy
