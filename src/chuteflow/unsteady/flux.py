@@ -41,7 +41,6 @@ Flux
 import numpy as np
 
 from chuteflow.unsteady.boundaries import GHOSTS
-from chuteflow.unsteady.grid import velocities
 
 THETA = 1.5
 """θ of the generalised minmod limiter: 1 is minmod, 2 the monotonised central limiter."""
@@ -101,15 +100,14 @@ def _face_fluxes(primitive: np.ndarray, axis: int, g_normal: float):
     return central_upwind_flux(left, right, g_normal)
 
 
-def flux_divergence(padded: np.ndarray, dx: float, dy: float, two_dimensional: bool, g_normal: float):
-    """−∂F/∂x − ∂G/∂y on the interior cells of the ghost-padded state.
+def flux_divergence(h: np.ndarray, u: np.ndarray, v: np.ndarray, dx: float, dy: float,
+                    two_dimensional: bool, g_normal: float):
+    """−∂F/∂x − ∂G/∂y on the interior cells, from the ghost-padded h, ū, v̄.
 
-    Returns (rate of q, max speed on x-faces, max speed on y-faces, mass flux per unit
+    Returns (rate of q, max speed on x-faces, max speed on y-faces, volume flux per unit
     width through the x = 0 and x = L faces per row).
     """
     g = GHOSTS
-    u, v = velocities(padded)
-    h = padded[0]
     rows = slice(g, -g) if two_dimensional else slice(None)
     x_prim = np.stack([h[rows], u[rows], v[rows]])
     mass, normal, tangential, speed = _face_fluxes(x_prim, 1, g_normal)

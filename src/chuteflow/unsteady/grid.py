@@ -69,9 +69,11 @@ def initial_state(grid: Grid, initial: Initial) -> np.ndarray:
     h = np.full((grid.ny, grid.nx), initial.thickness_m)
     u = np.zeros_like(h)
     if initial.kind == "uniform":
-        if initial.amplitude:
-            h = h * (1.0 + initial.amplitude * np.sin(2.0 * math.pi * x / initial.wavelength_m))
         u[:] = initial.velocity_m_s
+        if initial.wavelength_m is not None:
+            phase = 2.0 * math.pi * x / initial.wavelength_m
+            h = h * (1.0 + initial.amplitude * np.sin(phase))
+            u = u + initial.velocity_amplitude_m_s * np.sin(phase + math.radians(initial.velocity_phase_deg))
     elif initial.kind == "dam_break":
         h = np.where(x < initial.dam_position_m, h, 0.0)
     else:

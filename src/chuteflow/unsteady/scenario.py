@@ -23,7 +23,9 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
       thickness_m: 0.005       # ≥ 0
       [velocity_m_s]: steady   # uniform only: a number, or "steady" = ū₀ of (4.8); default 0
       [perturbation]: {amplitude: 1.0e-3, wavelength_m: 0.1}  # uniform only:
-                               # h ← h (1 + a sin 2πx/λ), a in [0, 1), λ > 0
+                               # h ← h (1 + a sin 2πx/λ), a in [0, 1), λ > 0, and optionally
+                               # velocity_amplitude_m_s: b, velocity_phase_deg: φ
+                               # ū ← ū + b sin(2πx/λ + φ) (e.g. a linear eigenmode)
       dam_position_m: 0.3      # dam_break only, in (0, length_m): h = thickness_m for x < it
       x0_m: 0.1                # box only: 0 ≤ x0_m < x1_m ≤ length_m
       x1_m: 0.2
@@ -50,8 +52,6 @@ import yaml
 from chuteflow._checks import require_in_range
 from chuteflow.materials import Material
 
-X_BOUNDARIES = ("periodic", "closed", "inflow")
-WALLS = ("no-slip", "frictionless", "coulomb")
 INITIAL_KINDS = ("uniform", "dam_break", "box")
 MIN_CELLS = 4
 
@@ -99,6 +99,10 @@ class Initial:
     """a, the relative amplitude of the sinusoidal thickness perturbation."""
     wavelength_m: float | None = None
     """λ [m] of the perturbation."""
+    velocity_amplitude_m_s: float = 0.0
+    """b [m s⁻¹], the amplitude of the velocity perturbation."""
+    velocity_phase_deg: float = 0.0
+    """φ [deg], its phase relative to the thickness perturbation."""
     dam_position_m: float | None = None
     """x [m] of the dam."""
     box_x_m: tuple[float, float] | None = None
@@ -257,17 +261,23 @@ def _initial(value, domain: Domain, steady_velocity) -> Initial:
             velocity = steady_velocity(thickness)
         else:
             velocity = _number("initial.velocity_m_s", velocity, -math.inf, math.inf)
-        amplitude, wavelength = 0.0, None
-        if "perturbation" in value:
-            perturbation = value["perturbation"]
-            _check_keys(perturbation, "initial.perturbation", {"amplitude", "wavelength_m"}, set())
-            amplitude = _number(
-                "initial.perturbation.amplitude", perturbation["amplitude"], 0.0, 1.0, low_open=False
-            )
-            wavelength = _number(
-                "initial.perturbation.wavelength_m", perturbation["wavelength_m"], 0.0, math.inf
-            )
-        return Initial(kind, thickness, velocity, amplitude, wavelength)
+        if "perturbation" not in value:
+            return Initial(kind, thickness, velocity)
+        perturbation = value["perturbation"]
+        key = "initial.perturbation"
+        _check_keys(perturbation, key, {"amplitude", "wavelength_m"},
+                    {"velocity_amplitude_m_s", "velocity_phase_deg"})
+        return Initial(
+            kind, thickness, velocity,
+            amplitude=_number(f"{key}.amplitude", perturbation["amplitude"], 0.0, 1.0, low_open=False),
+            wavelength_m=_number(f"{key}.wavelength_m", perturbation["wavelength_m"], 0.0, math.inf),
+            velocity_amplitude_m_s=_number(
+                f"{key}.velocity_amplitude_m_s", perturbation.get("velocity_amplitude_m_s", 0.0),
+                -math.inf, math.inf),
+            velocity_phase_deg=_number(
+                f"{key}.velocity_phase_deg", perturbation.get("velocity_phase_deg", 0.0), -360.0, 360.0,
+                low_open=False, high_open=False),
+        )
     if kind == "dam_break":
         dam = _number("initial.dam_position_m", value["dam_position_m"], 0.0, domain.length_m)
         return Initial(kind, thickness, dam_position_m=dam)

@@ -11,7 +11,10 @@ One step of size Δt is Heun's strong-stability-preserving Runge–Kutta method
     q^{n+1} = \tfrac12\big(q^n + q^{(2)}\big),
 
 where R is the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate of
-:mod:`chuteflow.unsteady.viscous`.  A state with R(q) = 0 and S_Δt(q) = q (a steady
+:mod:`chuteflow.unsteady.viscous`.  A cell that the friction stops in both stages is at
+rest at the end of the step (the average would otherwise leave half its old velocity,
+halving it every step without ever reaching zero); the step ends at rest exactly when
+the flow would stop within it.  A state with R(q) = 0 and S_Δt(q) = q (a steady
 uniform flow) is a fixed point for every Δt.  Each stage is a convex combination of
 forward-Euler steps, so positivity of h carries over from the single stage; the sources
 conserve h, so mass changes only through the boundary fluxes (none in periodic and
@@ -37,7 +40,7 @@ import numpy as np
 from chuteflow.unsteady import viscous
 from chuteflow.unsteady.boundaries import Boundaries, pad
 from chuteflow.unsteady.flux import flux_divergence
-from chuteflow.unsteady.grid import Grid, initial_state
+from chuteflow.unsteady.grid import Grid, initial_state, velocities
 from chuteflow.unsteady.scenario import Scenario
 from chuteflow.unsteady.sources import Sources
 
@@ -95,21 +98,25 @@ class Model:
         )
         return cls(grid, boundaries, sources, scenario.viscosity, domain.walls, wall_mu_g, scenario.cfl)
 
-    def rate(self, q: np.ndarray):
-        """(R(q), max x-speed, max y-speed, boundary mass flux [m² s⁻¹ summed over rows × Δy])."""
+    def rate(self, q: np.ndarray, viscous_limit: bool = True):
+        """(R(q), max x-speed, max y-speed, net volume flux in through the x-boundaries, viscous Δt limit).
+
+        The viscous limit is computed only if ``viscous_limit`` (else ∞).
+        """
         grid = self.grid
         padded = pad(q, self.boundaries)
+        u, v = velocities(padded)
+        h = padded[0]
         rate, speed_x, speed_y, (left, right) = flux_divergence(
-            padded, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal
+            h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal
         )
         viscous_dt = np.inf
         if self.nu:
             rate[1:] += viscous.viscous_rate(
-                padded, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
+                h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
             )
-            viscous_dt = viscous.viscous_time_step(
-                padded[0], self.nu, grid.dx, grid.dy, grid.two_dimensional
-            )
+            if viscous_limit:
+                viscous_dt = viscous.viscous_time_step(h, self.nu, grid.dx, grid.dy, grid.two_dimensional)
         net_inflow = float((left.sum() - right.sum()) * grid.dy)
         return rate, speed_x, speed_y, net_inflow, viscous_dt
 
@@ -122,11 +129,13 @@ class Model:
         rate = speed_x / self.grid.dx + speed_y / self.grid.dy
         return min(self.cfl / rate if rate > 0.0 else np.inf, viscous_dt)
 
-    def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> np.ndarray:
-        """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources."""
+    def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources.
+
+        Returns the new state and the mask of cells the friction holds at rest.
+        """
         new = q + dt * rate
-        self.sources.apply(new, dt)
-        return new
+        return new, self.sources.apply(new, dt)
 
 
 def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
@@ -156,18 +165,18 @@ def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: i
     dt = min(model.stable_time_step(speed_x, speed_y, viscous_dt), max_dt)
     problem = "no stable time step"
     for _ in range(MAX_RETRIES + 1):
-        first = model.stage(q, rate0, dt)
-        problem = _bad_cell(first, model.grid)
-        if problem is None:
-            rate1, speed_x1, speed_y1, inflow1, viscous_dt1 = model.rate(first)
-            if model.courant(speed_x1, speed_y1, dt) >= 1.0 or dt > viscous_dt1 / viscous.VISCOUS_SAFETY:
-                problem = "Courant condition broken in the second stage"
-            else:
-                new = 0.5 * (q + model.stage(first, rate1, dt))
-                problem = _bad_cell(new, model.grid)
-                if problem is None:
-                    np.maximum(new[0], 0.0, out=new[0])
-                    return Step(new, dt, 0.5 * dt * (inflow0 + inflow1))
+        first, stopped = model.stage(q, rate0, dt)
+        rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, viscous_limit=False)
+        if model.courant(speed_x1, speed_y1, dt) >= 1.0:
+            problem = "Courant condition broken in the second stage"
+        else:
+            second, stopped_again = model.stage(first, rate1, dt)
+            new = 0.5 * (q + second)
+            new[1:, stopped & stopped_again] = 0.0
+            problem = _bad_cell(new, model.grid)  # a bad first stage makes the average bad too
+            if problem is None:
+                np.maximum(new[0], 0.0, out=new[0])
+                return Step(new, dt, 0.5 * dt * (inflow0 + inflow1))
         dt *= 0.5
     raise SolverFailure(
         f"step {step_number} at t = {t:.6g} s: {problem} after {MAX_RETRIES} halvings of the time "

@@ -58,8 +58,11 @@ class Sources:
     wall_mu_g_over_2dy: float = 0.0
     """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (two dimensions), else 0."""
 
-    def apply(self, q: np.ndarray, dt: float) -> None:
-        """Add Δt of gravity and friction to q in place (the implicit update above)."""
+    def apply(self, q: np.ndarray, dt: float) -> np.ndarray:
+        """Add Δt of gravity and friction to q in place (the implicit update above).
+
+        Returns the mask of cells the friction holds at rest.
+        """
         h = q[0]
         wet = h > DRY_THICKNESS_M
         inverse = np.divide(1.0, h, out=np.zeros_like(h), where=wet)
@@ -86,3 +89,4 @@ class Sources:
                 u[row] = np.copysign(np.maximum(np.abs(u[row]) - loss, 0.0), u[row])
         q[1] = h * u
         q[2] = h * v
+        return speed == 0.0

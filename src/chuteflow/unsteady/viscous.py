@@ -34,11 +34,14 @@ Sidewall traction (the tangential stress on y = 0, W)
     scheme therefore solves a second-order finite-volume form of (4.17)–(4.21).
 
 Stability (explicit, measured to be the faster choice)
-    Forward-Euler stages of the viscous operator are stable, and create no new velocity
-    extrema, when Δt Σ_faces ν H^{3/2} / (Δ² h) ≤ 1 in every cell, summing over the
-    four faces with the normal coefficient 1 in both directions (the largest eigenvalue of
-    the operator's symbol, 2νh^{1/2}k² for k_x = k_y, is covered by it).
-    :func:`viscous_time_step` returns :data:`VISCOUS_SAFETY` times that bound.  For the
+    For uniform h the discrete operator acting on (ū, v̄) at the Fourier mode (θ_x, θ_y)
+    is −νh^{1/2} times [[A + B/2, C], [C, A/2 + B]] with A = 4 sin²(θ_x/2)/Δx²,
+    B = 4 sin²(θ_y/2)/Δy² and the cross term C² ≤ AB/4; its largest eigenvalue is at
+    most νh^{1/2}(A + B) ≤ 4νh^{1/2}(1/Δx² + 1/Δy²).  Forward Euler, and so each stage of
+    SSP-RK2 (whose real stability interval is the same [−2, 0]), is stable when
+    2Δt νh^{1/2}(1/Δx² + 1/Δy²) ≤ 1.  For variable h the same bound is taken cell by
+    cell, Δt Σ_faces ν H^{3/2}/(Δ² h) ≤ 1 over the four faces (Gershgorin), and
+    :func:`viscous_time_step` returns :data:`VISCOUS_SAFETY` times it.  For the
     Table 1 material ν h^{1/2} ≈ 7·10⁻⁵ m² s⁻¹ at h = 5 mm, ζ = 26°, so the viscous
     limit Δx²/(4νh^{1/2}) equals the advective one Δx/(2(|ū| + c)) only at
     Δx ≈ 0.5 mm; on coarser grids the viscous term costs no extra steps, and an
@@ -50,9 +53,8 @@ Stability (explicit, measured to be the faster choice)
 import numpy as np
 
 from chuteflow.unsteady.boundaries import GHOSTS
-from chuteflow.unsteady.grid import velocities
 
-VISCOUS_SAFETY = 0.5
+VISCOUS_SAFETY = 0.9
 """Fraction of the forward-Euler stability bound used as the viscous time-step limit."""
 
 
@@ -76,15 +78,13 @@ def wall_stress(h1: np.ndarray, u1: np.ndarray, u2: np.ndarray, nu: float, dy: f
     return np.clip(no_slip, -bound, bound)
 
 
-def viscous_rate(padded: np.ndarray, nu: float, dx: float, dy: float, two_dimensional: bool,
-                 walls: str | None, wall_mu_g: float) -> np.ndarray:
-    """The viscous rates of (hū, hv̄) on the interior cells, shape (2, ny, nx).
+def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: float, dy: float,
+                 two_dimensional: bool, walls: str | None, wall_mu_g: float) -> np.ndarray:
+    """The viscous rates of (hū, hv̄) on the interior cells from the ghost-padded h, ū, v̄.
 
-    ``wall_mu_g`` is tan ζ_w g cos ζ of Coulomb walls.
+    Shape (2, ny, nx); ``wall_mu_g`` is tan ζ_w g cos ζ of Coulomb walls.
     """
     g = GHOSTS
-    u, v = velocities(padded)
-    h = padded[0]
     rows = slice(g, -g) if two_dimensional else slice(None)
     if walls == "no-slip":  # the ghost velocity of a wall at rest, for the tangential derivatives
         u = u.copy()

@@ -1,0 +1,78 @@
+"""``chuteflow simulate``: the netCDF file, the JSON summary and the exit codes."""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from chuteflow.cli import main
+from chuteflow.unsteady import SolverFailure, scenario_from_mapping
+from chuteflow.unsteady import command as simulate_command
+from chuteflow.unsteady.grid import initial_state
+from chuteflow.unsteady.solver import Model, advance
+
+SCENARIO = """\
+slope_deg: 26.0
+basal_friction: pouliquen
+viscous: true
+domain: {length_m: 0.1, width_m: 0.02, cells_x: 10, cells_y: 4, x_boundary: closed, walls: no-slip}
+initial: {kind: dam_break, thickness_m: 0.005, dam_position_m: 0.05}
+end_time_s: 0.05
+output_interval_s: 0.025
+"""
+
+SUMMARY_KEYS = {"end_time_s", "steps", "mass_kg_initial", "mass_kg_final", "mass_relative_change",
+                "min_h_m", "max_h_m", "front_x_m", "seconds"}
+
+
+def test_simulate_writes_netcdf_and_one_json_object(tmp_path, capsys):
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    out = tmp_path / "run.nc"
+    assert main(["simulate", str(scenario), "--out", str(out), "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert SUMMARY_KEYS <= set(result)
+    assert result["end_time_s"] == 0.05 and abs(result["mass_relative_change"]) < 1e-12
+    with xr.open_dataset(out, engine="scipy") as ds:
+        assert ds["h"].dims == ("time", "y", "x") and ds["h"].attrs["units"] == "m"
+        assert ds["u"].attrs["units"] == ds["v"].attrs["units"] == "m s-1"
+        assert ds["x"].attrs["units"] == "m" and np.allclose(ds["x"].values, 0.005 + 0.01 * np.arange(10))
+        assert json.loads(ds.attrs["scenario"])["initial"]["kind"] == "dam_break"
+        assert ds.attrs["chuteflow_version"]
+        assert ds["time"].values.tolist() == [0.0, 0.025, 0.05]
+
+
+def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys):
+    scenario = tmp_path / "bad.yaml"
+    scenario.write_text(SCENARIO.replace("end_time_s", "end_tim_s"))
+    assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc")]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "scenario key end_tim_s: unknown key" in error
+    assert not (tmp_path / "x.nc").exists()
+
+
+def test_solver_failure_names_where_and_when():
+    scenario = scenario_from_mapping({
+        "slope_deg": 26.0, "domain": {"length_m": 0.1, "cells_x": 8},
+        "initial": {"kind": "uniform", "thickness_m": 0.005}, "end_time_s": 1.0, "output_interval_s": 1.0,
+    })
+    model = Model.of(scenario)
+    q = initial_state(model.grid, scenario.initial)
+    q[0, 0, 3] = np.nan
+    with pytest.raises(SolverFailure, match=r"step 7 at t = 0\.25 s: non-finite value at x = ") as failure:
+        with np.errstate(invalid="ignore"):
+            advance(model, q, 0.25, 1.0, 7)
+    x = float(str(failure.value).split("x = ")[1].split(" m")[0])
+    assert abs(x - model.grid.x[3]) <= 2 * model.grid.dx  # the NaN spreads one stencil per stage
+
+
+def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
+    def failing(*_args, **_kwargs):
+        raise SolverFailure("step 3 at t = 0.1 s: h = -1 m at x = 0.05 m")
+
+    monkeypatch.setattr(simulate_command, "simulate", failing)
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc")]) == 1
+    assert "t = 0.1 s" in capsys.readouterr().err

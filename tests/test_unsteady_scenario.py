@@ -1,0 +1,110 @@
+"""Scenario checks of chuteflow.unsteady.scenario: each bad key, type or range is named before any step (f)."""
+
+import copy
+
+import pytest
+
+from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
+from chuteflow.unsteady.scenario import Scenario
+
+GOOD = {
+    "slope_deg": 26.0,
+    "basal_friction": "pouliquen",
+    "viscous": True,
+    "domain": {"length_m": 0.1, "width_m": 0.05, "cells_x": 8, "cells_y": 8,
+               "x_boundary": "periodic", "walls": "no-slip"},
+    "initial": {"kind": "box", "thickness_m": 0.005, "x0_m": 0.02, "x1_m": 0.06},
+    "end_time_s": 0.01,
+    "output_interval_s": 0.01,
+    "cfl": 0.4,
+}
+
+
+def changed(path: str, value):
+    """GOOD with the dotted key ``path`` set to ``value`` (``...`` deletes it)."""
+    mapping = copy.deepcopy(GOOD)
+    *parents, last = path.split(".")
+    target = mapping
+    for key in parents:
+        target = target[key]
+    if value is ...:
+        del target[last]
+    else:
+        target[last] = value
+    return mapping
+
+
+def test_the_good_scenario_is_accepted_and_frozen():
+    scenario = scenario_from_mapping(GOOD)
+    assert isinstance(scenario, Scenario)
+    assert scenario.domain.two_dimensional and scenario.initial.box_y_m == (0.0, 0.05)
+    with pytest.raises(AttributeError):
+        scenario.cfl = 0.9
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "named"),
+    [
+        pytest.param("colour", "red", "scenario key colour: unknown key", id="unknown-key"),
+        pytest.param("domain.cell_x", 8, "domain.cell_x: unknown key", id="unknown-nested-key"),
+        pytest.param("slope_deg", 30.0, "slope_deg", id="slope-above-zeta2-viscous"),
+        pytest.param("slope_deg", 18.0, "(18.9, 29)", id="slope-below-zeta1-viscous"),
+        pytest.param("initial.thickness_m", -0.001, "initial.thickness_m = -0.001", id="negative-thickness"),
+        pytest.param("initial.x1_m", 0.2, "initial.x1_m = 0.2 is outside the valid range (0.02, 0.1]",
+                     id="box-outside-domain"),
+        pytest.param("initial.y1_m", 0.06, "initial.y1_m", id="box-outside-width"),
+        pytest.param("cfl", 1.0, "cfl = 1 is outside the valid range (0, 1)", id="cfl-one"),
+        pytest.param("cfl", 1.5, "cfl", id="cfl-above-one"),
+        pytest.param("domain.cells_x", 8.5, "domain.cells_x: 8.5 is not an integer", id="float-cells"),
+        pytest.param("domain.cells_y", ..., "domain.cells_y: missing", id="missing-cells-y"),
+        pytest.param("domain.walls", "sticky", "'sticky' is not one of no-slip, frictionless", id="bad-walls"),
+        pytest.param("domain.walls", {"coulomb_deg": 95.0}, "domain.walls.coulomb_deg", id="wall-angle"),
+        pytest.param("basal_friction", {"coulomb": 20}, "basal_friction", id="bad-friction"),
+        pytest.param("viscous", "yes please", "viscous", id="viscous-not-bool"),
+        pytest.param("output_interval_s", 1.0, "output_interval_s", id="interval-beyond-end"),
+        pytest.param("material", {"beta": -1.0}, "beta", id="bad-material"),
+        pytest.param("domain.length_m", "long", "domain.length_m: 'long' is not a number", id="string-length"),
+    ],
+)
+def test_bad_scenarios_name_the_key(path, value, named):
+    with pytest.raises(ValueError, match="scenario key") as error:
+        scenario_from_mapping(changed(path, value))
+    assert named in str(error.value)
+    assert "\n" not in str(error.value)
+
+
+def test_inviscid_runs_accept_any_slope_but_not_no_slip_walls():
+    inviscid = changed("viscous", False)
+    with pytest.raises(ValueError, match="domain.walls: no-slip walls need viscous: true"):
+        scenario_from_mapping(inviscid)
+    inviscid["domain"]["walls"] = "frictionless"
+    inviscid["slope_deg"] = 35.0
+    assert scenario_from_mapping(inviscid).viscosity == 0.0
+
+
+def test_steady_velocity_needs_pouliquen_friction():
+    mapping = changed("initial", {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": "steady"})
+    assert scenario_from_mapping(mapping).initial.velocity_m_s == pytest.approx(0.3438137931)
+    mapping["basal_friction"] = {"coulomb_deg": 20.0}
+    with pytest.raises(ValueError, match="initial.velocity_m_s: 'steady' needs basal_friction: pouliquen"):
+        scenario_from_mapping(mapping)
+
+
+def test_one_dimensional_runs_refuse_wall_keys():
+    mapping = changed("domain", {"length_m": 0.1, "cells_x": 8, "walls": "no-slip"})
+    with pytest.raises(ValueError, match="domain.walls: only for a two-dimensional run"):
+        scenario_from_mapping(mapping)
+
+
+def test_files_are_read_and_errors_name_the_file(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("slope_deg: [26\n")
+    with pytest.raises(ValueError, match="bad.yaml: not valid YAML"):
+        load_scenario(path)
+    with pytest.raises(ValueError, match="missing.yaml"):
+        load_scenario(tmp_path / "missing.yaml")
+
+
+def test_a_bad_scenario_stops_before_any_time_step():
+    with pytest.raises(ValueError, match="cfl"):
+        simulate(changed("cfl", 1.0))
