@@ -64,7 +64,7 @@ def test_solver_failure_names_where_and_when():
         with np.errstate(invalid="ignore"):
             advance(model, q, 0.25, 1.0, 7)
     x = float(str(failure.value).split("x = ")[1].split(" m")[0])
-    assert abs(x - model.grid.x[3]) <= 2 * model.grid.dx  # the NaN spreads one stencil per stage
+    assert abs(x - model.grid.x[3]) <= 4 * model.grid.dx  # the NaN spreads two cells per stage
 
 
 def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
