@@ -144,19 +144,19 @@ def test_viscous_term_damps_short_waves_that_grow_without_it():
 
 # (d) relaxation to the steady theory (4.17) -----------------------------------------------
 
-EPS, H0 = 0.1, 0.002
-"""ε of the paper's no-slip case; h₀ = 2 mm relaxes in 1.5 s (the friction relaxation time is ∝ h₀^{3/2})."""
+EPS, H0 = 0.1, 0.001
+"""ε of the paper's no-slip case; h₀ = 1 mm relaxes in 0.6 s (the friction relaxation time is ∝ h₀^{3/2})."""
 STAR = solve_depth_averaged(EPS, 26.0, 0.0).zeta_w_star_deg
 
 
 @pytest.mark.parametrize(
     ("zeta_w", "end"),
-    [pytest.param(None, 1.5, id="no-slip"), pytest.param(STAR - 3.0, 1.75, id="coulomb-slip"),
-     pytest.param(STAR + 3.0, 1.5, id="coulomb-sticks")],
+    [pytest.param(None, 0.6, id="no-slip"), pytest.param(STAR - 3.0, 0.7, id="coulomb-slip"),
+     pytest.param(STAR + 3.0, 0.6, id="coulomb-sticks")],
 )
 def test_channel_flow_relaxes_to_the_solution_of_4_17(zeta_w, end):
     walls = "no-slip" if zeta_w is None else {"coulomb_deg": zeta_w}
-    ds = periodic_uniform(H0, 4, end, interval=0.25, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45,
+    ds = periodic_uniform(H0, 4, end, interval=0.1, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45,
                           length_m=20 * H0)
     steady = solve_depth_averaged(EPS, 26.0, zeta_w)
     u_hat = ds["u"].isel(time=-1).values[:, 0] / TABLE1.uniform_velocity_m_s(26.0, H0)
@@ -206,6 +206,25 @@ def test_coulomb_friction_stops_the_flow_and_keeps_it_stopped():
     expected = np.maximum(u_start - deceleration * ds["time"].values, 0.0)
     assert np.abs(ds["u"].values - expected[:, None]).max() < 1e-12
     assert np.all(ds["u"].values[-3:] == 0.0)
+
+
+def test_inviscid_coulomb_walls_slow_the_wall_cells_until_they_stick():
+    """Basal friction tan δ = tan ζ balances gravity; only the wall traction (4.11) acts, on the wall rows."""
+    zeta_w, width, cells_y, u_start, h = 10.0, 0.05, 5, 0.1, 0.005
+    ds = simulate({
+        "slope_deg": 26.0, "basal_friction": {"coulomb_deg": 26.0}, "viscous": False,
+        "domain": {"length_m": 0.05, "width_m": width, "cells_x": 4, "cells_y": cells_y,
+                   "x_boundary": "periodic", "walls": {"coulomb_deg": zeta_w}},
+        "initial": {"kind": "uniform", "thickness_m": h, "velocity_m_s": u_start},
+        "end_time_s": 0.5, "output_interval_s": 0.05,
+    })
+    g_normal = TABLE1.gravity_m_s2 * math.cos(math.radians(26.0))
+    deceleration = 0.5 * math.tan(math.radians(zeta_w)) * g_normal * h / (width / cells_y)
+    expected = np.maximum(u_start - deceleration * ds["time"].values, 0.0)
+    u = ds["u"].values
+    for row in (0, -1):
+        assert np.abs(u[:, row, :] - expected[:, None]).max() < 1e-12
+    assert np.all(u[:, 1:-1, :] == u_start) and np.all(u[-2:, 0, :] == 0.0)
 
 
 def test_pouliquen_friction_holds_a_layer_at_rest_below_zeta1():

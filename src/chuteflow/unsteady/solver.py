@@ -24,7 +24,9 @@ and viscous terms; the source update is first order, but its relaxation time
 
 Time step
     Δt = cfl / (max a_x/Δx + max a_y/Δy) from the one-sided speeds of the first stage,
-    capped by the viscous limit and by the next output time.  If a stage produces h < 0,
+    reduced where needed so that the Courant number plus Δt/Δt_ν (the viscous limit of
+    :mod:`chuteflow.unsteady.viscous`) is at most 1 (:meth:`Model.stable_time_step`),
+    and capped by the next output time.  If a stage produces h < 0,
     a non-finite value, or speeds for which Δt breaks the Courant condition (cfl ≥ 1),
     the step is retried with half the Δt; after :data:`MAX_RETRIES` halvings the run
     stops with :class:`SolverFailure`, naming the time, step and cell.
@@ -125,9 +127,14 @@ class Model:
         return dt * (speed_x / self.grid.dx + speed_y / self.grid.dy)
 
     def stable_time_step(self, speed_x: float, speed_y: float, viscous_dt: float) -> float:
-        """The Δt of the Courant number ``cfl``, capped by the viscous limit."""
+        """The Δt of the Courant number ``cfl``, and with Δt (a_x/Δx + a_y/Δy) + Δt/Δt_ν ≤ 1.
+
+        The second condition is that of a forward-Euler stage of upwind advection plus
+        central diffusion (Courant number + 2r ≤ 1): the numerical diffusion of the flux
+        adds to the physical one, so each limit alone is not enough when both bind.
+        """
         rate = speed_x / self.grid.dx + speed_y / self.grid.dy
-        return min(self.cfl / rate if rate > 0.0 else np.inf, viscous_dt)
+        return min(self.cfl / rate if rate > 0.0 else np.inf, 1.0 / (rate + 1.0 / viscous_dt))
 
     def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources.
@@ -165,12 +172,14 @@ def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: i
     dt = min(model.stable_time_step(speed_x, speed_y, viscous_dt), max_dt)
     problem = "no stable time step"
     for _ in range(MAX_RETRIES + 1):
-        first, stopped = model.stage(q, rate0, dt)
-        rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, viscous_limit=False)
+        with np.errstate(invalid="ignore"):  # h < 0 from a too-long step: caught below as NaN
+            first, stopped = model.stage(q, rate0, dt)
+            rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, viscous_limit=False)
         if model.courant(speed_x1, speed_y1, dt) >= 1.0:
             problem = "Courant condition broken in the second stage"
         else:
-            second, stopped_again = model.stage(first, rate1, dt)
+            with np.errstate(invalid="ignore"):
+                second, stopped_again = model.stage(first, rate1, dt)
             new = 0.5 * (q + second)
             new[1:, stopped & stopped_again] = 0.0
             problem = _bad_cell(new, model.grid)  # a bad first stage makes the average bad too

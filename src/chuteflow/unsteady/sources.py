@@ -89,4 +89,4 @@ class Sources:
                 u[row] = np.copysign(np.maximum(np.abs(u[row]) - loss, 0.0), u[row])
         q[1] = h * u
         q[2] = h * v
-        return speed == 0.0
+        return (u == 0.0) & (v == 0.0)
