@@ -9,7 +9,8 @@ Prints, and writes to ``results/benchmarks/unsteady.json``:
 * each verification case of issue 9 on a sequence of grids, with its wall time, error
   against the exact or analytic answer, the observed order between successive grids and
   the mass conservation error:
-  (a) the Coulomb dam break (L1 error of h, front position),
+  (a) the Coulomb dam break (L1 error of h; front position as the h = 1 % h₀ contour, and
+      the summary's h > 1e-6 m front against the exact tip),
   (c) growth rates against the dispersion relation (unstable, stable, short wave),
   (d) relaxation of a channel flow to (4.17) with no-slip and Coulomb walls.
 
@@ -29,7 +30,7 @@ from chuteflow import TABLE1
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
 from chuteflow.unsteady.exact import CoulombDamBreak
-from chuteflow.unsteady.output import FRONT_THICKNESS_M, front_position
+from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.scenario import scenario_from_mapping
 from chuteflow.unsteady.solver import Model
 from chuteflow.unsteady.grid import initial_state
@@ -89,7 +90,9 @@ def dam_break_study(grids) -> list[dict]:
         rows.append({
             "cells": cells, "seconds": seconds,
             "l1_error_m2": float(np.abs(h - dam.thickness(x, end))[window].sum() * 1.2 / cells),
-            "front_error_m": abs(front_position(ds) - dam.front(end, FRONT_THICKNESS_M)),
+            "front_error_m": abs(front_position(ds, threshold_m=0.01 * dam.thickness_m)
+                                 - dam.front(end, 0.01 * dam.thickness_m)),
+            "summary_front_minus_exact_tip_m": front_position(ds) - dam.front(end),
             "min_h_m": summary(ds)["min_h_m"],
             "mass_relative_change": summary(ds)["mass_relative_change"],
         })

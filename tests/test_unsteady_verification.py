@@ -13,7 +13,7 @@ from chuteflow import TABLE1
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
 from chuteflow.unsteady.exact import CoulombDamBreak
-from chuteflow.unsteady.output import FRONT_THICKNESS_M, front_position
+from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import (
     UniformFlow, cutoff_wavenumber, eigenmode_velocity, growth_rate, long_wave_growth_coefficient,
 )
@@ -54,20 +54,25 @@ def dam_breaks():
 
 
 def test_dam_break_converges_to_the_exact_solution(dam_breaks):
+    """L1 error of h beyond the back wall's reach, and the front as the h = 1 % h₀ contour.
+
+    (The h > 1e-6 m front of the summary sits in the numerical smear of the thin tip and
+    approaches the exact tip x₀ + 2c₀t + mt²/2 instead; the benchmark reports both.)
+    """
     errors, front_errors = [], []
-    exact_front = DAM.front(DAM_TIME, FRONT_THICKNESS_M)
+    threshold = 0.01 * DAM.thickness_m
     for cells, ds in dam_breaks.items():
         x = ds["x"].values
         h = ds["h"].isel(time=-1).values
         window = x > WINDOW_START
         errors.append(np.abs(h - DAM.thickness(x, DAM_TIME))[window].sum() * (1.2 / cells))
-        front_errors.append(abs(front_position(ds) - exact_front))
+        front_errors.append(abs(front_position(ds, threshold_m=threshold) - DAM.front(DAM_TIME, threshold)))
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     mass_in_window = DAM.thickness(x, DAM_TIME)[window].sum() * (1.2 / 400)
     assert errors[-1] / mass_in_window < 2e-3, errors
     assert np.all(orders > 0.8), f"observed L1 orders {orders}"
     assert front_errors[0] > front_errors[1] > front_errors[2], front_errors
-    assert front_errors[-1] < 4 * 1.2 / 400, front_errors
+    assert front_errors[-1] < 2 * 1.2 / 400, front_errors
 
 
 def test_dam_break_keeps_h_non_negative_and_conserves_mass(dam_breaks):

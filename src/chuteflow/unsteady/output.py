@@ -71,10 +71,10 @@ def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
     return path
 
 
-def front_position(dataset: xr.Dataset, frame: int = -1) -> float | None:
-    """The largest cell-centre x with h > :data:`FRONT_THICKNESS_M` in ``frame``, or ``None``."""
+def front_position(dataset: xr.Dataset, frame: int = -1, threshold_m: float = FRONT_THICKNESS_M) -> float | None:
+    """The largest cell-centre x with h > ``threshold_m`` in ``frame``, or ``None``."""
     h = dataset["h"].isel(time=frame)
-    wet = (h > FRONT_THICKNESS_M).values
+    wet = (h > threshold_m).values
     if wet.ndim == 2:
         wet = wet.any(axis=0)
     return float(dataset["x"].values[wet].max()) if wet.any() else None
