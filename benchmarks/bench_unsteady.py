@@ -4,11 +4,12 @@
 
 Prints, and writes to ``results/benchmarks/unsteady.json``:
 
-* throughput: cell-updates per second (one process, numpy runs on one core) of a 2-D
-  run with and without the viscous term, and the advective and viscous Δt limits;
+* throughput: cell-updates per CPU second (one process; numpy runs on one core, so this
+  is per core) of a 2-D run with and without the viscous term, its wall time, and the
+  advective and viscous Δt limits;
 * each verification case of issue 9 on a sequence of grids, with its wall time, error
   against the exact or analytic answer, the observed order between successive grids and
-  the mass conservation error:
+  the mass conservation error (``seconds`` are CPU seconds):
   (a) the Coulomb dam break (L1 error of h; front position as the h = 1 % h₀ contour, and
       the summary's h > 1e-6 m front against the exact tip),
   (c) growth rates against the dispersion relation (unstable, stable, short wave),
@@ -47,9 +48,10 @@ def orders(errors: list[float], ratio: float = 2.0) -> list[float | None]:
 
 
 def timed(mapping: dict):
-    start = time.perf_counter()
+    """The run of ``mapping`` and its CPU time [s] (the machine is shared: wall time varies with load)."""
+    start = time.process_time()
     ds = simulate(mapping)
-    return ds, time.perf_counter() - start
+    return ds, time.process_time() - start
 
 
 def throughput(viscous: bool) -> dict:
@@ -61,15 +63,17 @@ def throughput(viscous: bool) -> dict:
                     "perturbation": {"amplitude": 0.1, "wavelength_m": 0.1}},
         "end_time_s": 0.1, "output_interval_s": 0.1,
     }
+    wall = time.perf_counter()
     ds, seconds = timed(mapping)
+    wall = time.perf_counter() - wall
     model = Model.of(scenario_from_mapping(mapping))
     q = initial_state(model.grid, scenario_from_mapping(mapping).initial)
     _, speed_x, speed_y, _, viscous_dt = model.rate(q)
     cells = 400 * 100
     steps = int(ds.attrs["steps"])
     return {
-        "viscous": viscous, "cells": cells, "steps": steps, "seconds": seconds,
-        "cell_updates_per_s": cells * steps / seconds,
+        "viscous": viscous, "cells": cells, "steps": steps, "cpu_seconds": seconds, "wall_seconds": wall,
+        "cell_updates_per_cpu_s": cells * steps / seconds,
         "advective_dt_s": model.cfl / (speed_x / model.grid.dx + speed_y / model.grid.dy),
         "viscous_dt_s": viscous_dt,
     }

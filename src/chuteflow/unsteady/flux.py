@@ -59,7 +59,8 @@ def limited_slopes(values: np.ndarray, axis: int) -> np.ndarray:
     diff = np.diff(values, axis=axis)
     left, right = _take(diff, 0, -1, axis), _take(diff, 1, None, axis)
     size = np.minimum(THETA * np.minimum(np.abs(left), np.abs(right)), 0.5 * np.abs(left + right))
-    return np.where(left * right > 0.0, np.copysign(size, left), 0.0)
+    # ±size where the one-sided differences agree in sign, else 0 (arithmetic: np.where is slow)
+    return 0.5 * (np.copysign(size, left) + np.copysign(size, right))
 
 
 def central_upwind_flux(left, right, g_normal: float):
@@ -83,7 +84,7 @@ def central_upwind_flux(left, right, g_normal: float):
         - a_minus * (q_r * n_r + 0.5 * g_normal * h_r * h_r)
         + product * (q_r - q_l)
     ) * inverse_span
-    tangential = mass * np.where(mass >= 0.0, t_l, t_r)
+    tangential = np.maximum(mass, 0.0) * t_l + np.minimum(mass, 0.0) * t_r
     return mass, normal, tangential, np.maximum(a_plus, -a_minus)
 
 

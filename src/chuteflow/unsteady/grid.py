@@ -56,10 +56,13 @@ class Grid:
 
 def velocities(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(ū, v̄) = (hū/h, hv̄/h), zero in dry cells."""
-    h = q[0]
-    wet = h > DRY_THICKNESS_M
-    inverse = np.divide(1.0, h, out=np.zeros_like(h), where=wet)
+    inverse = inverse_thickness(q[0])
     return q[1] * inverse, q[2] * inverse
+
+
+def inverse_thickness(h: np.ndarray) -> np.ndarray:
+    """1/h in wet cells, 0 in dry ones."""
+    return (h > DRY_THICKNESS_M) / np.maximum(h, DRY_THICKNESS_M)
 
 
 def initial_state(grid: Grid, initial: Initial) -> np.ndarray:

@@ -147,7 +147,9 @@ class Model:
 
 def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
     """Where q is non-finite or h is negative beyond round-off, or ``None``."""
-    bad = ~np.isfinite(q).all(axis=0) | (q[0] < -NEGATIVE_ROUNDOFF * max(float(np.nanmax(q[0])), 0.0))
+    finite = np.isfinite(q).all(axis=0)
+    scale = float(np.max(q[0], where=finite, initial=0.0))
+    bad = ~finite | (q[0] < -NEGATIVE_ROUNDOFF * scale)
     if not bad.any():
         return None
     j, i = np.argwhere(bad)[0]
@@ -181,7 +183,7 @@ def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: i
             with np.errstate(invalid="ignore"):
                 second, stopped_again = model.stage(first, rate1, dt)
             new = 0.5 * (q + second)
-            new[1:, stopped & stopped_again] = 0.0
+            new[1:] *= ~(stopped & stopped_again)
             problem = _bad_cell(new, model.grid)  # a bad first stage makes the average bad too
             if problem is None:
                 np.maximum(new[0], 0.0, out=new[0])

@@ -38,7 +38,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.unsteady.grid import DRY_THICKNESS_M
+from chuteflow.unsteady.grid import DRY_THICKNESS_M, inverse_thickness
+
+_TINY = np.finfo(float).tiny
 
 
 @dataclass(frozen=True)
@@ -64,23 +66,22 @@ class Sources:
         Returns the mask of cells the friction holds at rest.
         """
         h = q[0]
-        wet = h > DRY_THICKNESS_M
-        inverse = np.divide(1.0, h, out=np.zeros_like(h), where=wet)
+        inverse = inverse_thickness(h)
         u = q[1] * inverse + dt * self.g_along
         v = q[2] * inverse
         drive = np.hypot(u, v)
         damping = dt * self.g_normal
         if self.speed_scale == 0.0:
             speed = np.maximum(drive - damping * self.mu1, 0.0)
-        else:
+        else:  # both root formulas, blended arithmetically (np.where is slow); see the docstring
             a = self.speed_scale * h**1.5
             b = a + damping * self.mu2 - drive
             c = a * (damping * self.mu1 - drive)
-            with np.errstate(divide="ignore", invalid="ignore"):  # stopped cells: c ≥ 0
-                root = np.sqrt(b * b - 4.0 * c)
-                speed = np.where(b > 0.0, -2.0 * c / (b + root), 0.5 * (root - b))
-            speed = np.where(drive > damping * self.mu1, speed, 0.0)
-        ratio = np.divide(speed, drive, out=np.zeros_like(drive), where=(drive > 0.0) & wet)
+            root = np.sqrt(np.maximum(b * b - 4.0 * c, 0.0))
+            large = 0.5 * (root - b)
+            small = -2.0 * c / np.maximum(b + root, _TINY)
+            speed = (large + (b > 0.0) * (small - large)) * (drive > damping * self.mu1)
+        ratio = speed / np.maximum(drive, _TINY) * (h > DRY_THICKNESS_M)
         u *= ratio
         v *= ratio
         if self.wall_mu_g_over_2dy:

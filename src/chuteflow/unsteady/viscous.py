@@ -59,8 +59,7 @@ VISCOUS_SAFETY = 0.9
 
 
 def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    total = a + b
-    return np.divide(2.0 * a * b, total, out=np.zeros_like(total), where=total > 0.0)
+    return 2.0 * a * b / np.maximum(a + b, np.finfo(float).tiny)
 
 
 def wall_stress(h1: np.ndarray, u1: np.ndarray, u2: np.ndarray, nu: float, dy: float, walls: str,
