@@ -33,7 +33,7 @@ Sidewall traction (the tangential stress on y = 0, W)
     and of its scaled form (4.20)–(4.21).  A steady ū(y), v̄ = 0, h = h₀ of the discrete
     scheme therefore solves a second-order finite-volume form of (4.17)–(4.21).
 
-Stability (explicit, measured to be the faster choice)
+Stability (explicit: the measured time-step limits show it is the cheaper choice)
     For uniform h the discrete operator acting on (ū, v̄) at the Fourier mode (θ_x, θ_y)
     is −νh^{1/2} times [[A + B/2, C], [C, A/2 + B]] with A = 4 sin²(θ_x/2)/Δx²,
     B = 4 sin²(θ_y/2)/Δy² and the cross term C² ≤ AB/4; its largest eigenvalue is at
@@ -41,12 +41,15 @@ Stability (explicit, measured to be the faster choice)
     SSP-RK2 (whose real stability interval is the same [−2, 0]), is stable when
     2Δt νh^{1/2}(1/Δx² + 1/Δy²) ≤ 1.  For variable h the same bound is taken cell by
     cell, Δt Σ_faces ν H^{3/2}/(Δ² h) ≤ 1 over the four faces (Gershgorin), and
-    :func:`viscous_time_step` returns :data:`VISCOUS_SAFETY` times it.  For the
-    Table 1 material ν h^{1/2} ≈ 7·10⁻⁵ m² s⁻¹ at h = 5 mm, ζ = 26°, so the viscous
-    limit Δx²/(4νh^{1/2}) equals the advective one Δx/(2(|ū| + c)) only at
-    Δx ≈ 0.5 mm; on coarser grids the viscous term costs no extra steps, and an
-    implicit solve (a sparse system with h-dependent coefficients per stage) would cost
-    more than the ≈ 30 array operations of this explicit update.  The benchmark
+    :func:`viscous_time_step` returns Δt_ν, :data:`VISCOUS_SAFETY` times it.  The time
+    loop then keeps the Courant number plus Δt/Δt_ν at most 1, because the numerical
+    diffusion of the flux adds to the physical one (with each limit alone, short viscous
+    waves on 0.13 mm cells grew without bound).  For the Table 1 material
+    ν h^{1/2} ≈ 7·10⁻⁵ m² s⁻¹ at h = 5 mm, ζ = 26°: on the 2.5 mm cells of the 2-D
+    benchmark Δt_ν = 19 ms against an advective limit of 1.3 ms (cfl 0.4).  Δt_ν scales
+    with Δ² and the advective limit with Δ, so the viscous term shortens the steps only on
+    cells finer than about 0.3 mm; there an implicit solve would pay, elsewhere it would
+    cost a sparse system with h-dependent coefficients per stage for no longer step.
     ``benchmarks/bench_unsteady.py`` reports both limits.
 """
 
