@@ -76,3 +76,13 @@ def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
     scenario.write_text(SCENARIO)
     assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc")]) == 1
     assert "t = 0.1 s" in capsys.readouterr().err
+
+
+def test_progress_goes_to_stderr_once_a_run_is_long(capsys, monkeypatch):
+    monkeypatch.setattr(simulate_command, "PROGRESS_AFTER_S", 0.0)
+    progress = simulate_command._Progress(end_time=2.0)
+    progress(0.5, 10, 1e-3)
+    progress(0.6, 11, 1e-3)  # within PROGRESS_EVERY_S of the first report: silent
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err == "simulate: t = 0.5 / 2 s, 10 steps, dt = 0.001 s\n"

@@ -27,9 +27,11 @@ Flux
 
     .. math:: F = \frac{a^+ F(q^-) - a^- F(q^+) + a^+ a^-(q^+ - q^-)}{a^+ - a^-}.
 
-    With face values h ≥ 0 the scheme keeps h ≥ 0 under the Courant condition
-    Δt (max a_x/Δx + max a_y/Δy) ≤ 1/2 (Kurganov & Petrova 2007, Theorem 2.1), which
-    holds for ``cfl`` ≤ 0.5; the time loop retries a step with half the Δt if h < 0.
+    With face values h ≥ 0 a forward-Euler stage keeps h ≥ 0 under the Courant condition
+    Δt (max a_x/Δx + max a_y/Δy) ≤ 1/2: the argument of Kurganov & Petrova (2007,
+    Theorem 2.1), with the cell average split between the x and y updates in proportion
+    to their Courant numbers.  It holds for ``cfl`` ≤ 0.5; for larger values the time loop
+    retries a step with half the Δt if h < 0.
     The tangential momentum is carried by the mass flux and upwinded by its sign, the
     contact (shear) wave of the HLLC solver.  The plain central-upwind flux would
     instead diffuse the tangential velocity with a numerical viscosity ≈ c Δy, which
