@@ -45,14 +45,15 @@ def fast_variant(command: str) -> str | None:
     * the set-up commands: the part after the install (CI runs them whole);
     * ``snakemake`` runs that build artefacts: the same command as a dry run;
     * ``pytest``: collection only (the suite is this very run);
-    * everything else (``chuteflow``, the report, ``--help``): as written.
+    * everything else (``chuteflow``, the report, ``python -c``, ``--help``): as written.
     """
     command = INSTALL.sub("", command)
     if command.startswith(".venv/bin/python -m pytest"):
         return command + " --collect-only -q"
     if command.startswith(".venv/bin/snakemake") and "--report" not in command:
         return command + " --dry-run"
-    if command.startswith((".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow")):
+    if command.startswith((".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow",
+                           ".venv/bin/python -c")):
         return command
     return None
 

@@ -247,6 +247,18 @@ def _full(args: argparse.Namespace) -> dict:
     }
 
 
+def _add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
+    from chuteflow.unsteady import command
+
+    command.add_arguments(parser)
+
+
+def _simulate(args: argparse.Namespace) -> dict:
+    from chuteflow.unsteady import command
+
+    return command.run(args)
+
+
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--results", type=Path, default=Path("results/tables"), help="new tables")
     parser.add_argument(
@@ -301,6 +313,10 @@ COMMANDS: dict[str, Command] = {
     "full": Command(
         "solve the full mu(I) cross-section (6.24)-(6.30) for one case, with an error estimate",
         _add_full_arguments, _full,
+    ),
+    "simulate": Command(
+        "run a time-dependent scenario of (3.7)-(3.9) and write its fields as netCDF",
+        _add_simulate_arguments, _simulate,
     ),
     "check": Command(
         "compare results/tables with the reference tables (per-column tolerances)",
