@@ -78,11 +78,11 @@ class Model:
         g_normal = g * math.cos(zeta)
         domain = scenario.domain
         grid = Grid.of(domain)
-        flux = 0.0
+        inflow_flux = 0.0  # q = M/(ρW) [m² s⁻¹]; W = 1 m in one dimension
         if domain.x_boundary == "inflow":
-            flux = domain.inflow_mass_flux_kg_s / (material.bulk_density_kg_m3 * grid.dy * grid.ny)
+            inflow_flux = domain.inflow_mass_flux_kg_s / (material.bulk_density_kg_m3 * grid.dy * grid.ny)
         boundaries = Boundaries(
-            domain.x_boundary, grid.two_dimensional, g_normal, flux, domain.inflow_thickness_m or 0.0
+            domain.x_boundary, grid.two_dimensional, g_normal, inflow_flux, domain.inflow_thickness_m or 0.0
         )
         wall_mu_g = 0.0
         if domain.walls == "coulomb":
@@ -134,7 +134,8 @@ class Model:
         adds to the physical one, so each limit alone is not enough when both bind.
         """
         rate = speed_x / self.grid.dx + speed_y / self.grid.dy
-        return min(self.cfl / rate if rate > 0.0 else np.inf, 1.0 / (rate + 1.0 / viscous_dt))
+        combined = rate + 1.0 / viscous_dt
+        return min(self.cfl / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
 
     def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources.
