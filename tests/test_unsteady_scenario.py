@@ -108,3 +108,12 @@ def test_files_are_read_and_errors_name_the_file(tmp_path):
 def test_a_bad_scenario_stops_before_any_time_step():
     with pytest.raises(ValueError, match="cfl"):
         simulate(changed("cfl", 1.0))
+
+
+def test_every_example_scenario_is_valid():
+    from pathlib import Path
+
+    paths = sorted((Path(__file__).parents[1] / "config" / "scenarios").glob("*.yaml"))
+    kinds = {load_scenario(path).initial.kind for path in paths}
+    boundaries = {load_scenario(path).domain.x_boundary for path in paths}
+    assert kinds == {"uniform", "dam_break", "box"} and boundaries == {"periodic", "closed", "inflow"}
