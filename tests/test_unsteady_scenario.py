@@ -1,6 +1,7 @@
 """Scenario checks of chuteflow.unsteady.scenario: each bad key, type or range is named before any step (f)."""
 
 import copy
+from pathlib import Path
 
 import pytest
 
@@ -111,8 +112,6 @@ def test_a_bad_scenario_stops_before_any_time_step():
 
 
 def test_every_example_scenario_is_valid():
-    from pathlib import Path
-
     paths = sorted((Path(__file__).parents[1] / "config" / "scenarios").glob("*.yaml"))
     kinds = {load_scenario(path).initial.kind for path in paths}
     boundaries = {load_scenario(path).domain.x_boundary for path in paths}
