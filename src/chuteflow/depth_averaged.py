@@ -9,7 +9,9 @@ The scaled downslope velocity û(ŷ) solves
     \qquad K = \frac{9(\mu_2-\mu_1)\gamma}{(1+\gamma)\tan\zeta},
 
 with no-slip walls (4.19), û(0) = û(1) = 0, or Coulomb walls (4.20)–(4.21),
-ε û'(0) = S sgn(û_w) with S = 9 tan ζ_w / (2 tan ζ).
+ε û'(0) = S sgn(û_w) with S = 9 tan ζ_w / (2 tan ζ).  With the rate-strengthening wall law
+of :mod:`chuteflow.wall_friction` in place of tan ζ_w the wall shear depends on the slip
+velocity, S(û_w) = 9 μ_w(û_w) / (2 tan ζ); a constant ζ_w is the law with μ_w1 = μ_w2.
 
 How it is solved
 ----------------
@@ -29,15 +31,24 @@ and G' = F has the closed form used in :meth:`_Slope.potential_drop`.  Writing
 a smooth bounded integrand, even in the thin wall layers of ε → 0.  The whole
 problem reduces to one scalar equation for λ = ln δ, the half-width condition
 ε ∫₀^{σ_w} g dσ = 1/2, where the wall position σ_w follows from û_w = 0 (no slip) or from
-the Coulomb condition ε û'(0) = S, i.e. 2ΔG(û_w) = S².  All quantities are evaluated in
+the Coulomb condition ε û'(0) = S, i.e. 2ΔG(û_w) = S(û_w)².  All quantities are evaluated in
 terms of λ, so δ may be far below the smallest double (ε = 0.001 needs δ ≈ e⁻⁹⁰⁰).
+
+The wall equation has one root, found by bracketing, also with the wall law.  Write
+ℓ = ln(1 − û_w) ∈ [λ, 0] (ℓ = λ: û_w = û_c; ℓ = 0: û_w = 0).  As ℓ grows, û_w falls; since
+G' = F < 0 on [0, 1), ΔG(û_w) = G(û_w) − G(û_c) grows strictly from 0, while S(û_w) is
+non-increasing because a rate-strengthening law has μ_w' ≥ 0 and û_w falls.  So the excess
+2ΔG(û_w) − S(û_w)² is strictly increasing in ℓ, negative at ℓ = λ (−S(û_c)² < 0) and, unless
+the wall sticks, positive at ℓ = 0; Brent's method on [λ, 0] finds its only root.
 
 The sign functions of (4.17)–(4.21) are handled as the paper explains after Figure 3:
 the right-hand side of (4.17) is negative for |û| ≤ 1, so û is concave and the wall
 velocity cannot be negative.  The no-slip solution fixes the largest wall shear the
 flow can carry, S*; when S ≥ S* (ζ_w ≥ ζ_w*) the walls stick and the solution is the
 no-slip one with û_w = 0 exactly.  ζ_w* = atan(2 S* tan ζ / 9) is therefore computed
-directly from the no-slip solution (:func:`critical_wall_friction_deg`).
+directly from the no-slip solution (:func:`critical_wall_friction_deg`).  A sticking wall
+has û_w = 0, where the wall law gives its static value μ_w(0) = μ_w1: with the law the walls
+stick exactly when S(0) = 9 μ_w1/(2 tan ζ) ≥ S*, i.e. μ_w1 ≥ tan ζ_w*, whatever μ_w2 and û_r.
 
 The integrals use composite Gauss–Legendre quadrature; each solve is repeated with
 twice as many panels, and the change in ū_f is the reported error estimate.
@@ -51,6 +62,7 @@ import numpy as np
 from chuteflow._checks import require_in_range, require_within
 from chuteflow._roots import brentq
 from chuteflow.materials import TABLE1, Material
+from chuteflow.wall_friction import WallLaw
 
 GAUSS_POINTS = 8
 """Gauss–Legendre points per quadrature panel."""
@@ -90,6 +102,35 @@ def check_wall_friction(zeta_w_deg: float | None) -> float | None:
 def wall_shear(zeta_deg: float, zeta_w_deg: float) -> float:
     """S = 9 tan ζ_w / (2 tan ζ), the scaled wall shear ε dû/dŷ of (4.20)–(4.21)."""
     return 9.0 * math.tan(math.radians(zeta_w_deg)) / (2.0 * math.tan(math.radians(zeta_deg)))
+
+
+@dataclass(frozen=True)
+class _WallShear:
+    """S(û_w) = 9 μ_w(û_w) / (2 tan ζ), the scaled wall shear ε dû/dŷ of (4.20)–(4.21).
+
+    For a constant law μ_w = μ_w1 exactly (the strengthening term is 0.0), so the shear is
+    bit for bit :func:`wall_shear` of ζ_w.
+    """
+
+    law: WallLaw
+    tan_zeta: float
+
+    def at(self, log_b: float) -> float:
+        """S at the wall velocity û_w = 1 − e^{log_b}."""
+        law = self.law
+        speed = -math.expm1(log_b)
+        mu = law.mu_static + (law.mu_dynamic - law.mu_static) * speed / (law.scale + speed)
+        return 9.0 * mu / (2.0 * self.tan_zeta)
+
+    @property
+    def static(self) -> float:
+        """S(0) = 9 μ_w1 / (2 tan ζ): the largest shear a sticking wall carries."""
+        return self.at(0.0)
+
+    @property
+    def frictionless(self) -> bool:
+        """μ_w ≡ 0 (ζ_w1 = ζ_w2 = 0): the inviscid û ≡ 1 is exact."""
+        return self.law.dynamic_deg == 0.0
 
 
 def _log1p_minus_x_over_x2(x: np.ndarray) -> np.ndarray:
@@ -189,13 +230,16 @@ class _HalfChannel:
         return float(g.sum()), float((deficit * g).sum())
 
 
-def _wall_position(slope: _Slope, log_delta: float, shear: float | None) -> tuple[float, float]:
-    """(ln(1 − û_w), σ_w) for no-slip (``shear=None``) or the Coulomb wall shear S."""
+def _wall_position(slope: _Slope, log_delta: float, shear: _WallShear | None) -> tuple[float, float]:
+    """(ln(1 − û_w), σ_w) for no-slip (``shear=None``) or the wall shear S(û_w).
+
+    Solves 2ΔG(û_w) = S(û_w)², monotone in ln(1 − û_w) (module docstring).
+    """
     if shear is None:
         log_b_wall = 0.0
     else:
         def excess(log_b: float) -> float:
-            return 2.0 * slope.potential_drop(log_b, log_delta) - shear**2
+            return 2.0 * slope.potential_drop(log_b, log_delta) - shear.at(log_b) ** 2
 
         if excess(0.0) <= 0.0:  # even û_w = 0 carries less than S: the wall sticks
             log_b_wall = 0.0
@@ -205,7 +249,7 @@ def _wall_position(slope: _Slope, log_delta: float, shear: float | None) -> tupl
 
 
 def _solve_log_delta(
-    slope: _Slope, eps: float, shear: float | None, panels: int, upper: float
+    slope: _Slope, eps: float, shear: _WallShear | None, panels: int, upper: float
 ) -> float:
     """The λ = ln δ for which the half channel is 1/2 wide: ε ∫₀^{σ_w} g dσ = 1/2."""
 
@@ -244,10 +288,10 @@ class _Solve:
     width_error: float
 
 
-def _solve_at(slope: _Slope, eps: float, shear: float | None, panels: int) -> _Solve:
+def _solve_at(slope: _Slope, eps: float, shear: _WallShear | None, panels: int) -> _Solve:
     no_slip_log_delta = _solve_log_delta(slope, eps, None, panels, upper=0.0)
     critical_shear = math.sqrt(2.0 * slope.potential_drop(0.0, no_slip_log_delta))
-    if shear is None or shear >= critical_shear * (1.0 - STICKING_TOLERANCE):
+    if shear is None or shear.static >= critical_shear * (1.0 - STICKING_TOLERANCE):
         log_delta = no_slip_log_delta
         log_b_wall, sigma_w = _wall_position(slope, log_delta, None)
     else:
@@ -277,7 +321,7 @@ class DepthAveragedSolution:
     zeta_deg: float
     """ζ [deg], the slope angle."""
     zeta_w_deg: float | None
-    """ζ_w [deg], the wall-friction angle; ``None`` for no-slip walls."""
+    """ζ_w [deg], the constant wall-friction angle; ``None`` for no-slip walls or a wall law."""
     u_f: float
     """û_f, the mean velocity (5.5) scaled with ū₀."""
     u_centre: float
@@ -295,6 +339,9 @@ class DepthAveragedSolution:
     """Gauss–Legendre panels per segment of the converged quadrature."""
     error_history: tuple[float, ...]
     """Error estimates of the successive panel doublings."""
+    wall_law: WallLaw | None = None
+    """The wall law μ_w(û_w) of (4.20)–(4.21) (``WallLaw.constant(ζ_w)`` for a constant ζ_w);
+    ``None`` for no-slip walls."""
     material: Material = field(default=TABLE1, repr=False)
     _log_delta: float = field(default=-math.inf, repr=False)
     _sigma_w: float = field(default=0.0, repr=False)
@@ -333,13 +380,26 @@ class DepthAveragedSolution:
         return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
 
 
-def _case(eps, zeta_deg, zeta_w_deg, material: Material):
-    """Checked (ε, ζ, ζ_w), the coefficients of (4.17) and the wall shear S (``None``: no slip)."""
+def _case(eps, zeta_deg, zeta_w_deg, material: Material, wall_law: WallLaw | None = None):
+    """Checked (ε, ζ, ζ_w), the coefficients of (4.17), the wall law and its shear S(û_w).
+
+    The law and the shear are ``None`` for no-slip walls; a constant ζ_w gives
+    ``WallLaw.constant(ζ_w)``.  ``zeta_w_deg`` and ``wall_law`` exclude each other.
+    """
     eps = check_aspect_ratio(eps)
     zeta_deg = material.check_slope(zeta_deg)
     zeta_w_deg = check_wall_friction(zeta_w_deg)
-    shear = None if zeta_w_deg is None else wall_shear(zeta_deg, zeta_w_deg)
-    return eps, zeta_deg, zeta_w_deg, _Slope.at(zeta_deg, material), shear
+    if wall_law is not None:
+        if zeta_w_deg is not None:
+            raise ValueError(
+                f"zeta_w_deg = {zeta_w_deg:g} and wall_law = {wall_law} are both given; give one"
+            )
+        if not isinstance(wall_law, WallLaw):
+            raise ValueError(f"wall_law = {wall_law!r} is not a chuteflow.wall_friction.WallLaw")
+    elif zeta_w_deg is not None:
+        wall_law = WallLaw.constant(zeta_w_deg)
+    shear = None if wall_law is None else _WallShear(wall_law, math.tan(math.radians(zeta_deg)))
+    return eps, zeta_deg, zeta_w_deg, _Slope.at(zeta_deg, material), wall_law, shear
 
 
 def solve_depth_averaged(
@@ -349,17 +409,24 @@ def solve_depth_averaged(
     *,
     material: Material = TABLE1,
     tolerance: float = DEFAULT_TOLERANCE,
+    wall_law: WallLaw | None = None,
 ) -> DepthAveragedSolution:
     """Solve (4.17)–(4.21) for aspect ratio ε, slope ζ and wall friction ζ_w (``None``: no slip).
 
-    Raises ``ValueError`` for ε ≤ 0, ζ outside (ζ₁, ζ₂), ζ_w outside [0°, 90°) or non-finite
-    input, and :class:`DepthAveragedConvergenceError` if the quadrature error estimate does not
-    fall below ``tolerance``.
+    ``wall_law`` (a :class:`~chuteflow.wall_friction.WallLaw`, keyword only, instead of
+    ``zeta_w_deg``) puts the rate-strengthening μ_w(û_w) in place of tan ζ_w in (4.20)–(4.21);
+    ``zeta_w_deg`` alone is the constant law and gives the same numbers as before the law
+    existed.  Raises ``ValueError`` for ε ≤ 0, ζ outside (ζ₁, ζ₂), ζ_w outside [0°, 90°),
+    both ``zeta_w_deg`` and ``wall_law`` given, or non-finite input, and
+    :class:`DepthAveragedConvergenceError` if the quadrature error estimate does not fall
+    below ``tolerance``.
     """
-    eps, zeta_deg, zeta_w_deg, slope, shear = _case(eps, zeta_deg, zeta_w_deg, material)
+    eps, zeta_deg, zeta_w_deg, slope, wall_law, shear = _case(
+        eps, zeta_deg, zeta_w_deg, material, wall_law
+    )
     tolerance = require_in_range("tolerance", tolerance, 0.0, 1.0)
 
-    if shear == 0.0:  # frictionless walls: the inviscid solution û ≡ 1 is exact
+    if shear is not None and shear.frictionless:  # the inviscid solution û ≡ 1 is exact
         no_slip = _converged(slope, eps, None, tolerance)
         return DepthAveragedSolution(
             eps=eps,
@@ -373,6 +440,7 @@ def solve_depth_averaged(
             error_estimate=no_slip[1][-1],
             panels=no_slip[0].panels,
             error_history=no_slip[1],
+            wall_law=wall_law,
             material=material,
         )
 
@@ -390,6 +458,7 @@ def solve_depth_averaged(
         error_estimate=history[-1],
         panels=result.panels,
         error_history=history,
+        wall_law=wall_law,
         material=material,
         _log_delta=result.log_delta,
         _sigma_w=result.sigma_w,
@@ -401,7 +470,7 @@ def _critical_angle_deg(zeta_deg: float, critical_shear: float) -> float:
 
 
 def _converged(
-    slope: _Slope, eps: float, shear: float | None, tolerance: float
+    slope: _Slope, eps: float, shear: _WallShear | None, tolerance: float
 ) -> tuple[_Solve, tuple[float, ...]]:
     """Double the panels until ū_f and S* change by less than ``tolerance``."""
     history: list[float] = []
@@ -432,9 +501,10 @@ def critical_wall_friction_deg(
     """ζ_w*(ε, ζ) [deg] and its error estimate [deg], from the no-slip solution directly.
 
     ζ_w* = atan(2 S* tan ζ / 9), where S* = ε dû/dŷ(0) is the wall shear of the no-slip
-    solution (4.19): walls with ζ_w ≥ ζ_w* stick, walls with ζ_w < ζ_w* slip (§4, Figure 4).
+    solution (4.19): walls with ζ_w ≥ ζ_w* stick, walls with ζ_w < ζ_w* slip (§4, Figure 4);
+    with a wall law the static angle decides, ζ_w1 ≥ ζ_w* (module docstring).
     """
-    eps, zeta_deg, _, slope, _ = _case(eps, zeta_deg, None, material)
+    eps, zeta_deg, _, slope, _, _ = _case(eps, zeta_deg, None, material)
     result, history = _converged(slope, eps, None, tolerance)
     angle = _critical_angle_deg(zeta_deg, result.critical_shear)
     # history bounds the change of S*; dζ_w*/dS* = (2 tan ζ / 9) cos² ζ_w*
@@ -455,14 +525,14 @@ def quadrature_refinement(
     Each row holds ``panels`` (per segment, three segments of ``GAUSS_POINTS`` points each),
     ``u_f`` and ``zeta_w_star_deg``.
     """
-    eps, zeta_deg, zeta_w_deg, slope, shear = _case(eps, zeta_deg, zeta_w_deg, material)
+    eps, zeta_deg, zeta_w_deg, slope, _, shear = _case(eps, zeta_deg, zeta_w_deg, material)
     rows = []
     for count in panels:
         result = _solve_at(slope, eps, shear, count)
         rows.append(
             {
                 "panels": count,
-                "u_f": 1.0 if shear == 0.0 else result.u_f,
+                "u_f": 1.0 if shear is not None and shear.frictionless else result.u_f,
                 "zeta_w_star_deg": _critical_angle_deg(zeta_deg, result.critical_shear),
             }
         )

@@ -1,0 +1,186 @@
+r"""A rate-strengthening sidewall friction law μ_w(û), the open question at the end of §7.
+
+The paper takes a constant Coulomb coefficient μ_w = tan ζ_w at the sidewalls (after (4.15)),
+remarking that, since the basal coefficient (4.6) depends on the velocity, "one might anticipate
+a similar relation for the wall friction coefficient", and it closes §7 suggesting that a
+velocity-dependent wall friction "may be necessary to unify the theories".  This module gives
+the law used for that question:
+
+.. math::
+
+    \mu_w(\hat u) = \mu_{w1} + \frac{\mu_{w2} - \mu_{w1}}{\hat u_r/|\hat u| + 1}
+                  = \mu_{w1} + (\mu_{w2} - \mu_{w1})\,\frac{|\hat u|}{\hat u_r + |\hat u|},
+    \qquad \mu_{w1} = \tan\zeta_{w1} \le \mu_{w2} = \tan\zeta_{w2},
+
+where û = ū/ū₀ is the slip velocity scaled with the uniform-flow velocity ū₀ of (4.8) and
+û_r > 0 is the law's velocity scale in the same units.  μ_w1 is the static coefficient (the
+wall sticks while the wall shear it must carry is below μ_w1 times the pressure), μ_w2 the
+dynamic limit at fast slip, and û_r the slip velocity at which half the strengthening is
+reached.  The constant Coulomb wall of the paper is the case μ_w1 = μ_w2 = tan ζ_w, for which
+û_r drops out.
+
+Why this form
+-------------
+* **Structure of the basal law.** It is (2.5)/(4.18) with the roles of the velocity scale
+  and the two angles taken by (û_r, ζ_w1, ζ_w2): μ_b = μ₁ + (μ₂ − μ₁)/(γ/|û| + 1).  The
+  same two-angle, one-scale family keeps the number of new parameters at two beyond the
+  paper's ζ_w, and keeps the wall law bounded (μ_w1 ≤ μ_w ≤ μ_w2), as Coulomb friction is.
+* **Rate strengthening.** Discrete-element simulations of flows bounded by flat frictional
+  walls find that the *effective* wall friction (wall shear stress over wall normal stress,
+  averaged over many contacts) is not the microscopic grain–wall coefficient but depends on
+  the slip velocity of the grains along the wall, growing with it towards a saturation
+  value (Artoni & Richard 2015, *Phys. Rev. Lett.* 115, 158001; Richard et al. 2008, *Phys.
+  Rev. Lett.* 101, 248002, on confined flows where the sidewalls control the rheology).
+  Jop, Forterre & Pouliquen (2005, *J. Fluid Mech.* 541, 167–192) model the sidewalls of
+  their heap flows with a Coulomb condition of constant coefficient, the special case
+  μ_w1 = μ_w2 here; the paper's ζ_w = 10° is close to theirs (§7).  Only these qualitative
+  statements are taken from the papers: no number of this module comes from them, and the
+  functional form is chosen by analogy with (2.5), not fitted to their data.
+* **Scale independence.** The velocity scale is expressed in units of ū₀ (4.8), so that the
+  scaled problems (4.17)–(4.21) and (6.24)–(6.30) still depend only on ε, ζ and dimensionless
+  friction parameters, the property the paper stresses after (4.21).  A dimensional scale
+  (e.g. a multiple of √(gd), the natural unit of the simulations above) would make the scaled
+  problem depend on h₀ through ū₀ ∝ h₀^{3/2}, the loss of scale invariance the paper notes for
+  the extended friction law of Pouliquen & Forterre (2002).  Such a scale u_r [m s⁻¹] is
+  still representable channel by channel, as û_r = u_r/ū₀.
+* **Rate strengthening, not weakening.** A law with μ_w' ≥ 0 keeps the wall energy convex
+  (below), which the energy-minimising Newton solver of the full rheology needs, and keeps
+  the depth-averaged wall condition a monotone equation (:mod:`chuteflow.depth_averaged`).
+  A rate-weakening wall (μ_w2 < μ_w1) is rejected: it would make the wall problem non-convex
+  and admit several wall states.
+
+Wall energy and convexity
+-------------------------
+The wall term of the energy minimised by the full-rheology solver is ∫ Φ(|û|) along the
+wall, with the energy density
+
+.. math::
+
+    \Phi(s) = \int_0^s \mu_w(t)\,dt
+            = \mu_{w2}\, s - (\mu_{w2} - \mu_{w1})\,\hat u_r \ln\!\Big(1 + \frac{s}{\hat u_r}\Big),
+    \qquad s \ge 0
+
+(differentiate: Φ' = μ_w2 − (μ_w2 − μ_w1) û_r/(û_r + s) = μ_w(s)).  Then
+
+.. math::
+
+    \Phi''(s) = \mu_w'(s) = \frac{(\mu_{w2} - \mu_{w1})\,\hat u_r}{(\hat u_r + s)^2} \ge 0,
+
+so Φ is convex on s ≥ 0 exactly when μ_w2 ≥ μ_w1.  Φ is also non-decreasing (Φ' = μ_w ≥ μ_w1
+≥ 0), and a convex non-decreasing function of the convex function s = |û| is convex, so
+û ↦ Φ(|û|) is convex on the whole line, with its kink at û = 0 of one-sided slopes ±μ_w1:
+the static coefficient is the sub-gradient bound of sticking.  For μ_w1 = μ_w2 = tan ζ_w,
+Φ(s) = tan ζ_w · s, the Coulomb wall energy.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from chuteflow._checks import require_in_range, require_within
+
+LAW_KEYS = ("static", "dynamic", "scale")
+"""The keys of the text form ``static=DEG,dynamic=DEG,scale=S`` (:meth:`WallLaw.parse`)."""
+
+
+@dataclass(frozen=True)
+class WallLaw:
+    """μ_w(û) = μ_w1 + (μ_w2 − μ_w1) |û|/(û_r + |û|), the rate-strengthening wall law.
+
+    Velocities û are scaled with ū₀ (4.8).  Validated on construction: ζ_w1 in [0°, 90°),
+    ζ_w2 in [ζ_w1, 90°), û_r in (0, ∞).
+    """
+
+    static_deg: float
+    """ζ_w1 [deg]: the static wall-friction angle, μ_w1 = tan ζ_w1 = μ_w(0)."""
+    dynamic_deg: float
+    """ζ_w2 [deg]: the dynamic limit, μ_w2 = tan ζ_w2 = μ_w(∞) ≥ μ_w1."""
+    scale: float = 1.0
+    """û_r [-]: the velocity scale, in units of ū₀ (4.8); μ_w(û_r) = (μ_w1 + μ_w2)/2."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(
+            self, "static_deg",
+            require_in_range("static_deg", self.static_deg, 0.0, 90.0, low_open=False),
+        )
+        object.__setattr__(
+            self, "dynamic_deg",
+            require_in_range(
+                "dynamic_deg", self.dynamic_deg, self.static_deg, 90.0, low_open=False,
+                why="the law must be rate-strengthening, ζ_w2 ≥ ζ_w1 (the static angle)",
+            ),
+        )
+        object.__setattr__(
+            self, "scale",
+            require_in_range("scale", self.scale, 0.0, math.inf,
+                             why="the velocity scale û_r is a positive multiple of ū₀"),
+        )
+
+    @classmethod
+    def constant(cls, zeta_w_deg: float) -> "WallLaw":
+        """The constant Coulomb wall μ_w = tan ζ_w of the paper (4.14)–(4.15), (6.29)–(6.30)."""
+        return cls(zeta_w_deg, zeta_w_deg)
+
+    @classmethod
+    def parse(cls, text: str) -> "WallLaw":
+        """The law of the text ``static=DEG,dynamic=DEG,scale=S`` (keys in any order).
+
+        ``scale`` may be left out when static = dynamic (a constant wall).  Raises
+        ``ValueError`` naming the bad key or value.
+        """
+        values: dict[str, float] = {}
+        for item in text.split(","):
+            key, separator, value = item.partition("=")
+            key = key.strip()
+            if not separator or key not in LAW_KEYS:
+                raise ValueError(f"{item.strip()!r} is not one of {', '.join(k + '=…' for k in LAW_KEYS)}")
+            if key in values:
+                raise ValueError(f"{key} is given twice")
+            try:
+                values[key] = float(value)
+            except ValueError:
+                raise ValueError(f"{key} = {value.strip()!r} is not a number") from None
+        missing = [key for key in ("static", "dynamic") if key not in values]
+        if missing:
+            raise ValueError(f"missing {', '.join(missing)} (give static=DEG,dynamic=DEG,scale=S)")
+        if "scale" not in values and values["static"] != values["dynamic"]:
+            raise ValueError("missing scale (needed when dynamic differs from static)")
+        return cls(values["static"], values["dynamic"], values.get("scale", 1.0))
+
+    @property
+    def mu_static(self) -> float:
+        """μ_w1 = tan ζ_w1."""
+        return math.tan(math.radians(self.static_deg))
+
+    @property
+    def mu_dynamic(self) -> float:
+        """μ_w2 = tan ζ_w2."""
+        return math.tan(math.radians(self.dynamic_deg))
+
+    @property
+    def is_constant(self) -> bool:
+        """Whether μ_w1 = μ_w2 (Coulomb wall; the scale û_r plays no part)."""
+        return self.static_deg == self.dynamic_deg
+
+    def coefficient(self, speed):
+        """μ_w(|û|) at the slip speeds ``speed`` ≥ 0 (scaled with ū₀)."""
+        s = require_within("speed", speed, 0.0, math.inf)
+        mu1 = self.mu_static
+        return mu1 + (self.mu_dynamic - mu1) * s / (self.scale + s)
+
+    def slope(self, speed):
+        """μ_w'(s) = (μ_w2 − μ_w1) û_r/(û_r + s)² ≥ 0 = Φ''(s): the convexity of the wall energy."""
+        s = require_within("speed", speed, 0.0, math.inf)
+        return (self.mu_dynamic - self.mu_static) * self.scale / (self.scale + s) ** 2
+
+    def energy(self, speed):
+        """Φ(s) = ∫₀^s μ_w = μ_w2 s − (μ_w2 − μ_w1) û_r ln(1 + s/û_r), the wall energy density."""
+        s = require_within("speed", speed, 0.0, math.inf)
+        return self.mu_dynamic * s - (self.mu_dynamic - self.mu_static) * self.scale * np.log1p(
+            s / self.scale
+        )
+
+    def as_dict(self) -> dict[str, float]:
+        """``{"static_deg", "dynamic_deg", "scale"}``: the law as plain numbers (JSON, tables)."""
+        return {"static_deg": self.static_deg, "dynamic_deg": self.dynamic_deg, "scale": self.scale}
