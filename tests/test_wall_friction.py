@@ -1,6 +1,7 @@
 """The rate-strengthening wall law (chuteflow.wall_friction) and its use in (4.20)–(4.21)."""
 
 import csv
+import json
 import math
 from pathlib import Path
 
@@ -145,3 +146,45 @@ def test_agrees_with_solve_bvp_and_the_nonlinear_robin_condition():
 def test_both_wall_arguments_are_refused():
     with pytest.raises(ValueError, match="zeta_w_deg = 5 and wall_law = .* are both given"):
         solve_depth_averaged(0.1, 26.0, 5.0, wall_law=WallLaw(1.0, 2.0, 1.0))
+
+
+def _json(capsys, argv):
+    from chuteflow.cli import main
+
+    assert main(argv) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_cli_wall_law_is_the_solver_law(capsys):
+    case = ["depth-averaged", "--eps", "0.1", "--zeta", "26", "--json"]
+    result = _json(capsys, [*case, "--wall-law", "static=2,dynamic=9,scale=0.2"])
+    assert result["wall_law"] == {"static_deg": 2.0, "dynamic_deg": 9.0, "scale": 0.2}
+    assert result["u_f"] == solve_depth_averaged(0.1, 26.0, wall_law=WallLaw(2.0, 9.0, 0.2)).u_f
+    equal = _json(capsys, [*case, "--wall-law", "static=7,dynamic=7"])
+    assert equal["u_f"] == _json(capsys, [*case, "--zeta-w", "7"])["u_f"]
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        pytest.param(["--wall-law", "static=9,dynamic=2,scale=1"], "argument --wall-law: dynamic_deg = 2", id="weakening"),
+        pytest.param(["--wall-law", "static=1,dynamic=2"], "argument --wall-law: missing scale", id="no-scale"),
+        pytest.param(["--wall-law", "static=1,dynamic=2,scale=1", "--zeta-w", "3"], "not allowed with argument",
+                     id="with-zeta-w"),
+    ],
+)
+def test_cli_wall_law_errors_exit_2_naming_the_option(capsys, arguments, message):
+    from chuteflow.cli import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["depth-averaged", "--eps", "0.1", "--zeta", "26", *arguments])
+    assert stop.value.code == 2
+    assert message in capsys.readouterr().err
+
+
+def test_cli_full_refuses_the_wall_law_for_now(capsys):
+    from chuteflow.cli import main
+
+    argv = ["full", "--eps", "0.1", "--zeta", "26", "--wall-law", "static=1,dynamic=2,scale=1"]
+    assert main(argv) == 2
+    assert "--wall-law" in capsys.readouterr().err

@@ -48,6 +48,15 @@ def _material_override(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"{key}={value!r}: the value is not a number") from None
 
 
+def _wall_law(text: str):
+    from chuteflow.wall_friction import WallLaw
+
+    try:
+        return WallLaw.parse(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
 def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     channel = parser.add_mutually_exclusive_group(required=True)
     channel.add_argument("--eps", type=float, help="aspect ratio ε = h₀/W (> 0)")
@@ -62,6 +71,12 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     wall.add_argument("--no-slip", action="store_true", help="no-slip walls (4.19)")
     wall.add_argument(
         "--zeta-w", type=float, help="Coulomb wall-friction angle ζ_w in degrees, in [0, 90)"
+    )
+    wall.add_argument(
+        "--wall-law", type=_wall_law, metavar="static=DEG,dynamic=DEG,scale=S",
+        help="rate-strengthening wall friction μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|) "
+        "(chuteflow.wall_friction): static angle ζ_w1, dynamic angle ζ_w2 ≥ ζ_w1 [deg], "
+        "velocity scale S > 0 in units of ū₀ (4.8)",
     )
     parser.add_argument(
         "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
@@ -85,7 +100,10 @@ class Case:
     zeta_w_deg: float | None
     material: object
     channel: object | None
-    """The :class:`~chuteflow.channel.Channel` when W and h₀ were given, else ``None``."""
+    """The :class:`~chuteflow.channel.Channel` when W and h₀ were given, else ``None``
+    (only its scales ū₀, M₀ are used, so a wall law leaves its ζ_w at ``None``)."""
+    wall_law: object | None = None
+    """The :class:`~chuteflow.wall_friction.WallLaw` of ``--wall-law``, else ``None``."""
 
 
 def _case(args: argparse.Namespace) -> Case:
@@ -105,11 +123,11 @@ def _case(args: argparse.Namespace) -> Case:
     if args.width_mm is None:
         if args.thickness_mm is not None:
             raise UsageError("--thickness-mm needs --width-mm (or give --eps alone)")
-        return Case(args.eps, args.zeta, zeta_w, material, None)
+        return Case(args.eps, args.zeta, zeta_w, material, None, args.wall_law)
     if args.thickness_mm is None:
         raise UsageError("--width-mm needs --thickness-mm")
     channel = Channel.from_mm(args.width_mm, args.thickness_mm, args.zeta, zeta_w, material)
-    return Case(channel.eps, args.zeta, zeta_w, material, channel)
+    return Case(channel.eps, args.zeta, zeta_w, material, channel, args.wall_law)
 
 
 def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
@@ -148,7 +166,8 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     from chuteflow.depth_averaged import solve_depth_averaged
 
     case = _case(args)
-    solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material)
+    solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
+                                    wall_law=case.wall_law)
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, case, y_hat,
@@ -158,6 +177,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
         "eps": solution.eps,
         "zeta_deg": solution.zeta_deg,
         "zeta_w_deg": solution.zeta_w_deg,
+        **({"wall_law": case.wall_law.as_dict()} if case.wall_law else {}),
         "u_f": solution.u_f,
         "u_centre": solution.u_centre,
         "u_wall": solution.u_wall,
@@ -209,6 +229,8 @@ def _full(args: argparse.Namespace) -> dict:
     if args.resolution < 4 or args.resolution % 4:
         raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
     case = _case(args)
+    if case.wall_law is not None:
+        raise UsageError("--wall-law: the full rheology has only a constant wall yet; give --zeta-w")
     study = full_rheology.convergence_study(
         case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
         levels=(args.resolution // 4, args.resolution // 2, args.resolution),
