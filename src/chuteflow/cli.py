@@ -106,19 +106,25 @@ class Case:
     """The :class:`~chuteflow.wall_friction.WallLaw` of ``--wall-law``, else ``None``."""
 
 
-def _case(args: argparse.Namespace) -> Case:
-    from chuteflow.channel import Channel
+def _material(pairs: list[tuple[str, float]]):
+    """Table 1 with the ``--material KEY=VALUE`` overrides."""
     from chuteflow.materials import Material
 
-    overrides = dict(args.material)
+    overrides = dict(pairs)
     try:
-        material = Material(**overrides)
+        return Material(**overrides)
     except TypeError:
         known = sorted(Material.__dataclass_fields__)
         unknown = sorted(set(overrides) - set(known))
         raise UsageError(f"--material: unknown key(s) {unknown}; the keys are {known}") from None
     except ValueError as error:
         raise UsageError(f"--material: {error}") from None
+
+
+def _case(args: argparse.Namespace) -> Case:
+    from chuteflow.channel import Channel
+
+    material = _material(args.material)
     zeta_w = None if args.no_slip else args.zeta_w
     if args.width_mm is None:
         if args.thickness_mm is not None:
@@ -281,6 +287,66 @@ def _simulate(args: argparse.Namespace) -> dict:
     return command.run(args)
 
 
+def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
+                        help="surface velocities u_s(y) (schema: data/experiments/README.md)")
+    parser.add_argument("--mass-flux", type=Path, metavar="FILE.csv",
+                        help="mass fluxes M(h₀) (schema: data/experiments/README.md)")
+    parser.add_argument("--model", choices=("constant", "law"), default="constant",
+                        help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)")
+    parser.add_argument(
+        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
+        help="override a Table 1 value (repeatable), as for depth-averaged",
+    )
+    parser.add_argument("--plot", type=Path, metavar="FILE.png", help="draw the data and the fit")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _fit(args: argparse.Namespace) -> dict:
+    from chuteflow import fitting
+    from chuteflow.experiments import load_measurements
+    from chuteflow.measurements import MASS_FLUX, SURFACE_VELOCITY
+
+    if args.surface_velocity is None and args.mass_flux is None:
+        raise UsageError("give --surface-velocity FILE.csv and/or --mass-flux FILE.csv")
+    material = _material(args.material)
+    tables = {}
+    for option, schema, path in (("--surface-velocity", SURFACE_VELOCITY, args.surface_velocity),
+                                 ("--mass-flux", MASS_FLUX, args.mass_flux)):
+        if path is None:
+            continue
+        try:
+            tables[schema] = load_measurements(path, schema, material)
+        except (FileNotFoundError, ValueError) as error:
+            raise UsageError(f"{option}: {error}") from None
+    data = fitting.observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
+    result = fitting.fit_wall_friction(data, args.model)
+    output = result.as_dict()
+    if args.plot:
+        from chuteflow.fit_figure import draw_fit
+
+        draw_fit(data, result, args.plot)
+        output["plot"] = str(args.plot)
+    return output
+
+
+def _print_fit(result: dict) -> int:
+    print(f"theory        {result['theory']}")
+    print(f"model         {result['model']} wall friction")
+    for name, estimate in result["parameters"].items():
+        if estimate["identifiable"]:
+            print(f"{name:<13} {estimate['value']:.6g}   95 % interval "
+                  f"[{estimate['ci_low']:.6g}, {estimate['ci_high']:.6g}]")
+        else:
+            print(f"{name:<13} not identifiable: {estimate['note']}")
+    print(f"residual_rms  {result['residual_rms']:.6g}"
+          f" ({'in units of the measured uncertainties' if result['weighted'] else 'scaled with u0 or M0'})")
+    print(f"points        {result['points']}")
+    if "plot" in result:
+        print(f"plot          {result['plot']}")
+    return 0
+
+
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--results", type=Path, default=Path("results/tables"), help="new tables")
     parser.add_argument(
@@ -339,6 +405,10 @@ COMMANDS: dict[str, Command] = {
     "simulate": Command(
         "run a time-dependent scenario of (3.7)-(3.9) and write its fields as netCDF",
         _add_simulate_arguments, _simulate,
+    ),
+    "fit": Command(
+        "fit the wall friction of the depth-averaged theory to measured surface velocities and/or "
+        "mass fluxes, with 95 percent intervals", _add_fit_arguments, _fit, _print_fit,
     ),
     "check": Command(
         "compare results/tables with the reference tables (per-column tolerances)",
