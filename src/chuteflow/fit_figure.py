@@ -14,8 +14,7 @@ import numpy as np  # noqa: E402
 
 from chuteflow.bagnold import SURFACE_FACTOR  # noqa: E402
 from chuteflow.channel import MM  # noqa: E402
-from chuteflow.depth_averaged import solve_depth_averaged  # noqa: E402
-from chuteflow.fitting import FitResult, Observations, predict  # noqa: E402
+from chuteflow.fitting import FitResult, Observations, predict, solution_for  # noqa: E402
 
 
 def _label(channel) -> str:
@@ -55,8 +54,7 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
         colour = f"C{k % 10}"
         axis.errorbar(data.y_hat[mine], data.value[mine], yerr=data.sigma[mine] if data.weighted else None,
                       fmt="x", color=colour, label=_label(channel))
-        solution = solve_depth_averaged(channel.eps, channel.zeta_deg, material=channel.material,
-                                        wall_law=result.law)
+        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, result.law)
         axis.plot(y, SURFACE_FACTOR * solution.velocity(y), color=colour)
     axis.set(xlabel="$\\hat y = y/W$", ylabel="$\\hat u_s = u_s/\\bar u_0$", xlim=(0, 1),
              title="surface velocity: data (x), fit (line)")

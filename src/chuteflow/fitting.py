@@ -47,6 +47,7 @@ The interval is only meaningful where the data determine the parameter:
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -163,12 +164,18 @@ def observations(
     )
 
 
-def predict(data: Observations, law: WallLaw | None) -> np.ndarray:
+@lru_cache(maxsize=512)
+def solution_for(eps: float, zeta_deg: float, material: Material, law: WallLaw):
+    """The depth-averaged solution with ``law``, kept: the profile search, the plot and fits
+    that start from the same guess solve the same channel at the same law again."""
+    return solve_depth_averaged(eps, zeta_deg, material=material, wall_law=law)
+
+
+def predict(data: Observations, law: WallLaw) -> np.ndarray:
     """The depth-averaged theory at every point: û_s = (5/3) û(ŷ) (5.9) or û_f = M/M₀ (5.6)–(5.7)."""
     result = np.empty(data.points)
     for k, channel in enumerate(data.channels):
-        solution = solve_depth_averaged(channel.eps, channel.zeta_deg, material=channel.material,
-                                        wall_law=law)
+        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, law)
         mine = data.channel == k
         flux = mine & data.is_flux
         surface = mine & ~data.is_flux
