@@ -86,3 +86,8 @@ experiments:
   mass_flux: data/experiments/mass_flux.csv
   surface_velocity: data/experiments/surface_velocity.csv
   zeta_w_deg: 10.0
+
+# Wall friction fitted to the measured files, when they exist (chuteflow fit): a constant
+# zeta_w and/or the rate-strengthening law (chuteflow.wall_friction), depth-averaged theory.
+experiment_fit:
+  models: [constant]

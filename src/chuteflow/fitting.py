@@ -41,7 +41,8 @@ The interval is only meaningful where the data determine the parameter:
   at each channel's slip velocity, so a few channels cannot fix all three parameters.  If
   the smallest singular value of the column-normalised Jacobian is below
   :data:`RANK_TOLERANCE` times the largest, the parameters that carry the unresolved
-  direction are reported as not identifiable with their search bounds.
+  direction are reported as not identifiable with their search bounds; so is a parameter
+  whose 95 % interval covers its whole search range.
 """
 
 import math
@@ -420,6 +421,12 @@ def _law_estimates(problem, x, jacobian, rss, dof, t, sticks, critical, threshol
                                        f"[{low:g}, {high:g}] (Jacobian rank deficient)")
             continue
         estimate = _interval(values[name], float(gradient[name] @ cov @ gradient[name]), t)
+        low, high = search[name] if name != "scale" else np.log(SCALE_BOUNDS)
+        if estimate.ci_low <= low and estimate.ci_high >= high:
+            estimates[name] = Estimate(None, search[name][0], search[name][1], False,
+                                       f"the 95 % interval covers its whole search range "
+                                       f"[{search[name][0]:g}, {search[name][1]:g}]")
+            continue
         if name == "scale":
             estimate = Estimate(math.exp(estimate.value), math.exp(estimate.ci_low),
                                 math.exp(estimate.ci_high), True)

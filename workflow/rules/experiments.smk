@@ -57,3 +57,22 @@ rule experiment_misfit:
         material=config["material"],
     script:
         "../scripts/make_tables.py"
+
+
+rule experiment_fit:
+    input:
+        **rules.measurements.output,
+        code=table_code("experiment_fit"),
+    output:
+        fit=f"{TABLES}/experiment_fit.csv",
+    log:
+        "logs/tables/experiment_fit.log",
+    benchmark:
+        benchmark_file("experiment_fit")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=config["experiment_fit"],
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"

@@ -23,6 +23,7 @@ SUMMARY_TABLES = [
     rules.uf_checks.output.checks,
     rules.depth_averaged_convergence.output.convergence,
     rules.experiment_misfit.output.misfit,
+    rules.experiment_fit.output.fit,
     rules.full_rheology_convergence.output.convergence,
 ]
 

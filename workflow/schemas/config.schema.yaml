@@ -174,4 +174,17 @@ properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
-required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence]
+  experiment_fit:
+    type: object
+    description: the wall-friction fit to the measured files (chuteflow.fitting)
+    additionalProperties: false
+    required: [models]
+    properties:
+      models:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [constant, law]}
+        description: wall models to fit, a constant zeta_w and/or the rate-strengthening law
+        default: [constant]
+required: [material, full_rheology, fig10, fig11, fig09, experiments, experiment_fit, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence]

@@ -5,12 +5,16 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow import experiments, sweeps
+from chuteflow import experiments, fitting, sweeps
 from chuteflow.measurements import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
 
 MISFIT_COLUMNS = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
                   "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
 """The columns of the misfit table, also when it has no rows."""
+
+FIT_COLUMNS = ["model", "parameter", "value", "ci_low", "ci_high", "identifiable", "note", "residual_rms",
+               "points", "weighted", "zeta_w_star_max_deg"]
+"""The columns of the wall-friction fit table: one row per fitted parameter of each model."""
 
 
 def measurements(settings, material, inputs):
@@ -44,3 +48,24 @@ def experiment_misfit(settings, material, inputs):
         if len(table)
     ]
     return {"misfit": pd.concat(misfits, ignore_index=True) if misfits else pd.DataFrame(columns=MISFIT_COLUMNS)}
+
+
+def experiment_fit(settings, material, inputs):
+    """The wall friction fitted to the measured files (:func:`chuteflow.fitting.fit_wall_friction`)
+    for each model of ``settings["models"]``; no rows when no file is supplied."""
+    tables = {}
+    for name in (MASS_FLUX, SURFACE_VELOCITY):
+        table = pd.read_csv(inputs[name])
+        table.attrs["source"] = inputs[name]
+        tables[name] = table if len(table) else None
+    if all(table is None for table in tables.values()):
+        return {"fit": pd.DataFrame(columns=FIT_COLUMNS)}
+    data = fitting.observations(tables[SURFACE_VELOCITY], tables[MASS_FLUX], material)
+    rows = []
+    for model in settings["models"]:
+        result = fitting.fit_wall_friction(data, model)
+        for name, estimate in result.parameters.items():
+            rows.append({"model": model, "parameter": name, **estimate.as_dict(), "note": estimate.note,
+                         "residual_rms": result.residual_rms, "points": result.points,
+                         "weighted": result.weighted, "zeta_w_star_max_deg": result.critical_deg})
+    return {"fit": pd.DataFrame(rows, columns=FIT_COLUMNS)}
