@@ -99,7 +99,7 @@ def test_a_slope_outside_the_theory_names_the_row():
 
 
 def _write(table, path):
-    table.drop(columns=ROW_COLUMN).to_csv(path, index=False)
+    table.to_csv(path, index=False)
     return str(path)
 
 
@@ -123,7 +123,7 @@ def test_cli_json_is_one_object_with_the_issue_keys(tmp_path, capsys):
 )
 def test_cli_bad_files_exit_2_with_a_named_error(tmp_path, capsys, edit, message):
     path = tmp_path / "surface.csv"
-    path.write_text(edit(synthetic(3.3, 0).drop(columns=ROW_COLUMN).to_csv(index=False)))
+    path.write_text(edit(synthetic(3.3, 0).to_csv(index=False)))
     assert main(["fit", "--surface-velocity", str(path)]) == 2
     error = capsys.readouterr().err
     assert error.startswith("chuteflow fit: error:") and message in error

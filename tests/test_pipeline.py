@@ -164,9 +164,14 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed, tmp_path):
     shutil.copytree(completed[0], workdir)
     empty = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert empty.empty
+    empty_fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
+    assert empty_fit.empty and "ci_low" in empty_fit.columns
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
-    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv")
+    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv",
+                    "results/tables/experiment_fit.csv")
     assert run.returncode == 0, run.stderr[-3000:]
+    fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
+    assert fit[["model", "parameter", "points"]].values.tolist() == [["constant", "zeta_w_deg", 2]]
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert misfit[["quantity", "W_mm", "zeta_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
     assert misfit["rms_rel_misfit_viscous"].iloc[0] > 0

@@ -457,7 +457,5 @@ def synthetic_surface_velocity(
         noisy = np.maximum(us + noise_m_s * rng.standard_normal(len(y)), 0.0)
         rows += [{"W_mm": width, "h0_mm": thickness, "zeta_deg": zeta, "y_mm": yk, "us_m_s": uk,
                   "us_err_m_s": noise_m_s} for yk, uk in zip(y, noisy)]
-    table = pd.DataFrame(rows)
-    table[ROW_COLUMN] = np.arange(1, len(table) + 1)
-    return table
+    return pd.DataFrame(rows)
 
