@@ -51,8 +51,10 @@ Why this form
 
 Wall energy and convexity
 -------------------------
-The wall term of the energy minimised by the full-rheology solver is ∫ Φ(|û|) along the
-wall, with the energy density
+The Coulomb wall term of the energy minimised by the full-rheology solver is
+∫ μ_w p |û| dẑ along the wall, with the wall pressure p ∝ (1 − ẑ) ≥ 0.  With the law it
+becomes ∫ p Φ(|û|) dẑ, the wall stress being p μ_w(|û|) sgn û = p dΦ(|û|)/dû, with the
+energy density
 
 .. math::
 
@@ -69,7 +71,8 @@ wall, with the energy density
 so Φ is convex on s ≥ 0 exactly when μ_w2 ≥ μ_w1.  Φ is also non-decreasing (Φ' = μ_w ≥ μ_w1
 ≥ 0), and a convex non-decreasing function of the convex function s = |û| is convex, so
 û ↦ Φ(|û|) is convex on the whole line, with its kink at û = 0 of one-sided slopes ±μ_w1:
-the static coefficient is the sub-gradient bound of sticking.  For μ_w1 = μ_w2 = tan ζ_w,
+the static coefficient is the sub-gradient bound of sticking.  Weighted by p ≥ 0 and
+integrated, the wall term stays convex, so the total energy of (6.24)–(6.30) stays convex.  For μ_w1 = μ_w2 = tan ζ_w,
 Φ(s) = tan ζ_w · s, the Coulomb wall energy.
 """
 
