@@ -1,6 +1,7 @@
 """``chuteflow simulate``: the netCDF file, the JSON summary and the exit codes."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -78,11 +79,13 @@ def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
     assert "t = 0.1 s" in capsys.readouterr().err
 
 
-def test_progress_goes_to_stderr_once_a_run_is_long(capsys, monkeypatch):
-    monkeypatch.setattr(simulate_command, "PROGRESS_AFTER_S", 0.0)
-    progress = simulate_command._Progress(end_time=2.0)
-    progress(0.5, 10, 1e-3)
-    progress(0.6, 11, 1e-3)  # within PROGRESS_EVERY_S of the first report: silent
+def test_progress_goes_to_stderr_once_a_run_is_long(tmp_path, capsys, monkeypatch):
+    """With no delay, the run reports simulated time, steps and dt on stderr; --json stays clean."""
+    monkeypatch.setattr(simulate_command, "PROGRESS_DELAY_S", 0.0)
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc"), "--json"]) == 0
     captured = capsys.readouterr()
-    assert captured.out == ""
-    assert captured.err == "simulate: t = 0.5 / 2 s, 10 steps, dt = 0.001 s\n"
+    json.loads(captured.out)
+    assert re.match(r"chuteflow simulate: +[0-9.]+ s, t = [0-9.e-]+ / [0-9.]+ s, \d+ steps, dt = ", captured.err)
+    assert captured.err.count("\n") == 1  # then at most one line every 2 s

@@ -11,7 +11,6 @@ commands do not pay for the imports of the others.
 import argparse
 import json
 import sys
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from importlib import metadata
@@ -23,8 +22,6 @@ MM = 1.0e-3
 DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
 
-PROGRESS_DELAY_S = 2.0
-"""Solves report progress on stderr once they have run this long."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -182,23 +179,6 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
         help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
         f"(default {DEFAULT_REGULARISATION:g})",
     )
-
-
-class _Progress:
-    """Prints solver progress on stderr, once a solve has run :data:`PROGRESS_DELAY_S` seconds."""
-
-    def __init__(self, command: str, delay: float = PROGRESS_DELAY_S) -> None:
-        self.command = command
-        self.start = time.perf_counter()
-        self.delay = delay
-        self.last = -1.0
-
-    def __call__(self, level: int, iteration: int, residual: float) -> None:
-        now = time.perf_counter() - self.start
-        if now >= self.delay and now - self.last >= 0.5:
-            self.last = now
-            print(f"chuteflow {self.command}: {now:5.1f} s, mesh level {level}, Newton iteration "
-                  f"{iteration}, residual {residual:.2e}", file=sys.stderr, flush=True)
 
 
 def _full(args: argparse.Namespace) -> dict:
