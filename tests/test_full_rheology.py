@@ -14,7 +14,8 @@ from chuteflow.full_rheology import (
     solve_dimensional,
     solve_full_rheology,
 )
-from chuteflow.full_rheology_fem import TensorField, solve_section
+from chuteflow.full_rheology_fem import SectionSolver, TensorField, mesh_nodes
+from chuteflow.tensor_q2 import TensorQ2
 from chuteflow.materials import TABLE1
 
 Y = np.array([0.0, 0.02, 0.1, 0.3, 0.5, 0.7, 0.95, 1.0])
@@ -100,8 +101,7 @@ def test_coulomb_term_alone_makes_a_high_friction_wall_stick_up_to_the_regularis
     section = dataclasses.replace(scaled_section(0.1, 26.0, None, TABLE1), mu_w=math.tan(math.radians(60.0)))
     slips = []
     for r in (1e-3, 1e-4):
-        model, u, _ = solve_section(section, 4, regularisation=r, strain_scale=1.0)
-        slips.append(float(TensorField(model.basis, u)(0.0, 1.0)))
+        slips.append(float(SectionSolver(section).solve(4, r).field(0.0, 1.0)))
     assert 0.0 <= slips[1] < 10 * 1e-4
     assert slips[1] < 0.2 * slips[0]
 
@@ -145,9 +145,9 @@ def test_regularisation_error_is_the_change_to_the_next_smaller_r():
 
 def test_field_quadrature_is_exact_for_polynomials_of_the_element_degree():
     section = scaled_section(0.1, 26.0, None, TABLE1)
-    model, _, _ = solve_section(section, 2, regularisation=1e-2, strain_scale=1.0)
-    y, z = model.basis.doflocs
-    field = TensorField(model.basis, y**2 * z + z**2)  # Q2 interpolates it exactly
+    fe = TensorQ2(*mesh_nodes(section, 2))
+    y, z = fe.nodes
+    field = TensorField(fe, y**2 * z + z**2)  # Q2 interpolates it exactly
     width = section.width
     assert field.integral() == pytest.approx(width**3 / 6 + width / 3, rel=1e-12)
     np.testing.assert_allclose(field.integral_over_y(Z), width**3 / 3 * Z + width * Z**2, rtol=1e-12)

@@ -56,3 +56,15 @@ def require_in_range(
             f"{name} = {number:g} is outside the valid range {left}{low:g}, {high:g}{right}{reason}"
         )
     return number
+
+
+def check_aspect_ratio(eps: float) -> float:
+    """Return ε = h₀/W if it is a positive finite number, else raise ``ValueError``."""
+    return require_in_range("eps", eps, 0.0, math.inf)
+
+
+def check_wall_friction(zeta_w_deg: float | None) -> float | None:
+    """Return ζ_w in [0°, 90°), or ``None`` (no-slip walls); else raise ``ValueError``."""
+    if zeta_w_deg is None:
+        return None
+    return require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False)

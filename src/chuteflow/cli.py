@@ -59,46 +59,16 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--regularisation", type=float, default=full_rheology.DEFAULT_REGULARISATION,
-        help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
+        help="strain-rate regularisation r; the solution is continued to r/10 for its error "
         f"(default {full_rheology.DEFAULT_REGULARISATION:g})",
     )
 
 
 def _full(args: argparse.Namespace) -> dict:
-    if args.resolution < 4 or args.resolution % 4:
-        raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
-    zeta_w = None if args.no_slip else args.zeta_w
-    study = full_rheology.convergence_study(
-        args.eps, args.zeta, zeta_w,
-        levels=(args.resolution // 4, args.resolution // 2, args.resolution),
-        regularisation=args.regularisation,
-    )
-    solution = study.finest
-    finer = full_rheology.solve_full_rheology(
-        args.eps, args.zeta, zeta_w, resolution=args.resolution,
-        regularisation=args.regularisation / 10.0,
-    )
-    regularisation_error = full_rheology.regularisation_error(
-        {args.regularisation: solution.u_f, finer.regularisation: finer.u_f}, args.regularisation
-    )
-    return {
-        "theory": "full",
-        "eps": solution.eps,
-        "zeta_deg": solution.zeta_deg,
-        "zeta_w_deg": solution.zeta_w_deg,
-        "u_f": solution.u_f,
-        "u_surface_centre": solution.u_surface_centre,
-        "u_wall_surface": solution.u_wall_surface,
-        "error_estimate": study.error_estimate + regularisation_error,
-        "mesh_error_estimate": study.error_estimate,
-        "regularisation_error_estimate": regularisation_error,
-        "observed_order": study.observed_order,
-        "u_f_extrapolated": study.u_f_extrapolated,
-        "dofs": solution.dofs,
-        "newton_iterations": solution.newton_iterations,
-        "seconds": solution.seconds,
-        "seconds_all_solves": sum(row.seconds for row in study.rows) + finer.seconds,
-    }
+    return full_rheology.solve_with_error_estimate(
+        args.eps, args.zeta, None if args.no_slip else args.zeta_w,
+        resolution=args.resolution, regularisation=args.regularisation,
+    ).summary()
 
 
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:

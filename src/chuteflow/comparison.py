@@ -13,12 +13,7 @@ import pandas as pd
 
 from chuteflow.bagnold import width_averaged_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.full_rheology import (
-    ConvergenceLevel,
-    convergence_study,
-    regularisation_error,
-    solve_full_rheology,
-)
+from chuteflow.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
 from chuteflow.materials import TABLE1, Material
 from chuteflow.sweeps import case_summary, grid_table, uniform_grid
 
@@ -42,28 +37,24 @@ def full_rheology_case(
 
     The solution on the finest of ``levels`` is tabulated. ``convergence`` holds û_f at each
     mesh level and, at the level ``regularisation_study_level``, for each regularisation r of
-    ``regularisation_study``. The error estimate of û_f is the Richardson estimate of the mesh
+    ``regularisation_study``, with the Newton iterations and seconds of that solve alone (each
+    (level, r) is solved once, starting from the nearest one solved before). The error estimate of û_f is the Richardson estimate of the mesh
     study plus the change of û_f from r = ``regularisation`` to the next smaller r studied.
     """
     name, eps, zeta, zeta_w = case["name"], case["eps"], case["zeta_deg"], case["zeta_w_deg"]
-    study = convergence_study(eps, zeta, zeta_w, levels=tuple(levels), material=material,
-                              regularisation=regularisation)
+    solver = CaseSolver(eps, zeta, zeta_w, material=material)
+    study = convergence_study(eps, zeta, zeta_w, levels=tuple(levels), regularisation=regularisation,
+                              solver=solver)
     mesh_rows = pd.DataFrame([dataclasses.asdict(row) for row in study.rows]).rename(columns={"resolution": "level"})
     mesh_rows.insert(0, "study", "mesh")
     mesh_rows["observed_order"] = study.observed_order
     mesh_rows["u_f_extrapolated"] = study.u_f_extrapolated
     mesh_rows["error_estimate"] = np.nan
     mesh_rows.loc[mesh_rows.index[-1], "error_estimate"] = study.error_estimate
-    # The mesh study already solved (regularisation_study_level, regularisation): reuse that row.
-    solved = {(row.resolution, row.regularisation): row for row in study.rows}
+    # The solver keeps every (level, r) it has solved, so a pair of both studies is solved once.
     regularisation_rows = pd.DataFrame(
         [
-            dataclasses.asdict(
-                solved.get((regularisation_study_level, r))
-                or ConvergenceLevel.of(solve_full_rheology(eps, zeta, zeta_w, material=material,
-                                                  resolution=regularisation_study_level,
-                                                  regularisation=r))
-            )
+            dataclasses.asdict(ConvergenceLevel.of(solver.solve(regularisation_study_level, r)))
             for r in regularisation_study
         ]
     ).rename(columns={"resolution": "level"})

@@ -49,7 +49,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq
 
-from chuteflow._checks import require_in_range, require_within
+from chuteflow._checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
 from chuteflow.materials import TABLE1, Material
 
 GAUSS_POINTS = 8
@@ -73,18 +73,6 @@ _LOG_DELTA_FLOOR = -1.0e12
 
 class DepthAveragedConvergenceError(RuntimeError):
     """The quadrature did not reach its tolerance; the message lists the error history."""
-
-
-def check_aspect_ratio(eps: float) -> float:
-    """Return ε = h₀/W if it is a positive finite number, else raise ``ValueError``."""
-    return require_in_range("eps", eps, 0.0, math.inf)
-
-
-def check_wall_friction(zeta_w_deg: float | None) -> float | None:
-    """Return ζ_w in [0°, 90°), or ``None`` (no-slip walls); else raise ``ValueError``."""
-    if zeta_w_deg is None:
-        return None
-    return require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False)
 
 
 def wall_shear(zeta_deg: float, zeta_w_deg: float) -> float:

@@ -46,9 +46,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from chuteflow._checks import require_in_range, require_within
-from chuteflow.depth_averaged import check_aspect_ratio, check_wall_friction
-from chuteflow.full_rheology_fem import CrossSection, NewtonConvergenceError, TensorField, solve_section
+from chuteflow._checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
+from chuteflow.full_rheology_fem import (
+    CrossSection,
+    NewtonConvergenceError,
+    Progress,
+    SectionSolve,
+    SectionSolver,
+    TensorField,
+)
 from chuteflow.materials import TABLE1, Material
 
 DEFAULT_RESOLUTION = 8
@@ -57,15 +63,18 @@ DEFAULT_REGULARISATION = 1e-4
 """Final r of the strain-rate and wall-slip regularisation (units ū₀/h₀ and ū₀)."""
 
 __all__ = [
+    "CaseSolver",
     "ConvergenceLevel",
     "ConvergenceStudy",
     "DimensionalSolution",
+    "EstimatedSolution",
     "FullRheologySolution",
     "NewtonConvergenceError",
     "convergence_study",
     "regularisation_error",
     "solve_dimensional",
     "solve_full_rheology",
+    "solve_with_error_estimate",
 ]
 
 
@@ -88,11 +97,13 @@ class FullRheologySolution:
     dofs: int
     elements: int
     newton_iterations: int
+    """Newton iterations of this solve alone (not those of the solve it started from)."""
     seconds: float
+    """Wall time of this solve alone."""
     regularisation: float
     """Final regularisation r."""
     residual_history: tuple[float, ...]
-    """‖∂E/∂u‖/‖load‖ at every Newton iterate, all continuation stages in order."""
+    """‖∂E/∂u‖/‖load‖ at every Newton iterate of this solve, all continuation stages in order."""
     resolution: int
     """Mesh level."""
     assembly_seconds: float = 0.0
@@ -154,6 +165,54 @@ def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=
         a_coeff=2.5 * material.gamma(zeta_deg), mu_w=mu_w, symmetric=not full_width)
 
 
+class CaseSolver:
+    """Solutions of one case (ε, ζ, ζ_w) by (mesh level, r), each solved once.
+
+    Every solve starts from the nearest one already solved (see
+    :class:`~chuteflow.full_rheology_fem.SectionSolver`) and reports only its own Newton
+    iterations and seconds, so a study that asks for several (level, r) pairs does each once.
+    """
+
+    def __init__(self, eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+                 full_width: bool = False, max_newton_iterations: int = 100,
+                 progress: Progress | None = None):
+        self.eps, self.zeta_deg, self.zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
+        self.full_width = full_width
+        self.section = scaled_section(self.eps, self.zeta_deg, self.zeta_w_deg, material,
+                                      full_width=full_width)
+        self._solver = SectionSolver(self.section, max_newton_iterations=max_newton_iterations,
+                                     progress=progress)
+        self._solutions: dict[tuple[int, float], FullRheologySolution] = {}
+
+    def solve(self, resolution: int = DEFAULT_RESOLUTION,
+              regularisation: float = DEFAULT_REGULARISATION) -> FullRheologySolution:
+        """The solution at mesh level ``resolution`` and final regularisation ``regularisation``."""
+        level, r = _check_numerics(resolution, regularisation)
+        self._solver.solve(level, r)
+        return self._solution(self._solver.solves[(level, r)])
+
+    @property
+    def solved(self) -> tuple[FullRheologySolution, ...]:
+        """Every solve so far (including nested starting levels), in the order solved."""
+        return tuple(self._solution(solve) for solve in self._solver.solves.values())
+
+    def _solution(self, solve: SectionSolve) -> FullRheologySolution:
+        key = (solve.level, solve.regularisation)
+        if key not in self._solutions:
+            width, grid, report = self.section.width, solve.field, solve.report
+            self._solutions[key] = FullRheologySolution(
+                eps=self.eps, zeta_deg=self.zeta_deg, zeta_w_deg=self.zeta_w_deg,
+                u_f=grid.integral() / width, u_surface_centre=float(grid(0.5 / self.eps, 1.0)),
+                u_wall_surface=float(grid(0.0, 1.0)), dofs=int(solve.u.size),
+                elements=(grid.y_nodes.size - 1) * (grid.z_nodes.size - 1),
+                newton_iterations=report.iterations, seconds=solve.seconds,
+                regularisation=solve.regularisation, residual_history=report.residual_history,
+                resolution=solve.level, assembly_seconds=report.assembly_seconds,
+                linear_solve_seconds=report.solve_seconds,
+                line_search_seconds=report.energy_seconds, full_width=self.full_width, _field=grid)
+        return self._solutions[key]
+
+
 def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                         resolution: int = DEFAULT_RESOLUTION,
                         regularisation: float = DEFAULT_REGULARISATION,
@@ -164,26 +223,14 @@ def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = 
     ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29).
     ``resolution`` is the mesh level (16 cells in depth at the default 8); ``regularisation``
     the final r (see the module docstring). ``full_width=True`` solves the whole channel
-    instead of using the symmetry about ŷ = 1/2. Raises ``ValueError`` for bad input and
-    :class:`NewtonConvergenceError` (a ``RuntimeError``) with the residual history if a Newton
-    stage needs more than ``max_newton_iterations`` iterations.
+    instead of using the symmetry about ŷ = 1/2. Levels above 4 start from the solution at
+    half the level (solved first; its work is not counted in the result). Raises
+    ``ValueError`` for bad input and :class:`NewtonConvergenceError` (a ``RuntimeError``) with
+    the residual history if a Newton stage needs more than ``max_newton_iterations`` iterations.
     """
-    eps, zeta_deg, zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
-    level, r = _check_numerics(resolution, regularisation)
-    start = time.perf_counter()
-    section = scaled_section(eps, zeta_deg, zeta_w_deg, material, full_width=full_width)
-    model, u, report = solve_section(section, level, regularisation=r, strain_scale=1.0,
-                                     max_newton_iterations=max_newton_iterations)
-    grid = TensorField(model.basis, u)
-    solution = FullRheologySolution(
-        eps=eps, zeta_deg=zeta_deg, zeta_w_deg=zeta_w_deg, u_f=grid.integral() / section.width,
-        u_surface_centre=float(grid(0.5 / eps, 1.0)), u_wall_surface=float(grid(0.0, 1.0)),
-        dofs=int(model.basis.N), elements=int(model.basis.mesh.nelements),
-        newton_iterations=report.iterations, seconds=time.perf_counter() - start,
-        regularisation=r, residual_history=report.residual_history, resolution=level,
-        assembly_seconds=report.assembly_seconds, linear_solve_seconds=report.solve_seconds,
-        line_search_seconds=report.energy_seconds, full_width=full_width, _field=grid)
-    return solution
+    solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, full_width=full_width,
+                        max_newton_iterations=max_newton_iterations)
+    return solver.solve(resolution, regularisation)
 
 
 @dataclass(frozen=True)
@@ -221,8 +268,8 @@ def solve_dimensional(width_m, h0_m, zeta_deg, zeta_w_deg=None, *, material: Mat
         a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
         mu_w=wall_friction(zeta_w_deg, material), symmetric=True)
     strain_scale = material.uniform_velocity_m_s(zeta_deg, h0) / h0
-    model, u, _ = solve_section(section, level, regularisation=r, strain_scale=strain_scale)
-    return DimensionalSolution(width_m=width, h0_m=h0, _field=TensorField(model.basis, u))
+    solve = SectionSolver(section, strain_scale=strain_scale).solve(level, r)
+    return DimensionalSolution(width_m=width, h0_m=h0, _field=solve.field)
 
 
 def regularisation_error(u_f_by_regularisation: Mapping[float, float], regularisation: float) -> float:
@@ -285,20 +332,22 @@ class ConvergenceStudy:
 
 def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
                       material: Material = TABLE1,
-                      regularisation: float = DEFAULT_REGULARISATION) -> ConvergenceStudy:
-    """Solve at each mesh level (the last three must have a common ratio) and extrapolate."""
+                      regularisation: float = DEFAULT_REGULARISATION,
+                      solver: CaseSolver | None = None) -> ConvergenceStudy:
+    """Solve at each mesh level (the last three must have a common ratio) and extrapolate.
+
+    Each level starts from the one before (nested iteration); ``solver`` (a :class:`CaseSolver`
+    of the same case) keeps the solutions for further solves, such as a regularisation study.
+    """
     levels = tuple(int(level) for level in levels)
     if len(levels) < 3:
         raise ValueError(f"levels = {levels!r} must hold at least three mesh levels")
     ratio = levels[-1] / levels[-2]
     if ratio <= 1.0 or not math.isclose(levels[-2] / levels[-3], ratio):
         raise ValueError(f"levels = {levels!r}: the three finest must grow by a common ratio > 1")
-    rows = []
-    for level in levels:
-        s = solve_full_rheology(eps, zeta_deg, zeta_w_deg, material=material, resolution=level,
-                                regularisation=regularisation)
-        rows.append(ConvergenceLevel.of(s))
-    finest = s
+    solver = solver or CaseSolver(eps, zeta_deg, zeta_w_deg, material=material)
+    solutions = [solver.solve(level, regularisation) for level in levels]
+    rows = tuple(ConvergenceLevel.of(s) for s in solutions)
     u1, u2, u3 = (row.u_f for row in rows[-3:])
     d1, d2 = u2 - u1, u3 - u2
     if d1 != 0.0 and d2 != 0.0 and d1 / d2 > 1.0:
@@ -307,5 +356,76 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
         error = abs(extrapolated - u3)
     else:
         order, extrapolated, error = math.nan, u3, abs(d2)
-    return ConvergenceStudy(eps, zeta_deg, zeta_w_deg, tuple(rows), extrapolated, order, error,
-                            finest)
+    return ConvergenceStudy(solver.eps, solver.zeta_deg, solver.zeta_w_deg, rows, extrapolated,
+                            order, error, solutions[-1])
+
+
+@dataclass(frozen=True)
+class EstimatedSolution:
+    """The solution of one case on its finest mesh with the estimate of its error in û_f."""
+
+    study: ConvergenceStudy
+    """The mesh study at levels resolution/4, /2 and resolution."""
+    regularisation_error_estimate: float
+    """|û_f(r) − û_f(r/10)| on the finest level (:func:`regularisation_error`)."""
+    solves: tuple[ConvergenceLevel, ...]
+    """Every solve, in order, with its own Newton iterations and seconds."""
+
+    @property
+    def solution(self) -> FullRheologySolution:
+        """The solution on the finest level at the requested r."""
+        return self.study.finest
+
+    @property
+    def error_estimate(self) -> float:
+        """Mesh (Richardson) plus regularisation error estimate of û_f."""
+        return self.study.error_estimate + self.regularisation_error_estimate
+
+    def summary(self) -> dict:
+        """The numbers ``chuteflow full`` reports, by name."""
+        solution, study = self.solution, self.study
+        return {
+            "theory": "full",
+            "eps": solution.eps,
+            "zeta_deg": solution.zeta_deg,
+            "zeta_w_deg": solution.zeta_w_deg,
+            "u_f": solution.u_f,
+            "u_surface_centre": solution.u_surface_centre,
+            "u_wall_surface": solution.u_wall_surface,
+            "error_estimate": self.error_estimate,
+            "mesh_error_estimate": study.error_estimate,
+            "regularisation_error_estimate": self.regularisation_error_estimate,
+            "observed_order": study.observed_order,
+            "u_f_extrapolated": study.u_f_extrapolated,
+            "dofs": solution.dofs,
+            "levels": [row.resolution for row in self.solves],
+            "regularisations": [row.regularisation for row in self.solves],
+            "newton_iterations_per_solve": [row.newton_iterations for row in self.solves],
+            "seconds_per_solve": [row.seconds for row in self.solves],
+            "newton_iterations": sum(row.newton_iterations for row in self.solves),
+            "seconds": sum(row.seconds for row in self.solves),
+        }
+
+
+def solve_with_error_estimate(eps, zeta_deg, zeta_w_deg=None, *,
+                              resolution: int = DEFAULT_RESOLUTION,
+                              regularisation: float = DEFAULT_REGULARISATION,
+                              material: Material = TABLE1,
+                              progress: Progress | None = None) -> EstimatedSolution:
+    """Solve one case at mesh level ``resolution`` with an error estimate of its û_f.
+
+    Levels resolution/4 and /2 give the Richardson (mesh) estimate, and a continuation of the
+    finest solution to r/10 the regularisation estimate; each solve starts from the previous
+    one. ``progress(level, iteration, residual)`` is called at every Newton iterate.
+    """
+    if resolution != int(resolution) or resolution < 4 or int(resolution) % 4:
+        raise ValueError(f"resolution = {resolution} must be a positive multiple of 4")
+    resolution = int(resolution)
+    solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, progress=progress)
+    study = convergence_study(solver.eps, solver.zeta_deg, solver.zeta_w_deg,
+                              levels=(resolution // 4, resolution // 2, resolution),
+                              regularisation=regularisation, solver=solver)
+    finer = solver.solve(resolution, regularisation / 10.0)
+    error = regularisation_error({regularisation: study.finest.u_f, finer.regularisation: finer.u_f},
+                                 regularisation)
+    return EstimatedSolution(study, error, tuple(ConvergenceLevel.of(s) for s in solver.solved))

@@ -21,21 +21,20 @@ The regularised integrand has gradient η_r p with η_r = (H − z) μ(q_r)/q_r 
 are η_r (across p) and η_r r²/q_r² + Ψ'' q²/q_r² (along p), both positive for z < H, so E is
 strictly convex and Newton with Armijo backtracking on E converges from any start.
 
-Q2 elements on a tensor-product quadrilateral mesh: in z the nodes are graded towards both the
-base and the surface, in y towards each wall, with geometric growth away from the wall when the
-half-width exceeds the depth (see :func:`graded_nodes`).
+Q2 elements on a tensor-product mesh of rectangles (:mod:`chuteflow.tensor_q2`, 5 × 5 Gauss
+points per cell): in z the nodes are graded towards both the base and the surface, in y towards
+each wall, with geometric growth away from the wall when the half-width exceeds the depth (see
+:func:`graded_nodes`).
 """
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse.linalg import spsolve
-from skfem import Basis, BilinearForm, ElementQuad2, FacetBasis, Functional, LinearForm, MeshQuad
-from skfem.helpers import dot, grad
 
-from chuteflow._checks import require_in_range
+from chuteflow.tensor_q2 import TensorQ2
 
 
 class NewtonConvergenceError(RuntimeError):
@@ -113,125 +112,92 @@ def wall_cells_per_level(half_width: float, depth: float) -> int:
     return 1 + max(0, math.ceil(math.log(half_width / depth))) if half_width > depth else 1
 
 
-def build_mesh(section: CrossSection, level: int) -> MeshQuad:
-    """Tensor-product mesh with ``2·level`` cells in z and ``m·level`` in each half-width."""
+def mesh_nodes(section: CrossSection, level: int):
+    """Cell ends in y and z: ``2·level`` cells in z and ``m·level`` in each half-width."""
     half = section.width if section.symmetric else 0.5 * section.width
     ny = level * wall_cells_per_level(half, section.depth)
     z = graded_nodes(section.depth, 2 * level, wall=False)
     y = graded_nodes(half, max(ny, 2), wall=True, scale=section.depth)
     if not section.symmetric:
         y = np.concatenate([y, section.width - y[-2::-1]])
-    return MeshQuad.init_tensor(y, z).with_boundaries(
-        {
-            "base": lambda x: np.isclose(x[1], 0.0),
-            "left": lambda x: np.isclose(x[0], 0.0),
-            "right": lambda x: np.isclose(x[0], section.width),
-        }
-    )
+    return y, z
 
 
-@BilinearForm
-def hessian(u, v, w):
-    """Second variation of E: ∫ η ∇u·∇v + β (p·∇u)(p·∇v), p = ∇u_prev."""
-    p = w["prev"].grad
-    return w["eta"] * dot(grad(u), grad(v)) + w["beta"] * dot(p, grad(u)) * dot(p, grad(v))
-
-
-@LinearForm
-def gradient(v, w):
-    """First variation of E: ∫ η ∇u_prev·∇v − tan ζ v."""
-    return w["eta"] * dot(w["prev"].grad, grad(v)) - w["tan_zeta"] * v
-
-
-@Functional
-def energy_density(w):
-    """Integrand of E in the bulk: Ψ_r − tan ζ u."""
-    return w["psi"] - w["tan_zeta"] * w["prev"]
-
-
-@BilinearForm
-def wall_hessian(u, v, w):
-    """Second variation of the wall friction, κ u v (κ = μ_w (H − z) r_w²/(u² + r_w²)^{3/2})."""
-    return w["kappa"] * u * v
-
-
-@LinearForm
-def wall_gradient(v, w):
-    """First variation of the wall friction: μ_w (H − z) u/√(u² + r_w²) v, weak (6.29)."""
-    return w["traction"] * v
-
-
-@Functional
-def wall_energy(w):
-    """Wall friction work μ_w (H − z) √(u² + r_w²)."""
-    return w["work"]
-
-
-@Functional
-def mean_velocity_integral(w):
-    """∫∫ u dy dz."""
-    return w["prev"]
+Progress = Callable[[int, int, float], None]
+"""progress(level, iteration, residual), called at every Newton iterate."""
 
 
 class _Model:
-    """Bulk and wall quadrature data plus the regularised constitutive functions."""
+    """The discrete energy of one cross-section on one mesh, its gradient and Hessian.
 
-    def __init__(self, section: CrossSection, mesh: MeshQuad):
+    A field u is an array on the node grid of :class:`~chuteflow.tensor_q2.TensorQ2`; its
+    Dirichlet DOFs (base, and no-slip walls) are zero.
+    """
+
+    def __init__(self, section: CrossSection, level: int):
         self.section = section
-        self.basis = Basis(mesh, ElementQuad2())
-        zq = np.asarray(self.basis.global_coordinates())[1]
-        self.pressure = np.clip(section.depth - zq, 0.0, None)
+        self.level = level
+        self.fe = TensorQ2(*mesh_nodes(section, level))
+        self.pressure = np.clip(section.depth - self.fe.z_points, 0.0, None)
         self.a = section.a_coeff * np.sqrt(self.pressure)
-        walls = [] if section.mu_w is None else (["left"] if section.symmetric else ["left", "right"])
-        self.has_wall = bool(walls)
-        if self.has_wall:
-            facets = np.concatenate([mesh.boundaries[name] for name in walls])
-            self.wall = FacetBasis(mesh, self.basis.elem, facets=facets)
-            zw = np.asarray(self.wall.global_coordinates())[1]
-            self.wall_weight = section.mu_w * np.clip(section.depth - zw, 0.0, None)
-        dirichlet = ["base"] + ([] if section.mu_w is not None else (
-            ["left"] if section.symmetric else ["left", "right"]))
-        self.fixed = self.basis.get_dofs(dirichlet).all()
-        self.free = np.setdiff1d(np.arange(self.basis.N), self.fixed)
+        last = self.fe.shape[0] - 1
+        walls = [0] if section.symmetric else [0, last]
+        self.walls = [] if section.mu_w is None else walls
+        zw = self.fe.z_axis.points
+        self.wall_weight = 0.0 if section.mu_w is None else section.mu_w * np.clip(
+            section.depth - zw, 0.0, None)
+        sticking = [] if section.mu_w is not None else walls
+        self.fix_first, self.fix_last = 0 in sticking, last in sticking
+        self.free_rows = np.arange(1, self.fe.shape[1])  # z = 0 is the no-slip base
+        self.free = np.zeros(self.fe.shape, dtype=bool)
+        self.free[:, 1:] = True
+        self.free[sticking] = False
+        self.load = float(np.linalg.norm(self.fe.vector(-section.tan_zeta, 0.0, 0.0)[self.free]))
+        """‖∫ tan ζ φ_i‖₂ over the free DOFs, the scale of the residual."""
 
-    def bulk_fields(self, u, r: float, second: bool):
-        s = self.section
-        prev = self.basis.interpolate(u)
-        q2 = np.sum(prev.grad**2, axis=0)
-        qr = np.sqrt(q2 + r * r)
-        mu = s.mu2 - (s.mu2 - s.mu1) * self.a / (self.a + qr)
-        eta = self.pressure * mu / qr
-        fields = {"prev": prev, "eta": eta, "tan_zeta": s.tan_zeta}
-        if second:
-            psi2 = self.pressure * (s.mu2 - s.mu1) * self.a / (self.a + qr) ** 2
-            fields["beta"] = (psi2 - eta) / qr**2
-        return fields
+    def _strain(self, u, r: float):
+        _, u_y, u_z = self.fe.at_points(u)
+        return u_y, u_z, np.sqrt(u_y**2 + u_z**2 + r * r)
 
     def energy(self, u, r: float, r_w: float) -> float:
+        """E_r(u): ∫ Ψ_r − tan ζ u plus the wall friction work ∫ μ_w (H − z) √(u² + r_w²)."""
         s = self.section
-        prev = self.basis.interpolate(u)
-        qr = np.sqrt(np.sum(prev.grad**2, axis=0) + r * r)
+        value, u_y, u_z = self.fe.at_points(u)
+        qr = np.sqrt(u_y**2 + u_z**2 + r * r)
         psi = self.pressure * (s.mu2 * qr - (s.mu2 - s.mu1) * self.a * np.log1p(qr / self.a))
-        value = energy_density.assemble(self.basis, prev=prev, psi=psi, tan_zeta=s.tan_zeta)
-        if self.has_wall:
-            uw = np.asarray(self.wall.interpolate(u))
-            value += wall_energy.assemble(self.wall, work=self.wall_weight * np.sqrt(uw**2 + r_w**2))
-        return value
+        total = self.fe.integral(psi - s.tan_zeta * value)
+        for line in self.walls:
+            uw = self.fe.line_values(u[line])
+            total += self.fe.line_integral(self.wall_weight * np.sqrt(uw**2 + r_w**2))
+        return total
 
-    def residual_and_jacobian(self, u, r: float, r_w: float, jacobian: bool, theta: float = 1.0):
-        fields = self.bulk_fields(u, r, second=jacobian)
-        if jacobian:
-            fields["beta"] = theta * fields["beta"]
-        res = gradient.assemble(self.basis, **fields)
-        jac = hessian.assemble(self.basis, **fields) if jacobian else None
-        if self.has_wall:
-            uw = np.asarray(self.wall.interpolate(u))
+    def gradient_and_hessian(self, u, r: float, r_w: float, theta: float = 1.0):
+        """∂E/∂u on the node grid and the Hessian with its p⊗p part scaled by ``theta``.
+
+        Gradient: ∫ η_r ∇u·∇φ − tan ζ φ (+ wall: μ_w (H − z) u/√(u² + r_w²) φ, weak (6.29)).
+        Hessian: ∫ η_r ∇φ·∇φ' + β (p·∇φ)(p·∇φ'), p = ∇u, β = (Ψ'' − η_r)/q_r²
+        (+ wall: κ φ φ', κ = μ_w (H − z) r_w²/(u² + r_w²)^{3/2} at ``theta`` = 1).
+        """
+        s = self.section
+        u_y, u_z, qr = self._strain(u, r)
+        mu = s.mu2 - (s.mu2 - s.mu1) * self.a / (self.a + qr)
+        eta = self.pressure * mu / qr
+        psi2 = self.pressure * (s.mu2 - s.mu1) * self.a / (self.a + qr) ** 2
+        beta = theta * (psi2 - eta) / qr**2
+        gradient = self.fe.vector(-s.tan_zeta, eta * u_y, eta * u_z)
+        hessian = self.fe.matrix(eta + beta * u_y**2, beta * u_y * u_z, eta + beta * u_z**2)
+        for line in self.walls:
+            uw = self.fe.line_values(u[line])
             root = np.sqrt(uw**2 + r_w**2)
-            res = res + wall_gradient.assemble(self.wall, traction=self.wall_weight * uw / root)
-            if jacobian:
-                kappa = self.wall_weight * (1.0 / root - theta * uw**2 / root**3)
-                jac = jac + wall_hessian.assemble(self.wall, kappa=kappa)
-        return res, jac
+            gradient[line] += self.fe.line_vector(self.wall_weight * uw / root)
+            kappa = self.wall_weight * (1.0 / root - theta * uw**2 / root**3)
+            hessian.add_to_line(line, self.fe.line_matrix(kappa))
+        return gradient, hessian
+
+    def newton_step(self, gradient, hessian):
+        """δ with H δ = −∂E/∂u on the free DOFs."""
+        return hessian.solve(-gradient, self.free_rows, fix_first_line=self.fix_first,
+                             fix_last_line=self.fix_last)
 
 
 @dataclass
@@ -246,27 +212,25 @@ class NewtonReport:
 
 
 def minimise(model: _Model, u0, schedule, *, tol: float, stage_tol: float, max_iterations: int,
-             report: NewtonReport):
+             report: NewtonReport, progress: Progress | None = None):
     """Newton–Armijo on E for each (r, r_w) of ``schedule``; the last stage to ``tol``.
 
     The residual measure is ‖∂E/∂u‖₂ over free DOFs divided by ‖∫ tan ζ φ_i‖₂ (the load).
     Raises :class:`NewtonConvergenceError` with the residual history if a stage fails.
     """
-    u = np.array(u0, dtype=float)
-    u[model.fixed] = 0.0
-    free = model.free
-    load = np.linalg.norm(gradient.assemble(
-        model.basis, prev=np.zeros(model.basis.N), eta=0.0, tan_zeta=model.section.tan_zeta)[free])
+    u = np.where(model.free, u0, 0.0)
     history = list(report.residual_history)
     theta = 1.0
     for stage, (r, r_w) in enumerate(schedule):
         target = tol if stage == len(schedule) - 1 else stage_tol
         for iteration in range(max_iterations + 1):
             t0 = time.perf_counter()
-            res, jac = model.residual_and_jacobian(u, r, r_w, jacobian=True, theta=theta)
+            res, jac = model.gradient_and_hessian(u, r, r_w, theta=theta)
             report.assembly_seconds += time.perf_counter() - t0
-            norm = float(np.linalg.norm(res[free]) / load)
+            norm = float(np.linalg.norm(res[model.free]) / model.load)
             history.append(norm)
+            if progress is not None:
+                progress(model.level, report.iterations, norm)
             if norm <= target:
                 break
             if iteration == max_iterations:
@@ -276,11 +240,10 @@ def minimise(model: _Model, u0, schedule, *, tol: float, stage_tol: float, max_i
                     f"r = {r:g} (stage {stage + 1} of {len(schedule)}); residual ‖∂E/∂u‖/‖load‖ "
                     f"history: {', '.join(f'{h:.3e}' for h in history)}", tuple(history))
             t0 = time.perf_counter()
-            step = np.zeros_like(u)
-            step[free] = spsolve(jac[free][:, free].tocsc(), -res[free])
+            step = model.newton_step(res, jac)
             report.solve_seconds += time.perf_counter() - t0
             t0 = time.perf_counter()
-            u, t = _armijo(model, u, step, float(res[free] @ step[free]), r, r_w)
+            u, t = _armijo(model, u, step, float(np.sum(res * step)), r, r_w)
             theta = min(1.0, 2.0 * theta) if t == 1.0 else theta * max(t, 0.1)
             report.energy_seconds += time.perf_counter() - t0
             report.iterations += 1
@@ -301,49 +264,98 @@ def _armijo(model: _Model, u, step, slope: float, r: float, r_w: float):
     return u, 0.0  # no acceptable step: keep u; Newton damps the Hessian and tries again
 
 
-def initial_guess(section: CrossSection, x):
+def initial_guess(section: CrossSection, y, z):
     """Bagnold profile (2.18), damped as 1 − exp(−d/H) with distance d from a no-slip wall."""
-    u = section.bagnold(x[1])
+    u = section.bagnold(z)
     if section.mu_w is None:
-        d = x[0] if section.symmetric else np.minimum(x[0], section.width - x[0])
+        d = y if section.symmetric else np.minimum(y, section.width - y)
         u = u * -np.expm1(-d / section.depth)
     return u
 
 
-COARSEST_LEVEL = 4
-"""Levels above this start from the solution at half the level (nested iteration)."""
-FINE_START_DECADE = 4
-"""On the finer levels of the nested iteration r is continued from 10⁻⁴ if smaller."""
+def regularisation_schedule(regularisation: float, start: float | None):
+    """The r of the continuation stages: from 1 (``start=None``) or from ``start`` down by decades.
 
-
-def solve_section(section: CrossSection, level: int, *, regularisation: float, strain_scale: float,
-                  max_newton_iterations: int = 100, tol: float = 1e-9, report=None):
-    """Solve one cross-section at mesh ``level``; returns (model, u, report).
-
-    At levels ≤ :data:`COARSEST_LEVEL` r is continued 1, 10⁻¹, … down to ``regularisation``
-    from the (wall-damped) Bagnold profile; finer levels continue r only from 10⁻⁴ (a single
-    stage at the default r), starting from the interpolated solution of level ⌈level/2⌉ (whose Newton work is included in
-    ``report``). r multiplies ``strain_scale``; r_w = r · strain_scale · depth (a velocity)
-    regularises |u| on the walls.
+    The stages are the powers of ten strictly between the start and ``regularisation``, then
+    ``regularisation``; a start below ``regularisation`` needs a single stage.
     """
-    require_in_range("resolution", level, 0, math.inf)
-    report = NewtonReport() if report is None else report
-    model = _Model(section, build_mesh(section, level))
-    if level > COARSEST_LEVEL:
-        coarse, u_coarse, _ = solve_section(
-            section, (level + 1) // 2, regularisation=regularisation, strain_scale=strain_scale,
-            max_newton_iterations=max_newton_iterations, tol=tol, report=report)
-        u0 = TensorField(coarse.basis, u_coarse)(*model.basis.doflocs)
-        first = FINE_START_DECADE
-    else:
-        u0 = initial_guess(section, model.basis.doflocs)
-        first = 0
-    steps = max(0, math.ceil(-math.log10(regularisation) - 1e-9))
-    rs = [10.0 ** (-k) for k in range(first, steps)] + [regularisation]
-    schedule = [(r * strain_scale, r * strain_scale * section.depth) for r in rs]
-    u = minimise(model, u0, schedule, tol=tol, stage_tol=1e-4,
-                 max_iterations=max_newton_iterations, report=report)
-    return model, u, report
+    upper = 10.0 if start is None else start
+    steps = math.ceil(-math.log10(regularisation) - 1e-9)
+    decades = [10.0 ** (-k) for k in range(steps) if regularisation * (1 + 1e-9) < 10.0 ** (-k) < upper * (1 - 1e-9)]
+    return decades + [regularisation]
+
+
+@dataclass(frozen=True)
+class SectionSolve:
+    """One solve of :class:`SectionSolver`: the converged field and this solve's own work."""
+
+    level: int
+    regularisation: float
+    model: _Model
+    u: np.ndarray
+    report: NewtonReport
+    seconds: float
+    field: "TensorField"
+
+
+COARSEST_LEVEL = 4
+"""A level above this with nothing solved to start from first solves level ⌈level/2⌉."""
+
+
+class SectionSolver:
+    """Solutions of one cross-section by (mesh level, r), each solved once and kept.
+
+    A new solve starts from the nearest one already solved: the same level at the nearest r
+    (continuation in r), else the finest coarser level at the nearest r (its interpolant: nested
+    iteration). With none, a level above :data:`COARSEST_LEVEL` first solves level ⌈level/2⌉;
+    otherwise Newton starts from the (wall-damped) Bagnold profile with r continued 1, 10⁻¹, … .
+    r multiplies ``strain_scale``; r_w = r · strain_scale · depth (a velocity) regularises |u|
+    on the walls. ``progress(level, iteration, residual)`` is called at every Newton iterate.
+    """
+
+    def __init__(self, section: CrossSection, *, strain_scale: float = 1.0,
+                 max_newton_iterations: int = 100, tol: float = 1e-9,
+                 progress: Progress | None = None):
+        self.section = section
+        self.strain_scale = strain_scale
+        self.max_newton_iterations = max_newton_iterations
+        self.tol = tol
+        self.progress = progress
+        self.solves: dict[tuple[int, float], SectionSolve] = {}
+        """Every solve so far, in the order solved."""
+
+    def solve(self, level: int, regularisation: float) -> SectionSolve:
+        """The solution at mesh ``level`` and final regularisation r = ``regularisation``."""
+        key = (level, regularisation)
+        if key not in self.solves:
+            start = self._start(level, regularisation)
+            if start is None and level > COARSEST_LEVEL:
+                start = self.solve((level + 1) // 2, regularisation)
+            self.solves[key] = self._solve(level, regularisation, start)
+        return self.solves[key]
+
+    def _start(self, level: int, regularisation: float) -> SectionSolve | None:
+        coarser = [solve for solve in self.solves.values() if solve.level <= level]
+        if not coarser:
+            return None
+        finest = max(solve.level for solve in coarser)
+        return min((solve for solve in coarser if solve.level == finest),
+                   key=lambda solve: (abs(math.log(solve.regularisation / regularisation)),
+                                      solve.regularisation))
+
+    def _solve(self, level: int, regularisation: float, start: SectionSolve | None) -> SectionSolve:
+        t0 = time.perf_counter()
+        model = _Model(self.section, level)
+        y, z = model.fe.nodes
+        u0 = initial_guess(self.section, y, z) if start is None else start.field(y, z)
+        rs = regularisation_schedule(regularisation, None if start is None else start.regularisation)
+        schedule = [(r * self.strain_scale, r * self.strain_scale * self.section.depth) for r in rs]
+        report = NewtonReport()
+        u = minimise(model, u0, schedule, tol=self.tol, stage_tol=1e-4,
+                     max_iterations=self.max_newton_iterations, report=report,
+                     progress=self.progress)
+        return SectionSolve(level, regularisation, model, u, report, time.perf_counter() - t0,
+                            TensorField(model.fe, u))
 
 
 class TensorField:
@@ -353,18 +365,12 @@ class TensorField:
     mid nodes, so Lagrange interpolation reproduces it and Simpson's rule integrates it exactly.
     """
 
-    def __init__(self, basis: Basis, u):
-        mesh = basis.mesh
-        self.y_nodes = np.unique(mesh.p[0])
-        self.z_nodes = np.unique(mesh.p[1])
-        self.y = _with_midpoints(self.y_nodes)
-        self.z = _with_midpoints(self.z_nodes)
-        iy = _locate(self.y, basis.doflocs[0])
-        iz = _locate(self.z, basis.doflocs[1])
-        values = np.full((self.y.size, self.z.size), np.nan)
-        values[iy, iz] = u
-        if np.isnan(values).any():
-            raise RuntimeError("Q2 DOFs do not fill the tensor grid; is the mesh a tensor mesh?")
+    def __init__(self, fe: TensorQ2, u):
+        self.y_nodes = fe.y_axis.nodes
+        self.z_nodes = fe.z_axis.nodes
+        values = np.array(u, dtype=float)
+        if values.shape != fe.shape:
+            raise ValueError(f"u has shape {values.shape}, the node grid {fe.shape}")
         values.setflags(write=False)
         self.values = values
         self.y_weights = _simpson_weights(self.y_nodes)
@@ -396,21 +402,6 @@ class TensorField:
     def integral(self) -> float:
         """∫∫ u dy dz."""
         return float(self.y_weights @ self.values @ self.z_weights)
-
-
-def _with_midpoints(nodes):
-    fine = np.empty(2 * nodes.size - 1)
-    fine[0::2] = nodes
-    fine[1::2] = 0.5 * (nodes[:-1] + nodes[1:])
-    return fine
-
-
-def _locate(grid, x):
-    index = np.clip(np.searchsorted(grid, x), 1, grid.size - 1)
-    index = np.where(np.abs(grid[index - 1] - x) < np.abs(grid[index] - x), index - 1, index)
-    if not np.allclose(grid[index], x, rtol=0.0, atol=1e-9 * (grid[-1] - grid[0])):
-        raise RuntimeError("a Q2 DOF is not at a node or midpoint of the tensor grid")
-    return index
 
 
 def _simpson_weights(nodes):
