@@ -80,5 +80,5 @@ def test_block_solver_equals_dense_solve(spaces, fix_first, fix_last):
     dense, mask = matrix.dense(), free.ravel()
     expected = np.zeros(mask.size)
     expected[mask] = np.linalg.solve(dense[np.ix_(mask, mask)], rhs.ravel()[mask])
-    x = matrix.solve(rhs, np.arange(1, fe.shape[1]), fix_first_line=fix_first, fix_last_line=fix_last)
+    x = matrix.solve(rhs, first_row=1, fix_first_line=fix_first, fix_last_line=fix_last)
     np.testing.assert_allclose(x.ravel(), expected, atol=1e-12 * np.abs(expected).max())

@@ -148,7 +148,6 @@ class _Model:
             section.depth - zw, 0.0, None)
         sticking = [] if section.mu_w is not None else walls
         self.fix_first, self.fix_last = 0 in sticking, last in sticking
-        self.free_rows = np.arange(1, self.fe.shape[1])  # z = 0 is the no-slip base
         self.free = np.zeros(self.fe.shape, dtype=bool)
         self.free[:, 1:] = True
         self.free[sticking] = False
@@ -196,7 +195,7 @@ class _Model:
 
     def newton_step(self, gradient, hessian):
         """δ with H δ = −∂E/∂u on the free DOFs."""
-        return hessian.solve(-gradient, self.free_rows, fix_first_line=self.fix_first,
+        return hessian.solve(-gradient, first_row=1, fix_first_line=self.fix_first,
                              fix_last_line=self.fix_last)
 
 

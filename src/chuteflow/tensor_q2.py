@@ -163,11 +163,16 @@ class ColumnMatrix:
         """Sum element matrices ``local[i, j, a, b, a', b']`` (cell (i, j), local node (a, b))."""
         ny, nz = local.shape[:2]
         blocks = np.zeros((ny, 3, 3, nz_nodes, nz_nodes))
-        rows = 2 * np.arange(nz)
-        for b in range(3):
-            for b_ in range(3):
-                # for fixed (b, b') the pairs (2j + b, 2j + b') are distinct, so += is exact
-                blocks[:, :, :, rows + b, rows + b_] += np.moveaxis(local[:, :, :, b, :, b_], 1, -1)
+        # cell j's entries (b, b') sit at (2j + b, 2j + b'): a strided view per parity of j,
+        # since cells j and j + 1 share a node but cells j and j + 2 do not
+        item = blocks.itemsize
+        strides = blocks.strides[:3] + (4 * (nz_nodes + 1) * item, nz_nodes * item, item)
+        cells = local.transpose(0, 2, 4, 1, 3, 5)  # (i, a, a', j, b, b')
+        for parity in (0, 1):
+            count = (nz - parity + 1) // 2
+            view = np.lib.stride_tricks.as_strided(
+                blocks[:, :, :, 2 * parity:, 2 * parity:], (ny, 3, 3, count, 3, 3), strides)
+            view += cells[:, :, :, parity::2]
         return cls(blocks)
 
     def add_to_line(self, line: int, matrix) -> None:
@@ -189,34 +194,34 @@ class ColumnMatrix:
                     out[r:r + nz, c:c + nz] += self.blocks[i, a, a_]
         return out
 
-    def solve(self, rhs, free_rows, *, fix_first_line: bool, fix_last_line: bool):
+    def solve(self, rhs, *, first_row: int, fix_first_line: bool, fix_last_line: bool):
         """x with A x = ``rhs`` on the free DOFs and x = 0 on the others.
 
-        The free DOFs are the rows ``free_rows`` (z indices) of every node line, except the first
+        The free DOFs are the rows z-index ≥ ``first_row`` of every node line, except the first
         (y = y_0) and the last node line if ``fix_first_line``/``fix_last_line`` (Dirichlet walls).
         Raises ``numpy.linalg.LinAlgError`` if a pivot block is singular.
         """
         ny = self.blocks.shape[0]
-        k = np.ix_(free_rows, free_rows)
-        block = self.blocks[(slice(None), slice(None), slice(None)) + k]  # (ny, 3, 3, m, m)
-        b = rhs[:, free_rows]
-        # condense the midpoint lines 2i + 1: x_mid = M⁻¹ (b_mid − A_mid,0 x_0 − A_mid,2 x_2)
-        inverse = np.linalg.inv(block[:, 1, 1])
-        to_ends = inverse @ np.concatenate([block[:, 1, 0], block[:, 1, 2]], axis=-1)
-        m = len(free_rows)
-        coupling = block[:, [0, 2], 1]  # (ny, 2, m, m): A_end,mid
-        schur = block[:, [0, 2]][:, :, [0, 2]] - (
-            coupling @ to_ends[:, None, :, :]).reshape(ny, 2, m, 2, m).transpose(0, 1, 3, 2, 4)
-        mid_rhs = np.einsum("imn,in->im", inverse, b[1::2])
+        rows = slice(first_row, None)
+
+        def block(a, b):  # (n_y, m, m) coupling of lines 2i + a and 2i + b on the free rows
+            return self.blocks[:, a, b, rows, rows]
+
+        b = rhs[:, rows]
+        # condense the midpoint lines: x_mid = M⁻¹ (b_mid − A_mid,0 x_0 − A_mid,2 x_2)
+        inverse = np.linalg.inv(block(1, 1))
+        to_left, to_right = inverse @ block(1, 0), inverse @ block(1, 2)
+        mid_rhs = (inverse @ b[1::2, :, None])[..., 0]
         end_rhs = b[0::2].copy()
-        end_rhs[:-1] -= np.einsum("imn,in->im", coupling[:, 0], mid_rhs)
-        end_rhs[1:] -= np.einsum("imn,in->im", coupling[:, 1], mid_rhs)
-        # block-tridiagonal system on the end lines k = first … last (block elimination)
-        first, last = int(fix_first_line), ny - int(fix_last_line)
+        end_rhs[:-1] -= (block(0, 1) @ mid_rhs[..., None])[..., 0]
+        end_rhs[1:] -= (block(2, 1) @ mid_rhs[..., None])[..., 0]
+        m = end_rhs.shape[1]
         diagonal = np.zeros((ny + 1, m, m))
-        diagonal[:-1] += schur[:, 0, 0]
-        diagonal[1:] += schur[:, 1, 1]
-        upper = schur[:, 0, 1]  # couples end lines i and i + 1
+        diagonal[:-1] += block(0, 0) - block(0, 1) @ to_left
+        diagonal[1:] += block(2, 2) - block(2, 1) @ to_right
+        upper = block(0, 2) - block(0, 1) @ to_right  # couples end lines i and i + 1
+        # block-tridiagonal elimination on the cell-end lines first … last
+        first, last = int(fix_first_line), ny - int(fix_last_line)
         factors, z = [], []
         for line in range(first, last + 1):
             d, r = diagonal[line], end_rhs[line]
@@ -224,16 +229,18 @@ class ColumnMatrix:
                 lower = upper[line - 1].T
                 d = d - lower @ factors[-1]
                 r = r - lower @ z[-1]
-            inv_d = np.linalg.inv(d)
-            z.append(inv_d @ r)
-            factors.append(inv_d @ upper[line] if line < ny else None)
+            if line < last:
+                solution = np.linalg.solve(d, np.column_stack([upper[line], r]))
+                factors.append(solution[:, :-1])
+                z.append(solution[:, -1])
+            else:
+                z.append(np.linalg.solve(d, r))
         ends = np.zeros((ny + 1, m))
         ends[last] = z[-1]
         for index in range(last - first - 1, -1, -1):
             ends[first + index] = z[index] - factors[index] @ ends[first + index + 1]
-        mids = mid_rhs - np.einsum("imn,in->im", to_ends[:, :, :m], ends[:-1]) - np.einsum(
-            "imn,in->im", to_ends[:, :, m:], ends[1:])
+        mids = mid_rhs - (to_left @ ends[:-1, :, None])[..., 0] - (to_right @ ends[1:, :, None])[..., 0]
         x = np.zeros_like(rhs)
-        x[0::2, free_rows] = ends
-        x[1::2, free_rows] = mids
+        x[0::2, rows] = ends
+        x[1::2, rows] = mids
         return x
