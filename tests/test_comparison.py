@@ -9,6 +9,7 @@ import pytest
 from chuteflow.cli import main
 from chuteflow.comparison import surface_velocity_comparison, uf_checks
 from chuteflow.depth_averaged import solve_depth_averaged
+from chuteflow.full_rheology import SAFETY_FACTOR
 from chuteflow.materials import TABLE1
 
 
@@ -77,7 +78,8 @@ def test_cli_full_reports_a_converged_value_with_its_error_estimate(capsys):
     assert keys <= set(result)
     assert result["u_wall_surface"] == 0.0
     assert 0 < result["error_estimate"] < 1e-2
-    assert abs(result["u_f"] - result["u_f_extrapolated"]) == pytest.approx(result["mesh_error_estimate"])
+    assert SAFETY_FACTOR * abs(result["u_f"] - result["u_f_extrapolated"]) == pytest.approx(
+        result["mesh_error_estimate"])
     assert result["error_estimate"] == pytest.approx(
         result["mesh_error_estimate"] + result["regularisation_error_estimate"]
     )

@@ -13,6 +13,7 @@ from chuteflow.full_rheology import (
     scaled_section,
     solve_dimensional,
     solve_full_rheology,
+    solve_with_error_estimate,
 )
 from chuteflow.full_rheology_fem import SectionSolver, TensorField, mesh_nodes
 from chuteflow.tensor_q2 import TensorQ2
@@ -156,3 +157,15 @@ def test_field_quadrature_is_exact_for_polynomials_of_the_element_degree():
 def test_frictionless_width_average_is_the_bagnold_profile():
     frictionless = solve_full_rheology(0.1, 26.0, 0.0, resolution=4)
     np.testing.assert_allclose(frictionless.width_averaged(Z), bagnold(Z), atol=5e-4)
+
+
+def test_error_estimate_bounds_the_error_against_a_much_finer_solve():
+    """No-slip walls, whose observed order drifts down under refinement: the estimate at level 4
+    (levels 1, 2, 4 and r/10) covers the distance to the extrapolation of levels 4, 8, 16 at
+    r = 10⁻⁵, whose own estimate is ten times smaller (benchmarks/bench_freefem.py checks the
+    default level against levels 8, 16, 32)."""
+    case = (0.1, 26.0, None)
+    coarse = solve_with_error_estimate(*case, resolution=4)
+    fine = convergence_study(*case, levels=(4, 8, 16), regularisation=1e-5)
+    assert fine.error_estimate < 0.1 * coarse.error_estimate
+    assert abs(coarse.solution.u_f - fine.u_f_extrapolated) <= coarse.error_estimate

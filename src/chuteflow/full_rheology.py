@@ -70,6 +70,7 @@ __all__ = [
     "EstimatedSolution",
     "FullRheologySolution",
     "NewtonConvergenceError",
+    "SAFETY_FACTOR",
     "convergence_study",
     "regularisation_error",
     "solve_dimensional",
@@ -319,7 +320,8 @@ class ConvergenceStudy:
     observed_order: float
     """p from (u₂ − u₁)/(u₃ − u₂) = ρ^p, ρ the level ratio; NaN if the differences change sign."""
     error_estimate: float
-    """|u_f(finest) − u_f_extrapolated|, or the last difference if p is undefined."""
+    """:data:`SAFETY_FACTOR` · |u_f(finest) − u_f_extrapolated|, or the last difference if p is
+    undefined."""
     finest: FullRheologySolution = field(repr=False, compare=False)
     """The solution on the finest level, whose û_f the error estimate refers to."""
 
@@ -328,6 +330,13 @@ class ConvergenceStudy:
         """Successive changes of û_f between levels."""
         values = [row.u_f for row in self.rows]
         return tuple(b - a for a, b in zip(values, values[1:]))
+
+
+SAFETY_FACTOR = 1.25
+"""Factor on the Richardson correction in :func:`convergence_study`: Roache's grid convergence
+index for three or more levels. Where the observed order still drifts down towards its
+asymptotic value (the no-slip channels), the bare correction |u_f − u_f_extrapolated| falls
+short of the true error."""
 
 
 def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
@@ -353,7 +362,7 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
     if d1 != 0.0 and d2 != 0.0 and d1 / d2 > 1.0:
         order = math.log(d1 / d2) / math.log(ratio)
         extrapolated = u3 + d2 / (ratio**order - 1.0)
-        error = abs(extrapolated - u3)
+        error = SAFETY_FACTOR * abs(extrapolated - u3)
     else:
         order, extrapolated, error = math.nan, u3, abs(d2)
     return ConvergenceStudy(solver.eps, solver.zeta_deg, solver.zeta_w_deg, rows, extrapolated,
