@@ -6,9 +6,13 @@ console script of this Python environment and includes its error estimate (mesh 
 regularisation continuation). FreeFem++ runs the peer script ``muI_cross.edp`` (P2, Newton with
 an energy line search) on the meshes its README gives for |û_f error| ≤ 3e-4.
 
+A third column runs the same solve (``solve_with_error_estimate``) as a bare Python process,
+to separate the solver from the import cost of the command-line module.
+
 Accuracy: both û_f are compared with a reference computed here, the Richardson extrapolation
-of levels 8, 16 and 32 at r = 10⁻⁵ (its own error estimate is printed), and ``chuteflow``'s
-|error| is checked against the error estimate it reports.
+of three finer levels at r = 10⁻⁵ (its own error estimate is printed; case B needs levels
+8, 16, 32 for it to be small against the error checked), and ``chuteflow``'s |error| is
+checked against the error estimate it reports.
 
 Run: ``python benchmarks/bench_freefem.py [--repetitions 3] [--freefem-dir DIR]``; the default
 directory is ``../shared/peers/freefem`` relative to the repository root. Without
@@ -30,12 +34,14 @@ FREEFEM = "FreeFem++-nw"
 CASES = {
     "A: eps=0.01, zeta_w=7deg": {
         "args": (0.01, 26.0, 7.0),
+        "reference_levels": (4, 8, 16),
         "chuteflow": ["--eps", "0.01", "--zeta", "26", "--zeta-w", "7"],
         "freefem": ["-eps", "0.01", "-slip", "1", "-zetaw", "7", "-nY", "80", "-nz", "20",
                     "-aY", "6", "-bz", "0.7", "-delta", "1e-4", "-deltau", "1e-4"],
     },
     "B: eps=0.1, no-slip": {
         "args": (0.1, 26.0, None),
+        "reference_levels": (8, 16, 32),
         "chuteflow": ["--eps", "0.1", "--zeta", "26", "--no-slip"],
         "freefem": ["-eps", "0.1", "-slip", "0", "-nY", "40", "-nz", "20",
                     "-aY", "4", "-bz", "0.9", "-delta", "1e-4", "-deltau", "1e-4"],
@@ -54,17 +60,24 @@ def child_cpu(command, cwd=None) -> tuple[float, str]:
     return cpu, run.stdout
 
 
-def freefem_uf(stdout: str) -> float:
-    """û_f from the ``RESULT`` line of muI_cross.edp."""
+def freefem_result(stdout: str, key: str) -> float:
+    """The value of ``key`` (``uf``, ``newton_total``, …) on the ``RESULT`` line of muI_cross.edp."""
     line = next(line for line in stdout.splitlines() if line.startswith("RESULT"))
-    return float(re.search(r"\buf=([-+0-9.eE]+)", line).group(1))
+    return float(re.search(rf"\b{key}=([-+0-9.eE]+)", line).group(1))
 
 
-def reference(args):
-    """Richardson extrapolation of levels 8, 16, 32 at r = 10⁻⁵, with its error estimate."""
+SOLVER_ONLY = (
+    "import json, sys; from chuteflow.full_rheology import solve_with_error_estimate; "
+    "print(json.dumps(solve_with_error_estimate(*json.loads(sys.argv[1])).summary()))"
+)
+"""The solve of ``chuteflow full`` without the command-line module."""
+
+
+def reference(case):
+    """Richardson extrapolation of the case's reference levels at r = 10⁻⁵, and its estimate."""
     from chuteflow.full_rheology import convergence_study
 
-    study = convergence_study(*args, levels=(8, 16, 32), regularisation=1e-5)
+    study = convergence_study(*case["args"], levels=case["reference_levels"], regularisation=1e-5)
     return study.u_f_extrapolated, study.error_estimate
 
 
@@ -81,28 +94,36 @@ def main(argv=None) -> int:
         print(f"skipped: {script} not found (pass --freefem-dir)")
         return 0
     chuteflow = Path(sys.executable).parent / "chuteflow"
-    print(f"{'case':<26}{'rep':>4}{'chuteflow s':>13}{'FreeFem s':>11}{'ratio':>8}")
+    print("CPU seconds (user + sys) per whole process; ratio = chuteflow full / FreeFem++")
+    print(f"{'case':<26}{'rep':>4}{'chuteflow':>11}{'solver only':>13}{'FreeFem++':>11}"
+          f"{'ratio':>8}{'solver/FF':>11}")
     results = {}
     for name, case in CASES.items():
-        ours, theirs = [], []
+        ours, bare, theirs = [], [], []
         for repetition in range(options.repetitions):
             cpu, out = child_cpu([chuteflow, "full", *case["chuteflow"], "--json"])
             ours.append(cpu)
             summary = json.loads(out)
+            cpu, _ = child_cpu([sys.executable, "-c", SOLVER_ONLY, json.dumps(case["args"])])
+            bare.append(cpu)
             cpu, out = child_cpu([FREEFEM, "-v", "0", script.name, *case["freefem"]], cwd=script.parent)
             theirs.append(cpu)
-            print(f"{name:<26}{repetition + 1:>4}{ours[-1]:>13.3f}{theirs[-1]:>11.3f}"
-                  f"{ours[-1] / theirs[-1]:>8.3f}")
-        results[name] = (min(ours), min(theirs), sorted(ours)[len(ours) // 2],
-                         sorted(theirs)[len(theirs) // 2], summary, freefem_uf(out))
+            print(f"{name:<26}{repetition + 1:>4}{ours[-1]:>11.3f}{bare[-1]:>13.3f}{theirs[-1]:>11.3f}"
+                  f"{ours[-1] / theirs[-1]:>8.3f}{bare[-1] / theirs[-1]:>11.3f}")
+        median = [sorted(values)[len(values) // 2] for values in (ours, bare, theirs)]
+        results[name] = (median, summary, freefem_result(out, "uf"))
+        solves = zip(summary["levels"], summary["regularisations"], summary["newton_iterations_per_solve"])
+        print(f"  Newton iterations: chuteflow {', '.join(f'level {lv} r={r:g}: {n}' for lv, r, n in solves)};"
+              f" FreeFem++ {freefem_result(out, 'newton_total'):.0f}")
     print()
-    print(f"{'case':<26}{'ratio min':>10}{'ratio med':>10}{'u_f ours':>12}{'estimate':>10}"
+    print(f"{'case':<26}{'ratio':>7}{'solver/FF':>10}{'u_f ours':>12}{'estimate':>10}"
           f"{'|error|':>10}{'u_f FreeFem':>13}{'|error|':>10}{'reference':>13}{'ref. est.':>10}")
-    for name, (ours_min, theirs_min, ours_med, theirs_med, summary, ff) in results.items():
-        value, estimate = reference(CASES[name]["args"])
+    print("(ratios of the medians)")
+    for name, ((ours_med, bare_med, theirs_med), summary, ff) in results.items():
+        value, estimate = reference(CASES[name])
         error = abs(summary["u_f"] - value)
         bound = "" if error <= summary["error_estimate"] else "  (error exceeds estimate)"
-        print(f"{name:<26}{ours_min / theirs_min:>10.3f}{ours_med / theirs_med:>10.3f}"
+        print(f"{name:<26}{ours_med / theirs_med:>7.3f}{bare_med / theirs_med:>10.3f}"
               f"{summary['u_f']:>12.7f}{summary['error_estimate']:>10.1e}{error:>10.1e}"
               f"{ff:>13.7f}{abs(ff - value):>10.1e}{value:>13.8f}{estimate:>10.1e}{bound}")
     return 0

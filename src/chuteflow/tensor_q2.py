@@ -80,10 +80,10 @@ class TensorQ2:
         """u, ∂u/∂y and ∂u/∂z at the Gauss points of the field ``u`` (node grid)."""
         local = u[self._element]  # (n_y, n_z, 3, 3)
         y, z = self.y_axis, self.z_axis
-        along_z = np.einsum("qb,ijab->ijaq", z.values, local)
-        value = np.einsum("pa,ijaq->ijpq", y.values, along_z)
-        u_y = np.einsum("ipa,ijaq->ijpq", y.slopes, along_z)
-        u_z = np.einsum("jqb,ijpb->ijpq", z.slopes, np.einsum("pa,ijab->ijpb", y.values, local))
+        along_z = local @ z.values.T  # (n_y, n_z, 3, P): sums over b first
+        value = y.values @ along_z
+        u_y = y.slopes[:, None] @ along_z
+        u_z = (y.values @ local) @ np.swapaxes(z.slopes, 1, 2)
         return value, u_y, u_z
 
     def integral(self, f) -> float:
@@ -94,11 +94,8 @@ class TensorQ2:
         """The node-grid vector ∫∫ f φ + f_y ∂φ/∂y + f_z ∂φ/∂z over the basis functions φ."""
         y, z = self.y_axis, self.z_axis
         w = self.weights
-        by_value = np.einsum("ijpq,qb->ijpb", w * f, z.values) + np.einsum(
-            "ijpq,jqb->ijpb", w * f_z, z.slopes)
-        by_slope = np.einsum("ijpq,qb->ijpb", w * f_y, z.values)
-        local = np.einsum("pa,ijpb->ijab", y.values, by_value) + np.einsum(
-            "ipa,ijpb->ijab", y.slopes, by_slope)
+        by_value = (w * f) @ z.values + (w * f_z) @ z.slopes  # (n_y, n_z, P, 3)
+        local = y.values.T @ by_value + np.swapaxes(y.slopes, 1, 2)[:, None] @ ((w * f_y) @ z.values)
         return self.scatter(local)
 
     def scatter(self, local):
