@@ -1,5 +1,12 @@
 """chuteflow: a replication of Baker, Barker & Gray (2016), J. Fluid Mech. 787, 367–395."""
 
-from chuteflow.materials import TABLE1, Material
+import os
+
+# The solvers factorise many small dense blocks; threaded OpenBLAS only spins on them (a level-32
+# Newton step of the full rheology took 30 times the CPU of one thread on a loaded 2-core machine).
+# Set before numpy is first imported; an explicit setting of the user wins.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from chuteflow.materials import TABLE1, Material  # noqa: E402 - after the thread setting
 
 __all__ = ["TABLE1", "Material"]
