@@ -25,7 +25,9 @@ def package_code(*modules):
 
 DEPTH_AVERAGED_CODE = package_code("friction", "depth_averaged", "bagnold", "sweeps")
 EXPERIMENT_CODE = DEPTH_AVERAGED_CODE + package_code("channel", "experiments")
-FULL_SOLVER_CODE = package_code("full_rheology", "full_rheology_fem", "tensor_q2", "comparison")
+FULL_SOLVER_CODE = package_code(
+    "full_rheology", "full_rheology_fem", "tensor_q2", "comparison"
+)
 FULL_RHEOLOGY_CODE = DEPTH_AVERAGED_CODE + FULL_SOLVER_CODE
 FIGURE_CODE = package_code("figures", "artefacts")
 
