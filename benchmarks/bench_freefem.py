@@ -10,9 +10,11 @@ A third column runs the same solve (``solve_with_error_estimate``) as a bare Pyt
 to separate the solver from the import cost of the command-line module.
 
 Accuracy: both û_f are compared with a reference computed here, the Richardson extrapolation
-of three finer levels at r = 10⁻⁵ (its own error estimate is printed; case B needs levels
-8, 16, 32 for it to be small against the error checked), and ``chuteflow``'s |error| is
-checked against the error estimate it reports.
+of levels 8, 16, 32 at r = 10⁻⁵ (its own error estimate is printed), and ``chuteflow``'s
+|error| is checked against the error estimate it reports. The |error| of û_f at r = 10⁻⁴ mixes mesh and
+regularisation errors, which can cancel; so both codes are also solved once more (untimed) at
+r = δ = 10⁻⁵ on the same meshes, and their distance to the reference, the mesh error alone,
+is printed as well.
 
 Run: ``python benchmarks/bench_freefem.py [--repetitions 3] [--freefem-dir DIR]``; the default
 directory is ``../shared/peers/freefem`` relative to the repository root. Without
@@ -31,16 +33,28 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 FREEFEM = "FreeFem++-nw"
 
+A_FREEFEM = ["-eps", "0.01", "-slip", "1", "-zetaw", "7", "-nY", "80", "-nz", "20", "-aY", "6",
+             "-bz", "0.7", "-delta", "1e-4", "-deltau", "1e-4"]
 CASES = {
     "A: eps=0.01, zeta_w=7deg": {
         "args": (0.01, 26.0, 7.0),
-        "reference_levels": (4, 8, 16),
+        "resolution": 8,
+        "reference_levels": (8, 16, 32),
         "chuteflow": ["--eps", "0.01", "--zeta", "26", "--zeta-w", "7"],
-        "freefem": ["-eps", "0.01", "-slip", "1", "-zetaw", "7", "-nY", "80", "-nz", "20",
-                    "-aY", "6", "-bz", "0.7", "-delta", "1e-4", "-deltau", "1e-4"],
+        "freefem": A_FREEFEM,
+    },
+    # FreeFem++'s mesh error on A (about 4e-8) is below our default level's (about 1e-7):
+    # level 12 matches it.
+    "A at --resolution 12": {
+        "args": (0.01, 26.0, 7.0),
+        "resolution": 12,
+        "reference_levels": (8, 16, 32),
+        "chuteflow": ["--eps", "0.01", "--zeta", "26", "--zeta-w", "7", "--resolution", "12"],
+        "freefem": A_FREEFEM,
     },
     "B: eps=0.1, no-slip": {
         "args": (0.1, 26.0, None),
+        "resolution": 8,
         "reference_levels": (8, 16, 32),
         "chuteflow": ["--eps", "0.1", "--zeta", "26", "--no-slip"],
         "freefem": ["-eps", "0.1", "-slip", "0", "-nY", "40", "-nz", "20",
@@ -68,17 +82,31 @@ def freefem_result(stdout: str, key: str) -> float:
 
 SOLVER_ONLY = (
     "import json, sys; from chuteflow.full_rheology import solve_with_error_estimate; "
-    "print(json.dumps(solve_with_error_estimate(*json.loads(sys.argv[1])).summary()))"
+    "print(json.dumps(solve_with_error_estimate(*json.loads(sys.argv[1]), "
+    "resolution=int(sys.argv[2])).summary()))"
 )
 """The solve of ``chuteflow full`` without the command-line module."""
 
 
 def reference(case):
-    """Richardson extrapolation of the case's reference levels at r = 10⁻⁵, and its estimate."""
+    """Richardson extrapolation of the reference levels at r = 10⁻⁵, and its error estimate."""
     from chuteflow.full_rheology import convergence_study
 
     study = convergence_study(*case["args"], levels=case["reference_levels"], regularisation=1e-5)
     return study.u_f_extrapolated, study.error_estimate
+
+
+def mesh_error_runs(case, script, value):
+    """|û_f − reference| of both codes at r = δ = 10⁻⁵ on the benchmarked meshes (untimed)."""
+    from chuteflow.full_rheology import CaseSolver
+
+    solver = CaseSolver(*case["args"])
+    for level in (case["resolution"] // 4, case["resolution"] // 2, case["resolution"]):
+        solver.solve(level, 1e-4)
+    ours = solver.solve(case["resolution"], 1e-5).u_f
+    options = [*case["freefem"][:-4], "-delta", "1e-5", "-deltau", "1e-5"]
+    _, out = child_cpu([FREEFEM, "-v", "0", script.name, *options], cwd=script.parent)
+    return abs(ours - value), abs(freefem_result(out, "uf") - value)
 
 
 def main(argv=None) -> int:
@@ -97,14 +125,15 @@ def main(argv=None) -> int:
     print("CPU seconds (user + sys) per whole process; ratio = chuteflow full / FreeFem++")
     print(f"{'case':<26}{'rep':>4}{'chuteflow':>11}{'solver only':>13}{'FreeFem++':>11}"
           f"{'ratio':>8}{'solver/FF':>11}")
-    results = {}
+    results, references = {}, {}
     for name, case in CASES.items():
         ours, bare, theirs = [], [], []
         for repetition in range(options.repetitions):
             cpu, out = child_cpu([chuteflow, "full", *case["chuteflow"], "--json"])
             ours.append(cpu)
             summary = json.loads(out)
-            cpu, _ = child_cpu([sys.executable, "-c", SOLVER_ONLY, json.dumps(case["args"])])
+            cpu, _ = child_cpu([sys.executable, "-c", SOLVER_ONLY, json.dumps(case["args"]),
+                                str(case["resolution"])])
             bare.append(cpu)
             cpu, out = child_cpu([FREEFEM, "-v", "0", script.name, *case["freefem"]], cwd=script.parent)
             theirs.append(cpu)
@@ -117,15 +146,21 @@ def main(argv=None) -> int:
               f" FreeFem++ {freefem_result(out, 'newton_total'):.0f}")
     print()
     print(f"{'case':<26}{'ratio':>7}{'solver/FF':>10}{'u_f ours':>12}{'estimate':>10}"
-          f"{'|error|':>10}{'u_f FreeFem':>13}{'|error|':>10}{'reference':>13}{'ref. est.':>10}")
+          f"{'|error|':>10}{'u_f FreeFem':>13}{'|error|':>10}{'reference':>13}{'ref. est.':>10}"
+          f"{'mesh err ours':>14}{'mesh err FF':>12}")
     print("(ratios of the medians)")
     for name, ((ours_med, bare_med, theirs_med), summary, ff) in results.items():
-        value, estimate = reference(CASES[name])
+        key = (CASES[name]["args"], CASES[name]["reference_levels"])
+        if key not in references:
+            references[key] = reference(CASES[name])
+        value, estimate = references[key]
         error = abs(summary["u_f"] - value)
+        mesh_ours, mesh_freefem = mesh_error_runs(CASES[name], script, value)
         bound = "" if error <= summary["error_estimate"] else "  (error exceeds estimate)"
         print(f"{name:<26}{ours_med / theirs_med:>7.3f}{bare_med / theirs_med:>10.3f}"
               f"{summary['u_f']:>12.7f}{summary['error_estimate']:>10.1e}{error:>10.1e}"
-              f"{ff:>13.7f}{abs(ff - value):>10.1e}{value:>13.8f}{estimate:>10.1e}{bound}")
+              f"{ff:>13.7f}{abs(ff - value):>10.1e}{value:>13.8f}{estimate:>10.1e}"
+              f"{mesh_ours:>14.1e}{mesh_freefem:>12.1e}{bound}")
     return 0
 
 
