@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from chuteflow.full_rheology import (
+    CaseSolver,
     NewtonConvergenceError,
     convergence_study,
     regularisation_error,
@@ -169,3 +170,21 @@ def test_error_estimate_bounds_the_error_against_a_much_finer_solve():
     fine = convergence_study(*case, levels=(4, 8, 16), regularisation=1e-5)
     assert fine.error_estimate < 0.1 * coarse.error_estimate
     assert abs(coarse.solution.u_f - fine.u_f_extrapolated) <= coarse.error_estimate
+
+
+def test_each_level_and_regularisation_is_solved_once_and_reports_its_own_work():
+    calls = []
+    solver = CaseSolver(0.1, 26.0, None, progress=lambda *call: calls.append(call))
+    study = convergence_study(0.1, 26.0, None, levels=(1, 2, 4), solver=solver)
+    again = [solver.solve(4, r) for r in (1e-3, 1e-4, 1e-5, 1e-3)]
+    solved = solver.solved
+    assert [(s.resolution, s.regularisation) for s in solved] == [
+        (1, 1e-4), (2, 1e-4), (4, 1e-4), (4, 1e-3), (4, 1e-5)]
+    assert again[1] is study.finest and again[3] is again[0]
+    # every Newton iterate is reported once, by the solve that made it
+    assert len(calls) == sum(len(s.residual_history) for s in solved)
+    assert [level for level, _, _ in calls] == [
+        s.resolution for s in solved for _ in s.residual_history]
+    assert [residual for _, _, residual in calls] == [h for s in solved for h in s.residual_history]
+    assert all(s.newton_iterations < len(s.residual_history) for s in solved)
+    assert [row.newton_iterations for row in study.rows] == [s.newton_iterations for s in solved[:3]]
