@@ -18,13 +18,9 @@ from functools import cached_property
 import numpy as np
 import pandas as pd
 
-from chuteflow._checks import require_in_range
+from chuteflow._checks import check_wall_friction, require_in_range
 from chuteflow.bagnold import SURFACE_FACTOR, surface_velocity
-from chuteflow.depth_averaged import (
-    DepthAveragedSolution,
-    check_wall_friction,
-    solve_depth_averaged,
-)
+from chuteflow.depth_averaged import DepthAveragedSolution, solve_depth_averaged
 from chuteflow.materials import TABLE1, Material
 
 MM = 1.0e-3
