@@ -40,7 +40,6 @@ quadratically into the wall, then growing exponentially when 1/(2ε) > 1; m = 1 
 """
 
 import math
-import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
