@@ -29,14 +29,17 @@ units of ū₀/h₀): q is replaced by q_r = √(q² + r²) in Ψ (hence in η a
 √(u² + r²) on the wall (velocity unit ū₀). The degeneracy at ẑ = 1 (η → 0) is not
 regularised: quadrature points lie inside the cells, where 1 − ẑ > 0. E is minimised by
 Newton's method with Armijo backtracking for r = 1, 10⁻¹, … down to ``regularisation``,
-each stage starting from the previous one. Where the full Newton step is rejected the
+each stage starting from the previous one, on the coarsest mesh; a finer mesh starts from
+the coarser solution, and a further r on the same mesh from the solution at the nearest r
+(:class:`CaseSolver`). Where the full Newton step is rejected the
 p⊗p part of the Hessian is damped towards the lagged-viscosity (Kačanov) matrix η𝟙 and
 restored as steps are accepted (:mod:`chuteflow.full_rheology_fem`).
 
 **Discretisation.** Q2 elements on a tensor-product mesh with ``2·resolution`` cells in depth
 (graded towards base and surface) and ``m·resolution`` cells across the half channel (graded
 quadratically into the wall, then growing exponentially when 1/(2ε) > 1; m = 1 + ⌈ln(1/2ε)⌉).
-:func:`convergence_study` measures the error in û_f over resolution.
+:func:`convergence_study` measures the error in û_f over resolution, and
+:func:`solve_with_error_estimate` adds the regularisation error (what ``chuteflow full`` reports).
 """
 
 import math
