@@ -176,7 +176,7 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--regularisation", type=float, default=DEFAULT_REGULARISATION,
-        help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
+        help="strain-rate regularisation r; the solution is continued to r/10 for its error "
         f"(default {DEFAULT_REGULARISATION:g})",
     )
 
@@ -185,46 +185,23 @@ def _full(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from chuteflow import full_rheology
+    from chuteflow.progress import Progress
 
-    if args.resolution < 4 or args.resolution % 4:
-        raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
     case = _case(args)
-    study = full_rheology.convergence_study(
+    reporter = Progress("chuteflow full")
+    estimate = full_rheology.solve_with_error_estimate(
         case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
-        levels=(args.resolution // 4, args.resolution // 2, args.resolution),
-        regularisation=args.regularisation,
+        resolution=args.resolution, regularisation=args.regularisation,
+        progress=lambda level, iteration, residual: reporter.report(
+            f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"
+        ),
     )
-    solution = study.finest
-    finer = full_rheology.solve_full_rheology(
-        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, resolution=args.resolution,
-        regularisation=args.regularisation / 10.0,
-    )
-    regularisation_error = full_rheology.regularisation_error(
-        {args.regularisation: solution.u_f, finer.regularisation: finer.u_f}, args.regularisation
-    )
+    solution = estimate.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, case, y_hat,
                        {"u_hat": solution.depth_averaged(y_hat), "us_hat": solution.velocity(y_hat, 1.0)})
-    return {
-        "theory": "full",
-        "eps": solution.eps,
-        "zeta_deg": solution.zeta_deg,
-        "zeta_w_deg": solution.zeta_w_deg,
-        "u_f": solution.u_f,
-        "u_surface_centre": solution.u_surface_centre,
-        "u_wall_surface": solution.u_wall_surface,
-        "error_estimate": study.error_estimate + regularisation_error,
-        "mesh_error_estimate": study.error_estimate,
-        "regularisation_error_estimate": regularisation_error,
-        "observed_order": study.observed_order,
-        "u_f_extrapolated": study.u_f_extrapolated,
-        "dofs": solution.dofs,
-        "newton_iterations": solution.newton_iterations,
-        "seconds": solution.seconds,
-        "seconds_all_solves": sum(row.seconds for row in study.rows) + finer.seconds,
-        **_si_quantities(case, solution.u_f, solution.u_surface_centre),
-    }
+    return {**estimate.summary(), **_si_quantities(case, solution.u_f, solution.u_surface_centre)}
 
 
 def _add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
@@ -331,11 +308,18 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _text(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, list):
+        return ", ".join(_text(item) for item in value)
+    return str(value)
+
+
 def _print_report(result: dict) -> int:
     width = max(map(len, result))
     for key, value in result.items():
-        text = f"{value:.6g}" if isinstance(value, float) else str(value)
-        print(f"{key:<{width}}  {text}")
+        print(f"{key:<{width}}  {_text(value)}")
     return 0
 
 
