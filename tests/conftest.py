@@ -1,10 +1,15 @@
 """Shared fixtures: one cold run of the workflow on a small config, used by every end-to-end test."""
 
+import os
 import time
 
-import pytest
+# As chuteflow sets it for its users: one OpenBLAS thread (threaded BLAS only spins on the
+# solvers' small dense blocks). The tests import numpy before chuteflow, so it is set here.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from workflow_runs import make_workdir, small_config, snakemake
+import pytest  # noqa: E402
+
+from workflow_runs import make_workdir, small_config, snakemake  # noqa: E402
 
 
 def pytest_collection_modifyitems(items):
