@@ -7,14 +7,17 @@ import numpy as np
 import pytest
 
 from chuteflow.full_rheology import (
+    CaseSolver,
     NewtonConvergenceError,
     convergence_study,
     regularisation_error,
     scaled_section,
     solve_dimensional,
     solve_full_rheology,
+    solve_with_error_estimate,
 )
-from chuteflow.full_rheology_fem import TensorField, solve_section
+from chuteflow.full_rheology_fem import SectionSolver, TensorField, mesh_nodes
+from chuteflow.tensor_q2 import TensorQ2
 from chuteflow.materials import TABLE1
 
 Y = np.array([0.0, 0.02, 0.1, 0.3, 0.5, 0.7, 0.95, 1.0])
@@ -100,8 +103,7 @@ def test_coulomb_term_alone_makes_a_high_friction_wall_stick_up_to_the_regularis
     section = dataclasses.replace(scaled_section(0.1, 26.0, None, TABLE1), mu_w=math.tan(math.radians(60.0)))
     slips = []
     for r in (1e-3, 1e-4):
-        model, u, _ = solve_section(section, 4, regularisation=r, strain_scale=1.0)
-        slips.append(float(TensorField(model.basis, u)(0.0, 1.0)))
+        slips.append(float(SectionSolver(section).solve(4, r).field(0.0, 1.0)))
     assert 0.0 <= slips[1] < 10 * 1e-4
     assert slips[1] < 0.2 * slips[0]
 
@@ -145,9 +147,9 @@ def test_regularisation_error_is_the_change_to_the_next_smaller_r():
 
 def test_field_quadrature_is_exact_for_polynomials_of_the_element_degree():
     section = scaled_section(0.1, 26.0, None, TABLE1)
-    model, _, _ = solve_section(section, 2, regularisation=1e-2, strain_scale=1.0)
-    y, z = model.basis.doflocs
-    field = TensorField(model.basis, y**2 * z + z**2)  # Q2 interpolates it exactly
+    fe = TensorQ2(*mesh_nodes(section, 2))
+    y, z = fe.nodes
+    field = TensorField(fe, y**2 * z + z**2)  # Q2 interpolates it exactly
     width = section.width
     assert field.integral() == pytest.approx(width**3 / 6 + width / 3, rel=1e-12)
     np.testing.assert_allclose(field.integral_over_y(Z), width**3 / 3 * Z + width * Z**2, rtol=1e-12)
@@ -156,3 +158,33 @@ def test_field_quadrature_is_exact_for_polynomials_of_the_element_degree():
 def test_frictionless_width_average_is_the_bagnold_profile():
     frictionless = solve_full_rheology(0.1, 26.0, 0.0, resolution=4)
     np.testing.assert_allclose(frictionless.width_averaged(Z), bagnold(Z), atol=5e-4)
+
+
+def test_error_estimate_bounds_the_error_against_a_much_finer_solve():
+    """No-slip walls, whose observed order drifts down under refinement: the estimate at level 4
+    (levels 1, 2, 4 and r/10) covers the distance to the extrapolation of levels 4, 8, 16 at
+    r = 10⁻⁵, whose own estimate is ten times smaller (benchmarks/bench_freefem.py checks the
+    default level against levels 8, 16, 32)."""
+    case = (0.1, 26.0, None)
+    coarse = solve_with_error_estimate(*case, resolution=4)
+    fine = convergence_study(*case, levels=(4, 8, 16), regularisation=1e-5)
+    assert fine.error_estimate < 0.1 * coarse.error_estimate
+    assert abs(coarse.solution.u_f - fine.u_f_extrapolated) <= coarse.error_estimate
+
+
+def test_each_level_and_regularisation_is_solved_once_and_reports_its_own_work():
+    calls = []
+    solver = CaseSolver(0.1, 26.0, None, progress=lambda *call: calls.append(call))
+    study = convergence_study(0.1, 26.0, None, levels=(1, 2, 4), solver=solver)
+    again = [solver.solve(4, r) for r in (1e-3, 1e-4, 1e-5, 1e-3)]
+    solved = solver.solved
+    assert [(s.resolution, s.regularisation) for s in solved] == [
+        (1, 1e-4), (2, 1e-4), (4, 1e-4), (4, 1e-3), (4, 1e-5)]
+    assert again[1] is study.finest and again[3] is again[0]
+    # every Newton iterate is reported once, by the solve that made it
+    assert len(calls) == sum(len(s.residual_history) for s in solved)
+    assert [level for level, _, _ in calls] == [
+        s.resolution for s in solved for _ in s.residual_history]
+    assert [residual for _, _, residual in calls] == [h for s in solved for h in s.residual_history]
+    assert all(s.newton_iterations < len(s.residual_history) for s in solved)
+    assert [row.newton_iterations for row in study.rows] == [s.newton_iterations for s in solved[:3]]

@@ -11,7 +11,6 @@ commands do not pay for the imports of the others.
 import argparse
 import json
 import sys
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from importlib import metadata
@@ -23,8 +22,6 @@ MM = 1.0e-3
 DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
 
-PROGRESS_DELAY_S = 2.0
-"""Solves report progress on stderr once they have run this long."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -205,74 +202,34 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--regularisation", type=float, default=DEFAULT_REGULARISATION,
-        help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
+        help="strain-rate regularisation r; the solution is continued to r/10 for its error "
         f"(default {DEFAULT_REGULARISATION:g})",
     )
-
-
-class _Progress:
-    """Prints solver progress on stderr, once a solve has run :data:`PROGRESS_DELAY_S` seconds."""
-
-    def __init__(self, command: str, delay: float = PROGRESS_DELAY_S) -> None:
-        self.command = command
-        self.start = time.perf_counter()
-        self.delay = delay
-        self.last = -1.0
-
-    def __call__(self, level: int, iteration: int, residual: float) -> None:
-        now = time.perf_counter() - self.start
-        if now >= self.delay and now - self.last >= 0.5:
-            self.last = now
-            print(f"chuteflow {self.command}: {now:5.1f} s, mesh level {level}, Newton iteration "
-                  f"{iteration}, residual {residual:.2e}", file=sys.stderr, flush=True)
 
 
 def _full(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from chuteflow import full_rheology
+    from chuteflow.progress import Progress
 
-    if args.resolution < 4 or args.resolution % 4:
-        raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
     case = _case(args)
     if case.wall_law is not None:
         raise UsageError("--wall-law: the full rheology has only a constant wall yet; give --zeta-w")
-    study = full_rheology.convergence_study(
+    reporter = Progress("chuteflow full")
+    estimate = full_rheology.solve_with_error_estimate(
         case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
-        levels=(args.resolution // 4, args.resolution // 2, args.resolution),
-        regularisation=args.regularisation,
+        resolution=args.resolution, regularisation=args.regularisation,
+        progress=lambda level, iteration, residual: reporter.report(
+            f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"
+        ),
     )
-    solution = study.finest
-    finer = full_rheology.solve_full_rheology(
-        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, resolution=args.resolution,
-        regularisation=args.regularisation / 10.0,
-    )
-    regularisation_error = full_rheology.regularisation_error(
-        {args.regularisation: solution.u_f, finer.regularisation: finer.u_f}, args.regularisation
-    )
+    solution = estimate.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, case, y_hat,
                        {"u_hat": solution.depth_averaged(y_hat), "us_hat": solution.velocity(y_hat, 1.0)})
-    return {
-        "theory": "full",
-        "eps": solution.eps,
-        "zeta_deg": solution.zeta_deg,
-        "zeta_w_deg": solution.zeta_w_deg,
-        "u_f": solution.u_f,
-        "u_surface_centre": solution.u_surface_centre,
-        "u_wall_surface": solution.u_wall_surface,
-        "error_estimate": study.error_estimate + regularisation_error,
-        "mesh_error_estimate": study.error_estimate,
-        "regularisation_error_estimate": regularisation_error,
-        "observed_order": study.observed_order,
-        "u_f_extrapolated": study.u_f_extrapolated,
-        "dofs": solution.dofs,
-        "newton_iterations": solution.newton_iterations,
-        "seconds": solution.seconds,
-        "seconds_all_solves": sum(row.seconds for row in study.rows) + finer.seconds,
-        **_si_quantities(case, solution.u_f, solution.u_surface_centre),
-    }
+    return {**estimate.summary(), **_si_quantities(case, solution.u_f, solution.u_surface_centre)}
 
 
 def _add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
@@ -443,11 +400,18 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _text(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, list):
+        return ", ".join(_text(item) for item in value)
+    return str(value)
+
+
 def _print_report(result: dict) -> int:
     width = max(map(len, result))
     for key, value in result.items():
-        text = f"{value:.6g}" if isinstance(value, float) else str(value)
-        print(f"{key:<{width}}  {text}")
+        print(f"{key:<{width}}  {_text(value)}")
     return 0
 
 
