@@ -214,11 +214,9 @@ def _full(args: argparse.Namespace) -> dict:
     from chuteflow.progress import Progress
 
     case = _case(args)
-    if case.wall_law is not None:
-        raise UsageError("--wall-law: the full rheology has only a constant wall yet; give --zeta-w")
     reporter = Progress("chuteflow full")
     estimate = full_rheology.solve_with_error_estimate(
-        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
+        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, wall_law=case.wall_law,
         resolution=args.resolution, regularisation=args.regularisation,
         progress=lambda level, iteration, residual: reporter.report(
             f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"

@@ -21,7 +21,10 @@ the Euler–Lagrange equation of the strictly convex energy
     Ψ(ẑ, q) = (1 − ẑ)[μ₂ q − (μ₂ − μ₁) a ln(1 + q/a)],  ∂Ψ/∂q = (1 − ẑ) μ(q),
 
 and the wall integral is the weak form of (6.29): η ∂ₙu = −sgn(u) μ_w (1 − ẑ), where
-μ_w = tan ζ_w (so a wall sticks wherever the bulk cannot supply μ_w(1 − ẑ)).
+μ_w = tan ζ_w (so a wall sticks wherever the bulk cannot supply μ_w(1 − ẑ)).  With the
+rate-strengthening law of :mod:`chuteflow.wall_friction` (``wall_law=``), μ_w(|û|) applies
+pointwise along the wall, û in units of ū₀ as the law's scale: μ_w |u| becomes Φ(|u|) =
+∫₀^|u| μ_w, convex because μ_w' ≥ 0, so E stays convex and the same Newton method applies.
 
 **Regularisation.** Ψ grows like μ₁(1 − ẑ)|∇u| at small strain rate (a yield stress), and |u|
 on the wall is not differentiable. Both are smoothed with one parameter r (dimensionless, in
@@ -58,6 +61,7 @@ from chuteflow.full_rheology_fem import (
     TensorField,
 )
 from chuteflow.materials import TABLE1, Material
+from chuteflow.wall_friction import WallLaw
 
 DEFAULT_RESOLUTION = 8
 """Mesh level of :func:`solve_full_rheology`: 16 cells in depth."""
@@ -114,6 +118,8 @@ class FullRheologySolution:
     line_search_seconds: float = 0.0
     full_width: bool = False
     """True if the whole channel was solved instead of the half with symmetry."""
+    wall_law: WallLaw | None = None
+    """The wall law when one was given instead of ``zeta_w_deg``."""
     _field: TensorField | None = field(default=None, repr=False, compare=False)
 
     def _Y(self, y_hat):
@@ -159,13 +165,26 @@ def wall_friction(zeta_w_deg: float | None, material: Material) -> float | None:
     return None if mu_w >= material.mu2 else mu_w
 
 
-def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=False):
-    """The scaled problem (6.24)–(6.30) in stretched coordinates (Y = ŷ/ε, ẑ)."""
+def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=False,
+                   wall_law: WallLaw | None = None):
+    """The scaled problem (6.24)–(6.30) in stretched coordinates (Y = ŷ/ε, ẑ).
+
+    A ``wall_law`` with equal angles is the constant wall of that angle, exactly; otherwise its
+    static coefficient decides sticking as μ_w does in :func:`wall_friction`, and its scale is
+    in units of ū₀, the velocity unit of the scaled problem.
+    """
+    law = {}
+    if wall_law is not None:
+        if zeta_w_deg is not None:
+            raise ValueError(f"zeta_w_deg = {zeta_w_deg:g} and wall_law = {wall_law} are both given; give one")
+        zeta_w_deg = wall_law.static_deg
+        if not wall_law.is_constant and wall_friction(zeta_w_deg, material) is not None:
+            law = {"mu_w_dynamic": wall_law.mu_dynamic, "wall_velocity_scale": wall_law.scale}
     mu_w = wall_friction(zeta_w_deg, material)
     return CrossSection(
         width=(1.0 if full_width else 0.5) / eps, depth=1.0,
         tan_zeta=math.tan(math.radians(zeta_deg)), mu1=material.mu1, mu2=material.mu2,
-        a_coeff=2.5 * material.gamma(zeta_deg), mu_w=mu_w, symmetric=not full_width)
+        a_coeff=2.5 * material.gamma(zeta_deg), mu_w=mu_w, symmetric=not full_width, **law)
 
 
 class CaseSolver:
@@ -178,11 +197,12 @@ class CaseSolver:
 
     def __init__(self, eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                  full_width: bool = False, max_newton_iterations: int = 100,
-                 progress: Progress | None = None):
+                 progress: Progress | None = None, wall_law: WallLaw | None = None):
         self.eps, self.zeta_deg, self.zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
         self.full_width = full_width
+        self.wall_law = wall_law
         self.section = scaled_section(self.eps, self.zeta_deg, self.zeta_w_deg, material,
-                                      full_width=full_width)
+                                      full_width=full_width, wall_law=wall_law)
         self._solver = SectionSolver(self.section, max_newton_iterations=max_newton_iterations,
                                      progress=progress)
         self._solutions: dict[tuple[int, float], FullRheologySolution] = {}
@@ -212,18 +232,20 @@ class CaseSolver:
                 regularisation=solve.regularisation, residual_history=report.residual_history,
                 resolution=solve.level, assembly_seconds=report.assembly_seconds,
                 linear_solve_seconds=report.solve_seconds,
-                line_search_seconds=report.energy_seconds, full_width=self.full_width, _field=grid)
+                line_search_seconds=report.energy_seconds, full_width=self.full_width,
+                wall_law=self.wall_law, _field=grid)
         return self._solutions[key]
 
 
 def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                         resolution: int = DEFAULT_RESOLUTION,
                         regularisation: float = DEFAULT_REGULARISATION,
-                        full_width: bool = False, max_newton_iterations: int = 100
-                        ) -> FullRheologySolution:
+                        full_width: bool = False, max_newton_iterations: int = 100,
+                        wall_law: WallLaw | None = None) -> FullRheologySolution:
     """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``zeta_deg`` and wall friction.
 
-    ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29).
+    ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29);
+    ``wall_law`` (instead of ``zeta_w_deg``) the rate-strengthening wall μ_w(|û|).
     ``resolution`` is the mesh level (16 cells in depth at the default 8); ``regularisation``
     the final r (see the module docstring). ``full_width=True`` solves the whole channel
     instead of using the symmetry about ŷ = 1/2. Levels above 4 start from the solution at
@@ -232,7 +254,7 @@ def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = 
     the residual history if a Newton stage needs more than ``max_newton_iterations`` iterations.
     """
     solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, full_width=full_width,
-                        max_newton_iterations=max_newton_iterations)
+                        max_newton_iterations=max_newton_iterations, wall_law=wall_law)
     return solver.solve(resolution, regularisation)
 
 
@@ -400,6 +422,7 @@ class EstimatedSolution:
             "eps": solution.eps,
             "zeta_deg": solution.zeta_deg,
             "zeta_w_deg": solution.zeta_w_deg,
+            **({"wall_law": solution.wall_law.as_dict()} if solution.wall_law else {}),
             "u_f": solution.u_f,
             "u_surface_centre": solution.u_surface_centre,
             "u_wall_surface": solution.u_wall_surface,
@@ -422,17 +445,20 @@ def solve_with_error_estimate(eps, zeta_deg, zeta_w_deg=None, *,
                               resolution: int = DEFAULT_RESOLUTION,
                               regularisation: float = DEFAULT_REGULARISATION,
                               material: Material = TABLE1,
-                              progress: Progress | None = None) -> EstimatedSolution:
+                              progress: Progress | None = None,
+                              wall_law: WallLaw | None = None) -> EstimatedSolution:
     """Solve one case at mesh level ``resolution`` with an error estimate of its û_f.
 
     Levels resolution/4 and /2 give the Richardson (mesh) estimate, and a continuation of the
     finest solution to r/10 the regularisation estimate; each solve starts from the previous
-    one. ``progress(level, iteration, residual)`` is called at every Newton iterate.
+    one. ``progress(level, iteration, residual)`` is called at every Newton iterate;
+    ``wall_law`` as in :func:`solve_full_rheology`.
     """
     if resolution != int(resolution) or resolution < 4 or int(resolution) % 4:
         raise ValueError(f"resolution = {resolution} must be a positive multiple of 4")
     resolution = int(resolution)
-    solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, progress=progress)
+    solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, progress=progress,
+                        wall_law=wall_law)
     study = convergence_study(solver.eps, solver.zeta_deg, solver.zeta_w_deg,
                               levels=(resolution // 4, resolution // 2, resolution),
                               regularisation=regularisation, solver=solver)

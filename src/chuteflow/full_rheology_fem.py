@@ -14,6 +14,10 @@ whose Euler–Lagrange equation is div(η∇u) = −tan ζ with η = (H − z) �
 in physical units or (6.24)–(6.25) after the stretch Y = ŷ/ε. ∂Ψ/∂q = (H − z) μ(q) with
 μ(q) = μ₁ + (μ₂ − μ₁) q/(a + q), which is μ(I) of (2.12) because I/I₀ = q/a. The wall integral
 is the weak form of the Coulomb slip law (6.18)/(6.29); without it the walls are no-slip (6.28).
+With the rate-strengthening wall law (:mod:`chuteflow.wall_friction`) μ_w √(u² + r_w²) is
+replaced by Φ(√(u² + r_w²)), Φ(s) = ∫₀^s μ_w: convex and non-decreasing in s, so the wall term,
+and E, stay convex (:meth:`CrossSection.wall_law_terms`); its Hessian weight
+(H − z)[μ_w(s)(1/s − u²/s³) + μ_w'(s) u²/s²] is non-negative.
 The base z = 0 is no-slip (6.27); the surface z = H is natural (η = 0 there, (6.12)).
 
 The regularised integrand has gradient η_r p with η_r = (H − z) μ(q_r)/q_r and Hessian
@@ -60,9 +64,25 @@ class CrossSection:
     a_coeff: float
     """a_c in a(z) = a_c √(H − z), the strain rate at which I = I₀."""
     mu_w: float | None
-    """Wall friction tan ζ_w of (6.18); ``None`` for no-slip walls (6.17)."""
+    """Wall friction tan ζ_w of (6.18); ``None`` for no-slip walls (6.17).  With a wall law,
+    its static coefficient μ_w1."""
     symmetric: bool
     """True: y = 0 is a wall and y = ``width`` the symmetry plane; False: walls at both ends."""
+    mu_w_dynamic: float | None = None
+    """μ_w2 ≥ ``mu_w`` of the rate-strengthening wall law μ_w(s) = μ_w1 + (μ_w2 − μ_w1)
+    s/(U + s) (:mod:`chuteflow.wall_friction`); ``None``: the constant Coulomb wall."""
+    wall_velocity_scale: float = 1.0
+    """U, the law's velocity scale, in the velocity unit of this section."""
+
+    def wall_law_terms(self, speed):
+        """(Φ(s), μ_w(s), μ_w'(s)) of the wall law at slip speeds ``speed`` = s ≥ 0.
+
+        Φ(s) = μ_w2 s − (μ_w2 − μ_w1) U ln(1 + s/U) = ∫₀^s μ_w is the wall energy density; it
+        is convex (Φ'' = μ_w' ≥ 0) and non-decreasing, so Φ(√(u² + r_w²)) is convex in u.
+        """
+        mu1, mu2, scale = self.mu_w, self.mu_w_dynamic, self.wall_velocity_scale
+        energy = mu2 * speed - (mu2 - mu1) * scale * np.log1p(speed / scale)
+        return energy, mu1 + (mu2 - mu1) * speed / (scale + speed), (mu2 - mu1) * scale / (scale + speed) ** 2
 
     @property
     def bagnold_coeff(self) -> float:
@@ -144,6 +164,7 @@ class _Model:
         walls = [0] if section.symmetric else [0, last]
         self.walls = [] if section.mu_w is None else walls
         zw = self.fe.z_axis.points
+        self.wall_pressure = np.clip(section.depth - zw, 0.0, None)
         self.wall_weight = 0.0 if section.mu_w is None else section.mu_w * np.clip(
             section.depth - zw, 0.0, None)
         sticking = [] if section.mu_w is not None else walls
@@ -167,7 +188,11 @@ class _Model:
         total = self.fe.integral(psi - s.tan_zeta * value)
         for line in self.walls:
             uw = self.fe.line_values(u[line])
-            total += self.fe.line_integral(self.wall_weight * np.sqrt(uw**2 + r_w**2))
+            speed = np.sqrt(uw**2 + r_w**2)
+            if s.mu_w_dynamic is None:
+                total += self.fe.line_integral(self.wall_weight * speed)
+            else:  # ∫ (H − z) Φ(√(u² + r_w²)) dz
+                total += self.fe.line_integral(self.wall_pressure * s.wall_law_terms(speed)[0])
         return total
 
     def gradient_and_hessian(self, u, r: float, r_w: float, theta: float = 1.0):
@@ -188,8 +213,14 @@ class _Model:
         for line in self.walls:
             uw = self.fe.line_values(u[line])
             root = np.sqrt(uw**2 + r_w**2)
-            gradient[line] += self.fe.line_vector(self.wall_weight * uw / root)
-            kappa = self.wall_weight * (1.0 / root - theta * uw**2 / root**3)
+            if s.mu_w_dynamic is None:
+                gradient[line] += self.fe.line_vector(self.wall_weight * uw / root)
+                kappa = self.wall_weight * (1.0 / root - theta * uw**2 / root**3)
+            else:  # (H − z)[μ_w(s) u/s]' = (H − z)[μ_w(s)(1/s − u²/s³) + μ_w'(s) u²/s²] ≥ 0
+                _, mu, slope = s.wall_law_terms(root)
+                gradient[line] += self.fe.line_vector(self.wall_pressure * mu * uw / root)
+                kappa = self.wall_pressure * (mu * (1.0 / root - theta * uw**2 / root**3)
+                                              + theta * slope * uw**2 / root**2)
             hessian.add_to_line(line, self.fe.line_matrix(kappa))
         return gradient, hessian
 
