@@ -182,9 +182,54 @@ def test_cli_wall_law_errors_exit_2_naming_the_option(capsys, arguments, message
     assert message in capsys.readouterr().err
 
 
-def test_cli_full_refuses_the_wall_law_for_now(capsys):
-    from chuteflow.cli import main
+def test_cli_full_takes_the_wall_law(capsys):
+    case = ["full", "--eps", "0.1", "--zeta", "26", "--resolution", "4", "--json"]
+    law = _json(capsys, [*case, "--wall-law", "static=7,dynamic=7"])
+    assert law["wall_law"] == {"static_deg": 7.0, "dynamic_deg": 7.0, "scale": 1.0}
+    assert law["u_f"] == _json(capsys, [*case, "--zeta-w", "7"])["u_f"]
+    from chuteflow.full_rheology import solve_with_error_estimate
 
-    argv = ["full", "--eps", "0.1", "--zeta", "26", "--wall-law", "static=1,dynamic=2,scale=1"]
-    assert main(argv) == 2
-    assert "--wall-law" in capsys.readouterr().err
+    expected = solve_with_error_estimate(0.1, 26.0, resolution=4, wall_law=WallLaw(3.0, 12.0, 0.3))
+    assert _json(capsys, [*case, "--wall-law", "static=3,dynamic=12,scale=0.3"])["u_f"] == expected.solution.u_f
+
+
+def _law_model(law, level=1):
+    from chuteflow.full_rheology import scaled_section
+    from chuteflow.full_rheology_fem import _Model
+    from chuteflow.materials import TABLE1
+
+    return _Model(scaled_section(0.5, 26.0, None, TABLE1, wall_law=law), level)
+
+
+def test_full_rheology_wall_energy_is_convex_with_a_consistent_hessian():
+    """Along random lines through random fields E(u + t d) has non-negative second differences,
+    the gradient is the derivative of E, and the Hessian (positive semi-definite) that of the gradient."""
+    model = _law_model(WallLaw(2.0, 20.0, 0.1))
+    assert model.section.mu_w_dynamic is not None and model.walls == [0]
+    rng = np.random.default_rng(4)
+    r, r_w, h = 1e-2, 1e-2, 1e-6
+    for _ in range(3):
+        u = np.where(model.free, rng.uniform(0.0, 2.0, model.fe.shape), 0.0)
+        d = np.where(model.free, rng.standard_normal(model.fe.shape), 0.0)
+        t = np.linspace(-1.0, 1.0, 41)
+        energy = np.array([model.energy(u + tk * d, r, r_w) for tk in t])
+        assert np.all(np.diff(energy, 2) >= -1e-12 * np.abs(energy).max())
+        gradient, hessian = model.gradient_and_hessian(u, r, r_w)
+        slope = (model.energy(u + h * d, r, r_w) - model.energy(u - h * d, r, r_w)) / (2 * h)
+        assert np.sum(gradient * d) == pytest.approx(slope, rel=1e-6)
+        g_plus, _ = model.gradient_and_hessian(u + h * d, r, r_w)
+        g_minus, _ = model.gradient_and_hessian(u - h * d, r, r_w)
+        dense = hessian.dense()
+        np.testing.assert_allclose(dense @ d.ravel(), ((g_plus - g_minus) / (2 * h)).ravel(),
+                                   rtol=1e-5, atol=1e-6 * np.abs(dense).max())
+        assert d.ravel() @ dense @ d.ravel() > 0.0
+
+
+def test_full_rheology_law_reduces_to_the_constant_wall_and_lies_between_its_limits():
+    from chuteflow.full_rheology import solve_full_rheology
+
+    constant = solve_full_rheology(0.1, 26.0, 7.0, resolution=4)
+    assert solve_full_rheology(0.1, 26.0, wall_law=WallLaw(7.0, 7.0, 0.3), resolution=4).u_f == constant.u_f
+    u_f = [solve_full_rheology(0.1, 26.0, wall_law=WallLaw(3.0, 12.0, s), resolution=4).u_f for s in (0.05, 3.0)]
+    weak, strong = (solve_full_rheology(0.1, 26.0, angle, resolution=4).u_f for angle in (3.0, 12.0))
+    assert strong < u_f[0] < u_f[1] < weak
