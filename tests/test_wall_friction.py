@@ -233,3 +233,15 @@ def test_full_rheology_law_reduces_to_the_constant_wall_and_lies_between_its_lim
     u_f = [solve_full_rheology(0.1, 26.0, wall_law=WallLaw(3.0, 12.0, s), resolution=4).u_f for s in (0.05, 3.0)]
     weak, strong = (solve_full_rheology(0.1, 26.0, angle, resolution=4).u_f for angle in (3.0, 12.0))
     assert strong < u_f[0] < u_f[1] < weak
+
+
+def test_the_two_theories_agree_only_trivially_for_frictionless_walls():
+    """Towards Figure X5: both give û_s = 5/3 without wall friction; at 10°/10° they differ
+    more than at the paper's 3.3°/10°."""
+    from chuteflow import unification
+
+    def rms(da, full):
+        return unification.rms(unification.discrepancy(WallLaw.constant(da), WallLaw.constant(full), resolution=4))
+
+    assert rms(0.0, 0.0) < 1e-3
+    assert rms(3.3, 10.0) < rms(10.0, 10.0)
