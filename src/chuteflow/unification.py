@@ -51,12 +51,13 @@ def rms(values: np.ndarray) -> float:
 
 
 def fit_wall(model: str, *, full: WallLaw | None = None, min_static_deg: float = 0.0,
-             resolution: int = 8) -> tuple[WallLaw, float, int]:
+             resolution: int = 8, start: WallLaw | None = None) -> tuple[WallLaw, float, int]:
     """The wall (``model`` ``"constant"`` or ``"law"``) that minimises the discrepancy.
 
     With ``full=None`` the same wall is used by both theories (a common law; ζ_w1 ≥
     ``min_static_deg``, see the module docstring); otherwise the full rheology keeps the wall
-    ``full`` and only the depth-averaged wall is fitted.  Returns the wall, the RMS
+    ``full`` and only the depth-averaged wall is fitted.  ``start`` is the initial wall
+    (default ζ_w1 = max(3°, bound), ζ_w2 = ζ_w1 + 5°, scale 0.3).  Returns the wall, the RMS
     discrepancy and the number of evaluations.
     """
     from scipy.optimize import least_squares
@@ -75,10 +76,11 @@ def fit_wall(model: str, *, full: WallLaw | None = None, min_static_deg: float =
             return discrepancy(law, law, resolution=resolution)
         return np.concatenate([surface_velocities(law, name, full=False) for name in CHANNELS]) - fixed
 
-    start = max(min_static_deg, 3.0)
+    start = start or WallLaw(max(min_static_deg, 3.0), max(min_static_deg, 3.0) + 5.0, 0.3)
     if model == "constant":
-        x0, bounds = [start], ([min_static_deg], [60.0])
+        x0, bounds = [start.static_deg], ([min_static_deg], [60.0])
     else:
-        x0, bounds = [start, 5.0, math.log(0.3)], ([min_static_deg, 0.0, math.log(1e-3)], [60.0, 60.0, math.log(1e3)])
+        x0 = [start.static_deg, start.dynamic_deg - start.static_deg, math.log(start.scale)]
+        bounds = ([min_static_deg, 0.0, math.log(1e-3)], [60.0, 60.0, math.log(1e3)])
     result = least_squares(residuals, x0, bounds=bounds, diff_step=1e-4)
     return law_of(result.x), rms(result.fun), int(result.nfev)
