@@ -68,7 +68,7 @@ def test_unknown_figure_format_is_rejected(tmp_path):
 def test_provenance_outside_git_and_versions(tmp_path):
     assert git_commit(tmp_path) == "unknown"
     versions = package_versions()
-    assert versions["numpy"][0].isdigit() and versions["scikit-fem"][0].isdigit()
+    assert versions["numpy"][0].isdigit() and versions["xarray"][0].isdigit()
 
 
 def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path):

@@ -1,5 +1,6 @@
 """End-to-end runs of the Snakemake workflow on a small configuration in temporary directories."""
 
+import contextlib
 import os
 import re
 import shutil
@@ -51,7 +52,7 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     assert "src/chuteflow/depth_averaged.py" in entry["code_files"]
     assert "src/chuteflow/full_rheology.py" not in entry["code_files"]
     assert len(entry["code_sha256"]) == 64
-    assert set(manifest["packages"]) >= {"numpy", "scipy", "scikit-fem", "snakemake"}
+    assert set(manifest["packages"]) >= {"numpy", "scipy", "xarray", "snakemake"}
     assert all(f"results/figures/{f}.png" in manifest["artefacts"] for f in FIGURES)
 
 
@@ -142,7 +143,7 @@ def test_invalid_config_fails_when_the_workflow_is_parsed_naming_the_key(workdir
     config = small_config()
     change(config)
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
-    with pytest.raises(Exception, match=re.escape(named)):
+    with contextlib.chdir(workdir), pytest.raises(Exception, match=re.escape(named)):
         parsed_workflow(workdir)
 
 

@@ -1,5 +1,6 @@
 """Helpers of the end-to-end tests: copies of the workflow with a small config, and Snakemake runs."""
 
+import contextlib
 import shutil
 import subprocess
 import sys
@@ -71,7 +72,11 @@ def planned_jobs(workdir, *arguments) -> dict[str, int]:
 
 def parsed_workflow(workdir: Path, configfile: Path | None = None):
     """The workflow of ``workdir`` parsed in this process (about 0.2 s, against 1.7 s for a
-    ``snakemake`` process); errors of the parse-time checks are raised as they are."""
+    ``snakemake`` process); errors of the parse-time checks are raised as they are.
+
+    Call it with ``workdir`` as the current directory (:func:`contextlib.chdir`): Snakemake
+    reads its records of earlier runs (``.snakemake/``) and the outputs relative to it.
+    """
     settings = ConfigSettings(configfiles=[configfile]) if configfile else ConfigSettings()
     search_path = list(sys.path)  # the Snakefile puts the workdir's src/ first; take it off again
     try:
@@ -88,7 +93,8 @@ def parsed_workflow(workdir: Path, configfile: Path | None = None):
 
 def workflow_dag(workdir: Path):
     """Snakemake's job graph of ``workdir``, built in this process, as a dry run builds it."""
-    workflow = parsed_workflow(workdir)
-    workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True)
-    workflow._build_dag()
+    with contextlib.chdir(workdir):
+        workflow = parsed_workflow(workdir)
+        workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True)
+        workflow._build_dag()
     return workflow.dag

@@ -21,7 +21,7 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
-PACKAGES = ("chuteflow", "numpy", "scipy", "pandas", "matplotlib", "scikit-fem", "snakemake")
+PACKAGES = ("chuteflow", "numpy", "scipy", "pandas", "matplotlib", "xarray", "snakemake")
 """Distributions whose versions are recorded."""
 
 

@@ -12,6 +12,5 @@ dependencies:
   - scipy=1.17.1
   - pandas=3.1.2
   - matplotlib-base=3.11.2
-  - scikit-fem=12.0.2
   - pyyaml=6.0.4
   - xarray=2026.9.0
