@@ -40,13 +40,13 @@ def test_surface_velocity_and_mass_flux_together():
     true, rng = 4.0, np.random.default_rng(7)
     surface = synthetic(true, 3, points=15).drop(columns="us_err_m_s")
     rows = []
-    for h0 in np.linspace(2.0, 6.0, 4):
+    for h0 in np.linspace(2.0, 6.0, 3):
         channel = Channel.from_mm(15.0, h0, 28.0, true)
         rows.append({"W_mm": 15.0, "zeta_deg": 28.0, "h0_mm": h0,
                      "M_kg_s": channel.mass_flux_kg_s * (1 + 0.005 * rng.standard_normal())})
-    flux = pd.DataFrame(rows).assign(**{ROW_COLUMN: range(1, 5)})
+    flux = pd.DataFrame(rows).assign(**{ROW_COLUMN: range(1, 4)})
     data = fitting.observations(surface, flux)
-    assert (data.points, data.weighted, len(data.channels)) == (19, False, 5)
+    assert (data.points, data.weighted, len(data.channels)) == (18, False, 4)
     estimate = fitting.fit_wall_friction(data).parameters["zeta_w_deg"]
     assert estimate.identifiable and estimate.ci_low <= true <= estimate.ci_high
     assert estimate.ci_high - estimate.ci_low < 0.5

@@ -282,7 +282,7 @@ def _least_squares(problem: _Problem, x0, lower, upper):
     from scipy.optimize import least_squares
 
     result = least_squares(problem.residuals, x0, bounds=(lower, upper), diff_step=DIFF_STEP,
-                           x_scale="jac", xtol=1e-10, ftol=1e-12, gtol=1e-12,
+                           x_scale="jac", xtol=1e-8, ftol=1e-8, gtol=1e-8,
                            max_nfev=MAX_EVALUATIONS * len(x0))
     if result.status <= 0:
         shown = ", ".join(f"{value:.6g}" for value in problem.history[-10:])
