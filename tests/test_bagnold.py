@@ -32,7 +32,7 @@ def test_reconstruction_averages_back_to_the_depth_averaged_solution():
     z = 0.5 * nodes + 0.5
     depth_mean = 0.5 * weights @ reconstructed_velocity(solution, y, z)
     np.testing.assert_allclose(depth_mean, solution.velocity(y), rtol=1e-6)  # f has a (1 − ẑ)^{3/2} term
-    fine_y = np.linspace(0, 1, 4001)
+    fine_y = np.linspace(0, 1, 1001)
     z_points = np.array([0.0, 0.3, 0.7, 1.0])
     width_mean = simpson(reconstructed_velocity(solution, fine_y, z_points), x=fine_y, axis=1)
     np.testing.assert_allclose(width_averaged_velocity(solution, z_points), width_mean, rtol=1e-6, atol=1e-12)
