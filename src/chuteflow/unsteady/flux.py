@@ -104,8 +104,14 @@ def _face_fluxes(primitive: np.ndarray, axis: int, g_normal: float):
 
 
 def flux_divergence(h: np.ndarray, u: np.ndarray, v: np.ndarray, dx: float, dy: float,
-                    two_dimensional: bool, g_normal: float):
+                    two_dimensional: bool, g_normal: float, inflow: bool = False):
     """−∂F/∂x − ∂G/∂y on the interior cells, from the ghost-padded h, ū, v̄.
+
+    With ``inflow`` the x = 0 face carries the physical flux F of the boundary state held
+    in the first ghost cell (h_b, ū_b = q/h_b, v̄ = 0): its mass flux is the imposed q
+    exactly, whatever the interior state.  (The central-upwind flux there would blend the
+    boundary state with the interior one and, once the walls have slowed and thickened the
+    flow, let through less than q.)
 
     Returns (rate of q, max speed on x-faces, max speed on y-faces, volume flux per unit
     width through the x = 0 and x = L faces per row).
@@ -114,6 +120,11 @@ def flux_divergence(h: np.ndarray, u: np.ndarray, v: np.ndarray, dx: float, dy: 
     rows = slice(g, -g) if two_dimensional else slice(None)
     x_prim = np.stack([h[rows], u[rows], v[rows]])
     mass, normal, tangential, speed = _face_fluxes(x_prim, 1, g_normal)
+    if inflow:
+        h_b, u_b = x_prim[0, :, g - 1], x_prim[1, :, g - 1]
+        mass[:, 0] = h_b * u_b
+        normal[:, 0] = mass[:, 0] * u_b + 0.5 * g_normal * h_b * h_b
+        tangential[:, 0] = 0.0
     rate = np.empty((3,) + mass[:, 1:].shape)
     rate[0] = (mass[:, :-1] - mass[:, 1:]) / dx
     rate[1] = (normal[:, :-1] - normal[:, 1:]) / dx

@@ -110,7 +110,8 @@ class Model:
         u, v = velocities(padded)
         h = padded[0]
         rate, speed_x, speed_y, (left, right) = flux_divergence(
-            h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal
+            h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal,
+            inflow=self.boundaries.x_boundary == "inflow",
         )
         viscous_dt = np.inf
         if self.nu:
