@@ -68,7 +68,7 @@ def throughput(viscous: bool) -> dict:
     wall = time.perf_counter() - wall
     model = Model.of(scenario_from_mapping(mapping))
     q = initial_state(model.grid, scenario_from_mapping(mapping).initial)
-    _, speed_x, speed_y, _, viscous_dt = model.rate(q)
+    _, speed_x, speed_y, _, viscous_dt = model.rate(q, 0.0)
     cells = 400 * 100
     steps = int(ds.attrs["steps"])
     return {

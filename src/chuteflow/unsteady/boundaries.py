@@ -6,7 +6,7 @@ in y, enough for the second-order reconstruction of :mod:`chuteflow.unsteady.flu
 x-boundaries
     *periodic*: wrapped.  *closed*: mirrored with hū reversed (an impermeable end).
     *inflow* at x = 0 with volume flux q = M/(ρW) per unit width (M/ρ in one
-    dimension) and *free outflow* at x = L.  At the inflow the characteristics decide
+    dimension), or q (1 + a sin 2πt/T) with a periodic forcing, and *free outflow* at x = L.  At the inflow the characteristics decide
     what is imposed: ū ± c with c = √(g h cos ζ).  If the given inflow state
     (q, h_in) is supercritical, Fr = q/(h_in c_in) ≥ 1, both characteristics enter and
     h = h_in, hū = q are imposed.  If it is subcritical, only q is imposed; the
@@ -25,6 +25,7 @@ Sidewalls (y = 0, W)
     :mod:`chuteflow.unsteady.sources` (Coulomb without the viscous term).
 """
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -48,6 +49,14 @@ class Boundaries:
     """q [m² s⁻¹], the volume flux per unit width at x = 0."""
     inflow_thickness: float = 0.0
     """h_in [m]."""
+    inflow_amplitude: float = 0.0
+    """a of the forcing q (1 + a sin 2πt/T)."""
+    inflow_period: float = math.inf
+    """T [s] of the forcing."""
+
+    def inflow_flux_at(self, t: float) -> float:
+        """q(t) = q (1 + a sin 2πt/T) [m² s⁻¹]."""
+        return self.inflow_flux * (1.0 + self.inflow_amplitude * math.sin(2.0 * math.pi * t / self.inflow_period))
 
     @property
     def inflow_supercritical(self) -> bool:
@@ -68,7 +77,7 @@ def subcritical_inflow_thickness(flux: float, invariant: np.ndarray, g_normal: f
     return c**2 / g_normal
 
 
-def _pad_x(q: np.ndarray, bounds: Boundaries) -> np.ndarray:
+def _pad_x(q: np.ndarray, bounds: Boundaries, t: float) -> np.ndarray:
     g = GHOSTS
     padded = np.empty(q.shape[:2] + (q.shape[2] + 2 * g,))
     padded[:, :, g:-g] = q
@@ -83,22 +92,23 @@ def _pad_x(q: np.ndarray, bounds: Boundaries) -> np.ndarray:
         padded[1, :, -g:] *= -1.0
         return padded
     padded[:, :, -g:] = q[:, :, -1:]  # free outflow
+    flux = bounds.inflow_flux_at(t)
     if bounds.inflow_supercritical:
         thickness = np.full(q.shape[1], bounds.inflow_thickness)
     else:
         h1 = q[0, :, 0]
         u1 = np.divide(q[1, :, 0], h1, out=np.zeros_like(h1), where=h1 > 0.0)
         invariant = u1 - 2.0 * np.sqrt(bounds.g_normal * h1)
-        thickness = subcritical_inflow_thickness(bounds.inflow_flux, invariant, bounds.g_normal)
+        thickness = subcritical_inflow_thickness(flux, invariant, bounds.g_normal)
     padded[0, :, :g] = thickness[:, None]
-    padded[1, :, :g] = bounds.inflow_flux
+    padded[1, :, :g] = flux
     padded[2, :, :g] = 0.0
     return padded
 
 
-def pad(q: np.ndarray, bounds: Boundaries) -> np.ndarray:
-    """The state with its ghost cells: shape (3, ny + 2G, nx + 2G), or (3, 1, nx + 2G) in 1-D."""
-    padded = _pad_x(q, bounds)
+def pad(q: np.ndarray, bounds: Boundaries, t: float = 0.0) -> np.ndarray:
+    """The state at time ``t`` with its ghost cells: shape (3, ny + 2G, nx + 2G), or (3, 1, nx + 2G) in 1-D."""
+    padded = _pad_x(q, bounds, t)
     if not bounds.two_dimensional:
         return padded
     g = GHOSTS

@@ -15,7 +15,9 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
       cells_x: 400             # integer ≥ 4
       cells_y: 40              # integer ≥ 4, two-dimensional runs only
       [x_boundary]: periodic   # periodic | closed |
-                               # {inflow: {mass_flux_kg_s: M > 0, thickness_m: h_in > 0}}
+                               # {inflow: {mass_flux_kg_s: M > 0, thickness_m: h_in > 0,
+                               #           [perturbation]: {amplitude: a, period_s: T}}}
+                               # a in [0, 1), T > 0: the inflow flux is M (1 + a sin 2πt/T)
       walls: no-slip           # two-dimensional runs only: no-slip (4.19) | frictionless |
                                # {coulomb_deg: ζ_w in [0, 90)} (4.11)
     initial:
@@ -78,6 +80,10 @@ class Domain:
     """M [kg s⁻¹] entering at x = 0 (per metre of width in one dimension)."""
     inflow_thickness_m: float | None = None
     """h_in [m], the inflow thickness imposed where the inflow is supercritical."""
+    inflow_amplitude: float = 0.0
+    """a, the relative amplitude of the periodic forcing M (1 + a sin 2πt/T) of the inflow."""
+    inflow_period_s: float | None = None
+    """T [s], the period of that forcing; ``None``: a steady inflow."""
 
     @property
     def two_dimensional(self) -> bool:
@@ -225,19 +231,26 @@ def _domain(value) -> Domain:
         else:
             _choice("domain.walls", walls, ("no-slip", "frictionless"))
     boundary = value.get("x_boundary", "periodic")
-    flux = thickness = None
+    flux = thickness = period = None
+    amplitude = 0.0
     if isinstance(boundary, Mapping):
         inflow = _single_key("domain.x_boundary", boundary, "inflow")
-        _check_keys(inflow, "domain.x_boundary.inflow", {"mass_flux_kg_s", "thickness_m"}, set())
-        flux = _number("domain.x_boundary.inflow.mass_flux_kg_s", inflow["mass_flux_kg_s"], 0.0, math.inf)
-        thickness = _number("domain.x_boundary.inflow.thickness_m", inflow["thickness_m"], 0.0, math.inf)
+        key = "domain.x_boundary.inflow"
+        _check_keys(inflow, key, {"mass_flux_kg_s", "thickness_m"}, {"perturbation"})
+        flux = _number(f"{key}.mass_flux_kg_s", inflow["mass_flux_kg_s"], 0.0, math.inf)
+        thickness = _number(f"{key}.thickness_m", inflow["thickness_m"], 0.0, math.inf)
+        if "perturbation" in inflow:
+            forcing = inflow["perturbation"]
+            _check_keys(forcing, f"{key}.perturbation", {"amplitude", "period_s"}, set())
+            amplitude = _number(f"{key}.perturbation.amplitude", forcing["amplitude"], 0.0, 1.0, low_open=False)
+            period = _number(f"{key}.perturbation.period_s", forcing["period_s"], 0.0, math.inf)
         boundary = "inflow"
     else:
         _choice("domain.x_boundary", boundary, ("periodic", "closed"))
     return Domain(
         length_m=length, width_m=width, cells_x=cells_x, cells_y=cells_y, x_boundary=boundary,
         walls=walls, wall_friction_deg=wall_friction, inflow_mass_flux_kg_s=flux,
-        inflow_thickness_m=thickness,
+        inflow_thickness_m=thickness, inflow_amplitude=amplitude, inflow_period_s=period,
     )
 
 

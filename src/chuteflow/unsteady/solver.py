@@ -82,7 +82,8 @@ class Model:
         if domain.x_boundary == "inflow":
             flux = domain.inflow_mass_flux_kg_s / (material.bulk_density_kg_m3 * grid.dy * grid.ny)
         boundaries = Boundaries(
-            domain.x_boundary, grid.two_dimensional, g_normal, flux, domain.inflow_thickness_m or 0.0
+            domain.x_boundary, grid.two_dimensional, g_normal, flux, domain.inflow_thickness_m or 0.0,
+            domain.inflow_amplitude, domain.inflow_period_s or math.inf,
         )
         wall_mu_g = 0.0
         if domain.walls == "coulomb":
@@ -100,13 +101,13 @@ class Model:
         )
         return cls(grid, boundaries, sources, scenario.viscosity, domain.walls, wall_mu_g, scenario.cfl)
 
-    def rate(self, q: np.ndarray, viscous_limit: bool = True):
-        """(R(q), max x-speed, max y-speed, net volume flux in through the x-boundaries, viscous Δt limit).
+    def rate(self, q: np.ndarray, t: float, viscous_limit: bool = True):
+        """(R(q), max x-speed, max y-speed, net volume flux in through the x-boundaries, viscous Δt limit) at time t.
 
         The viscous limit is computed only if ``viscous_limit`` (else ∞).
         """
         grid = self.grid
-        padded = pad(q, self.boundaries)
+        padded = pad(q, self.boundaries, t)
         u, v = velocities(padded)
         h = padded[0]
         rate, speed_x, speed_y, (left, right) = flux_divergence(
@@ -171,13 +172,13 @@ class Step:
 
 def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: int) -> Step:
     """One SSP-RK2 step of at most ``max_dt`` (module docstring), retried with half Δt on failure."""
-    rate0, speed_x, speed_y, inflow0, viscous_dt = model.rate(q)
+    rate0, speed_x, speed_y, inflow0, viscous_dt = model.rate(q, t)
     dt = min(model.stable_time_step(speed_x, speed_y, viscous_dt), max_dt)
     problem = "no stable time step"
     for _ in range(MAX_RETRIES + 1):
         with np.errstate(invalid="ignore"):  # h < 0 from a too-long step: caught below as NaN
             first, stopped = model.stage(q, rate0, dt)
-            rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, viscous_limit=False)
+            rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, t + dt, viscous_limit=False)
         if model.courant(speed_x1, speed_y1, dt) >= 1.0:
             problem = "Courant condition broken in the second stage"
         else:
