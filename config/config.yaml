@@ -86,3 +86,64 @@ experiments:
   mass_flux: data/experiments/mass_flux.csv
   surface_velocity: data/experiments/surface_velocity.csv
   zeta_w_deg: 10.0
+
+# Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver
+# (chuteflow.unsteady). Every run is made at two resolutions (the coarse one has half the cells
+# in each direction); fine against coarse is the grid error estimate.
+
+# X1: plug flow at u0 (4.8) relaxing to the (4.17) profile in the channels of Figures 10 and 11,
+# periodic in x (the flow is x-independent, so cells_x is small), no-slip and Coulomb walls.
+# The e-folding fit takes the times with error < fit_below_initial_fraction x initial error and
+# > fit_above_final_factor x final (grid) error.
+x1:
+  channels:
+    - {name: w100, W_mm: 100.0, h0_mm: 4.55, zeta_deg: 26.0, cells_y: 64, end_time_s: 6.0}
+    - {name: w15, W_mm: 15.0, h0_mm: 3.01, zeta_deg: 28.0, cells_y: 24, end_time_s: 14.0}
+  coulomb_zeta_w_deg: 3.3
+  cells_x: 4
+  length_m: 0.1
+  output_interval_s: 0.05
+  profile_times_s: [0.0, 0.5, 1.0, 2.0, 4.0]
+  fit_above_final_factor: 10.0
+  fit_below_initial_fraction: 0.5
+
+# X2: the chute fed at x = 0 with mass flux M (plug flow at its inviscid thickness), free
+# outflow, walls zeta_w; h_inf is the width-averaged h over 0.7-0.9 of the length at the end.
+x2:
+  zeta_deg: 26.0
+  zeta_w_deg: 10.0
+  series:
+    - {name: w15, W_mm: 15.0, M_kg_s: [0.007, 0.012, 0.018, 0.025, 0.035], length_m: 0.6, cells_x: 30, cells_y: 12, end_time_s: 8.0}
+    - {name: w100, W_mm: 100.0, M_kg_s: [0.07, 0.14, 0.25, 0.4, 0.7], length_m: 2.0, cells_x: 100, cells_y: 16, end_time_s: 10.0}
+  output_interval_s: 0.5
+  stations_m: [0.02, 0.1, 0.3]
+
+# X3: roll waves on steady uniform flow (Fr > 2/3): (a) growth of the linear eigenmode in
+# one-wavelength periodic domains, viscous and inviscid; (b) a roll-wave train from an inflow
+# whose flux is forced periodically.
+x3:
+  zeta_deg: 26.0
+  h0_mm: 5.0
+  wavelengths_m: [0.02, 0.03, 0.04, 0.05, 0.1, 0.2, 0.4]
+  cells_per_wavelength: 128
+  amplitude: 1.0e-3
+  end_time_s: 0.5
+  output_interval_s: 0.025
+  dispersion_points: 200
+  roll_waves: {length_m: 4.0, cells_x: 1000, amplitude: 0.02, period_s: 0.5, end_time_s: 14.0, output_interval_s: 0.1}
+
+# X4: a box of grains (full width, box_length_m long) released at rest at the top of a dry chute.
+x4:
+  W_mm: 100.0
+  zeta_deg: 26.0
+  coulomb_zeta_w_deg: 3.3
+  thickness_mm: 20.0
+  box_length_m: 0.1
+  length_m: 1.5
+  cells_x: 240
+  cells_y: 16
+  end_time_s: 2.0
+  output_interval_s: 0.05
+  map_times_s: [0.0, 0.5, 1.0, 2.0]
+  front_threshold_mm: 0.2
+  animation_fps: 10

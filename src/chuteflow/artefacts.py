@@ -37,6 +37,19 @@ def write_table(frame: pd.DataFrame, path: str | os.PathLike) -> None:
     _atomic_replace(Path(path), lambda tmp: numeric.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
 
 
+def write_dataset(dataset, path: str | os.PathLike) -> None:
+    """Write the ``xarray.Dataset`` ``dataset`` as netCDF 3 (xarray's scipy engine), atomically."""
+    _atomic_replace(Path(path), lambda tmp: dataset.to_netcdf(tmp, engine="scipy"))
+
+
+def write_artefact(artefact, path: str | os.PathLike) -> None:
+    """Write a table (``.csv``, :func:`write_table`) or a dataset of fields (``.nc``, :func:`write_dataset`)."""
+    if Path(path).suffix == ".nc":
+        write_dataset(artefact, path)
+    else:
+        write_table(artefact, path)
+
+
 def read_tables(paths) -> pd.DataFrame:
     """The CSV tables at ``paths``, one after the other."""
     return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)

@@ -56,6 +56,46 @@ CAPTIONS = {
         "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
+    "x1": (
+        "Beyond the paper, X1: relaxation to the steady theory (tests §3 against §4). The time-dependent "
+        "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
+        "started from plug flow at ū₀ (4.8), with no-slip walls and Coulomb walls ζ_w = "
+        "{x1[coulomb_zeta_w_deg]}°. (a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
+        "onto the steady solution of (4.17) (line). (b) max |û − û_(4.17)| against t on {x1[cells_y]} cells "
+        "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
+        "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."
+    ),
+    "x2": (
+        "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
+        "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
+        "ζ = {x2[zeta_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
+        "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
+        "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
+        "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "
+        "(results/tables/fig09_mass_flux.csv and x2_fed_chute.csv)."
+    ),
+    "x3": (
+        "Beyond the paper, X3: roll waves and the viscous cut-off (tests §2.2). Steady uniform flow, "
+        "h₀ = {x3[h0_mm]} mm, ζ = {x3[zeta_deg]}°. (a) Growth rate Re σ of a linear eigenmode against "
+        "wavenumber, measured in one-wavelength periodic 1-D runs of {x3[cells_per_wavelength]} cells "
+        "(points), against the dispersion relation of (3.7)–(3.8) (lines), viscous and inviscid; the "
+        "viscous cut-off k_c is marked. (b) h(x) at the end of a 1-D chute fed with the flux "
+        "M(1 + {x3[roll_waves][amplitude]:g} sin 2πt/T), T = {x3[roll_waves][period_s]} s: a nonlinear "
+        "roll-wave train; (c) h(x, t) as a space–time plot (results/tables/x3_growth_rates.csv, x3_cutoff.csv)."
+    ),
+    "x4": (
+        "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
+        "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
+        "released at rest at ζ = {x4[zeta_deg]}° onto the dry bed. (a) h(x, y) at t = {x4[map_times_s]} s, "
+        "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
+        "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
+        "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
+    ),
+    "x4_animation": (
+        "Beyond the paper, X4(c): animation of h(x, y, t) of the box release of Figure X4, viscous (top) "
+        "and inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°, one frame every "
+        "{x4[output_interval_s]} s."
+    ),
 }
 """Report caption of each figure, filled in from the config."""
 
@@ -85,5 +125,14 @@ def caption(name: str, config: dict) -> str:
         "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
         "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
         "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
+        "x1": {**config["x1"], "profile_times_s": _listing(config["x1"]["profile_times_s"]),
+               "channels": "; ".join(
+                   f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['zeta_deg']:g}°"
+                   for c in config["x1"]["channels"]),
+               "cells_y": " and ".join(f"{c['cells_y']}" for c in config["x1"]["channels"])},
+        "x2": {**config["x2"], "stations_m": _listing(config["x2"]["stations_m"]), "series": "; ".join(
+            f"W = {s['W_mm']:g} mm with M = {_listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
+            for s in config["x2"]["series"])},
+        "x4": {**config["x4"], "map_times_s": _listing(config["x4"]["map_times_s"])},
     }
     return CAPTIONS[name].format(**readable)

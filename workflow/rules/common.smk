@@ -11,7 +11,12 @@ sys.path.insert(0, str(Path(workflow.basedir).parent / SOURCES))
 from chuteflow.captions import caption
 from chuteflow.import_graph import module_files, script_imports
 from chuteflow.provenance import code_hash
-from chuteflow.pipeline import CASE_TABLES, builder_module, full_rheology_cases
+from chuteflow.pipeline import (
+    CASE_TABLES,
+    builder_module,
+    full_rheology_cases,
+    unsteady_cases,
+)
 from chuteflow.pipeline.config import (
     check_config,
     coerce_config_values,
@@ -29,9 +34,11 @@ TABLES = "results/tables"
 FIGURES = "results/figures"
 BENCHMARKS = "logs/benchmarks"
 CASES = "results/cases"
+UNSTEADY = "results/unsteady"
 SCRIPTS = "workflow/scripts"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
+UNSTEADY_CASES = unsteady_cases(config)
 
 
 def code(script, *modules):
@@ -50,11 +57,21 @@ def table_code(rule_name):
 
 FIGURE_CODE = code("make_figure.py")
 MANIFEST_CODE = code("make_manifest.py")
+ANIMATION_CODE = code("make_animation.py")
 
 
 def case_tables(table, cases=CROSS_SECTION_CASES):
     """The per-case full-rheology table ``table`` of each of ``cases``."""
     return expand(f"{CASES}/{{case}}/{table}.csv", case=cases)
+
+
+def unsteady_runs(rule_name):
+    """The netCDF files of every case of the time-dependent run rule ``rule_name``, by resolution."""
+    run_rule = getattr(rules, rule_name)
+    return {
+        level: expand(getattr(run_rule.output, level), case=UNSTEADY_CASES[rule_name])
+        for level in ("fine", "coarse")
+    }
 
 
 def full_case_settings(wildcards):
@@ -101,10 +118,11 @@ def all_outputs():
         figure=sorted(FIGURE_TABLES),
         ext=["pdf", "png"],
     )
-    return figures + SUMMARY_TABLES
+    return figures + SUMMARY_TABLES + list(rules.x4_animation.output)
 
 
-WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity"}
+WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity", *UNSTEADY_CASES}
+NON_TABLE_RULES = {"all", "manifest", "x4_animation"}
 
 
 def table_rules():
@@ -112,7 +130,7 @@ def table_rules():
     return sorted(
         job_rule.name
         for job_rule in workflow.rules
-        if job_rule.name not in WILDCARD_RULES | {"all", "manifest"}
+        if job_rule.name not in WILDCARD_RULES | NON_TABLE_RULES
     )
 
 
@@ -151,6 +169,26 @@ def manifest_jobs():
         }
         for figure in ("fig10", "fig11")
     ]
+    jobs += [
+        {
+            "rule": rule_name,
+            "outputs": expand(list(getattr(rules, rule_name).output), case=case),
+            "settings": {"settings": settings, "material": config["material"]},
+            "code": table_code(rule_name),
+            "benchmark": benchmark_file(f"{rule_name}_{case}"),
+        }
+        for rule_name, cases in UNSTEADY_CASES.items()
+        for case, settings in cases.items()
+    ]
+    jobs.append(
+        {
+            "rule": "x4_animation",
+            "outputs": list(rules.x4_animation.output),
+            "settings": {"fps": config["x4"]["animation_fps"]},
+            "code": ANIMATION_CODE,
+            "benchmark": benchmark_file("x4_animation"),
+        }
+    )
     jobs += [
         {
             "rule": "figure",

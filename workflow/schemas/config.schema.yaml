@@ -174,4 +174,103 @@ properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
-required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence]
+  x1:
+    type: object
+    description: Figure X1 (beyond the paper), plug flow relaxing to the (4.17) profile, periodic in x
+    additionalProperties: false
+    required: [channels, coulomb_zeta_w_deg, cells_x, length_m, output_interval_s, profile_times_s, fit_above_final_factor, fit_below_initial_fraction]
+    properties:
+      channels:
+        type: array
+        minItems: 1
+        description: channels run with no-slip and with Coulomb walls
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, W_mm, h0_mm, zeta_deg, cells_y, end_time_s]
+          properties:
+            name: {type: string, pattern: "^[a-z0-9]+$", description: case name (lower-case letters and digits)}
+            W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
+            h0_mm: {type: number, exclusiveMinimum: 0, description: flow thickness in mm}
+            zeta_deg: {$ref: "#/definitions/slope_deg"}
+            cells_y: {type: integer, minimum: 8, description: cells across the fine grid (the coarse grid has half)}
+            end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
+      coulomb_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      cells_x: {type: integer, minimum: 4, description: cells along the periodic x (the flow is x-independent)}
+      length_m: {type: number, exclusiveMinimum: 0, description: periodic length in m}
+      output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
+      profile_times_s: {type: array, minItems: 1, items: {type: number, minimum: 0}, description: times of the profiles drawn in (a)}
+      fit_above_final_factor: {type: number, exclusiveMinimum: 1, description: the e-folding fit takes errors above this factor times the final error}
+      fit_below_initial_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: and below this fraction of the initial error}
+  x2:
+    type: object
+    description: Figure X2 (beyond the paper), the chute fed with mass flux M at x = 0
+    additionalProperties: false
+    required: [zeta_deg, zeta_w_deg, series, output_interval_s, stations_m]
+    properties:
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      series:
+        type: array
+        minItems: 1
+        description: channels, each fed with several mass fluxes
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, W_mm, M_kg_s, length_m, cells_x, cells_y, end_time_s]
+          properties:
+            name: {type: string, pattern: "^[a-z0-9]+$", description: case name (lower-case letters and digits)}
+            W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
+            M_kg_s: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: inflow mass fluxes in kg/s}
+            length_m: {type: number, exclusiveMinimum: 0, description: chute length in m}
+            cells_x: {type: integer, minimum: 8, description: cells along the fine grid (the coarse grid has half)}
+            cells_y: {type: integer, minimum: 8, description: cells across the fine grid (the coarse grid has half)}
+            end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
+      output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
+      stations_m: {type: array, minItems: 1, items: {type: number, minimum: 0}, description: x positions of the velocity profiles in (b)}
+  x3:
+    type: object
+    description: Figure X3 (beyond the paper), roll-wave growth rates and a forced roll-wave train, one-dimensional
+    additionalProperties: false
+    required: [zeta_deg, h0_mm, wavelengths_m, cells_per_wavelength, amplitude, end_time_s, output_interval_s, dispersion_points, roll_waves]
+    properties:
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      h0_mm: {type: number, exclusiveMinimum: 0, description: thickness of the steady uniform flow in mm}
+      wavelengths_m: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: wavelengths of the growth-rate runs in m}
+      cells_per_wavelength: {type: integer, minimum: 8, description: cells of the fine growth-rate runs (the coarse ones have half)}
+      amplitude: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: relative thickness amplitude of the eigenmode}
+      end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time of a growth-rate run in s}
+      output_interval_s: {type: number, exclusiveMinimum: 0, description: time between the frames the growth rate is fitted to, in s}
+      dispersion_points: {$ref: "#/definitions/points"}
+      roll_waves:
+        type: object
+        description: the roll-wave train fed from x = 0 with a periodically forced flux
+        additionalProperties: false
+        required: [length_m, cells_x, amplitude, period_s, end_time_s, output_interval_s]
+        properties:
+          length_m: {type: number, exclusiveMinimum: 0, description: chute length in m}
+          cells_x: {type: integer, minimum: 8, description: cells along the chute}
+          amplitude: {type: number, minimum: 0, exclusiveMaximum: 1, description: relative amplitude a of the forcing M(1 + a sin 2 pi t/T)}
+          period_s: {type: number, exclusiveMinimum: 0, description: period T of the forcing in s}
+          end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
+          output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
+  x4:
+    type: object
+    description: Figure X4 (beyond the paper), a box of grains released between walls onto the dry bed
+    additionalProperties: false
+    required: [W_mm, zeta_deg, coulomb_zeta_w_deg, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, map_times_s, front_threshold_mm, animation_fps]
+    properties:
+      W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
+      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      coulomb_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      thickness_mm: {type: number, exclusiveMinimum: 0, description: thickness of the released box in mm}
+      box_length_m: {type: number, exclusiveMinimum: 0, description: downslope length of the box in m}
+      length_m: {type: number, exclusiveMinimum: 0, description: chute length in m (closed at both ends)}
+      cells_x: {type: integer, minimum: 8, description: cells along the fine grid (the coarse grid has half)}
+      cells_y: {type: integer, minimum: 8, description: cells across the fine grid (the coarse grid has half)}
+      end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
+      output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
+      map_times_s: {type: array, minItems: 1, maxItems: 6, items: {type: number, minimum: 0}, description: times of the h(x, y) maps in (a)}
+      front_threshold_mm: {type: number, exclusiveMinimum: 0, description: the front is the largest x with h above this thickness in mm}
+      animation_fps: {type: integer, minimum: 1, description: frames per second of the GIF}
+required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, x1, x2, x3, x4]

@@ -1,4 +1,4 @@
-"""Snakemake adapter: build the tables of one rule with chuteflow and write them atomically."""
+"""Snakemake adapter: build the tables (or netCDF fields) of one rule with chuteflow and write them atomically."""
 
 import sys
 from pathlib import Path
@@ -6,12 +6,12 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
-from chuteflow.artefacts import write_table  # noqa: E402
+from chuteflow.artefacts import write_artefact  # noqa: E402
 from chuteflow.pipeline import build_tables  # noqa: E402
 
 tables = build_tables(
     snakemake.rule, snakemake.params.settings, snakemake.params.material, dict(snakemake.input.items())
 )
 for name, path in snakemake.output.items():
-    write_table(tables[name], path)
-    print(f"wrote {path}: {len(tables[name])} rows")
+    write_artefact(tables[name], path)
+    print(f"wrote {path}")

@@ -2,7 +2,7 @@
 
 Each table rule ``R`` is built by the function ``R(settings, material, inputs)`` of one module of
 this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.full_rheology`,
-:mod:`.comparison` and :mod:`.experiments`; figures are drawn by :mod:`.figures`.  The module of
+:mod:`.comparison`, :mod:`.experiments` and :mod:`.unsteady` (Figures X1–X4); figures are drawn by :mod:`.figures`.  The module of
 a rule is found from the sources (:func:`builder_module`), so the workflow can list as each
 job's code exactly the modules that job imports (:mod:`chuteflow.import_graph`).
 
@@ -21,7 +21,7 @@ from chuteflow.materials import Material
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
 """The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
 
-BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments")
+BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "unsteady")
 """The modules of this subpackage that hold table builders, one function per table rule."""
 
 FIGURE_MODULE = f"{__name__}.figures"
@@ -50,6 +50,41 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
             "zeta_w_deg": surface["full_zeta_w_deg"],
         }
     return cases
+
+
+def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
+    """Rule → case → settings of the time-dependent runs of Figures X1, X2 and X4, one job each.
+
+    X1: each channel of ``x1.channels`` with no-slip and with Coulomb walls; X2: each mass flux
+    of each series of ``x2.series``; X4: viscous and inviscid with Coulomb walls, and viscous
+    with no-slip walls (the inviscid equations carry no stress to a no-slip wall).
+    """
+    x1, x2, x4 = config["x1"], config["x2"], config["x4"]
+    shared = {key: x1[key] for key in ("cells_x", "length_m", "output_interval_s")}
+    relaxation = {
+        f"{channel['name']}_{walls}": {**shared, **channel, "zeta_w_deg": angle}
+        for channel in x1["channels"]
+        for walls, angle in (("no_slip", None), ("coulomb", x1["coulomb_zeta_w_deg"]))
+    }
+    fed = {
+        f"{series['name']}_m{number}": {
+            **{key: value for key, value in series.items() if key != "M_kg_s"}, "M_kg_s": flux,
+            "zeta_deg": x2["zeta_deg"], "zeta_w_deg": x2["zeta_w_deg"],
+            "output_interval_s": x2["output_interval_s"],
+        }
+        for series in x2["series"]
+        for number, flux in enumerate(series["M_kg_s"], start=1)
+    }
+    box = {key: value for key, value in x4.items() if key not in ("coulomb_zeta_w_deg", "map_times_s", "animation_fps")}
+    released = {
+        name: {**box, "viscous": viscous, "zeta_w_deg": angle}
+        for name, viscous, angle in (
+            ("viscous_no_slip", True, None),
+            ("viscous_coulomb", True, x4["coulomb_zeta_w_deg"]),
+            ("inviscid_coulomb", False, x4["coulomb_zeta_w_deg"]),
+        )
+    }
+    return {"x1_run": relaxation, "x2_run": fed, "x4_run": released}
 
 
 def _public_functions(module: str) -> set[str]:

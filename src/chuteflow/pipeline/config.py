@@ -73,6 +73,10 @@ def configured_slopes(config: Mapping) -> dict[str, float]:
     slopes.update(
         {f"fig09.series[{i}].zeta_deg": s["zeta_deg"] for i, s in enumerate(config["fig09"]["series"])}
     )
+    slopes.update(
+        {f"x1.channels[{i}].zeta_deg": c["zeta_deg"] for i, c in enumerate(config["x1"]["channels"])}
+    )
+    slopes.update({f"{section}.zeta_deg": config[section]["zeta_deg"] for section in ("x2", "x3", "x4")})
     return slopes
 
 

@@ -1,0 +1,224 @@
+"""The paper's claims tested with the time-dependent solver (Figures X1–X4, beyond the paper).
+
+The scenarios of :mod:`chuteflow.unsteady` that put the claims to the test, and the analyses
+of their output; the pipeline (:mod:`chuteflow.pipeline.unsteady`) runs them and tabulates.
+
+* X1, relaxation (§3 ↔ §4): plug flow in a channel periodic in x relaxes towards the steady
+  cross-channel profile û(ŷ) of (4.17); :func:`profile_error` and :func:`efolding_time`.
+* X2, the fed chute (Figure 1's "a steady uniform thickness flow rapidly develops", Figure 9):
+  inflow of mass flux M at x = 0 (:func:`fed_chute_scenario`); the far-downstream thickness
+  (:func:`far_field_thickness`) against the h₀ of M(h₀) (5.6)–(5.7) (:func:`steady_thickness`),
+  and the distance over which h settles (:func:`development_length`).
+* X3, roll waves (§2.2): the growth rate of a linear eigenmode (:func:`growth_rate_fit`)
+  against the dispersion relation of :mod:`chuteflow.unsteady.stability`, and a nonlinear
+  roll-wave train from a periodically forced inflow.
+* X4, a released box (§8): :func:`front_positions`.
+"""
+
+import cmath
+import math
+from dataclasses import asdict
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import brentq
+
+from chuteflow.channel import Channel
+from chuteflow.materials import Material
+from chuteflow.unsteady.output import front_position
+from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity
+
+DEVELOPMENT_TOLERANCE = 0.01
+"""The development length is where h stays within this fraction of its far-downstream value."""
+
+FAR_FIELD = (0.7, 0.9)
+"""The far-downstream window of a fed chute, as fractions of its length: clear of the outflow."""
+
+
+def _walls(zeta_w_deg: float | None):
+    return "no-slip" if zeta_w_deg is None else {"coulomb_deg": float(zeta_w_deg)}
+
+
+def _material(material: Material) -> dict:
+    return asdict(material)
+
+
+def relaxation_scenario(channel: Channel, cells_y: int, cells_x: int, length_m: float,
+                        end_time_s: float, output_interval_s: float) -> dict:
+    """X1: the steady uniform thickness h₀ at the plug velocity ū₀ (4.8), periodic in x."""
+    return {
+        "slope_deg": channel.zeta_deg, "material": _material(channel.material), "viscous": True,
+        "domain": {"length_m": length_m, "width_m": channel.width_m, "cells_x": cells_x,
+                   "cells_y": cells_y, "x_boundary": "periodic", "walls": _walls(channel.zeta_w_deg)},
+        "initial": {"kind": "uniform", "thickness_m": channel.thickness_m, "velocity_m_s": "steady"},
+        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+    }
+
+
+def profile_error(dataset: xr.Dataset, channel: Channel) -> np.ndarray:
+    """max over the cells of |û − û_(4.17)| at each output time, û = ū/ū₀ (4.16)."""
+    u_hat = dataset["u"].values / channel.uniform_velocity_m_s
+    theory = channel.solution.velocity(dataset["y"].values / channel.width_m)
+    return np.abs(u_hat - theory[None, :, None]).max(axis=(1, 2))
+
+
+def efolding_time(time_s, error, above_final_factor: float, below_initial_fraction: float) -> dict:
+    """The e-folding time τ of ``error`` from a least-squares fit of ln error = a − t/τ.
+
+    The fit takes the exponential phase: the times after the error first falls below
+    ``below_initial_fraction`` of its initial value (past the first adjustment) while it is
+    still above ``above_final_factor`` times its final value (the grid error it levels off at).
+    Returns τ [s], the fitted window and the rms residual of ln error (how exponential it is).
+    """
+    t = np.asarray(time_s, dtype=float)
+    e = np.asarray(error, dtype=float)
+    start = int(np.argmax(e < below_initial_fraction * e[0]))
+    above = e > above_final_factor * e[-1]
+    end = start + int(np.argmin(above[start:])) if not above[start:].all() else len(e)
+    if end - start < 3:
+        raise ValueError(
+            f"error: only {end - start} output times between {below_initial_fraction:g} of the initial "
+            f"error ({e[0]:.3g}) and {above_final_factor:g} times the final one ({e[-1]:.3g}); "
+            "a longer run or more frequent output is needed for an e-folding fit"
+        )
+    slope, intercept = np.polyfit(t[start:end], np.log(e[start:end]), 1)
+    if slope >= 0.0:
+        raise ValueError(f"error: does not decay in the fit window (slope {slope:.3g} s⁻¹)")
+    residual = np.log(e[start:end]) - (intercept + slope * t[start:end])
+    return {"efolding_time_s": -1.0 / slope, "fit_start_s": float(t[start]),
+            "fit_end_s": float(t[end - 1]), "fit_rms_log_residual": float(np.sqrt(np.mean(residual**2)))}
+
+
+def inviscid_thickness(mass_flux_kg_s: float, width_m: float, zeta_deg: float, material: Material) -> float:
+    """h with M₀(h) = M: the thickness of plug flow carrying M (5.8), in closed form."""
+    m = material
+    speed = m.beta * math.sqrt(m.gravity_m_s2 * math.cos(math.radians(zeta_deg))) / (
+        m.length_scale_m * m.gamma(zeta_deg))
+    return (mass_flux_kg_s / (m.bulk_density_kg_m3 * width_m * speed)) ** 0.4
+
+
+def steady_thickness(mass_flux_kg_s: float, width_m: float, zeta_deg: float, zeta_w_deg: float | None,
+                     material: Material) -> float:
+    """h₀ with M(h₀) = M of the depth-averaged theory (5.6)–(5.7), to 1e-12 m (Brent's method).
+
+    M(h₀) ≤ M₀(h₀) and both increase with h₀, so the root lies above the plug thickness.
+    """
+    def excess(h):
+        return Channel(width_m, h, zeta_deg, zeta_w_deg, material).mass_flux_kg_s - mass_flux_kg_s
+
+    low = inviscid_thickness(mass_flux_kg_s, width_m, zeta_deg, material)
+    high = 2.0 * low
+    while excess(high) < 0.0:
+        high *= 2.0
+    return brentq(excess, low, high, xtol=1e-12)
+
+
+def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, zeta_deg: float, zeta_w_deg: float | None,
+                       length_m: float, cells_x: int, cells_y: int, end_time_s: float,
+                       output_interval_s: float, material: Material) -> dict:
+    """X2: inflow of M at x = 0 as plug flow at its inviscid thickness (5.8), free outflow.
+
+    The chute starts covered with that plug flow, so the run need not wait for a front to
+    cross it; the walls then slow the flow and it thickens towards the steady state, which
+    does not depend on the start.
+    """
+    plug = inviscid_thickness(mass_flux_kg_s, width_m, zeta_deg, material)
+    return {
+        "slope_deg": zeta_deg, "material": _material(material), "viscous": True,
+        "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
+                   "x_boundary": {"inflow": {"mass_flux_kg_s": mass_flux_kg_s, "thickness_m": plug}},
+                   "walls": _walls(zeta_w_deg)},
+        "initial": {"kind": "uniform", "thickness_m": plug, "velocity_m_s": "steady"},
+        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+    }
+
+
+def far_field_thickness(dataset: xr.Dataset, frame: int = -1) -> float:
+    """The width-averaged h over the far-downstream window :data:`FAR_FIELD` of a frame [m]."""
+    x = dataset["x"].values
+    length = x[-1] + x[0]
+    window = (x >= FAR_FIELD[0] * length) & (x <= FAR_FIELD[1] * length)
+    return float(dataset["h"].isel(time=frame).values[:, window].mean())
+
+
+def development_length(x_m, h_m, h_inf_m: float, tolerance: float = DEVELOPMENT_TOLERANCE) -> float:
+    """The smallest x beyond which |h/h∞ − 1| ≤ ``tolerance`` everywhere up to the end of ``x_m``.
+
+    Measured on cell centres, so it is known to one cell; 0 if h is within the band everywhere.
+    """
+    x = np.asarray(x_m, dtype=float)
+    outside = np.abs(np.asarray(h_m, dtype=float) / h_inf_m - 1.0) > tolerance
+    if not outside.any():
+        return 0.0
+    last = int(np.nonzero(outside)[0].max())
+    if last == len(x) - 1:
+        raise ValueError(f"h_m: not within {tolerance:g} of h_inf_m = {h_inf_m:.6g} m at the end of the chute")
+    return float(x[last + 1])
+
+
+def mass_flux_profile(dataset: xr.Dataset, density_kg_m3: float, frame: int = -1) -> np.ndarray:
+    """ρ ∫ h ū dy [kg s⁻¹] through each cross-section x of a two-dimensional frame."""
+    h = dataset["h"].isel(time=frame).values
+    u = dataset["u"].isel(time=frame).values
+    dy = float(dataset["y"].values[1] - dataset["y"].values[0])
+    return density_kg_m3 * (h * u).sum(axis=0) * dy
+
+
+def growth_scenario(flow: UniformFlow, wavelength_m: float, cells: int, amplitude: float,
+                    end_time_s: float, output_interval_s: float) -> dict:
+    """X3(a): one wavelength of the growing linear eigenmode on steady uniform flow, periodic.
+
+    h = h₀(1 + a sin kx) with the velocity of the eigenmode (:func:`eigenmode_velocity`),
+    ū = ū₀ + a h₀ |û/ĥ| sin(kx + arg û/ĥ), so the perturbation grows as e^{Re σ t} from the start.
+    """
+    ratio = eigenmode_velocity(flow, 2.0 * math.pi / wavelength_m)
+    return {
+        "slope_deg": flow.slope_deg, "material": _material(flow.material), "viscous": flow.viscous,
+        "domain": {"length_m": wavelength_m, "cells_x": cells, "x_boundary": "periodic"},
+        "initial": {"kind": "uniform", "thickness_m": flow.thickness_m, "velocity_m_s": "steady",
+                    "perturbation": {"amplitude": amplitude, "wavelength_m": wavelength_m,
+                                     "velocity_amplitude_m_s": amplitude * flow.thickness_m * abs(ratio),
+                                     "velocity_phase_deg": math.degrees(cmath.phase(ratio))}},
+        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+    }
+
+
+def growth_rate_fit(dataset: xr.Dataset, wavelength_m: float) -> float:
+    """Re σ [s⁻¹]: the least-squares slope of ln |ĥ(k, t)|, the Fourier amplitude of h at k = 2π/λ."""
+    x = dataset["x"].values
+    h = dataset["h"].values
+    amplitude = np.abs(((h - h.mean(axis=1, keepdims=True)) * np.exp(-2j * math.pi * x / wavelength_m)).sum(axis=1))
+    return float(np.polyfit(dataset["time"].values, np.log(amplitude), 1)[0])
+
+
+def roll_wave_scenario(flow: UniformFlow, length_m: float, cells: int, amplitude: float, period_s: float,
+                       end_time_s: float, output_interval_s: float) -> dict:
+    """X3(b): steady uniform flow fed at x = 0 with the flux M(1 + a sin 2πt/T), free outflow."""
+    flux = flow.material.bulk_density_kg_m3 * flow.thickness_m * flow.velocity
+    return {
+        "slope_deg": flow.slope_deg, "material": _material(flow.material), "viscous": flow.viscous,
+        "domain": {"length_m": length_m, "cells_x": cells,
+                   "x_boundary": {"inflow": {"mass_flux_kg_s": flux, "thickness_m": flow.thickness_m,
+                                             "perturbation": {"amplitude": amplitude, "period_s": period_s}}}},
+        "initial": {"kind": "uniform", "thickness_m": flow.thickness_m, "velocity_m_s": "steady"},
+        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+    }
+
+
+def box_scenario(width_m: float, zeta_deg: float, viscous: bool, zeta_w_deg: float | None, thickness_m: float,
+                 box_length_m: float, length_m: float, cells_x: int, cells_y: int, end_time_s: float,
+                 output_interval_s: float, material: Material) -> dict:
+    """X4: a box of grains over the whole width at the top of a dry, closed chute, released at rest."""
+    return {
+        "slope_deg": zeta_deg, "material": _material(material), "viscous": viscous,
+        "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
+                   "x_boundary": "closed", "walls": _walls(zeta_w_deg)},
+        "initial": {"kind": "box", "thickness_m": thickness_m, "x0_m": 0.0, "x1_m": box_length_m},
+        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+    }
+
+
+def front_positions(dataset: xr.Dataset, threshold_m: float) -> np.ndarray:
+    """The front (largest x with h > ``threshold_m`` anywhere across) at each output time [m]."""
+    return np.array([front_position(dataset, frame, threshold_m) for frame in range(dataset.sizes["time"])])
+

@@ -1,0 +1,211 @@
+# Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver.
+# Each run is one job (both resolutions) writing netCDF; the table rules only read them.
+
+
+rule x1_run:
+    input:
+        code=table_code("x1_run"),
+    output:
+        fine=f"{UNSTEADY}/x1/{{case}}_fine.nc",
+        coarse=f"{UNSTEADY}/x1/{{case}}_coarse.nc",
+    log:
+        "logs/unsteady/x1_{case}.log",
+    benchmark:
+        benchmark_file("x1_run_{case}")
+    wildcard_constraints:
+        case="|".join(UNSTEADY_CASES["x1_run"]),
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=lambda wildcards: UNSTEADY_CASES["x1_run"][wildcards.case],
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x1_relaxation:
+    input:
+        **unsteady_runs("x1_run"),
+        code=table_code("x1_relaxation"),
+    output:
+        relaxation=f"{TABLES}/x1_relaxation.csv",
+        history=f"{TABLES}/x1_error_history.csv",
+        profiles=f"{TABLES}/x1_profiles.csv",
+    log:
+        "logs/tables/x1_relaxation.log",
+    benchmark:
+        benchmark_file("x1_relaxation")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings={**config["x1"], "cases": UNSTEADY_CASES["x1_run"]},
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x2_run:
+    input:
+        code=table_code("x2_run"),
+    output:
+        fine=f"{UNSTEADY}/x2/{{case}}_fine.nc",
+        coarse=f"{UNSTEADY}/x2/{{case}}_coarse.nc",
+    log:
+        "logs/unsteady/x2_{case}.log",
+    benchmark:
+        benchmark_file("x2_run_{case}")
+    wildcard_constraints:
+        case="|".join(UNSTEADY_CASES["x2_run"]),
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=lambda wildcards: UNSTEADY_CASES["x2_run"][wildcards.case],
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x2_fed_chute:
+    input:
+        **unsteady_runs("x2_run"),
+        code=table_code("x2_fed_chute"),
+    output:
+        fed_chute=f"{TABLES}/x2_fed_chute.csv",
+        centreline=f"{TABLES}/x2_centreline.csv",
+        stations=f"{TABLES}/x2_stations.csv",
+    log:
+        "logs/tables/x2_fed_chute.log",
+    benchmark:
+        benchmark_file("x2_fed_chute")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings={**config["x2"], "cases": UNSTEADY_CASES["x2_run"]},
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x3_growth_rates:
+    input:
+        code=table_code("x3_growth_rates"),
+    output:
+        growth=f"{TABLES}/x3_growth_rates.csv",
+        dispersion=f"{TABLES}/x3_dispersion.csv",
+        cutoff=f"{TABLES}/x3_cutoff.csv",
+    log:
+        "logs/tables/x3_growth_rates.log",
+    benchmark:
+        benchmark_file("x3_growth_rates")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=config["x3"],
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x3_roll_waves:
+    input:
+        code=table_code("x3_roll_waves"),
+    output:
+        train=f"{UNSTEADY}/x3_roll_waves.nc",
+        heights=f"{TABLES}/x3_roll_wave_heights.csv",
+    log:
+        "logs/tables/x3_roll_waves.log",
+    benchmark:
+        benchmark_file("x3_roll_waves")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=config["x3"],
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x4_run:
+    input:
+        code=table_code("x4_run"),
+    output:
+        fine=f"{UNSTEADY}/x4/{{case}}_fine.nc",
+        coarse=f"{UNSTEADY}/x4/{{case}}_coarse.nc",
+    log:
+        "logs/unsteady/x4_{case}.log",
+    benchmark:
+        benchmark_file("x4_run_{case}")
+    wildcard_constraints:
+        case="|".join(UNSTEADY_CASES["x4_run"]),
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=lambda wildcards: UNSTEADY_CASES["x4_run"][wildcards.case],
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x4_fronts:
+    input:
+        **unsteady_runs("x4_run"),
+        code=table_code("x4_fronts"),
+    output:
+        fronts=f"{TABLES}/x4_fronts.csv",
+        speeds=f"{TABLES}/x4_front_speeds.csv",
+    log:
+        "logs/tables/x4_fronts.log",
+    benchmark:
+        benchmark_file("x4_fronts")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings={**config["x4"], "cases": UNSTEADY_CASES["x4_run"]},
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x4_animation:
+    input:
+        ANIMATION_CODE,
+        viscous=f"{UNSTEADY}/x4/viscous_coulomb_fine.nc",
+        inviscid=f"{UNSTEADY}/x4/inviscid_coulomb_fine.nc",
+    output:
+        report(
+            f"{FIGURES}/x4.gif",
+            caption="../report/figure.rst",
+            category="Figures",
+            labels={"figure": "x4 animation"},
+        ),
+    log:
+        "logs/figures/x4_animation.log",
+    benchmark:
+        benchmark_file("x4_animation")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        caption=caption("x4_animation", config),
+        fps=config["x4"]["animation_fps"],
+        code_version=code_hash(ANIMATION_CODE)[0],
+    script:
+        "../scripts/make_animation.py"
+
+
+UNSTEADY_FIGURE_TABLES = {
+    "x1": dict(rules.x1_relaxation.output.items()),
+    "x2": {
+        **rules.x2_fed_chute.output,
+        "flux": rules.fig09_mass_flux.output.flux,
+    },
+    "x3": {
+        **rules.x3_growth_rates.output,
+        **rules.x3_roll_waves.output,
+    },
+    "x4": {
+        "speeds": rules.x4_fronts.output.speeds,
+        "fronts": rules.x4_fronts.output.fronts,
+        "viscous": f"{UNSTEADY}/x4/viscous_coulomb_fine.nc",
+        "inviscid": f"{UNSTEADY}/x4/inviscid_coulomb_fine.nc",
+    },
+}
