@@ -1,4 +1,4 @@
-"""Figures 2–11 of the paper, drawn from the pipeline's tables only.
+"""Figures 2–11 of the paper and X1–X4 beyond it, drawn from the pipeline's tables only.
 
 Each ``figure_NN`` takes the paths of its tables and returns a matplotlib figure; nothing
 here solves an equation.
@@ -261,3 +261,240 @@ def figure_10(surface: str):
 def figure_11(surface: str):
     """Figure 11: surface velocity û_s(ŷ) of a narrow channel, theories and measurements."""
     return _surface_figure(surface)
+
+
+# Beyond the paper: Figures X1–X4, the claims tested with the time-dependent solver. Their fields
+# are netCDF files, read with xarray (imported where needed, so that Figures 2–11 do not pay for it).
+
+def _case_label(case: str) -> str:
+    channel, _, walls = case.partition("_")
+    return f"W = {channel[1:]} mm, {walls.replace('_', '-')}"
+
+
+def figure_x1(relaxation: str, history: str, profiles: str):
+    """X1: (a) û(ŷ) relaxing onto (4.17) per case; (b) max |û − û_(4.17)| against t with τ."""
+    summary = pd.read_csv(relaxation)
+    errors = pd.read_csv(history)
+    shapes = pd.read_csv(profiles)
+    cases = list(summary["case"])
+    figure = plt.figure(figsize=(11.0, 6.2), constrained_layout=True)
+    grid = figure.add_gridspec(2, len(cases))
+    colours = dict(zip(cases, plt.cm.tab10(np.arange(len(cases)))))
+    for column, row in enumerate(summary.itertuples()):
+        axis = figure.add_subplot(grid[0, column])
+        group = shapes[shapes["case"] == row.case]
+        times = sorted(group["time_s"].unique())
+        shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(times)))
+        for shade, (t, frame) in zip(shades, group.groupby("time_s")):
+            axis.plot(frame["y_hat"], frame["u_hat"], ".", color=shade, markersize=3, label=f"t = {t:g} s")
+        frame = group[group["time_s"] == times[-1]]
+        axis.plot(frame["y_hat"], frame["u_hat_theory"], "k-", linewidth=1.0, label="(4.17)")
+        axis.set(xlabel="$\\hat y$", xlim=(0, 1), ylim=(0, 1.1),
+                 title=f"(a) {_case_label(row.case)}, $\\zeta = {row.zeta_deg:g}^\\circ$", ylabel="$\\hat u$")
+        axis.title.set_fontsize(8)
+        if column == 0:
+            axis.legend(frameon=False, fontsize=6, loc="lower center")
+    for column, channel in enumerate(dict.fromkeys(case.split("_")[0] for case in cases)):
+        axis = figure.add_subplot(grid[1, column * len(cases) // 2:(column + 1) * len(cases) // 2])
+        for row in summary[summary["case"].str.startswith(channel + "_")].itertuples():
+            group = errors[errors["case"] == row.case]
+            axis.semilogy(group["time_s"], group["error"], color=colours[row.case],
+                          label=(f"{_case_label(row.case)}: $\\tau$ = {row.efolding_time_s:.3f} ± "
+                                 f"{row.efolding_time_error_s:.3f} s, final {row.final_error:.1e}"))
+            axis.semilogy(group["time_s"], group["error_coarse"], color=colours[row.case], linestyle="--",
+                          linewidth=0.8)
+            axis.axvspan(row.fit_start_s, row.fit_end_s, color=colours[row.case], alpha=0.08)
+        axis.set(xlabel="t (s)", ylabel="max $|\\hat u - \\hat u_{(4.17)}|$",
+                 title=f"(b) W = {channel[1:]} mm: solid fine, dashed coarse grid; shaded: fit window")
+        axis.legend(frameon=False, fontsize=7)
+    return figure
+
+
+def figure_x2(fed_chute: str, centreline: str, stations: str, flux: str):
+    """X2: (a) centreline h(x); (b) ū(y) at stations against (4.17); (c) development length;
+    (d) h∞ on the Figure 9 curve M(h₀) (5.6); (e) h∞ − h₀ with the grid error."""
+    summary = pd.read_csv(fed_chute)
+    lines = pd.read_csv(centreline)
+    profiles = pd.read_csv(stations)
+    curve = pd.read_csv(flux)
+    widths = list(dict.fromkeys(summary["W_mm"]))
+    colours = dict(zip(widths, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
+    figure, axes = plt.subplot_mosaic([["a0", "a1", "b"], ["c", "d", "e"]], figsize=(12.0, 6.8),
+                                      constrained_layout=True)
+    for index, width in enumerate(widths):
+        axis = axes[f"a{index}"]
+        rows = summary[summary["W_mm"] == width]
+        shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(rows)))
+        for shade, row in zip(shades, rows.itertuples()):
+            line = lines[lines["case"] == row.case]
+            axis.plot(line["x_m"], line["h_mm"], color=shade, label=f"M = {row.M_kg_s:g} kg/s")
+            axis.axhline(row.h0_theory_mm, color=shade, linewidth=0.6, linestyle=":")
+            if row.development_length_m > 0:
+                axis.axvline(row.development_length_m, color=shade, linewidth=0.6, linestyle="--")
+        axis.set(xlabel="x (m)", ylabel="h on the centreline (mm)",
+                 title=f"(a) W = {width:g} mm; dotted: $h_0(M)$ of (5.6), dashed: development length")
+        axis.title.set_fontsize(8)
+        axis.legend(frameon=False, fontsize=6)
+    axis = axes["b"]
+    for width in widths:
+        case = summary[summary["W_mm"] == width].iloc[-1]["case"]
+        group = profiles[profiles["case"] == case]
+        stations_x = list(dict.fromkeys(group["x_m"]))
+        styles = dict(zip(stations_x, ("o", "s", "^", "v", "d")))
+        for station, frame in group.groupby("x_m"):
+            axis.plot(frame["y_hat"], frame["u_m_s"], styles[station], color=colours[width], markersize=3,
+                      fillstyle="none", label=f"W = {width:g} mm, x = {station:g} m")
+        axis.plot(frame["y_hat"], frame["u_theory_m_s"], color=colours[width], linewidth=1.0)
+    axis.set(xlabel="$y/W$", ylabel="$\\bar u$ (m s$^{-1}$)", xlim=(0, 1),
+             title="(b) largest M: points computed, line (4.17) at $h_0(M)$")
+    axis.legend(frameon=False, fontsize=6)
+    for width in widths:
+        rows = summary[summary["W_mm"] == width]
+        label = f"W = {width:g} mm"
+        axes["c"].errorbar(rows["M_kg_s"], rows["development_length_m"], yerr=rows["development_length_error_m"],
+                           fmt="o-", color=colours[width], markersize=4, capsize=2, label=label)
+        series = curve[(curve["W_mm"] == width) & (curve["zeta_deg"] == rows["zeta_deg"].iloc[0])]
+        axes["d"].plot(series["h0_mm"], series["M_kg_s"], color=colours[width], label=f"{label}, (5.6) Figure 9")
+        axes["d"].errorbar(rows["h_inf_mm"], rows["M_kg_s"], xerr=rows["h_inf_error_mm"], fmt="o",
+                           color=colours[width], markersize=4, fillstyle="none", capsize=2,
+                           label=f"{label}, $h_\\infty$ computed")
+        axes["e"].errorbar(rows["M_kg_s"], rows["difference_mm"], yerr=rows["h_inf_error_mm"], fmt="o",
+                           color=colours[width], markersize=4, capsize=2, label=label)
+    axes["c"].set(xscale="log", xlabel="M (kg s$^{-1}$)", ylabel="development length (m)",
+                  title="(c) h within 1 % of $h_\\infty$ downstream of it")
+    axes["c"].legend(frameon=False, fontsize=7)
+    axes["d"].set(xlabel="$h_0$, $h_\\infty$ (mm)", ylabel="M (kg s$^{-1}$)", yscale="log", xlim=(0, None),
+                  title="(d) $h_\\infty$ on the steady theory's M($h_0$)")
+    axes["d"].legend(frameon=False, fontsize=6)
+    axes["e"].axhline(0.0, color="k", linewidth=0.8)
+    axes["e"].set(xscale="log", xlabel="M (kg s$^{-1}$)", ylabel="$h_\\infty - h_0(M)$ (mm)",
+                  title="(e) difference, bars: grid error of $h_\\infty$")
+    axes["e"].legend(frameon=False, fontsize=7)
+    return figure
+
+
+def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
+    """X3: (a) growth rate against k, measured and the dispersion relation, with k_c; (b) the
+    roll-wave train h(x) at the end; (c) h(x, t)."""
+    import xarray as xr
+
+    measured = pd.read_csv(growth)
+    curve = pd.read_csv(dispersion)
+    cut = pd.read_csv(cutoff).iloc[0]
+    waves = xr.load_dataset(train, engine="scipy")
+    figure, axes = plt.subplot_mosaic([["a", "b"], ["c", "c"]], figsize=(10.0, 7.0), constrained_layout=True)
+    axis = axes["a"]
+    for viscous, colour, label in ((True, "tab:blue", "viscous"), (False, "tab:red", "inviscid")):
+        axis.plot(curve["wavenumber_per_m"], curve[f"sigma_{label}_s"], color=colour,
+                  label=f"{label}, dispersion relation")
+        points = measured[measured["viscous"] == viscous]
+        axis.plot(points["wavenumber_per_m"], points["sigma_measured_s"], "o", color=colour, fillstyle="none",
+                  markersize=5, label=f"{label}, measured (max dev. "
+                  f"{points['relative_difference'].abs().max() * 100:.1f} %)")
+    axis.axhline(0.0, color="k", linewidth=0.6)
+    axis.axvline(cut["cutoff_wavenumber_per_m"], color="0.4", linestyle=":",
+                 label=f"$k_c$ = {cut['cutoff_wavenumber_per_m']:.0f} m$^{{-1}}$ "
+                       f"($\\lambda_c$ = {cut['cutoff_wavelength_m'] * 1e3:.1f} mm)")
+    axis.set(xscale="log", xlabel="k (m$^{-1}$)", ylabel="Re $\\sigma$ (s$^{-1}$)",
+             title=f"(a) $h_0$ = {cut['h0_mm']:g} mm, $\\zeta = {cut['zeta_deg']:g}^\\circ$, "
+                   f"Fr = {cut['froude']:.2f}")
+    axis.legend(frameon=False, fontsize=7, loc="lower left")
+    x = waves["x"].values
+    time = waves["time"].values
+    h_mm = waves["h"].values * 1e3
+    axes["b"].plot(x, h_mm[-1], color="k", linewidth=0.8)
+    axes["b"].set(xlabel="x (m)", ylabel="h (mm)", xlim=(0, x[-1] + x[0]),
+                  title=f"(b) roll-wave train at t = {time[-1]:g} s")
+    mesh = axes["c"].pcolormesh(x, time, h_mm, shading="auto", cmap="viridis", rasterized=True)
+    figure.colorbar(mesh, ax=axes["c"], label="h (mm)")
+    axes["c"].set(xlabel="x (m)", ylabel="t (s)", title="(c) h(x, t)")
+    return figure
+
+
+def _thickness_strip(axis, dataset, frame: int, limit_mm: float):
+    """h(x, y) of one frame as a strip, x along and y across, in mm."""
+    x = dataset["x"].values
+    y = dataset["y"].values
+    return axis.pcolormesh(x, y * 1e3, dataset["h"].isel(time=frame).values * 1e3, shading="auto",
+                           cmap="magma_r", vmin=0.0, vmax=limit_mm, rasterized=True)
+
+
+def _front_extent(dataset, threshold_m: float = 1e-6) -> float:
+    wet = (dataset["h"].values > threshold_m).any(axis=(0, 1))
+    x = dataset["x"].values
+    return float(x[wet].max() + x[0]) if wet.any() else float(x[-1])
+
+
+def figure_x4(speeds: str, fronts: str, viscous: str, inviscid: str):
+    """X4: (a) h(x, y) maps at four times, viscous against inviscid; (b) front position against t."""
+    import xarray as xr
+
+    summary = pd.read_csv(speeds)
+    positions = pd.read_csv(fronts)
+    runs = {"viscous": xr.load_dataset(viscous, engine="scipy"), "inviscid": xr.load_dataset(inviscid, engine="scipy")}
+    time = runs["viscous"]["time"].values
+    chosen = [0, len(time) // 4, len(time) // 2, len(time) - 1]
+    limit = max(float(run["h"].isel(time=chosen[1]).max()) for run in runs.values()) * 1e3
+    x_max = max(_front_extent(run) for run in runs.values())
+    layout = [[f"{name}{k}", "b"] for k in range(len(chosen)) for name in runs]
+    figure, axes = plt.subplot_mosaic(layout, figsize=(12.0, 7.0), constrained_layout=True,
+                                      width_ratios=[1.6, 1.0])
+    for k, frame in enumerate(chosen):
+        for name, run in runs.items():
+            axis = axes[f"{name}{k}"]
+            mesh = _thickness_strip(axis, run, frame, limit)
+            axis.set(xlim=(0, x_max), ylabel="y (mm)")
+            axis.text(0.99, 0.8, f"{name}, t = {time[frame]:g} s", transform=axis.transAxes, ha="right",
+                      fontsize=7, color="k")
+            if not (k == len(chosen) - 1 and name == "inviscid"):
+                axis.tick_params(labelbottom=False)
+    axes[f"inviscid{len(chosen) - 1}"].set_xlabel("x (m)")
+    axes["viscous0"].set_title("(a) h(x, y), Coulomb walls")
+    figure.colorbar(mesh, ax=[axes[f"{name}{k}"] for k in range(len(chosen)) for name in runs],
+                    label="h (mm)", shrink=0.6, location="bottom")
+    axis = axes["b"]
+    styles = {"viscous_no_slip": ("tab:blue", "viscous, no-slip"), "viscous_coulomb": ("tab:green", "viscous, Coulomb"),
+              "inviscid_coulomb": ("tab:red", "inviscid, Coulomb")}
+    for row in summary.itertuples():
+        colour, label = styles.get(row.case, ("k", row.case))
+        group = positions[positions["case"] == row.case]
+        axis.plot(group["time_s"], group["front_m"], color=colour,
+                  label=f"{label}: {row.front_speed_m_s:.3f} ± {row.front_speed_error_m_s:.3f} m/s late")
+        axis.plot(group["time_s"], group["front_coarse_m"], color=colour, linestyle="--", linewidth=0.8)
+    axis.set(xlabel="t (s)", ylabel="front position (m)", title="(b) front; dashed: coarse grid")
+    axis.legend(frameon=False, fontsize=7)
+    return figure
+
+
+def animation_x4(viscous: str, inviscid: str, path: str, fps: int) -> None:
+    """X4(c): every frame of h(x, y, t), viscous above inviscid, written as a GIF with fixed bytes.
+
+    The frames are the output times of the runs, in order; Pillow's GIF writer records no
+    date or software version, so the same fields give the same file.
+    """
+    import xarray as xr
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    runs = {"viscous": xr.load_dataset(viscous, engine="scipy"), "inviscid": xr.load_dataset(inviscid, engine="scipy")}
+    time = runs["viscous"]["time"].values
+    limit = max(float(run["h"].isel(time=min(2, len(time) - 1)).max()) for run in runs.values()) * 1e3
+    x_max = max(_front_extent(run) for run in runs.values())
+    figure, axes = plt.subplots(2, 1, figsize=(8.0, 3.0), sharex=True, constrained_layout=True)
+    meshes = []
+    for axis, (name, run) in zip(axes, runs.items()):
+        meshes.append(_thickness_strip(axis, run, 0, limit))
+        axis.set(xlim=(0, x_max), ylabel="y (mm)")
+        axis.set_title(name, fontsize=8, loc="left")
+    axes[-1].set_xlabel("x (m)")
+    figure.colorbar(meshes[0], ax=list(axes), label="h (mm)")
+    label = figure.suptitle("")
+
+    def draw(frame):
+        for mesh, run in zip(meshes, runs.values()):
+            mesh.set_array(run["h"].isel(time=frame).values.ravel() * 1e3)
+        label.set_text(f"t = {time[frame]:.2f} s")
+        return meshes
+
+    movie = FuncAnimation(figure, draw, frames=list(range(len(time))), blit=False)
+    movie.save(path, writer=PillowWriter(fps=fps), dpi=100)
+    plt.close(figure)

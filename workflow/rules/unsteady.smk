@@ -187,7 +187,6 @@ rule x4_animation:
     params:
         caption=caption("x4_animation", config),
         fps=config["x4"]["animation_fps"],
-        code_version=code_hash(ANIMATION_CODE)[0],
     script:
         "../scripts/make_animation.py"
 
@@ -200,7 +199,7 @@ UNSTEADY_FIGURE_TABLES = {
     },
     "x3": {
         **rules.x3_growth_rates.output,
-        **rules.x3_roll_waves.output,
+        "train": rules.x3_roll_waves.output.train,
     },
     "x4": {
         "speeds": rules.x4_fronts.output.speeds,

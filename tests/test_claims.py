@@ -1,0 +1,90 @@
+"""The analyses behind Figures X1–X4 (chuteflow.claims) on cheap synthetic input, and the case plan."""
+
+import math
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from chuteflow import claims
+from chuteflow.channel import Channel
+from chuteflow.materials import TABLE1
+from chuteflow.pipeline import unsteady_cases
+from workflow_runs import REPOSITORY
+
+
+def test_the_efolding_fit_recovers_the_decay_time_above_the_error_floor():
+    t = np.arange(0.0, 6.0, 0.05)
+    error = 0.6 * np.exp(-t / 0.4) + 1e-4 + 0.1 * np.exp(-t / 0.02)  # fast start, exponential, floor
+    fit = claims.efolding_time(t, error, above_final_factor=10.0, below_initial_fraction=0.5)
+    assert fit["efolding_time_s"] == pytest.approx(0.4, rel=0.02)
+    assert fit["fit_start_s"] > 0.0 and fit["fit_end_s"] < 3.0  # the floor (1e-4) is left out
+    assert fit["fit_rms_log_residual"] < 0.05
+
+
+def test_the_efolding_fit_needs_an_exponential_phase():
+    t = np.linspace(0.0, 1.0, 11)
+    with pytest.raises(ValueError, match="e-folding fit"):
+        claims.efolding_time(t, np.where(t < 0.05, 1.0, 1e-3), 10.0, 0.5)
+
+
+def test_the_development_length_is_where_h_stays_within_one_percent():
+    x = (np.arange(200) + 0.5) * 0.01
+    h = 5e-3 * (1.0 + 0.05 * np.exp(-x / 0.1))  # within 1 % beyond x = 0.1 ln 5 = 0.161 m
+    assert claims.development_length(x, h, 5e-3) == pytest.approx(0.1 * math.log(5.0), abs=0.01)
+    assert claims.development_length(x, np.full_like(x, 5e-3), 5e-3) == 0.0
+    with pytest.raises(ValueError, match="end of the chute"):
+        claims.development_length(x, h * (1.0 + 0.1 * (x > 1.9)), 5e-3)
+
+
+def _field(h, x, y=None, time=(0.0,)):
+    dims = ("time", "y", "x") if y is not None else ("time", "x")
+    coords = {"time": list(time), "x": x, **({"y": y} if y is not None else {})}
+    return xr.Dataset({"h": (dims, h), "u": (dims, np.ones_like(h))}, coords=coords)
+
+
+def test_the_far_field_thickness_averages_over_the_width_in_the_window():
+    x = (np.arange(100) + 0.5) * 0.02  # L = 2 m: the window is 1.4–1.8 m
+    y = np.array([0.25, 0.75]) * 0.1
+    h = np.where((x > 1.4) & (x < 1.8), 4e-3, 9e-3)[None, None, :] * np.array([0.9, 1.1])[None, :, None]
+    assert claims.far_field_thickness(_field(h, x, y)) == pytest.approx(4e-3, rel=1e-12)
+    flux = claims.mass_flux_profile(_field(h, x, y), 1530.0)
+    assert flux[75] == pytest.approx(1530.0 * 4e-3 * 0.1, rel=1e-12)
+
+
+def test_the_growth_rate_fit_recovers_a_travelling_exponential_mode():
+    wavelength, sigma, omega = 0.1, -0.7, 9.0
+    x = (np.arange(64) + 0.5) * wavelength / 64
+    t = np.linspace(0.0, 0.5, 21)
+    h = 5e-3 * (1.0 + 1e-3 * np.exp(sigma * t[:, None]) * np.sin(2 * math.pi * x[None, :] / wavelength - omega * t[:, None]))
+    assert claims.growth_rate_fit(_field(h, x, time=t), wavelength) == pytest.approx(sigma, rel=1e-9)
+
+
+def test_the_thickness_inversions_give_back_the_mass_flux():
+    width, zeta = 0.015, 26.0
+    plug = claims.inviscid_thickness(0.02, width, zeta, TABLE1)
+    assert Channel(width, plug, zeta).inviscid_mass_flux_kg_s == pytest.approx(0.02, rel=1e-12)
+    steady = claims.steady_thickness(0.02, width, zeta, 10.0, TABLE1)
+    assert Channel(width, steady, zeta, 10.0).mass_flux_kg_s == pytest.approx(0.02, rel=1e-9)
+    assert steady > plug  # the walls slow the flow, so it is thicker
+
+
+def test_the_front_is_the_furthest_wet_cell_at_each_time():
+    x = (np.arange(10) + 0.5) * 0.1
+    h = np.zeros((2, 3, 10))
+    h[0, 1, :3] = 1e-2
+    h[1, 0, :7] = 1e-2
+    assert claims.front_positions(_field(h, x, np.arange(3) * 0.01, time=(0.0, 1.0)), 1e-4).tolist() == [
+        pytest.approx(0.25), pytest.approx(0.65)]
+
+
+def test_the_case_plan_has_one_job_per_channel_wall_flux_and_release():
+    config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
+    cases = unsteady_cases(config)
+    assert len(cases["x1_run"]) == 2 * len(config["x1"]["channels"])
+    assert cases["x1_run"]["w15_no_slip"]["zeta_w_deg"] is None
+    assert cases["x1_run"]["w15_coulomb"]["zeta_w_deg"] == config["x1"]["coulomb_zeta_w_deg"]
+    assert len(cases["x2_run"]) == sum(len(series["M_kg_s"]) for series in config["x2"]["series"])
+    assert cases["x2_run"]["w100_m2"]["M_kg_s"] == config["x2"]["series"][1]["M_kg_s"][1]
+    assert not any(case["zeta_w_deg"] is None and not case["viscous"] for case in cases["x4_run"].values())
