@@ -144,6 +144,5 @@ x4:
   cells_y: 16
   end_time_s: 2.0
   output_interval_s: 0.05
-  map_times_s: [0.0, 0.5, 1.0, 2.0]
   front_threshold_mm: 0.2
   animation_fps: 10

@@ -55,6 +55,31 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     assert all(f"results/figures/{f}.png" in manifest["artefacts"] for f in FIGURES)
 
 
+def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(completed):
+    """Figures X1–X4: their tables with the columns the README names, netCDF runs and the GIF."""
+    workdir, _ = completed
+    tables = workdir / "results" / "tables"
+    fed = pd.read_csv(tables / "x2_fed_chute.csv")
+    assert {"W_mm", "zeta_deg", "zeta_w_deg", "M_kg_s", "h_inf_mm", "h_inf_error_mm", "development_length_m",
+            "h0_theory_mm", "difference_mm"} <= set(fed.columns)
+    assert (fed["h_inf_error_mm"] > 0).all() and fed["agrees_within_error"].dtype == bool
+    growth = pd.read_csv(tables / "x3_growth_rates.csv")
+    assert {"zeta_deg", "h0_mm", "wavelength_m", "viscous", "sigma_measured_s", "sigma_theory_s"} <= set(growth.columns)
+    assert sorted(growth["viscous"].unique()) == [False, True]
+    relaxation = pd.read_csv(tables / "x1_relaxation.csv")
+    assert sorted(relaxation["case"]) == ["w100_coulomb", "w100_no_slip"]
+    assert (relaxation["efolding_time_s"] > 0).all()
+    assert sorted(pd.read_csv(tables / "x4_front_speeds.csv")["case"]) == [
+        "inviscid_coulomb", "viscous_coulomb", "viscous_no_slip"]
+    animation = workdir / "results" / "figures" / "x4.gif"
+    assert animation.read_bytes()[:6] == b"GIF89a"
+    manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
+    run = manifest["artefacts"]["results/unsteady/x2/w100_m1_fine.nc"]
+    assert run["config"]["settings"]["M_kg_s"] == 0.14
+    assert "src/chuteflow/unsteady/solver.py" in run["code_files"]
+    assert "results/figures/x4.gif" in manifest["artefacts"]
+
+
 def test_a_no_op_run_does_nothing_in_seconds(completed):
     workdir, _ = completed
     start = time.perf_counter()

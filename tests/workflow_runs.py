@@ -11,7 +11,8 @@ from snakemake.settings.types import ConfigSettings, OutputSettings, Quietness, 
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11")
+FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11",
+           "x1", "x2", "x3", "x4")
 WORKFLOW_FILES = ("workflow", "config", "data", "src")
 
 
@@ -29,6 +30,17 @@ def small_config() -> dict:
         levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
     )
     config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
+    config["x1"].update(
+        channels=[{"name": "w100", "W_mm": 100.0, "h0_mm": 4.55, "zeta_deg": 26.0, "cells_y": 24, "end_time_s": 2.0}],
+        profile_times_s=[0.0, 0.5], fit_above_final_factor=3.0, output_interval_s=0.02,
+    )
+    config["x2"].update(series=[{"name": "w100", "W_mm": 100.0, "M_kg_s": [0.14], "length_m": 0.5, "cells_x": 16,
+                                 "cells_y": 8, "end_time_s": 3.0}], stations_m=[0.1])
+    config["x3"].update(wavelengths_m=[0.03, 0.2], cells_per_wavelength=32, end_time_s=0.2, output_interval_s=0.05,
+                        dispersion_points=20,
+                        roll_waves={"length_m": 0.5, "cells_x": 50, "amplitude": 0.02, "period_s": 0.5,
+                                    "end_time_s": 1.0, "output_interval_s": 0.25})
+    config["x4"].update(length_m=0.5, cells_x=20, cells_y=8, end_time_s=0.4, output_interval_s=0.1)
     return config
 
 

@@ -86,7 +86,7 @@ CAPTIONS = {
     "x4": (
         "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
         "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
-        "released at rest at ζ = {x4[zeta_deg]}° onto the dry bed. (a) h(x, y) at t = {x4[map_times_s]} s, "
+        "released at rest at ζ = {x4[zeta_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
         "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
         "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
         "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
@@ -133,6 +133,5 @@ def caption(name: str, config: dict) -> str:
         "x2": {**config["x2"], "stations_m": _listing(config["x2"]["stations_m"]), "series": "; ".join(
             f"W = {s['W_mm']:g} mm with M = {_listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
             for s in config["x2"]["series"])},
-        "x4": {**config["x4"], "map_times_s": _listing(config["x4"]["map_times_s"])},
     }
     return CAPTIONS[name].format(**readable)

@@ -268,7 +268,7 @@ def figure_11(surface: str):
 
 def _case_label(case: str) -> str:
     channel, _, walls = case.partition("_")
-    return f"W = {channel[1:]} mm, {walls.replace('_', '-')}"
+    return f"W = {channel[1:]} mm, {'no-slip' if walls == 'no_slip' else 'Coulomb'} walls"
 
 
 def figure_x1(relaxation: str, history: str, profiles: str):
@@ -389,9 +389,10 @@ def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
                   label=f"{label}, dispersion relation")
         points = measured[measured["viscous"] == viscous]
         axis.plot(points["wavenumber_per_m"], points["sigma_measured_s"], "o", color=colour, fillstyle="none",
-                  markersize=5, label=f"{label}, measured (max dev. "
-                  f"{points['relative_difference'].abs().max() * 100:.1f} %)")
+                  markersize=5, label=f"{label}, measured (max |difference| "
+                  f"{points['difference_relative_to_peak'].abs().max() * 100:.1f} % of peak)")
     axis.axhline(0.0, color="k", linewidth=0.6)
+    axis.set_ylim(1.3 * min(measured["sigma_measured_s"].min(), 0.0), 1.3 * curve["sigma_inviscid_s"].max())
     axis.axvline(cut["cutoff_wavenumber_per_m"], color="0.4", linestyle=":",
                  label=f"$k_c$ = {cut['cutoff_wavenumber_per_m']:.0f} m$^{{-1}}$ "
                        f"($\\lambda_c$ = {cut['cutoff_wavelength_m'] * 1e3:.1f} mm)")
@@ -412,11 +413,12 @@ def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
 
 
 def _thickness_strip(axis, dataset, frame: int, limit_mm: float):
-    """h(x, y) of one frame as a strip, x along and y across, in mm."""
+    """h(x, y) of one frame as a strip, x along and y across (stretched), in mm."""
     x = dataset["x"].values
     y = dataset["y"].values
-    return axis.pcolormesh(x, y * 1e3, dataset["h"].isel(time=frame).values * 1e3, shading="auto",
-                           cmap="magma_r", vmin=0.0, vmax=limit_mm, rasterized=True)
+    extent = (0.0, x[-1] + x[0], 0.0, (y[-1] + y[0]) * 1e3)
+    return axis.imshow(dataset["h"].isel(time=frame).values * 1e3, origin="lower", extent=extent,
+                       aspect="auto", cmap="magma_r", vmin=0.0, vmax=limit_mm, interpolation="nearest")
 
 
 def _front_extent(dataset, threshold_m: float = 1e-6) -> float:
@@ -449,7 +451,7 @@ def figure_x4(speeds: str, fronts: str, viscous: str, inviscid: str):
             if not (k == len(chosen) - 1 and name == "inviscid"):
                 axis.tick_params(labelbottom=False)
     axes[f"inviscid{len(chosen) - 1}"].set_xlabel("x (m)")
-    axes["viscous0"].set_title("(a) h(x, y), Coulomb walls")
+    axes["viscous0"].set_title("(a) h(x, y), Coulomb walls (y stretched)")
     figure.colorbar(mesh, ax=[axes[f"{name}{k}"] for k in range(len(chosen)) for name in runs],
                     label="h (mm)", shrink=0.6, location="bottom")
     axis = axes["b"]
@@ -477,7 +479,7 @@ def animation_x4(viscous: str, inviscid: str, path: str, fps: int) -> None:
 
     runs = {"viscous": xr.load_dataset(viscous, engine="scipy"), "inviscid": xr.load_dataset(inviscid, engine="scipy")}
     time = runs["viscous"]["time"].values
-    limit = max(float(run["h"].isel(time=min(2, len(time) - 1)).max()) for run in runs.values()) * 1e3
+    limit = max(float(run["h"].isel(time=len(time) // 4).max()) for run in runs.values()) * 1e3
     x_max = max(_front_extent(run) for run in runs.values())
     figure, axes = plt.subplots(2, 1, figsize=(8.0, 3.0), sharex=True, constrained_layout=True)
     meshes = []
@@ -491,7 +493,7 @@ def animation_x4(viscous: str, inviscid: str, path: str, fps: int) -> None:
 
     def draw(frame):
         for mesh, run in zip(meshes, runs.values()):
-            mesh.set_array(run["h"].isel(time=frame).values.ravel() * 1e3)
+            mesh.set_data(run["h"].isel(time=frame).values * 1e3)
         label.set_text(f"t = {time[frame]:.2f} s")
         return meshes
 

@@ -118,7 +118,7 @@ def all_outputs():
         figure=sorted(FIGURE_TABLES),
         ext=["pdf", "png"],
     )
-    return figures + SUMMARY_TABLES + list(rules.x4_animation.output)
+    return figures + SUMMARY_TABLES + [str(path) for path in rules.x4_animation.output]
 
 
 WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity", *UNSTEADY_CASES}
@@ -183,7 +183,7 @@ def manifest_jobs():
     jobs.append(
         {
             "rule": "x4_animation",
-            "outputs": list(rules.x4_animation.output),
+            "outputs": [str(path) for path in rules.x4_animation.output],
             "settings": {"fps": config["x4"]["animation_fps"]},
             "code": ANIMATION_CODE,
             "benchmark": benchmark_file("x4_animation"),

@@ -258,7 +258,7 @@ properties:
     type: object
     description: Figure X4 (beyond the paper), a box of grains released between walls onto the dry bed
     additionalProperties: false
-    required: [W_mm, zeta_deg, coulomb_zeta_w_deg, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, map_times_s, front_threshold_mm, animation_fps]
+    required: [W_mm, zeta_deg, coulomb_zeta_w_deg, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, front_threshold_mm, animation_fps]
     properties:
       W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
       zeta_deg: {$ref: "#/definitions/slope_deg"}
@@ -270,7 +270,6 @@ properties:
       cells_y: {type: integer, minimum: 8, description: cells across the fine grid (the coarse grid has half)}
       end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
       output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
-      map_times_s: {type: array, minItems: 1, maxItems: 6, items: {type: number, minimum: 0}, description: times of the h(x, y) maps in (a)}
       front_threshold_mm: {type: number, exclusiveMinimum: 0, description: the front is the largest x with h above this thickness in mm}
       animation_fps: {type: integer, minimum: 1, description: frames per second of the GIF}
 required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, x1, x2, x3, x4]

@@ -75,7 +75,7 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
         for series in x2["series"]
         for number, flux in enumerate(series["M_kg_s"], start=1)
     }
-    box = {key: value for key, value in x4.items() if key not in ("coulomb_zeta_w_deg", "map_times_s", "animation_fps")}
+    box = {key: value for key, value in x4.items() if key not in ("coulomb_zeta_w_deg", "animation_fps")}
     released = {
         name: {**box, "viscous": viscous, "zeta_w_deg": angle}
         for name, viscous, angle in (

@@ -191,6 +191,9 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
                 "sigma_theory_s": theory, "relative_difference": measured["fine"] / theory - 1.0,
             })
     growth = pd.DataFrame(rows)
+    growth["difference_s"] = growth["sigma_measured_s"] - growth["sigma_theory_s"]
+    peaks = growth.groupby("viscous")["sigma_theory_s"].transform("max")
+    growth["difference_relative_to_peak"] = growth["difference_s"] / peaks
     wavenumbers = np.geomspace(2.0 * math.pi / (4.0 * max(settings["wavelengths_m"])),
                                2.0 * math.pi / (0.5 * min(settings["wavelengths_m"])), settings["dispersion_points"])
     viscous_flow, inviscid_flow = (_uniform_flow(settings, viscous, material) for viscous in (True, False))
@@ -211,6 +214,7 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
             (measured_viscous[measured_viscous["wavenumber_per_m"] > cutoff]["sigma_measured_s"] < 0).all()),
         "measured_inviscid_growth_all": bool((growth[~growth["viscous"]]["sigma_measured_s"] > 0).all()),
         "max_relative_difference": float(growth["relative_difference"].abs().max()),
+        "max_difference_relative_to_peak": float(growth["difference_relative_to_peak"].abs().max()),
     }])
     return {"growth": growth, "dispersion": dispersion, "cutoff": cut}
 

@@ -22,3 +22,15 @@ set-resources:
   figure:
     runtime: 5
     mem_mb: 1000
+  # Figures X1-X4: each time-dependent case is one single-core job (numpy on one core); with
+  # config/examples/beyond_fine.yaml they take minutes each.
+  x1_run:
+    runtime: 30
+  x2_run:
+    runtime: 30
+  x4_run:
+    runtime: 30
+  x3_growth_rates:
+    runtime: 30
+  x3_roll_waves:
+    runtime: 30
