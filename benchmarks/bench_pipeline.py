@@ -4,7 +4,8 @@
 
 A fresh copy of the workflow (as after a clone) is built from clean: everything, and then a
 no-op re-run of the same copy; with ``--parts`` also each part on its own: the depth-averaged
-figures (2–5) with their tables, and the full-rheology tables. CPU time is user + system time of
+figures (2–5) with their tables, the full-rheology tables, and Figures X1–X4 (with the Figure 9
+table X2 draws on). CPU time is user + system time of
 Snakemake and all its jobs. Per-job wall times are in ``logs/benchmarks/`` of a normal run.
 """
 
@@ -28,6 +29,9 @@ PARTS = {
         "results/tables/fig06_fields.csv", "results/tables/fig07_depth_averaged.csv",
         "results/tables/fig08_width_averaged.csv", "results/tables/fig10_surface_velocity.csv",
         "results/tables/fig11_surface_velocity.csv", "results/tables/full_rheology_convergence.csv",
+    ],
+    "beyond the paper (Figures X1-X4, time-dependent runs)": [
+        *(f"results/figures/x{n}.pdf" for n in range(1, 5)), "results/figures/x4.gif",
     ],
 }
 
