@@ -475,7 +475,7 @@ def animation_x4(viscous: str, inviscid: str, path: str, fps: int) -> None:
     date or software version, so the same fields give the same file.
     """
     import xarray as xr
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import PillowWriter
 
     runs = {"viscous": xr.load_dataset(viscous, engine="scipy"), "inviscid": xr.load_dataset(inviscid, engine="scipy")}
     time = runs["viscous"]["time"].values
@@ -489,14 +489,15 @@ def animation_x4(viscous: str, inviscid: str, path: str, fps: int) -> None:
         axis.set_title(name, fontsize=8, loc="left")
     axes[-1].set_xlabel("x (m)")
     figure.colorbar(meshes[0], ax=list(axes), label="h (mm)")
-    label = figure.suptitle("")
+    label = figure.suptitle(f"t = {time[0]:.2f} s")
+    figure.draw_without_rendering()  # lay out once: constrained layout on every frame is most of the time
+    figure.set_layout_engine("none")
 
-    def draw(frame):
-        for mesh, run in zip(meshes, runs.values()):
-            mesh.set_data(run["h"].isel(time=frame).values * 1e3)
-        label.set_text(f"t = {time[frame]:.2f} s")
-        return meshes
-
-    movie = FuncAnimation(figure, draw, frames=list(range(len(time))), blit=False)
-    movie.save(path, writer=PillowWriter(fps=fps), dpi=100)
+    writer = PillowWriter(fps=fps)
+    with writer.saving(figure, path, dpi=100):  # one draw per frame (FuncAnimation makes three)
+        for frame in range(len(time)):
+            for mesh, run in zip(meshes, runs.values()):
+                mesh.set_data(run["h"].isel(time=frame).values * 1e3)
+            label.set_text(f"t = {time[frame]:.2f} s")
+            writer.grab_frame()
     plt.close(figure)
