@@ -87,6 +87,11 @@ experiments:
   surface_velocity: data/experiments/surface_velocity.csv
   zeta_w_deg: 10.0
 
+# Wall friction fitted to the measured files, when they exist (chuteflow fit): a constant
+# zeta_w and/or the rate-strengthening law (chuteflow.wall_friction), depth-averaged theory.
+experiment_fit:
+  models: [constant]
+
 # Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver
 # (chuteflow.unsteady). Every run is made at two resolutions (the coarse one has half the cells
 # in each direction); fine against coarse is the grid error estimate.

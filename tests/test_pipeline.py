@@ -1,5 +1,6 @@
 """End-to-end runs of the Snakemake workflow on a small configuration in temporary directories."""
 
+import contextlib
 import os
 import re
 import shutil
@@ -51,7 +52,7 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     assert "src/chuteflow/depth_averaged.py" in entry["code_files"]
     assert "src/chuteflow/full_rheology.py" not in entry["code_files"]
     assert len(entry["code_sha256"]) == 64
-    assert set(manifest["packages"]) >= {"numpy", "scipy", "scikit-fem", "snakemake"}
+    assert set(manifest["packages"]) >= {"numpy", "scipy", "xarray", "snakemake"}
     assert all(f"results/figures/{f}.png" in manifest["artefacts"] for f in FIGURES)
 
 
@@ -167,7 +168,7 @@ def test_invalid_config_fails_when_the_workflow_is_parsed_naming_the_key(workdir
     config = small_config()
     change(config)
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
-    with pytest.raises(Exception, match=re.escape(named)):
+    with contextlib.chdir(workdir), pytest.raises(Exception, match=re.escape(named)):
         parsed_workflow(workdir)
 
 
@@ -189,9 +190,14 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed, tmp_path):
     shutil.copytree(completed[0], workdir)
     empty = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert empty.empty
+    empty_fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
+    assert empty_fit.empty and "ci_low" in empty_fit.columns
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
-    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv")
+    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv",
+                    "results/tables/experiment_fit.csv")
     assert run.returncode == 0, run.stderr[-3000:]
+    fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
+    assert fit[["model", "parameter", "points"]].values.tolist() == [["constant", "zeta_w_deg", 2]]
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert misfit[["quantity", "W_mm", "zeta_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
     assert misfit["rms_rel_misfit_viscous"].iloc[0] > 0

@@ -11,7 +11,6 @@ commands do not pay for the imports of the others.
 import argparse
 import json
 import sys
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from importlib import metadata
@@ -23,8 +22,6 @@ MM = 1.0e-3
 DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
 
-PROGRESS_DELAY_S = 2.0
-"""Solves report progress on stderr once they have run this long."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -48,6 +45,15 @@ def _material_override(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"{key}={value!r}: the value is not a number") from None
 
 
+def _wall_law(text: str):
+    from chuteflow.wall_friction import WallLaw
+
+    try:
+        return WallLaw.parse(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
 def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     channel = parser.add_mutually_exclusive_group(required=True)
     channel.add_argument("--eps", type=float, help="aspect ratio ε = h₀/W (> 0)")
@@ -62,6 +68,12 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     wall.add_argument("--no-slip", action="store_true", help="no-slip walls (4.19)")
     wall.add_argument(
         "--zeta-w", type=float, help="Coulomb wall-friction angle ζ_w in degrees, in [0, 90)"
+    )
+    wall.add_argument(
+        "--wall-law", type=_wall_law, metavar="static=DEG,dynamic=DEG,scale=S",
+        help="rate-strengthening wall friction μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|) "
+        "(chuteflow.wall_friction): static angle ζ_w1, dynamic angle ζ_w2 ≥ ζ_w1 [deg], "
+        "velocity scale S > 0 in units of ū₀ (4.8)",
     )
     parser.add_argument(
         "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
@@ -85,31 +97,40 @@ class Case:
     zeta_w_deg: float | None
     material: object
     channel: object | None
-    """The :class:`~chuteflow.channel.Channel` when W and h₀ were given, else ``None``."""
+    """The :class:`~chuteflow.channel.Channel` when W and h₀ were given, else ``None``
+    (only its scales ū₀, M₀ are used, so a wall law leaves its ζ_w at ``None``)."""
+    wall_law: object | None = None
+    """The :class:`~chuteflow.wall_friction.WallLaw` of ``--wall-law``, else ``None``."""
 
 
-def _case(args: argparse.Namespace) -> Case:
-    from chuteflow.channel import Channel
+def _material(pairs: list[tuple[str, float]]):
+    """Table 1 with the ``--material KEY=VALUE`` overrides."""
     from chuteflow.materials import Material
 
-    overrides = dict(args.material)
+    overrides = dict(pairs)
     try:
-        material = Material(**overrides)
+        return Material(**overrides)
     except TypeError:
         known = sorted(Material.__dataclass_fields__)
         unknown = sorted(set(overrides) - set(known))
         raise UsageError(f"--material: unknown key(s) {unknown}; the keys are {known}") from None
     except ValueError as error:
         raise UsageError(f"--material: {error}") from None
+
+
+def _case(args: argparse.Namespace) -> Case:
+    from chuteflow.channel import Channel
+
+    material = _material(args.material)
     zeta_w = None if args.no_slip else args.zeta_w
     if args.width_mm is None:
         if args.thickness_mm is not None:
             raise UsageError("--thickness-mm needs --width-mm (or give --eps alone)")
-        return Case(args.eps, args.zeta, zeta_w, material, None)
+        return Case(args.eps, args.zeta, zeta_w, material, None, args.wall_law)
     if args.thickness_mm is None:
         raise UsageError("--width-mm needs --thickness-mm")
     channel = Channel.from_mm(args.width_mm, args.thickness_mm, args.zeta, zeta_w, material)
-    return Case(channel.eps, args.zeta, zeta_w, material, channel)
+    return Case(channel.eps, args.zeta, zeta_w, material, channel, args.wall_law)
 
 
 def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
@@ -148,7 +169,8 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     from chuteflow.depth_averaged import solve_depth_averaged
 
     case = _case(args)
-    solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material)
+    solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
+                                    wall_law=case.wall_law)
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, case, y_hat,
@@ -158,6 +180,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
         "eps": solution.eps,
         "zeta_deg": solution.zeta_deg,
         "zeta_w_deg": solution.zeta_w_deg,
+        **({"wall_law": case.wall_law.as_dict()} if case.wall_law else {}),
         "u_f": solution.u_f,
         "u_centre": solution.u_centre,
         "u_wall": solution.u_wall,
@@ -179,72 +202,32 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--regularisation", type=float, default=DEFAULT_REGULARISATION,
-        help="strain-rate regularisation r; the solve is repeated at r/10 for its error "
+        help="strain-rate regularisation r; the solution is continued to r/10 for its error "
         f"(default {DEFAULT_REGULARISATION:g})",
     )
-
-
-class _Progress:
-    """Prints solver progress on stderr, once a solve has run :data:`PROGRESS_DELAY_S` seconds."""
-
-    def __init__(self, command: str, delay: float = PROGRESS_DELAY_S) -> None:
-        self.command = command
-        self.start = time.perf_counter()
-        self.delay = delay
-        self.last = -1.0
-
-    def __call__(self, level: int, iteration: int, residual: float) -> None:
-        now = time.perf_counter() - self.start
-        if now >= self.delay and now - self.last >= 0.5:
-            self.last = now
-            print(f"chuteflow {self.command}: {now:5.1f} s, mesh level {level}, Newton iteration "
-                  f"{iteration}, residual {residual:.2e}", file=sys.stderr, flush=True)
 
 
 def _full(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from chuteflow import full_rheology
+    from chuteflow.progress import Progress
 
-    if args.resolution < 4 or args.resolution % 4:
-        raise ValueError(f"resolution = {args.resolution} must be a positive multiple of 4")
     case = _case(args)
-    study = full_rheology.convergence_study(
-        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
-        levels=(args.resolution // 4, args.resolution // 2, args.resolution),
-        regularisation=args.regularisation,
+    reporter = Progress("chuteflow full")
+    estimate = full_rheology.solve_with_error_estimate(
+        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, wall_law=case.wall_law,
+        resolution=args.resolution, regularisation=args.regularisation,
+        progress=lambda level, iteration, residual: reporter.report(
+            f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"
+        ),
     )
-    solution = study.finest
-    finer = full_rheology.solve_full_rheology(
-        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, resolution=args.resolution,
-        regularisation=args.regularisation / 10.0,
-    )
-    regularisation_error = full_rheology.regularisation_error(
-        {args.regularisation: solution.u_f, finer.regularisation: finer.u_f}, args.regularisation
-    )
+    solution = estimate.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, case, y_hat,
                        {"u_hat": solution.depth_averaged(y_hat), "us_hat": solution.velocity(y_hat, 1.0)})
-    return {
-        "theory": "full",
-        "eps": solution.eps,
-        "zeta_deg": solution.zeta_deg,
-        "zeta_w_deg": solution.zeta_w_deg,
-        "u_f": solution.u_f,
-        "u_surface_centre": solution.u_surface_centre,
-        "u_wall_surface": solution.u_wall_surface,
-        "error_estimate": study.error_estimate + regularisation_error,
-        "mesh_error_estimate": study.error_estimate,
-        "regularisation_error_estimate": regularisation_error,
-        "observed_order": study.observed_order,
-        "u_f_extrapolated": study.u_f_extrapolated,
-        "dofs": solution.dofs,
-        "newton_iterations": solution.newton_iterations,
-        "seconds": solution.seconds,
-        "seconds_all_solves": sum(row.seconds for row in study.rows) + finer.seconds,
-        **_si_quantities(case, solution.u_f, solution.u_surface_centre),
-    }
+    return {**estimate.summary(), **_si_quantities(case, solution.u_f, solution.u_surface_centre)}
 
 
 def _add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
@@ -257,6 +240,66 @@ def _simulate(args: argparse.Namespace) -> dict:
     from chuteflow.unsteady import command
 
     return command.run(args)
+
+
+def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
+                        help="surface velocities u_s(y) (schema: data/experiments/README.md)")
+    parser.add_argument("--mass-flux", type=Path, metavar="FILE.csv",
+                        help="mass fluxes M(h₀) (schema: data/experiments/README.md)")
+    parser.add_argument("--model", choices=("constant", "law"), default="constant",
+                        help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)")
+    parser.add_argument(
+        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
+        help="override a Table 1 value (repeatable), as for depth-averaged",
+    )
+    parser.add_argument("--plot", type=Path, metavar="FILE.png", help="draw the data and the fit")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _fit(args: argparse.Namespace) -> dict:
+    from chuteflow import fitting
+    from chuteflow.experiments import load_measurements
+    from chuteflow.measurements import MASS_FLUX, SURFACE_VELOCITY
+
+    if args.surface_velocity is None and args.mass_flux is None:
+        raise UsageError("give --surface-velocity FILE.csv and/or --mass-flux FILE.csv")
+    material = _material(args.material)
+    tables = {}
+    for option, schema, path in (("--surface-velocity", SURFACE_VELOCITY, args.surface_velocity),
+                                 ("--mass-flux", MASS_FLUX, args.mass_flux)):
+        if path is None:
+            continue
+        try:
+            tables[schema] = load_measurements(path, schema, material)
+        except (FileNotFoundError, ValueError) as error:
+            raise UsageError(f"{option}: {error}") from None
+    data = fitting.observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
+    result = fitting.fit_wall_friction(data, args.model)
+    output = result.as_dict()
+    if args.plot:
+        from chuteflow.fit_figure import draw_fit
+
+        draw_fit(data, result, args.plot)
+        output["plot"] = str(args.plot)
+    return output
+
+
+def _print_fit(result: dict) -> int:
+    print(f"theory        {result['theory']}")
+    print(f"model         {result['model']} wall friction")
+    for name, estimate in result["parameters"].items():
+        if estimate["identifiable"]:
+            print(f"{name:<13} {estimate['value']:.6g}   95 % interval "
+                  f"[{estimate['ci_low']:.6g}, {estimate['ci_high']:.6g}]")
+        else:
+            print(f"{name:<13} not identifiable: {estimate['note']}")
+    print(f"residual_rms  {result['residual_rms']:.6g}"
+          f" ({'in units of the measured uncertainties' if result['weighted'] else 'scaled with u0 or M0'})")
+    print(f"points        {result['points']}")
+    if "plot" in result:
+        print(f"plot          {result['plot']}")
+    return 0
 
 
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
@@ -318,6 +361,10 @@ COMMANDS: dict[str, Command] = {
         "run a time-dependent scenario of (3.7)-(3.9) and write its fields as netCDF",
         _add_simulate_arguments, _simulate,
     ),
+    "fit": Command(
+        "fit the wall friction of the depth-averaged theory to measured surface velocities and/or "
+        "mass fluxes, with 95 percent intervals", _add_fit_arguments, _fit, _print_fit,
+    ),
     "check": Command(
         "compare results/tables with the reference tables (per-column tolerances)",
         _add_check_arguments, _check, _print_check, lambda result: not result.get("ok", True),
@@ -351,11 +398,18 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _text(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, list):
+        return ", ".join(_text(item) for item in value)
+    return str(value)
+
+
 def _print_report(result: dict) -> int:
     width = max(map(len, result))
     for key, value in result.items():
-        text = f"{value:.6g}" if isinstance(value, float) else str(value)
-        print(f"{key:<{width}}  {text}")
+        print(f"{key:<{width}}  {_text(value)}")
     return 0
 
 

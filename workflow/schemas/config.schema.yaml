@@ -174,6 +174,19 @@ properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+  experiment_fit:
+    type: object
+    description: the wall-friction fit to the measured files (chuteflow.fitting)
+    additionalProperties: false
+    required: [models]
+    properties:
+      models:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [constant, law]}
+        description: wall models to fit, a constant zeta_w and/or the rate-strengthening law
+        default: [constant]
   x1:
     type: object
     description: Figure X1 (beyond the paper), plug flow relaxing to the (4.17) profile, periodic in x
@@ -272,4 +285,4 @@ properties:
       output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
       front_threshold_mm: {type: number, exclusiveMinimum: 0, description: the front is the largest x with h above this thickness in mm}
       animation_fps: {type: integer, minimum: 1, description: frames per second of the GIF}
-required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, x1, x2, x3, x4]
+required: [material, full_rheology, fig10, fig11, fig09, experiments, experiment_fit, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, x1, x2, x3, x4]
