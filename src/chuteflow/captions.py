@@ -61,7 +61,7 @@ CAPTIONS = {
         "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
         "started from plug flow at ū₀ (4.8), with no-slip walls and Coulomb walls ζ_w = "
         "{x1[coulomb_zeta_w_deg]}°. (a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
-        "onto the steady solution of (4.17) (line). (b) max |û − û_(4.17)| against t on {x1[cells_y]} cells "
+        "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
         "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
         "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."
     ),
