@@ -100,7 +100,7 @@ def test_a_dry_run_on_the_command_line_plans_the_same(completed):
     workdir = Path(completed[0])
     sources = workdir / "src" / "chuteflow"
     for name, expected in [
-        ("figures.py", {"figure": 10, "manifest": 1, "all": 1}),
+        ("figures.py", {"figure": 14, "x4_animation": 1, "manifest": 1, "all": 1}),
         ("full_rheology_fem.py", None),
     ]:
         original = (sources / name).read_text()
