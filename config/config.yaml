@@ -90,3 +90,18 @@ experiments:
   mass_flux: data/experiments/mass_flux.csv
   surface_velocity: data/experiments/surface_velocity.csv
   zeta_w_deg: 10.0
+
+# Figure X6 (beyond the paper): where the depth-averaged theory agrees with the full mu(I)
+# rheology, over eps = 10^(k/eps_per_decade) in [eps_min, eps_max] and the slopes zeta_deg, for
+# each wall type (no-slip, or a Coulomb wall-friction angle). One job per (wall, zeta) column.
+# Map points are solved on the mesh levels below at full_rheology.regularisation; the channels of
+# cross_sections are added on the full_rheology levels, so the map holds uf_checks' values.
+# config/validity_fine.yaml is a fine map for a cluster.
+validity_map:
+  walls: [no-slip, 5.0]
+  zeta_deg: [19.5, 21.5, 23.5, 26.0, 27.5, 28.5]
+  eps_min: 0.005
+  eps_max: 1.0
+  eps_per_decade: 4
+  levels: [1, 2, 4]
+  y_points: 201

@@ -1,4 +1,4 @@
-"""Figures 2–11 of the paper, drawn from the pipeline's tables only.
+"""Figures 2–11 of the paper and Figure X6 beyond it, drawn from the pipeline's tables only.
 
 Each ``figure_NN`` takes the paths of its tables and returns a matplotlib figure; nothing
 here solves an equation.
@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
@@ -263,6 +264,100 @@ def figure_11(surface: str):
     return _surface_figure(surface)
 
 
+VALIDITY_PANELS = (
+    ("rel_diff_u_f", "resolved_u_f",
+     "$|\\hat u_{f,DA} - \\hat u_{f,full}|\\,/\\,\\hat u_{f,full}$"),
+    ("max_diff_profile", "resolved_profile",
+     "$\\max_{\\hat y}\\,|\\hat u_{DA} - \\int_0^1 \\hat u\\,d\\hat z|$"),
+    ("max_diff_surface", "resolved_surface",
+     "$\\max_{\\hat y}\\,|\\frac{5}{3}\\hat u_{DA} - \\hat u(\\hat y, 1)|$"),
+)
+"""(measure, its resolved flag, colour-bar label) of each column of Figure X6."""
+
+AGREEMENT_LEVELS = {0.01: "1%", 0.05: "5%", 0.1: "10%"}
+"""Contours of the relative û_f difference drawn on every panel of Figure X6."""
+
+
+def _cell_edges(centres: np.ndarray, log: bool) -> np.ndarray:
+    """Edges of the cells around sorted ``centres``: midpoints, geometric on a log axis."""
+    x = np.log(centres) if log else centres
+    inner = 0.5 * (x[1:] + x[:-1])
+    edges = np.concatenate([[x[0] - (inner[0] - x[0])], inner, [x[-1] + (x[-1] - inner[-1])]])
+    return np.exp(edges) if log else edges
+
+
+def _wall_title(wall: str) -> str:
+    return "no-slip walls" if wall == "no-slip" else f"Coulomb walls, $\\zeta_w = {float(wall):g}^\\circ$"
+
+
+def figure_x6(validity_map: str, channels: str):
+    """Figure X6: where the depth-averaged theory agrees with the full μ(I)-rheology.
+
+    One row per wall type of the map and one column per measure, over (ε, ζ) with ε on a log
+    axis. Unresolved points (difference within the error estimate) are grey crosses, not
+    colours. Black lines: the relative û_f difference at 1 %, 5 % and 10 %. Stars: the paper's
+    two channels (§6), annotated with the panel's value; triangles: the experimental channels
+    of Figures 10–11.
+    """
+    table = pd.read_csv(validity_map, dtype={"wall": str, "case": str})
+    marks = pd.read_csv(channels)
+    walls = [wall for wall, rows in table.groupby("wall", sort=False) if rows["zeta_deg"].nunique() > 1]
+    quoted = table[table["case"].notna()]
+    figure, axes = plt.subplots(len(walls), len(VALIDITY_PANELS), figsize=(11.0, 3.2 * len(walls)),
+                                squeeze=False, sharex=True, sharey=True, constrained_layout=True)
+    for row_axes, wall in zip(axes, walls):
+        rows = table[table["wall"] == wall]
+        grid = {name: rows.pivot(index="zeta_deg", columns="eps", values=name)
+                for name in ("rel_diff_u_f", *(flag for _, flag, _ in VALIDITY_PANELS),
+                             *(measure for measure, _, _ in VALIDITY_PANELS))}
+        eps, zeta = grid["rel_diff_u_f"].columns.to_numpy(), grid["rel_diff_u_f"].index.to_numpy()
+        agreement = np.ma.masked_where(~grid["resolved_u_f"].to_numpy(dtype=bool),
+                                       np.abs(grid["rel_diff_u_f"].to_numpy()))
+        for column, (axis, (measure, flag, label)) in enumerate(zip(row_axes, VALIDITY_PANELS)):
+            resolved = grid[flag].to_numpy(dtype=bool)
+            values = np.abs(grid[measure].to_numpy())
+            positive = table[measure].abs()
+            mesh = axis.pcolormesh(_cell_edges(eps, log=True), _cell_edges(zeta, log=False),
+                                   np.ma.masked_where(~resolved, values), cmap="viridis",
+                                   norm=LogNorm(positive[positive > 0].min(), positive.max()))
+            figure.colorbar(mesh, ax=axis, label=label, shrink=0.9)
+            ee, zz = np.meshgrid(eps, zeta)
+            axis.plot(ee[~resolved], zz[~resolved], "x", color="0.5", markersize=5,
+                      label="unresolved")
+            lines = axis.contour(ee, zz, agreement, levels=sorted(AGREEMENT_LEVELS), colors="k",
+                                 linewidths=0.9)
+            axis.clabel(lines, fmt=AGREEMENT_LEVELS, fontsize=7)
+            for case in quoted.itertuples(index=False):
+                same_wall = case.wall == wall or (case.wall not in walls and wall != "no-slip")
+                if not same_wall:
+                    continue
+                walls_note = "" if case.wall == wall else f", $\\zeta_w = {float(case.wall):g}^\\circ$"
+                value = getattr(case, measure)
+                text = f"{value:+.2%}" if measure == "rel_diff_u_f" else f"{value:.3g}"
+                axis.plot(case.eps, case.zeta_deg, "*", color="tab:red", markersize=11,
+                          markeredgecolor="w", label="paper's channels (§6), with their value")
+                axis.annotate(f"{text}{walls_note}", (case.eps, case.zeta_deg),
+                              xytext=(5, 4), textcoords="offset points", fontsize=7, color="tab:red")
+            for channel in marks.itertuples(index=False):
+                axis.plot(channel.eps, channel.zeta_deg, "^", color="tab:orange",
+                          markeredgecolor="k", markersize=7, label="channels of Figs 10-11")
+                axis.annotate(channel.channel.replace("fig", "Fig. "), (channel.eps, channel.zeta_deg),
+                              xytext=(5, -9), textcoords="offset points", fontsize=7)
+            axis.set_xscale("log")
+            axis.set(xlim=(_cell_edges(eps, True)[0], _cell_edges(eps, True)[-1]),
+                     ylim=(_cell_edges(zeta, False)[0], _cell_edges(zeta, False)[-1]))
+            axis.set_title(_wall_title(wall), fontsize=8)
+            if column == 0:
+                axis.set_ylabel("$\\zeta$ (deg)")
+    for axis in axes[-1]:
+        axis.set_xlabel("$\\varepsilon = h_0/W$")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    unique = dict(zip(labels, handles))
+    figure.legend(unique.values(), unique.keys(), loc="outside lower center", ncols=len(unique),
+                  frameon=False)
+    return figure
+
+
 CAPTIONS = {
     "fig02": (
         "Paper Figure 2. Depth-averaged velocity û(ŷ) solving (4.17)–(4.18) with no-slip walls "
@@ -315,6 +410,16 @@ CAPTIONS = {
         "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
+    "x6": (
+        "Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
+        "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
+        "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]} walls, "
+        "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
+        "and ζ = {validity_map[zeta_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
+        "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
+        "5 %, 10 %. Grey crosses: differences within the full solution's error estimate (unresolved). "
+        "Stars: the channels of §6 (Figures 5–8); triangles: the channels of Figures 10–11."
+    ),
 }
 """Report caption of each figure, filled in from the config."""
 
@@ -333,6 +438,7 @@ def _listing(values) -> str:
 def caption(name: str, config: dict) -> str:
     """The caption of figure ``name`` with the parameters of ``config``, lists written out."""
     sections = config["cross_sections"]
+    grid = config["validity_map"]
     readable = {
         **config,
         "cross_sections": {**sections, "cases": _channels(sections["cases"]),
@@ -344,5 +450,6 @@ def caption(name: str, config: dict) -> str:
         "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
         "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
         "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
+        "validity_map": {**grid, **{key: _listing(grid[key]) for key in ("walls", "zeta_deg", "levels")}},
     }
     return CAPTIONS[name].format(**readable)

@@ -5,11 +5,12 @@
 long and every computation lives in a tested module.
 """
 
+import math
 from collections.abc import Callable, Mapping
 
 import pandas as pd
 
-from chuteflow import channel, comparison, experiments, figures, sweeps
+from chuteflow import channel, comparison, experiments, figures, sweeps, validity
 from chuteflow.materials import Material
 
 Tables = dict[str, pd.DataFrame]
@@ -37,6 +38,9 @@ def configured_slopes(config: Mapping) -> dict[str, float]:
     slopes.update(
         {f"fig09.series[{i}].zeta_deg": s["zeta_deg"] for i, s in enumerate(config["fig09"]["series"])}
     )
+    slopes.update(
+        {f"validity_map.zeta_deg[{i}]": zeta for i, zeta in enumerate(config["validity_map"]["zeta_deg"])}
+    )
     return slopes
 
 
@@ -54,6 +58,10 @@ def check_config(config: Mapping) -> None:
             material.check_slope(slope)
         except ValueError as error:
             raise ValueError(f"config key {key}: {error}") from None
+    try:
+        validity_columns(config)
+    except ValueError as error:
+        raise ValueError(f"config key validity_map: {error}") from None
 
 
 def _fig02(settings, material, inputs) -> Tables:
@@ -215,6 +223,54 @@ def _experiment_misfit(settings, material, inputs) -> Tables:
     return {"misfit": pd.concat(misfits, ignore_index=True) if misfits else pd.DataFrame(columns=columns)}
 
 
+def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
+    """The columns of the Figure X6 map, keyed by (wall, ζ) as written in their job paths.
+
+    Each (wall, ζ) of ``validity_map`` holds the ε grid of :func:`validity.aspect_ratios`,
+    solved on ``validity_map.levels``. The channels of ``cross_sections`` (the cases the paper
+    quotes) are added, or replace the grid point they fall on, solved on the
+    ``full_rheology`` levels as in ``uf_checks``; a channel whose wall type is not on the map
+    gets a column of its own. The values are the settings of each column job.
+    """
+    grid = config["validity_map"]
+    eps = validity.aspect_ratios(grid["eps_min"], grid["eps_max"], grid["eps_per_decade"])
+    points = {
+        (validity.wall_name(validity.wall_angle(str(wall))), float(zeta)): {
+            value: {"eps": value, "levels": list(grid["levels"]), "case": ""} for value in eps
+        }
+        for wall in grid["walls"]
+        for zeta in grid["zeta_deg"]
+    }
+    for case in cross_section_cases(config["cross_sections"]):
+        column = points.setdefault((validity.wall_name(case["zeta_w_deg"]), float(case["zeta_deg"])), {})
+        on_grid = [value for value in column if math.isclose(value, case["eps"], rel_tol=1e-12)]
+        for value in on_grid:
+            del column[value]
+        column[case["eps"]] = {
+            "eps": case["eps"], "levels": list(config["full_rheology"]["levels"]), "case": case["name"]
+        }
+    return {
+        (wall, str(zeta)): {
+            "wall": wall, "zeta_deg": zeta, "points": sorted(column.values(), key=lambda p: p["eps"]),
+            "regularisation": config["full_rheology"]["regularisation"], "y_points": grid["y_points"],
+        }
+        for (wall, zeta), column in points.items()
+    }
+
+
+def _validity_column(settings, material, inputs) -> Tables:
+    return {"column": validity.column_table(material=material, **settings)}
+
+
+def _x6_validity_map(settings, material, inputs) -> Tables:
+    table = validity.map_table(
+        [pd.read_csv(path, dtype={"wall": str, "case": str}) for path in inputs["columns"]]
+    )
+    validity.check_quoted_cases(table, pd.read_csv(inputs["uf_checks"]))
+    channels = pd.DataFrame(settings["channels"])
+    return {"validity_map": table, "channels": channels.assign(eps=channels["h0_mm"] / channels["W_mm"])}
+
+
 TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
     "fig02_profiles": _fig02,
     "fig03_profiles": _fig03,
@@ -232,6 +288,8 @@ TABLE_BUILDERS: dict[str, Callable[..., Tables]] = {
     "surface_velocity": _surface_velocity,
     "fig09_mass_flux": _fig09,
     "experiment_misfit": _experiment_misfit,
+    "validity_column": _validity_column,
+    "x6_validity_map": _x6_validity_map,
 }
 
 
@@ -246,6 +304,7 @@ FIGURES: dict[str, Callable[..., object]] = {
     "fig09": figures.figure_09,
     "fig10": figures.figure_10,
     "fig11": figures.figure_11,
+    "x6": figures.figure_x6,
 }
 
 

@@ -3,7 +3,12 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from chuteflow.figures import caption
-from chuteflow.pipeline import CASE_TABLES, check_config, full_rheology_cases
+from chuteflow.pipeline import (
+    CASE_TABLES,
+    check_config,
+    full_rheology_cases,
+    validity_columns,
+)
 
 validate(config, schema="../schemas/config.schema.yaml")
 check_config(config)
@@ -12,8 +17,10 @@ TABLES = "results/tables"
 FIGURES = "results/figures"
 BENCHMARKS = "logs/benchmarks"
 CASES = "results/cases"
+VALIDITY = "results/validity"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
+VALIDITY_COLUMNS = validity_columns(config)
 
 
 def package_code(*modules):
@@ -28,6 +35,7 @@ EXPERIMENT_CODE = DEPTH_AVERAGED_CODE + package_code("channel", "experiments")
 FULL_SOLVER_CODE = package_code("full_rheology", "full_rheology_fem", "comparison")
 FULL_RHEOLOGY_CODE = DEPTH_AVERAGED_CODE + FULL_SOLVER_CODE
 FIGURE_CODE = package_code("figures", "artefacts")
+VALIDITY_CODE = FULL_RHEOLOGY_CODE + package_code("validity")
 
 
 def case_tables(table, cases=CROSS_SECTION_CASES):
@@ -52,6 +60,26 @@ def case_settings(case):
             "profile_y_hat": sections["profile_y_hat"],
         },
     }
+
+
+def validity_column_settings(wildcards):
+    """Points and numerics of the Figure X6 column (``wildcards.wall``, ``wildcards.zeta``)."""
+    return VALIDITY_COLUMNS[(wildcards.wall, wildcards.zeta)]
+
+
+def validity_column_tables():
+    """The table of every column of the Figure X6 map."""
+    return [
+        f"{VALIDITY}/wall~{wall}/zeta~{zeta}.csv" for wall, zeta in VALIDITY_COLUMNS
+    ]
+
+
+def validity_channels():
+    """The experimental channels of Figures 10-11, marked on Figure X6."""
+    return [
+        {"channel": figure, **{key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}}
+        for figure in ("fig10", "fig11")
+    ]
 
 
 def benchmark_file(rule_name):
@@ -82,7 +110,7 @@ def all_outputs():
     return figures + SUMMARY_TABLES
 
 
-WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity"}
+WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity", "validity_column"}
 
 
 def table_rules():
@@ -125,6 +153,15 @@ def manifest_jobs():
             "benchmark": benchmark_file(f"surface_velocity_{figure}"),
         }
         for figure in ("fig10", "fig11")
+    ]
+    jobs += [
+        {
+            "rule": "validity_column",
+            "outputs": expand(list(rules.validity_column.output), wall=wall, zeta=zeta),
+            "settings": VALIDITY_COLUMNS[(wall, zeta)],
+            "benchmark": benchmark_file(f"validity_column_wall~{wall}_zeta~{zeta}"),
+        }
+        for wall, zeta in VALIDITY_COLUMNS
     ]
     jobs += [
         {

@@ -17,6 +17,7 @@ FIGURE_TABLES = {
         "flux": rules.fig09_mass_flux.output.flux,
         "measured": rules.measurements.output.mass_flux,
     },
+    "x6": dict(rules.x6_validity_map.output.items()),
 }
 
 SUMMARY_TABLES = [
@@ -44,7 +45,7 @@ rule figure:
     benchmark:
         benchmark_file("figure_{figure}")
     wildcard_constraints:
-        figure="fig[0-9][0-9]",
+        figure="fig[0-9][0-9]|x[0-9]+",
     conda:
         "../envs/chuteflow.yaml"
     params:

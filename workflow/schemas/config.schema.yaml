@@ -181,4 +181,32 @@ properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
-required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks]
+  validity_map:
+    type: object
+    description: Figure X6, the map of agreement between the depth-averaged theory and the full mu(I) rheology
+    additionalProperties: false
+    required: [walls, zeta_deg, eps_min, eps_max, eps_per_decade, levels, y_points]
+    properties:
+      walls:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        description: wall types, each "no-slip" or a Coulomb wall-friction angle in degrees
+        items:
+          oneOf: [{const: no-slip}, {$ref: "#/definitions/wall_deg"}]
+      zeta_deg:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/definitions/slope_deg"}
+        description: slope angles, one job per wall type and slope
+      eps_min: {$ref: "#/definitions/eps"}
+      eps_max: {$ref: "#/definitions/eps"}
+      eps_per_decade: {type: integer, minimum: 1, description: "aspect ratios 10^(k/eps_per_decade) within [eps_min, eps_max]"}
+      levels:
+        type: array
+        minItems: 3
+        items: {type: integer, minimum: 1}
+        description: mesh levels of the full solve at each map point; the three finest grow by a common ratio
+      y_points: {$ref: "#/definitions/points"}
+required: [material, full_rheology, fig10, fig11, fig09, experiments, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, uf_checks, validity_map]

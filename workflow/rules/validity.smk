@@ -1,0 +1,48 @@
+# Figure X6, beyond the paper: where the depth-averaged theory agrees with the full mu(I)
+# rheology. One job per (wall, zeta) column of the map, keyed by its parameter values.
+
+
+rule validity_column:
+    input:
+        code=VALIDITY_CODE,
+    output:
+        column=f"{VALIDITY}/wall~{{wall}}/zeta~{{zeta}}.csv",
+    log:
+        "logs/validity/wall~{wall}/zeta~{zeta}.log",
+    benchmark:
+        benchmark_file("validity_column_wall~{wall}_zeta~{zeta}")
+    wildcard_constraints:
+        wall="no-slip|[0-9.]+",
+        zeta="[0-9.]+",
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings=validity_column_settings,
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
+
+
+rule x6_validity_map:
+    input:
+        code=VALIDITY_CODE,
+        columns=validity_column_tables(),
+        uf_checks=rules.uf_checks.output.checks,
+    output:
+        validity_map=report(
+            f"{TABLES}/x6_validity_map.csv",
+            caption="../report/validity_map.rst",
+            category="Tables",
+        ),
+        channels=f"{TABLES}/x6_channels.csv",
+    log:
+        "logs/tables/x6_validity_map.log",
+    benchmark:
+        benchmark_file("x6_validity_map")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        settings={"channels": validity_channels()},
+        material=config["material"],
+    script:
+        "../scripts/make_tables.py"
