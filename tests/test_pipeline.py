@@ -1,6 +1,7 @@
 """End-to-end runs of the Snakemake workflow on a small configuration in temporary directories."""
 
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -16,7 +17,7 @@ from chuteflow.reference import tolerance_for
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11")
+FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "x6")
 
 pytestmark = pytest.mark.pipeline
 
@@ -35,6 +36,10 @@ def small_config() -> dict:
         levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
     )
     config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
+    config["validity_map"].update(
+        walls=["no-slip"], zeta_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
+        levels=[1, 2, 4], y_points=11,
+    )
     return config
 
 
@@ -186,6 +191,8 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
                      id="ill-posed-series-slope"),
         pytest.param(lambda c: c["material"].update(solid_fraction=1.5), "config key material: solid_fraction",
                      id="material-out-of-range"),
+        pytest.param(lambda c: c["validity_map"].update(zeta_deg=[26.0, 29.5]), "validity_map.zeta_deg[1]",
+                     id="ill-posed-map-slope"),
     ],
 )
 def test_invalid_config_fails_before_any_job_naming_the_key(workdir, change, named):
@@ -233,6 +240,7 @@ def test_the_report_builds_with_every_figure_captioned(completed):
     html = (workdir / "results" / "report.html").read_text()
     for number in range(2, 12):
         assert f"Paper Figure {number}." in html
+    assert "Beyond the paper, Figure X6." in html
 
 
 def test_the_slurm_profile_plans_every_job_with_its_resources(workdir):
@@ -243,6 +251,19 @@ def test_the_slurm_profile_plans_every_job_with_its_resources(workdir):
     assert run.returncode == 0, run.stderr[-3000:]
     assert "full_rheology_case                   4" in run.stdout
     assert "mem_mb=8000" in run.stdout
+
+
+def test_the_slurm_profile_plans_the_fine_validity_map(workdir):
+    """config/validity_fine.yaml: 20 slopes x 2 wall types, and the paper's ζ_w = 7° channel."""
+    run = subprocess.run(
+        [*SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--configfile", "config/validity_fine.yaml",
+         "--dry-run", "results/tables/x6_validity_map.csv"],
+        cwd=workdir, capture_output=True, text=True,
+    )
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert re.search(r"^validity_column +41$", run.stdout, re.MULTILINE), run.stdout[-2000:]
+    for wall, zeta in (("no-slip", "19.0"), ("5.0", "28.5"), ("7.0", "26.0")):
+        assert f"results/validity/wall~{wall}/zeta~{zeta}.csv" in run.stdout
 
 
 def test_workflow_is_lint_clean_and_formatted():

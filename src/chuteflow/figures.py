@@ -301,7 +301,10 @@ def figure_x6(validity_map: str, channels: str):
     """
     table = pd.read_csv(validity_map, dtype={"wall": str, "case": str})
     marks = pd.read_csv(channels)
-    walls = [wall for wall, rows in table.groupby("wall", sort=False) if rows["zeta_deg"].nunique() > 1]
+    walls = [wall for wall, rows in table.groupby("wall", sort=False)
+             if rows["zeta_deg"].nunique() > 1 and rows["eps"].nunique() > 1]
+    if not walls:
+        raise ValueError(f"{validity_map}: no wall type has two slopes and two aspect ratios to map")
     quoted = table[table["case"].notna()]
     figure, axes = plt.subplots(len(walls), len(VALIDITY_PANELS), figsize=(11.0, 3.2 * len(walls)),
                                 squeeze=False, sharex=True, sharey=True, constrained_layout=True)

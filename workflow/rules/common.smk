@@ -77,7 +77,10 @@ def validity_column_tables():
 def validity_channels():
     """The experimental channels of Figures 10-11, marked on Figure X6."""
     return [
-        {"channel": figure, **{key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}}
+        {
+            "channel": figure,
+            **{key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")},
+        }
         for figure in ("fig10", "fig11")
     ]
 

@@ -17,6 +17,9 @@ set-resources:
   full_rheology_case:
     runtime: 60
     mem_mb: 8000
+  validity_column:
+    runtime: 60
+    mem_mb: 8000
   fig04b_critical_wall_friction:
     runtime: 20
   figure:

@@ -1,0 +1,95 @@
+"""The map of Figure X6: differences between the depth-averaged theory and the full rheology."""
+
+import math
+
+import pandas as pd
+import pytest
+
+from chuteflow import comparison, validity
+
+COARSE = (1, 2, 4)
+"""Mesh levels of these tests: each point solves in well under a second."""
+
+NUMERICS = {"regularisation": 1e-4, "y_points": 101}
+
+
+@pytest.fixture(scope="module")
+def narrow_no_slip() -> pd.DataFrame:
+    """The paper's narrow channel (ε = 0.1, no-slip walls, ζ = 26°) as a map column."""
+    point = {"eps": 0.1, "levels": COARSE, "case": "narrow_no_slip"}
+    return validity.column_table(validity.NO_SLIP, 26.0, [point], **NUMERICS)
+
+
+def test_the_mean_velocity_difference_vanishes_as_the_channel_widens(narrow_no_slip):
+    """Both theories give û_f = 1 − O(ε): the relative difference falls with ε."""
+    narrow = narrow_no_slip.iloc[0]
+    wide = validity.compare_point(0.01, 26.0, None, levels=COARSE, **NUMERICS)
+    assert narrow["resolved_u_f"] and wide["resolved_u_f"]
+    assert narrow["rel_diff_u_f"] > 0 and wide["rel_diff_u_f"] > 0  # the theory is too fast
+    assert wide["rel_diff_u_f"] < narrow["rel_diff_u_f"] / 5
+    assert wide["rel_diff_u_f"] < 0.01
+
+
+def test_frictionless_walls_leave_no_resolved_difference():
+    """With ζ_w = 0 both theories are the uniform Bagnold flow, û_f = 1 (exactly so in the
+    depth-averaged theory), so every difference is discretisation error and is marked."""
+    row = validity.compare_point(1.0, 26.0, 0.0, levels=COARSE, **NUMERICS)
+    assert row["u_f_da"] == 1.0
+    assert row["u_f_full"] == pytest.approx(1.0, abs=1e-5)
+    for measure, flag in (("rel_diff_u_f", "resolved_u_f"), ("max_diff_profile", "resolved_profile"),
+                          ("max_diff_surface", "resolved_surface")):
+        assert abs(row[measure]) < row[f"{measure}_error"]
+        assert not row[flag]
+    assert not row["resolved"]
+
+
+def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narrow_no_slip):
+    case = {"name": "narrow_no_slip", "eps": 0.1, "zeta_deg": 26.0, "zeta_w_deg": None}
+    full = comparison.full_rheology_case(
+        case, levels=COARSE, regularisation=NUMERICS["regularisation"],
+        regularisation_study=[1e-4, 1e-5], regularisation_study_level=2, y_points=3, z_points=3,
+        profile_y_hat=[0.5],
+    )["summary"]
+    quoted = pd.DataFrame(
+        [{"case": "narrow_no_slip", "theory": theory, "eps": 0.1, "zeta_deg": 26, "wall": "no-slip",
+          "zeta_w_deg": math.nan, "paper": paper, "source": "test"}
+         for theory, paper in (("depth-averaged", 0.811), ("full", 0.755))]
+    )
+    checks = comparison.uf_checks(quoted, full).set_index("theory")["reproduced"]
+    row = narrow_no_slip.iloc[0]
+    assert row["rel_diff_u_f"] == (checks["depth-averaged"] - checks["full"]) / checks["full"]
+    validity.check_quoted_cases(narrow_no_slip, checks.reset_index().assign(case="narrow_no_slip"))
+
+
+def test_a_quoted_channel_solved_differently_stops_the_map(narrow_no_slip):
+    checks = pd.DataFrame({"case": "narrow_no_slip", "theory": ["depth-averaged", "full"],
+                           "reproduced": [narrow_no_slip["u_f_da"].iloc[0], 0.757781453584]})
+    with pytest.raises(ValueError, match="case = 'narrow_no_slip': u_f_full = "):
+        validity.check_quoted_cases(narrow_no_slip, checks)
+
+
+@pytest.mark.parametrize(
+    ("per_decade", "expected"),
+    [pytest.param(1, [0.01, 0.1, 1.0], id="decades"),
+     pytest.param(4, [10 ** (k / 4) for k in range(-9, 1)], id="four-per-decade")],
+)
+def test_the_aspect_ratio_grid_holds_the_quoted_channels_exactly(per_decade, expected):
+    eps = validity.aspect_ratios(0.005, 1.0, per_decade)
+    assert eps == pytest.approx(expected, rel=1e-15)
+    assert 0.01 in eps and 0.1 in eps
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [pytest.param(lambda: validity.aspect_ratios(0.2, 0.3, 1), r"no 10\^\(k/1\) lies in", id="empty-grid"),
+     pytest.param(lambda: validity.aspect_ratios(0.3, 0.2, 1), "eps_max = 0.2 is outside", id="reversed"),
+     pytest.param(lambda: validity.wall_angle("slippery"), "wall = 'slippery' is neither", id="wall")],
+)
+def test_bad_map_settings_name_the_parameter(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_wall_names_round_trip():
+    assert validity.wall_name(None) == "no-slip" and validity.wall_angle("no-slip") is None
+    assert validity.wall_name(5) == "5.0" and validity.wall_angle("5.0") == 5.0
