@@ -265,14 +265,16 @@ def figure_11(surface: str):
 
 
 VALIDITY_PANELS = (
-    ("rel_diff_u_f", "resolved_u_f",
+    ("rel_diff_u_f", "resolved_u_f", "mean velocity",
      "$|\\hat u_{f,DA} - \\hat u_{f,full}|\\,/\\,\\hat u_{f,full}$"),
-    ("max_diff_profile", "resolved_profile",
+    ("max_diff_profile", "resolved_profile", "depth-averaged profile",
      "$\\max_{\\hat y}\\,|\\hat u_{DA} - \\int_0^1 \\hat u\\,d\\hat z|$"),
-    ("max_diff_surface", "resolved_surface",
+    ("max_diff_surface", "resolved_surface", "surface velocity (5.9)",
      "$\\max_{\\hat y}\\,|\\frac{5}{3}\\hat u_{DA} - \\hat u(\\hat y, 1)|$"),
 )
-"""(measure, its resolved flag, colour-bar label) of each column of Figure X6."""
+"""(measure, its resolved flag, panel title, colour-bar label) of each column of Figure X6."""
+
+LABEL_BOX = {"boxstyle": "round,pad=0.15", "facecolor": "white", "edgecolor": "none", "alpha": 0.8}
 
 AGREEMENT_LEVELS = {0.01: "1%", 0.05: "5%", 0.1: "10%"}
 """Contours of the relative û_f difference drawn on every panel of Figure X6."""
@@ -311,12 +313,12 @@ def figure_x6(validity_map: str, channels: str):
     for row_axes, wall in zip(axes, walls):
         rows = table[table["wall"] == wall]
         grid = {name: rows.pivot(index="zeta_deg", columns="eps", values=name)
-                for name in ("rel_diff_u_f", *(flag for _, flag, _ in VALIDITY_PANELS),
-                             *(measure for measure, _, _ in VALIDITY_PANELS))}
+                for name in ("rel_diff_u_f", *(flag for _, flag, _, _ in VALIDITY_PANELS),
+                             *(measure for measure, _, _, _ in VALIDITY_PANELS))}
         eps, zeta = grid["rel_diff_u_f"].columns.to_numpy(), grid["rel_diff_u_f"].index.to_numpy()
         agreement = np.ma.masked_where(~grid["resolved_u_f"].to_numpy(dtype=bool),
                                        np.abs(grid["rel_diff_u_f"].to_numpy()))
-        for column, (axis, (measure, flag, label)) in enumerate(zip(row_axes, VALIDITY_PANELS)):
+        for column, (axis, (measure, flag, title, label)) in enumerate(zip(row_axes, VALIDITY_PANELS)):
             resolved = grid[flag].to_numpy(dtype=bool)
             values = np.abs(grid[measure].to_numpy())
             positive = table[measure].abs()
@@ -339,17 +341,17 @@ def figure_x6(validity_map: str, channels: str):
                 text = f"{value:+.2%}" if measure == "rel_diff_u_f" else f"{value:.3g}"
                 axis.plot(case.eps, case.zeta_deg, "*", color="tab:red", markersize=11,
                           markeredgecolor="w", label="paper's channels (§6), with their value")
-                axis.annotate(f"{text}{walls_note}", (case.eps, case.zeta_deg),
-                              xytext=(5, 4), textcoords="offset points", fontsize=7, color="tab:red")
+                axis.annotate(f"{text}{walls_note}", (case.eps, case.zeta_deg), xytext=(6, 5),
+                              textcoords="offset points", fontsize=7, color="tab:red", bbox=LABEL_BOX)
             for channel in marks.itertuples(index=False):
                 axis.plot(channel.eps, channel.zeta_deg, "^", color="tab:orange",
                           markeredgecolor="k", markersize=7, label="channels of Figs 10-11")
                 axis.annotate(channel.channel.replace("fig", "Fig. "), (channel.eps, channel.zeta_deg),
-                              xytext=(5, -9), textcoords="offset points", fontsize=7)
+                              xytext=(5, -10), textcoords="offset points", fontsize=7, bbox=LABEL_BOX)
             axis.set_xscale("log")
             axis.set(xlim=(_cell_edges(eps, True)[0], _cell_edges(eps, True)[-1]),
                      ylim=(_cell_edges(zeta, False)[0], _cell_edges(zeta, False)[-1]))
-            axis.set_title(_wall_title(wall), fontsize=8)
+            axis.set_title(f"{_wall_title(wall)}: {title}", fontsize=8)
             if column == 0:
                 axis.set_ylabel("$\\zeta$ (deg)")
     for axis in axes[-1]:
