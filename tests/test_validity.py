@@ -1,11 +1,13 @@
 """The map of Figure X6: differences between the depth-averaged theory and the full rheology."""
 
 import math
+from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 
-from chuteflow import comparison, validity
+from chuteflow import comparison, pipeline, validity
 
 COARSE = (1, 2, 4)
 """Mesh levels of these tests: each point solves in well under a second."""
@@ -93,3 +95,20 @@ def test_bad_map_settings_name_the_parameter(call, message):
 def test_wall_names_round_trip():
     assert validity.wall_name(None) == "no-slip" and validity.wall_angle("no-slip") is None
     assert validity.wall_name(5) == "5.0" and validity.wall_angle("5.0") == 5.0
+
+
+def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channels():
+    config = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text())
+    columns = pipeline.validity_columns(config)
+    grid = config["validity_map"]
+    walls = [validity.wall_name(validity.wall_angle(str(wall))) for wall in grid["walls"]]
+    assert walls == ["no-slip", "5.0"]
+    assert set(columns) == {(wall, str(zeta)) for wall in walls for zeta in grid["zeta_deg"]} | {("7.0", "26.0")}
+    narrow = columns[("no-slip", "26.0")]["points"]
+    assert [p["eps"] for p in narrow] == validity.aspect_ratios(grid["eps_min"], grid["eps_max"],
+                                                                 grid["eps_per_decade"])
+    quoted = [(p["eps"], p["levels"], p["case"]) for p in narrow if p["case"]]
+    assert quoted == [(0.1, config["full_rheology"]["levels"], "narrow_no_slip")]
+    assert columns[("7.0", "26.0")]["points"] == [
+        {"eps": 0.01, "levels": config["full_rheology"]["levels"], "case": "wide_slip"}]
+    assert all(p["levels"] == grid["levels"] for p in columns[("5.0", "19.5")]["points"])

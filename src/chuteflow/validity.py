@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from chuteflow._checks import require_in_range
-from chuteflow.bagnold import surface_velocity
+from chuteflow.bagnold import SURFACE_FACTOR
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.full_rheology import convergence_study, regularisation_error, solve_full_rheology
 from chuteflow.materials import TABLE1, Material
@@ -114,13 +114,14 @@ def compare_point(
     )
     u_f_difference = depth_averaged.u_f - full.u_f
 
+    profile_da = depth_averaged.velocity(y)
     profile = full.depth_averaged(y)
-    profile_difference = _max_abs(depth_averaged.velocity(y), profile)
+    profile_difference = _max_abs(profile_da, profile)
     profile_error = _max_abs(profile, smoothed.depth_averaged(y)) + da_error
 
     top = np.ones_like(y)
     surface = full.velocity(y, top)
-    surface_difference = _max_abs(surface_velocity(depth_averaged, y), surface)
+    surface_difference = _max_abs(SURFACE_FACTOR * profile_da, surface)  # (5.9)
     surface_error = _max_abs(surface, smoothed.velocity(y, top)) + da_error
 
     resolved = {
