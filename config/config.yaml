@@ -99,7 +99,7 @@ experiments:
 # config/validity_fine.yaml is a fine map for a cluster.
 validity_map:
   walls: [no-slip, 5.0]
-  zeta_deg: [19.5, 21.5, 23.5, 26.0, 27.5, 28.5]
+  zeta_deg: [20.0, 22.0, 24.0, 26.0, 28.0]
   eps_min: 0.005
   eps_max: 1.0
   eps_per_decade: 4

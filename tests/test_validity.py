@@ -111,4 +111,4 @@ def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channe
     assert quoted == [(0.1, config["full_rheology"]["levels"], "narrow_no_slip")]
     assert columns[("7.0", "26.0")]["points"] == [
         {"eps": 0.01, "levels": config["full_rheology"]["levels"], "case": "wide_slip"}]
-    assert all(p["levels"] == grid["levels"] for p in columns[("5.0", "19.5")]["points"])
+    assert all(p["levels"] == grid["levels"] for p in columns[("5.0", str(grid["zeta_deg"][0]))]["points"])
