@@ -191,8 +191,6 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
                      id="ill-posed-series-slope"),
         pytest.param(lambda c: c["material"].update(solid_fraction=1.5), "config key material: solid_fraction",
                      id="material-out-of-range"),
-        pytest.param(lambda c: c["validity_map"].update(zeta_deg=[26.0, 29.5]), "validity_map.zeta_deg[1]",
-                     id="ill-posed-map-slope"),
     ],
 )
 def test_invalid_config_fails_before_any_job_naming_the_key(workdir, change, named):

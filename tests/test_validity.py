@@ -1,6 +1,7 @@
 """The map of Figure X6: differences between the depth-averaged theory and the full rheology."""
 
 import math
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -97,8 +98,12 @@ def test_wall_names_round_trip():
     assert validity.wall_name(5) == "5.0" and validity.wall_angle("5.0") == 5.0
 
 
+def shipped_config() -> dict:
+    return yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text())
+
+
 def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channels():
-    config = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text())
+    config = shipped_config()
     columns = pipeline.validity_columns(config)
     grid = config["validity_map"]
     walls = [validity.wall_name(validity.wall_angle(str(wall))) for wall in grid["walls"]]
@@ -112,3 +117,17 @@ def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channe
     assert columns[("7.0", "26.0")]["points"] == [
         {"eps": 0.01, "levels": config["full_rheology"]["levels"], "case": "wide_slip"}]
     assert all(p["levels"] == grid["levels"] for p in columns[("5.0", str(grid["zeta_deg"][0]))]["points"])
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [pytest.param({"zeta_deg": [26.0, 29.5]}, "config key validity_map.zeta_deg[1]: zeta_deg = 29.5",
+                  id="ill-posed-slope"),
+     pytest.param({"eps_min": 0.2, "eps_max": 0.3}, "config key validity_map: no 10^(k/4) lies in",
+                  id="empty-grid")],
+)
+def test_a_bad_map_config_is_refused_naming_the_key(change, message):
+    config = shipped_config()
+    config["validity_map"].update(change)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        pipeline.check_config(config)
