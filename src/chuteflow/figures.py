@@ -418,7 +418,7 @@ CAPTIONS = {
     "x6": (
         "Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
         "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
-        "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]} walls, "
+        "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]}, "
         "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
         "and ζ = {validity_map[zeta_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
         "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
@@ -440,6 +440,10 @@ def _listing(values) -> str:
     return ", ".join(f"{v:g}" if isinstance(v, float | int) else str(v) for v in values)
 
 
+def _wall_type(wall) -> str:
+    return "no-slip walls" if wall == "no-slip" else f"Coulomb walls at ζ_w = {wall:g}°"
+
+
 def caption(name: str, config: dict) -> str:
     """The caption of figure ``name`` with the parameters of ``config``, lists written out."""
     sections = config["cross_sections"]
@@ -455,6 +459,7 @@ def caption(name: str, config: dict) -> str:
         "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
         "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
         "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
-        "validity_map": {**grid, **{key: _listing(grid[key]) for key in ("walls", "zeta_deg", "levels")}},
+        "validity_map": {**grid, **{key: _listing(grid[key]) for key in ("zeta_deg", "levels")},
+                         "walls": " and ".join(_wall_type(wall) for wall in grid["walls"])},
     }
     return CAPTIONS[name].format(**readable)
