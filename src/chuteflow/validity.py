@@ -41,10 +41,6 @@ NO_SLIP = "no-slip"
 REGULARISATION_STEP = 0.1
 """The factor on r of the extra solve that estimates the regularisation error."""
 
-MEASURES = ("rel_diff_u_f", "max_diff_profile", "max_diff_surface")
-"""The three differences of the map, in the order of the figure's panels."""
-
-
 def wall_name(zeta_w_deg: float | None) -> str:
     """``"no-slip"`` for ``None``, else ζ_w in degrees as written in the table (``"5.0"``)."""
     return NO_SLIP if zeta_w_deg is None else str(float(zeta_w_deg))
@@ -169,9 +165,10 @@ def column_table(
     the paper quotes, or ``""``). The columns are those of :func:`compare_point` after
     ``case``: ``wall``, ``zeta_w_deg``, ``eps``, ``zeta_deg``, ``level`` (finest mesh level),
     ``u_f_da`` and ``u_f_da_error``, ``da_wall_condition``, ``u_f_full`` and
-    ``u_f_full_error``, ``observed_order``, each measure of :data:`MEASURES` with its
-    ``_error``, the flags ``resolved_u_f``, ``resolved_profile``, ``resolved_surface``,
-    ``resolved`` (all three) and ``seconds``.
+    ``u_f_full_error``, ``observed_order``, the measures ``rel_diff_u_f``,
+    ``max_diff_profile`` and ``max_diff_surface`` each with its ``_error``, the flags
+    ``resolved_u_f``, ``resolved_profile``, ``resolved_surface`` and ``resolved`` (all
+    three), and ``seconds``.
     """
     zeta_w_deg = wall_angle(wall)
     rows = [
