@@ -241,6 +241,7 @@ def test_the_report_builds_with_every_figure_captioned(completed):
     html = (workdir / "results" / "report.html").read_text()
     for number in range(2, 12):
         assert f"Paper Figure {number}." in html
+    assert "Beyond the paper, Figure X6." in html
 
 
 def test_the_slurm_profile_plans_every_job_with_its_resources(workdir):
@@ -251,6 +252,19 @@ def test_the_slurm_profile_plans_every_job_with_its_resources(workdir):
     assert run.returncode == 0, run.stderr[-3000:]
     assert "full_rheology_case                   4" in run.stdout
     assert "mem_mb=8000" in run.stdout
+
+
+def test_the_slurm_profile_plans_the_fine_validity_map(workdir):
+    """config/validity_fine.yaml: 20 slopes x 2 wall types, and the paper's ζ_w = 7° channel."""
+    run = subprocess.run(
+        [*SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--configfile", "config/validity_fine.yaml",
+         "--dry-run", "results/tables/x6_validity_map.csv"],
+        cwd=workdir, capture_output=True, text=True,
+    )
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert re.search(r"^validity_column +41$", run.stdout, re.MULTILINE), run.stdout[-2000:]
+    for wall, zeta in (("no-slip", "19.0"), ("5.0", "28.5"), ("7.0", "26.0")):
+        assert f"results/validity/wall~{wall}/zeta~{zeta}.csv" in run.stdout
 
 
 def test_workflow_is_lint_clean_and_formatted():

@@ -96,6 +96,16 @@ CAPTIONS = {
         "and inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°, one frame every "
         "{x4[output_interval_s]} s."
     ),
+    "x6": (
+        "Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
+        "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
+        "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]}, "
+        "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
+        "and ζ = {validity_map[zeta_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
+        "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
+        "5 %, 10 %. Grey crosses: differences within the full solution's error estimate (unresolved). "
+        "Stars: the channels of §6 (Figures 5–8); triangles: the channels of Figures 10–11."
+    ),
 }
 """Report caption of each figure, filled in from the config."""
 
@@ -109,6 +119,10 @@ def _channels(cases: list[dict]) -> str:
 
 def _listing(values) -> str:
     return ", ".join(f"{v:g}" if isinstance(v, float | int) else str(v) for v in values)
+
+
+def _wall_type(wall) -> str:
+    return "no-slip walls" if wall == "no-slip" else f"Coulomb walls at ζ_w = {wall:g}°"
 
 
 def caption(name: str, config: dict) -> str:
@@ -133,5 +147,8 @@ def caption(name: str, config: dict) -> str:
         "x2": {**config["x2"], "stations_m": _listing(config["x2"]["stations_m"]), "series": "; ".join(
             f"W = {s['W_mm']:g} mm with M = {_listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
             for s in config["x2"]["series"])},
+        "validity_map": {**config["validity_map"],
+                         **{key: _listing(config["validity_map"][key]) for key in ("zeta_deg", "levels")},
+                         "walls": " and ".join(_wall_type(wall) for wall in config["validity_map"]["walls"])},
     }
     return CAPTIONS[name].format(**readable)

@@ -16,6 +16,7 @@ from chuteflow.pipeline import (
     builder_module,
     full_rheology_cases,
     unsteady_cases,
+    validity_columns,
 )
 from chuteflow.pipeline.config import (
     check_config,
@@ -35,10 +36,12 @@ FIGURES = "results/figures"
 BENCHMARKS = "logs/benchmarks"
 CASES = "results/cases"
 UNSTEADY = "results/unsteady"
+VALIDITY = "results/validity"
 SCRIPTS = "workflow/scripts"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
 UNSTEADY_CASES = unsteady_cases(config)
+VALIDITY_COLUMNS = validity_columns(config)
 
 
 def code(script, *modules):
@@ -93,6 +96,29 @@ def case_settings(case):
     }
 
 
+def validity_column_settings(wildcards):
+    """Points and numerics of the Figure X6 column (``wildcards.wall``, ``wildcards.zeta``)."""
+    return VALIDITY_COLUMNS[(wildcards.wall, wildcards.zeta)]
+
+
+def validity_column_tables():
+    """The table of every column of the Figure X6 map."""
+    return [
+        f"{VALIDITY}/wall~{wall}/zeta~{zeta}.csv" for wall, zeta in VALIDITY_COLUMNS
+    ]
+
+
+def validity_channels():
+    """The experimental channels of Figures 10-11, marked on Figure X6."""
+    return [
+        {
+            "channel": figure,
+            **{key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")},
+        }
+        for figure in ("fig10", "fig11")
+    ]
+
+
 def benchmark_file(rule_name):
     """Where Snakemake records the wall time of a job of ``rule_name``."""
     return f"{BENCHMARKS}/{rule_name}.tsv"
@@ -121,7 +147,7 @@ def all_outputs():
     return figures + SUMMARY_TABLES + [str(path) for path in rules.x4_animation.output]
 
 
-WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity", *UNSTEADY_CASES}
+WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity", "validity_column", *UNSTEADY_CASES}
 NON_TABLE_RULES = {"all", "manifest", "x4_animation"}
 
 
@@ -189,6 +215,16 @@ def manifest_jobs():
             "benchmark": benchmark_file("x4_animation"),
         }
     )
+    jobs += [
+        {
+            "rule": "validity_column",
+            "outputs": expand(list(rules.validity_column.output), wall=wall, zeta=zeta),
+            "settings": VALIDITY_COLUMNS[(wall, zeta)],
+            "code": table_code("validity_column"),
+            "benchmark": benchmark_file(f"validity_column_wall~{wall}_zeta~{zeta}"),
+        }
+        for wall, zeta in VALIDITY_COLUMNS
+    ]
     jobs += [
         {
             "rule": "figure",

@@ -18,6 +18,7 @@ FIGURE_TABLES = {
         "measured": rules.measurements.output.mass_flux,
     },
     **UNSTEADY_FIGURE_TABLES,
+    "x6": dict(rules.x6_validity_map.output.items()),
 }
 
 SUMMARY_TABLES = [
@@ -46,7 +47,7 @@ rule figure:
     benchmark:
         benchmark_file("figure_{figure}")
     wildcard_constraints:
-        figure="fig[0-9][0-9]|x[1-4]",
+        figure="fig[0-9][0-9]|x[0-9]",
     conda:
         "../envs/chuteflow.yaml"
     params:

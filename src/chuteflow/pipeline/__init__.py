@@ -12,16 +12,18 @@ imports them when it is parsed, to check the config and the measured data and to
 
 import ast
 import importlib
+import math
 from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 
 from chuteflow.materials import Material
+from chuteflow.validity_grid import aspect_ratios, wall_angle, wall_name
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
 """The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
 
-BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "unsteady")
+BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "validity", "unsteady")
 """The modules of this subpackage that hold table builders, one function per table rule."""
 
 FIGURE_MODULE = f"{__name__}.figures"
@@ -85,6 +87,42 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
         )
     }
     return {"x1_run": relaxation, "x2_run": fed, "x4_run": released}
+
+
+def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
+    """The columns of the Figure X6 map, keyed by (wall, ζ) as written in their job paths.
+
+    Each (wall, ζ) of ``validity_map`` holds the ε grid of
+    :func:`~chuteflow.validity_grid.aspect_ratios`, solved on ``validity_map.levels``. The
+    channels of ``cross_sections`` (the cases the paper quotes) are added, or replace the grid
+    point they fall on, solved on the ``full_rheology`` levels as in ``uf_checks``; a channel
+    whose wall type is not on the map gets a column of its own. The values are the settings of
+    each column job.
+    """
+    grid = config["validity_map"]
+    eps = aspect_ratios(grid["eps_min"], grid["eps_max"], grid["eps_per_decade"])
+    points = {
+        (wall_name(wall_angle(str(wall))), float(zeta)): {
+            value: {"eps": value, "levels": list(grid["levels"]), "case": ""} for value in eps
+        }
+        for wall in grid["walls"]
+        for zeta in grid["zeta_deg"]
+    }
+    for case in cross_section_cases(config["cross_sections"]):
+        column = points.setdefault((wall_name(case["zeta_w_deg"]), float(case["zeta_deg"])), {})
+        on_grid = [value for value in column if math.isclose(value, case["eps"], rel_tol=1e-12)]
+        for value in on_grid:
+            del column[value]
+        column[case["eps"]] = {
+            "eps": case["eps"], "levels": list(config["full_rheology"]["levels"]), "case": case["name"]
+        }
+    return {
+        (wall, str(zeta)): {
+            "wall": wall, "zeta_deg": zeta, "points": sorted(column.values(), key=lambda p: p["eps"]),
+            "regularisation": config["full_rheology"]["regularisation"], "y_points": grid["y_points"],
+        }
+        for (wall, zeta), column in points.items()
+    }
 
 
 def _public_functions(module: str) -> set[str]:

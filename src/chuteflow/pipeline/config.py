@@ -9,7 +9,7 @@ from collections.abc import Mapping
 import yaml
 
 from chuteflow.measurements import SCHEMAS, file_problems
-from chuteflow.pipeline import material_from_config
+from chuteflow.pipeline import material_from_config, validity_columns
 
 
 def coerce_config_values(config: dict) -> dict:
@@ -77,6 +77,9 @@ def configured_slopes(config: Mapping) -> dict[str, float]:
         {f"x1.channels[{i}].zeta_deg": c["zeta_deg"] for i, c in enumerate(config["x1"]["channels"])}
     )
     slopes.update({f"{section}.zeta_deg": config[section]["zeta_deg"] for section in ("x2", "x3", "x4")})
+    slopes.update(
+        {f"validity_map.zeta_deg[{i}]": zeta for i, zeta in enumerate(config["validity_map"]["zeta_deg"])}
+    )
     return slopes
 
 
@@ -94,3 +97,7 @@ def check_config(config: Mapping) -> None:
             material.check_slope(slope)
         except ValueError as error:
             raise ValueError(f"config key {key}: {error}") from None
+    try:
+        validity_columns(config)
+    except ValueError as error:
+        raise ValueError(f"config key validity_map: {error}") from None
