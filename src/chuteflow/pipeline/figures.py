@@ -6,9 +6,9 @@ from chuteflow import figures
 
 FIGURES = {
     **{f"fig{number:02d}": getattr(figures, f"figure_{number:02d}") for number in range(2, 12)},
-    **{f"x{number}": getattr(figures, f"figure_x{number}") for number in range(1, 5)},
+    **{f"x{number}": getattr(figures, f"figure_x{number}") for number in (1, 2, 3, 4, 6)},
 }
-"""Figure name → the function that draws it from its tables (x1–x4: beyond the paper)."""
+"""Figure name → the function that draws it from its tables (x1–x6: beyond the paper)."""
 
 
 def draw_figure(name: str, inputs: Mapping[str, str]):
