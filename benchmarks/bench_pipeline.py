@@ -3,10 +3,11 @@
     .venv/bin/python benchmarks/bench_pipeline.py [--parts]
 
 A fresh copy of the workflow (as after a clone) is built from clean: everything, and then a
-no-op re-run of the same copy; with ``--parts`` also each part on its own: the depth-averaged
-figures (2–5) with their tables, the full-rheology tables, and Figures X1–X4 (with the Figure 9
-table X2 draws on). CPU time is user + system time of
-Snakemake and all its jobs. Per-job wall times are in ``logs/benchmarks/`` of a normal run.
+no-op re-run of the same copy; with ``--parts`` also each part on its own: the paper's Figures
+2–11 with the summary tables, the depth-averaged figures (2–5) with their tables, the
+full-rheology tables, Figures X1–X4 (with the Figure 9 table X2 draws on) and Figure X6 (with
+the u_f checks it is checked against). CPU time is user + system time of Snakemake and all its
+jobs. Per-job wall times are in ``logs/benchmarks/`` of a normal run.
 """
 
 import argparse
@@ -20,7 +21,13 @@ import time
 from pathlib import Path
 
 REPOSITORY = Path(__file__).resolve().parents[1]
+PAPER_FIGURES = [f"results/figures/fig{n:02d}.{ext}" for n in range(2, 12) for ext in ("pdf", "png")]
 PARTS = {
+    "the paper (Figures 2-11 and the summary tables)": [
+        *PAPER_FIGURES, "results/tables/uf_checks.csv", "results/tables/depth_averaged_convergence.csv",
+        "results/tables/full_rheology_convergence.csv", "results/tables/experiment_misfit.csv",
+        "results/tables/experiment_fit.csv",
+    ],
     "depth-averaged (Figures 2-5, convergence)": [
         *(f"results/figures/fig0{n}.pdf" for n in range(2, 6)),
         "results/tables/depth_averaged_convergence.csv",
@@ -33,6 +40,7 @@ PARTS = {
     "beyond the paper (Figures X1-X4, time-dependent runs)": [
         *(f"results/figures/x{n}.pdf" for n in range(1, 5)), "results/figures/x4.gif",
     ],
+    "beyond the paper (Figure X6, the validity map)": ["results/figures/x6.pdf"],
 }
 
 
