@@ -147,7 +147,13 @@ def all_outputs():
     return figures + SUMMARY_TABLES + [str(path) for path in rules.x4_animation.output]
 
 
-WILDCARD_RULES = {"figure", "full_rheology_case", "surface_velocity", "validity_column", *UNSTEADY_CASES}
+WILDCARD_RULES = {
+    "figure",
+    "full_rheology_case",
+    "surface_velocity",
+    "validity_column",
+    *UNSTEADY_CASES,
+}
 NON_TABLE_RULES = {"all", "manifest", "x4_animation"}
 
 
