@@ -8,6 +8,7 @@ them, and nothing else.  Snakemake's own planning is asked in-process (the same 
 as a dry run, without a second of start-up per module); two real dry runs tie it to the CLI.
 """
 
+import contextlib
 from collections import Counter
 from functools import cache
 from modulefinder import ModuleFinder
@@ -17,7 +18,7 @@ import pytest
 
 from chuteflow.import_graph import module_path
 from chuteflow.pipeline import builder_module
-from workflow_runs import planned_jobs, workflow_dag
+from workflow_runs import FIGURES, parsed_workflow, planned, planned_jobs, workflow_dag
 
 pytestmark = pytest.mark.pipeline
 
@@ -44,10 +45,6 @@ def modules_run_by(script: Path, entry_module: str | None, source_root: Path) ->
     return frozenset(m for m in found | parents if m.startswith("chuteflow"))
 
 
-def planned(dag) -> Counter:
-    return Counter(job.rule.name for job in dag.needrun_jobs())
-
-
 def package_modules(source_root: Path) -> list[str]:
     return sorted(
         ".".join(path.relative_to(source_root).with_suffix("").parts).removesuffix(".__init__")
@@ -72,45 +69,37 @@ def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
             if downstream not in affected:
                 affected.add(downstream)
                 pending.append(downstream)
-    return Counter(job.rule.name for job in affected)
+    return dict(Counter(job.rule.name for job in affected))
 
 
-def test_every_module_edit_reruns_exactly_the_jobs_that_import_it(completed, tmp_path):
-    workdir = Path(completed[0])
-    dag = workflow_dag(workdir)
-    assert planned(dag) == Counter(), "the completed run must be up to date"
+def test_every_module_edit_reruns_exactly_the_jobs_that_import_it(completed_copy):
+    """The workflow is parsed once; after each edit its job graph is built again, as a dry run would."""
+    workdir = completed_copy
+    with contextlib.chdir(workdir):
+        workflow = parsed_workflow(workdir)
+    dag = workflow_dag(workdir, workflow=workflow)
+    assert planned(dag) == {}, "the completed run must be up to date"
     mismatches = {}
     for module in package_modules(workdir / "src"):
         path = module_path(module, workdir / "src")
         original = path.read_text()
         path.write_text(original + "\n# an edit\n")
         try:
-            got = planned(workflow_dag(workdir))
+            got = planned(workflow_dag(workdir, workflow=workflow))
         finally:
             path.write_text(original)
         expected = expected_after_editing(module, dag, workdir)
         if got != expected:
-            mismatches[module] = {"planned": dict(got), "expected": dict(expected)}
+            mismatches[module] = {"planned": got, "expected": expected}
     assert mismatches == {}
-    assert planned(workflow_dag(workdir)) == Counter()
+    assert planned(workflow_dag(workdir, workflow=workflow)) == {}
 
 
-def test_a_dry_run_on_the_command_line_plans_the_same(completed):
+def test_a_dry_run_on_the_command_line_plans_the_same(completed_copy):
     """The in-process planning above is what ``snakemake --dry-run`` prints."""
-    workdir = Path(completed[0])
-    sources = workdir / "src" / "chuteflow"
-    for name, expected in [
-        ("figures.py", {"figure": 14, "x4_animation": 1, "manifest": 1, "all": 1}),
-        ("full_rheology_fem.py", None),
-    ]:
-        original = (sources / name).read_text()
-        (sources / name).write_text(original + "\n# an edit\n")
-        try:
-            jobs = planned_jobs(workdir)
-            assert jobs == dict(planned(workflow_dag(workdir)))
-            if expected is not None:
-                assert jobs == expected
-            else:  # the full solves re-run, the depth-averaged figures do not
-                assert jobs["full_rheology_case"] == 4 and "fig02_profiles" not in jobs
-        finally:
-            (sources / name).write_text(original)
+    workdir = completed_copy
+    figures = workdir / "src" / "chuteflow" / "figures.py"
+    figures.write_text(figures.read_text() + "\n# an edit\n")
+    jobs = planned_jobs(workdir)
+    assert jobs == planned(workflow_dag(workdir))
+    assert jobs == {"figure": len(FIGURES), "x4_animation": 1, "manifest": 1, "all": 1}

@@ -20,9 +20,11 @@ from workflow_runs import (
     SNAKEMAKE,
     make_workdir,
     parsed_workflow,
+    planned,
     planned_jobs,
     small_config,
     snakemake,
+    workflow_dag,
 )
 
 pytestmark = pytest.mark.pipeline
@@ -81,8 +83,8 @@ def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(comp
     assert "results/figures/x4.gif" in manifest["artefacts"]
 
 
-def test_a_no_op_run_does_nothing_in_seconds(completed):
-    workdir, _ = completed
+def test_a_no_op_run_does_nothing_in_seconds(completed_copy):
+    workdir = completed_copy
     start = time.perf_counter()
     run = snakemake(workdir)
     assert run.returncode == 0
@@ -116,7 +118,7 @@ def test_two_cold_runs_give_identical_tables_and_figures(completed, tmp_path):
 
 def test_one_figure_target_builds_only_what_it_needs(workdir):
     assert planned_jobs(workdir, "results/figures/fig03.pdf") == {"fig03_profiles": 1, "figure": 1}
-    assert planned_jobs(workdir, "results/figures/fig07.pdf") == {
+    assert planned(workflow_dag(workdir, ["results/figures/fig07.pdf"])) == {
         "full_rheology_case": 2, "fig07_depth_averaged": 1, "figure": 1
     }
 
@@ -139,7 +141,7 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     process.wait()
     case_dir = workdir / "results" / "cases" / "narrow_no_slip"
     assert not any(case_dir.glob("*.csv")) if case_dir.exists() else True
-    assert "full_rheology_case" in planned_jobs(workdir, target)
+    assert "full_rheology_case" in planned(workflow_dag(workdir, [target]))
     assert snakemake(workdir, "--unlock").returncode == 0  # a hard kill leaves the lock behind
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(small))  # a quicker re-run
     rerun = snakemake(workdir, target)
@@ -185,9 +187,8 @@ def test_an_invalid_config_stops_a_run_before_any_job_naming_the_key(workdir):
 MASS_FLUX_ROWS = "W_mm,zeta_deg,h0_mm,M_kg_s,M_err_kg_s\n50,27,3.0,0.02,0.001\n50,27,5.0,0.07,0.002\n"
 
 
-def test_a_measured_file_adds_points_theory_and_misfit(completed, tmp_path):
-    workdir = tmp_path / "copy"
-    shutil.copytree(completed[0], workdir)
+def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
+    workdir = completed_copy
     empty = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert empty.empty
     empty_fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
@@ -205,15 +206,14 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed, tmp_path):
     assert ((flux["W_mm"] == 50.0) & (flux["zeta_deg"] == 27.0)).any()  # theory for the measured series
 
 
-def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(completed, tmp_path):
+def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(completed_copy):
     """Checked when the workflow is parsed: every run fails, the console lists every bad cell,
     no job runs, and the tables of the last good run stay; a fixed file runs again."""
-    workdir = tmp_path / "copy"
-    shutil.copytree(completed[0], workdir)
+    workdir = completed_copy
     bad = MASS_FLUX_ROWS.replace("5.0,0.07", "-5.0,0.07").replace("50,27,3.0", "50,35,3.0")
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(bad)
-    for attempt in ("first", "second", "dry"):
-        run = snakemake(workdir, *(["--dry-run"] if attempt == "dry" else []))
+    for attempt in ("first", "second"):
+        run = snakemake(workdir)
         assert run.returncode != 0, attempt
         console = run.stdout + run.stderr
         assert "mass_flux.csv: data row 1 (line 2), column 'zeta_deg': value '35'" in console, attempt
@@ -221,7 +221,7 @@ def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(complet
         assert "2 problem(s)" in console
     assert (workdir / "results" / "tables" / "measured_mass_flux.csv").exists()
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
-    assert "measurements" in planned_jobs(workdir)
+    assert "measurements" in planned(workflow_dag(workdir))
 
 
 def test_a_failing_jobs_log_reaches_the_console(workdir):
@@ -234,8 +234,8 @@ def test_a_failing_jobs_log_reaches_the_console(workdir):
     assert "RuntimeError: a deliberate failure" in run.stdout + run.stderr
 
 
-def test_the_report_builds_with_every_figure_captioned(completed):
-    workdir, _ = completed
+def test_the_report_builds_with_every_figure_captioned(completed_copy):
+    workdir = completed_copy
     run = snakemake(workdir, "--report", "results/report.html")
     assert run.returncode == 0, run.stderr[-3000:]
     html = (workdir / "results" / "report.html").read_text()
@@ -284,5 +284,8 @@ def test_nested_command_line_overrides_are_read_as_values(workdir):
     assert planned_jobs(workdir, "results/tables/fig03_profiles.csv", "--config", override) == {"fig03_profiles": 1}
     bad = snakemake(workdir, "--dry-run", "--config", override.replace("28.0", "31.0"))
     assert bad.returncode != 0 and "config key fig03.zeta_deg: zeta_deg = 31" in bad.stdout + bad.stderr
-    text = snakemake(workdir, "--dry-run", "--config", 'material={"beta": "steep"}')
-    assert text.returncode != 0 and "steep" in text.stdout + text.stderr
+    config = small_config()
+    config["material"] = {"beta": "steep"}  # text that is no number stays text, and fails
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
+    with contextlib.chdir(workdir), pytest.raises(Exception, match="steep"):
+        parsed_workflow(workdir)

@@ -44,12 +44,12 @@ def fast_variant(command: str) -> str | None:
 
     * the set-up commands: the part after the install (CI runs them whole);
     * ``snakemake`` runs that build artefacts: the same command as a dry run;
-    * ``pytest``: collection only (the suite is this very run);
+    * ``pytest``: collection only, in one process (the suite is this very run);
     * everything else (``chuteflow``, the report, ``python -c``, ``--help``): as written.
     """
     command = INSTALL.sub("", command)
     if command.startswith(".venv/bin/python -m pytest"):
-        return command + " --collect-only -q"
+        return command + " --collect-only -q -n 0"
     if command.startswith(".venv/bin/snakemake") and "--report" not in command:
         return command + " --dry-run"
     if command.startswith((".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow",
@@ -59,15 +59,13 @@ def fast_variant(command: str) -> str | None:
 
 
 @pytest.fixture(scope="module")
-def readme_workdir(completed, tmp_path_factory):
-    """A completed small-config run (for the report and the commands that read results), plus
-    the reference tables, with ``chuteflow check`` pointed at a copy of them as results."""
-    workdir = tmp_path_factory.mktemp("readme") / "repo"
-    shutil.copytree(completed[0], workdir)
+def readme_workdir(tmp_path_factory):
+    """A fresh copy of the repository's workflow, tests and metadata (as after a clone), with the
+    reference tables as its results so that ``chuteflow check`` has something to check."""
+    workdir = make_workdir(tmp_path_factory.mktemp("readme") / "repo")
     for name in ("tests", "constraints.txt", "pyproject.toml", "README.md"):
         source = REPOSITORY / name
         (shutil.copytree if source.is_dir() else shutil.copy)(source, workdir / name)
-    shutil.rmtree(workdir / "results" / "tables")
     shutil.copytree(REPOSITORY / "tests" / "reference" / "tables", workdir / "results" / "tables")
     return workdir
 
@@ -80,20 +78,15 @@ def test_the_readme_opens_with_the_two_set_up_commands():
     assert first_block[1].endswith("&& .venv/bin/python -m pytest")
 
 
-@pytest.fixture(scope="module")
-def fresh_workdir(tmp_path_factory):
-    """A copy of the workflow with the shipped config and no results, as after a fresh clone."""
-    return make_workdir(tmp_path_factory.mktemp("fresh") / "repo")
-
-
 @pytest.mark.parametrize("command", shell_commands())
-def test_each_readme_command_works(command, readme_workdir, fresh_workdir):
-    """Dry runs on a fresh copy (so nothing is up to date), the rest beside a completed run."""
+def test_each_readme_command_works(command, readme_workdir, request):
+    """In a fresh copy (so no dry run finds anything up to date); the report in a copy of a
+    completed run, since it reports on the results."""
     variant = fast_variant(command)
     assert variant is not None, f"README command {command!r} is not covered by tests/test_readme.py"
+    workdir = request.getfixturevalue("completed_copy") if "--report" in variant else readme_workdir
     run = subprocess.run(
-        ["bash", "-c", variant.replace(".venv/bin/", f"{BIN}/")],
-        cwd=fresh_workdir if variant.endswith("--dry-run") else readme_workdir,
+        ["bash", "-c", variant.replace(".venv/bin/", f"{BIN}/")], cwd=workdir,
         capture_output=True, text=True, timeout=300,
     )
     assert run.returncode == 0, f"{variant}\n{run.stdout[-2000:]}\n{run.stderr[-2000:]}"

@@ -4,11 +4,12 @@ import contextlib
 import shutil
 import subprocess
 import sys
+from collections import Counter
 from pathlib import Path
 
 import yaml
 from snakemake.api import SnakemakeApi
-from snakemake.settings.types import ConfigSettings, OutputSettings, Quietness, ResourceSettings
+from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, Quietness, ResourceSettings
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
@@ -86,7 +87,7 @@ def planned_jobs(workdir, *arguments) -> dict[str, int]:
     return counts
 
 
-def parsed_workflow(workdir: Path, configfile: Path | None = None):
+def parsed_workflow(workdir: Path, configfile: Path | None = None, targets: list[str] | None = None):
     """The workflow of ``workdir`` parsed in this process (about 0.2 s, against 1.7 s for a
     ``snakemake`` process); errors of the parse-time checks are raised as they are.
 
@@ -101,16 +102,26 @@ def parsed_workflow(workdir: Path, configfile: Path | None = None):
                 resource_settings=ResourceSettings(cores=1), config_settings=settings,
                 snakefile=Path(workdir) / "workflow" / "Snakefile", workdir=Path(workdir),
             )
-            workflow_api.dag()
+            workflow_api.dag(DAGSettings(targets=set(targets or ())))
             return workflow_api._workflow
     finally:
         sys.path[:] = search_path
 
 
-def workflow_dag(workdir: Path):
-    """Snakemake's job graph of ``workdir``, built in this process, as a dry run builds it."""
+def workflow_dag(workdir: Path, targets: list[str] | None = None, workflow=None):
+    """Snakemake's job graph of ``workdir`` for ``targets`` (default: the default target), built
+    in this process as a dry run builds it (about 0.3 s, against 1.3 s for ``snakemake -n``).
+
+    With ``workflow`` (from :func:`parsed_workflow`), the parse is reused and only the graph is
+    built again (0.06 s): the files' contents and dates are read anew, so edits are seen.
+    """
     with contextlib.chdir(workdir):
-        workflow = parsed_workflow(workdir)
-        workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True)
+        workflow = workflow or parsed_workflow(workdir, targets=targets)
+        workflow._prepare_dag(forceall=False, ignore_incomplete=True, lock_warn_only=True, nolock=True)
         workflow._build_dag()
     return workflow.dag
+
+
+def planned(dag) -> dict[str, int]:
+    """Rule → number of jobs that ``dag`` would execute, as :func:`planned_jobs` reports them."""
+    return dict(Counter(job.rule.name for job in dag.needrun_jobs()))
