@@ -2,18 +2,23 @@
 
 Each command in a ``bash`` block is run, from a fresh copy of the workflow, in this test's
 Python environment (``.venv/bin/`` stands for the directory of the running interpreter).
-Commands that take minutes have a fast variant named in :data:`FAST_VARIANTS` (the same
-command as a dry run, or only its part after the install); a README command that this file
-does not know fails the test, so a new command cannot go untested.
+Commands that take minutes have a fast variant (:func:`fast_variant`: the same command as a dry
+run, or only its part after the install); a README command that this file does not know fails
+the test, so a new command cannot go untested. ``snakemake`` commands are split as the shell
+splits them and handed to the entry point that ``.venv/bin/snakemake`` calls,
+``snakemake.cli.main``, in this process (a new interpreter per command would cost a second).
 """
 
+import contextlib
 import re
+import shlex
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from snakemake.cli import main as snakemake_main
 
 from workflow_runs import REPOSITORY, make_workdir
 
@@ -58,6 +63,22 @@ def fast_variant(command: str) -> str | None:
     return None
 
 
+SNAKEMAKE_COMMAND = ".venv/bin/snakemake "
+
+
+def snakemake_in_process(argv: list[str], workdir: Path) -> int:
+    """The exit status of ``snakemake argv`` in ``workdir``, run by Snakemake's CLI entry point."""
+    search_path = list(sys.path)
+    try:
+        with contextlib.chdir(workdir):
+            snakemake_main(argv)
+    except SystemExit as stop:
+        return 0 if stop.code is None else stop.code
+    finally:
+        sys.path[:] = search_path  # the Snakefile puts the workdir's src/ first
+    return 0
+
+
 @pytest.fixture(scope="module")
 def readme_workdir(tmp_path_factory):
     """A fresh copy of the repository's workflow, tests and metadata (as after a clone), with the
@@ -79,12 +100,17 @@ def test_the_readme_opens_with_the_two_set_up_commands():
 
 
 @pytest.mark.parametrize("command", shell_commands())
-def test_each_readme_command_works(command, readme_workdir, request):
+def test_each_readme_command_works(command, readme_workdir, request, capfd):
     """In a fresh copy (so no dry run finds anything up to date); the report in a copy of a
     completed run, since it reports on the results."""
     variant = fast_variant(command)
     assert variant is not None, f"README command {command!r} is not covered by tests/test_readme.py"
     workdir = request.getfixturevalue("completed_copy") if "--report" in variant else readme_workdir
+    if variant.startswith(SNAKEMAKE_COMMAND):
+        status = snakemake_in_process(shlex.split(variant)[1:], workdir)
+        output = capfd.readouterr()
+        assert status == 0, f"{variant}\n{output.out[-2000:]}\n{output.err[-2000:]}"
+        return
     run = subprocess.run(
         ["bash", "-c", variant.replace(".venv/bin/", f"{BIN}/")], cwd=workdir,
         capture_output=True, text=True, timeout=300,
