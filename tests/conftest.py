@@ -16,7 +16,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import pytest  # noqa: E402
 
-from workflow_runs import make_workdir, small_config, snakemake  # noqa: E402
+from workflow_runs import make_workdir, small_config, snakemake_process  # noqa: E402
 
 COLD_RUN_TIMEOUT_S = 900
 """How long a worker waits for another worker's cold run."""
@@ -39,7 +39,7 @@ def completed(tmp_path_factory, worker_id):
     else:
         make_workdir(workdir, small_config())
         start = time.perf_counter()
-        run = snakemake(workdir)
+        run = snakemake_process(workdir)
         result = {"returncode": run.returncode, "seconds": time.perf_counter() - start,
                   "stderr": run.stderr[-3000:]}
         status.write_text(json.dumps(result))

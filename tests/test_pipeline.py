@@ -105,7 +105,7 @@ def test_two_cold_runs_give_identical_tables_and_figures(completed, tmp_path):
     second = make_workdir(tmp_path / "second", small_config())
     targets = [f"results/figures/{figure}.{extension}" for figure in ("fig03", "fig07") for extension in ("png", "pdf")]
     run = snakemake(second, *targets)
-    assert run.returncode == 0, run.stderr[-3000:]
+    assert run.returncode == 0, run.stdout[-3000:]
     tables = sorted((second / "results").rglob("*.csv"))
     assert len(tables) >= 8
     for table in tables:
@@ -145,7 +145,7 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     assert snakemake(workdir, "--unlock").returncode == 0  # a hard kill leaves the lock behind
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(small))  # a quicker re-run
     rerun = snakemake(workdir, target)
-    assert rerun.returncode == 0, rerun.stderr[-3000:]
+    assert rerun.returncode == 0, rerun.stdout[-3000:]
     summary = pd.read_csv(workdir / target)
     assert summary["u_f"].iloc[0] == pytest.approx(0.7578, abs=5e-4)
 
@@ -196,7 +196,7 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
     run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv",
                     "results/tables/experiment_fit.csv")
-    assert run.returncode == 0, run.stderr[-3000:]
+    assert run.returncode == 0, run.stdout[-3000:]
     fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
     assert fit[["model", "parameter", "points"]].values.tolist() == [["constant", "zeta_w_deg", 2]]
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
@@ -237,7 +237,7 @@ def test_a_failing_jobs_log_reaches_the_console(workdir):
 def test_the_report_builds_with_every_figure_captioned(completed_copy):
     workdir = completed_copy
     run = snakemake(workdir, "--report", "results/report.html")
-    assert run.returncode == 0, run.stderr[-3000:]
+    assert run.returncode == 0, run.stdout[-3000:]
     html = (workdir / "results" / "report.html").read_text()
     for number in range(2, 12):
         assert f"Paper Figure {number}." in html
@@ -245,31 +245,25 @@ def test_the_report_builds_with_every_figure_captioned(completed_copy):
 
 
 def test_the_slurm_profile_plans_every_job_with_its_resources(workdir):
-    run = subprocess.run(
-        [*SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--dry-run"],
-        cwd=workdir, capture_output=True, text=True,
-    )
-    assert run.returncode == 0, run.stderr[-3000:]
+    run = snakemake(workdir, "--profile", "workflow/profiles/slurm", "--dry-run")
+    assert run.returncode == 0, run.stdout[-3000:]
     assert "full_rheology_case                   4" in run.stdout
     assert "mem_mb=8000" in run.stdout
 
 
 def test_the_slurm_profile_plans_the_fine_validity_map(workdir):
     """config/validity_fine.yaml: 20 slopes x 2 wall types, and the paper's ζ_w = 7° channel."""
-    run = subprocess.run(
-        [*SNAKEMAKE, "--profile", "workflow/profiles/slurm", "--configfile", "config/validity_fine.yaml",
-         "--dry-run", "results/tables/x6_validity_map.csv"],
-        cwd=workdir, capture_output=True, text=True,
-    )
-    assert run.returncode == 0, run.stderr[-3000:]
+    run = snakemake(workdir, "--profile", "workflow/profiles/slurm", "--configfile", "config/validity_fine.yaml",
+                    "--dry-run", "results/tables/x6_validity_map.csv")
+    assert run.returncode == 0, run.stdout[-3000:]
     assert re.search(r"^validity_column +41$", run.stdout, re.MULTILINE), run.stdout[-2000:]
     for wall, zeta in (("no-slip", "19.0"), ("5.0", "28.5"), ("7.0", "26.0")):
         assert f"results/validity/wall~{wall}/zeta~{zeta}.csv" in run.stdout
 
 
 def test_workflow_is_lint_clean_and_formatted():
-    lint = subprocess.run([*SNAKEMAKE, "--lint"], cwd=REPOSITORY, capture_output=True, text=True)
-    assert lint.returncode == 0, lint.stdout + lint.stderr
+    lint = snakemake(REPOSITORY, "--lint")
+    assert lint.returncode == 0, lint.stdout
     formatted = subprocess.run(
         [sys.executable, "-m", "snakefmt", "--check", "workflow"],
         cwd=REPOSITORY, capture_output=True, text=True,

@@ -4,9 +4,10 @@ Each command in a ``bash`` block is run, from a fresh copy of the workflow, in t
 Python environment (``.venv/bin/`` stands for the directory of the running interpreter).
 Commands that take minutes have a fast variant (:func:`fast_variant`: the same command as a dry
 run, or only its part after the install); a README command that this file does not know fails
-the test, so a new command cannot go untested. ``snakemake`` commands are split as the shell
-splits them and handed to the entry point that ``.venv/bin/snakemake`` calls,
-``snakemake.cli.main``, in this process (a new interpreter per command would cost a second).
+the test, so a new command cannot go untested. ``snakemake`` and ``chuteflow`` commands are
+split as the shell splits them and handed to the function their console script calls
+(``snakemake.cli.main``, ``chuteflow.cli.main``) in this process, since a new interpreter per
+command would cost a second; the others run in ``bash``.
 """
 
 import contextlib
@@ -19,6 +20,8 @@ from pathlib import Path
 
 import pytest
 from snakemake.cli import main as snakemake_main
+
+from chuteflow.cli import main as chuteflow_main
 
 from workflow_runs import REPOSITORY, make_workdir
 
@@ -63,20 +66,21 @@ def fast_variant(command: str) -> str | None:
     return None
 
 
-SNAKEMAKE_COMMAND = ".venv/bin/snakemake "
+ENTRY_POINTS = {".venv/bin/snakemake": snakemake_main, ".venv/bin/chuteflow": chuteflow_main}
+"""The console scripts of the README's commands and the functions they call."""
 
 
-def snakemake_in_process(argv: list[str], workdir: Path) -> int:
-    """The exit status of ``snakemake argv`` in ``workdir``, run by Snakemake's CLI entry point."""
+def run_in_process(command: list[str], workdir: Path) -> int:
+    """The exit status of the console-script ``command`` in ``workdir``, called in this process."""
     search_path = list(sys.path)
     try:
         with contextlib.chdir(workdir):
-            snakemake_main(argv)
+            status = ENTRY_POINTS[command[0]](command[1:])
     except SystemExit as stop:
-        return 0 if stop.code is None else stop.code
+        status = stop.code
     finally:
         sys.path[:] = search_path  # the Snakefile puts the workdir's src/ first
-    return 0
+    return 0 if status is None else status
 
 
 @pytest.fixture(scope="module")
@@ -106,8 +110,9 @@ def test_each_readme_command_works(command, readme_workdir, request, capfd):
     variant = fast_variant(command)
     assert variant is not None, f"README command {command!r} is not covered by tests/test_readme.py"
     workdir = request.getfixturevalue("completed_copy") if "--report" in variant else readme_workdir
-    if variant.startswith(SNAKEMAKE_COMMAND):
-        status = snakemake_in_process(shlex.split(variant)[1:], workdir)
+    command = shlex.split(variant)
+    if command[0] in ENTRY_POINTS and not {"&&", "|", ";"} & set(command):
+        status = run_in_process(command, workdir)
         output = capfd.readouterr()
         assert status == 0, f"{variant}\n{output.out[-2000:]}\n{output.err[-2000:]}"
         return

@@ -1,14 +1,17 @@
 """Helpers of the end-to-end tests: copies of the workflow with a small config, and Snakemake runs."""
 
 import contextlib
+import io
 import shutil
 import subprocess
 import sys
 from collections import Counter
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
 from snakemake.api import SnakemakeApi
+from snakemake.cli import main as snakemake_main
 from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, Quietness, ResourceSettings
 
 REPOSITORY = Path(__file__).resolve().parents[1]
@@ -63,17 +66,42 @@ def make_workdir(path: Path, config: dict | None = None) -> Path:
     return path
 
 
-def snakemake(workdir, *arguments, cores: int = 2):
-    """``snakemake --cores N arguments`` in ``workdir``, output captured."""
+@dataclass(frozen=True)
+class Run:
+    """The exit status and the console output (stdout and stderr together) of a Snakemake run."""
+
+    returncode: int
+    stdout: str
+    stderr: str = ""
+
+
+def snakemake_process(workdir, *arguments, cores: int = 2) -> subprocess.CompletedProcess:
+    """``snakemake --cores N arguments`` as its own process in ``workdir``, output captured."""
     return subprocess.run(
         [*SNAKEMAKE, "--cores", str(cores), *arguments], cwd=workdir, capture_output=True, text=True
     )
 
 
+def snakemake(workdir, *arguments, cores: int = 2) -> Run:
+    """``snakemake --cores N arguments`` in ``workdir`` through Snakemake's command-line entry
+    point, in this process (a new interpreter costs a second); its jobs run as processes."""
+    console = io.StringIO()
+    search_path = list(sys.path)  # the Snakefile puts the workdir's src/ first; take it off again
+    status = 0
+    with contextlib.chdir(workdir), contextlib.redirect_stdout(console), contextlib.redirect_stderr(console):
+        try:
+            snakemake_main(["--cores", str(cores), *arguments])
+        except SystemExit as stop:
+            status = 0 if stop.code is None else stop.code
+        finally:
+            sys.path[:] = search_path
+    return Run(status, console.getvalue())
+
+
 def planned_jobs(workdir, *arguments) -> dict[str, int]:
     """Rule → number of jobs that a dry run would execute (from Snakemake's job table)."""
     run = snakemake(workdir, "--dry-run", *arguments)
-    assert run.returncode == 0, run.stderr[-3000:]
+    assert run.returncode == 0, run.stdout[-3000:]
     lines = run.stdout.splitlines()
     if "Nothing to be done" in run.stdout + run.stderr:
         return {}
