@@ -1,14 +1,20 @@
 """Shared fixtures: one cold run of the workflow on a small config, used by every end-to-end test.
 
-The run is made once per test session, also with several xdist workers: the first worker to
-ask builds it in the session's shared temporary folder, the others wait for it. Tests read it
+The run is made once per test session, also with several xdist workers. It starts in the
+background as soon as the tests are collected, in a folder shared by the workers; the tests
+that need it are run last, so the workers run the others meanwhile. Tests read it
 (``completed``) or work on a copy of it (``completed_copy``), never change it.
 """
 
 import json
 import os
 import shutil
+import signal
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 # As chuteflow sets it for its users: one OpenBLAS thread (threaded BLAS only spins on the
 # solvers' small dense blocks). The tests import numpy before chuteflow, so it is set here.
@@ -16,36 +22,72 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import pytest  # noqa: E402
 
-from workflow_runs import make_workdir, small_config, snakemake_process  # noqa: E402
+SHARED = "CHUTEFLOW_TEST_SHARED"
+"""Environment variable naming the folder the cold run is made in, shared by the workers."""
 
 COLD_RUN_TIMEOUT_S = 900
-"""How long a worker waits for another worker's cold run."""
+"""How long a test waits for the cold run."""
+
+
+def pytest_configure(config):
+    """The controlling process (or a run without workers) makes the shared folder."""
+    if not hasattr(config, "workerinput"):
+        shared = Path(tempfile.mkdtemp(prefix="chuteflow-tests-"))
+        os.environ[SHARED] = str(shared)
+        config.stash[_SHARED_KEY] = shared
+
+
+def pytest_unconfigure(config):
+    """The controlling process stops a cold run still going and removes the shared folder."""
+    shared = config.stash.get(_SHARED_KEY, None)
+    if shared is None:
+        return
+    pid_file = shared / "cold_run.pid"
+    if pid_file.exists() and not (shared / "cold_run.json").exists():
+        try:
+            os.killpg(int(pid_file.read_text()), signal.SIGKILL)
+        except (ProcessLookupError, ValueError):
+            pass
+    shutil.rmtree(shared, ignore_errors=True)
+
+
+_SHARED_KEY = pytest.StashKey[Path]()
+
+
+def _uses_the_cold_run(item) -> bool:
+    return bool({"completed", "completed_copy"} & set(item.fixturenames))
+
+
+def pytest_collection_modifyitems(config, items):
+    """Start the cold run if a collected test needs it, and run those tests last."""
+    if any(_uses_the_cold_run(item) for item in items):
+        shared = Path(os.environ[SHARED])
+        try:
+            os.close(os.open(shared / "cold_run.lock", os.O_CREAT | os.O_EXCL))
+        except FileExistsError:
+            pass  # another worker started it
+        else:
+            log = open(shared / "cold_run.log", "w")
+            process = subprocess.Popen(
+                [sys.executable, str(Path(__file__).with_name("workflow_runs.py")), str(shared)],
+                stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+            )
+            (shared / "cold_run.pid").write_text(str(process.pid))
+    items.sort(key=_uses_the_cold_run)  # stable: the others keep their order
 
 
 @pytest.fixture(scope="session")
-def completed(tmp_path_factory, worker_id):
-    """(workdir, seconds): a complete cold run of the small config, made once for all workers."""
-    shared = tmp_path_factory.getbasetemp()
-    if worker_id != "master":
-        shared = shared.parent
-    workdir, status = shared / "completed", shared / "completed.json"
-    try:
-        os.close(os.open(shared / "completed.lock", os.O_CREAT | os.O_EXCL))
-    except FileExistsError:
-        deadline = time.monotonic() + COLD_RUN_TIMEOUT_S
-        while not status.exists():
-            assert time.monotonic() < deadline, "another worker's cold run did not finish"
-            time.sleep(0.2)
-    else:
-        make_workdir(workdir, small_config())
-        start = time.perf_counter()
-        run = snakemake_process(workdir)
-        result = {"returncode": run.returncode, "seconds": time.perf_counter() - start,
-                  "stderr": run.stderr[-3000:]}
-        status.write_text(json.dumps(result))
+def completed():
+    """(workdir, seconds): the complete cold run of the small config, once for all workers."""
+    shared = Path(os.environ[SHARED])
+    status = shared / "cold_run.json"
+    deadline = time.monotonic() + COLD_RUN_TIMEOUT_S
+    while not status.exists():
+        assert time.monotonic() < deadline, f"the cold run did not finish; see {shared / 'cold_run.log'}"
+        time.sleep(0.2)
     result = json.loads(status.read_text())
-    assert result["returncode"] == 0, result["stderr"]
-    return workdir, result["seconds"]
+    assert result["returncode"] == 0, result["console"]
+    return shared / "completed", result["seconds"]
 
 
 @pytest.fixture

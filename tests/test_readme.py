@@ -52,12 +52,13 @@ def fast_variant(command: str) -> str | None:
 
     * the set-up commands: the part after the install (CI runs them whole);
     * ``snakemake`` runs that build artefacts: the same command as a dry run;
-    * ``pytest``: collection only, in one process (the suite is this very run);
+    * ``pytest``: the collection of this module only, in one process (the whole suite is this
+      very run, and CI runs the command whole);
     * everything else (``chuteflow``, the report, ``python -c``, ``--help``): as written.
     """
     command = INSTALL.sub("", command)
     if command.startswith(".venv/bin/python -m pytest"):
-        return command + " --collect-only -q -n 0"
+        return command + " --collect-only -q -n 0 tests/test_readme.py"
     if command.startswith(".venv/bin/snakemake") and "--report" not in command:
         return command + " --dry-run"
     if command.startswith((".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow",
@@ -103,13 +104,10 @@ def test_the_readme_opens_with_the_two_set_up_commands():
     assert first_block[1].endswith("&& .venv/bin/python -m pytest")
 
 
-@pytest.mark.parametrize("command", shell_commands())
-def test_each_readme_command_works(command, readme_workdir, request, capfd):
-    """In a fresh copy (so no dry run finds anything up to date); the report in a copy of a
-    completed run, since it reports on the results."""
+def check_command(command: str, workdir: Path, capfd) -> None:
+    """Run the README ``command`` (its fast variant) in ``workdir``; it must exit with status 0."""
     variant = fast_variant(command)
     assert variant is not None, f"README command {command!r} is not covered by tests/test_readme.py"
-    workdir = request.getfixturevalue("completed_copy") if "--report" in variant else readme_workdir
     command = shlex.split(variant)
     if command[0] in ENTRY_POINTS and not {"&&", "|", ";"} & set(command):
         status = run_in_process(command, workdir)
@@ -121,6 +119,18 @@ def test_each_readme_command_works(command, readme_workdir, request, capfd):
         capture_output=True, text=True, timeout=300,
     )
     assert run.returncode == 0, f"{variant}\n{run.stdout[-2000:]}\n{run.stderr[-2000:]}"
+
+
+@pytest.mark.parametrize("command", [c for c in shell_commands() if "--report" not in c])
+def test_each_readme_command_works(command, readme_workdir, capfd):
+    """In a fresh copy, so that no dry run finds anything up to date."""
+    check_command(command, readme_workdir, capfd)
+
+
+@pytest.mark.parametrize("command", [c for c in shell_commands() if "--report" in c])
+def test_each_readme_report_command_works(command, completed_copy, capfd):
+    """In a copy of a completed run, since the report reports on the results."""
+    check_command(command, completed_copy, capfd)
 
 
 @pytest.mark.parametrize("snippet", code_blocks("python"))

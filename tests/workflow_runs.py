@@ -2,9 +2,11 @@
 
 import contextlib
 import io
+import json
 import shutil
 import subprocess
 import sys
+import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -153,3 +155,20 @@ def workflow_dag(workdir: Path, targets: list[str] | None = None, workflow=None)
 def planned(dag) -> dict[str, int]:
     """Rule → number of jobs that ``dag`` would execute, as :func:`planned_jobs` reports them."""
     return dict(Counter(job.rule.name for job in dag.needrun_jobs()))
+
+
+def cold_run(shared: Path) -> None:
+    """Build ``shared/completed`` from clean with the small config and write ``cold_run.json``
+    (exit status, seconds, the end of the console output) when done."""
+    workdir = make_workdir(shared / "completed", small_config())
+    start = time.perf_counter()
+    run = snakemake_process(workdir)
+    result = {"returncode": run.returncode, "seconds": time.perf_counter() - start,
+              "console": (run.stdout + run.stderr)[-3000:]}
+    partial = shared / "cold_run.json.partial"
+    partial.write_text(json.dumps(result))
+    partial.replace(shared / "cold_run.json")
+
+
+if __name__ == "__main__":  # started in the background by tests/conftest.py
+    cold_run(Path(sys.argv[1]))
