@@ -98,16 +98,16 @@ def test_a_no_op_run_does_nothing_in_seconds(completed_copy):
 def test_two_cold_runs_give_identical_tables_and_figures(completed, tmp_path):
     """Every table entry is the same to the last digit, except the wall times, and figures byte for byte.
 
-    The second cold run builds one depth-averaged and one full-rheology figure (each with all
-    its tables), which exercises every kind of job; the first run built everything.
+    The second cold run builds Figure 7 with all its tables: the full-rheology solves, the
+    depth-averaged comparison and a figure in both formats; the first run built everything.
     """
     first, _ = completed
     second = make_workdir(tmp_path / "second", small_config())
-    targets = [f"results/figures/{figure}.{extension}" for figure in ("fig03", "fig07") for extension in ("png", "pdf")]
+    targets = [f"results/figures/fig07.{extension}" for extension in ("png", "pdf")]
     run = snakemake(second, *targets)
     assert run.returncode == 0, run.stdout[-3000:]
     tables = sorted((second / "results").rglob("*.csv"))
-    assert len(tables) >= 8
+    assert len(tables) >= 15
     for table in tables:
         a, b = pd.read_csv(first / table.relative_to(second)), pd.read_csv(table)
         timings = [c for c in a.columns if tolerance_for(c).absolute is None and "seconds" in c]
