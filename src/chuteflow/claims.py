@@ -21,8 +21,8 @@ from dataclasses import asdict
 
 import numpy as np
 import xarray as xr
-from scipy.optimize import brentq
 
+from chuteflow._roots import brentq
 from chuteflow.channel import Channel
 from chuteflow.materials import Material
 from chuteflow.unsteady.output import front_position

@@ -553,7 +553,8 @@ def figure_x4(speeds: str, fronts: str, viscous: str, inviscid: str):
     axes[f"inviscid{len(chosen) - 1}"].set_xlabel("x (m)")
     axes["viscous0"].set_title("(a) h(x, y), Coulomb walls (y stretched)")
     figure.colorbar(mesh, ax=[axes[f"{name}{k}"] for k in range(len(chosen)) for name in runs],
-                    label="h (mm)", shrink=0.6, location="bottom")
+                    label=f"h (mm); the scale ends at the largest h at t = {time[chosen[1]]:g} s, "
+                    "thicker is shown black", shrink=0.6, location="bottom", extend="max")
     axis = axes["b"]
     styles = {"viscous_no_slip": ("tab:blue", "viscous, no-slip"), "viscous_coulomb": ("tab:green", "viscous, Coulomb"),
               "inviscid_coulomb": ("tab:red", "inviscid, Coulomb")}

@@ -58,8 +58,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
+from chuteflow._roots import brentq
 from chuteflow.materials import TABLE1, Material
 
 
