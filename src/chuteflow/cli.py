@@ -13,11 +13,9 @@ import json
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from importlib import metadata
 from pathlib import Path
 
-MM = 1.0e-3
-"""Metres per millimetre."""
+from chuteflow.provenance import chuteflow_version
 
 DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
@@ -54,6 +52,14 @@ def _wall_law(text: str):
         raise argparse.ArgumentTypeError(str(error)) from None
 
 
+def _add_material_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
+        help="override a Table 1 value (repeatable), e.g. --material beta=0.136; "
+        "keys are the fields of chuteflow.materials.Material",
+    )
+
+
 def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     channel = parser.add_mutually_exclusive_group(required=True)
     channel.add_argument("--eps", type=float, help="aspect ratio ε = h₀/W (> 0)")
@@ -75,11 +81,7 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
         "(chuteflow.wall_friction): static angle ζ_w1, dynamic angle ζ_w2 ≥ ζ_w1 [deg], "
         "velocity scale S > 0 in units of ū₀ (4.8)",
     )
-    parser.add_argument(
-        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
-        help="override a Table 1 value (repeatable), e.g. --material beta=0.136; "
-        "keys are the fields of chuteflow.materials.Material",
-    )
+    _add_material_argument(parser)
     parser.add_argument(
         "--profile", type=Path, metavar="FILE.csv",
         help=f"write û(ŷ) at {DEFAULT_PROFILE_POINTS} equally spaced ŷ in [0, 1] "
@@ -137,6 +139,8 @@ def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
     """Dimensional values (4.8), (5.5)–(5.7), (5.9) of a scaled solution, when W and h₀ are known."""
     if case.channel is None:
         return {}
+    from chuteflow.channel import MM
+
     channel = case.channel
     return {
         "width_mm": channel.width_m / MM,
@@ -153,6 +157,7 @@ def _write_profile(path: Path, case: Case, y_hat, columns: dict) -> None:
     import pandas as pd
 
     from chuteflow.artefacts import write_table
+    from chuteflow.channel import MM
 
     table = {"y_hat": y_hat, **columns}
     if case.channel is not None:
@@ -249,10 +254,7 @@ def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
                         help="mass fluxes M(h₀) (schema: data/experiments/README.md)")
     parser.add_argument("--model", choices=("constant", "law"), default="constant",
                         help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)")
-    parser.add_argument(
-        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
-        help="override a Table 1 value (repeatable), as for depth-averaged",
-    )
+    _add_material_argument(parser)
     parser.add_argument("--plot", type=Path, metavar="FILE.png", help="draw the data and the fit")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
 
@@ -372,13 +374,6 @@ COMMANDS: dict[str, Command] = {
 }
 
 
-def _version() -> str:
-    try:
-        return metadata.version("chuteflow")
-    except metadata.PackageNotFoundError:
-        return "unknown (not installed)"
-
-
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The argument parser, with the arguments of sub-command ``command`` only.
 
@@ -389,7 +384,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         prog="chuteflow",
         description="Steady granular chute flow between walls (Baker, Barker & Gray 2016).",
     )
-    parser.add_argument("--version", action="version", version=f"chuteflow {_version()}")
+    parser.add_argument("--version", action="version", version=f"chuteflow {chuteflow_version()}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, entry in COMMANDS.items():
         subparser = commands.add_parser(name, help=entry.help, description=entry.help)

@@ -40,6 +40,14 @@ def git_commit(directory: str | Path = ".") -> str:
     return commit + ("+dirty" if status else "")
 
 
+def chuteflow_version() -> str:
+    """The installed version of chuteflow, or a note that it is not installed."""
+    try:
+        return metadata.version("chuteflow")
+    except metadata.PackageNotFoundError:
+        return "unknown (not installed)"
+
+
 def package_versions() -> dict[str, str]:
     """The installed version of each of :data:`PACKAGES`."""
     versions = {}

@@ -6,23 +6,19 @@ and ``mass_in`` (cumulative mass in through the x-boundaries) on (time).  Attrib
 scenario (JSON), the package version, the step count and the wall time.
 """
 
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from chuteflow.artefacts import write_dataset
+from chuteflow.provenance import chuteflow_version
 from chuteflow.unsteady.grid import velocities
 from chuteflow.unsteady.scenario import Scenario
 from chuteflow.unsteady.solver import Run
 
 FRONT_THICKNESS_M = 1e-6
 """The front is the largest x with h above this thickness."""
-
-
-def package_version() -> str:
-    """The installed chuteflow version."""
-    return metadata.version("chuteflow")
 
 
 def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
@@ -55,7 +51,7 @@ def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
                        {"units": mass_unit, "long_name": "cumulative mass in through the x-boundaries"})
     attrs = {
         "title": "chuteflow time-dependent depth-averaged mu(I) run, equations (3.7)-(3.9)",
-        "chuteflow_version": package_version(),
+        "chuteflow_version": chuteflow_version(),
         "scenario": scenario.mapping_json,
         "steps": run.steps,
         "wall_seconds": run.seconds,
@@ -64,11 +60,9 @@ def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
 
 
 def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
-    """Write ``dataset`` with xarray's scipy engine (netCDF 3, no netCDF4 library needed)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    dataset.to_netcdf(path, engine="scipy")
-    return path
+    """Write ``dataset`` with xarray's scipy engine (netCDF 3, no netCDF4 library needed), atomically."""
+    write_dataset(dataset, path)
+    return Path(path)
 
 
 def front_position(dataset: xr.Dataset, frame: int = -1, threshold_m: float = FRONT_THICKNESS_M) -> float | None:
