@@ -87,17 +87,12 @@ class DepthAveragedConvergenceError(RuntimeError):
     """The quadrature did not reach its tolerance; the message lists the error history."""
 
 
-def wall_shear(zeta_deg: float, zeta_w_deg: float) -> float:
-    """S = 9 tan ζ_w / (2 tan ζ), the scaled wall shear ε dû/dŷ of (4.20)–(4.21)."""
-    return 9.0 * math.tan(math.radians(zeta_w_deg)) / (2.0 * math.tan(math.radians(zeta_deg)))
-
-
 @dataclass(frozen=True)
 class _WallShear:
     """S(û_w) = 9 μ_w(û_w) / (2 tan ζ), the scaled wall shear ε dû/dŷ of (4.20)–(4.21).
 
     For a constant law μ_w = μ_w1 exactly (the strengthening term is 0.0), so the shear is
-    bit for bit :func:`wall_shear` of ζ_w.
+    bit for bit the constant Coulomb wall's 9 tan ζ_w / (2 tan ζ).
     """
 
     law: WallLaw

@@ -55,7 +55,7 @@ from chuteflow._checks import check_aspect_ratio, check_wall_friction, require_i
 from chuteflow.full_rheology_fem import (
     CrossSection,
     NewtonConvergenceError,
-    Progress,
+    ProgressCallback,
     SectionSolve,
     SectionSolver,
     TensorField,
@@ -197,7 +197,7 @@ class CaseSolver:
 
     def __init__(self, eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                  full_width: bool = False, max_newton_iterations: int = 100,
-                 progress: Progress | None = None, wall_law: WallLaw | None = None):
+                 progress: ProgressCallback | None = None, wall_law: WallLaw | None = None):
         self.eps, self.zeta_deg, self.zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
         self.full_width = full_width
         self.wall_law = wall_law
@@ -445,7 +445,7 @@ def solve_with_error_estimate(eps, zeta_deg, zeta_w_deg=None, *,
                               resolution: int = DEFAULT_RESOLUTION,
                               regularisation: float = DEFAULT_REGULARISATION,
                               material: Material = TABLE1,
-                              progress: Progress | None = None,
+                              progress: ProgressCallback | None = None,
                               wall_law: WallLaw | None = None) -> EstimatedSolution:
     """Solve one case at mesh level ``resolution`` with an error estimate of its û_f.
 

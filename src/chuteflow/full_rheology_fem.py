@@ -143,7 +143,7 @@ def mesh_nodes(section: CrossSection, level: int):
     return y, z
 
 
-Progress = Callable[[int, int, float], None]
+ProgressCallback = Callable[[int, int, float], None]
 """progress(level, iteration, residual), called at every Newton iterate."""
 
 
@@ -242,7 +242,7 @@ class NewtonReport:
 
 
 def minimise(model: _Model, u0, schedule, *, tol: float, stage_tol: float, max_iterations: int,
-             report: NewtonReport, progress: Progress | None = None):
+             report: NewtonReport, progress: ProgressCallback | None = None):
     """Newton–Armijo on E for each (r, r_w) of ``schedule``; the last stage to ``tol``.
 
     The residual measure is ‖∂E/∂u‖₂ over free DOFs divided by ‖∫ tan ζ φ_i‖₂ (the load).
@@ -345,7 +345,7 @@ class SectionSolver:
 
     def __init__(self, section: CrossSection, *, strain_scale: float = 1.0,
                  max_newton_iterations: int = 100, tol: float = 1e-9,
-                 progress: Progress | None = None):
+                 progress: ProgressCallback | None = None):
         self.section = section
         self.strain_scale = strain_scale
         self.max_newton_iterations = max_newton_iterations
