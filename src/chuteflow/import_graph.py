@@ -77,10 +77,11 @@ def direct_imports(module: str, source_root: Path) -> frozenset[str]:
     return frozenset(_imports_in(tree, module, source_root) - {module})
 
 
-def script_imports(script: str | Path, source_root: str | Path) -> list[str]:
+@cache
+def script_imports(script: str | Path, source_root: str | Path) -> tuple[str, ...]:
     """The ``chuteflow`` modules that the script file ``script`` (not part of the package) imports."""
     tree = ast.parse(Path(script).read_text(encoding="utf-8"))
-    return sorted(_imports_in(tree, None, Path(source_root)))
+    return tuple(sorted(_imports_in(tree, None, Path(source_root))))
 
 
 def imported_modules(entry_modules, source_root: str | Path) -> list[str]:

@@ -50,7 +50,7 @@ def code(script, *modules):
     Derived from the import graph, so a job re-runs exactly when code it runs changes.
     """
     path = f"{SCRIPTS}/{script}"
-    return [path] + module_files(script_imports(path, SOURCES) + list(modules), SOURCES)
+    return [path] + module_files([*script_imports(path, SOURCES), *modules], SOURCES)
 
 
 def table_code(rule_name):
@@ -104,7 +104,9 @@ def validity_column_settings(wildcards):
 def validity_column_tables():
     """The table of every column of the Figure X6 map."""
     return [
-        f"{VALIDITY}/wall~{wall}/zeta~{zeta}.csv" for wall, zeta in VALIDITY_COLUMNS
+        path
+        for wall, zeta in VALIDITY_COLUMNS
+        for path in expand(rules.validity_column.output.column, wall=wall, zeta=zeta)
     ]
 
 
