@@ -166,11 +166,17 @@ rule x4_fronts:
         "../scripts/make_tables.py"
 
 
+X4_MAPS = {
+    "viscous": expand(rules.x4_run.output.fine, case="viscous_coulomb")[0],
+    "inviscid": expand(rules.x4_run.output.fine, case="inviscid_coulomb")[0],
+}
+"""The fine runs whose h(x, y) Figure X4 maps and animates."""
+
+
 rule x4_animation:
     input:
         ANIMATION_CODE,
-        viscous=f"{UNSTEADY}/x4/viscous_coulomb_fine.nc",
-        inviscid=f"{UNSTEADY}/x4/inviscid_coulomb_fine.nc",
+        **X4_MAPS,
     output:
         report(
             f"{FIGURES}/x4.gif",
@@ -204,7 +210,6 @@ UNSTEADY_FIGURE_TABLES = {
     "x4": {
         "speeds": rules.x4_fronts.output.speeds,
         "fronts": rules.x4_fronts.output.fronts,
-        "viscous": f"{UNSTEADY}/x4/viscous_coulomb_fine.nc",
-        "inviscid": f"{UNSTEADY}/x4/inviscid_coulomb_fine.nc",
+        **X4_MAPS,
     },
 }
