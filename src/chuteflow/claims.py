@@ -91,10 +91,8 @@ def efolding_time(time_s, error, above_final_factor: float, below_initial_fracti
 
 def inviscid_thickness(mass_flux_kg_s: float, width_m: float, zeta_deg: float, material: Material) -> float:
     """h with M₀(h) = M: the thickness of plug flow carrying M (5.8), in closed form."""
-    m = material
-    speed = m.beta * math.sqrt(m.gravity_m_s2 * math.cos(math.radians(zeta_deg))) / (
-        m.length_scale_m * m.gamma(zeta_deg))
-    return (mass_flux_kg_s / (m.bulk_density_kg_m3 * width_m * speed)) ** 0.4
+    speed = material.uniform_velocity_m_s(zeta_deg, 1.0)  # ū₀ (4.8) per h^{3/2}
+    return (mass_flux_kg_s / (material.bulk_density_kg_m3 * width_m * speed)) ** 0.4
 
 
 def steady_thickness(mass_flux_kg_s: float, width_m: float, zeta_deg: float, zeta_w_deg: float | None,
