@@ -100,9 +100,7 @@ class _WallShear:
 
     def at(self, log_b: float) -> float:
         """S at the wall velocity û_w = 1 − e^{log_b}."""
-        law = self.law
-        speed = -math.expm1(log_b)
-        mu = law.mu_static + (law.mu_dynamic - law.mu_static) * speed / (law.scale + speed)
+        mu = self.law.unchecked_coefficient(-math.expm1(log_b))
         return 9.0 * mu / (2.0 * self.tan_zeta)
 
     @property

@@ -321,8 +321,7 @@ def fit_wall_friction(data: Observations, model: str = "constant") -> FitResult:
         x0, lower, upper = [0.5 * critical], [0.0], [critical]
     else:
         def law_of(x):
-            static = min(x[0], critical)
-            return WallLaw(static, min(static + x[1], 89.0), math.exp(x[2]))
+            return WallLaw.from_fit_parameters(min(x[0], critical), x[1], x[2])
         x0 = [0.5 * critical, 5.0, 0.0]
         lower = [0.0, 0.0, math.log(SCALE_BOUNDS[0])]
         upper = [critical, MAX_STRENGTHENING_DEG, math.log(SCALE_BOUNDS[1])]

@@ -68,7 +68,7 @@ def fit_wall(model: str, *, full: WallLaw | None = None, min_static_deg: float =
     def law_of(x):
         if model == "constant":
             return WallLaw.constant(x[0])
-        return WallLaw(x[0], min(x[0] + x[1], 89.0), math.exp(x[2]))
+        return WallLaw.from_fit_parameters(*x)
 
     def residuals(x):
         law = law_of(x)

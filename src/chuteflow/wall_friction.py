@@ -126,6 +126,12 @@ class WallLaw:
         return cls(zeta_w_deg, zeta_w_deg)
 
     @classmethod
+    def from_fit_parameters(cls, static_deg: float, strengthening_deg: float, log_scale: float) -> "WallLaw":
+        """The law of a least-squares parameter vector: ζ_w1, ζ_w2 − ζ_w1 ≥ 0 and ln û_r (so the
+        fit's bounds keep ζ_w2 ≥ ζ_w1 and û_r > 0); ζ_w2 is capped below 90°."""
+        return cls(static_deg, min(static_deg + strengthening_deg, 89.0), math.exp(log_scale))
+
+    @classmethod
     def parse(cls, text: str) -> "WallLaw":
         """The law of the text ``static=DEG,dynamic=DEG,scale=S`` (keys in any order).
 
@@ -168,9 +174,11 @@ class WallLaw:
 
     def coefficient(self, speed):
         """μ_w(|û|) at the slip speeds ``speed`` ≥ 0 (scaled with ū₀)."""
-        s = require_within("speed", speed, 0.0, math.inf)
-        mu1 = self.mu_static
-        return mu1 + (self.mu_dynamic - mu1) * s / (self.scale + s)
+        return self.unchecked_coefficient(require_within("speed", speed, 0.0, math.inf))
+
+    def unchecked_coefficient(self, speed):
+        """:meth:`coefficient` without the range check, for a solver's inner loop (``speed`` ≥ 0)."""
+        return self.mu_static + (self.mu_dynamic - self.mu_static) * speed / (self.scale + speed)
 
     def slope(self, speed):
         """μ_w'(s) = (μ_w2 − μ_w1) û_r/(û_r + s)² ≥ 0 = Φ''(s): the convexity of the wall energy."""
