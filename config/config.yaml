@@ -152,6 +152,31 @@ x4:
   front_threshold_mm: 0.2
   animation_fps: 10
 
+# Figure X5 (beyond the paper): the paper's open question (end of Section 7), one wall law for both
+# theories? In the channels of fig10 and fig11 (their W, h0 and zeta) the surface velocities of the
+# depth-averaged theory (Bagnold, 5.9) and the full rheology are compared for the pairs of walls
+# below and for least-squares walls (chuteflow.unification): each fit is of one wall for both
+# theories (common) or of the depth-averaged wall against full_wall, a constant angle or the law,
+# with its static angle at least min_static_deg (walls that fit the measurements have friction:
+# 3.3 deg is the smaller of the paper's two angles). A wall is an angle in degrees (constant
+# Coulomb friction), no-slip, or a rate-strengthening law {static_deg: DEG, dynamic_deg: DEG,
+# scale: S} (chuteflow.wall_friction; S in units of u0). The full rheology is solved on both
+# levels (fits on the first, then again on the second from there; values from the second).
+x5:
+  pairs:
+    - {name: 10/10, depth_averaged: 10.0, full: 10.0}
+    - {name: 3.3/10 (paper), depth_averaged: 3.3, full: 10.0}
+    - {name: no-slip, depth_averaged: no-slip, full: no-slip}
+  fits:
+    - {walls: common, model: law}
+    - {walls: common, model: law, min_static_deg: 3.3}
+    - {walls: depth-averaged, model: constant}
+    - {walls: depth-averaged, model: law}
+  full_wall: 10.0
+  constant_sweep: {min_deg: 0.0, max_deg: 12.0, points: 13}
+  levels: [4, 8]
+  y_points: 41
+
 # Figure X6 (beyond the paper): where the depth-averaged theory agrees with the full mu(I)
 # rheology, over eps = 10^(k/eps_per_decade) in [eps_min, eps_max] and the slopes zeta_deg, for
 # each wall type (no-slip, or a Coulomb wall-friction angle). One job per (wall, zeta) column.

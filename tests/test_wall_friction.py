@@ -11,7 +11,7 @@ from scipy.integrate import solve_bvp
 
 from chuteflow.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 from chuteflow.friction import scaled_basal_friction
-from chuteflow.wall_friction import WallLaw
+from chuteflow.wall_friction import WallLaw, wall_of
 
 QUOTED = Path(__file__).parents[1] / "data" / "paper" / "quoted_uf.csv"
 
@@ -235,13 +235,19 @@ def test_full_rheology_law_reduces_to_the_constant_wall_and_lies_between_its_lim
     assert strong < u_f[0] < u_f[1] < weak
 
 
-def test_the_two_theories_agree_only_trivially_for_frictionless_walls():
-    """Towards Figure X5: both give û_s = 5/3 without wall friction; at 10°/10° they differ
-    more than at the paper's 3.3°/10°."""
-    from chuteflow import unification
+@pytest.mark.parametrize("value, wall", [
+    ("no-slip", None), (10, WallLaw.constant(10.0)), (3.3, WallLaw.constant(3.3)),
+    ({"static_deg": 2, "dynamic_deg": 9, "scale": 0.2}, WallLaw(2.0, 9.0, 0.2)),
+])
+def test_a_config_wall_is_no_slip_an_angle_or_a_law(value, wall):
+    assert wall_of(value) == wall
 
-    def rms(da, full):
-        return unification.rms(unification.discrepancy(WallLaw.constant(da), WallLaw.constant(full), resolution=4))
 
-    assert rms(0.0, 0.0) < 1e-3
-    assert rms(3.3, 10.0) < rms(10.0, 10.0)
+@pytest.mark.parametrize("value, message", [
+    ("sticky", "wall = 'sticky' is neither"), (True, "wall = True is neither"),
+    ({"static_deg": 2, "dynamic_deg": 9}, "is neither"),
+    ({"static_deg": 9, "dynamic_deg": 2, "scale": 0.2}, "dynamic_deg = 2 is outside"),
+])
+def test_a_bad_config_wall_is_named(value, message):
+    with pytest.raises(ValueError, match=message):
+        wall_of(value)

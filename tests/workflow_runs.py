@@ -19,7 +19,7 @@ from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings
 REPOSITORY = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11",
-           "x1", "x2", "x3", "x4", "x6")
+           "x1", "x2", "x3", "x4", "x5", "x6")
 WORKFLOW_FILES = ("workflow", "config", "data", "src")
 
 
@@ -48,6 +48,11 @@ def small_config() -> dict:
                         roll_waves={"length_m": 0.5, "cells_x": 50, "amplitude": 0.02, "period_s": 0.5,
                                     "end_time_s": 1.0, "output_interval_s": 0.25})
     config["x4"].update(length_m=0.5, cells_x=20, cells_y=8, end_time_s=0.4, output_interval_s=0.1)
+    config["x5"].update(
+        fits=[{"walls": "common", "model": "constant"}, {"walls": "common", "model": "constant", "min_static_deg": 3.3},
+              {"walls": "depth-averaged", "model": "constant"}],
+        constant_sweep={"min_deg": 0.0, "max_deg": 10.0, "points": 2}, levels=[1, 2], y_points=5,
+    )
     config["validity_map"].update(
         walls=["no-slip"], zeta_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
         levels=[1, 2, 4], y_points=11,

@@ -96,6 +96,19 @@ CAPTIONS = {
         "and inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°, one frame every "
         "{x4[output_interval_s]} s."
     ),
+    "x5": (
+        "Beyond the paper, Figure X5: the paper's open question (end of §7), one wall law for both "
+        "theories? Surface velocity û_s of the depth-averaged theory with the Bagnold factor (5.9) "
+        "(dashed) and of the full μ(I)-rheology (6.24)–(6.30), û(ŷ, 1) (solid), in the channels of "
+        "Figures 10 and 11, for the wall pairs {x5[pairs]} and the best common wall; (c) the discrepancy "
+        "D (RMS of the difference over both channels and the channel width) against the static angle of "
+        "a common wall: constant angles {x5[constant_sweep]}, the least-squares fits {x5[fits]} "
+        "(chuteflow.wall_friction's rate-strengthening law; depth-averaged fits against the full "
+        "rheology at {x5[full_wall]}), and as lines the pairs of different walls. Full solves on mesh "
+        "levels {x5[levels]} (values and error estimates from both). The title states the answer "
+        "computed from x5_wall_law.csv. For the shipped config it is that the theories agree only for "
+        "frictionless walls: no law of this family with wall friction unifies them."
+    ),
     "x6": (
         "Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
         "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
@@ -121,6 +134,13 @@ def _listing(values) -> str:
     return ", ".join(f"{v:g}" if isinstance(v, float | int) else str(v) for v in values)
 
 
+def _wall_words(wall) -> str:
+    """A config wall (:func:`chuteflow.wall_friction.wall_of`) in words."""
+    if isinstance(wall, dict):
+        return f"law ζ_w1 = {wall['static_deg']:g}°, ζ_w2 = {wall['dynamic_deg']:g}°, û_r = {wall['scale']:g}"
+    return "no-slip" if wall == "no-slip" else f"ζ_w = {wall:g}°"
+
+
 def _wall_type(wall) -> str:
     return "no-slip walls" if wall == "no-slip" else f"Coulomb walls at ζ_w = {wall:g}°"
 
@@ -138,6 +158,14 @@ def caption(name: str, config: dict) -> str:
             f"W = {s['W_mm']:g} mm at ζ = {s['zeta_deg']:g}°" for s in config["fig09"]["series"])},
         "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
         "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
+        "x5": {**config["x5"], "pairs": "; ".join(
+            f"{p['name']} ({_wall_words(p['depth_averaged'])} / {_wall_words(p['full'])})" for p in config["x5"]["pairs"]),
+            "full_wall": _wall_words(config["x5"]["full_wall"]),
+            "fits": "; ".join(f"{f['walls']} {f['model']}" + (f" with ζ_w1 ≥ {f['min_static_deg']:g}°"
+                                                               if f.get("min_static_deg") else "")
+                              for f in config["x5"]["fits"]),
+            "constant_sweep": "{min_deg:g}°–{max_deg:g}° ({points} angles)".format(**config["x5"]["constant_sweep"]),
+            "levels": _listing(config["x5"]["levels"])},
         "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
         "x1": {**config["x1"], "profile_times_s": _listing(config["x1"]["profile_times_s"]),
                "channels": "; ".join(

@@ -1,4 +1,4 @@
-"""Figures 2–11 of the paper and X1–X4 and X6 beyond it, drawn from the pipeline's tables only.
+"""Figures 2–11 of the paper and X1–X6 beyond it, drawn from the pipeline's tables only.
 
 Each ``figure_NN`` takes the paths of its tables and returns a matplotlib figure; nothing
 here solves an equation.
@@ -360,6 +360,102 @@ def figure_x6(validity_map: str, channels: str):
     unique = dict(zip(labels, handles))
     figure.legend(unique.values(), unique.keys(), loc="outside lower center", ncols=len(unique),
                   frameon=False)
+    return figure
+
+
+def _wall_label(row: pd.Series, theory: str) -> str:
+    """A wall of the X5 table in words (columns ``{theory}_static_deg``, …)."""
+    static, dynamic, scale = (row[f"{theory}_{key}"] for key in ("static_deg", "dynamic_deg", "scale"))
+    if np.isnan(static):
+        return "no-slip"
+    if np.isnan(scale):
+        return f"$\\zeta_w$ = {static:.3g}°"
+    return f"$\\zeta_{{w1}}$ = {static:.2g}°, $\\zeta_{{w2}}$ = {dynamic:.2g}°, $\\hat u_r$ = {scale:.2g}"
+
+
+def _common(row: pd.Series) -> bool:
+    """Whether both theories have the same wall in a row of the X5 table."""
+    keys = ("static_deg", "dynamic_deg", "scale")
+    return all(np.isclose(row[f"depth_averaged_{k}"], row[f"full_{k}"], equal_nan=True) for k in keys)
+
+
+def x5_answer(cases: pd.DataFrame) -> str:
+    """The answer of Figure X5 in words, from its table: whether each fitted common wall makes
+    the two theories agree within the error estimate, and the discrepancy of each given pair."""
+    def verdict(row: pd.Series) -> str:
+        agree = row["discrepancy"] <= row["discrepancy_error"]
+        frictionless = row["depth_averaged_dynamic_deg"] < 0.5
+        return (f"({_wall_label(row, 'depth_averaged')}) D = {row['discrepancy']:.3g} ± "
+                f"{row['discrepancy_error']:.1g}: "
+                + ("agreement within the error" if agree else "the theories differ")
+                + (", frictionless walls (both give 5/3)" if agree and frictionless else ""))
+
+    common = cases[cases["fitted"] == "common"]
+    fits = "\n".join(f"Best {row['case']} {verdict(row)}." for _, row in common.iterrows())
+    pairs = "; ".join(f"{row.case}: D = {row.discrepancy:.3f}"
+                      for row in cases[cases["fitted"] == "none"].itertuples(index=False))
+    return f"{fits or 'No common wall fitted (config x5.fits).'}\nGiven pairs: {pairs}."
+
+
+def figure_x5(wall_law: str, profiles: str, sweep: str):
+    """Figure X5: one wall law for both theories? Surface velocities and discrepancies.
+
+    (a), (b): û_s(ŷ) across each channel of Figures 10–11 for the given pairs of walls and the
+    first unbounded common fit (full rheology solid, depth-averaged with the Bagnold factor dashed; a full
+    curve already drawn for another pair is not repeated), each with its channel's D_c.
+    (c): the discrepancy D against the common wall's static angle: the constant sweep (line,
+    with its error estimate), the common fits (star; square when ζ_w1 is bounded below), and as
+    horizontal lines the rows whose walls differ or are no-slip.  The answer
+    computed from the table is the figure's title.
+    """
+    from matplotlib.lines import Line2D
+
+    cases = pd.read_csv(wall_law)
+    curves = pd.read_csv(profiles)
+    constants = pd.read_csv(sweep)
+    channels = list(dict.fromkeys(curves["channel"]))
+    common = cases[cases["fitted"] == "common"]
+    shown = pd.concat([cases[cases["fitted"] == "none"], common[common["min_static_deg"] == 0.0].head(1)])
+    figure, axes = plt.subplot_mosaic([[*channels, "sweep"]], figsize=(12.5, 4.6), constrained_layout=True)
+    colours = dict(zip(shown["case"], plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    for channel in channels:
+        axis = axes[channel]
+        drawn, handles = [], []
+        per_channel = cases.set_index("case")[f"discrepancy_{channel}"]
+        for row in shown.itertuples(index=False):
+            rows = curves[(curves["case"] == row.case) & (curves["channel"] == channel)]
+            y = np.concatenate([rows["y_hat"], 1.0 - rows["y_hat"].to_numpy()[::-1]])
+            full_wall = tuple(getattr(row, f"full_{k}") for k in ("static_deg", "dynamic_deg", "scale"))
+            if not any(np.allclose(full_wall, other, equal_nan=True) for other in drawn):
+                us = rows["us_full"].to_numpy()
+                axis.plot(y, np.concatenate([us, us[::-1]]), color=colours[row.case], linewidth=1.6)
+                drawn.append(full_wall)
+            us = rows["us_depth_averaged"].to_numpy()
+            axis.plot(y, np.concatenate([us, us[::-1]]), color=colours[row.case], linestyle="--", linewidth=1.3)
+            handles.append(Line2D([], [], color=colours[row.case],
+                                  label=f"{row.case}: $D_c$ = {per_channel[row.case]:.3f}"))
+        handles += [Line2D([], [], color="0.3", label="full μ(I), $\\hat u(\\hat y, 1)$"),
+                    Line2D([], [], color="0.3", linestyle="--", label="depth-averaged, $\\frac{5}{3}\\hat u$ (5.9)")]
+        axis.set(xlabel="$\\hat y$", ylabel="$\\hat u_s$", xlim=(0, 1), ylim=(0, 1.8),
+                 title=f"channel of {channel.replace('fig', 'Figure ')}")
+        axis.legend(handles=handles, loc="lower center", fontsize=7, frameon=True, framealpha=0.9)
+    axis = axes["sweep"]
+    axis.errorbar(constants["zeta_w_deg"], constants["discrepancy"], yerr=constants["discrepancy_error"],
+                  color="k", marker=".", label="common constant $\\zeta_w$")
+    common = cases[cases["fitted"] == "common"]
+    for row in common.itertuples(index=False):
+        bounded = row.min_static_deg > 0.0
+        axis.plot(row.depth_averaged_static_deg, row.discrepancy, "s" if bounded else "*",
+                  color="tab:blue" if bounded else "tab:red", markersize=8 if bounded else 12, label=row.case,
+                  clip_on=False, zorder=5)
+    lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
+    for row, style in zip(lines.itertuples(index=False), (":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2)))):
+        axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=row.case)
+    axis.set(xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
+             ylabel="discrepancy D of $\\hat u_s$, both channels", ylim=(0, None),
+             title="discrepancy of the two theories")
+    axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2, fontsize=7, frameon=False)
+    figure.suptitle("Figure X5. One wall law for both theories?  " + x5_answer(cases), fontsize=9)
     return figure
 
 

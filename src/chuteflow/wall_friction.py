@@ -82,6 +82,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chuteflow._checks import require_in_range, require_within
+from chuteflow.validity_grid import NO_SLIP
 
 LAW_KEYS = ("static", "dynamic", "scale")
 """The keys of the text form ``static=DEG,dynamic=DEG,scale=S`` (:meth:`WallLaw.parse`)."""
@@ -195,3 +196,19 @@ class WallLaw:
     def as_dict(self) -> dict[str, float]:
         """``{"static_deg", "dynamic_deg", "scale"}``: the law as plain numbers (JSON, tables)."""
         return {"static_deg": self.static_deg, "dynamic_deg": self.dynamic_deg, "scale": self.scale}
+
+
+def wall_of(value) -> "WallLaw | None":
+    """The wall of a config value: ``"no-slip"`` (``None``), an angle ζ_w [deg] (the constant
+    Coulomb wall) or a mapping ``{static_deg, dynamic_deg, scale}`` (the law).
+
+    Raises ``ValueError`` naming the bad value (the law's own checks name its parameter).
+    """
+    if value == NO_SLIP:
+        return None
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return WallLaw.constant(float(value))
+    if isinstance(value, dict) and set(value) == {"static_deg", "dynamic_deg", "scale"}:
+        return WallLaw(**{key: float(item) for key, item in value.items()})
+    raise ValueError(f"wall = {value!r} is neither {NO_SLIP!r}, an angle in degrees, "
+                     "nor a law {static_deg: DEG, dynamic_deg: DEG, scale: S}")

@@ -17,6 +17,7 @@ from chuteflow.pipeline import (
     full_rheology_cases,
     unsteady_cases,
     validity_columns,
+    x5_settings,
 )
 from chuteflow.pipeline.config import (
     check_config,

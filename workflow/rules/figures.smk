@@ -18,6 +18,7 @@ FIGURE_TABLES = {
         "measured": rules.measurements.output.mass_flux,
     },
     **UNSTEADY_FIGURE_TABLES,
+    "x5": dict(rules.x5_wall_law.output.items()),
     "x6": dict(rules.x6_validity_map.output.items()),
 }
 

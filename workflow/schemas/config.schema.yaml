@@ -17,6 +17,19 @@ definitions:
     minimum: 0
     exclusiveMaximum: 90
     description: Coulomb wall-friction angle zeta_w in degrees
+  wall:
+    description: a wall, an angle in degrees (constant Coulomb friction), no-slip, or a rate-strengthening law
+    oneOf:
+      - {const: no-slip}
+      - {$ref: "#/definitions/wall_deg"}
+      - type: object
+        additionalProperties: false
+        required: [static_deg, dynamic_deg, scale]
+        description: the law of chuteflow.wall_friction, dynamic_deg >= static_deg (checked when parsed)
+        properties:
+          static_deg: {$ref: "#/definitions/wall_deg"}
+          dynamic_deg: {$ref: "#/definitions/wall_deg"}
+          scale: {type: number, exclusiveMinimum: 0, description: velocity scale in units of u0 (4.8)}
   points:
     type: integer
     minimum: 2
@@ -285,6 +298,59 @@ properties:
       output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
       front_threshold_mm: {type: number, exclusiveMinimum: 0, description: the front is the largest x with h above this thickness in mm}
       animation_fps: {type: integer, minimum: 1, description: frames per second of the GIF}
+  x5:
+    type: object
+    description: Figure X5 (beyond the paper), one wall law for the depth-averaged and full theories?
+    additionalProperties: false
+    required: [pairs, fits, full_wall, constant_sweep, levels, y_points]
+    properties:
+      pairs:
+        type: array
+        minItems: 1
+        description: named pairs of walls compared, one for each theory
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, depth_averaged, full]
+          properties:
+            name: {type: string, minLength: 1}
+            depth_averaged: {$ref: "#/definitions/wall"}
+            full: {$ref: "#/definitions/wall"}
+      full_wall: {$ref: "#/definitions/wall"}
+      fits:
+        type: array
+        description: least-squares fits, each of one wall for both theories or of the depth-averaged wall against full_wall
+        items:
+          type: object
+          additionalProperties: false
+          required: [walls, model]
+          properties:
+            walls: {enum: [common, depth-averaged]}
+            model: {enum: [constant, law]}
+            min_static_deg:
+              $ref: "#/definitions/wall_deg"
+              description: lower bound of the fitted static angle
+              default: 0.0
+      constant_sweep:
+        type: object
+        additionalProperties: false
+        required: [min_deg, max_deg, points]
+        description: common constant angles of the discrepancy curve, evenly spaced
+        properties:
+          min_deg: {$ref: "#/definitions/wall_deg"}
+          max_deg: {$ref: "#/definitions/wall_deg"}
+          points: {type: integer, minimum: 2}
+      levels:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: integer, minimum: 1}
+        description: coarse and fine mesh levels of the full rheology
+      y_points:
+        type: integer
+        minimum: 3
+        not: {multipleOf: 2}
+        description: "points of the grid y = s^2/2, odd, so that every other point is a grid too"
   validity_map:
     type: object
     description: Figure X6, the map of agreement between the depth-averaged theory and the full mu(I) rheology
@@ -313,4 +379,4 @@ properties:
         items: {type: integer, minimum: 1}
         description: mesh levels of the full solve at each map point; the three finest grow by a common ratio
       y_points: {$ref: "#/definitions/points"}
-required: [material, full_rheology, fig10, fig11, fig09, experiments, experiment_fit, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, x1, x2, x3, x4, validity_map]
+required: [material, full_rheology, fig10, fig11, fig09, experiments, experiment_fit, fig02, fig03, fig04a, fig04b, cross_sections, depth_averaged_convergence, x1, x2, x3, x4, x5, validity_map]

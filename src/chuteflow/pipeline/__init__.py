@@ -2,8 +2,8 @@
 
 Each table rule ``R`` is built by the function ``R(settings, material, inputs)`` of one module of
 this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.full_rheology`,
-:mod:`.comparison`, :mod:`.experiments` and :mod:`.unsteady` (Figures X1–X4); figures are drawn by :mod:`.figures`.  The module of
-a rule is found from the sources (:func:`builder_module`), so the workflow can list as each
+:mod:`.comparison`, :mod:`.experiments`, :mod:`.unsteady` (Figures X1–X4), :mod:`.unification`
+(X5) and :mod:`.validity` (X6); figures are drawn by :mod:`.figures`.  The module of a rule is found from the sources (:func:`builder_module`), so the workflow can list as each
 job's code exactly the modules that job imports (:mod:`chuteflow.import_graph`).
 
 This module and :mod:`.config` are light (no pandas, scipy or matplotlib): the workflow
@@ -19,11 +19,13 @@ from pathlib import Path
 
 from chuteflow.materials import Material
 from chuteflow.validity_grid import aspect_ratios, wall_angle, wall_name
+from chuteflow.wall_friction import wall_of
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
 """The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
 
-BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "validity", "unsteady")
+BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "unification", "validity",
+                   "unsteady")
 """The modules of this subpackage that hold table builders, one function per table rule."""
 
 FIGURE_MODULE = f"{__name__}.figures"
@@ -52,6 +54,30 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
             "zeta_w_deg": surface["full_zeta_w_deg"],
         }
     return cases
+
+
+def x5_settings(config: Mapping) -> dict:
+    """The settings of Figure X5: config ``x5`` with the channels of Figures 10 and 11 (by name,
+    their ``W_mm``, ``h0_mm`` and ``zeta_deg``).  Raises ``ValueError`` naming the key of a
+    bad value the schema cannot see."""
+    settings = {**config["x5"],
+                "channels": {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}
+                             for figure in ("fig10", "fig11")}}
+    coarse, fine = settings["levels"]
+    if coarse >= fine:
+        raise ValueError(f"x5.levels = {settings['levels']}: the coarse level must be below the fine one")
+    sweep = settings["constant_sweep"]
+    if sweep["min_deg"] >= sweep["max_deg"]:
+        raise ValueError(f"x5.constant_sweep: min_deg = {sweep['min_deg']} must be below max_deg = {sweep['max_deg']}")
+    walls = {"x5.full_wall": settings["full_wall"]}
+    for index, pair in enumerate(settings["pairs"]):
+        walls |= {f"x5.pairs[{index}].{theory}": pair[theory] for theory in ("depth_averaged", "full")}
+    for key, wall in walls.items():
+        try:
+            wall_of(wall)
+        except ValueError as error:
+            raise ValueError(f"{key}: {error}") from None
+    return settings
 
 
 def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:

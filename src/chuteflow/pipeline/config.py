@@ -9,7 +9,7 @@ from collections.abc import Mapping
 import yaml
 
 from chuteflow.measurements import SCHEMAS, file_problems
-from chuteflow.pipeline import material_from_config, validity_columns
+from chuteflow.pipeline import material_from_config, validity_columns, x5_settings
 
 
 def coerce_config_values(config: dict) -> dict:
@@ -84,7 +84,8 @@ def configured_slopes(config: Mapping) -> dict[str, float]:
 
 
 def check_config(config: Mapping) -> None:
-    """Check what the schema cannot: the material, and every slope within its (ζ₁, ζ₂).
+    """Check what the schema cannot: the material, every slope within its (ζ₁, ζ₂), the X6 map
+    and the walls and ranges of X5.
 
     Raises ``ValueError`` naming the config key, so a bad config stops before any job runs.
     """
@@ -101,3 +102,7 @@ def check_config(config: Mapping) -> None:
         validity_columns(config)
     except ValueError as error:
         raise ValueError(f"config key validity_map: {error}") from None
+    try:
+        x5_settings(config)
+    except ValueError as error:
+        raise ValueError(f"config key {error}") from None

@@ -6,7 +6,7 @@ from chuteflow import figures
 
 FIGURES = {
     **{f"fig{number:02d}": getattr(figures, f"figure_{number:02d}") for number in range(2, 12)},
-    **{f"x{number}": getattr(figures, f"figure_x{number}") for number in (1, 2, 3, 4, 6)},
+    **{f"x{number}": getattr(figures, f"figure_x{number}") for number in (1, 2, 3, 4, 5, 6)},
 }
 """Figure name → the function that draws it from its tables (x1–x6: beyond the paper)."""
 

@@ -1,0 +1,23 @@
+"""Tables of Figure X5, beyond the paper: one wall law for both theories?
+
+One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`).
+"""
+
+import numpy as np
+
+from chuteflow import unification
+from chuteflow.wall_friction import wall_of
+
+
+def x5_wall_law(settings, material, inputs):
+    channels = [unification.Channel(name, channel["h0_mm"] / channel["W_mm"], channel["zeta_deg"])
+                for name, channel in settings["channels"].items()]
+    pairs = [{"name": pair["name"], "depth_averaged": wall_of(pair["depth_averaged"]), "full": wall_of(pair["full"])}
+             for pair in settings["pairs"]]
+    sweep = settings["constant_sweep"]
+    tables = unification.wall_law_tables(
+        channels, pairs, settings["fits"], wall_of(settings["full_wall"]),
+        np.linspace(sweep["min_deg"], sweep["max_deg"], sweep["points"]).tolist(),
+        settings["levels"], settings["y_points"], material,
+    )
+    return {"wall_law": tables["cases"], "profiles": tables["profiles"], "sweep": tables["sweep"]}
