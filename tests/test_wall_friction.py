@@ -16,9 +16,9 @@ from chuteflow.wall_friction import WallLaw, wall_of
 QUOTED = Path(__file__).parents[1] / "data" / "paper" / "quoted_uf.csv"
 
 
-def quoted_depth_averaged_cases():
+def quoted_cases(theory):
     with QUOTED.open() as handle:
-        rows = [row for row in csv.DictReader(handle) if row["theory"] == "depth-averaged"]
+        rows = [row for row in csv.DictReader(handle) if row["theory"] == theory]
     return [
         pytest.param(float(row["eps"]), float(row["zeta_deg"]),
                      float(row["zeta_w_deg"]) if row["zeta_w_deg"] else None, id=row["case"])
@@ -84,7 +84,7 @@ def test_energy_is_the_integral_of_the_law_and_convex():
     assert WallLaw.constant(10.0).energy(2.0) == pytest.approx(2.0 * math.tan(math.radians(10.0)))
 
 
-@pytest.mark.parametrize(("eps", "zeta_deg", "zeta_w_deg"), quoted_depth_averaged_cases())
+@pytest.mark.parametrize(("eps", "zeta_deg", "zeta_w_deg"), quoted_cases("depth-averaged"))
 def test_equal_angles_reduce_to_the_constant_wall(eps, zeta_deg, zeta_w_deg):
     """μ_w1 = μ_w2: the same ū_f as the constant law, for any velocity scale (no-slip: a wall
     angle above ζ_w*, which sticks)."""
@@ -225,11 +225,22 @@ def test_full_rheology_wall_energy_is_convex_with_a_consistent_hessian():
         assert d.ravel() @ dense @ d.ravel() > 0.0
 
 
-def test_full_rheology_law_reduces_to_the_constant_wall_and_lies_between_its_limits():
+@pytest.mark.parametrize(("eps", "zeta_deg", "zeta_w_deg"), quoted_cases("full"))
+def test_full_rheology_equal_angles_reduce_to_the_constant_wall(eps, zeta_deg, zeta_w_deg):
+    """μ_w1 = μ_w2: the same ū_f as the constant wall in the quoted channels, for any velocity
+    scale (the no-slip channel has no Coulomb equivalent: its ε with the other channel's 7°)."""
     from chuteflow.full_rheology import solve_full_rheology
 
-    constant = solve_full_rheology(0.1, 26.0, 7.0, resolution=4)
-    assert solve_full_rheology(0.1, 26.0, wall_law=WallLaw(7.0, 7.0, 0.3), resolution=4).u_f == constant.u_f
+    angle = 7.0 if zeta_w_deg is None else zeta_w_deg
+    constant = solve_full_rheology(eps, zeta_deg, angle, resolution=2)
+    for scale in (0.01, 10.0):
+        law = solve_full_rheology(eps, zeta_deg, wall_law=WallLaw(angle, angle, scale), resolution=2)
+        assert law.u_f == constant.u_f
+
+
+def test_full_rheology_law_lies_between_its_limits():
+    from chuteflow.full_rheology import solve_full_rheology
+
     u_f = [solve_full_rheology(0.1, 26.0, wall_law=WallLaw(3.0, 12.0, s), resolution=4).u_f for s in (0.05, 3.0)]
     weak, strong = (solve_full_rheology(0.1, 26.0, angle, resolution=4).u_f for angle in (3.0, 12.0))
     assert strong < u_f[0] < u_f[1] < weak
