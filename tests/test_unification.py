@@ -1,5 +1,7 @@
 """Figure X5's comparison of the two theories' surface velocities (chuteflow.unification)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -76,3 +78,26 @@ def test_bad_x5_settings_name_their_key(edit, message):
               **{figure: {"W_mm": 15.0, "h0_mm": 3.0, "zeta_deg": 28.0} for figure in ("fig10", "fig11")}}
     with pytest.raises(ValueError, match=message):
         x5_settings(config)
+
+
+def test_the_caption_states_the_answer_of_the_reference_table():
+    """The X5 caption states the answer for the shipped config; its reference table (a cold run
+    of that config, which `chuteflow check` holds every new run to) must give that answer: the
+    unbounded common fit agrees within its error and is frictionless, every common fit with
+    wall friction differs by far more than its error."""
+    import pandas as pd
+    import yaml
+
+    from chuteflow.captions import caption
+    from chuteflow.reference import REFERENCE_DIR
+
+    repository = Path(__file__).resolve().parents[1]
+    table = pd.read_csv(repository / REFERENCE_DIR / "x5_wall_law.csv")
+    common = table[table["fitted"] == "common"]
+    free, bounded = common[common["min_static_deg"] == 0.0], common[common["min_static_deg"] > 0.0]
+    assert len(free) and len(bounded)
+    assert (free["discrepancy"] <= free["discrepancy_error"]).all()
+    assert (free["depth_averaged_dynamic_deg"] < 0.5).all()
+    assert (bounded["discrepancy"] > 10.0 * bounded["discrepancy_error"]).all()
+    text = caption("x5", yaml.safe_load((repository / "config" / "config.yaml").read_text()))
+    assert "agree only for frictionless walls" in text and "no law of this family" in text
