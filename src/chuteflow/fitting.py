@@ -1,13 +1,21 @@
-r"""Wall friction from measurements: least-squares fits of the depth-averaged theory (§7).
+r"""Wall friction from measurements: least-squares fits of either theory (§7).
 
 Given measured surface velocities u_s(y) (Figures 10–11) and/or mass fluxes M(h₀) (Figure 9),
 in the schemas of ``data/experiments/README.md``, :func:`fit_wall_friction` finds the wall
-friction for which the depth-averaged theory (4.17)–(4.21), with the Bagnold reconstruction
-(5.9) and the fluxes (5.6)–(5.7), fits them best:
+friction for which a theory fits them best:
+
+* ``theory="depth-averaged"``: the depth-averaged theory (4.17)–(4.21), with the Bagnold
+  reconstruction (5.9) and the fluxes (5.6)–(5.7);
+* ``theory="full"``: the full μ(I)-rheology (6.24)–(6.30) of :mod:`chuteflow.full_rheology`,
+  with û_s = û(ŷ, 1) and û_f its mean velocity (5.5), solved at mesh level ``resolution``;
+
+and for either, the wall model
 
 * ``model="constant"``: one Coulomb angle ζ_w;
 * ``model="law"``: the rate-strengthening law of :mod:`chuteflow.wall_friction`, its static
   angle ζ_w1, dynamic angle ζ_w2 = ζ_w1 + Δ (Δ ≥ 0) and velocity scale û_r (fitted as ln û_r).
+
+Both theories go through the same fit; :class:`Theory` is all that differs.
 
 Residuals
 ---------
@@ -28,35 +36,63 @@ exponential of that of ln û_r.
 
 Identifiability
 ---------------
-The interval is only meaningful where the data determine the parameter:
+The interval is only meaningful where the data determine the parameter.  Each theory has a
+sticking angle ζ_stick (:attr:`FitResult.critical_deg`) at and above which every measured
+wall sticks, and the angle (ζ_w, or ζ_w1 of the law) is searched in [0, ζ_search]:
 
-* **Sticking walls.** When ζ_w (or ζ_w1) ≥ ζ_w* of every measured channel the walls stick
-  (§4, Figure 4) and every such angle gives the same no-slip profile.  The fit is searched
-  in [0, ζ_w*_max], and if the sum of squares at ζ_w*_max is within the 95 % profile
-  threshold RSS_min (1 + t²/(n − p)) of the minimum, the data cannot bound the angle from
-  above: it is reported as not identifiable, with no value, and the lower end of the
-  profile region in ``ci_low`` ("the data only bound ζ_w ≥ …").  The dynamic angle and the
-  scale then have no influence at all and are reported unbounded.
+* depth-averaged: ζ_stick = ζ_w*_max, the largest ζ_w* of the measured channels (§4,
+  Figure 4), and ζ_search = ζ_stick: from ζ_w* on, every angle gives the same no-slip
+  profile, continuously.
+* full: the Coulomb wall (6.29) acts pointwise with the local pressure p ∝ 1 − ẑ, and near the
+  free surface the bulk's stress ratio μ(I) tends to μ₂ (I → ∞ as p → 0), so a wall with
+  μ_w < μ₂ always slips near the surface: the walls never stick completely below ζ₂ =
+  arctan μ₂ (29° for Table 1), and at and above it the solver makes them stick
+  (:func:`chuteflow.full_rheology.wall_friction`), so ζ_stick = ζ₂.  The profile keeps
+  depending on ζ_w up to ζ₂, weakly at large angles, and it is not continuous there: computed
+  at mesh level 8 for the channel of Figure 11 (ε = 0.2, ζ = 28°), the slip at the top of the
+  wall is û(0, 1) = 0.68, 0.64 and 0.638 at ζ_w = 20°, 28° and 28.999°, but 0 (sticking) at
+  29°, an RMS jump of û_s of 0.13.  The search is therefore on the slipping branch only,
+  ζ_search = ζ₂ − :data:`STICKING_MARGIN_DEG`, and the sticking walls are one more
+  candidate: when their sum of squares is below the slipping optimum's, they are the fit.
+
+In both, if the sum of squares at ζ_search or at ζ_stick is within the 95 % profile threshold
+RSS_min (1 + t²/(n − p)) of the minimum, the data cannot bound the angle from above: it is
+reported as not identifiable, with no value, and the lowest angle within the threshold in
+``ci_low`` ("the data only bound ζ_w ≥ …").  For the law, the dynamic angle and the scale are
+then reported unbounded (the depth-averaged walls stick, so they have no influence at all;
+in the full theory they act only in the slipping layer near the surface and are not tested).
+
 * **Collinear parameters.** For the law, the depth-averaged wall condition samples μ_w only
   at each channel's slip velocity, so a few channels cannot fix all three parameters.  If
   the smallest singular value of the column-normalised Jacobian is below
   :data:`RANK_TOLERANCE` times the largest, the parameters that carry the unresolved
   direction are reported as not identifiable with their search bounds; so is a parameter
   whose 95 % interval covers its whole search range.
+
+Mesh error (full theory)
+------------------------
+The full theory is solved on a mesh of level ``resolution``.  At the optimum x the residuals
+are evaluated once more at twice the level, and the estimates' change is the Gauss–Newton
+step δ = −J⁺ (r_2L(x) − r_L(x)) with the Jacobian J of level L (the pseudo-inverse of the
+column-normalised J, cut at :data:`RANK_TOLERANCE`): to first order, the optimum at level 2L.
+Each identifiable estimate reports |its change| as ``mesh_error`` (``None`` for a parameter
+without a value), and ``residual_rms_refined`` is the RMS of r_2L(x).
 """
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
 import pandas as pd
 
+from chuteflow._checks import require_in_range
 from chuteflow._roots import brentq
 from chuteflow.bagnold import SURFACE_FACTOR
 from chuteflow.channel import Channel
 from chuteflow.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
+from chuteflow.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
 from chuteflow.materials import TABLE1, Material
 from chuteflow.measurements import ROW_COLUMN, MeasurementFileError, Problem
 from chuteflow.wall_friction import WallLaw
@@ -64,8 +100,14 @@ from chuteflow.wall_friction import WallLaw
 MODELS = ("constant", "law")
 """The wall models :func:`fit_wall_friction` fits."""
 
-THEORY = "depth-averaged"
-"""The theory fitted (the value of the ``theory`` key of the result)."""
+THEORIES = ("depth-averaged", "full")
+"""The theories :func:`fit_wall_friction` fits (the value of the ``theory`` key of the result)."""
+
+STICKING_MARGIN_DEG = 1e-3
+"""The full theory's angle is searched up to ζ₂ − this, on the slipping branch (module docstring)."""
+
+MAX_RESOLUTION = 256
+"""Largest mesh level of a full-theory fit (its mesh check solves at twice the level)."""
 
 CONFIDENCE = 0.95
 """Level of the reported intervals."""
@@ -165,24 +207,87 @@ def observations(
     )
 
 
+@dataclass(frozen=True)
+class Theory:
+    """The theory whose predictions are fitted: its name and, for the full one, its mesh level."""
+
+    name: str = "depth-averaged"
+    """One of :data:`THEORIES`."""
+    resolution: int = DEFAULT_RESOLUTION
+    """Mesh level of the full rheology (:func:`chuteflow.full_rheology.solve_full_rheology`)."""
+
+    def __post_init__(self) -> None:
+        if self.name not in THEORIES:
+            raise ValueError(f"theory = {self.name!r} is not one of {list(THEORIES)}")
+        level = require_in_range("resolution", self.resolution, 1, MAX_RESOLUTION, low_open=False,
+                                 high_open=False)
+        if level != int(level):
+            raise ValueError(f"resolution = {self.resolution!r} must be an integer mesh level")
+        object.__setattr__(self, "resolution", int(level))
+
+    @property
+    def is_full(self) -> bool:
+        """Whether this is the full rheology, which has a mesh."""
+        return self.name == "full"
+
+    def refined(self) -> "Theory":
+        """The same theory at twice the mesh level (the mesh check of a full-theory fit)."""
+        return Theory(self.name, 2 * self.resolution)
+
+    def sticking_deg(self, channels) -> float:
+        """ζ_stick of the module docstring: ζ_w*_max of ``channels``, or ζ₂ for the full theory."""
+        if self.is_full:
+            return max(c.material.zeta2_deg for c in channels)
+        return max(critical_wall_friction_deg(c.eps, c.zeta_deg, material=c.material)[0] for c in channels)
+
+    def search_bound_deg(self, sticking_deg: float) -> float:
+        """ζ_search: the largest angle searched (module docstring)."""
+        return sticking_deg - STICKING_MARGIN_DEG if self.is_full else sticking_deg
+
+
+DEPTH_AVERAGED = Theory()
+"""The default theory of the fit."""
+
+
 @lru_cache(maxsize=512)
-def solution_for(eps: float, zeta_deg: float, material: Material, law: WallLaw):
-    """The depth-averaged solution with ``law``, kept: the profile search, the plot and fits
+def solution_for(eps: float, zeta_deg: float, material: Material, law: WallLaw,
+                 theory: Theory = DEPTH_AVERAGED):
+    """The solution of ``theory`` with ``law``, kept: the profile search, the plot and fits
     that start from the same guess solve the same channel at the same law again."""
+    if theory.is_full:
+        return solve_full_rheology(eps, zeta_deg, material=material, wall_law=law,
+                                   resolution=theory.resolution)
     return solve_depth_averaged(eps, zeta_deg, material=material, wall_law=law)
 
 
-def predict(data: Observations, law: WallLaw) -> np.ndarray:
-    """The depth-averaged theory at every point: û_s = (5/3) û(ŷ) (5.9) or û_f = M/M₀ (5.6)–(5.7)."""
+def surface_velocity(solution, y_hat) -> np.ndarray:
+    """û_s(ŷ) of either theory's solution: û(ŷ, 1) of the full one, (5/3) û(ŷ) (5.9) otherwise."""
+    if isinstance(solution, FullRheologySolution):
+        return solution.velocity(y_hat, 1.0)
+    return SURFACE_FACTOR * solution.velocity(y_hat)
+
+
+def predict(data: Observations, law: WallLaw, theory: Theory = DEPTH_AVERAGED,
+            starts: dict[int, FullRheologySolution] | None = None) -> np.ndarray:
+    """The theory at every point: û_s (:func:`surface_velocity`) or û_f = M/M₀ (5.5)–(5.7).
+
+    ``starts`` (full theory only) maps a channel's index to the solution its solve starts from
+    (warm start), and receives the new solutions; without it, solutions are :func:`solution_for`'s.
+    """
     result = np.empty(data.points)
     for k, channel in enumerate(data.channels):
-        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, law)
+        if starts is None:
+            solution = solution_for(channel.eps, channel.zeta_deg, channel.material, law, theory)
+        else:
+            solution = starts[k] = solve_full_rheology(
+                channel.eps, channel.zeta_deg, material=channel.material, wall_law=law,
+                resolution=theory.resolution, start=starts.get(k))
         mine = data.channel == k
         flux = mine & data.is_flux
         surface = mine & ~data.is_flux
         result[flux] = solution.u_f
         if surface.any():
-            result[surface] = SURFACE_FACTOR * solution.velocity(data.y_hat[surface])
+            result[surface] = surface_velocity(solution, data.y_hat[surface])
     return result
 
 
@@ -200,6 +305,9 @@ class Estimate:
     """Whether the data determine the parameter."""
     note: str = ""
     """What the data say when the parameter is not identifiable."""
+    mesh_error: float | None = None
+    """Full theory: |change of the value| at twice the mesh level (module docstring); ``None``
+    without a value or a mesh."""
 
     def as_dict(self) -> dict:
         """The JSON form of the issue: value, ci_low, ci_high, identifiable (and a note)."""
@@ -225,21 +333,37 @@ class FitResult:
     law: WallLaw
     """The law at the optimum (for ``constant``: ``WallLaw.constant(ζ_w)``)."""
     critical_deg: float
-    """ζ_w*_max: the largest ζ_w* of the measured channels; above it all walls stick."""
+    """ζ_stick (module docstring): at and above it all measured walls stick; ζ_w*_max of the
+    measured channels for the depth-averaged theory, ζ₂ for the full one."""
     evaluations: int
     """Model evaluations of the least-squares solve."""
-    theory: str = field(default=THEORY)
+    theory: Theory = field(default=DEPTH_AVERAGED)
+    """The theory fitted."""
+    residual_rms_refined: float | None = None
+    """Full theory: ``residual_rms`` at the same parameters at twice the mesh level."""
 
     def as_dict(self) -> dict:
-        """The JSON object of ``chuteflow fit --json``."""
+        """The JSON object of ``chuteflow fit --json``.
+
+        Keys: theory, model, parameters (each: value, ci_low, ci_high, identifiable, a note if
+        not identifiable, and for the full theory mesh_error), residual_rms, points, weighted;
+        for the depth-averaged theory zeta_w_star_max_deg (ζ_w*_max); for the full one
+        zeta_w_sticking_deg (ζ₂), resolution, mesh_check_resolution (twice it) and
+        residual_rms_refined.
+        """
+        full = self.theory.is_full
         return {
-            "theory": self.theory,
+            "theory": self.theory.name,
             "model": self.model,
-            "parameters": {name: estimate.as_dict() for name, estimate in self.parameters.items()},
+            "parameters": {name: estimate.as_dict() | ({"mesh_error": estimate.mesh_error} if full else {})
+                           for name, estimate in self.parameters.items()},
             "residual_rms": self.residual_rms,
             "points": self.points,
             "weighted": self.weighted,
-            "zeta_w_star_max_deg": self.critical_deg,
+            **({"zeta_w_sticking_deg": self.critical_deg, "resolution": self.theory.resolution,
+                "mesh_check_resolution": self.theory.refined().resolution,
+                "residual_rms_refined": self.residual_rms_refined}
+               if full else {"zeta_w_star_max_deg": self.critical_deg}),
         }
 
 
@@ -250,11 +374,18 @@ def _t_quantile(dof: int) -> float:
 
 
 class _Problem:
-    """Residuals of a parameter vector, cached: nearby solves are reused by the profile search."""
+    """Residuals of a parameter vector, cached: nearby solves are reused by the profile search.
 
-    def __init__(self, data: Observations, law_of: Callable[[np.ndarray], WallLaw]) -> None:
+    In the full theory each solve starts from the channel's previous one in this problem (the
+    least-squares iterates and finite-difference steps are nearby parameters), ``starts``.
+    """
+
+    def __init__(self, data: Observations, law_of: Callable[[np.ndarray], WallLaw],
+                 theory: Theory) -> None:
         self.data = data
         self.law_of = law_of
+        self.theory = theory
+        self.starts: dict[int, FullRheologySolution] | None = {} if theory.is_full else None
         self.cache: dict[tuple[float, ...], np.ndarray] = {}
         self.history: list[float] = []
 
@@ -262,7 +393,8 @@ class _Problem:
         key = tuple(float(v) for v in x)
         if key not in self.cache:
             law = self.law_of(np.asarray(key))
-            self.cache[key] = (predict(self.data, law) - self.data.value) / self.data.sigma
+            predicted = predict(self.data, law, self.theory, self.starts)
+            self.cache[key] = (predicted - self.data.value) / self.data.sigma
             self.history.append(float(np.sum(self.cache[key] ** 2)))
         return self.cache[key]
 
@@ -293,66 +425,133 @@ def _least_squares(problem: _Problem, x0, lower, upper):
     return result
 
 
-def _sticking_bound(problem: _Problem, x_best: np.ndarray, index: int, critical: float,
-                    threshold: float) -> float:
-    """Lowest value of parameter ``index`` (others at ``x_best``) whose RSS is within ``threshold``."""
-    def excess(angle: float) -> float:
-        x = np.array(x_best, dtype=float)
-        x[index] = angle
-        return problem.rss(x) - threshold
+@dataclass(frozen=True)
+class _Optimum:
+    """The least-squares optimum on the slipping branch and what the identifiability tests need."""
 
+    problem: _Problem
+    x: np.ndarray
+    """The optimum of the search in [0, ζ_search] for the angle."""
+    jacobian: np.ndarray
+    rss: float
+    """The least sum of squares: at ``x``, or of the sticking walls when those fit better."""
+    dof: int
+    t: float
+    threshold: float
+    """The 95 % profile threshold rss (1 + t²/dof)."""
+    sticking_deg: float
+    """ζ_stick."""
+    at_sticking: bool
+    """Whether sticking walls (the angle at ζ_stick) fit better than ``x``."""
+    unbounded: bool
+    """Whether the data cannot bound the angle from above (module docstring)."""
+
+    @property
+    def x_best(self) -> np.ndarray:
+        """The parameters of the best fit: ``x``, with the angle at ζ_stick if sticking fits better."""
+        return _with_angle(self.x, self.sticking_deg) if self.at_sticking else self.x
+
+
+def _with_angle(x: np.ndarray, angle: float) -> np.ndarray:
+    out = np.array(x, dtype=float)
+    out[0] = angle
+    return out
+
+
+def _lowest_angle(optimum: _Optimum) -> float:
+    """Lowest angle (other parameters at the optimum) whose RSS is within the threshold: found
+    below the slipping optimum when that is within it, else ζ_stick (only sticking walls are)."""
+    def excess(angle: float) -> float:
+        return optimum.problem.rss(_with_angle(optimum.x, angle)) - optimum.threshold
+
+    inside = float(optimum.x[0])
+    if excess(inside) > 0.0:
+        return optimum.sticking_deg
     if excess(0.0) <= 0.0:
         return 0.0
-    return brentq(excess, 0.0, critical, xtol=1e-6)
+    return brentq(excess, 0.0, inside, xtol=1e-6)
 
 
-def fit_wall_friction(data: Observations, model: str = "constant") -> FitResult:
-    """Fit the wall friction of the depth-averaged theory to ``data`` (module docstring)."""
+def fit_wall_friction(data: Observations, model: str = "constant", theory: str = "depth-averaged",
+                      resolution: int = DEFAULT_RESOLUTION) -> FitResult:
+    """Fit the wall friction of ``theory`` to ``data`` (module docstring).
+
+    ``resolution`` is the mesh level of the full theory (ignored by the depth-averaged one).
+    """
     if model not in MODELS:
         raise ValueError(f"model = {model!r} is not one of {list(MODELS)}")
+    fitted = Theory(theory, resolution)
     parameters = 1 if model == "constant" else 3
     _check_points(data, parameters)
-    critical = max(
-        critical_wall_friction_deg(c.eps, c.zeta_deg, material=c.material)[0] for c in data.channels
-    )
+    critical = fitted.sticking_deg(data.channels)
+    search = fitted.search_bound_deg(critical)
     if model == "constant":
         def law_of(x):
             return WallLaw.constant(min(x[0], critical))
-        x0, lower, upper = [0.5 * critical], [0.0], [critical]
+        x0, lower, upper = [0.5 * search], [0.0], [search]
     else:
         def law_of(x):
             return WallLaw.from_fit_parameters(min(x[0], critical), x[1], x[2])
-        x0 = [0.5 * critical, 5.0, 0.0]
+        x0 = [0.5 * search, 5.0, 0.0]
         lower = [0.0, 0.0, math.log(SCALE_BOUNDS[0])]
-        upper = [critical, MAX_STRENGTHENING_DEG, math.log(SCALE_BOUNDS[1])]
-    problem = _Problem(data, law_of)
+        upper = [search, MAX_STRENGTHENING_DEG, math.log(SCALE_BOUNDS[1])]
+    problem = _Problem(data, law_of, fitted)
     solution = _least_squares(problem, x0, lower, upper)
     x = solution.x
-    residuals = problem.residuals(x)
-    rss = float(np.sum(residuals**2))
+    rss_sticking = problem.rss(_with_angle(x, critical))
+    rss = min(problem.rss(x), rss_sticking)
     dof = data.points - parameters
     t = _t_quantile(dof)
     threshold = rss * (1.0 + t**2 / dof)
-    at_critical = np.array(x, dtype=float)
-    at_critical[0] = critical
-    sticks = problem.rss(at_critical) <= threshold
-    jacobian = solution.jac
-    estimates = (
-        _constant_estimates(problem, x, jacobian, rss, dof, t, sticks, critical, threshold)
-        if model == "constant"
-        else _law_estimates(problem, x, jacobian, rss, dof, t, sticks, critical, threshold,
-                            (lower, upper))
+    optimum = _Optimum(
+        problem=problem, x=x, jacobian=solution.jac, rss=rss, dof=dof, t=t, threshold=threshold,
+        sticking_deg=critical, at_sticking=rss_sticking < problem.rss(x),
+        unbounded=min(problem.rss(_with_angle(x, search)), rss_sticking) <= threshold,
     )
+    estimates = (_constant_estimates(optimum) if model == "constant"
+                 else _law_estimates(optimum, (lower, upper)))
+    refined_rms = None
+    if fitted.is_full:
+        estimates, refined_rms = _mesh_check(optimum, estimates, model)
     return FitResult(
         model=model,
         parameters=estimates,
         residual_rms=math.sqrt(rss / data.points),
         points=data.points,
         weighted=data.weighted,
-        law=law_of(x),
+        law=law_of(optimum.x_best),
         critical_deg=critical,
         evaluations=int(solution.nfev),
+        theory=fitted,
+        residual_rms_refined=refined_rms,
     )
+
+
+def _reported(model: str, x: np.ndarray) -> dict[str, float]:
+    """The reported values of a parameter vector: ζ_w; or ζ_w1, ζ_w2 = ζ_w1 + Δ, û_r = exp(ln û_r)."""
+    if model == "constant":
+        return {"zeta_w_deg": float(x[0])}
+    return {"static_deg": float(x[0]), "dynamic_deg": float(x[0] + x[1]), "scale": math.exp(x[2])}
+
+
+def _mesh_check(optimum: _Optimum, estimates: dict[str, Estimate], model: str):
+    """The estimates with their mesh errors, and the RMS residual at twice the mesh level.
+
+    The change of the optimum at twice the level, to first order: the Gauss–Newton step
+    −J⁺ (r_2L − r_L) at ``x_best`` (module docstring).
+    """
+    coarse = optimum.problem
+    fine = _Problem(coarse.data, coarse.law_of, coarse.theory.refined())
+    x = optimum.x_best
+    change = fine.residuals(x) - coarse.residuals(x)
+    norms = np.linalg.norm(optimum.jacobian, axis=0)
+    scale = np.where(norms > 0.0, norms, 1.0)
+    step = -(np.linalg.pinv(optimum.jacobian / scale, rcond=RANK_TOLERANCE) @ change) / scale
+    before, after = _reported(model, x), _reported(model, x + step)
+    checked = {name: replace(estimate, mesh_error=abs(after[name] - before[name]))
+               if estimate.value is not None else estimate
+               for name, estimate in estimates.items()}
+    return checked, math.sqrt(fine.rss(x) / coarse.data.points)
 
 
 def _covariance(jacobian: np.ndarray, rss: float, dof: int) -> np.ndarray:
@@ -364,33 +563,50 @@ def _interval(value: float, variance: float, t: float) -> Estimate:
     return Estimate(value, value - half, value + half, True)
 
 
-def _sticking_estimate(bound: float, name: str) -> Estimate:
-    return Estimate(None, bound, None, False,
-                    f"the data only bound {name} >= {bound:.4g} deg: every larger angle gives "
-                    "sticking walls and the same no-slip profile")
+def _sticking_estimate(optimum: _Optimum, name: str) -> Estimate:
+    bound = _lowest_angle(optimum)
+    why = ("every larger angle gives sticking walls and the same no-slip profile"
+           if not optimum.problem.theory.is_full else
+           f"the sum of squares at the largest angle searched ({optimum.sticking_deg - STICKING_MARGIN_DEG:g} "
+           f"deg) or with sticking walls (zeta_2 = {optimum.sticking_deg:g} deg) is within the "
+           "95 % profile threshold")
+    return Estimate(None, bound, None, False, f"the data only bound {name} >= {bound:.4g} deg: {why}")
 
 
-def _constant_estimates(problem, x, jacobian, rss, dof, t, sticks, critical, threshold):
-    if sticks:
-        return {"zeta_w_deg": _sticking_estimate(
-            _sticking_bound(problem, x, 0, critical, threshold), "zeta_w")}
-    return {"zeta_w_deg": _interval(float(x[0]), _covariance(jacobian, rss, dof)[0, 0], t)}
+def _constant_estimates(optimum: _Optimum) -> dict[str, Estimate]:
+    if optimum.unbounded:
+        return {"zeta_w_deg": _sticking_estimate(optimum, "zeta_w")}
+    variance = _covariance(optimum.jacobian, optimum.rss, optimum.dof)[0, 0]
+    return {"zeta_w_deg": _interval(float(optimum.x[0]), variance, optimum.t)}
 
 
 def _unbounded(low: float | None, note: str) -> Estimate:
     return Estimate(None, low, None, False, note)
 
 
-def _law_estimates(problem, x, jacobian, rss, dof, t, sticks, critical, threshold, bounds):
-    static, strengthening, log_scale = (float(v) for v in x)
-    if sticks:
-        bound = _sticking_bound(problem, x, 0, critical, threshold)
+def _law_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
+    """Interval or bound of each law parameter (module docstring).  With the static angle not
+    bounded above, ζ_w2 ≥ ζ_w1 is not either; the scale says nothing when the walls stick
+    (depth-averaged theory, or sticking walls the best full-theory fit), else it is judged
+    from the Jacobian."""
+    if not optimum.unbounded:
+        return _jacobian_estimates(optimum, bounds)
+    static = _sticking_estimate(optimum, "zeta_w1")
+    if optimum.at_sticking or not optimum.problem.theory.is_full:
         silent = "the walls stick, so the data carry no information on it"
-        return {
-            "static_deg": _sticking_estimate(bound, "zeta_w1"),
-            "dynamic_deg": _unbounded(bound, silent + " (zeta_w2 >= zeta_w1)"),
-            "scale": _unbounded(None, silent),
-        }
+        return {"static_deg": static,
+                "dynamic_deg": _unbounded(static.ci_low, silent + " (zeta_w2 >= zeta_w1)"),
+                "scale": _unbounded(None, silent)}
+    return _jacobian_estimates(optimum, bounds) | {
+        "static_deg": static,
+        "dynamic_deg": _unbounded(static.ci_low, "zeta_w2 >= zeta_w1, which the data do not bound from above"),
+    }
+
+
+def _jacobian_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
+    """The law's parameters from the Jacobian: intervals, or not identifiable (module docstring)."""
+    jacobian, x, t = optimum.jacobian, optimum.x, optimum.t
+    static, strengthening, log_scale = (float(v) for v in x)
     norms = np.linalg.norm(jacobian, axis=0)
     normalised = jacobian / np.where(norms > 0.0, norms, 1.0)
     _, singular, right = np.linalg.svd(normalised, full_matrices=False)
@@ -399,7 +615,7 @@ def _law_estimates(problem, x, jacobian, rss, dof, t, sticks, critical, threshol
         if value < RANK_TOLERANCE * singular[0] or norms[np.argmax(np.abs(right[k]))] == 0.0:
             undetermined |= np.abs(right[k]) > 0.3
     undetermined |= norms == 0.0
-    cov = _covariance(jacobian, rss, dof)
+    cov = _covariance(jacobian, optimum.rss, optimum.dof)
     names = ("static_deg", "dynamic_deg", "scale")
     gradient = {"static_deg": np.array([1.0, 0.0, 0.0]), "dynamic_deg": np.array([1.0, 1.0, 0.0]),
                 "scale": np.array([0.0, 0.0, 1.0])}
@@ -440,21 +656,24 @@ def synthetic_surface_velocity(
     noise_m_s: float,
     rng: np.random.Generator,
     material: Material = TABLE1,
+    theory: str = "depth-averaged",
+    resolution: int = DEFAULT_RESOLUTION,
 ) -> pd.DataFrame:
-    """Surface velocities generated from the theory with ``law`` plus Gaussian noise, for tests.
+    """Surface velocities generated from ``theory`` with ``law`` plus Gaussian noise, for tests.
 
     Not measurements: rows in the ``surface_velocity`` schema for each (W, h₀, ζ) of
     ``channels_mm``, at ``points_per_channel`` evenly spaced y, with noise of standard
-    deviation ``noise_m_s`` and that value in ``us_err_m_s``.
+    deviation ``noise_m_s`` and that value in ``us_err_m_s``.  ``resolution`` is the mesh level
+    of the full theory.
     """
+    generating = Theory(theory, resolution)
     rows = []
     for width, thickness, zeta in channels_mm:
         channel = Channel.from_mm(width, thickness, zeta, None, material)
-        solution = solve_depth_averaged(channel.eps, zeta, material=material, wall_law=law)
+        solution = solution_for(channel.eps, zeta, material, law, generating)
         y = np.linspace(0.0, width, points_per_channel)
-        us = SURFACE_FACTOR * channel.uniform_velocity_m_s * solution.velocity(y / width)
+        us = channel.uniform_velocity_m_s * surface_velocity(solution, y / width)
         noisy = np.maximum(us + noise_m_s * rng.standard_normal(len(y)), 0.0)
         rows += [{"W_mm": width, "h0_mm": thickness, "zeta_deg": zeta, "y_mm": yk, "us_m_s": uk,
                   "us_err_m_s": noise_m_s} for yk, uk in zip(y, noisy)]
     return pd.DataFrame(rows)
-

@@ -54,6 +54,7 @@ import numpy as np
 from chuteflow._checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
 from chuteflow.full_rheology_fem import (
     CrossSection,
+    InitialGuess,
     NewtonConvergenceError,
     ProgressCallback,
     SectionSolve,
@@ -193,18 +194,28 @@ class CaseSolver:
     Every solve starts from the nearest one already solved (see
     :class:`~chuteflow.full_rheology_fem.SectionSolver`) and reports only its own Newton
     iterations and seconds, so a study that asks for several (level, r) pairs does each once.
+    ``start``, a solution of the same channel (ε, full width or not) with other wall friction
+    or slope, is where the first solve starts instead (a warm start for fits that solve many
+    nearby cases; the result agrees with a cold solve to the Newton tolerance).
     """
 
     def __init__(self, eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                  full_width: bool = False, max_newton_iterations: int = 100,
-                 progress: ProgressCallback | None = None, wall_law: WallLaw | None = None):
+                 progress: ProgressCallback | None = None, wall_law: WallLaw | None = None,
+                 start: "FullRheologySolution | None" = None):
         self.eps, self.zeta_deg, self.zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
         self.full_width = full_width
         self.wall_law = wall_law
         self.section = scaled_section(self.eps, self.zeta_deg, self.zeta_w_deg, material,
                                       full_width=full_width, wall_law=wall_law)
+        initial = None
+        if start is not None:
+            if start.eps != self.eps or start.full_width != full_width:
+                raise ValueError(f"start = solution at eps = {start.eps:g} (full_width = {start.full_width}) "
+                                 f"is not on this domain, eps = {self.eps:g} (full_width = {full_width})")
+            initial = InitialGuess(start._field, start.regularisation)
         self._solver = SectionSolver(self.section, max_newton_iterations=max_newton_iterations,
-                                     progress=progress)
+                                     progress=progress, initial=initial)
         self._solutions: dict[tuple[int, float], FullRheologySolution] = {}
 
     def solve(self, resolution: int = DEFAULT_RESOLUTION,
@@ -241,7 +252,8 @@ def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = 
                         resolution: int = DEFAULT_RESOLUTION,
                         regularisation: float = DEFAULT_REGULARISATION,
                         full_width: bool = False, max_newton_iterations: int = 100,
-                        wall_law: WallLaw | None = None) -> FullRheologySolution:
+                        wall_law: WallLaw | None = None,
+                        start: FullRheologySolution | None = None) -> FullRheologySolution:
     """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``zeta_deg`` and wall friction.
 
     ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29);
@@ -249,12 +261,15 @@ def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = 
     ``resolution`` is the mesh level (16 cells in depth at the default 8); ``regularisation``
     the final r (see the module docstring). ``full_width=True`` solves the whole channel
     instead of using the symmetry about ŷ = 1/2. Levels above 4 start from the solution at
-    half the level (solved first; its work is not counted in the result). Raises
+    half the level (solved first; its work is not counted in the result), unless ``start``, a
+    solution of the same channel with other wall friction, is given: Newton then starts from
+    it (:class:`CaseSolver`). Raises
     ``ValueError`` for bad input and :class:`NewtonConvergenceError` (a ``RuntimeError``) with
     the residual history if a Newton stage needs more than ``max_newton_iterations`` iterations.
     """
     solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, full_width=full_width,
-                        max_newton_iterations=max_newton_iterations, wall_law=wall_law)
+                        max_newton_iterations=max_newton_iterations, wall_law=wall_law,
+                        start=start)
     return solver.solve(resolution, regularisation)
 
 

@@ -328,6 +328,14 @@ class SectionSolve:
     field: "TensorField"
 
 
+@dataclass(frozen=True)
+class InitialGuess:
+    """A field of a nearby case on the same domain, and the r it was converged at."""
+
+    field: "TensorField"
+    regularisation: float
+
+
 COARSEST_LEVEL = 4
 """A level above this with nothing solved to start from first solves level ⌈level/2⌉."""
 
@@ -337,16 +345,19 @@ class SectionSolver:
 
     A new solve starts from the nearest one already solved: the same level at the nearest r
     (continuation in r), else the finest coarser level at the nearest r (its interpolant: nested
-    iteration). With none, a level above :data:`COARSEST_LEVEL` first solves level ⌈level/2⌉;
-    otherwise Newton starts from the (wall-damped) Bagnold profile with r continued 1, 10⁻¹, … .
+    iteration). With none, the first solve starts from ``initial`` (a nearby case's field,
+    interpolated, r continued from its r); without that, a level above :data:`COARSEST_LEVEL`
+    first solves level ⌈level/2⌉, and otherwise Newton starts from the (wall-damped) Bagnold
+    profile with r continued 1, 10⁻¹, … .
     r multiplies ``strain_scale``; r_w = r · strain_scale · depth (a velocity) regularises |u|
     on the walls. ``progress(level, iteration, residual)`` is called at every Newton iterate.
     """
 
     def __init__(self, section: CrossSection, *, strain_scale: float = 1.0,
                  max_newton_iterations: int = 100, tol: float = 1e-9,
-                 progress: ProgressCallback | None = None):
+                 progress: ProgressCallback | None = None, initial: InitialGuess | None = None):
         self.section = section
+        self.initial = initial
         self.strain_scale = strain_scale
         self.max_newton_iterations = max_newton_iterations
         self.tol = tol
@@ -364,16 +375,17 @@ class SectionSolver:
             self.solves[key] = self._solve(level, regularisation, start)
         return self.solves[key]
 
-    def _start(self, level: int, regularisation: float) -> SectionSolve | None:
+    def _start(self, level: int, regularisation: float) -> SectionSolve | InitialGuess | None:
         coarser = [solve for solve in self.solves.values() if solve.level <= level]
         if not coarser:
-            return None
+            return self.initial
         finest = max(solve.level for solve in coarser)
         return min((solve for solve in coarser if solve.level == finest),
                    key=lambda solve: (abs(math.log(solve.regularisation / regularisation)),
                                       solve.regularisation))
 
-    def _solve(self, level: int, regularisation: float, start: SectionSolve | None) -> SectionSolve:
+    def _solve(self, level: int, regularisation: float,
+               start: SectionSolve | InitialGuess | None) -> SectionSolve:
         t0 = time.perf_counter()
         model = _Model(self.section, level)
         y, z = model.fe.nodes
