@@ -16,9 +16,14 @@ NARROW = (15.0, 3.01, 28.0)
 """The channel of Figure 11 (W [mm], h₀ [mm], ζ [deg]); ζ_w* ≈ 7.1°."""
 
 
-def synthetic(zeta_w_deg, seed, points=10, noise=0.01, channels=(NARROW,)):
+FULL_LEVEL = 2
+"""Mesh level of the full-theory tests (coarse, for speed: the data are made on the same mesh)."""
+
+
+def synthetic(zeta_w_deg, seed, points=10, noise=0.01, channels=(NARROW,), **theory):
     rng = np.random.default_rng(seed)
-    return fitting.synthetic_surface_velocity(WallLaw.constant(zeta_w_deg), list(channels), points, noise, rng)
+    return fitting.synthetic_surface_velocity(WallLaw.constant(zeta_w_deg), list(channels), points, noise, rng,
+                                              **theory)
 
 
 def test_constant_fit_covers_the_true_angle_over_20_seeds():
@@ -84,6 +89,42 @@ def test_law_with_sticking_walls_determines_nothing():
     assert "the data only bound zeta_w1 >=" in static.note
 
 
+def test_full_theory_recovers_the_angle_with_its_mesh_error():
+    """Data made by the full rheology (level 2) with ζ_w = 12°: the fit on the same mesh covers
+    it, and the mesh check at level 4 moves the estimate by less than the interval's half-width."""
+    true = 12.0
+    table = synthetic(true, 4, points=12, theory="full", resolution=FULL_LEVEL)
+    result = fitting.fit_wall_friction(fitting.observations(table), theory="full", resolution=FULL_LEVEL)
+    estimate = result.parameters["zeta_w_deg"]
+    assert (result.theory.name, result.critical_deg) == ("full", fitting.TABLE1.zeta2_deg)
+    assert estimate.identifiable and estimate.ci_low <= true <= estimate.ci_high
+    assert 0.0 < estimate.mesh_error < (estimate.ci_high - estimate.ci_low) / 2
+    assert result.residual_rms_refined > 0.0
+
+
+def test_full_theory_sticking_walls_only_bound_the_angle_from_below():
+    """ζ_w = 40° ≥ ζ₂: sticking walls; the slipping branch just below ζ₂ differs from them (the
+    walls slip near the surface), so only sticking walls fit and the bound is ζ₂."""
+    table = synthetic(40.0, 0, points=12, theory="full", resolution=FULL_LEVEL)
+    result = fitting.fit_wall_friction(fitting.observations(table), theory="full", resolution=FULL_LEVEL)
+    estimate = result.parameters["zeta_w_deg"]
+    assert not estimate.identifiable and estimate.value is None and estimate.mesh_error is None
+    assert (estimate.ci_low, estimate.ci_high) == (result.critical_deg, None)
+    assert "only sticking walls" in estimate.note
+    assert result.law.static_deg == result.critical_deg
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [({"theory": "ful"}, "theory = 'ful' is not one of"), ({"theory": "full", "resolution": 0}, "resolution = 0"),
+     ({"theory": "full", "resolution": 2.5}, "resolution = 2.5 must be an integer")],
+    ids=["theory", "resolution-zero", "resolution-fraction"],
+)
+def test_bad_theory_or_resolution_is_a_named_error(options, message):
+    with pytest.raises(ValueError, match=message):
+        fitting.fit_wall_friction(fitting.observations(synthetic(3.3, 0, points=3)), **options)
+
+
 def test_too_few_points_is_a_named_error():
     with pytest.raises(ValueError, match="points = 1: a fit of 1 parameter"):
         fitting.fit_wall_friction(fitting.observations(synthetic(3.3, 0, points=1)))
@@ -111,6 +152,35 @@ def test_cli_json_is_one_object_with_the_issue_keys(tmp_path, capsys):
     assert (result["theory"], result["points"]) == ("depth-averaged", 10)
     assert set(result["parameters"]["zeta_w_deg"]) == {"value", "ci_low", "ci_high", "identifiable"}
     assert (tmp_path / "fit.png").stat().st_size > 0
+
+
+def test_cli_full_theory_json_and_plot(tmp_path, capsys):
+    path = _write(synthetic(8.0, 1, points=8, theory="full", resolution=FULL_LEVEL), tmp_path / "surface.csv")
+    assert main(["fit", "--surface-velocity", path, "--theory", "full", "--resolution", str(FULL_LEVEL),
+                 "--json", "--plot", str(tmp_path / "fit.png")]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert (result["theory"], result["resolution"], result["mesh_check_resolution"]) == ("full", FULL_LEVEL, 4)
+    estimate = result["parameters"]["zeta_w_deg"]
+    assert estimate["identifiable"] and estimate["ci_low"] <= 8.0 <= estimate["ci_high"]
+    assert estimate["mesh_error"] >= 0.0 and result["zeta_w_sticking_deg"] == 29.0
+    assert (tmp_path / "fit.png").stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [(["--theory", "ful"], "argument --theory: invalid choice: 'ful'"),
+     (["--theory", "full", "--resolution", "0"], "--resolution: resolution = 0 is outside the valid range"),
+     (["--resolution", "4"], "--resolution is the mesh level of --theory full")],
+    ids=["theory", "resolution-zero", "resolution-without-full"],
+)
+def test_cli_bad_theory_or_resolution_exits_2_with_a_named_error(tmp_path, capsys, options, message):
+    path = _write(synthetic(3.3, 0), tmp_path / "surface.csv")
+    try:
+        status = main(["fit", "--surface-velocity", path, *options])
+    except SystemExit as stop:  # argparse's own errors
+        status = stop.code
+    error = capsys.readouterr().err
+    assert status == 2 and error.startswith("chuteflow fit: error:") and message in error
 
 
 @pytest.mark.parametrize(

@@ -188,3 +188,13 @@ def test_each_level_and_regularisation_is_solved_once_and_reports_its_own_work()
     assert [residual for _, _, residual in calls] == [h for s in solved for h in s.residual_history]
     assert all(s.newton_iterations < len(s.residual_history) for s in solved)
     assert [row.newton_iterations for row in study.rows] == [s.newton_iterations for s in solved[:3]]
+
+
+def test_a_warm_start_from_a_nearby_wall_friction_gives_the_cold_solution_in_fewer_iterations():
+    nearby = solve_full_rheology(0.2, 28.0, 5.0, resolution=4)
+    cold = solve_full_rheology(0.2, 28.0, 5.3, resolution=4)
+    warm = solve_full_rheology(0.2, 28.0, 5.3, resolution=4, start=nearby)
+    assert abs(warm.u_f - cold.u_f) < 1e-8 and abs(warm.u_wall_surface - cold.u_wall_surface) < 1e-6
+    assert warm.newton_iterations < cold.newton_iterations / 3
+    with pytest.raises(ValueError, match="start = solution at eps = 0.2"):
+        solve_full_rheology(0.1, 28.0, 5.3, resolution=4, start=nearby)

@@ -248,12 +248,21 @@ def _simulate(args: argparse.Namespace) -> dict:
 
 
 def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
+    from chuteflow.fitting import THEORIES
+    from chuteflow.full_rheology import DEFAULT_RESOLUTION
+
     parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
                         help="surface velocities u_s(y) (schema: data/experiments/README.md)")
     parser.add_argument("--mass-flux", type=Path, metavar="FILE.csv",
                         help="mass fluxes M(h₀) (schema: data/experiments/README.md)")
     parser.add_argument("--model", choices=("constant", "law"), default="constant",
                         help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)")
+    parser.add_argument("--theory", choices=THEORIES, default=THEORIES[0],
+                        help="the theory fitted: depth-averaged (4.17)-(4.21) or the full μ(I) "
+                        f"cross-section (6.24)-(6.30) (default {THEORIES[0]})")
+    parser.add_argument("--resolution", type=int,
+                        help="mesh level of --theory full; the estimates' mesh error is their change "
+                        f"at twice the level (default {DEFAULT_RESOLUTION})")
     _add_material_argument(parser)
     parser.add_argument("--plot", type=Path, metavar="FILE.png", help="draw the data and the fit")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -266,6 +275,8 @@ def _fit(args: argparse.Namespace) -> dict:
 
     if args.surface_velocity is None and args.mass_flux is None:
         raise UsageError("give --surface-velocity FILE.csv and/or --mass-flux FILE.csv")
+    if args.resolution is not None and args.theory != "full":
+        raise UsageError(f"--resolution is the mesh level of --theory full, not of --theory {args.theory}")
     material = _material(args.material)
     tables = {}
     for option, schema, path in (("--surface-velocity", SURFACE_VELOCITY, args.surface_velocity),
@@ -277,7 +288,8 @@ def _fit(args: argparse.Namespace) -> dict:
         except (FileNotFoundError, ValueError) as error:
             raise UsageError(f"{option}: {error}") from None
     data = fitting.observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
-    result = fitting.fit_wall_friction(data, args.model)
+    numerics = {} if args.resolution is None else {"resolution": args.resolution}
+    result = fitting.fit_wall_friction(data, args.model, args.theory, **numerics)
     output = result.as_dict()
     if args.plot:
         from chuteflow.fit_figure import draw_fit
@@ -288,16 +300,21 @@ def _fit(args: argparse.Namespace) -> dict:
 
 
 def _print_fit(result: dict) -> int:
-    print(f"theory        {result['theory']}")
+    full = result["theory"] == "full"
+    print(f"theory        {result['theory']}" + (f", mesh level {result['resolution']}" if full else ""))
     print(f"model         {result['model']} wall friction")
     for name, estimate in result["parameters"].items():
         if estimate["identifiable"]:
+            mesh = (f", mesh error {estimate['mesh_error']:.2g} (change at level "
+                    f"{result['mesh_check_resolution']})") if full else ""
             print(f"{name:<13} {estimate['value']:.6g}   95 % interval "
-                  f"[{estimate['ci_low']:.6g}, {estimate['ci_high']:.6g}]")
+                  f"[{estimate['ci_low']:.6g}, {estimate['ci_high']:.6g}]{mesh}")
         else:
             print(f"{name:<13} not identifiable: {estimate['note']}")
     print(f"residual_rms  {result['residual_rms']:.6g}"
-          f" ({'in units of the measured uncertainties' if result['weighted'] else 'scaled with u0 or M0'})")
+          f" ({'in units of the measured uncertainties' if result['weighted'] else 'scaled with u0 or M0'})"
+          + (f"; {result['residual_rms_refined']:.6g} at mesh level {result['mesh_check_resolution']}"
+             if full else ""))
     print(f"points        {result['points']}")
     if "plot" in result:
         print(f"plot          {result['plot']}")
@@ -364,7 +381,7 @@ COMMANDS: dict[str, Command] = {
         _add_simulate_arguments, _simulate,
     ),
     "fit": Command(
-        "fit the wall friction of the depth-averaged theory to measured surface velocities and/or "
+        "fit the wall friction of either theory to measured surface velocities and/or "
         "mass fluxes, with 95 percent intervals", _add_fit_arguments, _fit, _print_fit,
     ),
     "check": Command(

@@ -1,7 +1,8 @@
-"""The figure of ``chuteflow fit --plot``: measured points and the fitted depth-averaged theory.
+"""The figure of ``chuteflow fit --plot``: measured points and the fitted theory.
 
 Surface velocities are drawn as û_s = u_s/ū₀ against ŷ = y/W, one colour per channel, with
-the fitted theory (5.9) as a line; mass fluxes as M/M₀ = û_f against h₀, with the fitted
+the fitted theory's û_s (:func:`chuteflow.fitting.surface_velocity`: (5.9), or û(ŷ, 1) of the
+full rheology) as a line; mass fluxes as M/M₀ = û_f against h₀, with the fitted
 û_f of each measured point.  Nothing here fits or solves beyond evaluating the fitted law.
 """
 
@@ -12,9 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from chuteflow.bagnold import SURFACE_FACTOR  # noqa: E402
 from chuteflow.channel import MM  # noqa: E402
-from chuteflow.fitting import FitResult, Observations, predict, solution_for  # noqa: E402
+from chuteflow.fitting import FitResult, Observations, predict, solution_for, surface_velocity  # noqa: E402
 
 
 def _label(channel) -> str:
@@ -27,7 +27,7 @@ def draw_fit(data: Observations, result: FitResult, path) -> None:
     panels = [kind for kind, present in (("surface", (~data.is_flux).any()), ("flux", data.is_flux.any()))
               if present]
     figure, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 3.6), squeeze=False)
-    fitted = predict(data, result.law)
+    fitted = predict(data, result.law, result.theory)
     for axis, kind in zip(axes[0], panels):
         if kind == "surface":
             _draw_surface(axis, data, result)
@@ -39,7 +39,8 @@ def draw_fit(data: Observations, result: FitResult, path) -> None:
         else f"{name}: {e.note.split(':')[0]}"
         for name, e in result.parameters.items()
     )
-    figure.suptitle(f"{result.model} wall friction fit: {text}; RMS residual {result.residual_rms:.3g}",
+    figure.suptitle(f"{result.theory.name} theory, {result.model} wall friction fit: {text}; "
+                    f"RMS residual {result.residual_rms:.3g}",
                     fontsize=8)
     figure.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(figure)
@@ -54,8 +55,8 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
         colour = f"C{k % 10}"
         axis.errorbar(data.y_hat[mine], data.value[mine], yerr=data.sigma[mine] if data.weighted else None,
                       fmt="x", color=colour, label=_label(channel))
-        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, result.law)
-        axis.plot(y, SURFACE_FACTOR * solution.velocity(y), color=colour)
+        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, result.law, result.theory)
+        axis.plot(y, surface_velocity(solution, y), color=colour)
     axis.set(xlabel="$\\hat y = y/W$", ylabel="$\\hat u_s = u_s/\\bar u_0$", xlim=(0, 1),
              title="surface velocity: data (x), fit (line)")
 

@@ -71,12 +71,15 @@ in the full theory they act only in the slipping layer near the surface and are 
 
 Mesh error (full theory)
 ------------------------
-The full theory is solved on a mesh of level ``resolution``.  At the optimum x the residuals
-are evaluated once more at twice the level, and the estimates' change is the Gauss–Newton
-step δ = −J⁺ (r_2L(x) − r_L(x)) with the Jacobian J of level L (the pseudo-inverse of the
-column-normalised J, cut at :data:`RANK_TOLERANCE`): to first order, the optimum at level 2L.
-Each identifiable estimate reports |its change| as ``mesh_error`` (``None`` for a parameter
-without a value), and ``residual_rms_refined`` is the RMS of r_2L(x).
+The full theory is solved on a mesh of level ``resolution``.  The fit is then repeated at
+twice the level, starting from the optimum, over the parameters that have a value (the others
+held at the optimum: their flat directions would only stall the trust region), and each
+estimate with a value reports the magnitude of its change as ``mesh_error`` (``None`` for a
+parameter without a value, and for sticking walls, whose profile the fit does not vary);
+``residual_rms_refined`` is the RMS residual of that second fit.  A change below the fit's
+tolerances (ftol = xtol = 1e-8) is not resolved.  (A single Gauss–Newton step at the finer
+level, one solve per channel instead of a fit, was tried: at ζ_w = 25° it gave 60–70 % of the
+actual change, the profile depending non-linearly on ζ_w there.)
 """
 
 import math
@@ -340,7 +343,7 @@ class FitResult:
     theory: Theory = field(default=DEPTH_AVERAGED)
     """The theory fitted."""
     residual_rms_refined: float | None = None
-    """Full theory: ``residual_rms`` at the same parameters at twice the mesh level."""
+    """Full theory: ``residual_rms`` of the fit repeated at twice the mesh level."""
 
     def as_dict(self) -> dict:
         """The JSON object of ``chuteflow fit --json``.
@@ -410,12 +413,21 @@ def _check_points(data: Observations, parameters: int) -> None:
         )
 
 
-def _least_squares(problem: _Problem, x0, lower, upper):
+def _least_squares(problem: _Problem, x0, lower, upper, free: np.ndarray | None = None):
+    """``least_squares`` over the parameters ``free`` (default all), the others held at ``x0``;
+    the result's ``x`` is the whole vector, its ``jac`` that of the free parameters."""
     from scipy.optimize import least_squares
 
-    result = least_squares(problem.residuals, x0, bounds=(lower, upper), diff_step=DIFF_STEP,
-                           x_scale="jac", xtol=1e-8, ftol=1e-8, gtol=1e-8,
-                           max_nfev=MAX_EVALUATIONS * len(x0))
+    x0 = np.asarray(x0, dtype=float)
+    free = np.ones(x0.size, dtype=bool) if free is None else free
+
+    def residuals(z):
+        return problem.residuals(np.where(free, 0.0, x0) + _scatter(free, z))
+
+    result = least_squares(residuals, x0[free], bounds=(np.asarray(lower)[free], np.asarray(upper)[free]),
+                           diff_step=DIFF_STEP, x_scale="jac", xtol=1e-8, ftol=1e-8, gtol=1e-8,
+                           max_nfev=MAX_EVALUATIONS * int(free.sum()))
+    result.x = np.where(free, 0.0, x0) + _scatter(free, result.x)
     if result.status <= 0:
         shown = ", ".join(f"{value:.6g}" for value in problem.history[-10:])
         raise FitNotConverged(
@@ -423,6 +435,12 @@ def _least_squares(problem: _Problem, x0, lower, upper):
             f"model evaluations; last sums of squares: {shown}"
         )
     return result
+
+
+def _scatter(free: np.ndarray, z) -> np.ndarray:
+    out = np.zeros(free.size)
+    out[free] = z
+    return out
 
 
 @dataclass(frozen=True)
@@ -512,7 +530,7 @@ def fit_wall_friction(data: Observations, model: str = "constant", theory: str =
                  else _law_estimates(optimum, (lower, upper)))
     refined_rms = None
     if fitted.is_full:
-        estimates, refined_rms = _mesh_check(optimum, estimates, model)
+        estimates, refined_rms = _mesh_check(optimum, estimates, model, (lower, upper))
     return FitResult(
         model=model,
         parameters=estimates,
@@ -534,24 +552,27 @@ def _reported(model: str, x: np.ndarray) -> dict[str, float]:
     return {"static_deg": float(x[0]), "dynamic_deg": float(x[0] + x[1]), "scale": math.exp(x[2])}
 
 
-def _mesh_check(optimum: _Optimum, estimates: dict[str, Estimate], model: str):
-    """The estimates with their mesh errors, and the RMS residual at twice the mesh level.
+def _with_values(model: str, estimates: dict[str, Estimate]) -> np.ndarray:
+    """Which entries of the parameter vector (ζ_w; or ζ_w1, Δ, ln û_r) belong to an estimate
+    with a value (Δ to ζ_w2 = ζ_w1 + Δ)."""
+    names = ("zeta_w_deg",) if model == "constant" else ("static_deg", "dynamic_deg", "scale")
+    return np.array([estimates[name].value is not None for name in names])
 
-    The change of the optimum at twice the level, to first order: the Gauss–Newton step
-    −J⁺ (r_2L − r_L) at ``x_best`` (module docstring).
-    """
+
+def _mesh_check(optimum: _Optimum, estimates: dict[str, Estimate], model: str, bounds):
+    """The estimates with their mesh errors, and the RMS residual at twice the mesh level: the
+    fit repeated at twice the level from the optimum (module docstring)."""
     coarse = optimum.problem
     fine = _Problem(coarse.data, coarse.law_of, coarse.theory.refined())
-    x = optimum.x_best
-    change = fine.residuals(x) - coarse.residuals(x)
-    norms = np.linalg.norm(optimum.jacobian, axis=0)
-    scale = np.where(norms > 0.0, norms, 1.0)
-    step = -(np.linalg.pinv(optimum.jacobian / scale, rcond=RANK_TOLERANCE) @ change) / scale
-    before, after = _reported(model, x), _reported(model, x + step)
+    free = _with_values(model, estimates)
+    if optimum.at_sticking or not free.any():  # nothing with a value to check
+        return estimates, math.sqrt(fine.rss(optimum.x_best) / coarse.data.points)
+    refit = _least_squares(fine, optimum.x, *bounds, free=free).x
+    before, after = _reported(model, optimum.x), _reported(model, refit)
     checked = {name: replace(estimate, mesh_error=abs(after[name] - before[name]))
                if estimate.value is not None else estimate
                for name, estimate in estimates.items()}
-    return checked, math.sqrt(fine.rss(x) / coarse.data.points)
+    return checked, math.sqrt(fine.rss(refit) / coarse.data.points)
 
 
 def _covariance(jacobian: np.ndarray, rss: float, dof: int) -> np.ndarray:
@@ -565,11 +586,15 @@ def _interval(value: float, variance: float, t: float) -> Estimate:
 
 def _sticking_estimate(optimum: _Optimum, name: str) -> Estimate:
     bound = _lowest_angle(optimum)
-    why = ("every larger angle gives sticking walls and the same no-slip profile"
-           if not optimum.problem.theory.is_full else
-           f"the sum of squares at the largest angle searched ({optimum.sticking_deg - STICKING_MARGIN_DEG:g} "
-           f"deg) or with sticking walls (zeta_2 = {optimum.sticking_deg:g} deg) is within the "
-           "95 % profile threshold")
+    if not optimum.problem.theory.is_full:
+        why = "every larger angle gives sticking walls and the same no-slip profile"
+    elif bound >= optimum.sticking_deg:
+        why = (f"only sticking walls ({name} >= zeta_2 = {optimum.sticking_deg:g} deg) fit within the "
+               "95 % profile threshold")
+    else:
+        why = (f"the sum of squares at the largest angle searched "
+               f"({optimum.sticking_deg - STICKING_MARGIN_DEG:g} deg) or with sticking walls "
+               f"(zeta_2 = {optimum.sticking_deg:g} deg) is within the 95 % profile threshold")
     return Estimate(None, bound, None, False, f"the data only bound {name} >= {bound:.4g} deg: {why}")
 
 
