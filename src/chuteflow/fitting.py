@@ -58,9 +58,10 @@ wall sticks, and the angle (ζ_w, or ζ_w1 of the law) is searched in [0, ζ_sea
 In both, if the sum of squares at ζ_search or at ζ_stick is within the 95 % profile threshold
 RSS_min (1 + t²/(n − p)) of the minimum, the data cannot bound the angle from above: it is
 reported as not identifiable, with no value, and the lowest angle within the threshold in
-``ci_low`` ("the data only bound ζ_w ≥ …").  For the law, the dynamic angle and the scale are
-then reported unbounded (the depth-averaged walls stick, so they have no influence at all;
-in the full theory they act only in the slipping layer near the surface and are not tested).
+``ci_low`` ("the data only bound ζ_w ≥ …").  For the law, ζ_w2 ≥ ζ_w1 is then not bounded
+above either; the scale is reported unbounded where the walls stick (depth-averaged theory,
+or sticking walls the best full-theory fit), since it has no influence at all, and is
+otherwise judged from the Jacobian as below.
 
 * **Collinear parameters.** For the law, the depth-averaged wall condition samples μ_w only
   at each channel's slip velocity, so a few channels cannot fix all three parameters.  If
@@ -421,13 +422,16 @@ def _least_squares(problem: _Problem, x0, lower, upper, free: np.ndarray | None 
     x0 = np.asarray(x0, dtype=float)
     free = np.ones(x0.size, dtype=bool) if free is None else free
 
-    def residuals(z):
-        return problem.residuals(np.where(free, 0.0, x0) + _scatter(free, z))
+    def whole(z) -> np.ndarray:
+        x = x0.copy()
+        x[free] = z
+        return x
 
-    result = least_squares(residuals, x0[free], bounds=(np.asarray(lower)[free], np.asarray(upper)[free]),
+    result = least_squares(lambda z: problem.residuals(whole(z)), x0[free],
+                           bounds=(np.asarray(lower)[free], np.asarray(upper)[free]),
                            diff_step=DIFF_STEP, x_scale="jac", xtol=1e-8, ftol=1e-8, gtol=1e-8,
                            max_nfev=MAX_EVALUATIONS * int(free.sum()))
-    result.x = np.where(free, 0.0, x0) + _scatter(free, result.x)
+    result.x = whole(result.x)
     if result.status <= 0:
         shown = ", ".join(f"{value:.6g}" for value in problem.history[-10:])
         raise FitNotConverged(
@@ -435,12 +439,6 @@ def _least_squares(problem: _Problem, x0, lower, upper, free: np.ndarray | None 
             f"model evaluations; last sums of squares: {shown}"
         )
     return result
-
-
-def _scatter(free: np.ndarray, z) -> np.ndarray:
-    out = np.zeros(free.size)
-    out[free] = z
-    return out
 
 
 @dataclass(frozen=True)
