@@ -12,6 +12,8 @@ on a mesh of twice the fit's level (:data:`DATA_LEVEL`), so the fit also carries
 * full: the same for one fit to both channels together (2 × 50 points, target ≤ 60 s), with
   the mesh error estimate (the estimate's change at twice the mesh level);
 * ``--law``: one fit of the wall law to four channels;
+* ``--angles`` (full): how the full theory's surface profile depends on ζ_w up to ζ₂ (the
+  numbers of the :mod:`chuteflow.fitting` docstring), and fits to data made at large angles;
 * ``--profile``: the functions that take the most time in one constant fit (cProfile).
 """
 
@@ -24,7 +26,7 @@ import time
 import numpy as np
 
 from chuteflow import fitting
-from chuteflow.full_rheology import DEFAULT_RESOLUTION
+from chuteflow.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
 from chuteflow.wall_friction import WallLaw
 
 CHANNELS = {"fig10": (100.0, 4.55, 26.0), "fig11": (15.0, 3.01, 28.0)}
@@ -73,6 +75,24 @@ def law_fit(theory: str) -> None:
         print(f"  {name}: {estimate.as_dict() | {'mesh_error': estimate.mesh_error}}")
 
 
+def angles() -> None:
+    width, thickness, zeta = CHANNELS["fig11"]
+    y = np.linspace(0.0, 1.0, 51)
+    sticking = solve_full_rheology(thickness / width, zeta, None).velocity(y, 1.0)
+    for zeta_w in (20.0, 28.0, 28.999, 29.0):
+        solution = solve_full_rheology(thickness / width, zeta, zeta_w)
+        jump = np.sqrt(np.mean((solution.velocity(y, 1.0) - sticking) ** 2))
+        print(f"fig11 channel, level {DEFAULT_RESOLUTION}, zeta_w = {zeta_w:g} deg: u(0, 1) = "
+              f"{solution.u_wall_surface:.4f}, RMS of u_s minus the sticking walls' {jump:.4f}")
+    for zeta_w in (15.0, 25.0, 27.0, 35.0):
+        table = synthetic(WallLaw.constant(zeta_w), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, "full")
+        start = time.perf_counter()
+        estimate = fitting.fit_wall_friction(fitting.observations(table), theory="full").parameters["zeta_w_deg"]
+        print(f"full fit, 2 x {POINTS} points, true zeta_w = {zeta_w:g} deg ({time.perf_counter() - start:.1f} s): "
+              + (f"{estimate.value:.3f} [{estimate.ci_low:.3f}, {estimate.ci_high:.3f}], mesh error "
+                 f"{estimate.mesh_error:.2g}" if estimate.identifiable else estimate.note))
+
+
 def profile(theory: str) -> None:
     table = synthetic(WallLaw.constant(TRUE_ZETA_W_DEG), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, theory)
     data = fitting.observations(table)
@@ -84,19 +104,21 @@ def profile(theory: str) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--seeds", type=int, default=20, help="data sets of the constant fits (0: none)")
     parser.add_argument("--theory", choices=fitting.THEORIES, default="depth-averaged")
     parser.add_argument("--law", action="store_true", help="also fit the wall law (about a minute)")
+    parser.add_argument("--angles", action="store_true", help="(full) the profile and fits at large angles")
     parser.add_argument("--profile", action="store_true", help="profile one constant fit")
     args = parser.parse_args()
     print(f"machine: {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}")
-    if args.theory == "full":
-        constant_fits("fig10 + fig11", list(CHANNELS.values()), args.seeds, args.theory)
-    else:
-        for name, channel in CHANNELS.items():
-            constant_fits(name, [channel], args.seeds, args.theory)
+    fits = ({"fig10 + fig11": list(CHANNELS.values())} if args.theory == "full"
+            else {name: [channel] for name, channel in CHANNELS.items()})
+    for name, channels in fits.items() if args.seeds > 0 else ():
+        constant_fits(name, channels, args.seeds, args.theory)
     if args.law:
         law_fit(args.theory)
+    if args.angles and args.theory == "full":
+        angles()
     if args.profile:
         profile(args.theory)
 
