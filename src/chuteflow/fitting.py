@@ -51,9 +51,10 @@ wall sticks, and the angle (ζ_w, or ζ_w1 of the law) is searched in [0, ζ_sea
   depending on ζ_w up to ζ₂, weakly at large angles, and it is not continuous there: computed
   at mesh level 8 for the channel of Figure 11 (ε = 0.2, ζ = 28°), the slip at the top of the
   wall is û(0, 1) = 0.68, 0.64 and 0.638 at ζ_w = 20°, 28° and 28.999°, but 0 (sticking) at
-  29°, an RMS jump of û_s of 0.13 (``benchmarks/bench_fit.py --theory full --angles``).  The search is therefore on the slipping branch only,
-  ζ_search = ζ₂ − :data:`STICKING_MARGIN_DEG`, and the sticking walls are one more
-  candidate: when their sum of squares is below the slipping optimum's, they are the fit.
+  29°, an RMS jump of û_s of 0.13 (``benchmarks/bench_fit.py --theory full --angles``).  The
+  search is therefore on the slipping branch only, ζ_search = ζ₂ − :data:`STICKING_MARGIN_DEG`,
+  and the sticking walls are one more candidate: when their sum of squares is below the
+  slipping optimum's, they are the fit.
 
 In both, if the sum of squares at ζ_search or at ζ_stick is within the 95 % profile threshold
 RSS_min (1 + t²/(n − p)) of the minimum, the data cannot bound the angle from above: it is
