@@ -38,7 +38,7 @@ the paper's two angles, 3.3°).  The law's scale is searched in
 ends on one of its bounds is listed in the table (``at_bounds``).  Each law fit starts from
 every wall in :data:`LAW_STARTS` and keeps the best.  Every fit is made on the coarse level and
 again on the fine level from the coarse optimum: the fine fit is reported and the change of
-each parameter is its error estimate.
+each parameter is its error estimate (none when the fine fit does not move from its start).
 """
 
 import math
@@ -82,13 +82,21 @@ class Channel:
     zeta_deg: float
 
 
+_LAST_FULL: dict[tuple, object] = {}
+"""The last full-rheology solution of each (ε, ζ, level, material): the next solve of that
+channel starts from it (a warm start; fits solve many nearby walls)."""
+
+
 @lru_cache(maxsize=4096)
 def _surface_velocity(eps: float, zeta_deg: float, wall: Wall, full: bool, resolution: int,
                       material: Material, y_hat: tuple[float, ...]) -> np.ndarray:
     y = np.array(y_hat)
     law = {} if wall is None else {"wall_law": wall}
     if full:
-        solution = solve_full_rheology(eps, zeta_deg, material=material, resolution=resolution, **law)
+        channel = (eps, zeta_deg, resolution, material)
+        solution = solve_full_rheology(eps, zeta_deg, material=material, resolution=resolution,
+                                       start=_LAST_FULL.get(channel), **law)
+        _LAST_FULL[channel] = solution
         return solution.velocity(y, 1.0)
     return SURFACE_FACTOR * solve_depth_averaged(eps, zeta_deg, material=material, **law).velocity(y)
 
@@ -268,9 +276,7 @@ def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits:
             f", zeta_w1 >= {bound:g} deg" if bound > 0.0 else "")
         add(name, law, law if common else full_wall, (before, before if common else full_wall), {
             "fitted": settings["walls"], "model": model, "min_static_deg": bound,
-            "static_error_deg": abs(law.static_deg - before.static_deg),
-            "dynamic_error_deg": abs(law.dynamic_deg - before.dynamic_deg),
-            "scale_error": math.nan if law.is_constant else abs(law.scale - before.scale),
+            **_parameter_errors(law, before, moved=second.evaluations > 1),
             "at_bounds": "; ".join(second.at_bounds),
             "evaluations": first.evaluations + second.evaluations,
         })
@@ -286,6 +292,17 @@ def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits:
         {"zeta_w_deg": wall.static_deg, **discrepancies(wall, wall, (wall, wall))} for wall in constants
     ])
     return {"cases": pd.DataFrame(cases), "profiles": profiles, "sweep": sweep}
+
+
+def _parameter_errors(law: WallLaw, before: WallLaw, *, moved: bool) -> dict[str, float]:
+    """The change of each parameter from the coarse fit ``before`` to the fine fit ``law``: its
+    error estimate.  NaN when the fine fit did not move (its tolerances held at the start, as in
+    a flat valley), where the change says nothing; the scale is NaN for a constant wall."""
+    if not moved:
+        return {"static_error_deg": math.nan, "dynamic_error_deg": math.nan, "scale_error": math.nan}
+    return {"static_error_deg": abs(law.static_deg - before.static_deg),
+            "dynamic_error_deg": abs(law.dynamic_deg - before.dynamic_deg),
+            "scale_error": math.nan if law.is_constant else abs(law.scale - before.scale)}
 
 
 def describe(wall: Wall) -> str:
