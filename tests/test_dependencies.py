@@ -9,6 +9,7 @@ as a dry run, without a second of start-up per module); two real dry runs tie it
 """
 
 import contextlib
+import shutil
 from collections import Counter
 from functools import cache
 from modulefinder import ModuleFinder
@@ -18,7 +19,7 @@ import pytest
 
 from chuteflow.import_graph import module_path
 from chuteflow.pipeline import builder_module
-from workflow_runs import FIGURES, parsed_workflow, planned, planned_jobs, workflow_dag
+from workflow_runs import FIGURES, REPOSITORY, parsed_workflow, planned, planned_jobs, workflow_dag
 
 pytestmark = pytest.mark.pipeline
 
@@ -72,27 +73,33 @@ def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
     return dict(Counter(job.rule.name for job in affected))
 
 
-def test_every_module_edit_reruns_exactly_the_jobs_that_import_it(completed_copy):
-    """The workflow is parsed once; after each edit its job graph is built again, as a dry run would."""
-    workdir = completed_copy
+@pytest.fixture(scope="module")
+def edited_run(completed, tmp_path_factory):
+    """One copy of the completed run for the edits (per test worker), its workflow parsed once
+    and its job graph: (workdir, workflow, dag).  Each test undoes its edit; at the end nothing
+    may be planned."""
+    workdir = tmp_path_factory.mktemp("edits") / "completed"
+    shutil.copytree(completed[0], workdir, symlinks=True)
     with contextlib.chdir(workdir):
         workflow = parsed_workflow(workdir)
     dag = workflow_dag(workdir, workflow=workflow)
     assert planned(dag) == {}, "the completed run must be up to date"
-    mismatches = {}
-    for module in package_modules(workdir / "src"):
-        path = module_path(module, workdir / "src")
-        original = path.read_text()
-        path.write_text(original + "\n# an edit\n")
-        try:
-            got = planned(workflow_dag(workdir, workflow=workflow))
-        finally:
-            path.write_text(original)
-        expected = expected_after_editing(module, dag, workdir)
-        if got != expected:
-            mismatches[module] = {"planned": got, "expected": expected}
-    assert mismatches == {}
-    assert planned(workflow_dag(workdir, workflow=workflow)) == {}
+    yield workdir, workflow, dag
+    assert planned(workflow_dag(workdir, workflow=workflow)) == {}, "an undone edit left jobs planned"
+
+
+@pytest.mark.parametrize("module", package_modules(REPOSITORY / "src"))
+def test_a_module_edit_reruns_exactly_the_jobs_that_import_it(module, edited_run):
+    """After the edit the job graph is built again, as a dry run would."""
+    workdir, workflow, dag = edited_run
+    path = module_path(module, workdir / "src")
+    original = path.read_text()
+    path.write_text(original + "\n# an edit\n")
+    try:
+        got = planned(workflow_dag(workdir, workflow=workflow))
+    finally:
+        path.write_text(original)
+    assert got == expected_after_editing(module, dag, workdir)
 
 
 def test_a_dry_run_on_the_command_line_plans_the_same(completed_copy):

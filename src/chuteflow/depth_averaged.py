@@ -127,6 +127,17 @@ def _log1p_minus_x_over_x2(x: np.ndarray) -> np.ndarray:
     return np.where(small, series, (xl - np.log1p(xl)) / xl**2)
 
 
+def _log1p_minus_x_over_x2_scalar(x: float) -> float:
+    """:func:`_log1p_minus_x_over_x2` of one number, with the same operations in plain floats
+    (the wall condition's root finder calls it thousands of times per solve)."""
+    if x < 0.05:
+        series = 0.0
+        for k in range(14, 0, -1):
+            series = 1.0 / (k + 2) - x * series
+        return 0.5 - x * series
+    return (x - math.log1p(x)) / x**2
+
+
 def _log_cosh(sigma: np.ndarray) -> np.ndarray:
     return sigma + np.log1p(np.exp(-2.0 * sigma)) - math.log(2.0)
 
@@ -168,7 +179,7 @@ class _Slope:
         b = math.exp(log_b)
         u = 1.0 - b
         x = -math.expm1(log_delta - log_b) * b / (self.gamma + u)  # (û_c − û)/(γ + û)
-        return self.K * x * (b - (1.0 + self.gamma) * x * float(_log1p_minus_x_over_x2(x)))
+        return self.K * x * (b - (1.0 + self.gamma) * x * _log1p_minus_x_over_x2_scalar(x))
 
 
 def _panel_edges(sigma_w: float, panels: int) -> np.ndarray:
