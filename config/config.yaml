@@ -88,9 +88,12 @@ experiments:
   zeta_w_deg: 10.0
 
 # Wall friction fitted to the measured files, when they exist (chuteflow fit): a constant
-# zeta_w and/or the rate-strengthening law (chuteflow.wall_friction), depth-averaged theory.
+# zeta_w and/or the rate-strengthening law (chuteflow.wall_friction), for the depth-averaged
+# theory and/or the full rheology (solved on mesh level resolution, checked on twice it).
 experiment_fit:
   models: [constant]
+  theories: [depth-averaged]
+  resolution: 8
 
 # Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver
 # (chuteflow.unsteady). Every run is made at two resolutions (the coarse one has half the cells

@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -198,7 +199,10 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
                     "results/tables/experiment_fit.csv")
     assert run.returncode == 0, run.stdout[-3000:]
     fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
-    assert fit[["model", "parameter", "points"]].values.tolist() == [["constant", "zeta_w_deg", 2]]
+    assert fit[["theory", "model", "parameter", "points"]].values.tolist() == [
+        ["depth-averaged", "constant", "zeta_w_deg", 2], ["full", "constant", "zeta_w_deg", 2]]
+    assert fit["resolution"].isna().tolist() == [True, False] and fit["resolution"].iloc[1] == 2
+    assert np.isnan(fit["mesh_error"].iloc[0])  # the depth-averaged theory has no mesh
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
     assert misfit[["quantity", "W_mm", "zeta_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
     assert misfit["rms_rel_misfit_viscous"].iloc[0] > 0

@@ -48,6 +48,7 @@ def small_config() -> dict:
                         roll_waves={"length_m": 0.5, "cells_x": 50, "amplitude": 0.02, "period_s": 0.5,
                                     "end_time_s": 1.0, "output_interval_s": 0.25})
     config["x4"].update(length_m=0.5, cells_x=20, cells_y=8, end_time_s=0.4, output_interval_s=0.1)
+    config["experiment_fit"].update(theories=["depth-averaged", "full"], resolution=2)
     config["x5"].update(
         fits=[{"walls": "common", "model": "constant"}, {"walls": "common", "model": "constant", "min_static_deg": 3.3},
               {"walls": "depth-averaged", "model": "constant"}],

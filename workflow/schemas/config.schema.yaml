@@ -191,7 +191,7 @@ properties:
     type: object
     description: the wall-friction fit to the measured files (chuteflow.fitting)
     additionalProperties: false
-    required: [models]
+    required: [models, theories, resolution]
     properties:
       models:
         type: array
@@ -200,6 +200,19 @@ properties:
         items: {type: string, enum: [constant, law]}
         description: wall models to fit, a constant zeta_w and/or the rate-strengthening law
         default: [constant]
+      theories:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [depth-averaged, full]}
+        description: theories to fit, the depth-averaged theory and/or the full mu(I) rheology
+        default: [depth-averaged]
+      resolution:
+        type: integer
+        minimum: 1
+        maximum: 256
+        description: mesh level of the full-rheology fit (its mesh check is at twice it)
+        default: 8
   x1:
     type: object
     description: Figure X1 (beyond the paper), plug flow relaxing to the (4.17) profile, periodic in x

@@ -12,9 +12,12 @@ MISFIT_COLUMNS = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points
                   "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
 """The columns of the misfit table, also when it has no rows."""
 
-FIT_COLUMNS = ["model", "parameter", "value", "ci_low", "ci_high", "identifiable", "note", "residual_rms",
-               "points", "weighted", "zeta_w_star_max_deg"]
-"""The columns of the wall-friction fit table: one row per fitted parameter of each model."""
+FIT_COLUMNS = ["theory", "model", "parameter", "value", "ci_low", "ci_high", "identifiable", "mesh_error", "note",
+               "residual_rms", "points", "weighted", "sticking_deg", "resolution"]
+"""The columns of the wall-friction fit table: one row per fitted parameter of each theory and
+model; ``sticking_deg`` is the angle from which every measured channel's walls stick (ζ_w*_max
+of the depth-averaged theory, ζ₂ of the full one), ``mesh_error`` and ``resolution`` are the
+full theory's (empty for the depth-averaged one)."""
 
 
 def measurements(settings, material, inputs):
@@ -52,7 +55,8 @@ def experiment_misfit(settings, material, inputs):
 
 def experiment_fit(settings, material, inputs):
     """The wall friction fitted to the measured files (:func:`chuteflow.fitting.fit_wall_friction`)
-    for each model of ``settings["models"]``; no rows when no file is supplied."""
+    for each theory of ``settings["theories"]`` and model of ``settings["models"]``; no rows
+    when no file is supplied."""
     tables = {}
     for name in (MASS_FLUX, SURFACE_VELOCITY):
         table = pd.read_csv(inputs[name])
@@ -62,10 +66,14 @@ def experiment_fit(settings, material, inputs):
         return {"fit": pd.DataFrame(columns=FIT_COLUMNS)}
     data = fitting.observations(tables[SURFACE_VELOCITY], tables[MASS_FLUX], material)
     rows = []
-    for model in settings["models"]:
-        result = fitting.fit_wall_friction(data, model)
-        for name, estimate in result.parameters.items():
-            rows.append({"model": model, "parameter": name, **estimate.as_dict(), "note": estimate.note,
-                         "residual_rms": result.residual_rms, "points": result.points,
-                         "weighted": result.weighted, "zeta_w_star_max_deg": result.critical_deg})
+    for theory in settings["theories"]:
+        full = theory == "full"
+        for model in settings["models"]:
+            result = fitting.fit_wall_friction(data, model, theory, settings["resolution"])
+            for name, estimate in result.parameters.items():
+                rows.append({"theory": theory, "model": model, "parameter": name, **estimate.as_dict(),
+                             "mesh_error": estimate.mesh_error, "note": estimate.note,
+                             "residual_rms": result.residual_rms, "points": result.points,
+                             "weighted": result.weighted, "sticking_deg": result.critical_deg,
+                             "resolution": settings["resolution"] if full else None})
     return {"fit": pd.DataFrame(rows, columns=FIT_COLUMNS)}
