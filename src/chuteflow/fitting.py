@@ -94,7 +94,7 @@ import pandas as pd
 
 from chuteflow._checks import require_in_range
 from chuteflow._roots import brentq
-from chuteflow.bagnold import SURFACE_FACTOR
+from chuteflow.bagnold import surface_velocity as bagnold_surface_velocity
 from chuteflow.channel import Channel
 from chuteflow.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 from chuteflow.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
@@ -269,7 +269,7 @@ def surface_velocity(solution, y_hat) -> np.ndarray:
     """û_s(ŷ) of either theory's solution: û(ŷ, 1) of the full one, (5/3) û(ŷ) (5.9) otherwise."""
     if isinstance(solution, FullRheologySolution):
         return solution.velocity(y_hat, 1.0)
-    return SURFACE_FACTOR * solution.velocity(y_hat)
+    return bagnold_surface_velocity(solution, y_hat)
 
 
 def predict(data: Observations, law: WallLaw, theory: Theory = DEPTH_AVERAGED,

@@ -49,7 +49,7 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from chuteflow.bagnold import SURFACE_FACTOR
+from chuteflow.bagnold import surface_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.full_rheology import solve_full_rheology
 from chuteflow.materials import TABLE1, Material
@@ -98,7 +98,7 @@ def _surface_velocity(eps: float, zeta_deg: float, wall: Wall, full: bool, resol
                                        start=_LAST_FULL.get(channel), **law)
         _LAST_FULL[channel] = solution
         return solution.velocity(y, 1.0)
-    return SURFACE_FACTOR * solve_depth_averaged(eps, zeta_deg, material=material, **law).velocity(y)
+    return surface_velocity(solve_depth_averaged(eps, zeta_deg, material=material, **law), y)
 
 
 @dataclass(frozen=True)
