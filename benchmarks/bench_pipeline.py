@@ -5,8 +5,8 @@
 A fresh copy of the workflow (as after a clone) is built from clean: everything, and then a
 no-op re-run of the same copy; with ``--parts`` also each part on its own: the paper's Figures
 2–11 with the summary tables, the depth-averaged figures (2–5) with their tables, the
-full-rheology tables, Figures X1–X4 (with the Figure 9 table X2 draws on) and Figure X6 (with
-the u_f checks it is checked against). CPU time is user + system time of Snakemake and all its
+full-rheology tables, Figures X1–X4 (with the Figure 9 table X2 draws on), Figure X5 and
+Figure X6 (with the u_f checks it is checked against). CPU time is user + system time of Snakemake and all its
 jobs. Per-job wall times are in ``logs/benchmarks/`` of a normal run.
 """
 
@@ -40,6 +40,7 @@ PARTS = {
     "beyond the paper (Figures X1-X4, time-dependent runs)": [
         *(f"results/figures/x{n}.pdf" for n in range(1, 5)), "results/figures/x4.gif",
     ],
+    "beyond the paper (Figure X5, one wall law for both theories)": ["results/figures/x5.pdf"],
     "beyond the paper (Figure X6, the validity map)": ["results/figures/x6.pdf"],
 }
 
