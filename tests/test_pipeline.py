@@ -84,6 +84,23 @@ def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(comp
     assert "results/figures/x4.gif" in manifest["artefacts"]
 
 
+def test_a_cold_run_builds_the_x5_tables_one_row_per_pair_and_fit(completed):
+    """Figure X5: a row per configured pair and fit, the discrepancy with its error estimate,
+    its profiles on both channels and the constant sweep."""
+    workdir, _ = completed
+    tables = workdir / "results" / "tables"
+    settings = small_config()["x5"]
+    cases = pd.read_csv(tables / "x5_wall_law.csv")
+    assert cases["fitted"].tolist() == ["none"] * len(settings["pairs"]) + [f["walls"] for f in settings["fits"]]
+    assert cases["case"].iloc[: len(settings["pairs"])].tolist() == [p["name"] for p in settings["pairs"]]
+    assert (cases["discrepancy"] >= 0).all() and (cases["discrepancy_error"] > 0).all()
+    assert {"discrepancy_fig10", "discrepancy_fig11", "at_bounds", "level"} <= set(cases.columns)
+    profiles = pd.read_csv(tables / "x5_profiles.csv")
+    assert sorted(profiles["channel"].unique()) == ["fig10", "fig11"]
+    assert len(profiles) == len(cases) * 2 * settings["y_points"]
+    assert len(pd.read_csv(tables / "x5_sweep.csv")) == settings["constant_sweep"]["points"]
+
+
 def test_a_no_op_run_does_nothing_in_seconds(completed_copy):
     workdir = completed_copy
     start = time.perf_counter()
