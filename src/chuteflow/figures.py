@@ -4,6 +4,8 @@ Each ``figure_NN`` takes the paths of its tables and returns a matplotlib figure
 here solves an equation.
 """
 
+import itertools
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -449,7 +451,8 @@ def figure_x5(wall_law: str, profiles: str, sweep: str):
                   color="tab:blue" if bounded else "tab:red", markersize=8 if bounded else 12, label=row.case,
                   clip_on=False, zorder=5)
     lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
-    for row, style in zip(lines.itertuples(index=False), (":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2)))):
+    styles = itertools.cycle((":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))))
+    for row, style in zip(lines.itertuples(index=False), styles):
         axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=row.case)
     axis.set(xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
              ylabel="discrepancy D of $\\hat u_s$, both channels", ylim=(0, None),
