@@ -48,10 +48,13 @@ wall sticks, and the angle (ζ_w, or ζ_w1 of the law) is searched in [0, ζ_sea
   μ_w < μ₂ always slips near the surface: the walls never stick completely below ζ₂ =
   arctan μ₂ (29° for Table 1), and at and above it the solver makes them stick
   (:func:`chuteflow.full_rheology.wall_friction`), so ζ_stick = ζ₂.  The profile keeps
-  depending on ζ_w up to ζ₂, weakly at large angles, and it is not continuous there: computed
-  at mesh level 8 for the channel of Figure 11 (ε = 0.2, ζ = 28°), the slip at the top of the
-  wall is û(0, 1) = 0.68, 0.64 and 0.638 at ζ_w = 20°, 28° and 28.999°, but 0 (sticking) at
-  29°, an RMS jump of û_s of 0.13 (``benchmarks/bench_fit.py --theory full --angles``).  The
+  depending on ζ_w up to ζ₂, weakly at large angles, and its value at the wall node is not
+  continuous there: computed at mesh level 8 for the channel of Figure 11 (ε = 0.2,
+  ζ = 28°), the slip at the top of the wall is û(0, 1) = 0.68, 0.64 and 0.638 at ζ_w = 20°,
+  28° and 28.999°, but 0 (sticking) at 29°, an RMS jump of û_s at measured points that include
+  ŷ = 0 of 0.13 (``benchmarks/bench_fit.py --theory full --angles``).  The solution itself is
+  continuous at ζ₂ (:func:`chuteflow.full_rheology.wall_friction`): just off the wall the
+  no-slip surface velocity rises to the same slip within a layer that shrinks with the mesh.  The
   search is therefore on the slipping branch only, ζ_search = ζ₂ − :data:`STICKING_MARGIN_DEG`,
   and the sticking walls are one more candidate: when their sum of squares is below the
   slipping optimum's, they are the fit.

@@ -154,11 +154,18 @@ def _check_numerics(resolution, regularisation):
 
 
 def wall_friction(zeta_w_deg: float | None, material: Material) -> float | None:
-    """μ_w = tan ζ_w of the Coulomb walls (6.29), or ``None`` for walls that cannot slip.
+    """μ_w = tan ζ_w of the Coulomb walls (6.29), or ``None``: solved as no-slip walls (6.28).
 
-    Those are no-slip walls, and walls with μ_w ≥ μ₂: the wall shear stress is at most
-    |τ| = μ(I)p < μ₂p, so it can never reach the sliding value μ_w p and the walls stick
-    exactly (solving them as Coulomb walls would only give an O(r) regularisation slip).
+    Those are no-slip walls, and walls with μ_w ≥ μ₂.  The bulk's stress ratio is below μ₂,
+    so such a wall can never carry more than μ₂p, and a Coulomb wall with μ_w ≥ μ₂ and the
+    no-slip wall have the same continuum limit.  Neither sticks near the free surface in that
+    limit: there μ(I) → μ₂, and the no-slip solution carries the jump to the slip velocity in a
+    shear layer of vanishing width at the wall.  Checked numerically (eps = 0.1 at 26° and the
+    Figure 11 channel at 28°, levels 4–32, r = 1e-2–1e-5): Coulomb solves at 30°–45° differ
+    from the no-slip ones by O(h) in L2 over the section and of the surface velocity, and by
+    ≤ 1e-5 in û_f at level 32; their slip is confined to the top cell, independent of r, and
+    vanishes on refinement.  Only the value at the corner node itself, û(0, 1), changes at
+    ζ₂ (from the slip just off the wall, ≈ 0.65, to 0), not the solution.
     """
     if zeta_w_deg is None:
         return None
