@@ -27,15 +27,23 @@ Why this form
   paper's ζ_w, and keeps the wall law bounded (μ_w1 ≤ μ_w ≤ μ_w2), as Coulomb friction is.
 * **Rate strengthening.** Discrete-element simulations of flows bounded by flat frictional
   walls find that the *effective* wall friction (wall shear stress over wall normal stress,
-  averaged over many contacts) is not the microscopic grain–wall coefficient but depends on
-  the slip velocity of the grains along the wall, growing with it towards a saturation
-  value (Artoni & Richard 2015, *Phys. Rev. Lett.* 115, 158001; Richard et al. 2008, *Phys.
-  Rev. Lett.* 101, 248002, on confined flows where the sidewalls control the rheology).
-  Jop, Forterre & Pouliquen (2005, *J. Fluid Mech.* 541, 167–192) model the sidewalls of
-  their heap flows with a Coulomb condition of constant coefficient, the special case
-  μ_w1 = μ_w2 here; the paper's ζ_w = 10° is close to theirs (§7).  Only these qualitative
-  statements are taken from the papers: no number of this module comes from them, and the
-  functional form is chosen by analogy with (2.5), not fitted to their data.
+  averaged over many contacts) is not the grain–wall sliding coefficient f: it falls below f
+  where the grains creep along the wall and approaches f where they slide fast (Richard et al.
+  2008, *Phys. Rev. Lett.* 101, 248002, on confined flows whose sidewalls control the
+  rheology; Artoni & Richard 2015, *Phys. Rev. Lett.* 115, 158001, who correlate μ_w/f with
+  χ, the slip velocity over the square root of the granular temperature).  Lin, Artoni, Yang
+  & Richard (2023, *J. Fluid Mech.*, "Modelling the wall friction coefficient for a simple
+  shear granular flow in view of the degradation mechanism") summarise these results and
+  confirm the trend in an annular shear-cell experiment.  The granular temperature is not a
+  variable of the paper's theories, so the law here takes the slip velocity alone, scaled
+  with ū₀: a simplification of χ, not a model of it.  Jop, Forterre & Pouliquen (2005,
+  *J. Fluid Mech.* 541, 167–192) model the sidewalls of their heap flows with a Coulomb
+  condition of constant coefficient, the special case μ_w1 = μ_w2 here; the paper's
+  ζ_w = 10° is "close to that used by Jop et al. (2005) for glass beads sliding on glass
+  walls" (§7).  Only these qualitative statements are used, checked in the abstract and
+  introduction of Lin et al. (2023), which state the two letters' findings as above: no number
+  of this module comes from these papers, and the functional form is chosen by analogy with
+  (2.5), not fitted to their data.
 * **Scale independence.** The velocity scale is expressed in units of ū₀ (4.8), so that the
   scaled problems (4.17)–(4.21) and (6.24)–(6.30) still depend only on ε, ζ and dimensionless
   friction parameters, the property the paper stresses after (4.21).  A dimensional scale
