@@ -406,8 +406,9 @@ def figure_x5(wall_law: str, profiles: str, sweep: str):
     first unbounded common fit (full rheology solid, depth-averaged with the Bagnold factor dashed; a full
     curve already drawn for another pair is not repeated), each with its channel's D_c.
     (c): the discrepancy D against the common wall's static angle: the constant sweep (line,
-    with its error estimate), the common fits (star; square when ζ_w1 is bounded below), and as
-    horizontal lines the rows whose walls differ or are no-slip.  The answer
+    with its error estimate), the common fits (star; square when ζ_w1 is bounded below), the
+    given pairs of one wall for both (diamonds, in their colours), and as horizontal lines the
+    rows whose walls differ or are no-slip.  The answer
     computed from the table is the figure's title.
     """
     from matplotlib.lines import Line2D
@@ -450,6 +451,10 @@ def figure_x5(wall_law: str, profiles: str, sweep: str):
         axis.plot(row.depth_averaged_static_deg, row.discrepancy, "s" if bounded else "*",
                   color="tab:blue" if bounded else "tab:red", markersize=8 if bounded else 12, label=row.case,
                   clip_on=False, zorder=5)
+    given = cases[(cases["fitted"] == "none") & cases.apply(_common, axis=1) & cases["depth_averaged_static_deg"].notna()]
+    for row in given.itertuples(index=False):
+        axis.plot(row.depth_averaged_static_deg, row.discrepancy, "D", color=colours[row.case], markersize=6,
+                  markeredgecolor="k", label=row.case, zorder=4)
     lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
     styles = itertools.cycle((":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))))
     for row, style in zip(lines.itertuples(index=False), styles):
