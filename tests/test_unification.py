@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from chuteflow import unification
+from chuteflow.fitting import FitNotConverged
 from chuteflow.pipeline import x5_settings
 from chuteflow.wall_friction import WallLaw
 
@@ -101,3 +102,12 @@ def test_the_caption_states_the_answer_of_the_reference_table():
     assert (bounded["discrepancy"] > 10.0 * bounded["discrepancy_error"]).all()
     text = caption("x5", yaml.safe_load((repository / "config" / "config.yaml").read_text()))
     assert "agree only for frictionless walls" in text and "no law of this family" in text
+
+
+def test_a_fit_that_does_not_converge_raises_with_its_history(monkeypatch):
+    import scipy.optimize
+
+    original = scipy.optimize.least_squares
+    monkeypatch.setattr(scipy.optimize, "least_squares", lambda *a, **k: original(*a, **k, max_nfev=2))
+    with pytest.raises(FitNotConverged, match="last discrepancies: "):
+        comparison(1).fit("constant", full=WallLaw.constant(10.0))

@@ -51,6 +51,7 @@ import pandas as pd
 
 from chuteflow.bagnold import surface_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
+from chuteflow.fitting import FitNotConverged
 from chuteflow.full_rheology import solve_full_rheology
 from chuteflow.materials import TABLE1, Material
 from chuteflow.wall_friction import WallLaw
@@ -145,14 +146,22 @@ class Comparison:
             raise ValueError(f"model = {model!r} is not one of ['constant', 'law']")
         law_of, starts, bounds, names = _parametrisation(model, min_static_deg, start)
         common = isinstance(full, str)
+        history: list[float] = []
 
         def residuals(x):
             law = law_of(x)
-            return self.weighted_differences(law, law if common else full).ravel()
+            weighted = self.weighted_differences(law, law if common else full).ravel()
+            history.append(float(np.sqrt(np.sum(weighted**2))))
+            return weighted
 
         from scipy.optimize import least_squares
 
         results = [least_squares(residuals, x0, bounds=bounds, diff_step=DIFF_STEP) for x0 in starts]
+        failed = [result for result in results if result.status <= 0]
+        if failed:
+            raise FitNotConverged(
+                f"least_squares did not converge ({failed[0].message}) after {len(history)} evaluations; "
+                f"last discrepancies: {', '.join(f'{value:.6g}' for value in history[-10:])}")
         best = min(results, key=lambda result: result.cost)
         at_bounds = tuple(name for name, value, low, high in zip(names, best.x, *bounds)
                           if np.isclose(value, low, rtol=0.0, atol=1e-6) or np.isclose(value, high, rtol=0.0, atol=1e-6))
