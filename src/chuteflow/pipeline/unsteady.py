@@ -30,9 +30,11 @@ def _load(path) -> xr.Dataset:
 
 
 def _runs(inputs: Mapping, cases: Mapping):
-    """(case name, settings, fine Dataset, coarse Dataset) for the inputs of an aggregate rule."""
-    for (name, settings), fine, coarse in zip(cases.items(), inputs["fine"], inputs["coarse"], strict=True):
-        yield name, settings, _load(fine), _load(coarse)
+    """(case name, settings, {resolution name: Dataset}) for the inputs of an aggregate rule."""
+    levels = [level for level, _ in RESOLUTIONS]
+    paths = zip(*(inputs[level] for level in levels), strict=True)
+    for (name, settings), files in zip(cases.items(), paths, strict=True):
+        yield name, settings, {level: _load(path) for level, path in zip(levels, files)}
 
 
 def _grid_error(fine: float, coarse: float) -> float:
@@ -57,10 +59,11 @@ def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
 def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X1 tables: e-folding time and final error per case, error history, profiles at chosen times."""
     rows, history, profiles = [], [], []
-    for name, case, fine, coarse in _runs(inputs, settings["cases"]):
+    for name, case, runs in _runs(inputs, settings["cases"]):
+        fine = runs["fine"]
         channel = _relaxation_channel(case, material)
         time = fine["time"].values
-        errors = {level: claims.profile_error(ds, channel) for level, ds in (("fine", fine), ("coarse", coarse))}
+        errors = {level: claims.profile_error(ds, channel) for level, ds in runs.items()}
         fits = {
             level: claims.efolding_time(time, error, settings["fit_above_final_factor"],
                                         settings["fit_below_initial_fraction"])
@@ -121,12 +124,14 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
     """X2 tables: h∞ against the steady theory's h₀ of (5.6), development length; h(x); û(y) at stations."""
     rows, centrelines, stations = [], [], []
     density = material.bulk_density_kg_m3
-    for name, case, fine, coarse in _runs(inputs, settings["cases"]):
+    for name, case, runs in _runs(inputs, settings["cases"]):
+        fine = runs["fine"]
         width = case["W_mm"] * MM
-        h_inf = {level: claims.far_field_thickness(ds) for level, ds in (("fine", fine), ("coarse", coarse))}
+        h_inf = {level: claims.far_field_thickness(ds) for level, ds in runs.items()}
+        centreline = {level: _centreline(ds) for level, ds in runs.items()}
         development = {
-            level: claims.development_length(ds["x"].values, _centreline(ds), h_inf[level])
-            for level, ds in (("fine", fine), ("coarse", coarse))
+            level: claims.development_length(ds["x"].values, centreline[level], h_inf[level])
+            for level, ds in runs.items()
         }
         theory = claims.steady_thickness(case["M_kg_s"], width, case["zeta_deg"], case["zeta_w_deg"], material)
         error = _grid_error(h_inf["fine"], h_inf["coarse"])
@@ -152,7 +157,7 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
         })
         x = fine["x"].values
         centrelines.append(pd.DataFrame({"case": name, "W_mm": case["W_mm"], "M_kg_s": case["M_kg_s"],
-                                         "x_m": x, "h_mm": _centreline(fine) / MM}))
+                                         "x_m": x, "h_mm": centreline["fine"] / MM}))
         y_hat = fine["y"].values / width
         for station in settings["stations_m"]:
             column = int(np.argmin(np.abs(x - station)))
@@ -253,9 +258,10 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X4 tables: front position against time per case, and front speed and reach with their grid errors."""
     fronts, speeds = [], []
     threshold = settings["front_threshold_mm"] * MM
-    for name, case, fine, coarse in _runs(inputs, settings["cases"]):
+    for name, case, runs in _runs(inputs, settings["cases"]):
+        fine = runs["fine"]
         time = fine["time"].values
-        front = {level: claims.front_positions(ds, threshold) for level, ds in (("fine", fine), ("coarse", coarse))}
+        front = {level: claims.front_positions(ds, threshold) for level, ds in runs.items()}
         fronts.append(pd.DataFrame({"case": name, "time_s": time, "front_m": front["fine"],
                                     "front_coarse_m": front["coarse"]}))
         late = time >= 0.5 * time[-1]
