@@ -41,6 +41,12 @@ def _grid_error(fine: float, coarse: float) -> float:
     return abs(fine - coarse)
 
 
+def _walls(case: Mapping) -> dict:
+    """The wall columns of a case: its kind, and ζ_w (NaN for no-slip walls)."""
+    no_slip = case["zeta_w_deg"] is None
+    return {"walls": "no-slip" if no_slip else "coulomb", "zeta_w_deg": math.nan if no_slip else case["zeta_w_deg"]}
+
+
 def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
     return Channel.from_mm(settings["W_mm"], settings["h0_mm"], settings["zeta_deg"], settings["zeta_w_deg"], material)
 
@@ -73,8 +79,7 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
         u_hat = fine["u"].isel(time=-1).values / channel.uniform_velocity_m_s
         rows.append({
             "case": name, "W_mm": case["W_mm"], "h0_mm": case["h0_mm"], "zeta_deg": case["zeta_deg"],
-            "walls": "no-slip" if case["zeta_w_deg"] is None else "coulomb",
-            "zeta_w_deg": math.nan if case["zeta_w_deg"] is None else case["zeta_w_deg"],
+            **_walls(case),
             "wall_condition": channel.solution.wall_condition, "cells_y": case["cells_y"],
             "end_time_s": float(time[-1]),
             "efolding_time_s": fits["fine"]["efolding_time_s"],
@@ -269,8 +274,7 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
         mass = fine["mass"].values
         speeds.append({
             "case": name, "viscous": case["viscous"],
-            "walls": "no-slip" if case["zeta_w_deg"] is None else "coulomb",
-            "zeta_w_deg": math.nan if case["zeta_w_deg"] is None else case["zeta_w_deg"],
+            **_walls(case),
             "front_final_m": front["fine"][-1], "front_final_coarse_m": front["coarse"][-1],
             "front_final_error_m": _grid_error(front["fine"][-1], front["coarse"][-1]),
             "front_speed_m_s": speed["fine"], "front_speed_coarse_m_s": speed["coarse"],
