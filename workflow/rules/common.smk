@@ -16,8 +16,6 @@ from chuteflow.pipeline import (
     builder_module,
     full_rheology_cases,
     unsteady_cases,
-    validity_columns,
-    x5_settings,
 )
 from chuteflow.pipeline.config import (
     check_config,
@@ -27,7 +25,7 @@ from chuteflow.pipeline.config import (
 
 coerce_config_values(config)
 validate(config, schema="../schemas/config.schema.yaml")
-check_config(config)
+CHECKED_CONFIG = check_config(config)
 MEASURED_DATA_PROBLEMS = measured_data_problems(config)
 if MEASURED_DATA_PROBLEMS:
     raise ValueError("\n".join(MEASURED_DATA_PROBLEMS))
@@ -42,7 +40,8 @@ SCRIPTS = "workflow/scripts"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
 UNSTEADY_CASES = unsteady_cases(config)
-VALIDITY_COLUMNS = validity_columns(config)
+VALIDITY_COLUMNS = CHECKED_CONFIG.validity_columns
+X5_SETTINGS = CHECKED_CONFIG.x5_settings
 
 
 def code(script, *modules):

@@ -20,7 +20,7 @@ rule x5_wall_law:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=x5_settings(config),
+        settings=X5_SETTINGS,
         material=config["material"],
     script:
         "../scripts/make_tables.py"

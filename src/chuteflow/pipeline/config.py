@@ -5,6 +5,7 @@ functions check what it cannot, and turn command-line overrides into values firs
 """
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 import yaml
 
@@ -83,11 +84,22 @@ def configured_slopes(config: Mapping) -> dict[str, float]:
     return slopes
 
 
-def check_config(config: Mapping) -> None:
+@dataclass(frozen=True)
+class CheckedConfig:
+    """What :func:`check_config` derives from the config to check it, for the workflow to plan with."""
+
+    validity_columns: dict[tuple[str, str], dict]
+    """The columns of the Figure X6 map (:func:`~chuteflow.pipeline.validity_columns`)."""
+    x5_settings: dict
+    """The settings of Figure X5 (:func:`~chuteflow.pipeline.x5_settings`)."""
+
+
+def check_config(config: Mapping) -> CheckedConfig:
     """Check what the schema cannot: the material, every slope within its (ζ₁, ζ₂), the X6 map
     and the walls and ranges of X5.
 
     Raises ``ValueError`` naming the config key, so a bad config stops before any job runs.
+    Returns the X6 columns and X5 settings built on the way, so they are built once.
     """
     try:
         material = material_from_config(config["material"])
@@ -99,10 +111,11 @@ def check_config(config: Mapping) -> None:
         except ValueError as error:
             raise ValueError(f"config key {key}: {error}") from None
     try:
-        validity_columns(config)
+        columns = validity_columns(config)
     except ValueError as error:
         raise ValueError(f"config key validity_map: {error}") from None
     try:
-        x5_settings(config)
+        x5 = x5_settings(config)
     except ValueError as error:
         raise ValueError(f"config key {error}") from None
+    return CheckedConfig(validity_columns=columns, x5_settings=x5)
