@@ -151,7 +151,7 @@ class Channel:
             * m.solid_fraction
             * self.width_m
             * m.beta
-            * math.sqrt(m.gravity_m_s2 * math.cos(math.radians(self.zeta_deg)))
+            * math.sqrt(m.g_normal(self.zeta_deg))
             * self.thickness_m**2.5
             / (m.length_scale_m * m.gamma(self.zeta_deg))
         )

@@ -80,6 +80,10 @@ class Material:
         """ρ = ρ*Φ [kg m⁻³], the bulk density of the flow (2.15)."""
         return self.grain_density_kg_m3 * self.solid_fraction
 
+    def g_normal(self, zeta_deg: float) -> float:
+        """g cos ζ [m s⁻²], the component of gravity normal to a slope ζ (§2), on any slope."""
+        return self.gravity_m_s2 * math.cos(math.radians(zeta_deg))
+
     def check_slope(self, zeta_deg: float) -> float:
         """Return ``zeta_deg`` if it lies in (ζ₁, ζ₂), where the theory is well posed.
 
@@ -125,10 +129,9 @@ class Material:
         It equals the depth-averaged Bagnold velocity (2.19) at thickness h₀.
         """
         h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
-        zeta = math.radians(self.check_slope(zeta_deg))
         return (
             self.beta
-            * math.sqrt(self.gravity_m_s2 * math.cos(zeta))
+            * math.sqrt(self.g_normal(self.check_slope(zeta_deg)))
             * h0**1.5
             / (self.length_scale_m * self.gamma(zeta_deg))
         )

@@ -154,8 +154,7 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
             "development_length_coarse_m": development["coarse"],
             "development_length_error_m": _grid_error(development["fine"], development["coarse"]),
             "inflow_thickness_mm": claims.inviscid_thickness(case["M_kg_s"], width, case["zeta_deg"], material) / MM,
-            "froude": channel.uniform_velocity_m_s / math.sqrt(
-                material.gravity_m_s2 * math.cos(math.radians(case["zeta_deg"])) * theory),
+            "froude": channel.uniform_velocity_m_s / math.sqrt(material.g_normal(case["zeta_deg"]) * theory),
             "far_flux_relative_error": float(np.abs(flux[far] / case["M_kg_s"] - 1.0).max()),
             "h_inf_last_interval_change_mm": (h_inf["fine"] - claims.far_field_thickness(fine, -2)) / MM,
             "wall_condition": channel.solution.wall_condition,

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chuteflow.materials import TABLE1, Material
+
 
 @dataclass(frozen=True)
 class CoulombDamBreak:
@@ -33,12 +35,13 @@ class CoulombDamBreak:
     dam_position_m: float
     slope_deg: float
     friction_deg: float
-    gravity_m_s2: float = 9.81
+    material: Material = TABLE1
+    """Only its gravity g enters."""
 
     @property
     def g_normal(self) -> float:
         """g cos ζ [m s⁻²]."""
-        return self.gravity_m_s2 * math.cos(math.radians(self.slope_deg))
+        return self.material.g_normal(self.slope_deg)
 
     @property
     def acceleration(self) -> float:

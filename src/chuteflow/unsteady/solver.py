@@ -75,7 +75,7 @@ class Model:
         material = scenario.material
         zeta = math.radians(scenario.slope_deg)
         g = material.gravity_m_s2
-        g_normal = g * math.cos(zeta)
+        g_normal = material.g_normal(scenario.slope_deg)
         domain = scenario.domain
         grid = Grid.of(domain)
         inflow_flux = 0.0  # q = M/(ρW) [m² s⁻¹]; W = 1 m in one dimension

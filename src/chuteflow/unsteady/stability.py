@@ -75,7 +75,7 @@ class UniformFlow:
     @property
     def g_normal(self) -> float:
         """g cos ζ [m s⁻²]."""
-        return self.material.gravity_m_s2 * math.cos(math.radians(self.slope_deg))
+        return self.material.g_normal(self.slope_deg)
 
     @property
     def velocity(self) -> float:
