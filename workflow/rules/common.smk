@@ -77,6 +77,12 @@ def unsteady_runs(rule_name):
     }
 
 
+def unsteady_case_settings(rule_name):
+    """The settings of case ``wildcards.case`` of the time-dependent runs of ``rule_name``, as a params function."""
+    cases = UNSTEADY_CASES[rule_name]
+    return lambda wildcards: cases[wildcards.case]
+
+
 def full_case_settings(wildcards):
     """Parameters of the full-rheology solve of channel ``wildcards.case``."""
     return case_settings(wildcards.case)

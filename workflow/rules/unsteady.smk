@@ -1,26 +1,33 @@
 # Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver.
 # Each run is one job (both resolutions) writing netCDF; the table rules only read them.
+# The run rules of X1, X2 and X4 differ only in their name and paths, so one loop defines
+# them, one rule per part of unsteady_cases.
 
 
-rule x1_run:
-    input:
-        code=table_code("x1_run"),
-    output:
-        fine=f"{UNSTEADY}/x1/{{case}}_fine.nc",
-        coarse=f"{UNSTEADY}/x1/{{case}}_coarse.nc",
-    log:
-        "logs/unsteady/x1_{case}.log",
-    benchmark:
-        benchmark_file("x1_run_{case}")
-    wildcard_constraints:
-        case="|".join(UNSTEADY_CASES["x1_run"]),
-    conda:
-        "../envs/chuteflow.yaml"
-    params:
-        settings=lambda wildcards: UNSTEADY_CASES["x1_run"][wildcards.case],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+for run_rule in UNSTEADY_CASES:  # x1_run, x2_run, x4_run
+    part = run_rule.removesuffix("_run")
+
+    rule:
+        name:
+            run_rule
+        input:
+            code=table_code(run_rule),
+        output:
+            fine=f"{UNSTEADY}/{part}/{{case}}_fine.nc",
+            coarse=f"{UNSTEADY}/{part}/{{case}}_coarse.nc",
+        log:
+            f"logs/unsteady/{part}_{{case}}.log",
+        benchmark:
+            benchmark_file(f"{run_rule}_{{case}}")
+        wildcard_constraints:
+            case="|".join(UNSTEADY_CASES[run_rule]),
+        conda:
+            "../envs/chuteflow.yaml"
+        params:
+            settings=unsteady_case_settings(run_rule),
+            material=config["material"],
+        script:
+            "../scripts/make_tables.py"
 
 
 rule x1_relaxation:
@@ -39,27 +46,6 @@ rule x1_relaxation:
         "../envs/chuteflow.yaml"
     params:
         settings={**config["x1"], "cases": UNSTEADY_CASES["x1_run"]},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
-
-
-rule x2_run:
-    input:
-        code=table_code("x2_run"),
-    output:
-        fine=f"{UNSTEADY}/x2/{{case}}_fine.nc",
-        coarse=f"{UNSTEADY}/x2/{{case}}_coarse.nc",
-    log:
-        "logs/unsteady/x2_{case}.log",
-    benchmark:
-        benchmark_file("x2_run_{case}")
-    wildcard_constraints:
-        case="|".join(UNSTEADY_CASES["x2_run"]),
-    conda:
-        "../envs/chuteflow.yaml"
-    params:
-        settings=lambda wildcards: UNSTEADY_CASES["x2_run"][wildcards.case],
         material=config["material"],
     script:
         "../scripts/make_tables.py"
@@ -120,27 +106,6 @@ rule x3_roll_waves:
         "../envs/chuteflow.yaml"
     params:
         settings=config["x3"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
-
-
-rule x4_run:
-    input:
-        code=table_code("x4_run"),
-    output:
-        fine=f"{UNSTEADY}/x4/{{case}}_fine.nc",
-        coarse=f"{UNSTEADY}/x4/{{case}}_coarse.nc",
-    log:
-        "logs/unsteady/x4_{case}.log",
-    benchmark:
-        benchmark_file("x4_run_{case}")
-    wildcard_constraints:
-        case="|".join(UNSTEADY_CASES["x4_run"]),
-    conda:
-        "../envs/chuteflow.yaml"
-    params:
-        settings=lambda wildcards: UNSTEADY_CASES["x4_run"][wildcards.case],
         material=config["material"],
     script:
         "../scripts/make_tables.py"
