@@ -30,13 +30,21 @@ def _load(path) -> xr.Dataset:
 
 
 def _runs(inputs: Mapping, cases: Mapping):
-    """(case name, settings, fine Dataset, coarse Dataset) for the inputs of an aggregate rule."""
-    for (name, settings), fine, coarse in zip(cases.items(), inputs["fine"], inputs["coarse"], strict=True):
-        yield name, settings, _load(fine), _load(coarse)
+    """(case name, settings, {resolution name: Dataset}) for the inputs of an aggregate rule."""
+    levels = [level for level, _ in RESOLUTIONS]
+    paths = zip(*(inputs[level] for level in levels), strict=True)
+    for (name, settings), files in zip(cases.items(), paths, strict=True):
+        yield name, settings, {level: _load(path) for level, path in zip(levels, files)}
 
 
 def _grid_error(fine: float, coarse: float) -> float:
     return abs(fine - coarse)
+
+
+def _walls(case: Mapping) -> dict:
+    """The wall columns of a case: its kind, and ζ_w (NaN for no-slip walls)."""
+    no_slip = case["zeta_w_deg"] is None
+    return {"walls": "no-slip" if no_slip else "coulomb", "zeta_w_deg": math.nan if no_slip else case["zeta_w_deg"]}
 
 
 def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
@@ -57,10 +65,11 @@ def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
 def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X1 tables: e-folding time and final error per case, error history, profiles at chosen times."""
     rows, history, profiles = [], [], []
-    for name, case, fine, coarse in _runs(inputs, settings["cases"]):
+    for name, case, runs in _runs(inputs, settings["cases"]):
+        fine = runs["fine"]
         channel = _relaxation_channel(case, material)
         time = fine["time"].values
-        errors = {level: claims.profile_error(ds, channel) for level, ds in (("fine", fine), ("coarse", coarse))}
+        errors = {level: claims.profile_error(ds, channel) for level, ds in runs.items()}
         fits = {
             level: claims.efolding_time(time, error, settings["fit_above_final_factor"],
                                         settings["fit_below_initial_fraction"])
@@ -70,8 +79,7 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
         u_hat = fine["u"].isel(time=-1).values / channel.uniform_velocity_m_s
         rows.append({
             "case": name, "W_mm": case["W_mm"], "h0_mm": case["h0_mm"], "zeta_deg": case["zeta_deg"],
-            "walls": "no-slip" if case["zeta_w_deg"] is None else "coulomb",
-            "zeta_w_deg": math.nan if case["zeta_w_deg"] is None else case["zeta_w_deg"],
+            **_walls(case),
             "wall_condition": channel.solution.wall_condition, "cells_y": case["cells_y"],
             "end_time_s": float(time[-1]),
             "efolding_time_s": fits["fine"]["efolding_time_s"],
@@ -121,12 +129,14 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
     """X2 tables: h∞ against the steady theory's h₀ of (5.6), development length; h(x); û(y) at stations."""
     rows, centrelines, stations = [], [], []
     density = material.bulk_density_kg_m3
-    for name, case, fine, coarse in _runs(inputs, settings["cases"]):
+    for name, case, runs in _runs(inputs, settings["cases"]):
+        fine = runs["fine"]
         width = case["W_mm"] * MM
-        h_inf = {level: claims.far_field_thickness(ds) for level, ds in (("fine", fine), ("coarse", coarse))}
+        h_inf = {level: claims.far_field_thickness(ds) for level, ds in runs.items()}
+        centreline = {level: _centreline(ds) for level, ds in runs.items()}
         development = {
-            level: claims.development_length(ds["x"].values, _centreline(ds), h_inf[level])
-            for level, ds in (("fine", fine), ("coarse", coarse))
+            level: claims.development_length(ds["x"].values, centreline[level], h_inf[level])
+            for level, ds in runs.items()
         }
         theory = claims.steady_thickness(case["M_kg_s"], width, case["zeta_deg"], case["zeta_w_deg"], material)
         error = _grid_error(h_inf["fine"], h_inf["coarse"])
@@ -144,15 +154,14 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
             "development_length_coarse_m": development["coarse"],
             "development_length_error_m": _grid_error(development["fine"], development["coarse"]),
             "inflow_thickness_mm": claims.inviscid_thickness(case["M_kg_s"], width, case["zeta_deg"], material) / MM,
-            "froude": channel.uniform_velocity_m_s / math.sqrt(
-                material.gravity_m_s2 * math.cos(math.radians(case["zeta_deg"])) * theory),
+            "froude": channel.uniform_velocity_m_s / math.sqrt(material.g_normal(case["zeta_deg"]) * theory),
             "far_flux_relative_error": float(np.abs(flux[far] / case["M_kg_s"] - 1.0).max()),
             "h_inf_last_interval_change_mm": (h_inf["fine"] - claims.far_field_thickness(fine, -2)) / MM,
             "wall_condition": channel.solution.wall_condition,
         })
         x = fine["x"].values
         centrelines.append(pd.DataFrame({"case": name, "W_mm": case["W_mm"], "M_kg_s": case["M_kg_s"],
-                                         "x_m": x, "h_mm": _centreline(fine) / MM}))
+                                         "x_m": x, "h_mm": centreline["fine"] / MM}))
         y_hat = fine["y"].values / width
         for station in settings["stations_m"]:
             column = int(np.argmin(np.abs(x - station)))
@@ -253,9 +262,10 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X4 tables: front position against time per case, and front speed and reach with their grid errors."""
     fronts, speeds = [], []
     threshold = settings["front_threshold_mm"] * MM
-    for name, case, fine, coarse in _runs(inputs, settings["cases"]):
+    for name, case, runs in _runs(inputs, settings["cases"]):
+        fine = runs["fine"]
         time = fine["time"].values
-        front = {level: claims.front_positions(ds, threshold) for level, ds in (("fine", fine), ("coarse", coarse))}
+        front = {level: claims.front_positions(ds, threshold) for level, ds in runs.items()}
         fronts.append(pd.DataFrame({"case": name, "time_s": time, "front_m": front["fine"],
                                     "front_coarse_m": front["coarse"]}))
         late = time >= 0.5 * time[-1]
@@ -263,8 +273,7 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
         mass = fine["mass"].values
         speeds.append({
             "case": name, "viscous": case["viscous"],
-            "walls": "no-slip" if case["zeta_w_deg"] is None else "coulomb",
-            "zeta_w_deg": math.nan if case["zeta_w_deg"] is None else case["zeta_w_deg"],
+            **_walls(case),
             "front_final_m": front["fine"][-1], "front_final_coarse_m": front["coarse"][-1],
             "front_final_error_m": _grid_error(front["fine"][-1], front["coarse"][-1]),
             "front_speed_m_s": speed["fine"], "front_speed_coarse_m_s": speed["coarse"],
