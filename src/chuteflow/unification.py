@@ -26,7 +26,8 @@ Fits
 ``scipy.optimize.least_squares`` minimises the discrepancy over
 
 * a **common** wall, used by both theories: the law's static angle ζ_w1 ≥ a lower bound,
-  strengthening ζ_w2 − ζ_w1 ≥ 0 and log-scale ln û_r (:meth:`WallLaw.from_fit_parameters`);
+  strengthening ζ_w2 − ζ_w1 ≥ 0 and log-scale ln û_r (:meth:`WallLaw.from_fit_parameters`),
+  searched as in :mod:`chuteflow.fitting`;
 * the **depth-averaged** wall alone (a constant angle, or the law), the full rheology keeping a
   given wall (the question behind the paper's two constant angles).
 
@@ -34,7 +35,7 @@ Both theories give the inviscid û_s = 5/3 for frictionless walls, so the uncons
 fit can end at ζ_w1 = ζ_w2 = 0.  Walls that fit the measurements have friction, so the common
 law is also fitted with ζ_w1 bounded below (in the shipped config ``x5.fits`` by the smaller of
 the paper's two angles, 3.3°).  The law's scale is searched in
-:data:`SCALE_BOUNDS` and ζ_w2 − ζ_w1 in [0, :data:`MAX_STRENGTHENING_DEG`]; a parameter that
+:data:`SCALE_BOUNDS` and ζ_w2 − ζ_w1 in [0, :data:`chuteflow.fitting.MAX_STRENGTHENING_DEG`]; a parameter that
 ends on one of its bounds is listed in the table (``at_bounds``).  Each law fit starts from
 every wall in :data:`LAW_STARTS` and keeps the best.  Every fit is made on the coarse level and
 again on the fine level from the coarse optimum: the fine fit is reported and the change of
@@ -44,14 +45,13 @@ each parameter is its error estimate (none when the fine fit does not move from 
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 import pandas as pd
 
-from chuteflow.bagnold import surface_velocity
 from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.fitting import FitNotConverged
+from chuteflow.fitting import MAX_STRENGTHENING_DEG, MODELS, FitNotConverged, surface_velocity
 from chuteflow.full_rheology import solve_full_rheology
 from chuteflow.materials import TABLE1, Material
 from chuteflow.wall_friction import WallLaw
@@ -63,9 +63,6 @@ SCALE_BOUNDS = (1e-2, 1e2)
 """Search range of the law's velocity scale û_r (units of ū₀).  Below 10⁻² the law is sticking
 walls in effect (the discrepancy of the sticking-limit laws changes by < 10⁻⁴ from 10⁻² to
 10⁻³), and the full rheology's Newton solves become slow."""
-
-MAX_STRENGTHENING_DEG = 60.0
-"""Search range of ζ_w2 − ζ_w1 is [0, this]."""
 
 LAW_STARTS = ((5.0, 0.3), (30.0, 0.05))
 """(ζ_w2 − ζ_w1 [deg], û_r) of the starts of each law fit: a mild law, and one close to sticking."""
@@ -91,15 +88,15 @@ channel starts from it (a warm start; fits solve many nearby walls)."""
 @lru_cache(maxsize=4096)
 def _surface_velocity(eps: float, zeta_deg: float, wall: Wall, full: bool, resolution: int,
                       material: Material, y_hat: tuple[float, ...]) -> np.ndarray:
-    y = np.array(y_hat)
     law = {} if wall is None else {"wall_law": wall}
     if full:
         channel = (eps, zeta_deg, resolution, material)
         solution = solve_full_rheology(eps, zeta_deg, material=material, resolution=resolution,
                                        start=_LAST_FULL.get(channel), **law)
         _LAST_FULL[channel] = solution
-        return solution.velocity(y, 1.0)
-    return surface_velocity(solve_depth_averaged(eps, zeta_deg, material=material, **law), y)
+    else:
+        solution = solve_depth_averaged(eps, zeta_deg, material=material, **law)
+    return surface_velocity(solution, np.array(y_hat))
 
 
 @dataclass(frozen=True)
@@ -124,14 +121,17 @@ class Comparison:
             for channel in self.channels
         ])
 
+    @cached_property
+    def _residual_scale(self) -> np.ndarray:
+        return np.sqrt(trapezoid_weights(self.y_hat) / len(self.channels))
+
     def weighted_differences(self, depth_averaged: Wall, full: Wall) -> np.ndarray:
         """:meth:`differences` times √(weight/N): their sum of squares is D² (module docstring)."""
-        scale = np.sqrt(trapezoid_weights(self.y_hat) / len(self.channels))
-        return self.differences(depth_averaged, full) * scale
+        return self.differences(depth_averaged, full) * self._residual_scale
 
     def discrepancy(self, depth_averaged: Wall, full: Wall) -> float:
         """The discrepancy D of two walls over all channels (module docstring)."""
-        return float(np.sqrt(np.sum(self.weighted_differences(depth_averaged, full) ** 2)))
+        return discrepancy_of(self.differences(depth_averaged, full), self.y_hat)
 
     def fit(self, model: str, *, full: Wall | str = "common", min_static_deg: float = 0.0,
             start: WallLaw | None = None) -> "WallFit":
@@ -142,8 +142,8 @@ class Comparison:
         ``start`` replaces the starts: by default the static angle starts 3° above its bound,
         and a law from each of :data:`LAW_STARTS` (module docstring).
         """
-        if model not in ("constant", "law"):
-            raise ValueError(f"model = {model!r} is not one of ['constant', 'law']")
+        if model not in MODELS:
+            raise ValueError(f"model = {model!r} is not one of {list(MODELS)}")
         law_of, starts, bounds, names = _parametrisation(model, min_static_deg, start)
         common = isinstance(full, str)
         history: list[float] = []
@@ -190,13 +190,9 @@ def _parametrisation(model: str, min_static_deg: float, start: WallLaw | None):
     laws = LAW_STARTS if start is None else ((start.dynamic_deg - start.static_deg, start.scale),)
     log_bounds = [math.log(value) for value in SCALE_BOUNDS]
     return ((lambda x: WallLaw.from_fit_parameters(*x)),
-            [[first, strengthening, _inside(math.log(scale), log_bounds)] for strengthening, scale in laws],
+            [[first, strengthening, float(np.clip(math.log(scale), *log_bounds))] for strengthening, scale in laws],
             ([min_static_deg, 0.0, log_bounds[0]], [60.0, MAX_STRENGTHENING_DEG, log_bounds[1]]),
             ("zeta_w1", "zeta_w2 - zeta_w1", "scale"))
-
-
-def _inside(value: float, bounds: Sequence[float]) -> float:
-    return min(max(value, bounds[0]), bounds[1])
 
 
 def wall_grid(points: int) -> tuple[float, ...]:
@@ -216,6 +212,11 @@ def trapezoid_weights(y_hat) -> np.ndarray:
 def channel_discrepancies(differences: np.ndarray, y_hat) -> np.ndarray:
     """D_c of each row of ``differences`` on ``y_hat`` (module docstring)."""
     return np.sqrt(differences**2 @ trapezoid_weights(y_hat))
+
+
+def discrepancy_of(differences: np.ndarray, y_hat) -> float:
+    """D of ``differences`` (one row per channel) on ``y_hat``: the RMS of the channels' D_c."""
+    return float(np.sqrt(np.mean(channel_discrepancies(differences, y_hat) ** 2)))
 
 
 def wall_columns(prefix: str, wall: Wall) -> dict[str, float]:
@@ -256,8 +257,8 @@ def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits:
     def discrepancies(depth_averaged: Wall, full: Wall, on_coarse: tuple[Wall, Wall]) -> dict[str, float]:
         differences = fine.differences(depth_averaged, full)
         each = channel_discrepancies(differences, y_hat)
-        value = float(np.sqrt(np.mean(each**2)))
-        half = float(np.sqrt(np.mean(channel_discrepancies(differences[:, ::2], y_hat[::2]) ** 2)))
+        value = discrepancy_of(differences, y_hat)
+        half = discrepancy_of(differences[:, ::2], y_hat[::2])
         return {"discrepancy": value,
                 "discrepancy_error": abs(value - coarse.discrepancy(*on_coarse)) + abs(value - half),
                 **{f"discrepancy_{channel.name}": float(d) for channel, d in zip(channels, each)}}
