@@ -248,14 +248,14 @@ def _simulate(args: argparse.Namespace) -> dict:
 
 
 def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.fitting import THEORIES
+    from chuteflow.fitting import MODELS, THEORIES
     from chuteflow.full_rheology import DEFAULT_RESOLUTION
 
     parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
                         help="surface velocities u_s(y) (schema: data/experiments/README.md)")
     parser.add_argument("--mass-flux", type=Path, metavar="FILE.csv",
                         help="mass fluxes M(h₀) (schema: data/experiments/README.md)")
-    parser.add_argument("--model", choices=("constant", "law"), default="constant",
+    parser.add_argument("--model", choices=MODELS, default=MODELS[0],
                         help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)")
     parser.add_argument("--theory", choices=THEORIES, default=THEORIES[0],
                         help="the theory fitted: depth-averaged (4.17)-(4.21) or the full μ(I) "
