@@ -3,8 +3,9 @@
 Each table rule ``R`` is built by the function ``R(settings, material, inputs)`` of one module of
 this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.full_rheology`,
 :mod:`.comparison`, :mod:`.experiments`, :mod:`.unsteady` (Figures X1–X4), :mod:`.unification`
-(X5) and :mod:`.validity` (X6); figures are drawn by :mod:`.figures`.  The module of a rule is found from the sources (:func:`builder_module`), so the workflow can list as each
-job's code exactly the modules that job imports (:mod:`chuteflow.import_graph`).
+(X5) and :mod:`.validity` (X6); figures are drawn by :mod:`.figures`.  The module of a rule is
+found from the sources (:func:`builder_module`), so the workflow can list as each job's code
+exactly the modules that job imports (:mod:`chuteflow.import_graph`).
 
 This module and :mod:`.config` are light (no pandas, scipy or matplotlib): the workflow
 imports them when it is parsed, to check the config and the measured data and to plan the jobs.
