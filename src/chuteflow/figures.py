@@ -484,8 +484,9 @@ def figure_x1(relaxation: str, history: str, profiles: str):
     figure = plt.figure(figsize=(11.0, 6.2), constrained_layout=True)
     grid = figure.add_gridspec(2, len(cases))
     colours = dict(zip(cases, plt.cm.tab10(np.arange(len(cases)))))
-    for column, row in enumerate(summary.itertuples()):
-        axis = figure.add_subplot(grid[0, column])
+    legend_times = None
+    for row in summary.itertuples():
+        axis = figure.add_subplot(grid[0, row.Index])
         group = shapes[shapes["case"] == row.case]
         times = sorted(group["time_s"].unique())
         shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(times)))
@@ -496,8 +497,9 @@ def figure_x1(relaxation: str, history: str, profiles: str):
         axis.set(xlabel="$\\hat y$", xlim=(0, 1), ylim=(0, 1.1),
                  title=f"(a) {_case_label(row.case)}, $\\zeta = {row.zeta_deg:g}^\\circ$", ylabel="$\\hat u$")
         axis.title.set_fontsize(8)
-        if column == 0:
+        if times != legend_times:  # a legend wherever the times shown change (each channel's first panel)
             axis.legend(frameon=False, fontsize=6, loc="lower center")
+            legend_times = times
     for column, channel in enumerate(dict.fromkeys(case.split("_")[0] for case in cases)):
         axis = figure.add_subplot(grid[1, column * len(cases) // 2:(column + 1) * len(cases) // 2])
         for row in summary[summary["case"].str.startswith(channel + "_")].itertuples():
