@@ -552,8 +552,9 @@ def figure_x2(fed_chute: str, centreline: str, stations: str, flux: str):
                       fillstyle="none", label=f"W = {width:g} mm, x = {station:g} m")
         axis.plot(frame["y_hat"], frame["u_theory_m_s"], color=colours[width], linewidth=1.0)
     axis.set(xlabel="$y/W$", ylabel="$\\bar u$ (m s$^{-1}$)", xlim=(0, 1),
+             ylim=(0, 1.4 * profiles["u_m_s"].max()),  # room for the legend above the profiles
              title="(b) largest M: points computed, line (4.17) at $h_0(M)$")
-    axis.legend(frameon=False, fontsize=6)
+    axis.legend(frameon=False, fontsize=6, loc="upper center", ncols=2)
     for width in widths:
         rows = summary[summary["W_mm"] == width]
         label = f"W = {width:g} mm"
