@@ -606,7 +606,7 @@ def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
     axis.set(xscale="log", xlabel="k (m$^{-1}$)", ylabel="Re $\\sigma$ (s$^{-1}$)",
              title=f"(a) $h_0$ = {cut['h0_mm']:g} mm, $\\zeta = {cut['zeta_deg']:g}^\\circ$, "
                    f"Fr = {cut['froude']:.2f}")
-    axis.legend(frameon=False, fontsize=7, loc="lower left")
+    axis.legend(fontsize=7, loc="lower left", framealpha=0.95, edgecolor="none")  # over the k_c line
     x = waves["x"].values
     time = waves["time"].values
     h_mm = waves["h"].values * 1e3
