@@ -669,10 +669,11 @@ def figure_x4(speeds: str, fronts: str, viscous: str, inviscid: str):
         colour, label = styles.get(row.case, ("k", row.case))
         group = positions[positions["case"] == row.case]
         axis.plot(group["time_s"], group["front_m"], color=colour,
-                  label=f"{label}: {row.front_speed_m_s:.3f} ± {row.front_speed_error_m_s:.3f} m/s late")
+                  label=f"{label}: {row.front_speed_m_s:.3f} ± {row.front_speed_error_m_s:.3f} m/s")
         axis.plot(group["time_s"], group["front_coarse_m"], color=colour, linestyle="--", linewidth=0.8)
-    axis.set(xlabel="t (s)", ylabel="front position (m)", title="(b) front; dashed: coarse grid")
-    axis.legend(frameon=False, fontsize=7)
+    axis.set(xlabel="t (s)", ylabel="front position (m)",
+             title="(b) front; dashed: coarse grid; speeds over the run's second half")
+    axis.legend(frameon=False, fontsize=7, loc="upper left")
     return figure
 
 
