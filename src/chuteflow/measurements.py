@@ -154,14 +154,6 @@ SCHEMAS = {MASS_FLUX: MASS_FLUX_SCHEMA, SURFACE_VELOCITY: SURFACE_VELOCITY_SCHEM
 """The schemas by name."""
 
 
-def _schema(schema: Schema | str) -> Schema:
-    if isinstance(schema, Schema):
-        return schema
-    if schema not in SCHEMAS:
-        raise ValueError(f"schema = {schema!r} is not one of {sorted(SCHEMAS)}")
-    return SCHEMAS[schema]
-
-
 def schema_named(schema: "Schema | str") -> "Schema":
     """``schema`` itself, or the schema of that name."""
     if isinstance(schema, Schema):

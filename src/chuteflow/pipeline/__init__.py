@@ -29,9 +29,6 @@ BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments
                    "unsteady")
 """The modules of this subpackage that hold table builders, one function per table rule."""
 
-FIGURE_MODULE = f"{__name__}.figures"
-"""The module that draws the figures."""
-
 
 def material_from_config(overrides: Mapping[str, float]) -> Material:
     """Table 1 with the overrides of the config's ``material`` section."""
