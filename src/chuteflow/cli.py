@@ -322,10 +322,10 @@ def _print_fit(result: dict) -> int:
 
 
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--results", type=Path, default=Path("results/tables"), help="new tables")
-    parser.add_argument(
-        "--reference", type=Path, default=Path("tests/reference/tables"), help="reference tables"
-    )
+    from chuteflow.reference import REFERENCE_DIR, RESULTS_DIR
+
+    parser.add_argument("--results", type=Path, default=RESULTS_DIR, help="new tables")
+    parser.add_argument("--reference", type=Path, default=REFERENCE_DIR, help="reference tables")
     parser.add_argument("--update", action="store_true", help="replace the references by the new tables")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
 
