@@ -14,6 +14,7 @@ from chuteflow.provenance import code_hash
 from chuteflow.pipeline import (
     CASE_TABLES,
     builder_module,
+    experimental_channels,
     full_rheology_cases,
     unsteady_cases,
 )
@@ -119,11 +120,8 @@ def validity_column_tables():
 def validity_channels():
     """The experimental channels of Figures 10-11, marked on Figure X6."""
     return [
-        {
-            "channel": figure,
-            **{key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")},
-        }
-        for figure in ("fig10", "fig11")
+        {"channel": figure, **channel}
+        for figure, channel in experimental_channels(config).items()
     ]
 
 

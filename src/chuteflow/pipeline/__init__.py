@@ -54,13 +54,16 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
     return cases
 
 
+def experimental_channels(config: Mapping) -> dict[str, dict]:
+    """The measured channels of Figures 10 and 11 by figure: their ``W_mm``, ``h0_mm``, ``zeta_deg``."""
+    return {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}
+            for figure in ("fig10", "fig11")}
+
+
 def x5_settings(config: Mapping) -> dict:
-    """The settings of Figure X5: config ``x5`` with the channels of Figures 10 and 11 (by name,
-    their ``W_mm``, ``h0_mm`` and ``zeta_deg``).  Raises ``ValueError`` naming the key of a
-    bad value the schema cannot see."""
-    settings = {**config["x5"],
-                "channels": {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}
-                             for figure in ("fig10", "fig11")}}
+    """The settings of Figure X5: config ``x5`` with the :func:`experimental_channels`.
+    Raises ``ValueError`` naming the key of a bad value the schema cannot see."""
+    settings = {**config["x5"], "channels": experimental_channels(config)}
     coarse, fine = settings["levels"]
     if coarse >= fine:
         raise ValueError(f"x5.levels = {settings['levels']}: the coarse level must be below the fine one")
