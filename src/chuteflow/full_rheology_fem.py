@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.tensor_q2 import TensorQ2
+from chuteflow.tensor_q2 import TensorQ2, quadratics
 
 
 class NewtonConvergenceError(RuntimeError):
@@ -165,8 +165,7 @@ class _Model:
         self.walls = [] if section.mu_w is None else walls
         zw = self.fe.z_axis.points
         self.wall_pressure = np.clip(section.depth - zw, 0.0, None)
-        self.wall_weight = 0.0 if section.mu_w is None else section.mu_w * np.clip(
-            section.depth - zw, 0.0, None)
+        self.wall_weight = 0.0 if section.mu_w is None else section.mu_w * self.wall_pressure
         sticking = [] if section.mu_w is not None else walls
         self.fix_first, self.fix_last = 0 in sticking, last in sticking
         self.free = np.zeros(self.fe.shape, dtype=bool)
@@ -460,5 +459,4 @@ def _lagrange(nodes, x):
     cell = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
     x0, x2 = nodes[cell], nodes[cell + 1]
     t = (x - x0) / (x2 - x0)
-    weights = np.stack([2 * (t - 0.5) * (t - 1.0), -4.0 * t * (t - 1.0), 2 * t * (t - 0.5)], axis=1)
-    return 2 * cell[:, None] + np.arange(3), weights
+    return 2 * cell[:, None] + np.arange(3), quadratics(t)[0]

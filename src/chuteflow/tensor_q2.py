@@ -22,7 +22,7 @@ def _gauss_legendre(points: int):
     return 0.5 * (x + 1.0), 0.5 * w
 
 
-def _quadratics(t):
+def quadratics(t):
     """Values and t-derivatives of the quadratics through t = 0, ½, 1, shape (len(t), 3)."""
     values = np.stack([2 * (t - 0.5) * (t - 1.0), -4.0 * t * (t - 1.0), 2 * t * (t - 0.5)], axis=-1)
     slopes = np.stack([4 * t - 3.0, 4.0 - 8.0 * t, 4 * t - 1.0], axis=-1)
@@ -39,7 +39,7 @@ class _Axis:
         t, w = _gauss_legendre(points)
         self.points = self.nodes[:-1, None] + h[:, None] * t  # (cells, P)
         self.weights = h[:, None] * w  # (cells, P)
-        self.values, slopes = _quadratics(t)  # (P, 3)
+        self.values, slopes = quadratics(t)  # (P, 3)
         self.slopes = slopes[None, :, :] / h[:, None, None]  # (cells, P, 3)
         self.grid = np.empty(2 * self.nodes.size - 1)
         self.grid[0::2] = self.nodes
