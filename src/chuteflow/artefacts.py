@@ -37,9 +37,20 @@ def write_table(frame: pd.DataFrame, path: str | os.PathLike) -> None:
     _atomic_replace(Path(path), lambda tmp: numeric.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
 
 
+NETCDF_ENGINE = "scipy"
+"""xarray's engine for the netCDF 3 files of the time-dependent runs (no netCDF4 library needed)."""
+
+
 def write_dataset(dataset, path: str | os.PathLike) -> None:
-    """Write the ``xarray.Dataset`` ``dataset`` as netCDF 3 (xarray's scipy engine), atomically."""
-    _atomic_replace(Path(path), lambda tmp: dataset.to_netcdf(tmp, engine="scipy"))
+    """Write the ``xarray.Dataset`` ``dataset`` as netCDF 3 (:data:`NETCDF_ENGINE`), atomically."""
+    _atomic_replace(Path(path), lambda tmp: dataset.to_netcdf(tmp, engine=NETCDF_ENGINE))
+
+
+def read_dataset(path: str | os.PathLike):
+    """The ``xarray.Dataset`` written by :func:`write_dataset` at ``path``, loaded into memory."""
+    import xarray as xr
+
+    return xr.load_dataset(path, engine=NETCDF_ENGINE)
 
 
 def write_artefact(artefact, path: str | os.PathLike) -> None:

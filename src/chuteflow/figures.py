@@ -583,12 +583,12 @@ def figure_x2(fed_chute: str, centreline: str, stations: str, flux: str):
 def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
     """X3: (a) growth rate against k, measured and the dispersion relation, with k_c; (b) the
     roll-wave train h(x) at the end; (c) h(x, t)."""
-    import xarray as xr
+    from chuteflow.artefacts import read_dataset
 
     measured = pd.read_csv(growth)
     curve = pd.read_csv(dispersion)
     cut = pd.read_csv(cutoff).iloc[0]
-    waves = xr.load_dataset(train, engine="scipy")
+    waves = read_dataset(train)
     figure, axes = plt.subplot_mosaic([["a", "b"], ["c", "c"]], figsize=(10.0, 7.0), constrained_layout=True)
     axis = axes["a"]
     for viscous, colour, label in ((True, "tab:blue", "viscous"), (False, "tab:red", "inviscid")):
@@ -628,23 +628,30 @@ def _thickness_strip(axis, dataset, frame: int, limit_mm: float):
                        aspect="auto", cmap="magma_r", vmin=0.0, vmax=limit_mm, interpolation="nearest")
 
 
-def _front_extent(dataset, threshold_m: float = 1e-6) -> float:
-    wet = (dataset["h"].values > threshold_m).any(axis=(0, 1))
-    x = dataset["x"].values
-    return float(x[wet].max() + x[0]) if wet.any() else float(x[-1])
+def _x4_runs(viscous: str, inviscid: str):
+    """The two X4 runs by name, their times, the colour limit (the largest h [mm] a quarter of the
+    way through) and the x extent reached by any front at any time."""
+    from chuteflow.artefacts import read_dataset
+    from chuteflow.unsteady.output import FRONT_THICKNESS_M
+
+    runs = {"viscous": read_dataset(viscous), "inviscid": read_dataset(inviscid)}
+    time = runs["viscous"]["time"].values
+    limit = max(float(run["h"].isel(time=len(time) // 4).max()) for run in runs.values()) * 1e3
+
+    def extent(run) -> float:
+        wet = (run["h"].values > FRONT_THICKNESS_M).any(axis=(0, 1))
+        x = run["x"].values
+        return float(x[wet].max() + x[0]) if wet.any() else float(x[-1])
+
+    return runs, time, limit, max(extent(run) for run in runs.values())
 
 
 def figure_x4(speeds: str, fronts: str, viscous: str, inviscid: str):
     """X4: (a) h(x, y) maps at four times, viscous against inviscid; (b) front position against t."""
-    import xarray as xr
-
     summary = pd.read_csv(speeds)
     positions = pd.read_csv(fronts)
-    runs = {"viscous": xr.load_dataset(viscous, engine="scipy"), "inviscid": xr.load_dataset(inviscid, engine="scipy")}
-    time = runs["viscous"]["time"].values
+    runs, time, limit, x_max = _x4_runs(viscous, inviscid)
     chosen = [0, len(time) // 4, len(time) // 2, len(time) - 1]
-    limit = max(float(run["h"].isel(time=chosen[1]).max()) for run in runs.values()) * 1e3
-    x_max = max(_front_extent(run) for run in runs.values())
     layout = [[f"{name}{k}", "b"] for k in range(len(chosen)) for name in runs]
     figure, axes = plt.subplot_mosaic(layout, figsize=(12.0, 7.0), constrained_layout=True,
                                       width_ratios=[1.6, 1.0])
@@ -683,13 +690,9 @@ def animation_x4(viscous: str, inviscid: str, path: str, fps: int) -> None:
     The frames are the output times of the runs, in order; Pillow's GIF writer records no
     date or software version, so the same fields give the same file.
     """
-    import xarray as xr
     from matplotlib.animation import PillowWriter
 
-    runs = {"viscous": xr.load_dataset(viscous, engine="scipy"), "inviscid": xr.load_dataset(inviscid, engine="scipy")}
-    time = runs["viscous"]["time"].values
-    limit = max(float(run["h"].isel(time=len(time) // 4).max()) for run in runs.values()) * 1e3
-    x_max = max(_front_extent(run) for run in runs.values())
+    runs, time, limit, x_max = _x4_runs(viscous, inviscid)
     figure, axes = plt.subplots(2, 1, figsize=(8.0, 3.0), sharex=True, constrained_layout=True)
     meshes = []
     for axis, (name, run) in zip(axes, runs.items()):

@@ -17,6 +17,7 @@ import xarray as xr
 
 from chuteflow import claims
 from chuteflow.channel import MM, Channel
+from chuteflow.artefacts import read_dataset
 from chuteflow.materials import Material
 from chuteflow.unsteady import simulate
 from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_rate, long_wave_growth_coefficient
@@ -25,16 +26,12 @@ RESOLUTIONS = (("fine", 1), ("coarse", 2))
 """(name, divisor of the cell counts) of the two runs of every case."""
 
 
-def _load(path) -> xr.Dataset:
-    return xr.load_dataset(path, engine="scipy")
-
-
 def _runs(inputs: Mapping, cases: Mapping):
     """(case name, settings, {resolution name: Dataset}) for the inputs of an aggregate rule."""
     levels = [level for level, _ in RESOLUTIONS]
     paths = zip(*(inputs[level] for level in levels), strict=True)
     for (name, settings), files in zip(cases.items(), paths, strict=True):
-        yield name, settings, {level: _load(path) for level, path in zip(levels, files)}
+        yield name, settings, {level: read_dataset(path) for level, path in zip(levels, files)}
 
 
 def _grid_error(fine: float, coarse: float) -> float:
