@@ -172,6 +172,11 @@ def table_rules():
     )
 
 
+def benchmark_of(job_rule, **wildcards):
+    """The benchmark file of the job of ``job_rule`` with ``wildcards``, from the rule itself."""
+    return expand(job_rule.benchmark, **wildcards)[0]
+
+
 def manifest_jobs():
     """Rule, outputs, config values and benchmark file of every job behind the artefacts."""
     jobs = [
@@ -183,7 +188,7 @@ def manifest_jobs():
                 "material": getattr(rules, name).params.material,
             },
             "code": table_code(name),
-            "benchmark": benchmark_file(name),
+            "benchmark": benchmark_of(getattr(rules, name)),
         }
         for name in table_rules()
     ]
@@ -193,7 +198,7 @@ def manifest_jobs():
             "outputs": expand(list(rules.full_rheology_case.output), case=case),
             "settings": case_settings(case),
             "code": table_code("full_rheology_case"),
-            "benchmark": benchmark_file(f"full_rheology_case_{case}"),
+            "benchmark": benchmark_of(rules.full_rheology_case, case=case),
         }
         for case in FULL_CASES
     ]
@@ -203,7 +208,7 @@ def manifest_jobs():
             "outputs": expand(list(rules.surface_velocity.output), figure=figure),
             "settings": config[figure],
             "code": table_code("surface_velocity"),
-            "benchmark": benchmark_file(f"surface_velocity_{figure}"),
+            "benchmark": benchmark_of(rules.surface_velocity, figure=figure),
         }
         for figure in ("fig10", "fig11")
     ]
@@ -213,7 +218,7 @@ def manifest_jobs():
             "outputs": expand(list(getattr(rules, rule_name).output), case=case),
             "settings": {"settings": settings, "material": config["material"]},
             "code": table_code(rule_name),
-            "benchmark": benchmark_file(f"{rule_name}_{case}"),
+            "benchmark": benchmark_of(getattr(rules, rule_name), case=case),
         }
         for rule_name, cases in UNSTEADY_CASES.items()
         for case, settings in cases.items()
@@ -224,7 +229,7 @@ def manifest_jobs():
             "outputs": [str(path) for path in rules.x4_animation.output],
             "settings": {"fps": config["x4"]["animation_fps"]},
             "code": ANIMATION_CODE,
-            "benchmark": benchmark_file("x4_animation"),
+            "benchmark": benchmark_of(rules.x4_animation),
         }
     )
     jobs += [
@@ -233,7 +238,7 @@ def manifest_jobs():
             "outputs": expand(list(rules.validity_column.output), wall=wall, zeta=zeta),
             "settings": VALIDITY_COLUMNS[(wall, zeta)],
             "code": table_code("validity_column"),
-            "benchmark": benchmark_file(f"validity_column_wall~{wall}_zeta~{zeta}"),
+            "benchmark": benchmark_of(rules.validity_column, wall=wall, zeta=zeta),
         }
         for wall, zeta in VALIDITY_COLUMNS
     ]
@@ -247,7 +252,7 @@ def manifest_jobs():
                 }
             },
             "code": FIGURE_CODE,
-            "benchmark": benchmark_file(f"figure_{figure}"),
+            "benchmark": benchmark_of(rules.figure, figure=figure),
         }
         for figure in sorted(FIGURE_TABLES)
     ]

@@ -58,11 +58,14 @@ rule figure:
         "../scripts/make_figure.py"
 
 
+MANIFEST_JOBS = manifest_jobs()
+
+
 rule manifest:
     input:
         MANIFEST_CODE,
         all_outputs(),
-        [job["benchmark"] for job in manifest_jobs()],
+        [job["benchmark"] for job in MANIFEST_JOBS],
     output:
         "results/manifest.json",
     log:
@@ -70,6 +73,6 @@ rule manifest:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        jobs=manifest_jobs(),
+        jobs=MANIFEST_JOBS,
     script:
         "../scripts/make_manifest.py"
