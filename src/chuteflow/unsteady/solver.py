@@ -116,11 +116,12 @@ class Model:
         )
         viscous_dt = np.inf
         if self.nu:
+            faces = viscous.face_powers(h, grid.two_dimensional)
             rate[1:] += viscous.viscous_rate(
-                h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
+                h, u, v, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
             )
             if viscous_limit:
-                viscous_dt = viscous.viscous_time_step(h, self.nu, grid.dx, grid.dy, grid.two_dimensional)
+                viscous_dt = viscous.viscous_time_step(h, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional)
         net_inflow = float((left.sum() - right.sum()) * grid.dy)
         return rate, speed_x, speed_y, net_inflow, viscous_dt
 

@@ -80,11 +80,26 @@ def wall_stress(h1: np.ndarray, u1: np.ndarray, u2: np.ndarray, nu: float, dy: f
     return np.clip(no_slip, -bound, bound)
 
 
-def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: float, dy: float,
+def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:
+    """h̄^{3/2} on the x-faces (between columns g−1 … nx+g−1 and their right neighbours, interior
+    rows) and, in two dimensions, on the y-faces (rows g−1 … ny+g−1 and their upper neighbours,
+    interior columns) of the ghost-padded thickness ``h``, h̄ the harmonic mean of the two cells:
+    shared by :func:`viscous_rate` and :func:`viscous_time_step`."""
+    g = GHOSTS
+    rows = slice(g, -g) if two_dimensional else slice(None)
+    x_faces = _harmonic_mean(h[rows, g - 1 : -g], h[rows, g : -g + 1]) ** 1.5
+    if not two_dimensional:
+        return x_faces, None
+    cols = slice(g, -g)
+    return x_faces, _harmonic_mean(h[g - 1 : -g, cols], h[g : -g + 1, cols]) ** 1.5
+
+
+def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, faces, nu: float, dx: float, dy: float,
                  two_dimensional: bool, walls: str | None, wall_mu_g: float) -> np.ndarray:
     """The viscous rates of (hū, hv̄) on the interior cells from the ghost-padded h, ū, v̄.
 
-    Shape (2, ny, nx); ``wall_mu_g`` is tan ζ_w g cos ζ of Coulomb walls.
+    Shape (2, ny, nx); ``faces`` are the :func:`face_powers` of ``h``; ``wall_mu_g`` is
+    tan ζ_w g cos ζ of Coulomb walls.
     """
     g = GHOSTS
     rows = slice(g, -g) if two_dimensional else slice(None)
@@ -92,11 +107,10 @@ def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: flo
         u = u.copy()
         u[:g] *= -1.0
         u[-g:] *= -1.0
-    # x-faces between columns g-1 … nx+g-1 and their right neighbours
-    h_l, h_r = h[rows, g - 1 : -g], h[rows, g : -g + 1]
-    coefficient = nu * _harmonic_mean(h_l, h_r) ** 1.5
+    x_faces, y_faces = faces
+    coefficient = nu * x_faces
     du_dx = (u[rows, g : -g + 1] - u[rows, g - 1 : -g]) / dx
-    rate = np.zeros((2,) + (h_l.shape[0], h_l.shape[1] - 1))
+    rate = np.zeros((2,) + (x_faces.shape[0], x_faces.shape[1] - 1))
     sigma_xx = coefficient * du_dx
     rate[0] = (sigma_xx[:, 1:] - sigma_xx[:, :-1]) / dx
     if not two_dimensional:
@@ -108,8 +122,7 @@ def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: flo
     rate[1] = (sigma_xy[:, 1:] - sigma_xy[:, :-1]) / dx
     # y-faces between rows g-1 … ny+g-1 and their upper neighbours
     cols = slice(g, -g)
-    h_b, h_t = h[g - 1 : -g, cols], h[g : -g + 1, cols]
-    coefficient = nu * _harmonic_mean(h_b, h_t) ** 1.5
+    coefficient = nu * y_faces
     du_dy = (u[g : -g + 1, cols] - u[g - 1 : -g, cols]) / dy
     dv_dy = (v[g : -g + 1, cols] - v[g - 1 : -g, cols]) / dy
     central_v_x = (v[:, 2:] - v[:, :-2]) / (2.0 * dx)
@@ -124,19 +137,18 @@ def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: flo
     return rate
 
 
-def viscous_time_step(padded_h: np.ndarray, nu: float, dx: float, dy: float, two_dimensional: bool) -> float:
-    """The viscous Δt limit of the module docstring for the ghost-padded thickness, or ∞ if ν = 0."""
+def viscous_time_step(padded_h: np.ndarray, faces, nu: float, dx: float, dy: float,
+                      two_dimensional: bool) -> float:
+    """The viscous Δt limit of the module docstring for the ghost-padded thickness, whose
+    :func:`face_powers` are ``faces``, or ∞ if ν = 0."""
     if nu == 0.0:
         return np.inf
     g = GHOSTS
     rows = slice(g, -g) if two_dimensional else slice(None)
-    h = padded_h[rows]
-    faces = _harmonic_mean(h[:, g - 1 : -g], h[:, g : -g + 1]) ** 1.5
-    total = (faces[:, :-1] + faces[:, 1:]) / dx**2
+    x_faces, y_faces = faces
+    total = (x_faces[:, :-1] + x_faces[:, 1:]) / dx**2
     if two_dimensional:
-        h = padded_h[:, g:-g]
-        faces = _harmonic_mean(h[g - 1 : -g], h[g : -g + 1]) ** 1.5
-        total += (faces[:-1] + faces[1:]) / dy**2
+        total += (y_faces[:-1] + y_faces[1:]) / dy**2
     interior = padded_h[rows, g:-g]
     wet = interior > 0.0
     worst = float(np.max(total[wet] / interior[wet])) if np.any(wet) else 0.0
