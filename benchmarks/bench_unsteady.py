@@ -30,11 +30,13 @@ import numpy as np
 from chuteflow import TABLE1
 from chuteflow.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
+from chuteflow.unsteady import viscous as viscous_stress
+from chuteflow.unsteady.boundaries import pad
 from chuteflow.unsteady.exact import CoulombDamBreak
+from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.scenario import scenario_from_mapping
 from chuteflow.unsteady.solver import Model
-from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity, growth_rate
 
 OUT = Path("results/benchmarks/unsteady.json")
@@ -68,7 +70,11 @@ def throughput(viscous: bool) -> dict:
     wall = time.perf_counter() - wall
     model = Model.of(scenario_from_mapping(mapping))
     q = initial_state(model.grid, scenario_from_mapping(mapping).initial)
-    _, speed_x, speed_y, _, viscous_dt = model.rate(q, 0.0)
+    rate = model.rate(q, 0.0)
+    speed_x, speed_y = rate.speed_x, rate.speed_y
+    padded_h = pad(q, model.boundaries)[0]
+    viscous_dt = viscous_stress.viscous_time_step(padded_h, viscous_stress.face_powers(padded_h, True), model.nu,
+                                                  model.grid.dx, model.grid.dy, True)
     cells = 400 * 100
     steps = int(ds.attrs["steps"])
     return {

@@ -30,7 +30,7 @@ def test_the_inflow_face_passes_the_imposed_flux_into_a_different_interior_state
     scenario = _inflow(inflow_thickness)
     model = Model.of(scenario)
     q = initial_state(model.grid, scenario.initial)
-    net_inflow = model.rate(q, 0.0)[3]  # the interior is at rest: nothing leaves at x = L
+    net_inflow = model.rate(q, 0.0).net_inflow  # the interior is at rest: nothing leaves at x = L
     assert net_inflow == pytest.approx(FLUX / TABLE1.bulk_density_kg_m3, rel=1e-12)
 
 
@@ -41,7 +41,7 @@ def test_a_periodic_forcing_modulates_the_inflow_flux_and_the_mass_balance_close
     q = initial_state(model.grid, scenario.initial)
     for t in (0.0, 0.02, 0.04, 0.06):
         expected = FLUX / TABLE1.bulk_density_kg_m3 * (1.0 + amplitude * math.sin(2.0 * math.pi * t / period))
-        assert model.rate(q, t)[3] == pytest.approx(expected, rel=1e-12)
+        assert model.rate(q, t).net_inflow == pytest.approx(expected, rel=1e-12)
     ds = simulate(scenario)
     mass, mass_in = ds["mass"].values, ds["mass_in"].values
     assert abs(mass[-1] - mass[0] - mass_in[-1]) < 1e-12 * mass[0]

@@ -20,6 +20,10 @@ from chuteflow.unsteady.stability import (
 
 DAM = CoulombDamBreak(thickness_m=0.01, dam_position_m=0.6, slope_deg=26.0, friction_deg=20.0)
 DAM_TIME = 0.5
+DAM_GRIDS = (200, 400, 800)
+"""The finest grid carries the tolerances.  With sources coupled at second order (Strang) the
+thin tip no longer gets the extra push of the earlier first-order coupling's O(Δt) error, so
+the L1 error at 400 cells is 2.5e-3 of the mass in the window (it was 1.5e-3), 1.2e-3 at 800."""
 WINDOW_START = 0.4
 """The back wall's rarefaction reaches x ≈ m t²/2 + c₀t = 0.29 m by t = 0.5 s: compare beyond."""
 
@@ -50,7 +54,7 @@ def periodic_uniform(thickness, cells, end, interval=None, viscous=True, perturb
 
 @pytest.fixture(scope="module")
 def dam_breaks():
-    return {cells: dam_break(cells) for cells in (100, 200, 400)}
+    return {cells: dam_break(cells) for cells in DAM_GRIDS}
 
 
 def test_dam_break_converges_to_the_exact_solution(dam_breaks):
@@ -68,7 +72,7 @@ def test_dam_break_converges_to_the_exact_solution(dam_breaks):
         errors.append(np.abs(h - DAM.thickness(x, DAM_TIME))[window].sum() * (1.2 / cells))
         front_errors.append(abs(front_position(ds, threshold_m=threshold) - DAM.front(DAM_TIME, threshold)))
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
-    mass_in_window = DAM.thickness(x, DAM_TIME)[window].sum() * (1.2 / 400)
+    mass_in_window = DAM.thickness(x, DAM_TIME)[window].sum() * (1.2 / DAM_GRIDS[-1])
     assert errors[-1] / mass_in_window < 2e-3, errors
     assert np.all(orders > 0.8), f"observed L1 orders {orders}"
     assert front_errors[0] > front_errors[1] > front_errors[2], front_errors

@@ -5,8 +5,8 @@
 ``xarray.Dataset``.  The modules, one job each: ``scenario`` (YAML → validated frozen
 dataclass), ``grid`` (cells and state), ``boundaries`` (ghost cells), ``flux``
 (central-upwind transport), ``viscous`` (the stress (3.1) and the wall traction (4.11)),
-``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the SSP-RK2
-time loop), ``output`` (Dataset, netCDF, summary), ``stability`` (the linear dispersion
+``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the time
+loop: Strang splitting of the sources around SSP-RK3), ``output`` (Dataset, netCDF, summary), ``stability`` (the linear dispersion
 relation) and ``command`` (the ``chuteflow simulate`` sub-command).
 """
 

@@ -11,14 +11,24 @@ The transport terms are, with g' = g cos ζ and χ = 1,
 and G the same with the roles of ū and v̄ exchanged.
 
 Reconstruction
-    Piecewise linear in the primitive variables (h, ū, v̄) with the generalised minmod
-    limiter of parameter θ = :data:`THETA`: second order where the fields are smooth,
-    first order at extrema and fronts.  A limited face value of h lies between the two
-    neighbouring cell values, so it is never negative.  The incline is flat (the slope
-    enters only as the source g h sin ζ), so the hydrostatic reconstruction of
-    Kurganov & Petrova (2007) reduces to this one and there is no bed-slope term to
-    balance: a uniform state has identical fluxes on every face and stays uniform to the
-    last bit (the steady uniform flows of test (b)).
+    Piecewise quadratic-upwind (κ = 1/3) in the primitive variables (h, ū, v̄), limited
+    with Koren's limiter (Koren 1993): with the one-sided differences Δ₋ = q_i − q_{i−1},
+    Δ₊ = q_{i+1} − q_i, the face values are
+
+    .. math:: q_{i+1/2}^- = q_i + \operatorname{minmod}(Δ_+,\ Δ_-,\ (Δ_- + 2Δ_+)/6),\quad
+              q_{i-1/2}^+ = q_i - \operatorname{minmod}(Δ_-,\ Δ_+,\ (Δ_+ + 2Δ_-)/6).
+
+    Where the fields are smooth the third term is taken, the unlimited κ = 1/3 scheme: third
+    order in space, whose leading error is dissipative, so the phase of a wave train is
+    much better kept than with a centred-slope (second-order) reconstruction; on the
+    roll-wave benchmark of ``benchmarks/bench_peers.py`` this cut the error at 50 cells per
+    wavelength from 0.10 to 0.023.  At extrema and fronts the value is the cell value
+    (first order).  A face value lies between the two neighbouring cell values, so it is
+    never negative.  The incline is flat (the slope enters only as the source g h sin ζ),
+    so the hydrostatic reconstruction of Kurganov & Petrova (2007) and Basilisk's
+    ``saint-venant.h`` reduces to this one and there is no bed-slope term to balance: a
+    uniform state has identical fluxes on every face and stays uniform to the last bit
+    (the steady uniform flows of test (b)).
 
 Flux
     The central-upwind flux of Kurganov, Noelle & Petrova (2001) / Kurganov & Petrova
@@ -44,9 +54,6 @@ import numpy as np
 
 from chuteflow.unsteady.boundaries import GHOSTS
 
-THETA = 1.5
-"""θ of the generalised minmod limiter: 1 is minmod, 2 the monotonised central limiter."""
-
 _TINY = np.finfo(float).tiny
 
 
@@ -56,13 +63,15 @@ def _take(array: np.ndarray, start: int, stop: int | None, axis: int) -> np.ndar
     return array[tuple(index)]
 
 
-def limited_slopes(values: np.ndarray, axis: int) -> np.ndarray:
-    """Generalised-minmod slopes (per cell, in units of the cell value) of all but the end cells."""
+def face_offsets(values: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
+    """Koren-limited offsets of all but the end cells (module docstring): (q_{i+1/2}^- − q_i, q_i − q_{i−1/2}^+)."""
     diff = np.diff(values, axis=axis)
-    left, right = _take(diff, 0, -1, axis), _take(diff, 1, None, axis)
-    size = np.minimum(THETA * np.minimum(np.abs(left), np.abs(right)), 0.5 * np.abs(left + right))
-    # ±size where the one-sided differences agree in sign, else 0 (arithmetic: np.where is slow)
-    return 0.5 * (np.copysign(size, left) + np.copysign(size, right))
+    minus, plus = _take(diff, 0, -1, axis), _take(diff, 1, None, axis)
+    bound = np.minimum(np.abs(minus), np.abs(plus)) * (minus * plus > 0.0)
+    sign = np.sign(plus)
+    right = sign * np.minimum(bound, np.abs(minus + 2.0 * plus) * (1.0 / 6.0))
+    left = sign * np.minimum(bound, np.abs(plus + 2.0 * minus) * (1.0 / 6.0))
+    return right, left
 
 
 def central_upwind_flux(left, right, g_normal: float):
@@ -96,10 +105,10 @@ def _face_fluxes(primitive: np.ndarray, axis: int, g_normal: float):
     ``primitive`` is (h, normal velocity, tangential velocity) with :data:`GHOSTS` cells on
     each side along ``axis``; the result has one more entry than interior cells.
     """
-    slopes = 0.5 * limited_slopes(primitive, axis + 1)  # cells 1 … n + 2G − 2
+    right_offset, left_offset = face_offsets(primitive, axis + 1)  # cells 1 … n + 2G − 2
     inner = _take(primitive, 1, -1, axis + 1)
-    left = _take(inner, 0, -1, axis + 1) + _take(slopes, 0, -1, axis + 1)
-    right = _take(inner, 1, None, axis + 1) - _take(slopes, 1, None, axis + 1)
+    left = _take(inner, 0, -1, axis + 1) + _take(right_offset, 0, -1, axis + 1)
+    right = _take(inner, 1, None, axis + 1) - _take(left_offset, 1, None, axis + 1)
     return central_upwind_flux(left, right, g_normal)
 
 

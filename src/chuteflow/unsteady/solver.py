@@ -1,35 +1,41 @@
-r"""The time loop: SSP-RK2 stages of flux, viscous stress and implicit sources; frames at fixed times.
+r"""The time loop: a Strang splitting of the sources around an SSP-RK3 step of flux and viscous stress.
 
-One step of size Δt is Heun's strong-stability-preserving Runge–Kutta method
-(Shu & Osher 1988) with the implicit source update S_Δt of
-:mod:`chuteflow.unsteady.sources` closing each forward-Euler stage,
+One step of size Δt is
+
+.. math:: q^{n+1} = S_{\Delta t/2}\,H_{\Delta t}\,S_{\Delta t/2}\,q^n,
+
+S_τ the second-order (implicit-midpoint) gravity-and-friction step of
+:mod:`chuteflow.unsteady.sources`, and H_Δt the three-stage, third-order
+strong-stability-preserving Runge–Kutta method of Shu & Osher (1988) for
+∂_t q = R(q), R the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate
+of :mod:`chuteflow.unsteady.viscous`:
 
 .. math::
 
-    q^{(1)} = S_{\Delta t}\big(q^n + \Delta t\,R(q^n)\big),\quad
-    q^{(2)} = S_{\Delta t}\big(q^{(1)} + \Delta t\,R(q^{(1)})\big),\quad
-    q^{n+1} = \tfrac12\big(q^n + q^{(2)}\big),
+    q^{(1)} = q + \Delta t R(q),\quad
+    q^{(2)} = \tfrac34 q + \tfrac14\big(q^{(1)} + \Delta t R(q^{(1)})\big),\quad
+    H_{\Delta t} q = \tfrac13 q + \tfrac23\big(q^{(2)} + \Delta t R(q^{(2)})\big).
 
-where R is the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate of
-:mod:`chuteflow.unsteady.viscous`.  A cell that the friction stops in both stages is at
-rest at the end of the step (the average would otherwise leave half its old velocity,
-halving it every step without ever reaching zero); the step ends at rest exactly when
-the flow would stop within it.  A state with R(q) = 0 and S_Δt(q) = q (a steady
-uniform flow) is a fixed point for every Δt.  Each stage is a convex combination of
-forward-Euler steps, so positivity of h carries over from the single stage; the sources
-conserve h, so mass changes only through the boundary fluxes (none in periodic and
-closed runs: there it is conserved to round-off).  Second order in time for the flux
-and viscous terms; the source update is first order, but its relaxation time
-1/(g cos ζ ∂μ_b/∂ū) ≈ 1 s (Table 1, h = 5 mm) is thousands of steps.
+Strang splitting is second order in time when each part is (Strang 1968), so the sources
+(friction, gravity) are now coupled to the flux at second order; the earlier scheme closed
+each SSP-RK2 stage with a first-order source update, and on the roll-wave benchmark half
+of its error came from that (see ``benchmarks/bench_peers.py``).  The last operation is
+the source step, which stops a cell exactly when friction holds it and never reverses a
+velocity.  A state with R(q) = 0 and S_τ(q) = q (a steady uniform flow) is a fixed point
+for every Δt.  Each RK stage is a convex combination of forward-Euler steps, so positivity
+of h carries over from the single stage; the sources conserve h, so mass changes only
+through the boundary fluxes (none in periodic and closed runs: there it is conserved to
+round-off).
 
 Time step
-    Δt = cfl / (max a_x/Δx + max a_y/Δy) from the one-sided speeds of the first stage,
-    reduced where needed so that the Courant number plus Δt/Δt_ν (the viscous limit of
-    :mod:`chuteflow.unsteady.viscous`) is at most 1 (:meth:`Model.stable_time_step`),
-    and capped by the next output time.  If a stage produces h < 0,
-    a non-finite value, or speeds for which Δt breaks the Courant condition (cfl ≥ 1),
-    the step is retried with half the Δt; after :data:`MAX_RETRIES` halvings the run
-    stops with :class:`SolverFailure`, naming the time, step and cell.
+    Δt = cfl / (a_x/Δx + a_y/Δy), a_x, a_y bounds of the one-sided speeds |ū| + √(g'h) over
+    the two cells of each face (:meth:`Model.time_step`), reduced where needed so that
+    the Courant number plus Δt/Δt_ν (the viscous limit of
+    :mod:`chuteflow.unsteady.viscous`) is at most 1, and capped by the next output time.
+    If a stage produces h < 0, a non-finite value, or speeds for which Δt breaks the
+    Courant condition (cfl ≥ 1), the step is retried with half the Δt; after
+    :data:`MAX_RETRIES` halvings the run stops with :class:`SolverFailure`, naming the
+    time, step and cell.
 """
 
 import math
@@ -40,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chuteflow.unsteady import viscous
-from chuteflow.unsteady.boundaries import Boundaries, pad
+from chuteflow.unsteady.boundaries import GHOSTS, Boundaries, pad
 from chuteflow.unsteady.flux import flux_divergence
 from chuteflow.unsteady.grid import Grid, initial_state, velocities
 from chuteflow.unsteady.scenario import Scenario
@@ -101,52 +107,69 @@ class Model:
         )
         return cls(grid, boundaries, sources, scenario.viscosity, domain.walls, wall_mu_g, scenario.cfl)
 
-    def rate(self, q: np.ndarray, t: float, viscous_limit: bool = True):
-        """(R(q), max x-speed, max y-speed, net volume flux in through the x-boundaries, viscous Δt limit) at time t.
-
-        The viscous limit is computed only if ``viscous_limit`` (else ∞).
-        """
+    def rate(self, q: np.ndarray, t: float) -> "Rate":
+        """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
         grid = self.grid
         padded = pad(q, self.boundaries, t)
         u, v = velocities(padded)
         h = padded[0]
-        rate, speed_x, speed_y, (left, right) = flux_divergence(
+        dq, speed_x, speed_y, (left, right) = flux_divergence(
             h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal,
             inflow=self.boundaries.x_boundary == "inflow",
         )
-        viscous_dt = np.inf
         if self.nu:
             faces = viscous.face_powers(h, grid.two_dimensional)
-            rate[1:] += viscous.viscous_rate(
+            dq[1:] += viscous.viscous_rate(
                 h, u, v, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
             )
-            if viscous_limit:
-                viscous_dt = viscous.viscous_time_step(h, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional)
-        net_inflow = float((left.sum() - right.sum()) * grid.dy)
-        return rate, speed_x, speed_y, net_inflow, viscous_dt
+        return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 
     def courant(self, speed_x: float, speed_y: float, dt: float) -> float:
         """Δt (a_x/Δx + a_y/Δy)."""
         return dt * (speed_x / self.grid.dx + speed_y / self.grid.dy)
 
-    def stable_time_step(self, speed_x: float, speed_y: float, viscous_dt: float) -> float:
+    def time_step(self, q: np.ndarray, t: float) -> float:
         """The Δt of the Courant number ``cfl``, and with Δt (a_x/Δx + a_y/Δy) + Δt/Δt_ν ≤ 1.
 
-        The second condition is that of a forward-Euler stage of upwind advection plus
-        central diffusion (Courant number + 2r ≤ 1): the numerical diffusion of the flux
-        adds to the physical one, so each limit alone is not enough when both bind.
+        a_x bounds the one-sided speeds of every x-face: max over its two cells of |ū| plus
+        √(g' max h) (the limited face values lie between the two cells' values); a_y the
+        same on y-faces.  The second condition is that of a forward-Euler stage of upwind
+        advection plus central diffusion (Courant number + 2r ≤ 1): the numerical
+        diffusion of the flux adds to the physical one, so each limit alone is not enough
+        when both bind.
         """
-        rate = speed_x / self.grid.dx + speed_y / self.grid.dy
+        grid = self.grid
+        padded = pad(q, self.boundaries, t)
+        u, v = velocities(padded)
+        h = padded[0]
+        g = self.boundaries.g_normal
+        rows = slice(GHOSTS, -GHOSTS) if grid.two_dimensional else slice(None)
+        speed = np.abs(u[rows]) + np.sqrt(g * h[rows])
+        rate = float(np.maximum(speed[:, :-1], speed[:, 1:]).max()) / grid.dx
+        if grid.two_dimensional:
+            cols = slice(GHOSTS, -GHOSTS)
+            speed = np.abs(v[:, cols]) + np.sqrt(g * h[:, cols])
+            rate += float(np.maximum(speed[:-1], speed[1:]).max()) / grid.dy
+        viscous_dt = np.inf
+        if self.nu:
+            faces = viscous.face_powers(h, grid.two_dimensional)
+            viscous_dt = viscous.viscous_time_step(h, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional)
         combined = rate + 1.0 / viscous_dt
         return min(self.cfl / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
 
-    def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources.
 
-        Returns the new state and the mask of cells the friction holds at rest.
-        """
-        new = q + dt * rate
-        return new, self.sources.apply(new, dt)
+@dataclass(frozen=True)
+class Rate:
+    """R(q) and what the time loop needs from the same flux evaluation."""
+
+    dq: np.ndarray
+    """∂q/∂t of the flux divergence and the viscous stress on the interior cells."""
+    speed_x: float
+    """Largest one-sided speed on the x-faces [m s⁻¹]."""
+    speed_y: float
+    """Largest one-sided speed on the y-faces [m s⁻¹] (0 in one dimension)."""
+    net_inflow: float
+    """Volume flux in through the x-boundaries [m³ s⁻¹, or m² s⁻¹ per metre of width]."""
 
 
 def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
@@ -172,26 +195,37 @@ class Step:
     """Volume through the x-boundaries during the step [m³, or m² per metre of width]."""
 
 
+SSP_RK3 = (
+    # (c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k)
+    (1.0, 0.0, 1.0 / 6.0),
+    (0.25, 1.0, 1.0 / 6.0),
+    (2.0 / 3.0, 0.5, 2.0 / 3.0),
+)
+"""Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
+(1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
+
+
 def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: int) -> Step:
-    """One SSP-RK2 step of at most ``max_dt`` (module docstring), retried with half Δt on failure."""
-    rate0, speed_x, speed_y, inflow0, viscous_dt = model.rate(q, t)
-    dt = min(model.stable_time_step(speed_x, speed_y, viscous_dt), max_dt)
-    problem = "no stable time step"
+    """One step S_{Δt/2} H_Δt S_{Δt/2} of at most ``max_dt`` (module docstring), retried with half Δt on failure."""
+    dt = min(model.time_step(q, t), max_dt)
     for _ in range(MAX_RETRIES + 1):
+        problem = None
         with np.errstate(invalid="ignore"):  # h < 0 from a too-long step: caught below as NaN
-            first, stopped = model.stage(q, rate0, dt)
-            rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, t + dt, viscous_limit=False)
-        if model.courant(speed_x1, speed_y1, dt) >= 1.0:
-            problem = "Courant condition broken in the second stage"
-        else:
-            with np.errstate(invalid="ignore"):
-                second, stopped_again = model.stage(first, rate1, dt)
-            new = 0.5 * (q + second)
-            new[1:] *= ~(stopped & stopped_again)
-            problem = _bad_cell(new, model.grid)  # a bad first stage makes the average bad too
+            start = model.sources.step(q, 0.5 * dt)
+            stage, inflow = start, 0.0
+            for weight, offset, final_weight in SSP_RK3:
+                rate = model.rate(stage, t + offset * dt)
+                if model.courant(rate.speed_x, rate.speed_y, dt) >= 1.0:
+                    problem = "Courant condition broken in a stage"
+                    break
+                stage = start + weight * (stage - start + dt * rate.dq)
+                inflow += final_weight * rate.net_inflow
             if problem is None:
-                np.maximum(new[0], 0.0, out=new[0])
-                return Step(new, dt, 0.5 * dt * (inflow0 + inflow1))
+                new = model.sources.step(stage, 0.5 * dt)
+                problem = _bad_cell(new, model.grid)
+        if problem is None:
+            np.maximum(new[0], 0.0, out=new[0])
+            return Step(new, dt, dt * inflow)
         dt *= 0.5
     raise SolverFailure(
         f"step {step_number} at t = {t:.6g} s: {problem} after {MAX_RETRIES} halvings of the time "

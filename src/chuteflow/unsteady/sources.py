@@ -28,6 +28,15 @@ unconditionally stable.  At a steady uniform state (μ_b(h₀, ū₀) = tan ζ, 
 ū₀ itself, to round-off, for every Δt: the scheme keeps the steady uniform flow of each
 basal law steady.
 
+Second order: :meth:`Sources.step` is the implicit midpoint rule built from this update,
+q^{n+1} = 2 S_{Δt/2}(q^n) − q^n (for an autonomous ODE, a backward-Euler half step followed
+by linear extrapolation is the implicit midpoint rule: second order, A-stable), which the
+time loop uses in a Strang splitting.  It keeps both properties of the update: where the
+half step stops a cell, or where the extrapolation would turn the velocity against the
+half-step one (friction that stops the flow within Δt), the cell takes the backward-Euler
+update over the whole Δt instead, which stops it exactly or shortens its velocity.  The
+steady uniform flow is a fixed point of S_{Δt/2}, so also of the midpoint step.
+
 Coulomb sidewalls without the viscous term apply the wall traction (4.11),
 ½ tan ζ_w g cos ζ h², as the same kind of stopping update on ū of the cells next to a
 wall: ū ← sgn(ū) max(|ū| − Δt tan ζ_w g cos ζ h/(2Δy), 0).  With the viscous term the
@@ -60,11 +69,8 @@ class Sources:
     wall_mu_g_over_2dy: float = 0.0
     """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (two dimensions), else 0."""
 
-    def apply(self, q: np.ndarray, dt: float) -> np.ndarray:
-        """Add Δt of gravity and friction to q in place (the implicit update above).
-
-        Returns the mask of cells the friction holds at rest.
-        """
+    def backward_euler(self, q: np.ndarray, dt: float) -> np.ndarray:
+        """S_Δt(q): Δt of gravity and friction by the implicit update above (a new state; q is kept)."""
         h = q[0]
         inverse = inverse_thickness(h)
         u = q[1] * inverse + dt * self.g_along
@@ -88,6 +94,15 @@ class Sources:
             for row in (0, -1):
                 loss = dt * self.wall_mu_g_over_2dy * h[row]
                 u[row] = np.copysign(np.maximum(np.abs(u[row]) - loss, 0.0), u[row])
-        q[1] = h * u
-        q[2] = h * v
-        return (u == 0.0) & (v == 0.0)
+        return np.stack([h, h * u, h * v])
+
+    def step(self, q: np.ndarray, dt: float) -> np.ndarray:
+        """Δt of gravity and friction at second order: the implicit midpoint step of the docstring."""
+        half = self.backward_euler(q, 0.5 * dt)
+        new = 2.0 * half - q
+        new[0] = q[0]
+        # stopped in the half step, or turned against it: the full backward-Euler update instead
+        fallback = (half[1] * new[1] + half[2] * new[2] <= 0.0)
+        if fallback.any():
+            new[1:, fallback] = self.backward_euler(q, dt)[1:, fallback]
+        return new
