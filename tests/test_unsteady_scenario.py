@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
-from chuteflow.unsteady.scenario import Scenario
+from chuteflow.unsteady.scenario import Scenario, yaml_number
 
 GOOD = {
     "slope_deg": 26.0,
@@ -116,3 +116,31 @@ def test_every_example_scenario_is_valid():
     kinds = {load_scenario(path).initial.kind for path in paths}
     boundaries = {load_scenario(path).domain.x_boundary for path in paths}
     assert kinds == {"uniform", "dam_break", "box"} and boundaries == {"periodic", "closed", "inflow"}
+
+
+def test_numbers_written_without_a_dot_are_numbers(tmp_path):
+    """PyYAML reads 5e-3 and 1e9 as strings (YAML 1.1); the scenario takes them as numbers."""
+    text = """\
+slope_deg: 26.0
+viscous: false
+basal_friction: {coulomb_deg: 2e1}
+domain: {length_m: 1e-1, cells_x: 1e1}
+initial: {kind: uniform, thickness_m: 5e-3}
+end_time_s: 1e-2
+output_interval_s: 5e-3
+"""
+    path = tmp_path / "exponents.yaml"
+    path.write_text(text)
+    scenario = load_scenario(path)
+    assert scenario.initial.thickness_m == 5e-3 and scenario.domain.cells_x == 10
+    assert scenario.coulomb_deg == 20.0 and scenario.end_time_s == 1e-2
+    assert yaml_number("1e9") == 1e9 and yaml_number("steady") == "steady" and yaml_number("nan") == "nan"
+    with pytest.raises(ValueError, match="scenario key initial.thickness_m: 'five' is not a number"):
+        scenario_from_mapping({**GOOD, "initial": {**GOOD["initial"], "thickness_m": "five"}})
+
+
+def test_a_grid_too_large_for_memory_is_refused_before_allocation():
+    mapping = copy.deepcopy(GOOD)
+    mapping["domain"].update(cells_x=100_000, cells_y=100_000)
+    with pytest.raises(ValueError, match=r"100000 × 100000 cells need about [\d.]+ TB of memory, but .* is available"):
+        simulate(mapping)

@@ -6,11 +6,17 @@ one-dimensional run has ny = 1 and v̄ ≡ 0.
 """
 
 import math
+import os
 from dataclasses import dataclass
 
 import numpy as np
 
 from chuteflow.unsteady.scenario import Domain, Initial
+
+WORKING_ARRAYS = 60
+"""Arrays of the padded grid's size the time step holds at its peak (state, stages, ghost-padded
+fields, reconstruction and flux temporaries), rounded up from the measured peak resident memory
+of the realistic-scale benchmark (``benchmarks/bench_realistic_chute.py``)."""
 
 DRY_THICKNESS_M = 1e-10
 """Below this thickness a cell is dry: its velocity is zero."""
@@ -39,6 +45,23 @@ class Grid:
         )
 
     @property
+    def working_bytes(self) -> int:
+        """The memory a time step needs: :data:`WORKING_ARRAYS` float64 arrays of the padded grid."""
+        ghosts = 4
+        rows = self.ny + ghosts if self.two_dimensional else 1
+        return WORKING_ARRAYS * 8 * rows * (self.nx + ghosts)
+
+    def check_memory(self) -> None:
+        """Refuse, before anything is allocated, a grid whose arrays would not fit in the available memory."""
+        available = available_memory_bytes()
+        if available is not None and self.working_bytes > available:
+            size = f"{self.nx} × {self.ny}" if self.two_dimensional else f"{self.nx}"
+            raise ValueError(
+                f"scenario key domain: {size} cells need about {_bytes(self.working_bytes)} of memory, "
+                f"but {_bytes(available)} is available"
+            )
+
+    @property
     def x(self) -> np.ndarray:
         """Cell-centre x [m]."""
         return (np.arange(self.nx) + 0.5) * self.dx
@@ -52,6 +75,26 @@ class Grid:
     def cell_area(self) -> float:
         """dx dy [m²] (dx [m] per metre of width in one dimension)."""
         return self.dx * self.dy
+
+
+def available_memory_bytes() -> int | None:
+    """MemAvailable of /proc/meminfo (Linux), else the free physical pages, else ``None``."""
+    try:
+        with open("/proc/meminfo") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def _bytes(count: float) -> str:
+    power = min(int(math.log10(max(count, 1.0)) // 3), 4)
+    return f"{count / 1000.0**power:.3g} {('B', 'kB', 'MB', 'GB', 'TB')[power]}"
 
 
 def velocities(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

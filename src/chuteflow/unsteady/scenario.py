@@ -37,6 +37,10 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
     output_interval_s: 0.05    # in (0, end_time_s]
     [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.5 guarantees h ≥ 0
 
+Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
+:func:`yaml_number`).  A grid whose arrays would not fit in the available memory is refused
+before anything is allocated (:meth:`chuteflow.unsteady.grid.Grid.check_memory`).
+
 A one-dimensional run is per metre of width: its mass is in kg m⁻¹ and an inflow's
 ``mass_flux_kg_s`` is per metre of width (kg s⁻¹ m⁻¹).  In two dimensions the inflow mass
 flux is spread uniformly over the width.  No-slip walls need the viscous term: without it
@@ -159,7 +163,26 @@ def _check_keys(mapping, where: str, required: set[str], optional: set[str]) -> 
         raise _key_error(f"{prefix}{key}", "missing")
 
 
+def yaml_number(value):
+    """``value`` with a string that spells a number (``"5e-3"``, ``"1e9"``) turned into a float.
+
+    PyYAML follows YAML 1.1, whose floats need a dot, so ``5e-3`` and ``1e9`` arrive as
+    strings; this is the one place they become numbers (the scenario parser uses it for every
+    numeric key; a configuration reader can too).  Anything else is returned unchanged, so the
+    caller's type check still names a bad value.
+    """
+    if isinstance(value, str):
+        try:
+            number = float(value)
+        except ValueError:
+            return value
+        if math.isfinite(number):
+            return number
+    return value
+
+
 def _number(key: str, value, low: float, high: float, **interval) -> float:
+    value = yaml_number(value)
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise _key_error(key, f"{value!r} is not a number")
     try:
@@ -169,6 +192,9 @@ def _number(key: str, value, low: float, high: float, **interval) -> float:
 
 
 def _integer(key: str, value, low: int) -> int:
+    value = yaml_number(value)
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
     if isinstance(value, bool) or not isinstance(value, int):
         raise _key_error(key, f"{value!r} is not an integer")
     if value < low:
@@ -196,10 +222,9 @@ def _single_key(key: str, value, name: str) -> Mapping:
 def _material(value) -> Material:
     names = {field.name for field in fields(Material)}
     _check_keys(value, "material", set(), names)
-    for name, number in value.items():
-        _number(f"material.{name}", number, -math.inf, math.inf)
+    numbers = {name: _number(f"material.{name}", number, -math.inf, math.inf) for name, number in value.items()}
     try:
-        return Material(**value)
+        return Material(**numbers)
     except ValueError as error:
         raise _key_error("material", str(error)) from None
 

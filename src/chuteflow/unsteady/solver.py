@@ -263,6 +263,7 @@ def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
     """Integrate ``scenario`` to its end time; ``progress(t, steps, dt)`` is called after each step."""
     model = Model.of(scenario)
     grid = model.grid
+    grid.check_memory()
     q = initial_state(grid, scenario.initial)
     if not np.any(q[0] > 0.0) and scenario.domain.x_boundary != "inflow":
         raise ValueError("scenario key initial: the initial state has no material in any cell")
