@@ -52,64 +52,8 @@ Flux
 
 import numpy as np
 
+from chuteflow.unsteady import kernels
 from chuteflow.unsteady.boundaries import GHOSTS
-
-_TINY = np.finfo(float).tiny
-
-
-def _take(array: np.ndarray, start: int, stop: int | None, axis: int) -> np.ndarray:
-    index = [slice(None)] * array.ndim
-    index[axis] = slice(start, stop)
-    return array[tuple(index)]
-
-
-def face_offsets(values: np.ndarray, axis: int) -> tuple[np.ndarray, np.ndarray]:
-    """Koren-limited offsets of all but the end cells (module docstring): (q_{i+1/2}^- − q_i, q_i − q_{i−1/2}^+)."""
-    diff = np.diff(values, axis=axis)
-    minus, plus = _take(diff, 0, -1, axis), _take(diff, 1, None, axis)
-    bound = np.minimum(np.abs(minus), np.abs(plus)) * (minus * plus > 0.0)
-    sign = np.sign(plus)
-    right = sign * np.minimum(bound, np.abs(minus + 2.0 * plus) * (1.0 / 6.0))
-    left = sign * np.minimum(bound, np.abs(plus + 2.0 * minus) * (1.0 / 6.0))
-    return right, left
-
-
-def central_upwind_flux(left, right, g_normal: float):
-    """Fluxes (h, normal momentum, tangential momentum) and |speed| at faces.
-
-    ``left`` and ``right`` are (h, normal velocity, tangential velocity) on the two sides.
-    """
-    h_l, n_l, t_l = left
-    h_r, n_r, t_r = right
-    c_l = np.sqrt(g_normal * h_l)
-    c_r = np.sqrt(g_normal * h_r)
-    a_plus = np.maximum(np.maximum(n_l + c_l, n_r + c_r), 0.0)
-    a_minus = np.minimum(np.minimum(n_l - c_l, n_r - c_r), 0.0)
-    inverse_span = 1.0 / np.maximum(a_plus - a_minus, _TINY)
-    q_l = h_l * n_l
-    q_r = h_r * n_r
-    product = a_plus * a_minus
-    mass = (a_plus * q_l - a_minus * q_r + product * (h_r - h_l)) * inverse_span
-    normal = (
-        a_plus * (q_l * n_l + 0.5 * g_normal * h_l * h_l)
-        - a_minus * (q_r * n_r + 0.5 * g_normal * h_r * h_r)
-        + product * (q_r - q_l)
-    ) * inverse_span
-    tangential = np.maximum(mass, 0.0) * t_l + np.minimum(mass, 0.0) * t_r
-    return mass, normal, tangential, np.maximum(a_plus, -a_minus)
-
-
-def _face_fluxes(primitive: np.ndarray, axis: int, g_normal: float):
-    """Fluxes at the faces between the interior cells and their first ghosts along ``axis``.
-
-    ``primitive`` is (h, normal velocity, tangential velocity) with :data:`GHOSTS` cells on
-    each side along ``axis``; the result has one more entry than interior cells.
-    """
-    right_offset, left_offset = face_offsets(primitive, axis + 1)  # cells 1 … n + 2G − 2
-    inner = _take(primitive, 1, -1, axis + 1)
-    left = _take(inner, 0, -1, axis + 1) + _take(right_offset, 0, -1, axis + 1)
-    right = _take(inner, 1, None, axis + 1) - _take(left_offset, 1, None, axis + 1)
-    return central_upwind_flux(left, right, g_normal)
 
 
 def flux_divergence(h: np.ndarray, u: np.ndarray, v: np.ndarray, dx: float, dy: float,
@@ -120,32 +64,23 @@ def flux_divergence(h: np.ndarray, u: np.ndarray, v: np.ndarray, dx: float, dy: 
     in the first ghost cell (h_b, ū_b = q/h_b, v̄ = 0): its mass flux is the imposed q
     exactly, whatever the interior state.  (The central-upwind flux there would blend the
     boundary state with the interior one and, once the walls have slowed and thickened the
-    flow, let through less than q.)
+    flow, let through less than q.)  The loops are the compiled sweeps of
+    :mod:`chuteflow.unsteady.kernels`.
 
     Returns (rate of q, max speed on x-faces, max speed on y-faces, volume flux per unit
     width through the x = 0 and x = L faces per row).
     """
     g = GHOSTS
-    rows = slice(g, -g) if two_dimensional else slice(None)
-    x_prim = np.stack([h[rows], u[rows], v[rows]])
-    mass, normal, tangential, speed = _face_fluxes(x_prim, 1, g_normal)
-    if inflow:
-        h_b, u_b = x_prim[0, :, g - 1], x_prim[1, :, g - 1]
-        mass[:, 0] = h_b * u_b
-        normal[:, 0] = mass[:, 0] * u_b + 0.5 * g_normal * h_b * h_b
-        tangential[:, 0] = 0.0
-    rate = np.empty((3,) + mass[:, 1:].shape)
-    rate[0] = (mass[:, :-1] - mass[:, 1:]) / dx
-    rate[1] = (normal[:, :-1] - normal[:, 1:]) / dx
-    rate[2] = (tangential[:, :-1] - tangential[:, 1:]) / dx
-    boundary_mass = (mass[:, 0], mass[:, -1])
-    speed_x = float(speed.max())
+    ny = h.shape[0] - 2 * g if two_dimensional else h.shape[0]
+    nx = h.shape[1] - 2 * g
+    rate = np.zeros((3, ny, nx))
+    speeds = np.empty(ny)
+    boundary_mass = np.empty((2, ny))
+    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, inflow, rate, speeds, boundary_mass)
+    speed_x = float(speeds.max())
     speed_y = 0.0
     if two_dimensional:
-        y_prim = np.stack([h[:, g:-g], v[:, g:-g], u[:, g:-g]])
-        mass, normal, tangential, speed = _face_fluxes(y_prim, 0, g_normal)
-        rate[0] += (mass[:-1] - mass[1:]) / dy
-        rate[2] += (normal[:-1] - normal[1:]) / dy
-        rate[1] += (tangential[:-1] - tangential[1:]) / dy
-        speed_y = float(speed.max())
-    return rate, speed_x, speed_y, boundary_mass
+        speeds = np.empty(nx)
+        kernels.y_sweep(h, u, v, g, g_normal, dy, rate, speeds)
+        speed_y = float(speeds.max())
+    return rate, speed_x, speed_y, (boundary_mass[0], boundary_mass[1])

@@ -118,9 +118,8 @@ class Model:
             inflow=self.boundaries.x_boundary == "inflow",
         )
         if self.nu:
-            faces = viscous.face_powers(h, grid.two_dimensional)
-            dq[1:] += viscous.viscous_rate(
-                h, u, v, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
+            viscous.add_viscous_rate(
+                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
             )
         return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 

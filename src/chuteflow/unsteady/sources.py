@@ -47,9 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.unsteady.grid import DRY_THICKNESS_M, inverse_thickness
-
-_TINY = np.finfo(float).tiny
+from chuteflow.unsteady import kernels
 
 
 @dataclass(frozen=True)
@@ -69,40 +67,10 @@ class Sources:
     wall_mu_g_over_2dy: float = 0.0
     """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (two dimensions), else 0."""
 
-    def backward_euler(self, q: np.ndarray, dt: float) -> np.ndarray:
-        """S_Δt(q): Δt of gravity and friction by the implicit update above (a new state; q is kept)."""
-        h = q[0]
-        inverse = inverse_thickness(h)
-        u = q[1] * inverse + dt * self.g_along
-        v = q[2] * inverse
-        drive = np.hypot(u, v)
-        damping = dt * self.g_normal
-        if self.speed_scale == 0.0:
-            speed = np.maximum(drive - damping * self.mu1, 0.0)
-        else:  # both root formulas, blended arithmetically (np.where is slow); see the docstring
-            a = self.speed_scale * h**1.5
-            b = a + damping * self.mu2 - drive
-            c = a * (damping * self.mu1 - drive)
-            root = np.sqrt(np.maximum(b * b - 4.0 * c, 0.0))
-            large = 0.5 * (root - b)
-            small = -2.0 * c / np.maximum(b + root, _TINY)
-            speed = (large + (b > 0.0) * (small - large)) * (drive > damping * self.mu1)
-        ratio = speed / np.maximum(drive, _TINY) * (h > DRY_THICKNESS_M)
-        u *= ratio
-        v *= ratio
-        if self.wall_mu_g_over_2dy:
-            for row in (0, -1):
-                loss = dt * self.wall_mu_g_over_2dy * h[row]
-                u[row] = np.copysign(np.maximum(np.abs(u[row]) - loss, 0.0), u[row])
-        return np.stack([h, h * u, h * v])
-
     def step(self, q: np.ndarray, dt: float) -> np.ndarray:
-        """Δt of gravity and friction at second order: the implicit midpoint step of the docstring."""
-        half = self.backward_euler(q, 0.5 * dt)
-        new = 2.0 * half - q
-        new[0] = q[0]
-        # stopped in the half step, or turned against it: the full backward-Euler update instead
-        fallback = (half[1] * new[1] + half[2] * new[2] <= 0.0)
-        if fallback.any():
-            new[1:, fallback] = self.backward_euler(q, dt)[1:, fallback]
+        """Δt of gravity and friction at second order: the implicit midpoint step of the docstring
+        (a new state; q is kept), by the compiled :func:`.kernels.sources`."""
+        new = np.empty_like(q)
+        kernels.sources(q, dt, self.g_normal, self.g_along, self.mu1, self.mu2, self.speed_scale,
+                        self.wall_mu_g_over_2dy, new)
         return new

@@ -55,6 +55,7 @@ Stability (explicit: the measured time-step limits show it is the cheaper choice
 
 import numpy as np
 
+from chuteflow.unsteady import kernels
 from chuteflow.unsteady.boundaries import GHOSTS
 
 VISCOUS_SAFETY = 0.9
@@ -65,26 +66,29 @@ def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return 2.0 * a * b / np.maximum(a + b, np.finfo(float).tiny)
 
 
-def wall_stress(h1: np.ndarray, u1: np.ndarray, u2: np.ndarray, nu: float, dy: float, walls: str,
-                wall_mu: float):
-    """σ_xy at a wall from the first two cells' ū₁, ū₂ (outward sign: positive decelerates ū₁ > 0).
+_WALLS = {"frictionless": kernels.WALL_FRICTIONLESS, "no-slip": kernels.WALL_NO_SLIP, "coulomb": kernels.WALL_COULOMB}
 
-    See the module docstring; ``wall_mu`` is tan ζ_w g cos ζ.
+
+def add_viscous_rate(rate: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: float,
+                     dy: float, two_dimensional: bool, walls: str | None, wall_mu_g: float) -> None:
+    """Add the viscous rates of (hū, hv̄) on the interior cells, from the ghost-padded h, ū, v̄, to ``rate[1:]``.
+
+    ``rate`` is the (3, ny, nx) rate of the flux (:func:`.flux.flux_divergence`), which this
+    completes; ``wall_mu_g`` is tan ζ_w g cos ζ of Coulomb walls.  The loops are the compiled
+    :func:`.kernels.viscous_x` and :func:`.kernels.viscous_y` (the no-slip wall stress,
+    σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy), capped at ½ tan ζ_w g cos ζ h₁² for Coulomb walls).
     """
-    if walls == "frictionless":
-        return np.zeros_like(u1)
-    no_slip = nu * h1**1.5 * (9.0 * u1 - u2) / (6.0 * dy)
-    if walls == "no-slip":
-        return no_slip
-    bound = 0.5 * wall_mu * h1**2
-    return np.clip(no_slip, -bound, bound)
+    g = GHOSTS
+    wall_sign = -1.0 if walls == "no-slip" else 1.0
+    kernels.viscous_x(h, u, v, g if two_dimensional else 0, g, nu, dx, dy, two_dimensional, wall_sign, rate)
+    if two_dimensional:
+        kernels.viscous_y(h, u, v, g, nu, dx, dy, _WALLS[walls], wall_mu_g, rate)
 
 
 def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:
     """h̄^{3/2} on the x-faces (between columns g−1 … nx+g−1 and their right neighbours, interior
     rows) and, in two dimensions, on the y-faces (rows g−1 … ny+g−1 and their upper neighbours,
-    interior columns) of the ghost-padded thickness ``h``, h̄ the harmonic mean of the two cells:
-    shared by :func:`viscous_rate` and :func:`viscous_time_step`."""
+    interior columns) of the ghost-padded thickness ``h``, h̄ the harmonic mean of the two cells."""
     g = GHOSTS
     rows = slice(g, -g) if two_dimensional else slice(None)
     x_faces = _harmonic_mean(h[rows, g - 1 : -g], h[rows, g : -g + 1]) ** 1.5
@@ -92,49 +96,6 @@ def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.nd
         return x_faces, None
     cols = slice(g, -g)
     return x_faces, _harmonic_mean(h[g - 1 : -g, cols], h[g : -g + 1, cols]) ** 1.5
-
-
-def viscous_rate(h: np.ndarray, u: np.ndarray, v: np.ndarray, faces, nu: float, dx: float, dy: float,
-                 two_dimensional: bool, walls: str | None, wall_mu_g: float) -> np.ndarray:
-    """The viscous rates of (hū, hv̄) on the interior cells from the ghost-padded h, ū, v̄.
-
-    Shape (2, ny, nx); ``faces`` are the :func:`face_powers` of ``h``; ``wall_mu_g`` is
-    tan ζ_w g cos ζ of Coulomb walls.
-    """
-    g = GHOSTS
-    rows = slice(g, -g) if two_dimensional else slice(None)
-    if walls == "no-slip":  # the ghost velocity of a wall at rest, for the tangential derivatives
-        u = u.copy()
-        u[:g] *= -1.0
-        u[-g:] *= -1.0
-    x_faces, y_faces = faces
-    coefficient = nu * x_faces
-    du_dx = (u[rows, g : -g + 1] - u[rows, g - 1 : -g]) / dx
-    rate = np.zeros((2,) + (x_faces.shape[0], x_faces.shape[1] - 1))
-    sigma_xx = coefficient * du_dx
-    rate[0] = (sigma_xx[:, 1:] - sigma_xx[:, :-1]) / dx
-    if not two_dimensional:
-        return rate
-    dv_dx = (v[rows, g : -g + 1] - v[rows, g - 1 : -g]) / dx
-    central_u_y = (u[2:, :] - u[:-2, :]) / (2.0 * dy)  # rows 1 … ny+2g-2
-    du_dy_x = 0.5 * (central_u_y[g - 1 : -g + 1, g - 1 : -g] + central_u_y[g - 1 : -g + 1, g : -g + 1])
-    sigma_xy = 0.5 * coefficient * (du_dy_x + dv_dx)
-    rate[1] = (sigma_xy[:, 1:] - sigma_xy[:, :-1]) / dx
-    # y-faces between rows g-1 … ny+g-1 and their upper neighbours
-    cols = slice(g, -g)
-    coefficient = nu * y_faces
-    du_dy = (u[g : -g + 1, cols] - u[g - 1 : -g, cols]) / dy
-    dv_dy = (v[g : -g + 1, cols] - v[g - 1 : -g, cols]) / dy
-    central_v_x = (v[:, 2:] - v[:, :-2]) / (2.0 * dx)
-    dv_dx_y = 0.5 * (central_v_x[g - 1 : -g, g - 1 : -g + 1] + central_v_x[g : -g + 1, g - 1 : -g + 1])
-    sigma_yx = 0.5 * coefficient * (du_dy + dv_dx_y)
-    bottom = wall_stress(h[g, cols], u[g, cols], u[g + 1, cols], nu, dy, walls, wall_mu_g)
-    top = wall_stress(h[-g - 1, cols], u[-g - 1, cols], u[-g - 2, cols], nu, dy, walls, wall_mu_g)
-    sigma_yx[0], sigma_yx[-1] = bottom, -top
-    sigma_yy = coefficient * dv_dy
-    rate[0] += (sigma_yx[1:] - sigma_yx[:-1]) / dy
-    rate[1] += (sigma_yy[1:] - sigma_yy[:-1]) / dy
-    return rate
 
 
 def viscous_time_step(padded_h: np.ndarray, faces, nu: float, dx: float, dy: float,
