@@ -11,7 +11,7 @@ from chuteflow.cli import main
 from chuteflow.unsteady import SolverFailure, scenario_from_mapping
 from chuteflow.unsteady import command as simulate_command
 from chuteflow.unsteady.grid import initial_state
-from chuteflow.unsteady.solver import Model, advance
+from chuteflow.unsteady.solver import Model
 
 SCENARIO = """\
 slope_deg: 26.0
@@ -62,10 +62,9 @@ def test_solver_failure_names_where_and_when():
     q = initial_state(model.grid, scenario.initial)
     q[0, 0, 3] = np.nan
     with pytest.raises(SolverFailure, match=r"step 7 at t = 0\.25 s: non-finite value at x = ") as failure:
-        with np.errstate(invalid="ignore"):
-            advance(model, q, 0.25, 1.0, 7)
+        model.integrate(q, 0.25, 1.25, 1, 7)
     x = float(str(failure.value).split("x = ")[1].split(" m")[0])
-    assert abs(x - model.grid.x[3]) <= 4 * model.grid.dx  # the NaN spreads two cells per stage
+    assert abs(x - model.grid.x[3]) <= 4 * model.grid.dx  # the NaN spreads two cells per stage, three stages
 
 
 def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):

@@ -30,10 +30,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-GHOSTS = 2
+from chuteflow.unsteady import kernels
+
+GHOSTS = kernels.GHOSTS
 """Ghost cells on each side: the reconstruction needs the neighbours' neighbours."""
 
-_NEWTON_ITERATIONS = 40
 
 
 @dataclass(frozen=True)
@@ -59,63 +60,23 @@ class Boundaries:
         return self.inflow_flux * (1.0 + self.inflow_amplitude * math.sin(2.0 * math.pi * t / self.inflow_period))
 
     @property
+    def kind(self) -> int:
+        """The x-boundary as :func:`.kernels.pad_primitive` takes it."""
+        return {"periodic": kernels.PERIODIC, "closed": kernels.CLOSED, "inflow": kernels.INFLOW}[self.x_boundary]
+
+    @property
     def inflow_supercritical(self) -> bool:
         """Whether the given inflow state has Fr ≥ 1, so that its thickness is imposed."""
         c_in = np.sqrt(self.g_normal * self.inflow_thickness)
         return self.inflow_flux >= self.inflow_thickness * c_in
 
 
-def subcritical_inflow_thickness(flux: float, invariant: np.ndarray, g_normal: float) -> np.ndarray:
-    """h_b with q/h_b − 2√(g cos ζ h_b) = R₋ (the outgoing invariant), per row."""
-    target = flux * g_normal
-    c = np.maximum(-invariant, 0.0) + np.cbrt(target)  # above the root, where the cubic is convex
-    for _ in range(_NEWTON_ITERATIONS):
-        step = (2.0 * c**3 + invariant * c**2 - target) / (6.0 * c**2 + 2.0 * invariant * c)
-        c = c - step
-        if np.all(np.abs(step) <= 1e-15 * c):
-            break
-    return c**2 / g_normal
-
-
-def _pad_x(q: np.ndarray, bounds: Boundaries, t: float) -> np.ndarray:
+def pad(q: np.ndarray, bounds: Boundaries, t: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The primitive fields (h, ū, v̄) at time ``t`` with their ghost cells, each of shape
+    (ny + 2G, nx + 2G), or (1, nx + 2G) in 1-D (the compiled :func:`.kernels.pad_primitive`)."""
     g = GHOSTS
-    padded = np.empty(q.shape[:2] + (q.shape[2] + 2 * g,))
-    padded[:, :, g:-g] = q
-    if bounds.x_boundary == "periodic":
-        padded[:, :, :g] = q[:, :, -g:]
-        padded[:, :, -g:] = q[:, :, :g]
-        return padded
-    if bounds.x_boundary == "closed":
-        padded[:, :, :g] = q[:, :, g - 1 :: -1]
-        padded[:, :, -g:] = q[:, :, : -g - 1 : -1]
-        padded[1, :, :g] *= -1.0
-        padded[1, :, -g:] *= -1.0
-        return padded
-    padded[:, :, -g:] = q[:, :, -1:]  # free outflow
-    flux = bounds.inflow_flux_at(t)
-    if bounds.inflow_supercritical:
-        thickness = np.full(q.shape[1], bounds.inflow_thickness)
-    else:
-        h1 = q[0, :, 0]
-        u1 = np.divide(q[1, :, 0], h1, out=np.zeros_like(h1), where=h1 > 0.0)
-        invariant = u1 - 2.0 * np.sqrt(bounds.g_normal * h1)
-        thickness = subcritical_inflow_thickness(flux, invariant, bounds.g_normal)
-    padded[0, :, :g] = thickness[:, None]
-    padded[1, :, :g] = flux
-    padded[2, :, :g] = 0.0
-    return padded
-
-
-def pad(q: np.ndarray, bounds: Boundaries, t: float = 0.0) -> np.ndarray:
-    """The state at time ``t`` with its ghost cells: shape (3, ny + 2G, nx + 2G), or (3, 1, nx + 2G) in 1-D."""
-    padded = _pad_x(q, bounds, t)
-    if not bounds.two_dimensional:
-        return padded
-    g = GHOSTS
-    full = np.empty((3, padded.shape[1] + 2 * g, padded.shape[2]))
-    full[:, g:-g] = padded
-    full[:, :g] = padded[:, g - 1 :: -1]
-    full[:, -g:] = padded[:, : -g - 1 : -1]
-    full[2, :g] *= -1.0
-    full[2, -g:] *= -1.0
-    return full
+    rows = q.shape[1] + 2 * g if bounds.two_dimensional else 1
+    h, u, v = (np.empty((rows, q.shape[2] + 2 * g)) for _ in range(3))
+    kernels.pad_primitive(q, bounds.kind, bounds.two_dimensional, bounds.g_normal, bounds.inflow_flux_at(t),
+                          bounds.inflow_thickness, bounds.inflow_supercritical, h, u, v)
+    return h, u, v

@@ -22,7 +22,7 @@ WALL_FRICTIONLESS, WALL_NO_SLIP, WALL_COULOMB = 0, 1, 2
 """Wall kinds as the viscous kernel takes them."""
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _offsets(a, b, c):
     """Koren-limited (q_{i+1/2}^- − q_i, q_i − q_{i−1/2}^+) of the cell b between a and c."""
     minus = b - a
@@ -34,7 +34,7 @@ def _offsets(a, b, c):
     return sign * min(bound, abs(minus + 2.0 * plus) / 6.0), sign * min(bound, abs(plus + 2.0 * minus) / 6.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     """Mass, normal- and tangential-momentum flux and the largest |speed| at one face (:func:`.flux.central_upwind_flux`)."""
     c_l = math.sqrt(g * h_l)
@@ -52,7 +52,7 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     return mass, normal, tangential, max(a_plus, -a_minus)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _face(h, n, t, i0, i1, i2, i3, g):
     """The flux between cells i1 and i2 of one line (i0, i3 their outer neighbours), from the reconstruction."""
     rh, _ = _offsets(h[i0], h[i1], h[i2])
@@ -64,7 +64,7 @@ def _face(h, n, t, i0, i1, i2, i3, g):
     return _central_upwind(h[i1] + rh, n[i1] + rn, t[i1] + rt, h[i2] - lh, n[i2] - ln, t[i2] - lt, g)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def x_sweep(h, u, v, row0, ghosts, g, dx, inflow, rate, speeds, boundary_mass):
     """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields; per row, the largest x-face speed
     into ``speeds`` and the mass flux through x = 0 and x = L into ``boundary_mass`` (2, ny).
@@ -100,7 +100,7 @@ def x_sweep(h, u, v, row0, ghosts, g, dx, inflow, rate, speeds, boundary_mass):
         speeds[j] = largest
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
     """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields; per column, the largest y-face speed."""
     ny, nx = rate.shape[1], rate.shape[2]
@@ -123,13 +123,13 @@ def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
         speeds[i] = largest
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _face_power(a, b):
     """h̄^{3/2} of the harmonic mean of two cells' thicknesses."""
     return (2.0 * a * b / max(a + b, _TINY)) ** 1.5
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _wall_stress(h1, u1, u2, nu, dy, walls, wall_mu):
     """σ_xy at a wall, outward sign (:func:`.viscous.wall_stress`)."""
     if walls == WALL_FRICTIONLESS:
@@ -141,7 +141,7 @@ def _wall_stress(h1, u1, u2, nu, dy, walls, wall_mu):
     return min(max(no_slip, -bound), bound)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate):
     """Add the x-face part of the viscous rates (:func:`.viscous.viscous_rate`) to ``rate[1:]``.
 
@@ -173,7 +173,7 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
                 rate[2, j, k] -= sigma_xy / dx
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall_mu, rate):
     """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to ``rate[1:]``."""
     ny, nx = rate.shape[1], rate.shape[2]
@@ -201,7 +201,7 @@ def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall_mu, rate):
                 rate[2, m, i] -= sigma_yy / dy
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_loss):
     """(hū, hv̄) after Δt of the implicit (backward-Euler) update of :mod:`.sources` in one cell.
 
@@ -231,7 +231,7 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
     return h * u, h * v
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out):
     """Gravity and friction over Δt into ``out``: the implicit-midpoint step of
     :meth:`.sources.Sources.step` (backward Euler over Δt where the half step stops the cell
@@ -251,3 +251,257 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
                 new_u, new_v = _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, dt * wall * h)
             out[1, j, i] = new_u
             out[2, j, i] = new_v
+
+
+PERIODIC, CLOSED, INFLOW = 0, 1, 2
+"""x-boundary kinds as :func:`pad_primitive` takes them."""
+
+GHOSTS = 2
+"""GHOSTS of :mod:`.boundaries`, as a compile-time constant."""
+
+NEWTON_ITERATIONS = 40
+
+
+@njit(cache=True, error_model="numpy")
+def subcritical_inflow_thickness(flux, invariant, g_normal):
+    """h_b with q/h_b − 2√(g cos ζ h_b) = R₋ (:mod:`.boundaries`): Newton on the cubic
+    2c³ + R₋c² − q g cos ζ = 0 from a point above its one positive root, where it is convex."""
+    target = flux * g_normal
+    c = max(-invariant, 0.0) + target ** (1.0 / 3.0)
+    for _ in range(NEWTON_ITERATIONS):
+        step = (2.0 * c**3 + invariant * c**2 - target) / (6.0 * c**2 + 2.0 * invariant * c)
+        c -= step
+        if abs(step) <= 1e-15 * c:
+            break
+    return c * c / g_normal
+
+
+@njit(cache=True, error_model="numpy")
+def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, supercritical, h, u, v):
+    """Fill the ghost-padded primitive fields h, ū, v̄ (ū = hū/h, 0 where dry) from the state q
+    and the boundary conditions of :mod:`.boundaries` (``flux`` is the inflow q(t))."""
+    g = GHOSTS
+    ny, nx = q.shape[1], q.shape[2]
+    r0 = g if two_dimensional else 0
+    for j in range(ny):
+        row = r0 + j
+        for i in range(nx):
+            depth = q[0, j, i]
+            inverse = 1.0 / depth if depth > DRY else 0.0
+            h[row, g + i] = depth
+            u[row, g + i] = q[1, j, i] * inverse
+            v[row, g + i] = q[2, j, i] * inverse
+        for k in range(g):
+            if kind == PERIODIC:
+                left, right, sign = g + nx - g + k, g + k, 1.0
+            elif kind == CLOSED:
+                left, right, sign = g + g - 1 - k, g + nx - 1 - k, -1.0
+            else:
+                left, right, sign = -1, g + nx - 1, 1.0
+            if left >= 0:
+                h[row, k], u[row, k], v[row, k] = h[row, left], sign * u[row, left], v[row, left]
+            h[row, g + nx + k], u[row, g + nx + k], v[row, g + nx + k] = (
+                h[row, right], sign * u[row, right], v[row, right])
+        if kind == INFLOW:
+            if supercritical:
+                boundary = inflow_thickness
+            else:
+                h1 = q[0, j, 0]
+                u1 = q[1, j, 0] / h1 if h1 > 0.0 else 0.0
+                boundary = subcritical_inflow_thickness(flux, u1 - 2.0 * math.sqrt(g_normal * h1), g_normal)
+            for k in range(g):
+                h[row, k] = boundary
+                u[row, k] = flux / boundary if boundary > DRY else 0.0
+                v[row, k] = 0.0
+    if two_dimensional:  # sidewalls: mirrored, v̄ reversed
+        for k in range(g):
+            for i in range(h.shape[1]):
+                inner, outer = g + k, g - 1 - k
+                h[outer, i], u[outer, i], v[outer, i] = h[inner, i], u[inner, i], -v[inner, i]
+                inner, outer = g + ny - 1 - k, g + ny + k
+                h[outer, i], u[outer, i], v[outer, i] = h[inner, i], u[inner, i], -v[inner, i]
+
+
+@njit(cache=True, error_model="numpy")
+def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall_mu, out, boundary_mass, speeds_x,
+         speeds_y):
+    """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps plus, if
+    ν > 0, the viscous stress; returns the largest x- and y-face speeds."""
+    out[:] = 0.0
+    row0 = GHOSTS if two_dimensional else 0
+    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, inflow, out, speeds_x, boundary_mass)
+    speed_y = 0.0
+    if two_dimensional:
+        y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y)
+        speed_y = speeds_y.max()
+    if nu > 0.0:
+        viscous_x(h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out)
+        if two_dimensional:
+            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall_mu, out)
+    return speeds_x.max(), speed_y
+
+
+@njit(cache=True, error_model="numpy")
+def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
+    """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell) from the padded primitive fields.
+
+    a_x bounds the one-sided speeds of every x-face by the larger |ū| + √(g' h) of its two
+    cells (:meth:`.solver.Model.time_step`); the second number is the viscous bound of
+    :func:`.viscous.viscous_time_step` (0 if ν = 0).
+    """
+    g = GHOSTS
+    nyp, nxp = h.shape
+    rows = range(g, nyp - g) if two_dimensional else range(nyp)
+    speed_x = 0.0
+    worst = 0.0
+    for row in rows:
+        previous = abs(u[row, g - 1]) + math.sqrt(g_normal * h[row, g - 1])
+        for i in range(g, nxp - g + 1):
+            speed = abs(u[row, i]) + math.sqrt(g_normal * h[row, i])
+            speed_x = max(speed_x, previous, speed)
+            previous = speed
+            if nu > 0.0 and i < nxp - g and h[row, i] > 0.0:
+                total = (_face_power(h[row, i - 1], h[row, i]) + _face_power(h[row, i], h[row, i + 1])) / dx**2
+                if two_dimensional:
+                    total += (_face_power(h[row - 1, i], h[row, i]) + _face_power(h[row, i], h[row + 1, i])) / dy**2
+                worst = max(worst, total / h[row, i])
+    rate = speed_x / dx
+    if two_dimensional:
+        speed_y = 0.0
+        for i in range(g, nxp - g):
+            for row in range(g, nyp - g + 1):
+                speed = max(abs(v[row - 1, i]) + math.sqrt(g_normal * h[row - 1, i]),
+                            abs(v[row, i]) + math.sqrt(g_normal * h[row, i]))
+                speed_y = max(speed_y, speed)
+        rate += speed_y / dy
+    return rate, nu * worst
+
+
+SSP_RK3 = np.array([
+    # c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k
+    [1.0, 0.0, 1.0 / 6.0],
+    [0.25, 1.0, 1.0 / 6.0],
+    [2.0 / 3.0, 0.5, 2.0 / 3.0],
+])
+"""Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
+(1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
+
+STEP_OK, STEP_COURANT, STEP_BAD = 0, 1, 2
+"""Outcomes of :func:`advance`."""
+
+NEGATIVE_ROUNDOFF = 1e-14
+"""h above −NEGATIVE_ROUNDOFF·max h is round-off and set to 0 (:mod:`.solver`)."""
+
+
+(G_NORMAL, G_ALONG, MU1, MU2, SPEED_SCALE, WALL_INVISCID, DX, DY, NU, WALL_MU, CFL, FLUX, AMPLITUDE, PERIOD,
+ INFLOW_THICKNESS) = range(15)
+"""Positions in the ``params`` array of :func:`integrate`: g cos ζ, g sin ζ, μ₁, μ₂, the speed scale
+and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; tan ζ_w g cos ζ of Coulomb walls;
+the Courant number; the inflow q, forcing amplitude a and period T; the inflow thickness."""
+
+MAX_RETRIES = 10
+"""Δt halvings before a step is given up."""
+
+VISCOUS_SAFETY = 0.9
+"""Fraction of the forward-Euler viscous bound used as Δt_ν (:mod:`.viscous`)."""
+
+
+@njit(cache=True, error_model="numpy")
+def inflow_flux(params, t):
+    """q(t) = q (1 + a sin 2πt/T)."""
+    return params[FLUX] * (1.0 + params[AMPLITUDE] * math.sin(2.0 * math.pi * t / params[PERIOD]))
+
+
+@njit(cache=True, error_model="numpy")
+def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v):
+    """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (:meth:`.solver.Model.time_step`)."""
+    pad_primitive(q, kind, two_dimensional, params[G_NORMAL], inflow_flux(params, t), params[INFLOW_THICKNESS],
+                  supercritical, h, u, v)
+    rate, viscous = time_step_rates(h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU])
+    combined = rate + viscous / VISCOUS_SAFETY
+    return min(params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
+
+
+@njit(cache=True, error_model="numpy")
+def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, out):
+    """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
+    through the x-boundaries during the step, per metre of width in one dimension)."""
+    ny, nx = q.shape[1], q.shape[2]
+    dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
+    dq = np.empty_like(q)
+    boundary_mass = np.empty((2, ny))
+    speeds_x = np.empty(ny)
+    speeds_y = np.empty(nx)
+    start = np.empty_like(q)
+    sources(q, 0.5 * dt, g_normal, params[G_ALONG], params[MU1], params[MU2], params[SPEED_SCALE],
+            params[WALL_INVISCID], start)
+    stage = start.copy()
+    inflow = 0.0
+    for k in range(tableau.shape[0]):
+        weight, final_weight = tableau[k, 0], tableau[k, 2]
+        pad_primitive(stage, kind, two_dimensional, g_normal, inflow_flux(params, t + tableau[k, 1] * dt),
+                      params[INFLOW_THICKNESS], supercritical, h, u, v)
+        speed_x, speed_y = rate(h, u, v, two_dimensional, g_normal, dx, dy, kind == INFLOW, params[NU], walls,
+                                params[WALL_MU], dq, boundary_mass, speeds_x, speeds_y)
+        if dt * (speed_x / dx + speed_y / dy) >= 1.0:  # NaN speeds go on, to be named as such below
+            return STEP_COURANT, 0.0
+        net = 0.0
+        for j in range(ny):
+            net += boundary_mass[0, j] - boundary_mass[1, j]
+        inflow += final_weight * net * dy
+        for c in range(3):
+            for j in range(ny):
+                for i in range(nx):
+                    stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
+    sources(stage, 0.5 * dt, g_normal, params[G_ALONG], params[MU1], params[MU2], params[SPEED_SCALE],
+            params[WALL_INVISCID], out)
+    largest = 0.0
+    for j in range(ny):
+        for i in range(nx):
+            for c in range(3):
+                if not math.isfinite(out[c, j, i]):
+                    return STEP_BAD, 0.0
+            largest = max(largest, out[0, j, i])
+    for j in range(ny):
+        for i in range(nx):
+            if out[0, j, i] < -NEGATIVE_ROUNDOFF * largest:
+                return STEP_BAD, 0.0
+    for j in range(ny):
+        for i in range(nx):
+            out[0, j, i] = max(out[0, j, i], 0.0)
+    return STEP_OK, dt * inflow
+
+
+@njit(cache=True, error_model="numpy")
+def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritical, params, tableau, work):
+    """Advance q (in place) from t towards ``target`` by at most ``max_steps`` steps of the largest
+    stable Δt (capped at the target), each retried with half Δt up to :data:`MAX_RETRIES` times.
+
+    Returns (outcome, t reached, steps taken, inflow volume, last Δt).  On failure q is the
+    state before the failed step and ``work`` holds the last attempt's result.
+    """
+    g = GHOSTS
+    nyp = q.shape[1] + 2 * g if two_dimensional else 1
+    h = np.empty((nyp, q.shape[2] + 2 * g))
+    u = np.empty_like(h)
+    v = np.empty_like(h)
+    steps = 0
+    inflow = 0.0
+    dt = 0.0
+    while target - t > 1e-12 * target and steps < max_steps:
+        dt = min(stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v), target - t)
+        outcome = STEP_BAD
+        volume = 0.0
+        for _ in range(MAX_RETRIES + 1):
+            outcome, volume = _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v,
+                                    work)
+            if outcome == STEP_OK:
+                break
+            dt *= 0.5
+        if outcome != STEP_OK:
+            return outcome, t, steps, inflow, 2.0 * dt
+        q[...] = work
+        inflow += volume
+        t = target if target - (t + dt) <= 1e-12 * target else t + dt
+        steps += 1
+    return STEP_OK, t, steps, inflow, dt

@@ -45,17 +45,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.unsteady import viscous
-from chuteflow.unsteady.boundaries import GHOSTS, Boundaries, pad
+from chuteflow.unsteady import kernels, viscous
+from chuteflow.unsteady.boundaries import Boundaries, pad
 from chuteflow.unsteady.flux import flux_divergence
-from chuteflow.unsteady.grid import Grid, initial_state, velocities
+from chuteflow.unsteady.grid import Grid, initial_state
 from chuteflow.unsteady.scenario import Scenario
 from chuteflow.unsteady.sources import Sources
 
-MAX_RETRIES = 10
+MAX_RETRIES = kernels.MAX_RETRIES
 """Δt halvings before a step is given up."""
 
-NEGATIVE_ROUNDOFF = 1e-14
+NEGATIVE_ROUNDOFF = kernels.NEGATIVE_ROUNDOFF
 """h above −NEGATIVE_ROUNDOFF·max h is taken as round-off and set to 0."""
 
 
@@ -110,9 +110,7 @@ class Model:
     def rate(self, q: np.ndarray, t: float) -> "Rate":
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
         grid = self.grid
-        padded = pad(q, self.boundaries, t)
-        u, v = velocities(padded)
-        h = padded[0]
+        h, u, v = pad(q, self.boundaries, t)
         dq, speed_x, speed_y, (left, right) = flux_divergence(
             h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal,
             inflow=self.boundaries.x_boundary == "inflow",
@@ -123,38 +121,47 @@ class Model:
             )
         return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 
-    def courant(self, speed_x: float, speed_y: float, dt: float) -> float:
-        """Δt (a_x/Δx + a_y/Δy)."""
-        return dt * (speed_x / self.grid.dx + speed_y / self.grid.dy)
+    @property
+    def params(self) -> np.ndarray:
+        """The numbers of :func:`.kernels.integrate`, in the order of its ``params`` indices."""
+        sources, bounds, grid = self.sources, self.boundaries, self.grid
+        return np.array([
+            sources.g_normal, sources.g_along, sources.mu1, sources.mu2, sources.speed_scale,
+            sources.wall_mu_g_over_2dy, grid.dx, grid.dy, self.nu, self.wall_mu_g, self.cfl, bounds.inflow_flux,
+            bounds.inflow_amplitude, bounds.inflow_period, bounds.inflow_thickness,
+        ])
 
-    def time_step(self, q: np.ndarray, t: float) -> float:
-        """The Δt of the Courant number ``cfl``, and with Δt (a_x/Δx + a_y/Δy) + Δt/Δt_ν ≤ 1.
+    def integrate(self, q: np.ndarray, t: float, target: float, max_steps: int, step_number: int) -> "Advance":
+        """Advance q in place from t towards ``target`` by at most ``max_steps`` steps (:func:`.kernels.integrate`).
 
-        a_x bounds the one-sided speeds of every x-face: max over its two cells of |ū| plus
-        √(g' max h) (the limited face values lie between the two cells' values); a_y the
-        same on y-faces.  The second condition is that of a forward-Euler stage of upwind
-        advection plus central diffusion (Courant number + 2r ≤ 1): the numerical
-        diffusion of the flux adds to the physical one, so each limit alone is not enough
-        when both bind.
+        The time step is the Courant number ``cfl`` with Courant number + Δt/Δt_ν ≤ 1
+        (module docstring), capped at the target.  Raises :class:`SolverFailure` naming the
+        step, time and cell if a step fails :data:`MAX_RETRIES` halvings.
         """
-        grid = self.grid
-        padded = pad(q, self.boundaries, t)
-        u, v = velocities(padded)
-        h = padded[0]
-        g = self.boundaries.g_normal
-        rows = slice(GHOSTS, -GHOSTS) if grid.two_dimensional else slice(None)
-        speed = np.abs(u[rows]) + np.sqrt(g * h[rows])
-        rate = float(np.maximum(speed[:, :-1], speed[:, 1:]).max()) / grid.dx
-        if grid.two_dimensional:
-            cols = slice(GHOSTS, -GHOSTS)
-            speed = np.abs(v[:, cols]) + np.sqrt(g * h[:, cols])
-            rate += float(np.maximum(speed[:-1], speed[1:]).max()) / grid.dy
-        viscous_dt = np.inf
-        if self.nu:
-            faces = viscous.face_powers(h, grid.two_dimensional)
-            viscous_dt = viscous.viscous_time_step(h, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional)
-        combined = rate + 1.0 / viscous_dt
-        return min(self.cfl / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
+        bounds = self.boundaries
+        work = np.empty_like(q)
+        outcome, reached, steps, inflow, dt = kernels.integrate(
+            q, t, target, max_steps, bounds.kind, viscous.WALL_KINDS.get(self.walls, kernels.WALL_FRICTIONLESS),
+            self.grid.two_dimensional, bool(bounds.inflow_supercritical), self.params, kernels.SSP_RK3, work)
+        if outcome != kernels.STEP_OK:
+            problem = ("Courant condition broken in a stage" if outcome == kernels.STEP_COURANT
+                       else _bad_cell(work, self.grid))
+            raise SolverFailure(
+                f"step {step_number + steps} at t = {reached:.6g} s: {problem} after {MAX_RETRIES} halvings of the "
+                f"time step (last dt = {dt:.3g} s)"
+            )
+        return Advance(reached, steps, inflow, dt)
+
+
+@dataclass(frozen=True)
+class Advance:
+    """What :meth:`Model.integrate` did."""
+
+    t: float
+    steps: int
+    net_inflow: float
+    """Volume through the x-boundaries [m³, or m² per metre of width]."""
+    last_dt: float
 
 
 @dataclass(frozen=True)
@@ -185,54 +192,6 @@ def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
 
 
 @dataclass
-class Step:
-    """The outcome of one accepted time step."""
-
-    q: np.ndarray
-    dt: float
-    net_inflow: float
-    """Volume through the x-boundaries during the step [m³, or m² per metre of width]."""
-
-
-SSP_RK3 = (
-    # (c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k)
-    (1.0, 0.0, 1.0 / 6.0),
-    (0.25, 1.0, 1.0 / 6.0),
-    (2.0 / 3.0, 0.5, 2.0 / 3.0),
-)
-"""Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
-(1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
-
-
-def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: int) -> Step:
-    """One step S_{Δt/2} H_Δt S_{Δt/2} of at most ``max_dt`` (module docstring), retried with half Δt on failure."""
-    dt = min(model.time_step(q, t), max_dt)
-    for _ in range(MAX_RETRIES + 1):
-        problem = None
-        with np.errstate(invalid="ignore"):  # h < 0 from a too-long step: caught below as NaN
-            start = model.sources.step(q, 0.5 * dt)
-            stage, inflow = start, 0.0
-            for weight, offset, final_weight in SSP_RK3:
-                rate = model.rate(stage, t + offset * dt)
-                if model.courant(rate.speed_x, rate.speed_y, dt) >= 1.0:
-                    problem = "Courant condition broken in a stage"
-                    break
-                stage = start + weight * (stage - start + dt * rate.dq)
-                inflow += final_weight * rate.net_inflow
-            if problem is None:
-                new = model.sources.step(stage, 0.5 * dt)
-                problem = _bad_cell(new, model.grid)
-        if problem is None:
-            np.maximum(new[0], 0.0, out=new[0])
-            return Step(new, dt, dt * inflow)
-        dt *= 0.5
-    raise SolverFailure(
-        f"step {step_number} at t = {t:.6g} s: {problem} after {MAX_RETRIES} halvings of the time "
-        f"step (last dt = {2.0 * dt:.3g} s)"
-    )
-
-
-@dataclass
 class Run:
     """Frames of a finished run and its statistics."""
 
@@ -258,8 +217,13 @@ def output_times(scenario: Scenario) -> np.ndarray:
 ProgressCallback = Callable[[float, int, float], None]
 
 
+STEPS_PER_CALL = 200
+"""Steps the compiled loop takes between two calls of the progress callback."""
+
+
 def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
-    """Integrate ``scenario`` to its end time; ``progress(t, steps, dt)`` is called after each step."""
+    """Integrate ``scenario`` to its end time; ``progress(t, steps, dt)`` is called every
+    :data:`STEPS_PER_CALL` steps and at each frame."""
     model = Model.of(scenario)
     grid = model.grid
     grid.check_memory()
@@ -273,12 +237,11 @@ def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
     start = time.perf_counter()
     for target in times[1:]:
         while target - t > 1e-12 * target:
-            result = advance(model, q, t, target - t, steps)
-            q, steps = result.q, steps + 1
+            result = model.integrate(q, t, target, STEPS_PER_CALL, steps)
+            t, steps = result.t, steps + result.steps
             total_inflow += result.net_inflow
-            t = target if target - (t + result.dt) <= 1e-12 * target else t + result.dt
             if progress is not None:
-                progress(t, steps, result.dt)
+                progress(t, steps, result.last_dt)
         frames.append(q.copy())
         inflow.append(total_inflow)
     return Run(times, np.array(frames), np.array(inflow), steps, time.perf_counter() - start, grid)

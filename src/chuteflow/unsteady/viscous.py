@@ -66,7 +66,7 @@ def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return 2.0 * a * b / np.maximum(a + b, np.finfo(float).tiny)
 
 
-_WALLS = {"frictionless": kernels.WALL_FRICTIONLESS, "no-slip": kernels.WALL_NO_SLIP, "coulomb": kernels.WALL_COULOMB}
+WALL_KINDS = {"frictionless": kernels.WALL_FRICTIONLESS, "no-slip": kernels.WALL_NO_SLIP, "coulomb": kernels.WALL_COULOMB}
 
 
 def add_viscous_rate(rate: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: float,
@@ -82,7 +82,7 @@ def add_viscous_rate(rate: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarr
     wall_sign = -1.0 if walls == "no-slip" else 1.0
     kernels.viscous_x(h, u, v, g if two_dimensional else 0, g, nu, dx, dy, two_dimensional, wall_sign, rate)
     if two_dimensional:
-        kernels.viscous_y(h, u, v, g, nu, dx, dy, _WALLS[walls], wall_mu_g, rate)
+        kernels.viscous_y(h, u, v, g, nu, dx, dy, WALL_KINDS[walls], wall_mu_g, rate)
 
 
 def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:
