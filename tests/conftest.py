@@ -30,8 +30,11 @@ COLD_RUN_TIMEOUT_S = 900
 
 
 def pytest_configure(config):
-    """The controlling process (or a run without workers) makes the shared folder."""
+    """The controlling process (or a run without workers) makes the shared folder, and compiles the
+    time-dependent solver's numba kernels into their on-disk cache once, before the workers and the
+    cold run start (each would compile them again, at once, on a fresh clone)."""
     if not hasattr(config, "workerinput"):
+        import chuteflow.unsteady.kernels  # noqa: F401, PLC0415
         shared = Path(tempfile.mkdtemp(prefix="chuteflow-tests-"))
         os.environ[SHARED] = str(shared)
         config.stash[_SHARED_KEY] = shared

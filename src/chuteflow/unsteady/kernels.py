@@ -505,3 +505,19 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
         t = target if target - (t + dt) <= 1e-12 * target else t + dt
         steps += 1
     return STEP_OK, t, steps, inflow, dt
+
+
+def _load() -> None:
+    """Load (or, with an empty cache, compile) the time loop at import, as a Fortran extension is
+    loaded at import: a run's first step then costs what the others do.  One step of a small
+    dry-bed state in each dimensionality."""
+    params = np.zeros(15)
+    params[G_NORMAL], params[DX], params[DY], params[CFL], params[PERIOD] = 9.0, 1.0, 1.0, 0.4, np.inf
+    for rows, two_dimensional in ((1, False), (4, True)):
+        state = np.zeros((3, rows, 4))
+        state[0, :, 0] = 1.0
+        integrate(state, 0.0, 1e-3, 1, PERIODIC, WALL_FRICTIONLESS, two_dimensional, False, params, SSP_RK3,
+                  np.empty_like(state))
+
+
+_load()
