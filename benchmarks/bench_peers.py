@@ -1,0 +1,103 @@
+"""chuteflow against PyClaw (Clawpack 5.14.0) on the three peer problems, side by side in one run.
+
+    .venv/bin/python benchmarks/bench_peers.py --pyclaw-python PEER/bin/python [--repeats 3] [--quick]
+
+Runs the peer benchmarks of ``../shared/peers/clawpack`` (see its README for PyClaw's install)
+as they are, from the repository root: ``compare.py`` (the 1-D and 2-D dam breaks, Ritter's
+exact solution, fresh processes, interleaved, medians of the CPU of the time loop) and
+``compare_roll_waves.py`` (the 1-D viscous roll waves with Pouliquen friction, errors against
+each code's 4000-cell reference).  Their tables are printed and written, with
+``../shared/bench/machine_unit.py``'s ``machine_unit_s`` of the same sitting, to
+``results/benchmarks/peers.md``.  For the roll waves this script adds the ratio compare.py gives
+for the dam breaks: chuteflow's CPU over PyClaw's CPU at the same error, on PyClaw's
+error-against-CPU curve (log-log interpolation; both errors against PyClaw's reference), and the
+observed orders.  ``--quick`` drops the finest grids.
+"""
+
+import argparse
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+PEERS = REPOSITORY / ".." / "shared" / "peers" / "clawpack"
+MACHINE_UNIT = REPOSITORY / ".." / "shared" / "bench" / "machine_unit.py"
+OUT = REPOSITORY / "results" / "benchmarks" / "peers.md"
+
+
+def run(command: list[str]) -> str:
+    """stdout of ``command`` (its progress goes to our stderr)."""
+    print("$", " ".join(command), file=sys.stderr, flush=True)
+    return subprocess.run(command, check=True, capture_output=True, text=True, cwd=REPOSITORY).stdout
+
+
+def roll_wave_rows(table: str) -> dict[str, list[tuple[int, float, float, float]]]:
+    """(cells, CPU s, error against own reference, against the other's) per code, from compare_roll_waves' table."""
+    rows: dict[str, list[tuple[int, float, float, float]]] = {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 7 and cells[0] in ("chuteflow", "pyclaw") and cells[1].isdigit():
+            rows.setdefault(cells[0], []).append((int(cells[1]), float(cells[3]), float(cells[5]), float(cells[6])))
+    return rows
+
+
+def cpu_at(curve: list[tuple[float, float]], error: float) -> tuple[float, bool]:
+    """CPU at which a (CPU, error) curve reaches ``error``, log-log; (value, extrapolated)."""
+    points = sorted((math.log(c), math.log(e)) for c, e in curve)
+    target = math.log(error)
+    pairs = list(zip(points, points[1:], strict=False))
+    for (c0, e0), (c1, e1) in pairs:
+        if min(e0, e1) <= target <= max(e0, e1):
+            return math.exp(c0 + (target - e0) / (e1 - e0) * (c1 - c0)), False
+    (c0, e0), (c1, e1) = pairs[0] if target > points[0][1] else pairs[-1]
+    return math.exp(c0 + (target - e0) / (e1 - e0) * (c1 - c0)), True
+
+
+def roll_wave_summary(rows) -> str:
+    """Same-error CPU ratios, same-grid errors and observed orders of the roll-wave table."""
+    ours, peer = rows["chuteflow"], rows["pyclaw"]
+    curve = [(cpu, own) for _, cpu, own, _ in peer]  # PyClaw's errors against its own reference
+    lines = ["\nroll waves, both errors against PyClaw's reference:\n",
+             "| cells | chuteflow error | PyClaw error | chuteflow order | PyClaw order | "
+             "CPU ratio same grid | CPU ratio at chuteflow's error |", "|---|---|---|---|---|---|---|"]
+    for k, ((n, cpu, _, error), (_, peer_cpu, peer_error, _)) in enumerate(zip(ours, peer, strict=True)):
+        same, extrapolated = cpu_at(curve, error)
+        orders = ["", ""]
+        if k:
+            m = ours[k - 1][0]
+            orders = [f"{math.log(ours[k - 1][3] / error) / math.log(n / m):.2f}",
+                      f"{math.log(peer[k - 1][2] / peer_error) / math.log(n / m):.2f}"]
+        lines.append(f"| {n} | {error:.3e} | {peer_error:.3e} | {orders[0]} | {orders[1]} | {cpu / peer_cpu:.2f} | "
+                     f"{cpu / same:.2f}{' (extrapolated)' if extrapolated else ''} |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--pyclaw-python", required=True, help="the Python of PyClaw's own environment")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--quick", action="store_true", help="coarser grids only")
+    parser.add_argument("--problems", default="1d,2d,roll", help="any of 1d, 2d, roll")
+    args = parser.parse_args(argv)
+    python = sys.executable
+    chuteflow_cli = str(Path(python).with_name("chuteflow"))
+    sections = [run([python, str(MACHINE_UNIT)]).strip()]
+    dam_breaks = ",".join(p for p in args.problems.split(",") if p in ("1d", "2d"))
+    if dam_breaks:
+        sections.append(run([args.pyclaw_python, str(PEERS / "compare.py"), "--pyclaw-python", args.pyclaw_python,
+                             "--chuteflow-python", python, "--chuteflow-cli", chuteflow_cli,
+                             "--repeats", str(args.repeats), "--problems", dam_breaks + ",process"]))
+    if "roll" in args.problems:
+        cells = "250,500,1000" if args.quick else "250,500,1000,2000"
+        table = run([args.pyclaw_python, str(PEERS / "compare_roll_waves.py"), "--pyclaw-python", args.pyclaw_python,
+                     "--chuteflow-python", python, "--cells", cells, "--repeats", str(args.repeats)])
+        sections += [table, roll_wave_summary(roll_wave_rows(table))]
+    text = "\n\n".join(sections)
+    OUT.parent.mkdir(parents=True, exist_ok=True)
+    OUT.write_text(text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
