@@ -10,7 +10,7 @@ import os
 import time
 from statistics import median
 
-from chuteflow.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
+from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 
 CASES = [(0.01, 26.0, 7.0), (0.1, 26.0, None), (0.001, 26.0, None), (10.0, 28.5, 3.0)]
 

@@ -13,7 +13,7 @@ on a mesh of twice the fit's level (:data:`DATA_LEVEL`), so the fit also carries
   the mesh error estimate (the estimate's change at twice the mesh level);
 * ``--law``: one fit of the wall law to four channels;
 * ``--angles`` (full): how the full theory's surface profile depends on ζ_w up to ζ₂ (the
-  numbers of the :mod:`chuteflow.fitting` docstring), and fits to data made at large angles;
+  numbers of the :mod:`chuteflow.measured.fitting` docstring), and fits to data made at large angles;
 * ``--profile``: the functions that take the most time in one constant fit (cProfile).
 """
 
@@ -25,9 +25,9 @@ import time
 
 import numpy as np
 
-from chuteflow import fitting
-from chuteflow.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
-from chuteflow.wall_friction import WallLaw
+from chuteflow.measured import fitting
+from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
+from chuteflow.physics.walls import WallLaw
 
 CHANNELS = {"fig10": (100.0, 4.55, 26.0), "fig11": (15.0, 3.01, 28.0)}
 TRUE_ZETA_W_DEG = 3.3

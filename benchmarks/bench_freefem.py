@@ -81,7 +81,7 @@ def freefem_result(stdout: str, key: str) -> float:
 
 
 SOLVER_ONLY = (
-    "import json, sys; from chuteflow.full_rheology import solve_with_error_estimate; "
+    "import json, sys; from chuteflow.steady.full_rheology import solve_with_error_estimate; "
     "print(json.dumps(solve_with_error_estimate(*json.loads(sys.argv[1]), "
     "resolution=int(sys.argv[2])).summary()))"
 )
@@ -90,7 +90,7 @@ SOLVER_ONLY = (
 
 def reference(case):
     """Richardson extrapolation of the reference levels at r = 10⁻⁵, and its error estimate."""
-    from chuteflow.full_rheology import convergence_study
+    from chuteflow.steady.full_rheology import convergence_study
 
     study = convergence_study(*case["args"], levels=case["reference_levels"], regularisation=1e-5)
     return study.u_f_extrapolated, study.error_estimate
@@ -98,7 +98,7 @@ def reference(case):
 
 def mesh_error_runs(case, script, value):
     """|û_f − reference| of both codes at r = δ = 10⁻⁵ on the benchmarked meshes (untimed)."""
-    from chuteflow.full_rheology import CaseSolver
+    from chuteflow.steady.full_rheology import CaseSolver
 
     solver = CaseSolver(*case["args"])
     for level in (case["resolution"] // 4, case["resolution"] // 2, case["resolution"]):

@@ -12,7 +12,7 @@ one thread as in the command line).
 import cProfile
 import pstats
 
-from chuteflow.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION, CaseSolver, solve_with_error_estimate
+from chuteflow.steady.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION, CaseSolver, solve_with_error_estimate
 
 CASES = {
     "A: eps=0.01, slip 7deg": (0.01, 26.0, 7.0),

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from chuteflow import TABLE1
-from chuteflow.depth_averaged import solve_depth_averaged
+from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
 from chuteflow.unsteady.exact import CoulombDamBreak
 from chuteflow.unsteady.output import front_position

@@ -1,7 +1,7 @@
 # Parameters of every table and figure. Validated against workflow/schemas/config.schema.yaml.
 # Angles in degrees; eps = h0/W is the channel aspect ratio.
 
-# Overrides of the Table 1 material (chuteflow.materials.Material), e.g. {beta: 0.136, gravity_m_s2: 1.62}.
+# Overrides of the Table 1 material (chuteflow.physics.material.Material), e.g. {beta: 0.136, gravity_m_s2: 1.62}.
 material: {}
 
 fig02:
@@ -88,7 +88,7 @@ experiments:
   zeta_w_deg: 10.0
 
 # Wall friction fitted to the measured files, when they exist (chuteflow fit): a constant
-# zeta_w and/or the rate-strengthening law (chuteflow.wall_friction), for the depth-averaged
+# zeta_w and/or the rate-strengthening law (chuteflow.physics.walls), for the depth-averaged
 # theory and/or the full rheology (solved on mesh level resolution, checked on twice it).
 experiment_fit:
   models: [constant]
@@ -158,12 +158,12 @@ x4:
 # Figure X5 (beyond the paper): the paper's open question (end of Section 7), one wall law for both
 # theories? In the channels of fig10 and fig11 (their W, h0 and zeta) the surface velocities of the
 # depth-averaged theory (Bagnold, 5.9) and the full rheology are compared for the pairs of walls
-# below and for least-squares walls (chuteflow.unification): each fit is of one wall for both
+# below and for least-squares walls (chuteflow.studies.unification): each fit is of one wall for both
 # theories (common) or of the depth-averaged wall against full_wall, a constant angle or the law,
 # with its static angle at least min_static_deg (walls that fit the measurements have friction:
 # 3.3 deg is the smaller of the paper's two angles). A wall is an angle in degrees (constant
 # Coulomb friction), no-slip, or a rate-strengthening law {static_deg: DEG, dynamic_deg: DEG,
-# scale: S} (chuteflow.wall_friction; S in units of u0). The full rheology is solved on both
+# scale: S} (chuteflow.physics.walls; S in units of u0). The full rheology is solved on both
 # levels (fits on the first, then again on the second from there; values from the second).
 x5:
   pairs:

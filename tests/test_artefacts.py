@@ -5,8 +5,8 @@ import pandas as pd
 import pytest
 from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
-from chuteflow.artefacts import save_figure, save_figures, write_table
-from chuteflow.provenance import code_hash, git_commit, package_versions
+from chuteflow.reproducibility.artefacts import save_figure, save_figures, write_table
+from chuteflow.reproducibility.provenance import code_hash, git_commit, package_versions
 
 
 def test_a_failed_table_write_leaves_no_file(tmp_path, monkeypatch):

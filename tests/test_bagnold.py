@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 from scipy.integrate import quad, simpson
 
-from chuteflow.bagnold import (
+from chuteflow.physics.bagnold import (
     bagnold_shape,
     reconstructed_velocity,
     surface_velocity,
     width_averaged_velocity,
 )
-from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.materials import TABLE1
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.physics.material import TABLE1
 
 
 def test_shape_is_normalised_and_matches_the_bagnold_profile():

@@ -1,14 +1,14 @@
-"""Tests of the dimensional layer :mod:`chuteflow.channel`: fluxes (5.6)–(5.8) and u_s (5.9)."""
+"""Tests of the dimensional layer :mod:`chuteflow.physics.channel`: fluxes (5.6)–(5.8) and u_s (5.9)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from chuteflow.bagnold import surface_velocity
-from chuteflow.channel import Channel
-from chuteflow.sweeps import mass_flux_table, surface_velocity_table
-from chuteflow.materials import TABLE1
+from chuteflow.physics.bagnold import surface_velocity
+from chuteflow.physics.channel import Channel
+from chuteflow.studies.sweeps import mass_flux_table, surface_velocity_table
+from chuteflow.physics.material import TABLE1
 
 
 def relative_flux_deficit(channel: Channel) -> float:

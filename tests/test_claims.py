@@ -1,4 +1,4 @@
-"""The analyses behind Figures X1–X4 (chuteflow.claims) on cheap synthetic input, and the case plan."""
+"""The analyses behind Figures X1–X4 (chuteflow.studies.claims) on cheap synthetic input, and the case plan."""
 
 import math
 
@@ -7,9 +7,9 @@ import pytest
 import xarray as xr
 import yaml
 
-from chuteflow import claims
-from chuteflow.channel import Channel
-from chuteflow.materials import TABLE1
+from chuteflow.studies import claims
+from chuteflow.physics.channel import Channel
+from chuteflow.physics.material import TABLE1
 from chuteflow.pipeline import unsteady_cases
 from workflow_runs import REPOSITORY
 

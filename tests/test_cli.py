@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.depth_averaged import solve_depth_averaged
+from chuteflow.steady.depth_averaged import solve_depth_averaged
 
 
 def test_json_output_has_the_documented_keys(capsys):
@@ -80,7 +80,7 @@ def test_installed_entry_point_exit_codes():
 
 def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
     """--width-mm/--thickness-mm is --eps = h0/W, and adds u0, the mean velocity, M and u_s in SI units."""
-    from chuteflow.channel import Channel
+    from chuteflow.physics.channel import Channel
 
     argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--zeta", "26", "--zeta-w", "3.3",
             "--json", "--profile", str(tmp_path / "profile.csv")]
@@ -101,7 +101,7 @@ def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
 
 
 def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys):
-    from chuteflow.materials import Material
+    from chuteflow.physics.material import Material
 
     assert main(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip", "--json",
                  "--material", "zeta1_deg=20", "--material", "zeta2_deg=30"]) == 0

@@ -7,10 +7,10 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.comparison import quoted_agreement, surface_velocity_comparison, uf_checks
-from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.full_rheology import SAFETY_FACTOR
-from chuteflow.materials import TABLE1
+from chuteflow.studies.comparison import quoted_agreement, surface_velocity_comparison, uf_checks
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.steady.full_rheology import SAFETY_FACTOR
+from chuteflow.physics.material import TABLE1
 
 
 def quoted(theory, paper, case="narrow_no_slip"):

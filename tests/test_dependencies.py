@@ -1,6 +1,6 @@
 """Rebuild dependencies: an edit of any package module re-runs exactly the jobs whose code imports it.
 
-The workflow derives each job's code inputs from the import graph (:mod:`chuteflow.import_graph`,
+The workflow derives each job's code inputs from the import graph (:mod:`chuteflow.reproducibility.import_graph`,
 read with ``ast``).  The expectation here comes from an independent reader of the same graph,
 the standard library's bytecode-scanning ``modulefinder``, and from the job graph: editing a
 module must re-run the jobs that import it, directly or indirectly, and every job downstream of
@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from chuteflow.import_graph import module_path
+from chuteflow.reproducibility.import_graph import module_path
 from chuteflow.pipeline import builder_module
 from workflow_runs import FIGURES, REPOSITORY, parsed_workflow, planned, planned_jobs, workflow_dag
 
@@ -105,7 +105,7 @@ def test_a_module_edit_reruns_exactly_the_jobs_that_import_it(module, edited_run
 def test_a_dry_run_on_the_command_line_plans_the_same(completed_copy):
     """The in-process planning above is what ``snakemake --dry-run`` prints."""
     workdir = completed_copy
-    figures = workdir / "src" / "chuteflow" / "figures.py"
+    figures = workdir / "src" / "chuteflow" / "figures" / "__init__.py"
     figures.write_text(figures.read_text() + "\n# an edit\n")
     jobs = planned_jobs(workdir)
     assert jobs == planned(workflow_dag(workdir))

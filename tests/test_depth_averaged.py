@@ -8,13 +8,13 @@ import pytest
 from scipy.integrate import solve_bvp
 from scipy.optimize import brentq
 
-from chuteflow.depth_averaged import (
+from chuteflow.steady.depth_averaged import (
     critical_wall_friction_deg,
     quadrature_refinement,
     solve_depth_averaged,
 )
-from chuteflow.friction import scaled_basal_friction
-from chuteflow.materials import TABLE1
+from chuteflow.physics.friction import scaled_basal_friction
+from chuteflow.physics.material import TABLE1
 
 Y = np.linspace(0.0, 1.0, 201)
 

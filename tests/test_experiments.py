@@ -1,4 +1,4 @@
-"""Tests of :mod:`chuteflow.experiments`: measurement-file validation and theory misfits.
+"""Tests of :mod:`chuteflow.measured.misfit`: measurement-file validation and theory misfits.
 
 Every file is written by the test itself into ``tmp_path``; no measured data is used.
 """
@@ -9,8 +9,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chuteflow.channel import Channel
-from chuteflow.experiments import (
+from chuteflow.physics.channel import Channel
+from chuteflow.measured.misfit import (
     load_mass_flux,
     load_measurements,
     load_optional,
@@ -21,8 +21,8 @@ from chuteflow.experiments import (
     surface_velocity_misfit,
     surface_velocity_theory,
 )
-from chuteflow.materials import TABLE1
-from chuteflow.measurements import (
+from chuteflow.physics.material import TABLE1
+from chuteflow.measured.schemas import (
     MASS_FLUX_SCHEMA,
     SURFACE_VELOCITY_SCHEMA,
     MeasurementFileError,

@@ -6,11 +6,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chuteflow import fitting
-from chuteflow.channel import Channel
+from chuteflow.measured import fitting
+from chuteflow.physics.channel import Channel
 from chuteflow.cli import main
-from chuteflow.measurements import ROW_COLUMN, MeasurementFileError
-from chuteflow.wall_friction import WallLaw
+from chuteflow.measured.schemas import ROW_COLUMN, MeasurementFileError
+from chuteflow.physics.walls import WallLaw
 
 NARROW = (15.0, 3.01, 28.0)
 """The channel of Figure 11 (W [mm], h₀ [mm], ζ [deg]); ζ_w* ≈ 7.1°."""

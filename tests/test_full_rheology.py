@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from chuteflow.full_rheology import (
+from chuteflow.steady.full_rheology import (
     CaseSolver,
     NewtonConvergenceError,
     convergence_study,
@@ -16,9 +16,9 @@ from chuteflow.full_rheology import (
     solve_full_rheology,
     solve_with_error_estimate,
 )
-from chuteflow.full_rheology_fem import SectionSolver, TensorField, mesh_nodes
-from chuteflow.tensor_q2 import TensorQ2
-from chuteflow.materials import TABLE1
+from chuteflow.steady.full_rheology.fem import SectionSolver, TensorField, mesh_nodes
+from chuteflow.steady.full_rheology.tensor_q2 import TensorQ2
+from chuteflow.physics.material import TABLE1
 
 Y = np.array([0.0, 0.02, 0.1, 0.3, 0.5, 0.7, 0.95, 1.0])
 Z = np.linspace(0.0, 1.0, 11)

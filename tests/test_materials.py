@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from chuteflow.friction import basal_friction, mu_of_inertial_number, scaled_basal_friction
-from chuteflow.materials import TABLE1, Material
+from chuteflow.physics.friction import basal_friction, mu_of_inertial_number, scaled_basal_friction
+from chuteflow.physics.material import TABLE1, Material
 
 
 def test_I0_of_table1_is_0_0484():

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from chuteflow.reference import tolerance_for
+from chuteflow.reproducibility.reference import tolerance_for
 from workflow_runs import (
     FIGURES,
     REPOSITORY,
@@ -51,8 +51,8 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     entry = manifest["artefacts"]["results/tables/fig02_profiles.csv"]
     assert entry["config"]["settings"]["eps"] == [0.05, 0.5]
     assert entry["wall_seconds"] > 0
-    assert "src/chuteflow/depth_averaged.py" in entry["code_files"]
-    assert "src/chuteflow/full_rheology.py" not in entry["code_files"]
+    assert "src/chuteflow/steady/depth_averaged.py" in entry["code_files"]
+    assert "src/chuteflow/steady/full_rheology/__init__.py" not in entry["code_files"]
     assert len(entry["code_sha256"]) == 64
     assert set(manifest["packages"]) >= {"numpy", "scipy", "xarray", "snakemake"}
     assert all(f"results/figures/{f}.png" in manifest["artefacts"] for f in FIGURES)

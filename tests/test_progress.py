@@ -1,11 +1,11 @@
 """Progress lines: none for quick runs, then at most one per interval, on stderr only."""
 
-from chuteflow.progress import Progress
+from chuteflow.cli.progress import Progress
 
 
 def test_quick_runs_print_nothing_and_long_ones_are_throttled(capsys, monkeypatch):
     clock = iter([0.0, 0.5, 2.5, 2.5, 2.9, 4.0, 4.0])
-    monkeypatch.setattr("chuteflow.progress.time.perf_counter", lambda: next(clock))
+    monkeypatch.setattr("chuteflow.cli.progress.time.perf_counter", lambda: next(clock))
     reporter = Progress("chuteflow full", delay=2.0, every=1.0)  # created at t = 0
     reporter.report("early")  # t = 0.5: before the delay
     reporter.report("first")  # t = 2.5 (checked and printed at 2.5)

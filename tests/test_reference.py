@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.reference import Tolerance, check, compare_tables, tolerance_for, update
+from chuteflow.reproducibility.reference import Tolerance, check, compare_tables, tolerance_for, update
 
 TABLE = pd.DataFrame(
     {"case": ["a", "a", "b"], "y_hat": [0.0, 0.5, 0.0], "u_hat": [0.1, 0.9, 0.2],

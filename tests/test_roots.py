@@ -5,7 +5,7 @@ import math
 import pytest
 from scipy.optimize import brentq as scipy_brentq
 
-from chuteflow._roots import RootNotConverged, brentq
+from chuteflow.base.roots import RootNotConverged, brentq
 
 FUNCTIONS = [
     pytest.param(lambda x: x**3 - 2.0 * x - 5.0, 2.0, 3.0, id="wallis-cubic"),

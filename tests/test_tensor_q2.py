@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from skfem import Basis, BilinearForm, ElementQuad2, LinearForm, MeshQuad
 
-from chuteflow.tensor_q2 import TensorQ2
+from chuteflow.steady.full_rheology.tensor_q2 import TensorQ2
 
 Y_NODES = np.array([0.0, 0.1, 0.35, 0.7, 1.3])
 Z_NODES = np.array([0.0, 0.2, 0.5, 1.0])

@@ -1,14 +1,14 @@
-"""Figure X5's comparison of the two theories' surface velocities (chuteflow.unification)."""
+"""Figure X5's comparison of the two theories' surface velocities (chuteflow.studies.unification)."""
 
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from chuteflow import unification
-from chuteflow.fitting import FitNotConverged
+from chuteflow.studies import unification
+from chuteflow.measured.fitting import FitNotConverged
 from chuteflow.pipeline import x5_settings
-from chuteflow.wall_friction import WallLaw
+from chuteflow.physics.walls import WallLaw
 
 CHANNELS = (unification.Channel("fig10", 4.55 / 100.0, 26.0), unification.Channel("fig11", 3.01 / 15.0, 28.0))
 
@@ -89,8 +89,8 @@ def test_the_caption_states_the_answer_of_the_reference_table():
     import pandas as pd
     import yaml
 
-    from chuteflow.captions import caption
-    from chuteflow.reference import REFERENCE_DIR
+    from chuteflow.figures.captions import caption
+    from chuteflow.reproducibility.reference import REFERENCE_DIR
 
     repository = Path(__file__).resolve().parents[1]
     table = pd.read_csv(repository / REFERENCE_DIR / "x5_wall_law.csv")

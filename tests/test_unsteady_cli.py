@@ -9,7 +9,7 @@ import xarray as xr
 
 from chuteflow.cli import main
 from chuteflow.unsteady import SolverFailure, scenario_from_mapping
-from chuteflow.unsteady import command as simulate_command
+from chuteflow.cli import simulate as simulate_command
 from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.solver import Model, advance
 

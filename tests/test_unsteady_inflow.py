@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from chuteflow.materials import TABLE1
+from chuteflow.physics.material import TABLE1
 from chuteflow.unsteady import scenario_from_mapping, simulate
 from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.solver import Model

@@ -8,7 +8,10 @@ import pandas as pd
 import pytest
 import yaml
 
-from chuteflow import comparison, pipeline, validity, validity_grid
+from chuteflow.studies import comparison
+from chuteflow import pipeline
+from chuteflow.studies import validity
+from chuteflow.base import grids as validity_grid
 from chuteflow.pipeline.config import check_config
 
 COARSE = (1, 2, 4)

@@ -1,4 +1,4 @@
-"""The rate-strengthening wall law (chuteflow.wall_friction) and its use in (4.20)–(4.21)."""
+"""The rate-strengthening wall law (chuteflow.physics.walls) and its use in (4.20)–(4.21)."""
 
 import csv
 import json
@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_bvp
 
-from chuteflow.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
-from chuteflow.friction import scaled_basal_friction
-from chuteflow.wall_friction import WallLaw, wall_of
+from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
+from chuteflow.physics.friction import scaled_basal_friction
+from chuteflow.physics.walls import WallLaw, wall_of
 
 QUOTED = Path(__file__).parents[1] / "data" / "paper" / "quoted_uf.csv"
 
@@ -187,16 +187,16 @@ def test_cli_full_takes_the_wall_law(capsys):
     law = _json(capsys, [*case, "--wall-law", "static=7,dynamic=7"])
     assert law["wall_law"] == {"static_deg": 7.0, "dynamic_deg": 7.0, "scale": 1.0}
     assert law["u_f"] == _json(capsys, [*case, "--zeta-w", "7"])["u_f"]
-    from chuteflow.full_rheology import solve_with_error_estimate
+    from chuteflow.steady.full_rheology import solve_with_error_estimate
 
     expected = solve_with_error_estimate(0.1, 26.0, resolution=4, wall_law=WallLaw(3.0, 12.0, 0.3))
     assert _json(capsys, [*case, "--wall-law", "static=3,dynamic=12,scale=0.3"])["u_f"] == expected.solution.u_f
 
 
 def _law_model(law, level=1):
-    from chuteflow.full_rheology import scaled_section
-    from chuteflow.full_rheology_fem import _Model
-    from chuteflow.materials import TABLE1
+    from chuteflow.steady.full_rheology import scaled_section
+    from chuteflow.steady.full_rheology.fem import _Model
+    from chuteflow.physics.material import TABLE1
 
     return _Model(scaled_section(0.5, 26.0, None, TABLE1, wall_law=law), level)
 
@@ -229,7 +229,7 @@ def test_full_rheology_wall_energy_is_convex_with_a_consistent_hessian():
 def test_full_rheology_equal_angles_reduce_to_the_constant_wall(eps, zeta_deg, zeta_w_deg):
     """μ_w1 = μ_w2: the same ū_f as the constant wall in the quoted channels, for any velocity
     scale (the no-slip channel has no Coulomb equivalent: its ε with the other channel's 7°)."""
-    from chuteflow.full_rheology import solve_full_rheology
+    from chuteflow.steady.full_rheology import solve_full_rheology
 
     angle = 7.0 if zeta_w_deg is None else zeta_w_deg
     constant = solve_full_rheology(eps, zeta_deg, angle, resolution=2)
@@ -239,7 +239,7 @@ def test_full_rheology_equal_angles_reduce_to_the_constant_wall(eps, zeta_deg, z
 
 
 def test_full_rheology_law_lies_between_its_limits():
-    from chuteflow.full_rheology import solve_full_rheology
+    from chuteflow.steady.full_rheology import solve_full_rheology
 
     u_f = [solve_full_rheology(0.1, 26.0, wall_law=WallLaw(3.0, 12.0, s), resolution=4).u_f for s in (0.05, 3.0)]
     weak, strong = (solve_full_rheology(0.1, 26.0, angle, resolution=4).u_f for angle in (3.0, 12.0))

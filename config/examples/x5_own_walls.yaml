@@ -2,7 +2,7 @@
 # merges it into config/config.yaml (keys given here replace those; the rest are kept).
 # Figure X5 with walls of your own: each pair gives the depth-averaged and the full-rheology wall,
 # an angle in degrees, no-slip, or a rate-strengthening law {static_deg, dynamic_deg, scale}
-# (chuteflow.wall_friction; scale in units of u0). These two laws are examples, not fits.
+# (chuteflow.physics.walls; scale in units of u0). These two laws are examples, not fits.
 x5:
   pairs:
     - {name: 10/10, depth_averaged: 10.0, full: 10.0}

@@ -16,7 +16,7 @@ def __getattr__(name: str):
     Importing a submodule (the command line, say) then does not import numpy.
     """
     if name in __all__:
-        from chuteflow import materials
+        from chuteflow.physics import material as materials
 
         return getattr(materials, name)
     raise AttributeError(f"module 'chuteflow' has no attribute {name!r}")

@@ -8,9 +8,9 @@ from snakemake.utils import validate
 SOURCES = "src"
 sys.path.insert(0, str(Path(workflow.basedir).parent / SOURCES))
 
-from chuteflow.captions import caption
-from chuteflow.import_graph import module_files, script_imports
-from chuteflow.provenance import code_hash
+from chuteflow.figures.captions import caption
+from chuteflow.reproducibility.import_graph import module_files, script_imports
+from chuteflow.reproducibility.provenance import code_hash
 from chuteflow.pipeline import (
     CASE_TABLES,
     builder_module,

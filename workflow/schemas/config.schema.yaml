@@ -25,7 +25,7 @@ definitions:
       - type: object
         additionalProperties: false
         required: [static_deg, dynamic_deg, scale]
-        description: the law of chuteflow.wall_friction, dynamic_deg >= static_deg (checked when parsed)
+        description: the law of chuteflow.physics.walls, dynamic_deg >= static_deg (checked when parsed)
         properties:
           static_deg: {$ref: "#/definitions/wall_deg"}
           dynamic_deg: {$ref: "#/definitions/wall_deg"}
@@ -49,7 +49,7 @@ definitions:
 properties:
   material:
     type: object
-    description: overrides of the Table 1 material parameters (chuteflow.materials.Material fields)
+    description: overrides of the Table 1 material parameters (chuteflow.physics.material.Material fields)
     additionalProperties: false
     default: {}
     properties:
@@ -189,7 +189,7 @@ properties:
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
   experiment_fit:
     type: object
-    description: the wall-friction fit to the measured files (chuteflow.fitting)
+    description: the wall-friction fit to the measured files (chuteflow.measured.fitting)
     additionalProperties: false
     required: [models, theories, resolution]
     properties:

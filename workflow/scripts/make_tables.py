@@ -6,7 +6,7 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
-from chuteflow.artefacts import write_artefact  # noqa: E402
+from chuteflow.reproducibility.artefacts import write_artefact  # noqa: E402
 from chuteflow.pipeline import build_tables  # noqa: E402
 
 tables = build_tables(

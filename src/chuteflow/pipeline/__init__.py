@@ -5,7 +5,7 @@ this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.f
 :mod:`.comparison`, :mod:`.experiments`, :mod:`.unsteady` (Figures X1–X4), :mod:`.unification`
 (X5) and :mod:`.validity` (X6); figures are drawn by :mod:`.figures`.  The module of a rule is
 found from the sources (:func:`builder_module`), so the workflow can list as each job's code
-exactly the modules that job imports (:mod:`chuteflow.import_graph`).
+exactly the modules that job imports (:mod:`chuteflow.reproducibility.import_graph`).
 
 This module and :mod:`.config` are light (no pandas, scipy or matplotlib): the workflow
 imports them when it is parsed, to check the config and the measured data and to plan the jobs.
@@ -18,12 +18,12 @@ from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 
-from chuteflow.materials import Material
-from chuteflow.validity_grid import aspect_ratios, wall_angle, wall_name
-from chuteflow.wall_friction import wall_of
+from chuteflow.physics.material import Material
+from chuteflow.base.grids import aspect_ratios, wall_angle, wall_name
+from chuteflow.physics.walls import wall_of
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
-"""The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
+"""The tables :func:`chuteflow.studies.comparison.full_rheology_case` writes for each channel."""
 
 BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "unification", "validity",
                    "unsteady")
@@ -120,7 +120,7 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
     """The columns of the Figure X6 map, keyed by (wall, ζ) as written in their job paths.
 
     Each (wall, ζ) of ``validity_map`` holds the ε grid of
-    :func:`~chuteflow.validity_grid.aspect_ratios`, solved on ``validity_map.levels``. The
+    :func:`~chuteflow.base.grids.aspect_ratios`, solved on ``validity_map.levels``. The
     channels of ``cross_sections`` (the cases the paper quotes) are added, or replace the grid
     point they fall on, solved on the ``full_rheology`` levels as in ``uf_checks``; a channel
     whose wall type is not on the map gets a column of its own. The values are the settings of

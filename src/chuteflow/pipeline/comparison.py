@@ -5,8 +5,9 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow import comparison, sweeps
-from chuteflow.artefacts import read_tables
+from chuteflow.studies import comparison
+from chuteflow.studies import sweeps
+from chuteflow.reproducibility.artefacts import read_tables
 from chuteflow.pipeline import cross_section_cases
 
 

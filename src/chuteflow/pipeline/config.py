@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import yaml
 
-from chuteflow.measurements import SCHEMAS, file_problems
+from chuteflow.measured.schemas import SCHEMAS, file_problems
 from chuteflow.pipeline import material_from_config, validity_columns, x5_settings
 
 

@@ -4,7 +4,7 @@ One function per table rule, named like the rule: ``rule(settings, material, inp
 the rule's tables keyed like its named outputs.
 """
 
-from chuteflow import sweeps
+from chuteflow.studies import sweeps
 
 
 def fig02_profiles(settings, material, inputs):

@@ -5,8 +5,10 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow import experiments, fitting, sweeps
-from chuteflow.measurements import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
+from chuteflow.measured import misfit as experiments
+from chuteflow.measured import fitting
+from chuteflow.studies import sweeps
+from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
 
 MISFIT_COLUMNS = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
                   "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
@@ -54,7 +56,7 @@ def experiment_misfit(settings, material, inputs):
 
 
 def experiment_fit(settings, material, inputs):
-    """The wall friction fitted to the measured files (:func:`chuteflow.fitting.fit_wall_friction`)
+    """The wall friction fitted to the measured files (:func:`chuteflow.measured.fitting.fit_wall_friction`)
     for each theory of ``settings["theories"]`` and model of ``settings["models"]``; no rows
     when no file is supplied."""
     tables = {}

@@ -5,8 +5,8 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import numpy as np
 
-from chuteflow import unification
-from chuteflow.wall_friction import wall_of
+from chuteflow.studies import unification
+from chuteflow.physics.walls import wall_of
 
 
 def x5_wall_law(settings, material, inputs):

@@ -1,7 +1,7 @@
 """Builders of the time-dependent runs and tables of Figures X1–X4 (beyond the paper).
 
 The ``*_run`` builders make one case each (its scenario at two resolutions, as netCDF); the
-others read those runs and tabulate.  The analyses are in :mod:`chuteflow.claims`.  Each run
+others read those runs and tabulate.  The analyses are in :mod:`chuteflow.studies.claims`.  Each run
 is made at two resolutions, the coarse one with half the cells in each direction, and every
 measured number is given with the fine value, the coarse one and their difference as its
 grid error estimate (which bounds the fine grid's error for any order ≥ 1 in the asymptotic
@@ -15,10 +15,10 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from chuteflow import claims
-from chuteflow.channel import MM, Channel
-from chuteflow.artefacts import read_dataset
-from chuteflow.materials import Material
+from chuteflow.studies import claims
+from chuteflow.physics.channel import MM, Channel
+from chuteflow.reproducibility.artefacts import read_dataset
+from chuteflow.physics.material import Material
 from chuteflow.unsteady import simulate
 from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_rate, long_wave_growth_coefficient
 

@@ -5,7 +5,7 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow import validity
+from chuteflow.studies import validity
 
 
 def validity_column(settings, material, inputs):

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.materials import TABLE1, Material
+from chuteflow.physics.material import TABLE1, Material
 
 
 @dataclass(frozen=True)

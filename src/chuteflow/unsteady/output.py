@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from chuteflow.artefacts import write_dataset
-from chuteflow.provenance import chuteflow_version
+from chuteflow.reproducibility.artefacts import write_dataset
+from chuteflow.reproducibility.provenance import chuteflow_version
 from chuteflow.unsteady.grid import velocities
 from chuteflow.unsteady.scenario import Scenario
 from chuteflow.unsteady.solver import Run

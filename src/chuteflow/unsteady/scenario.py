@@ -6,7 +6,7 @@ Every key, type and range is checked before any time step; a bad one raises
 Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional key)::
 
     slope_deg: 26.0            # ζ in (0, 90); in (ζ₁, ζ₂) when viscous or velocity "steady"
-    [material]: {}             # overrides of any Table 1 field of chuteflow.materials.Material
+    [material]: {}             # overrides of any Table 1 field of chuteflow.physics.material.Material
     [basal_friction]: pouliquen          # (2.5), the default; or {coulomb_deg: δ in [0, 90)}
     [viscous]: true            # the depth-integrated stress ν h^{3/2} D̄ (3.1) with ν (2.27)
     domain:
@@ -51,8 +51,8 @@ from pathlib import Path
 
 import yaml
 
-from chuteflow._checks import require_in_range
-from chuteflow.materials import Material
+from chuteflow.base.checks import require_in_range
+from chuteflow.physics.material import Material
 
 INITIAL_KINDS = ("uniform", "dam_break", "box")
 MIN_CELLS = 4

@@ -59,8 +59,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow._roots import brentq
-from chuteflow.materials import TABLE1, Material
+from chuteflow.base.roots import brentq
+from chuteflow.physics.material import TABLE1, Material
 
 
 @dataclass(frozen=True)

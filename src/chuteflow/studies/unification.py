@@ -3,7 +3,7 @@
 Figures 10–11 fit the measured surface velocities with ζ_w = 3.3° in the depth-averaged theory
 but 10° in the full rheology, and the paper suggests that "including a velocity dependent
 wall-friction coefficient may be necessary to unify the theories".  This module asks whether
-one rate-strengthening wall law μ_w(|û|) (:mod:`chuteflow.wall_friction`) makes the two
+one rate-strengthening wall law μ_w(|û|) (:mod:`chuteflow.physics.walls`) makes the two
 theories predict the same surface velocity in the channels of Figures 10 and 11: the
 depth-averaged theory (4.17)–(4.21) with the Bagnold reconstruction, û_s = (5/3) û(ŷ) (5.9),
 against the full rheology (6.24)–(6.30), û_s = û(ŷ, 1).
@@ -27,7 +27,7 @@ Fits
 
 * a **common** wall, used by both theories: the law's static angle ζ_w1 ≥ a lower bound,
   strengthening ζ_w2 − ζ_w1 ≥ 0 and log-scale ln û_r (:meth:`WallLaw.from_fit_parameters`),
-  searched as in :mod:`chuteflow.fitting`;
+  searched as in :mod:`chuteflow.measured.fitting`;
 * the **depth-averaged** wall alone (a constant angle, or the law), the full rheology keeping a
   given wall (the question behind the paper's two constant angles).
 
@@ -35,7 +35,7 @@ Both theories give the inviscid û_s = 5/3 for frictionless walls, so the uncons
 fit can end at ζ_w1 = ζ_w2 = 0.  Walls that fit the measurements have friction, so the common
 law is also fitted with ζ_w1 bounded below (in the shipped config ``x5.fits`` by the smaller of
 the paper's two angles, 3.3°).  The law's scale is searched in
-:data:`SCALE_BOUNDS` and ζ_w2 − ζ_w1 in [0, :data:`chuteflow.fitting.MAX_STRENGTHENING_DEG`]; a parameter that
+:data:`SCALE_BOUNDS` and ζ_w2 − ζ_w1 in [0, :data:`chuteflow.measured.fitting.MAX_STRENGTHENING_DEG`]; a parameter that
 ends on one of its bounds is listed in the table (``at_bounds``).  Each law fit starts from
 every wall in :data:`LAW_STARTS` and keeps the best.  Every fit is made on the coarse level and
 again on the fine level from the coarse optimum: the fine fit is reported and the change of
@@ -50,11 +50,11 @@ from functools import cached_property, lru_cache
 import numpy as np
 import pandas as pd
 
-from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.fitting import MAX_STRENGTHENING_DEG, MODELS, FitNotConverged, surface_velocity
-from chuteflow.full_rheology import solve_full_rheology
-from chuteflow.materials import TABLE1, Material
-from chuteflow.wall_friction import WallLaw
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.measured.fitting import MAX_STRENGTHENING_DEG, MODELS, FitNotConverged, surface_velocity
+from chuteflow.steady.full_rheology import solve_full_rheology
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import WallLaw
 
 Wall = WallLaw | None
 """The wall of one theory: a law (constant or rate-strengthening), or ``None`` for no-slip."""

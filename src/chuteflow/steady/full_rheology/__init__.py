@@ -22,7 +22,7 @@ the Euler–Lagrange equation of the strictly convex energy
 
 and the wall integral is the weak form of (6.29): η ∂ₙu = −sgn(u) μ_w (1 − ẑ), where
 μ_w = tan ζ_w (so a wall sticks wherever the bulk cannot supply μ_w(1 − ẑ)).  With the
-rate-strengthening law of :mod:`chuteflow.wall_friction` (``wall_law=``), μ_w(|û|) applies
+rate-strengthening law of :mod:`chuteflow.physics.walls` (``wall_law=``), μ_w(|û|) applies
 pointwise along the wall, û in units of ū₀ as the law's scale: μ_w |u| becomes Φ(|u|) =
 ∫₀^|u| μ_w, convex because μ_w' ≥ 0, so E stays convex and the same Newton method applies.
 
@@ -36,7 +36,7 @@ each stage starting from the previous one, on the coarsest mesh; a finer mesh st
 the coarser solution, and a further r on the same mesh from the solution at the nearest r
 (:class:`CaseSolver`). Where the full Newton step is rejected the
 p⊗p part of the Hessian is damped towards the lagged-viscosity (Kačanov) matrix η𝟙 and
-restored as steps are accepted (:mod:`chuteflow.full_rheology_fem`).
+restored as steps are accepted (:mod:`chuteflow.steady.full_rheology.fem`).
 
 **Discretisation.** Q2 elements on a tensor-product mesh with ``2·resolution`` cells in depth
 (graded towards base and surface) and ``m·resolution`` cells across the half channel (graded
@@ -51,8 +51,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from chuteflow._checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
-from chuteflow.full_rheology_fem import (
+from chuteflow.base.checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
+from chuteflow.steady.full_rheology.fem import (
     CrossSection,
     InitialGuess,
     NewtonConvergenceError,
@@ -61,8 +61,8 @@ from chuteflow.full_rheology_fem import (
     SectionSolver,
     TensorField,
 )
-from chuteflow.materials import TABLE1, Material
-from chuteflow.wall_friction import WallLaw
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import WallLaw
 
 DEFAULT_RESOLUTION = 8
 """Mesh level of :func:`solve_full_rheology`: 16 cells in depth."""
@@ -199,7 +199,7 @@ class CaseSolver:
     """Solutions of one case (ε, ζ, ζ_w) by (mesh level, r), each solved once.
 
     Every solve starts from the nearest one already solved (see
-    :class:`~chuteflow.full_rheology_fem.SectionSolver`) and reports only its own Newton
+    :class:`~chuteflow.steady.full_rheology.fem.SectionSolver`) and reports only its own Newton
     iterations and seconds, so a study that asks for several (level, r) pairs does each once.
     ``start``, a solution of the same channel (ε, full width or not) with other wall friction
     or slope, is where the first solve starts instead (a warm start for fits that solve many

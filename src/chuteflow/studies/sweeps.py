@@ -11,16 +11,16 @@ import math
 import numpy as np
 import pandas as pd
 
-from chuteflow._checks import require_in_range
-from chuteflow.bagnold import reconstructed_velocity
-from chuteflow.channel import DEPTH_AVERAGED, Channel
-from chuteflow.depth_averaged import (
+from chuteflow.base.checks import require_in_range
+from chuteflow.physics.bagnold import reconstructed_velocity
+from chuteflow.physics.channel import DEPTH_AVERAGED, Channel
+from chuteflow.steady.depth_averaged import (
     DepthAveragedSolution,
     critical_wall_friction_deg,
     quadrature_refinement,
     solve_depth_averaged,
 )
-from chuteflow.materials import TABLE1, Material
+from chuteflow.physics.material import TABLE1, Material
 
 
 def wall_label(zeta_w_deg: float | None) -> str:

@@ -29,7 +29,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from chuteflow.materials import Material
+from chuteflow.physics.material import Material
 
 NOTE_COLUMN = "note"
 """Optional free-text column allowed in every file and kept as text (e.g. the run id)."""

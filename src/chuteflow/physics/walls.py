@@ -53,7 +53,7 @@ Why this form
   still representable channel by channel, as û_r = u_r/ū₀.
 * **Rate strengthening, not weakening.** A law with μ_w' ≥ 0 keeps the wall energy convex
   (below), which the energy-minimising Newton solver of the full rheology needs, and keeps
-  the depth-averaged wall condition a monotone equation (:mod:`chuteflow.depth_averaged`).
+  the depth-averaged wall condition a monotone equation (:mod:`chuteflow.steady.depth_averaged`).
   A rate-weakening wall (μ_w2 < μ_w1) is rejected: it would make the wall problem non-convex
   and admit several wall states.
 
@@ -89,8 +89,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow._checks import require_in_range, require_within
-from chuteflow.validity_grid import NO_SLIP
+from chuteflow.base.checks import require_in_range, require_within
+from chuteflow.base.grids import NO_SLIP
 
 LAW_KEYS = ("static", "dynamic", "scale")
 """The keys of the text form ``static=DEG,dynamic=DEG,scale=S`` (:meth:`WallLaw.parse`)."""

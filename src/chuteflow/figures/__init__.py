@@ -583,7 +583,7 @@ def figure_x2(fed_chute: str, centreline: str, stations: str, flux: str):
 def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
     """X3: (a) growth rate against k, measured and the dispersion relation, with k_c; (b) the
     roll-wave train h(x) at the end; (c) h(x, t)."""
-    from chuteflow.artefacts import read_dataset
+    from chuteflow.reproducibility.artefacts import read_dataset
 
     measured = pd.read_csv(growth)
     curve = pd.read_csv(dispersion)
@@ -631,7 +631,7 @@ def _thickness_strip(axis, dataset, frame: int, limit_mm: float):
 def _x4_runs(viscous: str, inviscid: str):
     """The two X4 runs by name, their times, the colour limit (the largest h [mm] a quarter of the
     way through) and the x extent reached by any front at any time."""
-    from chuteflow.artefacts import read_dataset
+    from chuteflow.reproducibility.artefacts import read_dataset
     from chuteflow.unsteady.output import FRONT_THICKNESS_M
 
     runs = {"viscous": read_dataset(viscous), "inviscid": read_dataset(inviscid)}

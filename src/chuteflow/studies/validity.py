@@ -12,7 +12,7 @@ any point (ε, ζ, wall) with three numbers:
 
 Each difference comes with an error estimate, and a difference is *resolved* only where it
 exceeds its estimate. The full solution is the finest level of a mesh study
-(:func:`chuteflow.full_rheology.convergence_study`), and one more solve on the middle level
+(:func:`chuteflow.steady.full_rheology.convergence_study`), and one more solve on the middle level
 with r multiplied by :data:`REGULARISATION_STEP` gives the regularisation error. For û_f
 the estimate is the Richardson estimate of the study plus the change of û_f with r on the
 middle level. For the two profiles it is the largest change over ŷ from (finest level, r) to
@@ -28,13 +28,13 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from chuteflow._checks import require_in_range
-from chuteflow.bagnold import SURFACE_FACTOR
-from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.full_rheology import convergence_study, regularisation_error, solve_full_rheology
-from chuteflow.materials import TABLE1, Material
-from chuteflow.sweeps import uniform_grid
-from chuteflow.validity_grid import NO_SLIP, wall_angle, wall_name
+from chuteflow.base.checks import require_in_range
+from chuteflow.physics.bagnold import SURFACE_FACTOR
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.steady.full_rheology import convergence_study, regularisation_error, solve_full_rheology
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.studies.sweeps import uniform_grid
+from chuteflow.base.grids import NO_SLIP, wall_angle, wall_name
 
 REGULARISATION_STEP = 0.1
 """The factor on r of the extra solve that estimates the regularisation error."""
@@ -157,13 +157,13 @@ def map_table(columns: Sequence[pd.DataFrame]) -> pd.DataFrame:
 
 QUOTED_AGREEMENT = 1e-11
 """Relative agreement required between the map and ``uf_checks.csv``: both tables are
-written with 12 significant digits (:data:`chuteflow.artefacts.FLOAT_FORMAT`)."""
+written with 12 significant digits (:data:`chuteflow.reproducibility.artefacts.FLOAT_FORMAT`)."""
 
 
 def check_quoted_cases(validity_map: pd.DataFrame, checks: pd.DataFrame) -> None:
     """Raise ``ValueError`` unless every quoted channel of the map has the û_f of ``uf_checks``.
 
-    ``checks`` is the table of :func:`chuteflow.comparison.uf_checks`. Both theories' û_f
+    ``checks`` is the table of :func:`chuteflow.studies.comparison.uf_checks`. Both theories' û_f
     must agree, so the map's differences at those points are the ones ``uf_checks`` gives.
     """
     quoted = validity_map[validity_map["case"].fillna("") != ""]

@@ -103,7 +103,7 @@ CAPTIONS = {
         "Figures 10 and 11, for the wall pairs {x5[pairs]} and the best common wall; (c) the discrepancy "
         "D (RMS of the difference over both channels and the channel width) against the static angle of "
         "a common wall: constant angles {x5[constant_sweep]}, the least-squares fits {x5[fits]} "
-        "(chuteflow.wall_friction's rate-strengthening law; depth-averaged fits against the full "
+        "(chuteflow.physics.walls's rate-strengthening law; depth-averaged fits against the full "
         "rheology at {x5[full_wall]}), and as lines the pairs of different walls. Full solves on mesh "
         "levels {x5[levels]} (values and error estimates from both). The title states the answer "
         "computed from x5_wall_law.csv. For the shipped config it is that the theories agree only for "
@@ -135,7 +135,7 @@ def _listing(values) -> str:
 
 
 def _wall_words(wall) -> str:
-    """A config wall (:func:`chuteflow.wall_friction.wall_of`) in words."""
+    """A config wall (:func:`chuteflow.physics.walls.wall_of`) in words."""
     if isinstance(wall, dict):
         return f"law ζ_w1 = {wall['static_deg']:g}°, ζ_w2 = {wall['dynamic_deg']:g}°, û_r = {wall['scale']:g}"
     return "no-slip" if wall == "no-slip" else f"ζ_w = {wall:g}°"

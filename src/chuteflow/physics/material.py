@@ -7,7 +7,7 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-from chuteflow._checks import require_finite, require_in_range, require_within
+from chuteflow.base.checks import require_finite, require_in_range, require_within
 
 
 @dataclass(frozen=True)

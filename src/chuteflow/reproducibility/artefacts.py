@@ -70,7 +70,7 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
     """Save ``figure`` to ``path`` (.pdf or .png) with fixed metadata, atomically.
 
     The creation date and software version are left out, so the same data give the same bytes;
-    ``code_version`` (the hash of the code that drew it, see :mod:`chuteflow.provenance`) is
+    ``code_version`` (the hash of the code that drew it, see :mod:`chuteflow.reproducibility.provenance`) is
     recorded in the file's metadata.
     """
     path = Path(path)

@@ -9,7 +9,7 @@ scenario raises ``ValueError`` (exit status 2); a solver failure raises
 import argparse
 from pathlib import Path
 
-from chuteflow.progress import Progress
+from chuteflow.cli.progress import Progress
 from chuteflow.unsteady import load_scenario, simulate, summary, write_netcdf
 
 PROGRESS_DELAY_S = 3.0

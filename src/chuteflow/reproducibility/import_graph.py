@@ -60,7 +60,7 @@ def _imports_in(tree: ast.AST, module: str | None, source_root: Path) -> set[str
             if node.level and module is None:
                 raise ValueError("a relative import needs the importing module's name")
             base = _resolve(module, node, source_root) if node.level else node.module or ""
-            # ``from chuteflow import sweeps`` imports the module chuteflow.sweeps.
+            # ``from chuteflow import sweeps`` imports the module chuteflow.studies.sweeps.
             names = [base] + [f"{base}.{alias.name}" for alias in node.names]
         else:
             continue

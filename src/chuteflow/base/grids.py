@@ -1,12 +1,12 @@
 """The grid of the Figure X6 map: wall types by name and the aspect ratios, without numerics.
 
-Kept apart from :mod:`chuteflow.validity` (which solves both theories, with pandas) so that the
+Kept apart from :mod:`chuteflow.studies.validity` (which solves both theories, with pandas) so that the
 workflow can plan the map's jobs when it is parsed without importing the solvers.
 """
 
 import math
 
-from chuteflow._checks import require_in_range
+from chuteflow.base.checks import require_in_range
 
 NO_SLIP = "no-slip"
 """Name of the no-slip wall type (4.19), (6.28) in the ``wall`` column and in job paths."""

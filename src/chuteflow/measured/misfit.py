@@ -1,6 +1,6 @@
 """Measured data of §7 (Figures 9–11) against the theory: loading, theory columns and misfits.
 
-The file schemas and their validation are in :mod:`chuteflow.measurements`; this module loads
+The file schemas and their validation are in :mod:`chuteflow.measured.schemas`; this module loads
 validated files as tables, adds the depth-averaged theory at each measured channel and
 computes the misfits of the viscous and inviscid theories.
 """
@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from chuteflow.channel import MM, Channel
-from chuteflow.materials import Material
-from chuteflow.measurements import (
+from chuteflow.physics.channel import MM, Channel
+from chuteflow.physics.material import Material
+from chuteflow.measured.schemas import (
     MASS_FLUX,
     MASS_FLUX_SCHEMA,
     ROW_COLUMN,
@@ -29,7 +29,7 @@ from chuteflow.measurements import (
 
 
 def load_measurements(path: str | Path, schema: Schema | str, material: Material | None = None) -> pd.DataFrame:
-    """The validated measurement file at ``path`` as a table (see :func:`~chuteflow.measurements.read_measurements`).
+    """The validated measurement file at ``path`` as a table (see :func:`~chuteflow.measured.schemas.read_measurements`).
 
     One row per data row; ``attrs["source"]`` is the path.
     """
@@ -52,12 +52,12 @@ def empty_measurements(schema: Schema | str) -> pd.DataFrame:
 
 
 def load_mass_flux(path: str | Path, material: Material | None = None) -> pd.DataFrame:
-    """Load ``mass_flux.csv`` (:data:`~chuteflow.measurements.MASS_FLUX_SCHEMA`)."""
+    """Load ``mass_flux.csv`` (:data:`~chuteflow.measured.schemas.MASS_FLUX_SCHEMA`)."""
     return load_measurements(path, MASS_FLUX_SCHEMA, material)
 
 
 def load_surface_velocity(path: str | Path, material: Material | None = None) -> pd.DataFrame:
-    """Load ``surface_velocity.csv`` (:data:`~chuteflow.measurements.SURFACE_VELOCITY_SCHEMA`)."""
+    """Load ``surface_velocity.csv`` (:data:`~chuteflow.measured.schemas.SURFACE_VELOCITY_SCHEMA`)."""
     return load_measurements(path, SURFACE_VELOCITY_SCHEMA, material)
 
 

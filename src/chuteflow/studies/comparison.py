@@ -12,11 +12,11 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from chuteflow.bagnold import width_averaged_velocity
-from chuteflow.depth_averaged import solve_depth_averaged
-from chuteflow.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
-from chuteflow.materials import TABLE1, Material
-from chuteflow.sweeps import case_summary, grid_table, uniform_grid
+from chuteflow.physics.bagnold import width_averaged_velocity
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.steady.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.studies.sweeps import case_summary, grid_table, uniform_grid
 
 FULL = "full"
 DEPTH_AVERAGED = "depth-averaged"

@@ -16,10 +16,10 @@ from functools import cached_property
 
 import numpy as np
 
-from chuteflow._checks import check_wall_friction, require_in_range
-from chuteflow.bagnold import SURFACE_FACTOR, surface_velocity
-from chuteflow.depth_averaged import DepthAveragedSolution, solve_depth_averaged
-from chuteflow.materials import TABLE1, Material
+from chuteflow.base.checks import check_wall_friction, require_in_range
+from chuteflow.physics.bagnold import SURFACE_FACTOR, surface_velocity
+from chuteflow.steady.depth_averaged import DepthAveragedSolution, solve_depth_averaged
+from chuteflow.physics.material import TABLE1, Material
 
 MM = 1.0e-3
 """One millimetre in metres: the tables and measurement files use millimetres."""

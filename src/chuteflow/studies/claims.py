@@ -22,9 +22,9 @@ from dataclasses import asdict
 import numpy as np
 import xarray as xr
 
-from chuteflow._roots import brentq
-from chuteflow.channel import Channel
-from chuteflow.materials import Material
+from chuteflow.base.roots import brentq
+from chuteflow.physics.channel import Channel
+from chuteflow.physics.material import Material
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity
 

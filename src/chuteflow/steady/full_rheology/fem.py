@@ -14,7 +14,7 @@ whose Euler–Lagrange equation is div(η∇u) = −tan ζ with η = (H − z) �
 in physical units or (6.24)–(6.25) after the stretch Y = ŷ/ε. ∂Ψ/∂q = (H − z) μ(q) with
 μ(q) = μ₁ + (μ₂ − μ₁) q/(a + q), which is μ(I) of (2.12) because I/I₀ = q/a. The wall integral
 is the weak form of the Coulomb slip law (6.18)/(6.29); without it the walls are no-slip (6.28).
-With the rate-strengthening wall law (:mod:`chuteflow.wall_friction`) μ_w √(u² + r_w²) is
+With the rate-strengthening wall law (:mod:`chuteflow.physics.walls`) μ_w √(u² + r_w²) is
 replaced by Φ(√(u² + r_w²)), Φ(s) = ∫₀^s μ_w: convex and non-decreasing in s, so the wall term,
 and E, stay convex (:meth:`CrossSection.wall_law_terms`); its Hessian weight
 (H − z)[μ_w(s)(1/s − u²/s³) + μ_w'(s) u²/s²] is non-negative.
@@ -25,7 +25,7 @@ The regularised integrand has gradient η_r p with η_r = (H − z) μ(q_r)/q_r 
 are η_r (across p) and η_r r²/q_r² + Ψ'' q²/q_r² (along p), both positive for z < H, so E is
 strictly convex and Newton with Armijo backtracking on E converges from any start.
 
-Q2 elements on a tensor-product mesh of rectangles (:mod:`chuteflow.tensor_q2`, 5 × 5 Gauss
+Q2 elements on a tensor-product mesh of rectangles (:mod:`chuteflow.steady.full_rheology.tensor_q2`, 5 × 5 Gauss
 points per cell): in z the nodes are graded towards both the base and the surface, in y towards
 each wall, with geometric growth away from the wall when the half-width exceeds the depth (see
 :func:`graded_nodes`).
@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.tensor_q2 import TensorQ2, quadratics
+from chuteflow.steady.full_rheology.tensor_q2 import TensorQ2, quadratics
 
 
 class NewtonConvergenceError(RuntimeError):
@@ -70,7 +70,7 @@ class CrossSection:
     """True: y = 0 is a wall and y = ``width`` the symmetry plane; False: walls at both ends."""
     mu_w_dynamic: float | None = None
     """μ_w2 ≥ ``mu_w`` of the rate-strengthening wall law μ_w(s) = μ_w1 + (μ_w2 − μ_w1)
-    s/(U + s) (:mod:`chuteflow.wall_friction`); ``None``: the constant Coulomb wall."""
+    s/(U + s) (:mod:`chuteflow.physics.walls`); ``None``: the constant Coulomb wall."""
     wall_velocity_scale: float = 1.0
     """U, the law's velocity scale, in the velocity unit of this section."""
 
@@ -150,7 +150,7 @@ ProgressCallback = Callable[[int, int, float], None]
 class _Model:
     """The discrete energy of one cross-section on one mesh, its gradient and Hessian.
 
-    A field u is an array on the node grid of :class:`~chuteflow.tensor_q2.TensorQ2`; its
+    A field u is an array on the node grid of :class:`~chuteflow.steady.full_rheology.tensor_q2.TensorQ2`; its
     Dirichlet DOFs (base, and no-slip walls) are zero.
     """
 

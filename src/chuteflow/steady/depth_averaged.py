@@ -10,7 +10,7 @@ The scaled downslope velocity û(ŷ) solves
 
 with no-slip walls (4.19), û(0) = û(1) = 0, or Coulomb walls (4.20)–(4.21),
 ε û'(0) = S sgn(û_w) with S = 9 tan ζ_w / (2 tan ζ).  With the rate-strengthening wall law
-of :mod:`chuteflow.wall_friction` in place of tan ζ_w the wall shear depends on the slip
+of :mod:`chuteflow.physics.walls` in place of tan ζ_w the wall shear depends on the slip
 velocity, S(û_w) = 9 μ_w(û_w) / (2 tan ζ); a constant ζ_w is the law with μ_w1 = μ_w2.
 
 How it is solved
@@ -59,10 +59,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from chuteflow._checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
-from chuteflow._roots import brentq
-from chuteflow.materials import TABLE1, Material
-from chuteflow.wall_friction import WallLaw
+from chuteflow.base.checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
+from chuteflow.base.roots import brentq
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import WallLaw
 
 GAUSS_POINTS = 8
 """Gauss–Legendre points per quadrature panel."""
@@ -387,7 +387,7 @@ def _case(eps, zeta_deg, zeta_w_deg, material: Material, wall_law: WallLaw | Non
                 f"zeta_w_deg = {zeta_w_deg:g} and wall_law = {wall_law} are both given; give one"
             )
         if not isinstance(wall_law, WallLaw):
-            raise ValueError(f"wall_law = {wall_law!r} is not a chuteflow.wall_friction.WallLaw")
+            raise ValueError(f"wall_law = {wall_law!r} is not a chuteflow.physics.walls.WallLaw")
     elif zeta_w_deg is not None:
         wall_law = WallLaw.constant(zeta_w_deg)
     shear = None if wall_law is None else _WallShear(wall_law, math.tan(math.radians(zeta_deg)))
@@ -405,7 +405,7 @@ def solve_depth_averaged(
 ) -> DepthAveragedSolution:
     """Solve (4.17)–(4.21) for aspect ratio ε, slope ζ and wall friction ζ_w (``None``: no slip).
 
-    ``wall_law`` (a :class:`~chuteflow.wall_friction.WallLaw`, keyword only, instead of
+    ``wall_law`` (a :class:`~chuteflow.physics.walls.WallLaw`, keyword only, instead of
     ``zeta_w_deg``) puts the rate-strengthening μ_w(û_w) in place of tan ζ_w in (4.20)–(4.21);
     ``zeta_w_deg`` alone is the constant law and gives the same numbers as before the law
     existed.  Raises ``ValueError`` for ε ≤ 0, ζ outside (ζ₁, ζ₂), ζ_w outside [0°, 90°),

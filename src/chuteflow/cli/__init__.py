@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from chuteflow.provenance import chuteflow_version
+from chuteflow.reproducibility.provenance import chuteflow_version
 
 DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
@@ -44,7 +44,7 @@ def _material_override(text: str) -> tuple[str, float]:
 
 
 def _wall_law(text: str):
-    from chuteflow.wall_friction import WallLaw
+    from chuteflow.physics.walls import WallLaw
 
     try:
         return WallLaw.parse(text)
@@ -56,7 +56,7 @@ def _add_material_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
         help="override a Table 1 value (repeatable), e.g. --material beta=0.136; "
-        "keys are the fields of chuteflow.materials.Material",
+        "keys are the fields of chuteflow.physics.material.Material",
     )
 
 
@@ -78,7 +78,7 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     wall.add_argument(
         "--wall-law", type=_wall_law, metavar="static=DEG,dynamic=DEG,scale=S",
         help="rate-strengthening wall friction μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|) "
-        "(chuteflow.wall_friction): static angle ζ_w1, dynamic angle ζ_w2 ≥ ζ_w1 [deg], "
+        "(chuteflow.physics.walls): static angle ζ_w1, dynamic angle ζ_w2 ≥ ζ_w1 [deg], "
         "velocity scale S > 0 in units of ū₀ (4.8)",
     )
     _add_material_argument(parser)
@@ -99,15 +99,15 @@ class Case:
     zeta_w_deg: float | None
     material: object
     channel: object | None
-    """The :class:`~chuteflow.channel.Channel` when W and h₀ were given, else ``None``
+    """The :class:`~chuteflow.physics.channel.Channel` when W and h₀ were given, else ``None``
     (only its scales ū₀, M₀ are used, so a wall law leaves its ζ_w at ``None``)."""
     wall_law: object | None = None
-    """The :class:`~chuteflow.wall_friction.WallLaw` of ``--wall-law``, else ``None``."""
+    """The :class:`~chuteflow.physics.walls.WallLaw` of ``--wall-law``, else ``None``."""
 
 
 def _material(pairs: list[tuple[str, float]]):
     """Table 1 with the ``--material KEY=VALUE`` overrides."""
-    from chuteflow.materials import Material
+    from chuteflow.physics.material import Material
 
     overrides = dict(pairs)
     try:
@@ -121,7 +121,7 @@ def _material(pairs: list[tuple[str, float]]):
 
 
 def _case(args: argparse.Namespace) -> Case:
-    from chuteflow.channel import Channel
+    from chuteflow.physics.channel import Channel
 
     material = _material(args.material)
     zeta_w = None if args.no_slip else args.zeta_w
@@ -139,7 +139,7 @@ def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
     """Dimensional values (4.8), (5.5)–(5.7), (5.9) of a scaled solution, when W and h₀ are known."""
     if case.channel is None:
         return {}
-    from chuteflow.channel import MM
+    from chuteflow.physics.channel import MM
 
     channel = case.channel
     return {
@@ -156,8 +156,8 @@ def _write_profile(path: Path, case: Case, y_hat, columns: dict) -> None:
     """The profile table: ŷ, the scaled columns, and the same in SI units when W and h₀ are known."""
     import pandas as pd
 
-    from chuteflow.artefacts import write_table
-    from chuteflow.channel import MM
+    from chuteflow.reproducibility.artefacts import write_table
+    from chuteflow.physics.channel import MM
 
     table = {"y_hat": y_hat, **columns}
     if case.channel is not None:
@@ -170,8 +170,8 @@ def _write_profile(path: Path, case: Case, y_hat, columns: dict) -> None:
 def _depth_averaged(args: argparse.Namespace) -> dict:
     import numpy as np
 
-    from chuteflow.bagnold import surface_velocity
-    from chuteflow.depth_averaged import solve_depth_averaged
+    from chuteflow.physics.bagnold import surface_velocity
+    from chuteflow.steady.depth_averaged import solve_depth_averaged
 
     case = _case(args)
     solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
@@ -197,7 +197,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
 
 
 def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION
+    from chuteflow.steady.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION
 
     _add_case_arguments(parser)
     parser.add_argument(
@@ -215,8 +215,8 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
 def _full(args: argparse.Namespace) -> dict:
     import numpy as np
 
-    from chuteflow import full_rheology
-    from chuteflow.progress import Progress
+    from chuteflow.steady import full_rheology
+    from chuteflow.cli.progress import Progress
 
     case = _case(args)
     reporter = Progress("chuteflow full")
@@ -236,20 +236,20 @@ def _full(args: argparse.Namespace) -> dict:
 
 
 def _add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.unsteady import command
+    from chuteflow.cli import simulate as command
 
     command.add_arguments(parser)
 
 
 def _simulate(args: argparse.Namespace) -> dict:
-    from chuteflow.unsteady import command
+    from chuteflow.cli import simulate as command
 
     return command.run(args)
 
 
 def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.fitting import MODELS, THEORIES
-    from chuteflow.full_rheology import DEFAULT_RESOLUTION
+    from chuteflow.measured.fitting import MODELS, THEORIES
+    from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION
 
     parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
                         help="surface velocities u_s(y) (schema: data/experiments/README.md)")
@@ -269,9 +269,9 @@ def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _fit(args: argparse.Namespace) -> dict:
-    from chuteflow import fitting
-    from chuteflow.experiments import load_measurements
-    from chuteflow.measurements import MASS_FLUX, SURFACE_VELOCITY
+    from chuteflow.measured import fitting
+    from chuteflow.measured.misfit import load_measurements
+    from chuteflow.measured.schemas import MASS_FLUX, SURFACE_VELOCITY
 
     if args.surface_velocity is None and args.mass_flux is None:
         raise UsageError("give --surface-velocity FILE.csv and/or --mass-flux FILE.csv")
@@ -292,7 +292,7 @@ def _fit(args: argparse.Namespace) -> dict:
     result = fitting.fit_wall_friction(data, args.model, args.theory, **numerics)
     output = result.as_dict()
     if args.plot:
-        from chuteflow.fit_figure import draw_fit
+        from chuteflow.figures.fit import draw_fit
 
         draw_fit(data, result, args.plot)
         output["plot"] = str(args.plot)
@@ -322,7 +322,7 @@ def _print_fit(result: dict) -> int:
 
 
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.reference import REFERENCE_DIR, RESULTS_DIR
+    from chuteflow.reproducibility.reference import REFERENCE_DIR, RESULTS_DIR
 
     parser.add_argument("--results", type=Path, default=RESULTS_DIR, help="new tables")
     parser.add_argument("--reference", type=Path, default=REFERENCE_DIR, help="reference tables")
@@ -331,7 +331,7 @@ def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _check(args: argparse.Namespace) -> dict:
-    from chuteflow import reference
+    from chuteflow.reproducibility import reference
 
     if args.update:
         names = reference.update(args.results, args.reference)

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from chuteflow._checks import require_within
-from chuteflow.materials import TABLE1, Material
+from chuteflow.base.checks import require_within
+from chuteflow.physics.material import TABLE1, Material
 
 
 def basal_friction(thickness_m, froude, material: Material = TABLE1):

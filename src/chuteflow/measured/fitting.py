@@ -6,13 +6,13 @@ friction for which a theory fits them best:
 
 * ``theory="depth-averaged"``: the depth-averaged theory (4.17)–(4.21), with the Bagnold
   reconstruction (5.9) and the fluxes (5.6)–(5.7);
-* ``theory="full"``: the full μ(I)-rheology (6.24)–(6.30) of :mod:`chuteflow.full_rheology`,
+* ``theory="full"``: the full μ(I)-rheology (6.24)–(6.30) of :mod:`chuteflow.steady.full_rheology`,
   with û_s = û(ŷ, 1) and û_f its mean velocity (5.5), solved at mesh level ``resolution``;
 
 and for either, the wall model
 
 * ``model="constant"``: one Coulomb angle ζ_w;
-* ``model="law"``: the rate-strengthening law of :mod:`chuteflow.wall_friction`, its static
+* ``model="law"``: the rate-strengthening law of :mod:`chuteflow.physics.walls`, its static
   angle ζ_w1, dynamic angle ζ_w2 = ζ_w1 + Δ (Δ ≥ 0) and velocity scale û_r (fitted as ln û_r).
 
 Both theories go through the same fit; :class:`Theory` is all that differs.
@@ -47,13 +47,13 @@ wall sticks, and the angle (ζ_w, or ζ_w1 of the law) is searched in [0, ζ_sea
   free surface the bulk's stress ratio μ(I) tends to μ₂ (I → ∞ as p → 0), so a wall with
   μ_w < μ₂ always slips near the surface: the walls never stick completely below ζ₂ =
   arctan μ₂ (29° for Table 1), and at and above it the solver makes them stick
-  (:func:`chuteflow.full_rheology.wall_friction`), so ζ_stick = ζ₂.  The profile keeps
+  (:func:`chuteflow.steady.full_rheology.wall_friction`), so ζ_stick = ζ₂.  The profile keeps
   depending on ζ_w up to ζ₂, weakly at large angles, and its value at the wall node is not
   continuous there: computed at mesh level 8 for the channel of Figure 11 (ε = 0.2,
   ζ = 28°), the slip at the top of the wall is û(0, 1) = 0.68, 0.64 and 0.638 at ζ_w = 20°,
   28° and 28.999°, but 0 (sticking) at 29°, an RMS jump of û_s at measured points that include
   ŷ = 0 of 0.13 (``benchmarks/bench_fit.py --theory full --angles``).  The solution itself is
-  continuous at ζ₂ (:func:`chuteflow.full_rheology.wall_friction`): just off the wall the
+  continuous at ζ₂ (:func:`chuteflow.steady.full_rheology.wall_friction`): just off the wall the
   no-slip surface velocity rises to the same slip within a layer that shrinks with the mesh.  The
   search is therefore on the slipping branch only, ζ_search = ζ₂ − :data:`STICKING_MARGIN_DEG`,
   and the sticking walls are one more candidate: when their sum of squares is below the
@@ -95,15 +95,15 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from chuteflow._checks import require_in_range
-from chuteflow._roots import brentq
-from chuteflow.bagnold import surface_velocity as bagnold_surface_velocity
-from chuteflow.channel import Channel
-from chuteflow.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
-from chuteflow.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
-from chuteflow.materials import TABLE1, Material
-from chuteflow.measurements import ROW_COLUMN, MeasurementFileError, Problem
-from chuteflow.wall_friction import WallLaw
+from chuteflow.base.checks import require_in_range
+from chuteflow.base.roots import brentq
+from chuteflow.physics.bagnold import surface_velocity as bagnold_surface_velocity
+from chuteflow.physics.channel import Channel
+from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
+from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.measured.schemas import ROW_COLUMN, MeasurementFileError, Problem
+from chuteflow.physics.walls import WallLaw
 
 MODELS = ("constant", "law")
 """The wall models :func:`fit_wall_friction` fits."""
@@ -174,7 +174,7 @@ def observations(
     mass_flux: pd.DataFrame | None = None,
     material: Material = TABLE1,
 ) -> Observations:
-    """The points of validated measurement tables (:func:`chuteflow.experiments.load_measurements`).
+    """The points of validated measurement tables (:func:`chuteflow.measured.misfit.load_measurements`).
 
     A slope outside (ζ₁, ζ₂) of ``material`` raises :class:`MeasurementFileError` naming the
     file and data row.
@@ -222,7 +222,7 @@ class Theory:
     name: str = "depth-averaged"
     """One of :data:`THEORIES`."""
     resolution: int = DEFAULT_RESOLUTION
-    """Mesh level of the full rheology (:func:`chuteflow.full_rheology.solve_full_rheology`)."""
+    """Mesh level of the full rheology (:func:`chuteflow.steady.full_rheology.solve_full_rheology`)."""
 
     def __post_init__(self) -> None:
         if self.name not in THEORIES:

@@ -1,13 +1,13 @@
 """Reconstruction of the cross-section velocity from the depth-averaged solution (§5).
 
 Velocities are scaled with ū₀ (4.8), ŷ = y/W and ẑ = z/h₀ (4.16), as in Figure 5.
-Dimensional fluxes (5.6)–(5.8) live in :mod:`chuteflow.channel`.
+Dimensional fluxes (5.6)–(5.8) live in :mod:`chuteflow.physics.channel`.
 """
 
 import numpy as np
 
-from chuteflow._checks import require_within
-from chuteflow.depth_averaged import DepthAveragedSolution
+from chuteflow.base.checks import require_within
+from chuteflow.steady.depth_averaged import DepthAveragedSolution
 
 SURFACE_FACTOR = 5.0 / 3.0
 """f(1) = 5/3: the surface velocity is 5/3 of the depth-averaged one (5.9)."""

@@ -1,0 +1,1 @@
+"""Reproducibility tooling: atomic artefact I/O, the import graph, provenance and the reference check."""
