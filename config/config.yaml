@@ -5,13 +5,13 @@
 material: {}
 
 fig02:
-  zeta_deg: 26.0
+  slope_deg: 26.0
   # The paper does not list the aspect ratios of its Figure 2; this set spans wide to narrow channels.
   eps: [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
   y_points: 201
 
 fig03:
-  zeta_deg: 26.0
+  slope_deg: 26.0
   eps: 0.1
   zeta_w_deg: [0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
   y_points: 201
@@ -19,7 +19,7 @@ fig03:
   inset_points: 201
 
 fig04a:
-  zeta_deg: 26.0
+  slope_deg: 26.0
   eps_min: 0.005
   eps_max: 1.0
   points: 61
@@ -27,13 +27,13 @@ fig04a:
 fig04b:
   eps: 0.1
   # The solver reaches the whole of (zeta_1, zeta_2) = (18.9, 29.0); the paper's Figure 4(b) does not.
-  zeta_min_deg: 18.95
-  zeta_max_deg: 28.95
+  slope_min_deg: 18.95
+  slope_max_deg: 28.95
   points: 201
 
 # The two channels of Figures 5-8, both at zeta = 26 degrees.
 cross_sections:
-  zeta_deg: 26.0
+  slope_deg: 26.0
   cases:
     - {name: wide_slip, eps: 0.01, zeta_w_deg: 7.0}
     - {name: narrow_no_slip, eps: 0.1, zeta_w_deg: null}
@@ -56,14 +56,14 @@ full_rheology:
 fig10:
   W_mm: 100.0
   h0_mm: 4.55
-  zeta_deg: 26.0
+  slope_deg: 26.0
   zeta_w_deg: [10.0, 3.3]
   full_zeta_w_deg: 10.0
   y_points: 201
 fig11:
   W_mm: 15.0
   h0_mm: 3.01
-  zeta_deg: 28.0
+  slope_deg: 28.0
   zeta_w_deg: [10.0, 3.3]
   full_zeta_w_deg: 10.0
   y_points: 201
@@ -72,11 +72,11 @@ fig11:
 fig09:
   zeta_w_deg: 10.0
   series:
-    - {W_mm: 15.0, zeta_deg: 26.0}
-    - {W_mm: 15.0, zeta_deg: 28.0}
-    - {W_mm: 50.0, zeta_deg: 26.0}
-    - {W_mm: 100.0, zeta_deg: 26.0}
-    - {W_mm: 600.0, zeta_deg: 26.0}
+    - {W_mm: 15.0, slope_deg: 26.0}
+    - {W_mm: 15.0, slope_deg: 28.0}
+    - {W_mm: 50.0, slope_deg: 26.0}
+    - {W_mm: 100.0, slope_deg: 26.0}
+    - {W_mm: 600.0, slope_deg: 26.0}
   h0_min_mm: 0.5
   h0_max_mm: 10.0
   points: 40
@@ -105,8 +105,8 @@ experiment_fit:
 # > fit_above_final_factor x final (grid) error.
 x1:
   channels:
-    - {name: w100, W_mm: 100.0, h0_mm: 4.55, zeta_deg: 26.0, cells_y: 64, end_time_s: 6.0}
-    - {name: w15, W_mm: 15.0, h0_mm: 3.01, zeta_deg: 28.0, cells_y: 24, end_time_s: 14.0}
+    - {name: w100, W_mm: 100.0, h0_mm: 4.55, slope_deg: 26.0, cells_y: 64, end_time_s: 6.0}
+    - {name: w15, W_mm: 15.0, h0_mm: 3.01, slope_deg: 28.0, cells_y: 24, end_time_s: 14.0}
   coulomb_zeta_w_deg: 3.3
   cells_x: 4
   length_m: 0.1
@@ -118,7 +118,7 @@ x1:
 # X2: the chute fed at x = 0 with mass flux M (plug flow at its inviscid thickness), free
 # outflow, walls zeta_w; h_inf is the width-averaged h over 0.7-0.9 of the length at the end.
 x2:
-  zeta_deg: 26.0
+  slope_deg: 26.0
   zeta_w_deg: 10.0
   series:
     - {name: w15, W_mm: 15.0, M_kg_s: [0.007, 0.012, 0.018, 0.025, 0.035], length_m: 0.6, cells_x: 30, cells_y: 12, end_time_s: 8.0}
@@ -130,7 +130,7 @@ x2:
 # one-wavelength periodic domains, viscous and inviscid; (b) a roll-wave train from an inflow
 # whose flux is forced periodically.
 x3:
-  zeta_deg: 26.0
+  slope_deg: 26.0
   h0_mm: 5.0
   wavelengths_m: [0.02, 0.03, 0.04, 0.05, 0.1, 0.2, 0.4]
   cells_per_wavelength: 128
@@ -143,7 +143,7 @@ x3:
 # X4: a box of grains (full width, box_length_m long) released at rest at the top of a dry chute.
 x4:
   W_mm: 100.0
-  zeta_deg: 26.0
+  slope_deg: 26.0
   coulomb_zeta_w_deg: 3.3
   thickness_mm: 20.0
   box_length_m: 0.1
@@ -181,14 +181,14 @@ x5:
   y_points: 41
 
 # Figure X6 (beyond the paper): where the depth-averaged theory agrees with the full mu(I)
-# rheology, over eps = 10^(k/eps_per_decade) in [eps_min, eps_max] and the slopes zeta_deg, for
-# each wall type (no-slip, or a Coulomb wall-friction angle). One job per (wall, zeta) column.
+# rheology, over eps = 10^(k/eps_per_decade) in [eps_min, eps_max] and the slopes slope_deg, for
+# each wall type (no-slip, or a Coulomb wall-friction angle). One job per (wall, slope) column.
 # Map points are solved on the mesh levels below at full_rheology.regularisation; the channels of
 # cross_sections are added on the full_rheology levels, so the map holds uf_checks' values.
 # config/validity_fine.yaml is a fine map for a cluster.
 validity_map:
   walls: [no-slip, 5.0]
-  zeta_deg: [20.0, 22.0, 24.0, 26.0, 28.0]
+  slope_deg: [20.0, 22.0, 24.0, 26.0, 28.0]
   eps_min: 0.005
   eps_max: 1.0
   eps_per_decade: 4

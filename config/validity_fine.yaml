@@ -5,7 +5,7 @@
 #   snakemake --profile workflow/profiles/slurm --configfile config/validity_fine.yaml results/figures/x6.pdf
 validity_map:
   walls: [no-slip, 5.0]
-  zeta_deg: [19.0, 19.5, 20.0, 20.5, 21.0, 21.5, 22.0, 22.5, 23.0, 23.5,
+  slope_deg: [19.0, 19.5, 20.0, 20.5, 21.0, 21.5, 22.0, 22.5, 23.0, 23.5,
              24.0, 24.5, 25.0, 25.5, 26.0, 26.5, 27.0, 27.5, 28.0, 28.5]
   eps_min: 0.005
   eps_max: 1.0

@@ -32,19 +32,19 @@ def test_mass_flux_tends_to_inviscid_in_wide_channels(zeta_w_deg):
 
 
 @pytest.mark.parametrize(
-    ("zeta_deg", "zeta_w_deg"),
+    ("slope_deg", "zeta_w_deg"),
     [
         pytest.param(26.0, None, id="26deg-no-slip"),
         pytest.param(26.0, 3.3, id="26deg-slip"),
         pytest.param(28.0, 10.0, id="28deg-zeta_w-10"),
     ],
 )
-def test_flux_ratio_falls_as_aspect_ratio_grows(zeta_deg, zeta_w_deg):
+def test_flux_ratio_falls_as_aspect_ratio_grows(slope_deg, zeta_w_deg):
     """M/M₀ = û_f decreases as ε = h₀/W grows, whether h₀ grows or W shrinks."""
     by_thickness = [
-        Channel(0.015, h0, zeta_deg, zeta_w_deg) for h0 in (1e-3, 2e-3, 4e-3, 8e-3)
+        Channel(0.015, h0, slope_deg, zeta_w_deg) for h0 in (1e-3, 2e-3, 4e-3, 8e-3)
     ]
-    by_width = [Channel(w, 3e-3, zeta_deg, zeta_w_deg) for w in (0.6, 0.1, 0.03, 0.015)]
+    by_width = [Channel(w, 3e-3, slope_deg, zeta_w_deg) for w in (0.6, 0.1, 0.03, 0.015)]
     for channels in (by_thickness, by_width):
         eps = [c.eps for c in channels]
         ratio = [c.mass_flux_kg_s / c.inviscid_mass_flux_kg_s for c in channels]
@@ -54,16 +54,16 @@ def test_flux_ratio_falls_as_aspect_ratio_grows(zeta_deg, zeta_w_deg):
 
 
 @pytest.mark.parametrize(
-    ("width_m", "h0_m", "zeta_deg", "zeta_w_deg"),
+    ("width_m", "h0_m", "slope_deg", "zeta_w_deg"),
     [
         pytest.param(0.100, 4.55e-3, 26.0, 10.0, id="figure10"),
         pytest.param(0.015, 3.01e-3, 28.0, 3.3, id="figure11-slip"),
         pytest.param(0.050, 2.0e-3, 22.0, None, id="no-slip"),
     ],
 )
-def test_surface_velocity_is_five_thirds_of_depth_average(width_m, h0_m, zeta_deg, zeta_w_deg):
+def test_surface_velocity_is_five_thirds_of_depth_average(width_m, h0_m, slope_deg, zeta_w_deg):
     """u_s(y) = f(1) ū(y) = (5/3) ū(y) (5.9), and û_s = u_s/ū₀ is its scaled form."""
-    channel = Channel(width_m, h0_m, zeta_deg, zeta_w_deg)
+    channel = Channel(width_m, h0_m, slope_deg, zeta_w_deg)
     y_m = np.linspace(0.0, width_m, 9)
     u_bar = channel.depth_averaged_velocity_m_s(y_m)
     u_s = channel.surface_velocity_m_s(y_m)
@@ -85,11 +85,11 @@ def test_surface_velocity_is_five_thirds_of_depth_average(width_m, h0_m, zeta_de
     )
 
 
-@pytest.mark.parametrize("zeta_deg", [pytest.param(z, id=f"{z:g}deg") for z in (20.0, 26.0, 28.0)])
-def test_inviscid_mass_flux_scales_as_five_halves_power(zeta_deg):
+@pytest.mark.parametrize("slope_deg", [pytest.param(z, id=f"{z:g}deg") for z in (20.0, 26.0, 28.0)])
+def test_inviscid_mass_flux_scales_as_five_halves_power(slope_deg):
     """M₀ ∝ h₀^{5/2} (5.8): the log–log slope over h₀ = 1–15 mm is 5/2."""
     h0 = np.geomspace(1e-3, 15e-3, 6)
-    m0 = [Channel(0.1, h, zeta_deg).inviscid_mass_flux_kg_s for h in h0]
+    m0 = [Channel(0.1, h, slope_deg).inviscid_mass_flux_kg_s for h in h0]
     slope = np.polyfit(np.log(h0), np.log(m0), 1)[0]
     assert slope == pytest.approx(2.5, abs=1e-12), f"observed slope {slope}"
 
@@ -149,9 +149,9 @@ def test_solution_is_cached():
         pytest.param({"width_m": math.inf}, "width_m = inf is not finite", id="infinite-width"),
         pytest.param({"thickness_m": 0.0}, "thickness_m = 0 is outside", id="zero-thickness"),
         pytest.param({"thickness_m": math.nan}, "thickness_m = nan is not finite", id="nan-thickness"),
-        pytest.param({"zeta_deg": 18.9}, r"zeta_deg = 18.9 is outside the valid range \(18.9, 29\)",
+        pytest.param({"slope_deg": 18.9}, r"slope_deg = 18.9 is outside the valid range \(18.9, 29\)",
                      id="slope-at-zeta1"),
-        pytest.param({"zeta_deg": 30.0}, "zeta_deg = 30 is outside", id="slope-too-steep"),
+        pytest.param({"slope_deg": 30.0}, "slope_deg = 30 is outside", id="slope-too-steep"),
         pytest.param({"zeta_w_deg": -1.0}, r"zeta_w_deg = -1 is outside the valid range \[0, 90\)",
                      id="negative-wall-friction"),
         pytest.param({"zeta_w_deg": 90.0}, "zeta_w_deg = 90 is outside", id="vertical-wall-friction"),
@@ -159,7 +159,7 @@ def test_solution_is_cached():
 )
 def test_channel_rejects_invalid_input(kwargs, message):
     """Each invalid field is named in the error, with its value and range."""
-    arguments = {"width_m": 0.1, "thickness_m": 3e-3, "zeta_deg": 26.0, "zeta_w_deg": 10.0}
+    arguments = {"width_m": 0.1, "thickness_m": 3e-3, "slope_deg": 26.0, "zeta_w_deg": 10.0}
     arguments.update(kwargs)
     with pytest.raises(ValueError, match=message):
         Channel(**arguments)
@@ -179,7 +179,7 @@ def test_mass_flux_table_columns_and_values():
     """Figure 9 table: one row per (W, ζ) and h₀; M/M₀ = û_f; ε = h₀/W."""
     table = mass_flux_table([(15.0, 26.0), (100.0, 28.0)], [2.0, 4.0, 6.0], 10.0)
     assert list(table.columns) == [
-        "W_mm", "zeta_deg", "zeta_w_deg", "h0_mm", "eps", "u_f", "u_f_error",
+        "W_mm", "slope_deg", "zeta_w_deg", "h0_mm", "eps", "u_f", "u_f_error",
         "wall_condition", "M_kg_s", "M0_kg_s",
     ]
     assert len(table) == 6
@@ -197,19 +197,19 @@ def test_mass_flux_table_no_slip_has_nan_wall_angle():
 
 
 @pytest.mark.parametrize(
-    ("width_mm", "h0_mm", "zeta_deg"),
+    ("width_mm", "h0_mm", "slope_deg"),
     [pytest.param(100.0, 4.55, 26.0, id="figure10"), pytest.param(15.0, 3.01, 28.0, id="figure11")],
 )
-def test_surface_velocity_table(width_mm, h0_mm, zeta_deg):
+def test_surface_velocity_table(width_mm, h0_mm, slope_deg):
     """Figures 10–11 table: û_s = u_s/ū₀, symmetric in ŷ, larger with less wall friction."""
-    table = surface_velocity_table(width_mm, h0_mm, zeta_deg, [10.0, 3.3], 21, TABLE1)
+    table = surface_velocity_table(width_mm, h0_mm, slope_deg, [10.0, 3.3], 21, TABLE1)
     assert list(table.columns) == [
-        "W_mm", "h0_mm", "zeta_deg", "eps", "model", "zeta_w_deg", "wall_condition",
+        "W_mm", "h0_mm", "slope_deg", "eps", "model", "zeta_w_deg", "wall_condition",
         "y_hat", "y_mm", "us_hat", "us_m_s", "u_f_error",
     ]
     assert (table["model"] == "depth-averaged").all()
     assert table["eps"].iloc[0] == pytest.approx(h0_mm / width_mm, rel=1e-15)
-    u0 = TABLE1.uniform_velocity_m_s(zeta_deg, h0_mm * 1e-3)
+    u0 = TABLE1.uniform_velocity_m_s(slope_deg, h0_mm * 1e-3)
     np.testing.assert_allclose(table["us_m_s"], table["us_hat"] * u0, rtol=1e-14)
     np.testing.assert_allclose(table["y_mm"], table["y_hat"] * width_mm, rtol=1e-14)
     high, low = (table[table["zeta_w_deg"] == a]["us_hat"].to_numpy() for a in (10.0, 3.3))

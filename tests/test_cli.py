@@ -14,7 +14,7 @@ from chuteflow.steady.depth_averaged import solve_depth_averaged
 
 
 def test_json_output_has_the_documented_keys(capsys):
-    assert main(["depth-averaged", "--eps", "0.01", "--zeta", "26", "--zeta-w", "7", "--json"]) == 0
+    assert main(["depth-averaged", "--eps", "0.01", "--slope", "26", "--zeta-w", "7", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert {"u_f", "u_wall", "wall_condition", "zeta_w_star_deg", "error_estimate"} <= set(result)
     assert result["u_f"] == solve_depth_averaged(0.01, 26, 7).u_f
@@ -22,16 +22,16 @@ def test_json_output_has_the_documented_keys(capsys):
 
 
 def test_no_slip_and_sticking_walls_report_no_slip(capsys):
-    main(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip", "--json"])
+    main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip", "--json"])
     no_slip = json.loads(capsys.readouterr().out)
-    main(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--zeta-w", "30", "--json"])
+    main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--zeta-w", "30", "--json"])
     sticking = json.loads(capsys.readouterr().out)
     assert no_slip["wall_condition"] == sticking["wall_condition"] == "no-slip"
     assert sticking["u_wall"] == 0.0 and sticking["u_f"] == no_slip["u_f"]
 
 
 def test_plain_output_is_a_readable_table(capsys):
-    assert main(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip"]) == 0
+    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip"]) == 0
     out = capsys.readouterr().out
     assert "u_f" in out and "no-slip" in out
 
@@ -39,12 +39,12 @@ def test_plain_output_is_a_readable_table(capsys):
 @pytest.mark.parametrize(
     ("arguments", "named"),
     [
-        pytest.param(["--eps", "0.1", "--zeta", "30", "--no-slip"], "zeta_deg", id="slope-out-of-range"),
-        pytest.param(["--eps", "-1", "--zeta", "26", "--no-slip"], "eps", id="negative-eps"),
-        pytest.param(["--eps", "0.1", "--zeta", "26", "--zeta-w", "95"], "zeta_w_deg", id="wall-angle"),
-        pytest.param(["--eps", "0.1", "--zeta", "26"], "--no-slip", id="no-wall-condition"),
-        pytest.param(["--eps", "0.1", "--zeta", "26", "--no-slip", "--zeta-w", "3"], "--zeta-w", id="both-walls"),
-        pytest.param(["--eps", "wide", "--zeta", "26", "--no-slip"], "--eps", id="not-a-number"),
+        pytest.param(["--eps", "0.1", "--slope", "30", "--no-slip"], "slope_deg", id="slope-out-of-range"),
+        pytest.param(["--eps", "-1", "--slope", "26", "--no-slip"], "eps", id="negative-eps"),
+        pytest.param(["--eps", "0.1", "--slope", "26", "--zeta-w", "95"], "zeta_w_deg", id="wall-angle"),
+        pytest.param(["--eps", "0.1", "--slope", "26"], "--no-slip", id="no-wall-condition"),
+        pytest.param(["--eps", "0.1", "--slope", "26", "--no-slip", "--zeta-w", "3"], "--zeta-w", id="both-walls"),
+        pytest.param(["--eps", "wide", "--slope", "26", "--no-slip"], "--eps", id="not-a-number"),
     ],
 )
 def test_misuse_exits_2_with_one_line_naming_the_parameter(arguments, named, capsys):
@@ -67,13 +67,13 @@ INSTALLED = str(Path(sys.executable).with_name("chuteflow"))  # the script pip p
 
 def test_installed_entry_point_exit_codes():
     ok = subprocess.run(
-        [INSTALLED, "depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip"], capture_output=True, text=True
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip"], capture_output=True, text=True
     )
     assert ok.returncode == 0, ok.stderr
     bad = subprocess.run(
-        [INSTALLED, "depth-averaged", "--eps", "0.1", "--zeta", "40", "--no-slip"], capture_output=True, text=True
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "40", "--no-slip"], capture_output=True, text=True
     )
-    assert bad.returncode == 2 and "--zeta: zeta_deg = 40" in bad.stderr
+    assert bad.returncode == 2 and "--slope: slope_deg = 40" in bad.stderr
     helped = subprocess.run([INSTALLED, "--help"], capture_output=True, text=True)
     assert helped.returncode == 0 and "depth-averaged" in helped.stdout
 
@@ -82,7 +82,7 @@ def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
     """--width-mm/--thickness-mm is --eps = h0/W, and adds u0, the mean velocity, M and u_s in SI units."""
     from chuteflow.physics.channel import Channel
 
-    argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--zeta", "26", "--zeta-w", "3.3",
+    argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--slope", "26", "--zeta-w", "3.3",
             "--json", "--profile", str(tmp_path / "profile.csv")]
     assert main(argv) == 0
     result = json.loads(capsys.readouterr().out)
@@ -103,14 +103,14 @@ def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
 def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys):
     from chuteflow.physics.material import Material
 
-    assert main(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip", "--json",
+    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip", "--json",
                  "--material", "zeta1_deg=20", "--material", "zeta2_deg=30"]) == 0
     result = json.loads(capsys.readouterr().out)
     expected = solve_depth_averaged(0.1, 26.0, None, material=Material(zeta1_deg=20.0, zeta2_deg=30.0))
     assert result["u_f"] == expected.u_f != solve_depth_averaged(0.1, 26.0, None).u_f
     for bad, named in [("bta=0.1", "unknown key(s) ['bta']"), ("beta=-1", "--material: beta = -1"),
                        ("beta", "is not KEY=VALUE")]:
-        assert exit_status(["depth-averaged", "--eps", "0.1", "--zeta", "26", "--no-slip", "--material", bad]) == 2
+        assert exit_status(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip", "--material", bad]) == 2
         error = capsys.readouterr().err
         assert named in error and error.count("\n") == 1
 
@@ -125,7 +125,7 @@ def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys
     ],
 )
 def test_channel_options_that_do_not_fit_exit_2(arguments, named, capsys):
-    assert exit_status(["depth-averaged", *arguments, "--zeta", "26", "--no-slip"]) == 2
+    assert exit_status(["depth-averaged", *arguments, "--slope", "26", "--no-slip"]) == 2
     assert named in capsys.readouterr().err
 
 

@@ -15,13 +15,13 @@ from chuteflow.physics.material import TABLE1
 
 def quoted(theory, paper, case="narrow_no_slip"):
     return pd.DataFrame(
-        [{"case": case, "theory": theory, "eps": 0.1, "zeta_deg": 26.0, "wall": "no-slip",
+        [{"case": case, "theory": theory, "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip",
           "zeta_w_deg": np.nan, "paper": paper}]
     )
 
 
 FULL_SUMMARY = pd.DataFrame(
-    [{"case": "narrow_no_slip", "eps": 0.1, "zeta_deg": 26.0, "wall": "no-slip", "zeta_w_deg": np.nan,
+    [{"case": "narrow_no_slip", "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip", "zeta_w_deg": np.nan,
       "u_f": 0.7578, "error_estimate": 1e-5}]
 )
 
@@ -65,11 +65,11 @@ def test_full_rows_come_from_the_solved_case_and_must_match_its_parameters():
 def test_surface_comparison_scales_only_the_matching_measurements():
     depth_averaged = pd.DataFrame(
         {"y_hat": [0.0, 0.5], "model": "depth-averaged", "zeta_w_deg": 10.0, "us_hat": [0.0, 1.6],
-         "W_mm": 100.0, "h0_mm": 4.55, "zeta_deg": 26.0}
+         "W_mm": 100.0, "h0_mm": 4.55, "slope_deg": 26.0}
     )
     full = pd.DataFrame({"case": "fig10", "y_hat": [0.0, 0.5], "us_hat": [0.3, 1.6]})
     measured = pd.DataFrame(
-        {"W_mm": [100.0, 15.0], "h0_mm": [4.55, 3.01], "zeta_deg": [26.0, 28.0], "y_mm": [50.0, 7.5],
+        {"W_mm": [100.0, 15.0], "h0_mm": [4.55, 3.01], "slope_deg": [26.0, 28.0], "y_mm": [50.0, 7.5],
          "us_m_s": [0.4, 0.2], "us_err_m_s": [0.02, 0.01]}
     )
     table = surface_velocity_comparison(depth_averaged, full, 10.0, measured, TABLE1)
@@ -80,7 +80,7 @@ def test_surface_comparison_scales_only_the_matching_measurements():
 
 
 def test_cli_full_reports_a_converged_value_with_its_error_estimate(capsys):
-    assert main(["full", "--eps", "0.1", "--zeta", "26", "--no-slip", "--resolution", "4", "--json"]) == 0
+    assert main(["full", "--eps", "0.1", "--slope", "26", "--no-slip", "--resolution", "4", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     keys = {"u_f", "u_surface_centre", "u_wall_surface", "error_estimate", "dofs", "newton_iterations", "seconds"}
     assert keys <= set(result)

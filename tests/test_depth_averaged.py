@@ -19,12 +19,12 @@ from chuteflow.physics.material import TABLE1
 Y = np.linspace(0.0, 1.0, 201)
 
 
-def collocation_reference(eps, zeta_deg, zeta_w_deg):
+def collocation_reference(eps, slope_deg, zeta_w_deg):
     """(4.17) on the half channel by scipy's solve_bvp: an independent discretisation."""
-    tan_zeta = math.tan(math.radians(zeta_deg))
+    tan_zeta = math.tan(math.radians(slope_deg))
 
     def rhs(y, state):
-        friction = np.sign(state[0]) * scaled_basal_friction(state[0], zeta_deg)
+        friction = np.sign(state[0]) * scaled_basal_friction(state[0], slope_deg)
         return np.vstack([state[1], 9.0 / tan_zeta * (friction - tan_zeta) / eps**2])
 
     if zeta_w_deg is None:
@@ -44,7 +44,7 @@ def collocation_reference(eps, zeta_deg, zeta_w_deg):
 
 
 @pytest.mark.parametrize(
-    ("eps", "zeta_deg", "zeta_w_deg"),
+    ("eps", "slope_deg", "zeta_w_deg"),
     [
         pytest.param(0.1, 26.0, None, id="no-slip"),
         pytest.param(0.1, 26.0, 5.0, id="slip"),
@@ -52,9 +52,9 @@ def collocation_reference(eps, zeta_deg, zeta_w_deg):
         pytest.param(1.0, 28.0, None, id="narrow-steep"),
     ],
 )
-def test_agrees_with_independent_collocation_solver(eps, zeta_deg, zeta_w_deg):
-    reference = collocation_reference(eps, zeta_deg, zeta_w_deg)
-    solution = solve_depth_averaged(eps, zeta_deg, zeta_w_deg)
+def test_agrees_with_independent_collocation_solver(eps, slope_deg, zeta_w_deg):
+    reference = collocation_reference(eps, slope_deg, zeta_w_deg)
+    solution = solve_depth_averaged(eps, slope_deg, zeta_w_deg)
     half = Y[Y <= 0.5]
     np.testing.assert_allclose(solution.velocity(half), reference.sol(half)[0], atol=1e-7)
     fine = np.linspace(0.0, 0.5, 4001)
@@ -143,11 +143,11 @@ EPSILONS = [0.001, 0.01, 0.1, 1.0, 10.0]
 WALLS = [None, 0.0, 0.5, 5.0, 20.0, 45.0]
 
 
-@pytest.mark.parametrize("zeta_deg", ZETAS)
-def test_converges_over_the_stated_parameter_range(zeta_deg):
+@pytest.mark.parametrize("slope_deg", ZETAS)
+def test_converges_over_the_stated_parameter_range(slope_deg):
     for eps in EPSILONS:
         for zeta_w in WALLS:
-            solution = solve_depth_averaged(eps, zeta_deg, zeta_w)
+            solution = solve_depth_averaged(eps, slope_deg, zeta_w)
             assert solution.error_estimate < 1e-9, (eps, zeta_w)
             assert 0.0 <= solution.u_wall <= solution.u_f <= solution.u_centre <= 1.0
             u = solution.velocity(np.array([0.0, 0.5]))
@@ -168,8 +168,8 @@ def test_quadrature_refinement_converges_at_high_order():
         pytest.param((0.0, 26.0, None), "eps = 0 is outside the valid range (0, inf)", id="eps-zero"),
         pytest.param((-1.0, 26.0, None), "eps = -1", id="eps-negative"),
         pytest.param((float("nan"), 26.0, None), "eps = nan is not finite", id="eps-nan"),
-        pytest.param((0.1, 18.0, None), "zeta_deg = 18 is outside the valid range (18.9, 29)", id="zeta-low"),
-        pytest.param((0.1, 29.5, None), "zeta_deg = 29.5", id="zeta-high"),
+        pytest.param((0.1, 18.0, None), "slope_deg = 18 is outside the valid range (18.9, 29)", id="zeta-low"),
+        pytest.param((0.1, 29.5, None), "slope_deg = 29.5", id="zeta-high"),
         pytest.param((0.1, 26.0, -1.0), "zeta_w_deg = -1 is outside the valid range [0, 90)", id="zeta-w-negative"),
         pytest.param((0.1, 26.0, 90.0), "zeta_w_deg = 90", id="zeta-w-90"),
         pytest.param((0.1, 26.0, "steep"), "zeta_w_deg = 'steep' is not a number", id="zeta-w-text"),

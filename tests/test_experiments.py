@@ -29,8 +29,8 @@ from chuteflow.measured.schemas import (
     file_problems,
 )
 
-MASS_HEADER = "W_mm,zeta_deg,h0_mm,M_kg_s"
-SURFACE_HEADER = "W_mm,h0_mm,zeta_deg,y_mm,us_m_s"
+MASS_HEADER = "W_mm,slope_deg,h0_mm,M_kg_s"
+SURFACE_HEADER = "W_mm,h0_mm,slope_deg,y_mm,us_m_s"
 
 
 def write(tmp_path, text: str, name: str = "data.csv"):
@@ -44,7 +44,7 @@ def test_valid_mass_flux_file_loads(tmp_path):
     path = write(
         tmp_path,
         "# digitised from nowhere: a test file\n"
-        "W_mm, zeta_deg, h0_mm, M_kg_s, M_err_kg_s, note\n"
+        "W_mm, slope_deg, h0_mm, M_kg_s, M_err_kg_s, note\n"
         "15, 26, 3.0, 0.007, 0.001, run A\n"
         "\n"
         "# second series\n"
@@ -52,7 +52,7 @@ def test_valid_mass_flux_file_loads(tmp_path):
     )
     table = load_mass_flux(path)
     assert list(table.columns) == [
-        "W_mm", "zeta_deg", "h0_mm", "M_kg_s", "M_err_kg_s", "h0_err_mm", "note", "data_row",
+        "W_mm", "slope_deg", "h0_mm", "M_kg_s", "M_err_kg_s", "h0_err_mm", "note", "data_row",
     ]
     assert table["data_row"].tolist() == [1, 2]
     assert table["M_kg_s"].tolist() == [0.007, 0.19]
@@ -72,9 +72,9 @@ def test_valid_surface_velocity_file_loads(tmp_path):
 @pytest.mark.parametrize(
     ("schema", "text", "message"),
     [
-        pytest.param(MASS_FLUX_SCHEMA, "W_mm,zeta_deg,h0_mm\n15,26,3\n",
+        pytest.param(MASS_FLUX_SCHEMA, "W_mm,slope_deg,h0_mm\n15,26,3\n",
                      r"header: missing required column\(s\) \['M_kg_s'\]", id="missing-flux-column"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, "W_mm,h0_mm,zeta_deg,us_m_s\n15,3,28,0.5\n",
+        pytest.param(SURFACE_VELOCITY_SCHEMA, "W_mm,h0_mm,slope_deg,us_m_s\n15,3,28,0.5\n",
                      r"header: missing required column\(s\) \['y_mm'\]", id="missing-position-column"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},M_error_kg_s\n15,26,3,0.01,0.001\n",
                      r"header: unknown column\(s\) \['M_error_kg_s'\]", id="misspelt-column"),
@@ -87,7 +87,7 @@ def test_valid_surface_velocity_file_loads(tmp_path):
                      r"data row 1 \(line 2\), column 'M_kg_s': value 'heavy': is not a number",
                      id="non-numeric-flux"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,twenty-six,3,0.01\n",
-                     r"data row 1 \(line 2\), column 'zeta_deg': value 'twenty-six': is not a number",
+                     r"data row 1 \(line 2\), column 'slope_deg': value 'twenty-six': is not a number",
                      id="non-numeric-slope"),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,0,0.01\n",
                      r"data row 1 \(line 2\), column 'h0_mm': value '0': .* must be > 0",
@@ -178,13 +178,13 @@ def test_slope_outside_theory_range_names_row(tmp_path, loader, theory, text):
     """ζ is only required to be finite on loading; the theory rejects it, naming the row."""
     path = write(tmp_path, text)
     measured = loader(path)
-    with pytest.raises(MeasurementFileError, match=rf"{path}: data row 2: zeta_deg = .* is outside"):
+    with pytest.raises(MeasurementFileError, match=rf"{path}: data row 2: slope_deg = .* is outside"):
         theory(measured, TABLE1, 10.0)
 
 
 def test_theory_needs_schema_columns():
     with pytest.raises(ValueError, match=r"lacks the mass_flux column\(s\) \['M_kg_s'\]"):
-        mass_flux_theory(pd.DataFrame({"W_mm": [15.0], "zeta_deg": [26.0], "h0_mm": [3.0]}), TABLE1, 10.0)
+        mass_flux_theory(pd.DataFrame({"W_mm": [15.0], "slope_deg": [26.0], "h0_mm": [3.0]}), TABLE1, 10.0)
 
 
 def test_rms_relative_misfit():
@@ -224,10 +224,10 @@ def test_mass_flux_misfit(tmp_path, factor, expected, zeta_w_deg):
     measured = load_mass_flux(theory_mass_flux_file(tmp_path, factor, zeta_w_deg))
     misfit = mass_flux_misfit(measured, TABLE1, zeta_w_deg)
     assert list(misfit.columns) == [
-        "quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
+        "quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
         "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid",
     ]
-    assert misfit[["W_mm", "zeta_deg", "points"]].values.tolist() == [[15.0, 26.0, 3], [100.0, 28.0, 2]]
+    assert misfit[["W_mm", "slope_deg", "points"]].values.tolist() == [[15.0, 26.0, 3], [100.0, 28.0, 2]]
     assert (misfit["quantity"] == "mass_flux").all()
     assert misfit["h0_mm"].isna().all()
     assert (misfit["zeta_w_deg"] == zeta_w_deg).all()
@@ -270,7 +270,7 @@ def test_surface_velocity_misfit(tmp_path, factor, expected, zeta_w_deg):
     y_hat = [0.05, 0.2, 0.35, 0.5, 0.65, 0.9]
     measured = load_surface_velocity(theory_surface_file(tmp_path, factor, zeta_w_deg, y_hat))
     misfit = surface_velocity_misfit(measured, TABLE1, zeta_w_deg)
-    assert misfit[["W_mm", "zeta_deg", "h0_mm", "points"]].values.tolist() == [
+    assert misfit[["W_mm", "slope_deg", "h0_mm", "points"]].values.tolist() == [
         [15.0, 28.0, 3.01, 6], [100.0, 26.0, 4.55, 6],
     ]
     assert (misfit["quantity"] == "surface_velocity").all()
@@ -294,7 +294,7 @@ def test_surface_velocity_theory_columns(tmp_path):
     for column in ("eps", "zeta_w_deg", "y_hat", "us_viscous_m_s", "us_inviscid_m_s", "u_f_error"):
         assert column in table.columns
     u0 = np.array(
-        [TABLE1.uniform_velocity_m_s(z, h * 1e-3) for z, h in zip(table["zeta_deg"], table["h0_mm"])]
+        [TABLE1.uniform_velocity_m_s(z, h * 1e-3) for z, h in zip(table["slope_deg"], table["h0_mm"])]
     )
     np.testing.assert_allclose(table["us_inviscid_m_s"], 5.0 / 3.0 * u0, rtol=1e-14)
     assert (table["us_viscous_m_s"] < table["us_inviscid_m_s"]).all()
@@ -303,9 +303,9 @@ def test_surface_velocity_theory_columns(tmp_path):
 
 def test_a_slope_outside_the_theory_is_reported_with_file_row_and_column(tmp_path):
     path = tmp_path / "mass_flux.csv"
-    path.write_text("W_mm,zeta_deg,h0_mm,M_kg_s\n15,26,2.0,0.01\n15,35,3.0,0.02\n")
+    path.write_text("W_mm,slope_deg,h0_mm,M_kg_s\n15,26,2.0,0.01\n15,35,3.0,0.02\n")
     with pytest.raises(
-        MeasurementFileError, match=r"mass_flux.csv: data row 2 \(line 3\), column 'zeta_deg': value '35': zeta_deg = 35"
+        MeasurementFileError, match=r"mass_flux.csv: data row 2 \(line 3\), column 'slope_deg': value '35': slope_deg = 35"
     ):
         load_mass_flux(path, TABLE1)
 
@@ -320,7 +320,7 @@ def test_every_bad_cell_is_reported_at_once(tmp_path):
     assert problems == [
         f"{path}: data row 1 (line 2), column 'h0_mm': value '-2': h₀ [mm]: measured flow thickness must be > 0",
         f"{path}: data row 2 (line 3), column 'M_kg_s': value 'abc': is not a number",
-        f"{path}: data row 2 (line 3), column 'zeta_deg': value '35': zeta_deg = 35 is outside the valid range "
+        f"{path}: data row 2 (line 3), column 'slope_deg': value '35': slope_deg = 35 is outside the valid range "
         "(18.9, 29): outside (ζ₁, ζ₂) the viscosity ν (2.27) is negative and the theory is ill-posed",
         f"{path}: data row 3 (line 5), column 'M_err_kg_s': value '-1': uncertainty of M [kg s⁻¹] must be >= 0",
         f"{path}: data row 4 (line 6): 3 fields, the header has 5",

@@ -47,7 +47,7 @@ def test_surface_velocity_and_mass_flux_together():
     rows = []
     for h0 in np.linspace(2.0, 6.0, 3):
         channel = Channel.from_mm(15.0, h0, 28.0, true)
-        rows.append({"W_mm": 15.0, "zeta_deg": 28.0, "h0_mm": h0,
+        rows.append({"W_mm": 15.0, "slope_deg": 28.0, "h0_mm": h0,
                      "M_kg_s": channel.mass_flux_kg_s * (1 + 0.005 * rng.standard_normal())})
     flux = pd.DataFrame(rows).assign(**{ROW_COLUMN: range(1, 4)})
     data = fitting.observations(surface, flux)
@@ -134,7 +134,7 @@ def test_too_few_points_is_a_named_error():
 
 def test_a_slope_outside_the_theory_names_the_row():
     table = synthetic(3.3, 0, points=3)
-    table.loc[1, "zeta_deg"] = 35.0
+    table.loc[1, "slope_deg"] = 35.0
     with pytest.raises(MeasurementFileError, match="data row 2"):
         fitting.observations(table)
 

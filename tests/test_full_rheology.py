@@ -114,8 +114,8 @@ def test_coulomb_term_alone_makes_a_high_friction_wall_stick_up_to_the_regularis
         pytest.param({"eps": 0.0}, "eps", id="eps-zero"),
         pytest.param({"eps": -0.1}, "eps", id="eps-negative"),
         pytest.param({"eps": math.nan}, "eps", id="eps-nan"),
-        pytest.param({"zeta_deg": 18.0}, "zeta_deg", id="zeta-below-zeta1"),
-        pytest.param({"zeta_deg": 29.5}, "zeta_deg", id="zeta-above-zeta2"),
+        pytest.param({"slope_deg": 18.0}, "slope_deg", id="zeta-below-zeta1"),
+        pytest.param({"slope_deg": 29.5}, "slope_deg", id="zeta-above-zeta2"),
         pytest.param({"zeta_w_deg": -1.0}, "zeta_w_deg", id="zeta_w-negative"),
         pytest.param({"zeta_w_deg": 90.0}, "zeta_w_deg", id="zeta_w-90"),
         pytest.param({"resolution": 0}, "resolution", id="resolution-zero"),
@@ -123,7 +123,7 @@ def test_coulomb_term_alone_makes_a_high_friction_wall_stick_up_to_the_regularis
     ],
 )
 def test_bad_input_names_the_parameter(kwargs, name):
-    arguments = {"eps": 0.1, "zeta_deg": 26.0, "zeta_w_deg": 7.0} | kwargs
+    arguments = {"eps": 0.1, "slope_deg": 26.0, "zeta_w_deg": 7.0} | kwargs
     with pytest.raises(ValueError, match=name):
         solve_full_rheology(**arguments)
 

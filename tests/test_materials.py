@@ -15,29 +15,29 @@ def test_I0_of_table1_is_0_0484():
     assert round(TABLE1.I0, 4) == 0.0484
 
 
-@pytest.mark.parametrize("zeta_deg", [19.0, 22.0, 26.0, 28.9])
-def test_uniform_velocity_is_depth_averaged_bagnold(zeta_deg):
+@pytest.mark.parametrize("slope_deg", [19.0, 22.0, 26.0, 28.9])
+def test_uniform_velocity_is_depth_averaged_bagnold(slope_deg):
     """ū₀ of (4.8) equals the depth average of the Bagnold profile (2.18), as stated after (4.8)."""
     h0 = 4.55e-3
-    mean, _ = quad(lambda z: TABLE1.bagnold_velocity_m_s(zeta_deg, h0, z), 0.0, h0, epsabs=0, epsrel=1e-12)
-    assert mean / h0 == pytest.approx(TABLE1.uniform_velocity_m_s(zeta_deg, h0), rel=1e-10)
+    mean, _ = quad(lambda z: TABLE1.bagnold_velocity_m_s(slope_deg, h0, z), 0.0, h0, epsabs=0, epsrel=1e-12)
+    assert mean / h0 == pytest.approx(TABLE1.uniform_velocity_m_s(slope_deg, h0), rel=1e-10)
     closed_form = (
-        2 * TABLE1.inertial_number(zeta_deg) / (5 * TABLE1.grain_diameter_m)
-        * math.sqrt(TABLE1.solid_fraction * TABLE1.gravity_m_s2 * math.cos(math.radians(zeta_deg)))
+        2 * TABLE1.inertial_number(slope_deg) / (5 * TABLE1.grain_diameter_m)
+        * math.sqrt(TABLE1.solid_fraction * TABLE1.gravity_m_s2 * math.cos(math.radians(slope_deg)))
         * h0**1.5
     )  # (2.19)
-    assert closed_form == pytest.approx(TABLE1.uniform_velocity_m_s(zeta_deg, h0), rel=1e-12)
+    assert closed_form == pytest.approx(TABLE1.uniform_velocity_m_s(slope_deg, h0), rel=1e-12)
 
 
-@pytest.mark.parametrize("zeta_deg", [19.0, 26.0, 28.9])
-def test_friction_laws_balance_gravity_in_steady_uniform_flow(zeta_deg):
+@pytest.mark.parametrize("slope_deg", [19.0, 26.0, 28.9])
+def test_friction_laws_balance_gravity_in_steady_uniform_flow(slope_deg):
     """μ(I_ζ) = tan ζ (2.17) and μ_b(û = 1) = tan ζ (4.18), and (2.5) at the steady Froude number."""
-    tan_zeta = math.tan(math.radians(zeta_deg))
-    assert mu_of_inertial_number(TABLE1.inertial_number(zeta_deg)) == pytest.approx(tan_zeta, rel=1e-13)
-    assert scaled_basal_friction(1.0, zeta_deg) == pytest.approx(tan_zeta, rel=1e-13)
+    tan_zeta = math.tan(math.radians(slope_deg))
+    assert mu_of_inertial_number(TABLE1.inertial_number(slope_deg)) == pytest.approx(tan_zeta, rel=1e-13)
+    assert scaled_basal_friction(1.0, slope_deg) == pytest.approx(tan_zeta, rel=1e-13)
     h0 = 3e-3
-    froude = TABLE1.uniform_velocity_m_s(zeta_deg, h0) / math.sqrt(
-        TABLE1.gravity_m_s2 * h0 * math.cos(math.radians(zeta_deg))
+    froude = TABLE1.uniform_velocity_m_s(slope_deg, h0) / math.sqrt(
+        TABLE1.gravity_m_s2 * h0 * math.cos(math.radians(slope_deg))
     )
     assert basal_friction(h0, froude) == pytest.approx(tan_zeta, rel=1e-13)
 
@@ -83,7 +83,7 @@ def test_invalid_material_is_rejected(changes, message):
         Material(**changes)
 
 
-@pytest.mark.parametrize("zeta_deg", [18.9, 10.0, 29.0, 35.0, float("inf")])
-def test_slopes_outside_the_well_posed_range_raise(zeta_deg):
-    with pytest.raises(ValueError, match="zeta_deg"):
-        TABLE1.gamma(zeta_deg)
+@pytest.mark.parametrize("slope_deg", [18.9, 10.0, 29.0, 35.0, float("inf")])
+def test_slopes_outside_the_well_posed_range_raise(slope_deg):
+    with pytest.raises(ValueError, match="slope_deg"):
+        TABLE1.gamma(slope_deg)

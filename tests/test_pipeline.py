@@ -63,11 +63,11 @@ def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(comp
     workdir, _ = completed
     tables = workdir / "results" / "tables"
     fed = pd.read_csv(tables / "x2_fed_chute.csv")
-    assert {"W_mm", "zeta_deg", "zeta_w_deg", "M_kg_s", "h_inf_mm", "h_inf_error_mm", "development_length_m",
+    assert {"W_mm", "slope_deg", "zeta_w_deg", "M_kg_s", "h_inf_mm", "h_inf_error_mm", "development_length_m",
             "h0_theory_mm", "difference_mm"} <= set(fed.columns)
     assert (fed["h_inf_error_mm"] > 0).all() and fed["agrees_within_error"].dtype == bool
     growth = pd.read_csv(tables / "x3_growth_rates.csv")
-    assert {"zeta_deg", "h0_mm", "wavelength_m", "viscous", "sigma_measured_s", "sigma_theory_s"} <= set(growth.columns)
+    assert {"slope_deg", "h0_mm", "wavelength_m", "viscous", "sigma_measured_s", "sigma_theory_s"} <= set(growth.columns)
     assert sorted(growth["viscous"].unique()) == [False, True]
     relaxation = pd.read_csv(tables / "x1_relaxation.csv")
     assert sorted(relaxation["case"]) == ["w100_coulomb", "w100_no_slip"]
@@ -174,9 +174,9 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
         pytest.param(lambda c: c["fig03"].update(eps="wide"), "wide", id="wrong-type"),
         pytest.param(lambda c: c["fig03"].update(zeta_w_deg=[95.0]), "95.0", id="angle-out-of-range"),
         pytest.param(lambda c: c["material"].update(bta=0.1), "bta", id="misspelled-material"),
-        pytest.param(lambda c: c["fig03"].update(zeta_deg=30.0), "config key fig03.zeta_deg: zeta_deg = 30",
+        pytest.param(lambda c: c["fig03"].update(slope_deg=30.0), "config key fig03.slope_deg: slope_deg = 30",
                      id="ill-posed-slope"),
-        pytest.param(lambda c: c["fig09"]["series"][0].update(zeta_deg=18.0), "fig09.series[0].zeta_deg",
+        pytest.param(lambda c: c["fig09"]["series"][0].update(slope_deg=18.0), "fig09.series[0].slope_deg",
                      id="ill-posed-series-slope"),
         pytest.param(lambda c: c["material"].update(solid_fraction=1.5), "config key material: solid_fraction",
                      id="material-out-of-range"),
@@ -193,15 +193,15 @@ def test_invalid_config_fails_when_the_workflow_is_parsed_naming_the_key(workdir
 
 def test_an_invalid_config_stops_a_run_before_any_job_naming_the_key(workdir):
     config = small_config()
-    config["fig03"]["zeta_deg"] = 30.0
+    config["fig03"]["slope_deg"] = 30.0
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     run = snakemake(workdir)
     assert run.returncode != 0
-    assert "config key fig03.zeta_deg: zeta_deg = 30" in run.stdout + run.stderr
+    assert "config key fig03.slope_deg: slope_deg = 30" in run.stdout + run.stderr
     assert not (workdir / "results").exists()
 
 
-MASS_FLUX_ROWS = "W_mm,zeta_deg,h0_mm,M_kg_s,M_err_kg_s\n50,27,3.0,0.02,0.001\n50,27,5.0,0.07,0.002\n"
+MASS_FLUX_ROWS = "W_mm,slope_deg,h0_mm,M_kg_s,M_err_kg_s\n50,27,3.0,0.02,0.001\n50,27,5.0,0.07,0.002\n"
 
 
 def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
@@ -220,10 +220,10 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
     assert fit["resolution"].isna().tolist() == [True, False] and fit["resolution"].iloc[1] == 2
     assert np.isnan(fit["mesh_error"].iloc[0])  # the depth-averaged theory has no mesh
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
-    assert misfit[["quantity", "W_mm", "zeta_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
+    assert misfit[["quantity", "W_mm", "slope_deg", "points"]].values.tolist() == [["mass_flux", 50.0, 27.0, 2]]
     assert misfit["rms_rel_misfit_viscous"].iloc[0] > 0
     flux = pd.read_csv(workdir / "results" / "tables" / "fig09_mass_flux.csv")
-    assert ((flux["W_mm"] == 50.0) & (flux["zeta_deg"] == 27.0)).any()  # theory for the measured series
+    assert ((flux["W_mm"] == 50.0) & (flux["slope_deg"] == 27.0)).any()  # theory for the measured series
 
 
 def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(completed_copy):
@@ -236,7 +236,7 @@ def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(complet
         run = snakemake(workdir)
         assert run.returncode != 0, attempt
         console = run.stdout + run.stderr
-        assert "mass_flux.csv: data row 1 (line 2), column 'zeta_deg': value '35'" in console, attempt
+        assert "mass_flux.csv: data row 1 (line 2), column 'slope_deg': value '35'" in console, attempt
         assert "mass_flux.csv: data row 2 (line 3), column 'h0_mm': value '-5.0'" in console, attempt
         assert "2 problem(s)" in console
     assert (workdir / "results" / "tables" / "measured_mass_flux.csv").exists()
@@ -277,8 +277,8 @@ def test_the_slurm_profile_plans_the_fine_validity_map(workdir):
                     "--dry-run", "results/tables/x6_validity_map.csv")
     assert run.returncode == 0, run.stdout[-3000:]
     assert re.search(r"^validity_column +41$", run.stdout, re.MULTILINE), run.stdout[-2000:]
-    for wall, zeta in (("no-slip", "19.0"), ("5.0", "28.5"), ("7.0", "26.0")):
-        assert f"results/validity/wall~{wall}/zeta~{zeta}.csv" in run.stdout
+    for wall, slope in (("no-slip", "19.0"), ("5.0", "28.5"), ("7.0", "26.0")):
+        assert f"results/validity/wall~{wall}/slope~{slope}.csv" in run.stdout
 
 
 def test_workflow_is_lint_clean_and_formatted():
@@ -293,11 +293,11 @@ def test_workflow_is_lint_clean_and_formatted():
 
 def test_nested_command_line_overrides_are_read_as_values(workdir):
     """``--config`` hands nested values over as text; they validate like the same values in the file."""
-    override = 'fig03={"zeta_deg": 28.0, "eps": 0.2, "zeta_w_deg": [0, 3, 6], "y_points": 21, ' \
+    override = 'fig03={"slope_deg": 28.0, "eps": 0.2, "zeta_w_deg": [0, 3, 6], "y_points": 21, ' \
         '"inset_zeta_w_max_deg": 20, "inset_points": 9}'
     assert planned_jobs(workdir, "results/tables/fig03_profiles.csv", "--config", override) == {"fig03_profiles": 1}
     bad = snakemake(workdir, "--dry-run", "--config", override.replace("28.0", "31.0"))
-    assert bad.returncode != 0 and "config key fig03.zeta_deg: zeta_deg = 31" in bad.stdout + bad.stderr
+    assert bad.returncode != 0 and "config key fig03.slope_deg: slope_deg = 31" in bad.stdout + bad.stderr
     config = small_config()
     config["material"] = {"beta": "steep"}  # text that is no number stays text, and fails
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))

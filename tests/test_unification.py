@@ -76,7 +76,7 @@ def test_bad_x5_settings_name_their_key(edit, message):
     config = {"x5": {"pairs": [], "full_wall": 10.0, "min_static_deg": 3.3,
                      "constant_sweep": {"min_deg": 0.0, "max_deg": 12.0, "points": 3}, "levels": [1, 2],
                      "y_points": 11} | edit,
-              **{figure: {"W_mm": 15.0, "h0_mm": 3.0, "zeta_deg": 28.0} for figure in ("fig10", "fig11")}}
+              **{figure: {"W_mm": 15.0, "h0_mm": 3.0, "slope_deg": 28.0} for figure in ("fig10", "fig11")}}
     with pytest.raises(ValueError, match=message):
         x5_settings(config)
 

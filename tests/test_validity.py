@@ -51,14 +51,14 @@ def test_frictionless_walls_leave_no_resolved_difference():
 
 
 def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narrow_no_slip):
-    case = {"name": "narrow_no_slip", "eps": 0.1, "zeta_deg": 26.0, "zeta_w_deg": None}
+    case = {"name": "narrow_no_slip", "eps": 0.1, "slope_deg": 26.0, "zeta_w_deg": None}
     full = comparison.full_rheology_case(
         case, levels=COARSE, regularisation=NUMERICS["regularisation"],
         regularisation_study=[1e-4, 1e-5], regularisation_study_level=2, y_points=3, z_points=3,
         profile_y_hat=[0.5],
     )["summary"]
     quoted = pd.DataFrame(
-        [{"case": "narrow_no_slip", "theory": theory, "eps": 0.1, "zeta_deg": 26, "wall": "no-slip",
+        [{"case": "narrow_no_slip", "theory": theory, "eps": 0.1, "slope_deg": 26, "wall": "no-slip",
           "zeta_w_deg": math.nan, "paper": paper, "source": "test"}
          for theory, paper in (("depth-averaged", 0.811), ("full", 0.755))]
     )
@@ -112,7 +112,7 @@ def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channe
     grid = config["validity_map"]
     walls = [validity_grid.wall_name(validity_grid.wall_angle(str(wall))) for wall in grid["walls"]]
     assert walls == ["no-slip", "5.0"]
-    assert set(columns) == {(wall, str(zeta)) for wall in walls for zeta in grid["zeta_deg"]} | {("7.0", "26.0")}
+    assert set(columns) == {(wall, str(slope)) for wall in walls for slope in grid["slope_deg"]} | {("7.0", "26.0")}
     narrow = columns[("no-slip", "26.0")]["points"]
     assert [p["eps"] for p in narrow] == validity_grid.aspect_ratios(grid["eps_min"], grid["eps_max"],
                                                                  grid["eps_per_decade"])
@@ -120,12 +120,12 @@ def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channe
     assert quoted == [(0.1, config["full_rheology"]["levels"], "narrow_no_slip")]
     assert columns[("7.0", "26.0")]["points"] == [
         {"eps": 0.01, "levels": config["full_rheology"]["levels"], "case": "wide_slip"}]
-    assert all(p["levels"] == grid["levels"] for p in columns[("5.0", str(grid["zeta_deg"][0]))]["points"])
+    assert all(p["levels"] == grid["levels"] for p in columns[("5.0", str(grid["slope_deg"][0]))]["points"])
 
 
 @pytest.mark.parametrize(
     ("change", "message"),
-    [pytest.param({"zeta_deg": [26.0, 29.5]}, "config key validity_map.zeta_deg[1]: zeta_deg = 29.5",
+    [pytest.param({"slope_deg": [26.0, 29.5]}, "config key validity_map.slope_deg[1]: slope_deg = 29.5",
                   id="ill-posed-slope"),
      pytest.param({"eps_min": 0.2, "eps_max": 0.3}, "config key validity_map: no 10^(k/4) lies in",
                   id="empty-grid")],

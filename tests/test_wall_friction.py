@@ -20,7 +20,7 @@ def quoted_cases(theory):
     with QUOTED.open() as handle:
         rows = [row for row in csv.DictReader(handle) if row["theory"] == theory]
     return [
-        pytest.param(float(row["eps"]), float(row["zeta_deg"]),
+        pytest.param(float(row["eps"]), float(row["slope_deg"]),
                      float(row["zeta_w_deg"]) if row["zeta_w_deg"] else None, id=row["case"])
         for row in rows
     ]
@@ -84,14 +84,14 @@ def test_energy_is_the_integral_of_the_law_and_convex():
     assert WallLaw.constant(10.0).energy(2.0) == pytest.approx(2.0 * math.tan(math.radians(10.0)))
 
 
-@pytest.mark.parametrize(("eps", "zeta_deg", "zeta_w_deg"), quoted_cases("depth-averaged"))
-def test_equal_angles_reduce_to_the_constant_wall(eps, zeta_deg, zeta_w_deg):
+@pytest.mark.parametrize(("eps", "slope_deg", "zeta_w_deg"), quoted_cases("depth-averaged"))
+def test_equal_angles_reduce_to_the_constant_wall(eps, slope_deg, zeta_w_deg):
     """μ_w1 = μ_w2: the same ū_f as the constant law, for any velocity scale (no-slip: a wall
     angle above ζ_w*, which sticks)."""
-    constant = solve_depth_averaged(eps, zeta_deg, zeta_w_deg)
+    constant = solve_depth_averaged(eps, slope_deg, zeta_w_deg)
     angle = zeta_w_deg if zeta_w_deg is not None else constant.zeta_w_star_deg + 5.0
     for scale in (0.01, 0.3, 10.0):
-        law = solve_depth_averaged(eps, zeta_deg, wall_law=WallLaw(angle, angle, scale))
+        law = solve_depth_averaged(eps, slope_deg, wall_law=WallLaw(angle, angle, scale))
         assert abs(law.u_f - constant.u_f) <= max(law.error_estimate, constant.error_estimate)
         assert law.wall_condition == constant.wall_condition
 
@@ -156,7 +156,7 @@ def _json(capsys, argv):
 
 
 def test_cli_wall_law_is_the_solver_law(capsys):
-    case = ["depth-averaged", "--eps", "0.1", "--zeta", "26", "--json"]
+    case = ["depth-averaged", "--eps", "0.1", "--slope", "26", "--json"]
     result = _json(capsys, [*case, "--wall-law", "static=2,dynamic=9,scale=0.2"])
     assert result["wall_law"] == {"static_deg": 2.0, "dynamic_deg": 9.0, "scale": 0.2}
     assert result["u_f"] == solve_depth_averaged(0.1, 26.0, wall_law=WallLaw(2.0, 9.0, 0.2)).u_f
@@ -177,13 +177,13 @@ def test_cli_wall_law_errors_exit_2_naming_the_option(capsys, arguments, message
     from chuteflow.cli import main
 
     with pytest.raises(SystemExit) as stop:
-        main(["depth-averaged", "--eps", "0.1", "--zeta", "26", *arguments])
+        main(["depth-averaged", "--eps", "0.1", "--slope", "26", *arguments])
     assert stop.value.code == 2
     assert message in capsys.readouterr().err
 
 
 def test_cli_full_takes_the_wall_law(capsys):
-    case = ["full", "--eps", "0.1", "--zeta", "26", "--resolution", "4", "--json"]
+    case = ["full", "--eps", "0.1", "--slope", "26", "--resolution", "4", "--json"]
     law = _json(capsys, [*case, "--wall-law", "static=7,dynamic=7"])
     assert law["wall_law"] == {"static_deg": 7.0, "dynamic_deg": 7.0, "scale": 1.0}
     assert law["u_f"] == _json(capsys, [*case, "--zeta-w", "7"])["u_f"]
@@ -225,16 +225,16 @@ def test_full_rheology_wall_energy_is_convex_with_a_consistent_hessian():
         assert d.ravel() @ dense @ d.ravel() > 0.0
 
 
-@pytest.mark.parametrize(("eps", "zeta_deg", "zeta_w_deg"), quoted_cases("full"))
-def test_full_rheology_equal_angles_reduce_to_the_constant_wall(eps, zeta_deg, zeta_w_deg):
+@pytest.mark.parametrize(("eps", "slope_deg", "zeta_w_deg"), quoted_cases("full"))
+def test_full_rheology_equal_angles_reduce_to_the_constant_wall(eps, slope_deg, zeta_w_deg):
     """μ_w1 = μ_w2: the same ū_f as the constant wall in the quoted channels, for any velocity
     scale (the no-slip channel has no Coulomb equivalent: its ε with the other channel's 7°)."""
     from chuteflow.steady.full_rheology import solve_full_rheology
 
     angle = 7.0 if zeta_w_deg is None else zeta_w_deg
-    constant = solve_full_rheology(eps, zeta_deg, angle, resolution=2)
+    constant = solve_full_rheology(eps, slope_deg, angle, resolution=2)
     for scale in (0.01, 10.0):
-        law = solve_full_rheology(eps, zeta_deg, wall_law=WallLaw(angle, angle, scale), resolution=2)
+        law = solve_full_rheology(eps, slope_deg, wall_law=WallLaw(angle, angle, scale), resolution=2)
         assert law.u_f == constant.u_f
 
 

@@ -32,13 +32,13 @@ def small_config() -> dict:
     config["fig04b"]["points"] = 5
     config["cross_sections"].update(y_points=21, z_points=11)
     config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
-    config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
+    config["fig09"].update(series=[{"W_mm": 15.0, "slope_deg": 26.0}], points=4)
     config["full_rheology"].update(
         levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
     )
     config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
     config["x1"].update(
-        channels=[{"name": "w100", "W_mm": 100.0, "h0_mm": 4.55, "zeta_deg": 26.0, "cells_y": 24, "end_time_s": 2.0}],
+        channels=[{"name": "w100", "W_mm": 100.0, "h0_mm": 4.55, "slope_deg": 26.0, "cells_y": 24, "end_time_s": 2.0}],
         profile_times_s=[0.0, 0.5], fit_above_final_factor=3.0, output_interval_s=0.02,
     )
     config["x2"].update(series=[{"name": "w100", "W_mm": 100.0, "M_kg_s": [0.14], "length_m": 0.5, "cells_x": 16,
@@ -55,7 +55,7 @@ def small_config() -> dict:
         constant_sweep={"min_deg": 0.0, "max_deg": 10.0, "points": 2}, levels=[1, 2], y_points=5,
     )
     config["validity_map"].update(
-        walls=["no-slip"], zeta_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
+        walls=["no-slip"], slope_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
         levels=[1, 2, 4], y_points=11,
     )
     return config

@@ -5,8 +5,8 @@
 # each case is then the shipped fine grid, so the error estimates shrink with the grid.
 x1:
   channels:
-    - {name: w100, W_mm: 100.0, h0_mm: 4.55, zeta_deg: 26.0, cells_y: 128, end_time_s: 6.0}
-    - {name: w15, W_mm: 15.0, h0_mm: 3.01, zeta_deg: 28.0, cells_y: 48, end_time_s: 14.0}
+    - {name: w100, W_mm: 100.0, h0_mm: 4.55, slope_deg: 26.0, cells_y: 128, end_time_s: 6.0}
+    - {name: w15, W_mm: 15.0, h0_mm: 3.01, slope_deg: 28.0, cells_y: 48, end_time_s: 14.0}
 x2:
   series:
     - {name: w15, W_mm: 15.0, M_kg_s: [0.007, 0.012, 0.018, 0.025, 0.035], length_m: 0.6, cells_x: 60, cells_y: 24, end_time_s: 8.0}

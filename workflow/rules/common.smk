@@ -104,16 +104,16 @@ def case_settings(case):
 
 
 def validity_column_settings(wildcards):
-    """Points and numerics of the Figure X6 column (``wildcards.wall``, ``wildcards.zeta``)."""
-    return VALIDITY_COLUMNS[(wildcards.wall, wildcards.zeta)]
+    """Points and numerics of the Figure X6 column (``wildcards.wall``, ``wildcards.slope``)."""
+    return VALIDITY_COLUMNS[(wildcards.wall, wildcards.slope)]
 
 
 def validity_column_tables():
     """The table of every column of the Figure X6 map."""
     return [
         path
-        for wall, zeta in VALIDITY_COLUMNS
-        for path in expand(rules.validity_column.output.column, wall=wall, zeta=zeta)
+        for wall, slope in VALIDITY_COLUMNS
+        for path in expand(rules.validity_column.output.column, wall=wall, slope=slope)
     ]
 
 
@@ -235,12 +235,14 @@ def manifest_jobs():
     jobs += [
         {
             "rule": "validity_column",
-            "outputs": expand(list(rules.validity_column.output), wall=wall, zeta=zeta),
-            "settings": VALIDITY_COLUMNS[(wall, zeta)],
+            "outputs": expand(
+                list(rules.validity_column.output), wall=wall, slope=slope
+            ),
+            "settings": VALIDITY_COLUMNS[(wall, slope)],
             "code": table_code("validity_column"),
-            "benchmark": benchmark_of(rules.validity_column, wall=wall, zeta=zeta),
+            "benchmark": benchmark_of(rules.validity_column, wall=wall, slope=slope),
         }
-        for wall, zeta in VALIDITY_COLUMNS
+        for wall, slope in VALIDITY_COLUMNS
     ]
     jobs += [
         {

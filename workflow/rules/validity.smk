@@ -1,19 +1,19 @@
 # Figure X6, beyond the paper: where the depth-averaged theory agrees with the full mu(I)
-# rheology. One job per (wall, zeta) column of the map, keyed by its parameter values.
+# rheology. One job per (wall, slope) column of the map, keyed by its parameter values.
 
 
 rule validity_column:
     input:
         code=table_code("validity_column"),
     output:
-        column=f"{VALIDITY}/wall~{{wall}}/zeta~{{zeta}}.csv",
+        column=f"{VALIDITY}/wall~{{wall}}/slope~{{slope}}.csv",
     log:
-        "logs/validity/wall~{wall}/zeta~{zeta}.log",
+        "logs/validity/wall~{wall}/slope~{slope}.log",
     benchmark:
-        benchmark_file("validity_column_wall~{wall}_zeta~{zeta}")
+        benchmark_file("validity_column_wall~{wall}_slope~{slope}")
     wildcard_constraints:
         wall="no-slip|[0-9.]+",
-        zeta="[0-9.]+",
+        slope="[0-9.]+",
     conda:
         "../envs/chuteflow.yaml"
     params:

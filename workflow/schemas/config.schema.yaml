@@ -38,11 +38,11 @@ definitions:
     type: object
     description: a surface-velocity figure (10 or 11)
     additionalProperties: false
-    required: [W_mm, h0_mm, zeta_deg, zeta_w_deg, full_zeta_w_deg, y_points]
+    required: [W_mm, h0_mm, slope_deg, zeta_w_deg, full_zeta_w_deg, y_points]
     properties:
       W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
       h0_mm: {type: number, exclusiveMinimum: 0, description: flow thickness in mm}
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       zeta_w_deg: {type: array, minItems: 1, items: {$ref: "#/definitions/wall_deg"}, description: wall friction of the depth-averaged curves}
       full_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
       y_points: {$ref: "#/definitions/points"}
@@ -65,18 +65,18 @@ properties:
     type: object
     description: Figure 2, no-slip profiles for several aspect ratios
     additionalProperties: false
-    required: [zeta_deg, eps, y_points]
+    required: [slope_deg, eps, y_points]
     properties:
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       eps: {type: array, minItems: 1, items: {$ref: "#/definitions/eps"}, description: aspect ratios}
       y_points: {$ref: "#/definitions/points"}
   fig03:
     type: object
     description: Figure 3, Coulomb-wall profiles and the slip-velocity inset
     additionalProperties: false
-    required: [zeta_deg, eps, zeta_w_deg, y_points, inset_zeta_w_max_deg, inset_points]
+    required: [slope_deg, eps, zeta_w_deg, y_points, inset_zeta_w_max_deg, inset_points]
     properties:
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       eps: {$ref: "#/definitions/eps"}
       zeta_w_deg: {type: array, minItems: 1, items: {$ref: "#/definitions/wall_deg"}, description: wall-friction angles}
       y_points: {$ref: "#/definitions/points"}
@@ -86,9 +86,9 @@ properties:
     type: object
     description: Figure 4(a), critical wall friction against aspect ratio
     additionalProperties: false
-    required: [zeta_deg, eps_min, eps_max, points]
+    required: [slope_deg, eps_min, eps_max, points]
     properties:
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       eps_min: {$ref: "#/definitions/eps"}
       eps_max: {$ref: "#/definitions/eps"}
       points: {$ref: "#/definitions/points"}
@@ -96,19 +96,19 @@ properties:
     type: object
     description: Figure 4(b), critical wall friction against slope angle
     additionalProperties: false
-    required: [eps, zeta_min_deg, zeta_max_deg, points]
+    required: [eps, slope_min_deg, slope_max_deg, points]
     properties:
       eps: {$ref: "#/definitions/eps"}
-      zeta_min_deg: {$ref: "#/definitions/slope_deg"}
-      zeta_max_deg: {$ref: "#/definitions/slope_deg"}
+      slope_min_deg: {$ref: "#/definitions/slope_deg"}
+      slope_max_deg: {$ref: "#/definitions/slope_deg"}
       points: {$ref: "#/definitions/points"}
   cross_sections:
     type: object
     description: the two channels of Figures 5-8
     additionalProperties: false
-    required: [zeta_deg, cases, y_points, z_points, profile_y_hat]
+    required: [slope_deg, cases, y_points, z_points, profile_y_hat]
     properties:
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       cases:
         type: array
         minItems: 1
@@ -171,10 +171,10 @@ properties:
         items:
           type: object
           additionalProperties: false
-          required: [W_mm, zeta_deg]
+          required: [W_mm, slope_deg]
           properties:
             W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
-            zeta_deg: {$ref: "#/definitions/slope_deg"}
+            slope_deg: {$ref: "#/definitions/slope_deg"}
       h0_min_mm: {type: number, exclusiveMinimum: 0, description: smallest thickness in mm}
       h0_max_mm: {type: number, exclusiveMinimum: 0, description: largest thickness in mm}
       points: {$ref: "#/definitions/points"}
@@ -226,12 +226,12 @@ properties:
         items:
           type: object
           additionalProperties: false
-          required: [name, W_mm, h0_mm, zeta_deg, cells_y, end_time_s]
+          required: [name, W_mm, h0_mm, slope_deg, cells_y, end_time_s]
           properties:
             name: {type: string, pattern: "^[a-z0-9]+$", description: case name (lower-case letters and digits)}
             W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
             h0_mm: {type: number, exclusiveMinimum: 0, description: flow thickness in mm}
-            zeta_deg: {$ref: "#/definitions/slope_deg"}
+            slope_deg: {$ref: "#/definitions/slope_deg"}
             cells_y: {type: integer, minimum: 8, description: cells across the fine grid (the coarse grid has half)}
             end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
       coulomb_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
@@ -245,9 +245,9 @@ properties:
     type: object
     description: Figure X2 (beyond the paper), the chute fed with mass flux M at x = 0
     additionalProperties: false
-    required: [zeta_deg, zeta_w_deg, series, output_interval_s, stations_m]
+    required: [slope_deg, zeta_w_deg, series, output_interval_s, stations_m]
     properties:
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       zeta_w_deg: {$ref: "#/definitions/wall_deg"}
       series:
         type: array
@@ -271,9 +271,9 @@ properties:
     type: object
     description: Figure X3 (beyond the paper), roll-wave growth rates and a forced roll-wave train, one-dimensional
     additionalProperties: false
-    required: [zeta_deg, h0_mm, wavelengths_m, cells_per_wavelength, amplitude, end_time_s, output_interval_s, dispersion_points, roll_waves]
+    required: [slope_deg, h0_mm, wavelengths_m, cells_per_wavelength, amplitude, end_time_s, output_interval_s, dispersion_points, roll_waves]
     properties:
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       h0_mm: {type: number, exclusiveMinimum: 0, description: thickness of the steady uniform flow in mm}
       wavelengths_m: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: wavelengths of the growth-rate runs in m}
       cells_per_wavelength: {type: integer, minimum: 8, description: cells of the fine growth-rate runs (the coarse ones have half)}
@@ -297,10 +297,10 @@ properties:
     type: object
     description: Figure X4 (beyond the paper), a box of grains released between walls onto the dry bed
     additionalProperties: false
-    required: [W_mm, zeta_deg, coulomb_zeta_w_deg, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, front_threshold_mm, animation_fps]
+    required: [W_mm, slope_deg, coulomb_zeta_w_deg, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, front_threshold_mm, animation_fps]
     properties:
       W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
-      zeta_deg: {$ref: "#/definitions/slope_deg"}
+      slope_deg: {$ref: "#/definitions/slope_deg"}
       coulomb_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
       thickness_mm: {type: number, exclusiveMinimum: 0, description: thickness of the released box in mm}
       box_length_m: {type: number, exclusiveMinimum: 0, description: downslope length of the box in m}
@@ -368,7 +368,7 @@ properties:
     type: object
     description: Figure X6, the map of agreement between the depth-averaged theory and the full mu(I) rheology
     additionalProperties: false
-    required: [walls, zeta_deg, eps_min, eps_max, eps_per_decade, levels, y_points]
+    required: [walls, slope_deg, eps_min, eps_max, eps_per_decade, levels, y_points]
     properties:
       walls:
         type: array
@@ -377,7 +377,7 @@ properties:
         description: wall types, each "no-slip" or a Coulomb wall-friction angle in degrees
         items:
           oneOf: [{const: no-slip}, {$ref: "#/definitions/wall_deg"}]
-      zeta_deg:
+      slope_deg:
         type: array
         minItems: 1
         uniqueItems: true

@@ -68,7 +68,7 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--thickness-mm", type=float, help="flow thickness h₀ in mm (with --width-mm)")
     parser.add_argument(
-        "--zeta", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)"
+        "--slope", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)"
     )
     wall = parser.add_mutually_exclusive_group(required=True)
     wall.add_argument("--no-slip", action="store_true", help="no-slip walls (4.19)")
@@ -95,7 +95,7 @@ class Case:
     """One channel as given on the command line."""
 
     eps: float
-    zeta_deg: float
+    slope_deg: float
     zeta_w_deg: float | None
     material: object
     channel: object | None
@@ -128,11 +128,11 @@ def _case(args: argparse.Namespace) -> Case:
     if args.width_mm is None:
         if args.thickness_mm is not None:
             raise UsageError("--thickness-mm needs --width-mm (or give --eps alone)")
-        return Case(args.eps, args.zeta, zeta_w, material, None, args.wall_law)
+        return Case(args.eps, args.slope, zeta_w, material, None, args.wall_law)
     if args.thickness_mm is None:
         raise UsageError("--width-mm needs --thickness-mm")
-    channel = Channel.from_mm(args.width_mm, args.thickness_mm, args.zeta, zeta_w, material)
-    return Case(channel.eps, args.zeta, zeta_w, material, channel, args.wall_law)
+    channel = Channel.from_mm(args.width_mm, args.thickness_mm, args.slope, zeta_w, material)
+    return Case(channel.eps, args.slope, zeta_w, material, channel, args.wall_law)
 
 
 def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
@@ -174,7 +174,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     from chuteflow.steady.depth_averaged import solve_depth_averaged
 
     case = _case(args)
-    solution = solve_depth_averaged(case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material,
+    solution = solve_depth_averaged(case.eps, case.slope_deg, case.zeta_w_deg, material=case.material,
                                     wall_law=case.wall_law)
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
@@ -183,7 +183,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     return {
         "theory": "depth-averaged",
         "eps": solution.eps,
-        "zeta_deg": solution.zeta_deg,
+        "slope_deg": solution.slope_deg,
         "zeta_w_deg": solution.zeta_w_deg,
         **({"wall_law": case.wall_law.as_dict()} if case.wall_law else {}),
         "u_f": solution.u_f,
@@ -221,7 +221,7 @@ def _full(args: argparse.Namespace) -> dict:
     case = _case(args)
     reporter = Progress("chuteflow full")
     estimate = full_rheology.solve_with_error_estimate(
-        case.eps, case.zeta_deg, case.zeta_w_deg, material=case.material, wall_law=case.wall_law,
+        case.eps, case.slope_deg, case.zeta_w_deg, material=case.material, wall_law=case.wall_law,
         resolution=args.resolution, regularisation=args.regularisation,
         progress=lambda level, iteration, residual: reporter.report(
             f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"
@@ -427,7 +427,7 @@ def _print_report(result: dict) -> int:
 
 OPTION_OF_PARAMETER = {
     "eps": "--eps",
-    "zeta_deg": "--zeta",
+    "slope_deg": "--slope",
     "zeta_w_deg": "--zeta-w",
     "width_mm": "--width-mm",
     "thickness_mm": "--thickness-mm",

@@ -44,7 +44,7 @@ def figure_02(profiles: str):
     colours = plt.cm.viridis(np.linspace(0.0, 0.9, table["eps"].nunique()))
     for colour, (eps, group) in zip(colours, table.groupby("eps")):
         axis.plot(group["y_hat"], group["u_hat"], color=colour, label=f"$\\varepsilon = {eps:g}$")
-    _profile_axes(axis, f"no-slip walls, $\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$")
+    _profile_axes(axis, f"no-slip walls, $\\zeta = {table['slope_deg'].iloc[0]:g}^\\circ$")
     return figure
 
 
@@ -61,7 +61,7 @@ def figure_03(profiles: str, slip_velocity: str):
     _profile_axes(
         axis,
         f"Coulomb walls, $\\varepsilon = {table['eps'].iloc[0]:g}$, "
-        f"$\\zeta = {table['zeta_deg'].iloc[0]:g}^\\circ$",
+        f"$\\zeta = {table['slope_deg'].iloc[0]:g}^\\circ$",
     )
     inset = axis.inset_axes([0.33, 0.1, 0.34, 0.4])
     inset.plot(inset_table["zeta_w_deg"], inset_table["u_wall"], color="k", linewidth=1.2)
@@ -96,12 +96,12 @@ def _phase_panel(axis, x, critical, xlabel: str, log_x: bool) -> None:
 def figure_04(against_eps: str, against_slope: str):
     """Figure 4: slip (white) and no-slip (shaded) regions bounded by ζ_w*(ε, ζ)."""
     by_eps = pd.read_csv(against_eps).sort_values("eps")
-    by_slope = pd.read_csv(against_slope).sort_values("zeta_deg")
+    by_slope = pd.read_csv(against_slope).sort_values("slope_deg")
     figure, (left, right) = plt.subplots(1, 2, figsize=(7.5, 3.2), constrained_layout=True)
     _phase_panel(left, by_eps["eps"].to_numpy(), by_eps["zeta_w_star_deg"].to_numpy(),
                  "$\\varepsilon$", log_x=True)
-    left.set_title(f"(a) $\\zeta = {by_eps['zeta_deg'].iloc[0]:g}^\\circ$")
-    _phase_panel(right, by_slope["zeta_deg"].to_numpy(), by_slope["zeta_w_star_deg"].to_numpy(),
+    left.set_title(f"(a) $\\zeta = {by_eps['slope_deg'].iloc[0]:g}^\\circ$")
+    _phase_panel(right, by_slope["slope_deg"].to_numpy(), by_slope["zeta_w_star_deg"].to_numpy(),
                  "$\\zeta$ (deg)", log_x=False)
     right.set_title(f"(b) $\\varepsilon = {by_slope['eps'].iloc[0]:g}$")
     return figure
@@ -166,11 +166,11 @@ def figure_09(flux: str, measured: str):
     theory = pd.read_csv(flux)
     data = pd.read_csv(measured)
     figure, (linear, logarithmic) = plt.subplots(1, 2, figsize=(8.0, 3.6), constrained_layout=True)
-    series = list(theory.groupby(["W_mm", "zeta_deg"], sort=False))
+    series = list(theory.groupby(["W_mm", "slope_deg"], sort=False))
     colours = plt.cm.tab10(np.arange(len(series)) % 10)
     for colour, ((width, zeta), group) in zip(colours, series):
         label = f"W = {width:g} mm, $\\zeta = {zeta:g}^\\circ$"
-        points = data[(data["W_mm"] == width) & (data["zeta_deg"] == zeta)]
+        points = data[(data["W_mm"] == width) & (data["slope_deg"] == zeta)]
         for axis in (linear, logarithmic):
             axis.plot(group["h0_mm"], group["M_kg_s"], color=colour, label=label)
             axis.plot(group["h0_mm"], group["M0_kg_s"], color=colour, linestyle="--", linewidth=0.9)
@@ -251,7 +251,7 @@ def _surface_figure(surface: str):
     first = table.iloc[0]
     axis.set(xlabel="$\\hat y$", ylabel="$\\hat u_s$", xlim=(0, 1), ylim=(0, None),
              title=(f"W = {first['W_mm']:g} mm, $h_0$ = {first['h0_mm']:g} mm "
-                    f"($\\varepsilon = {first['eps']:.3g}$), $\\zeta = {first['zeta_deg']:g}^\\circ$"))
+                    f"($\\varepsilon = {first['eps']:.3g}$), $\\zeta = {first['slope_deg']:g}^\\circ$"))
     axis.legend(frameon=False, fontsize=7, loc="lower center")
     return figure
 
@@ -306,7 +306,7 @@ def figure_x6(validity_map: str, channels: str):
     table = pd.read_csv(validity_map, dtype={"wall": str, "case": str})
     marks = pd.read_csv(channels)
     walls = [wall for wall, rows in table.groupby("wall", sort=False)
-             if rows["zeta_deg"].nunique() > 1 and rows["eps"].nunique() > 1]
+             if rows["slope_deg"].nunique() > 1 and rows["eps"].nunique() > 1]
     if not walls:
         raise ValueError(f"{validity_map}: no wall type has two slopes and two aspect ratios to map")
     quoted = table[table["case"].notna()]
@@ -314,7 +314,7 @@ def figure_x6(validity_map: str, channels: str):
                                 squeeze=False, sharex=True, sharey=True, constrained_layout=True)
     for row_axes, wall in zip(axes, walls):
         rows = table[table["wall"] == wall]
-        grid = {name: rows.pivot(index="zeta_deg", columns="eps", values=name)
+        grid = {name: rows.pivot(index="slope_deg", columns="eps", values=name)
                 for name in ("rel_diff_u_f", *(flag for _, flag, _, _ in VALIDITY_PANELS),
                              *(measure for measure, _, _, _ in VALIDITY_PANELS))}
         eps, zeta = grid["rel_diff_u_f"].columns.to_numpy(), grid["rel_diff_u_f"].index.to_numpy()
@@ -341,14 +341,14 @@ def figure_x6(validity_map: str, channels: str):
                 walls_note = "" if case.wall == wall else f", $\\zeta_w = {float(case.wall):g}^\\circ$"
                 value = getattr(case, measure)
                 text = f"{value:+.2%}" if measure == "rel_diff_u_f" else f"{value:.3g}"
-                axis.plot(case.eps, case.zeta_deg, "*", color="tab:red", markersize=11,
+                axis.plot(case.eps, case.slope_deg, "*", color="tab:red", markersize=11,
                           markeredgecolor="w", label="paper's channels (§6), with their value")
-                axis.annotate(f"{text}{walls_note}", (case.eps, case.zeta_deg), xytext=(6, 5),
+                axis.annotate(f"{text}{walls_note}", (case.eps, case.slope_deg), xytext=(6, 5),
                               textcoords="offset points", fontsize=7, color="tab:red", bbox=LABEL_BOX)
             for channel in marks.itertuples(index=False):
-                axis.plot(channel.eps, channel.zeta_deg, "^", color="tab:orange",
+                axis.plot(channel.eps, channel.slope_deg, "^", color="tab:orange",
                           markeredgecolor="k", markersize=7, label="channels of Figs 10-11")
-                axis.annotate(channel.channel.replace("fig", "Fig. "), (channel.eps, channel.zeta_deg),
+                axis.annotate(channel.channel.replace("fig", "Fig. "), (channel.eps, channel.slope_deg),
                               xytext=(5, -10), textcoords="offset points", fontsize=7, bbox=LABEL_BOX)
             axis.set_xscale("log")
             axis.set(xlim=(_cell_edges(eps, True)[0], _cell_edges(eps, True)[-1]),
@@ -495,7 +495,7 @@ def figure_x1(relaxation: str, history: str, profiles: str):
         frame = group[group["time_s"] == times[-1]]
         axis.plot(frame["y_hat"], frame["u_hat_theory"], "k-", linewidth=1.0, label="(4.17)")
         axis.set(xlabel="$\\hat y$", xlim=(0, 1), ylim=(0, 1.1),
-                 title=f"(a) {_case_label(row.case)}, $\\zeta = {row.zeta_deg:g}^\\circ$", ylabel="$\\hat u$")
+                 title=f"(a) {_case_label(row.case)}, $\\zeta = {row.slope_deg:g}^\\circ$", ylabel="$\\hat u$")
         axis.title.set_fontsize(8)
         if times != legend_times:  # a legend wherever the times shown change (each channel's first panel)
             axis.legend(frameon=False, fontsize=6, loc="lower center")
@@ -560,7 +560,7 @@ def figure_x2(fed_chute: str, centreline: str, stations: str, flux: str):
         label = f"W = {width:g} mm"
         axes["c"].errorbar(rows["M_kg_s"], rows["development_length_m"], yerr=rows["development_length_error_m"],
                            fmt="o-", color=colours[width], markersize=4, capsize=2, label=label)
-        series = curve[(curve["W_mm"] == width) & (curve["zeta_deg"] == rows["zeta_deg"].iloc[0])]
+        series = curve[(curve["W_mm"] == width) & (curve["slope_deg"] == rows["slope_deg"].iloc[0])]
         axes["d"].plot(series["h0_mm"], series["M_kg_s"], color=colours[width], label=f"{label}, (5.6) Figure 9")
         axes["d"].errorbar(rows["h_inf_mm"], rows["M_kg_s"], xerr=rows["h_inf_error_mm"], fmt="o",
                            color=colours[width], markersize=4, fillstyle="none", capsize=2,
@@ -604,7 +604,7 @@ def figure_x3(growth: str, dispersion: str, cutoff: str, train: str):
                  label=f"$k_c$ = {cut['cutoff_wavenumber_per_m']:.0f} m$^{{-1}}$ "
                        f"($\\lambda_c$ = {cut['cutoff_wavelength_m'] * 1e3:.1f} mm)")
     axis.set(xscale="log", xlabel="k (m$^{-1}$)", ylabel="Re $\\sigma$ (s$^{-1}$)",
-             title=f"(a) $h_0$ = {cut['h0_mm']:g} mm, $\\zeta = {cut['zeta_deg']:g}^\\circ$, "
+             title=f"(a) $h_0$ = {cut['h0_mm']:g} mm, $\\zeta = {cut['slope_deg']:g}^\\circ$, "
                    f"Fr = {cut['froude']:.2f}")
     axis.legend(fontsize=7, loc="lower left", framealpha=0.95, edgecolor="none")  # over the k_c line
     x = waves["x"].values

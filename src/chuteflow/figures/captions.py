@@ -7,22 +7,22 @@ without importing matplotlib.
 CAPTIONS = {
     "fig02": (
         "Paper Figure 2. Depth-averaged velocity û(ŷ) solving (4.17)–(4.18) with no-slip walls "
-        "(4.19) at ζ = {fig02[zeta_deg]}°, for ε = {fig02[eps]}; dashed: the inviscid solution û = 1."
+        "(4.19) at ζ = {fig02[slope_deg]}°, for ε = {fig02[eps]}; dashed: the inviscid solution û = 1."
     ),
     "fig03": (
         "Paper Figure 3. û(ŷ) solving (4.17) with Coulomb walls (4.20)–(4.21) at ε = {fig03[eps]}, "
-        "ζ = {fig03[zeta_deg]}°, for ζ_w = {fig03[zeta_w_deg]}°. Inset: wall velocity û_w against ζ_w "
+        "ζ = {fig03[slope_deg]}°, for ζ_w = {fig03[zeta_w_deg]}°. Inset: wall velocity û_w against ζ_w "
         "on [0°, {fig03[inset_zeta_w_max_deg]}°]; the walls stick (û_w = 0) for ζ_w ≥ ζ_w*, marked."
     ),
     "fig04": (
         "Paper Figure 4. Critical wall friction ζ_w* of (4.17)–(4.21), above which the walls stick "
         "(shaded) and below which they slip (white): (a) against ε in [{fig04a[eps_min]}, "
-        "{fig04a[eps_max]}] at ζ = {fig04a[zeta_deg]}°; (b) against ζ in [{fig04b[zeta_min_deg]}°, "
-        "{fig04b[zeta_max_deg]}°] at ε = {fig04b[eps]}."
+        "{fig04a[eps_max]}] at ζ = {fig04a[slope_deg]}°; (b) against ζ in [{fig04b[slope_min_deg]}°, "
+        "{fig04b[slope_max_deg]}°] at ε = {fig04b[eps]}."
     ),
     "fig05": (
         "Paper Figure 5. Bagnold reconstruction û(ŷ)f(ẑ) (5.1), (5.3) of the depth-averaged solution "
-        "at ζ = {cross_sections[zeta_deg]}° for the channels {cross_sections[cases]}; black line: "
+        "at ζ = {cross_sections[slope_deg]}° for the channels {cross_sections[cases]}; black line: "
         "û = û_f (5.5). Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}."
     ),
     "fig06": (
@@ -46,13 +46,13 @@ CAPTIONS = {
     ),
     "fig10": (
         "Paper Figure 10. Surface velocity û_s(ŷ) for W = {fig10[W_mm]} mm, h₀ = {fig10[h0_mm]} mm, "
-        "ζ = {fig10[zeta_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig10[zeta_w_deg]}° (solid, dash-dot) "
+        "ζ = {fig10[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig10[zeta_w_deg]}° (solid, dash-dot) "
         "and full μ(I) û(ŷ, 1) at ζ_w = {fig10[full_zeta_w_deg]}° (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
     "fig11": (
         "Paper Figure 11. Surface velocity û_s(ŷ) for W = {fig11[W_mm]} mm, h₀ = {fig11[h0_mm]} mm, "
-        "ζ = {fig11[zeta_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
+        "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
         "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
@@ -68,7 +68,7 @@ CAPTIONS = {
     "x2": (
         "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
         "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
-        "ζ = {x2[zeta_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
+        "ζ = {x2[slope_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
         "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
         "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
         "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "
@@ -76,7 +76,7 @@ CAPTIONS = {
     ),
     "x3": (
         "Beyond the paper, X3: roll waves and the viscous cut-off (tests §2.2). Steady uniform flow, "
-        "h₀ = {x3[h0_mm]} mm, ζ = {x3[zeta_deg]}°. (a) Growth rate Re σ of a linear eigenmode against "
+        "h₀ = {x3[h0_mm]} mm, ζ = {x3[slope_deg]}°. (a) Growth rate Re σ of a linear eigenmode against "
         "wavenumber, measured in one-wavelength periodic 1-D runs of {x3[cells_per_wavelength]} cells "
         "(points), against the dispersion relation of (3.7)–(3.8) (lines), viscous and inviscid; the "
         "viscous cut-off k_c is marked. (b) h(x) at the end of a 1-D chute fed with the flux "
@@ -86,7 +86,7 @@ CAPTIONS = {
     "x4": (
         "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
         "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
-        "released at rest at ζ = {x4[zeta_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
+        "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
         "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
         "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
         "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
@@ -114,7 +114,7 @@ CAPTIONS = {
         "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
         "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]}, "
         "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
-        "and ζ = {validity_map[zeta_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
+        "and ζ = {validity_map[slope_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
         "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
         "5 %, 10 %. Grey crosses: differences within the full solution's error estimate (unresolved). "
         "Stars: the channels of §6 (Figures 5–8); triangles: the channels of Figures 10–11."
@@ -155,7 +155,7 @@ def caption(name: str, config: dict) -> str:
         "fig02": {**config["fig02"], "eps": _listing(config["fig02"]["eps"])},
         "fig03": {**config["fig03"], "zeta_w_deg": _listing(config["fig03"]["zeta_w_deg"])},
         "fig09": {**config["fig09"], "series": "; ".join(
-            f"W = {s['W_mm']:g} mm at ζ = {s['zeta_deg']:g}°" for s in config["fig09"]["series"])},
+            f"W = {s['W_mm']:g} mm at ζ = {s['slope_deg']:g}°" for s in config["fig09"]["series"])},
         "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
         "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
         "x5": {**config["x5"], "pairs": "; ".join(
@@ -169,14 +169,14 @@ def caption(name: str, config: dict) -> str:
         "full_rheology": {**config["full_rheology"], "levels": _listing(config["full_rheology"]["levels"])},
         "x1": {**config["x1"], "profile_times_s": _listing(config["x1"]["profile_times_s"]),
                "channels": "; ".join(
-                   f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['zeta_deg']:g}°"
+                   f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['slope_deg']:g}°"
                    for c in config["x1"]["channels"]),
                "cells_y": " and ".join(f"{c['cells_y']}" for c in config["x1"]["channels"])},
         "x2": {**config["x2"], "stations_m": _listing(config["x2"]["stations_m"]), "series": "; ".join(
             f"W = {s['W_mm']:g} mm with M = {_listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
             for s in config["x2"]["series"])},
         "validity_map": {**config["validity_map"],
-                         **{key: _listing(config["validity_map"][key]) for key in ("zeta_deg", "levels")},
+                         **{key: _listing(config["validity_map"][key]) for key in ("slope_deg", "levels")},
                          "walls": " and ".join(_wall_type(wall) for wall in config["validity_map"]["walls"])},
     }
     return CAPTIONS[name].format(**readable)

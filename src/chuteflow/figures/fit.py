@@ -19,7 +19,7 @@ from chuteflow.measured.fitting import FitResult, Observations, predict, solutio
 
 def _label(channel) -> str:
     return (f"W = {channel.width_m / MM:g} mm, h₀ = {channel.thickness_m / MM:g} mm, "
-            f"ζ = {channel.zeta_deg:g}°")
+            f"ζ = {channel.slope_deg:g}°")
 
 
 def draw_fit(data: Observations, result: FitResult, path) -> None:
@@ -55,7 +55,7 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
         colour = f"C{k % 10}"
         axis.errorbar(data.y_hat[mine], data.value[mine], yerr=data.sigma[mine] if data.weighted else None,
                       fmt="x", color=colour, label=_label(channel))
-        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, result.law, result.theory)
+        solution = solution_for(channel.eps, channel.slope_deg, channel.material, result.law, result.theory)
         axis.plot(y, surface_velocity(solution, y), color=colour)
     axis.set(xlabel="$\\hat y = y/W$", ylabel="$\\hat u_s = u_s/\\bar u_0$", xlim=(0, 1),
              title="surface velocity: data (x), fit (line)")
@@ -63,9 +63,9 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
 
 def _draw_flux(axis, data: Observations, fitted: np.ndarray) -> None:
     """M/M₀ against h₀, one colour per series (W, ζ)."""
-    series = sorted({(c.width_m / MM, c.zeta_deg) for c in data.channels})
+    series = sorted({(c.width_m / MM, c.slope_deg) for c in data.channels})
     for s, (width, zeta) in enumerate(series):
-        members = [k for k, c in enumerate(data.channels) if (c.width_m / MM, c.zeta_deg) == (width, zeta)]
+        members = [k for k, c in enumerate(data.channels) if (c.width_m / MM, c.slope_deg) == (width, zeta)]
         mine = data.is_flux & np.isin(data.channel, members)
         if not mine.any():
             continue

@@ -187,7 +187,7 @@ def observations(
             continue
         source = table.attrs.get("source", "measured table")
         for position, row in enumerate(table.to_dict("records"), start=1):
-            key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["zeta_deg"]))
+            key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["slope_deg"]))
             if key not in channels:
                 try:
                     made.append(Channel.from_mm(*key, None, material))
@@ -246,7 +246,7 @@ class Theory:
         """ζ_stick of the module docstring: ζ_w*_max of ``channels``, or ζ₂ for the full theory."""
         if self.is_full:
             return max(c.material.zeta2_deg for c in channels)
-        return max(critical_wall_friction_deg(c.eps, c.zeta_deg, material=c.material)[0] for c in channels)
+        return max(critical_wall_friction_deg(c.eps, c.slope_deg, material=c.material)[0] for c in channels)
 
     def search_bound_deg(self, sticking_deg: float) -> float:
         """ζ_search: the largest angle searched (module docstring)."""
@@ -258,14 +258,14 @@ DEPTH_AVERAGED = Theory()
 
 
 @lru_cache(maxsize=512)
-def solution_for(eps: float, zeta_deg: float, material: Material, law: WallLaw,
+def solution_for(eps: float, slope_deg: float, material: Material, law: WallLaw,
                  theory: Theory = DEPTH_AVERAGED):
     """The solution of ``theory`` with ``law``, kept: the profile search, the plot and fits
     that start from the same guess solve the same channel at the same law again."""
     if theory.is_full:
-        return solve_full_rheology(eps, zeta_deg, material=material, wall_law=law,
+        return solve_full_rheology(eps, slope_deg, material=material, wall_law=law,
                                    resolution=theory.resolution)
-    return solve_depth_averaged(eps, zeta_deg, material=material, wall_law=law)
+    return solve_depth_averaged(eps, slope_deg, material=material, wall_law=law)
 
 
 def surface_velocity(solution, y_hat) -> np.ndarray:
@@ -285,10 +285,10 @@ def predict(data: Observations, law: WallLaw, theory: Theory = DEPTH_AVERAGED,
     result = np.empty(data.points)
     for k, channel in enumerate(data.channels):
         if starts is None:
-            solution = solution_for(channel.eps, channel.zeta_deg, channel.material, law, theory)
+            solution = solution_for(channel.eps, channel.slope_deg, channel.material, law, theory)
         else:
             solution = starts[k] = solve_full_rheology(
-                channel.eps, channel.zeta_deg, material=channel.material, wall_law=law,
+                channel.eps, channel.slope_deg, material=channel.material, wall_law=law,
                 resolution=theory.resolution, start=starts.get(k))
         mine = data.channel == k
         flux = mine & data.is_flux
@@ -701,6 +701,6 @@ def synthetic_surface_velocity(
         y = np.linspace(0.0, width, points_per_channel)
         us = channel.uniform_velocity_m_s * surface_velocity(solution, y / width)
         noisy = np.maximum(us + noise_m_s * rng.standard_normal(len(y)), 0.0)
-        rows += [{"W_mm": width, "h0_mm": thickness, "zeta_deg": zeta, "y_mm": yk, "us_m_s": uk,
+        rows += [{"W_mm": width, "h0_mm": thickness, "slope_deg": zeta, "y_mm": yk, "us_m_s": uk,
                   "us_err_m_s": noise_m_s} for yk, uk in zip(y, noisy)]
     return pd.DataFrame(rows)

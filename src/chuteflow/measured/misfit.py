@@ -66,7 +66,7 @@ def _channel_for_row(
 ) -> Channel:
     """The :class:`Channel` of one measured row; a bad ζ (or ζ_w) is reported with its row."""
     try:
-        return Channel.from_mm(row["W_mm"], row["h0_mm"], row["zeta_deg"], zeta_w_deg, material)
+        return Channel.from_mm(row["W_mm"], row["h0_mm"], row["slope_deg"], zeta_w_deg, material)
     except ValueError as error:
         data_row = int(row[ROW_COLUMN]) if ROW_COLUMN in row else position
         raise MeasurementFileError([Problem(source, str(error), row=data_row)]) from None
@@ -83,7 +83,7 @@ def _with_theory(
     cache: dict[tuple[float, float, float], Channel] = {}
     extra = []
     for position, (_, row) in enumerate(measured.iterrows(), start=1):
-        key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["zeta_deg"]))
+        key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["slope_deg"]))
         if key not in cache:
             cache[key] = _channel_for_row(source, position, row, material, zeta_w_deg)
         extra.append(columns(cache[key], row))
@@ -174,7 +174,7 @@ def _misfit_table(
             {
                 "quantity": quantity,
                 "W_mm": values["W_mm"],
-                "zeta_deg": values["zeta_deg"],
+                "slope_deg": values["slope_deg"],
                 "h0_mm": values.get("h0_mm", math.nan),
                 "zeta_w_deg": math.nan if zeta_w_deg is None else float(zeta_w_deg),
                 "points": len(used),
@@ -196,7 +196,7 @@ def mass_flux_misfit(
     """RMS relative misfit of the viscous (5.7) and inviscid (5.8) mass flux per series (W, ζ).
 
     One row per series with the columns ``quantity`` (``"mass_flux"``), ``W_mm``,
-    ``zeta_deg``, ``h0_mm`` (NaN: a series spans many h₀), ``zeta_w_deg``, ``points``,
+    ``slope_deg``, ``h0_mm`` (NaN: a series spans many h₀), ``zeta_w_deg``, ``points``,
     ``points_excluded`` (always 0: M > 0 is enforced on loading),
     ``rms_rel_misfit_viscous`` and ``rms_rel_misfit_inviscid``.
     """

@@ -124,13 +124,13 @@ MASS_FLUX_SCHEMA = Schema(
     filename="mass_flux.csv",
     columns=(
         Column("W_mm", "W [mm]: channel width", **_POSITIVE),
-        Column("zeta_deg", "ζ [deg]: chute inclination"),
+        Column("slope_deg", "ζ [deg]: chute inclination"),
         Column("h0_mm", "h₀ [mm]: measured flow thickness", **_POSITIVE),
         Column("M_kg_s", "M [kg s⁻¹]: measured mass flux", **_POSITIVE),
         Column("M_err_kg_s", "uncertainty of M [kg s⁻¹]", required=False, **_NON_NEGATIVE),
         Column("h0_err_mm", "uncertainty of h₀ [mm]", required=False, **_NON_NEGATIVE),
     ),
-    series=("W_mm", "zeta_deg"),
+    series=("W_mm", "slope_deg"),
 )
 """``mass_flux.csv``: one row per experiment of Figure 9."""
 
@@ -140,13 +140,13 @@ SURFACE_VELOCITY_SCHEMA = Schema(
     columns=(
         Column("W_mm", "W [mm]: channel width", **_POSITIVE),
         Column("h0_mm", "h₀ [mm]: measured flow thickness", **_POSITIVE),
-        Column("zeta_deg", "ζ [deg]: chute inclination"),
+        Column("slope_deg", "ζ [deg]: chute inclination"),
         Column("y_mm", "y [mm]: cross-slope position from one sidewall, in [0, W]",
                **_NON_NEGATIVE),
         Column("us_m_s", "u_s [m s⁻¹]: measured surface velocity", **_NON_NEGATIVE),
         Column("us_err_m_s", "uncertainty of u_s [m s⁻¹]", required=False, **_NON_NEGATIVE),
     ),
-    series=("W_mm", "zeta_deg", "h0_mm"),
+    series=("W_mm", "slope_deg", "h0_mm"),
 )
 """``surface_velocity.csv``: one row per cross-slope position of Figures 10–11."""
 
@@ -226,12 +226,12 @@ def _row_problems(record: dict, material: Material | None, where: dict) -> list[
     if y > width:
         problems.append(Problem(**where, column="y_mm", value=f"{y:g}",
                                 message=f"lies outside the channel [0, W_mm = {width:g}]"))
-    zeta = record.get("zeta_deg", math.nan)
+    zeta = record.get("slope_deg", math.nan)
     if material is not None and math.isfinite(zeta):
         try:
             material.check_slope(zeta)
         except ValueError as error:
-            problems.append(Problem(**where, column="zeta_deg", value=f"{zeta:g}", message=str(error)))
+            problems.append(Problem(**where, column="slope_deg", value=f"{zeta:g}", message=str(error)))
     return problems
 
 

@@ -39,7 +39,7 @@ class Channel:
     """W [m]: the distance between the sidewalls (> 0)."""
     thickness_m: float
     """h₀ [m]: the uniform flow thickness (> 0)."""
-    zeta_deg: float
+    slope_deg: float
     """ζ [deg]: the chute inclination, in (ζ₁, ζ₂) of ``material``."""
     zeta_w_deg: float | None = None
     """ζ_w [deg]: the sidewall friction angle of the Coulomb condition (4.14)–(4.15), in
@@ -54,7 +54,7 @@ class Channel:
         object.__setattr__(
             self, "thickness_m", require_in_range("thickness_m", self.thickness_m, 0.0, math.inf)
         )
-        object.__setattr__(self, "zeta_deg", self.material.check_slope(self.zeta_deg))
+        object.__setattr__(self, "slope_deg", self.material.check_slope(self.slope_deg))
         object.__setattr__(self, "zeta_w_deg", check_wall_friction(self.zeta_w_deg))
 
     @classmethod
@@ -62,14 +62,14 @@ class Channel:
         cls,
         width_mm: float,
         thickness_mm: float,
-        zeta_deg: float,
+        slope_deg: float,
         zeta_w_deg: float | None = None,
         material: Material = TABLE1,
     ) -> "Channel":
         """The channel of width W = ``width_mm`` [mm] and thickness h₀ = ``thickness_mm`` [mm]."""
         width = require_in_range("width_mm", width_mm, 0.0, math.inf)
         thickness = require_in_range("thickness_mm", thickness_mm, 0.0, math.inf)
-        return cls(width * MM, thickness * MM, zeta_deg, zeta_w_deg, material)
+        return cls(width * MM, thickness * MM, slope_deg, zeta_w_deg, material)
 
     @property
     def eps(self) -> float:
@@ -79,13 +79,13 @@ class Channel:
     @property
     def uniform_velocity_m_s(self) -> float:
         """ū₀ = β√(g cos ζ) h₀^{3/2}/(𝓛γ) [m s⁻¹], the inviscid depth-averaged velocity (4.8)."""
-        return self.material.uniform_velocity_m_s(self.zeta_deg, self.thickness_m)
+        return self.material.uniform_velocity_m_s(self.slope_deg, self.thickness_m)
 
     @cached_property
     def solution(self) -> DepthAveragedSolution:
         """The scaled depth-averaged solution û(ŷ) of (4.17)–(4.21) at ε, ζ and ζ_w."""
         return solve_depth_averaged(
-            self.eps, self.zeta_deg, self.zeta_w_deg, material=self.material
+            self.eps, self.slope_deg, self.zeta_w_deg, material=self.material
         )
 
     def _y_hat(self, y_m) -> np.ndarray:
@@ -151,7 +151,7 @@ class Channel:
             * m.solid_fraction
             * self.width_m
             * m.beta
-            * math.sqrt(m.g_normal(self.zeta_deg))
+            * math.sqrt(m.g_normal(self.slope_deg))
             * self.thickness_m**2.5
-            / (m.length_scale_m * m.gamma(self.zeta_deg))
+            / (m.length_scale_m * m.gamma(self.slope_deg))
         )

@@ -18,10 +18,10 @@ def basal_friction(thickness_m, froude, material: Material = TABLE1):
     )
 
 
-def scaled_basal_friction(u_hat, zeta_deg: float, material: Material = TABLE1):
+def scaled_basal_friction(u_hat, slope_deg: float, material: Material = TABLE1):
     """μ_b(û) = μ₁ + (μ₂ − μ₁)/(γ/|û| + 1) (4.18); û = ū/ū₀ and μ_b(1) = tan ζ."""
     speed = np.abs(np.asarray(u_hat, dtype=float))
-    gamma = material.gamma(zeta_deg)
+    gamma = material.gamma(slope_deg)
     return material.mu1 + (material.mu2 - material.mu1) * speed / (gamma + speed)
 
 

@@ -80,39 +80,39 @@ class Material:
         """ρ = ρ*Φ [kg m⁻³], the bulk density of the flow (2.15)."""
         return self.grain_density_kg_m3 * self.solid_fraction
 
-    def g_normal(self, zeta_deg: float) -> float:
+    def g_normal(self, slope_deg: float) -> float:
         """g cos ζ [m s⁻²], the component of gravity normal to a slope ζ (§2), on any slope."""
-        return self.gravity_m_s2 * math.cos(math.radians(zeta_deg))
+        return self.gravity_m_s2 * math.cos(math.radians(slope_deg))
 
-    def check_slope(self, zeta_deg: float) -> float:
-        """Return ``zeta_deg`` if it lies in (ζ₁, ζ₂), where the theory is well posed.
+    def check_slope(self, slope_deg: float) -> float:
+        """Return ``slope_deg`` if it lies in (ζ₁, ζ₂), where the theory is well posed.
 
         Outside that interval γ (4.7) and ν (2.27) are negative and the equations are
         ill-posed (§2.2), so a ``ValueError`` naming the range is raised.
         """
         return require_in_range(
-            "zeta_deg",
-            zeta_deg,
+            "slope_deg",
+            slope_deg,
             self.zeta1_deg,
             self.zeta2_deg,
             why="outside (ζ₁, ζ₂) the viscosity ν (2.27) is negative and the theory is ill-posed",
         )
 
-    def gamma(self, zeta_deg: float) -> float:
+    def gamma(self, slope_deg: float) -> float:
         """γ = (μ₂ − tan ζ)/(tan ζ − μ₁) (4.7), positive for ζ in (ζ₁, ζ₂)."""
-        tan_zeta = math.tan(math.radians(self.check_slope(zeta_deg)))
+        tan_zeta = math.tan(math.radians(self.check_slope(slope_deg)))
         return (self.mu2 - tan_zeta) / (tan_zeta - self.mu1)
 
-    def inertial_number(self, zeta_deg: float) -> float:
+    def inertial_number(self, slope_deg: float) -> float:
         """I_ζ = I₀ (tan ζ − μ₁)/(μ₂ − tan ζ) = I₀/γ, the steady uniform inertial number (2.17)."""
-        return self.I0 / self.gamma(zeta_deg)
+        return self.I0 / self.gamma(slope_deg)
 
-    def viscosity_coefficient(self, zeta_deg: float) -> float:
+    def viscosity_coefficient(self, slope_deg: float) -> float:
         """ν = (2𝓛√g / 9β)(sin ζ/√cos ζ) γ [m^{1/2} s⁻¹], the viscosity coefficient (2.27).
 
         The depth-averaged kinematic viscosity is ν h^{3/2}/2 (§2.2).
         """
-        zeta = math.radians(self.check_slope(zeta_deg))
+        zeta = math.radians(self.check_slope(slope_deg))
         return (
             2.0
             * self.length_scale_m
@@ -120,10 +120,10 @@ class Material:
             / (9.0 * self.beta)
             * math.sin(zeta)
             / math.sqrt(math.cos(zeta))
-            * self.gamma(zeta_deg)
+            * self.gamma(slope_deg)
         )
 
-    def uniform_velocity_m_s(self, zeta_deg: float, h0_m: float) -> float:
+    def uniform_velocity_m_s(self, slope_deg: float, h0_m: float) -> float:
         """ū₀ = β√(g cos ζ) h₀^{3/2} / (𝓛γ) [m s⁻¹], the steady uniform depth-averaged velocity (4.8).
 
         It equals the depth-averaged Bagnold velocity (2.19) at thickness h₀.
@@ -131,19 +131,19 @@ class Material:
         h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
         return (
             self.beta
-            * math.sqrt(self.g_normal(self.check_slope(zeta_deg)))
+            * math.sqrt(self.g_normal(self.check_slope(slope_deg)))
             * h0**1.5
-            / (self.length_scale_m * self.gamma(zeta_deg))
+            / (self.length_scale_m * self.gamma(slope_deg))
         )
 
-    def bagnold_velocity_m_s(self, zeta_deg: float, h0_m: float, z_m):
+    def bagnold_velocity_m_s(self, slope_deg: float, h0_m: float, z_m):
         """u(z) = (2I_ζ/3d)√(Φ g cos ζ)(h₀^{3/2} − (h₀ − z)^{3/2}) [m s⁻¹], the Bagnold profile (2.18)."""
         h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
         z = require_within("z_m", z_m, 0.0, h0)
-        zeta = math.radians(self.check_slope(zeta_deg))
+        zeta = math.radians(self.check_slope(slope_deg))
         prefactor = (
             2.0
-            * self.inertial_number(zeta_deg)
+            * self.inertial_number(slope_deg)
             / (3.0 * self.grain_diameter_m)
             * math.sqrt(self.solid_fraction * self.gravity_m_s2 * math.cos(zeta))
         )

@@ -37,7 +37,7 @@ def material_from_config(overrides: Mapping[str, float]) -> Material:
 
 def cross_section_cases(sections: Mapping) -> list[dict]:
     """The channels of Figures 5–8 (config ``cross_sections``), each with its slope."""
-    return [{**case, "zeta_deg": sections["zeta_deg"]} for case in sections["cases"]]
+    return [{**case, "slope_deg": sections["slope_deg"]} for case in sections["cases"]]
 
 
 def full_rheology_cases(config: Mapping) -> dict[str, dict]:
@@ -48,15 +48,15 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
         cases[figure] = {
             "name": figure,
             "eps": surface["h0_mm"] / surface["W_mm"],
-            "zeta_deg": surface["zeta_deg"],
+            "slope_deg": surface["slope_deg"],
             "zeta_w_deg": surface["full_zeta_w_deg"],
         }
     return cases
 
 
 def experimental_channels(config: Mapping) -> dict[str, dict]:
-    """The measured channels of Figures 10 and 11 by figure: their ``W_mm``, ``h0_mm``, ``zeta_deg``."""
-    return {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}
+    """The measured channels of Figures 10 and 11 by figure: their ``W_mm``, ``h0_mm``, ``slope_deg``."""
+    return {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "slope_deg")}
             for figure in ("fig10", "fig11")}
 
 
@@ -98,7 +98,7 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
     fed = {
         f"{series['name']}_m{number}": {
             **{key: value for key, value in series.items() if key != "M_kg_s"}, "M_kg_s": flux,
-            "zeta_deg": x2["zeta_deg"], "zeta_w_deg": x2["zeta_w_deg"],
+            "slope_deg": x2["slope_deg"], "zeta_w_deg": x2["zeta_w_deg"],
             "output_interval_s": x2["output_interval_s"],
         }
         for series in x2["series"]
@@ -129,14 +129,14 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
     grid = config["validity_map"]
     eps = aspect_ratios(grid["eps_min"], grid["eps_max"], grid["eps_per_decade"])
     points = {
-        (wall_name(wall_angle(str(wall))), float(zeta)): {
+        (wall_name(wall_angle(str(wall))), float(slope)): {
             value: {"eps": value, "levels": list(grid["levels"]), "case": ""} for value in eps
         }
         for wall in grid["walls"]
-        for zeta in grid["zeta_deg"]
+        for slope in grid["slope_deg"]
     }
     for case in cross_section_cases(config["cross_sections"]):
-        column = points.setdefault((wall_name(case["zeta_w_deg"]), float(case["zeta_deg"])), {})
+        column = points.setdefault((wall_name(case["zeta_w_deg"]), float(case["slope_deg"])), {})
         on_grid = [value for value in column if math.isclose(value, case["eps"], rel_tol=1e-12)]
         for value in on_grid:
             del column[value]
@@ -144,11 +144,11 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
             "eps": case["eps"], "levels": list(config["full_rheology"]["levels"]), "case": case["name"]
         }
     return {
-        (wall, str(zeta)): {
-            "wall": wall, "zeta_deg": zeta, "points": sorted(column.values(), key=lambda p: p["eps"]),
+        (wall, str(slope)): {
+            "wall": wall, "slope_deg": slope, "points": sorted(column.values(), key=lambda p: p["eps"]),
             "regularisation": config["full_rheology"]["regularisation"], "y_points": grid["y_points"],
         }
-        for (wall, zeta), column in points.items()
+        for (wall, slope), column in points.items()
     }
 
 

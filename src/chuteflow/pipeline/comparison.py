@@ -36,7 +36,7 @@ def fig08_width_averaged(settings, material, inputs):
 
 def surface_velocity(settings, material, inputs):
     depth_averaged = sweeps.surface_velocity_table(
-        settings["W_mm"], settings["h0_mm"], settings["zeta_deg"], settings["zeta_w_deg"],
+        settings["W_mm"], settings["h0_mm"], settings["slope_deg"], settings["zeta_w_deg"],
         settings["y_points"], material,
     )
     return {

@@ -16,7 +16,7 @@ from chuteflow.pipeline import material_from_config, validity_columns, x5_settin
 def coerce_config_values(config: dict) -> dict:
     """Turn the numbers, booleans and nulls that arrived as text back into values, in place.
 
-    ``snakemake --config 'fig03={"zeta_deg": 28.0}'`` hands nested values over as strings
+    ``snakemake --config 'fig03={"slope_deg": 28.0}'`` hands nested values over as strings
     (``'28.0'``); each string that YAML reads as a number, a boolean or null is replaced by that
     value, so that a command-line override validates like the same value in the config file.
     Other strings (paths, case names) are left alone.  Returns ``config``.
@@ -61,25 +61,25 @@ def measured_data_problems(config: Mapping) -> list[str]:
 
 
 def configured_slopes(config: Mapping) -> dict[str, float]:
-    """Every slope angle of the config, keyed by where it is (``"fig03.zeta_deg"``, …)."""
+    """Every slope angle of the config, keyed by where it is (``"fig03.slope_deg"``, …)."""
     slopes = {
         f"{section}.{key}": config[section][key]
         for section, keys in {
-            "fig02": ["zeta_deg"], "fig03": ["zeta_deg"], "fig04a": ["zeta_deg"],
-            "fig04b": ["zeta_min_deg", "zeta_max_deg"], "cross_sections": ["zeta_deg"],
-            "fig10": ["zeta_deg"], "fig11": ["zeta_deg"],
+            "fig02": ["slope_deg"], "fig03": ["slope_deg"], "fig04a": ["slope_deg"],
+            "fig04b": ["slope_min_deg", "slope_max_deg"], "cross_sections": ["slope_deg"],
+            "fig10": ["slope_deg"], "fig11": ["slope_deg"],
         }.items()
         for key in keys
     }
     slopes.update(
-        {f"fig09.series[{i}].zeta_deg": s["zeta_deg"] for i, s in enumerate(config["fig09"]["series"])}
+        {f"fig09.series[{i}].slope_deg": s["slope_deg"] for i, s in enumerate(config["fig09"]["series"])}
     )
     slopes.update(
-        {f"x1.channels[{i}].zeta_deg": c["zeta_deg"] for i, c in enumerate(config["x1"]["channels"])}
+        {f"x1.channels[{i}].slope_deg": c["slope_deg"] for i, c in enumerate(config["x1"]["channels"])}
     )
-    slopes.update({f"{section}.zeta_deg": config[section]["zeta_deg"] for section in ("x2", "x3", "x4")})
+    slopes.update({f"{section}.slope_deg": config[section]["slope_deg"] for section in ("x2", "x3", "x4")})
     slopes.update(
-        {f"validity_map.zeta_deg[{i}]": zeta for i, zeta in enumerate(config["validity_map"]["zeta_deg"])}
+        {f"validity_map.slope_deg[{i}]": slope for i, slope in enumerate(config["validity_map"]["slope_deg"])}
     )
     return slopes
 

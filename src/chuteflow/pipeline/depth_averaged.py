@@ -10,7 +10,7 @@ from chuteflow.studies import sweeps
 def fig02_profiles(settings, material, inputs):
     return {
         "profiles": sweeps.profiles_by_aspect_ratio(
-            settings["eps"], settings["zeta_deg"], settings["y_points"], material
+            settings["eps"], settings["slope_deg"], settings["y_points"], material
         )
     }
 
@@ -18,11 +18,11 @@ def fig02_profiles(settings, material, inputs):
 def fig03_profiles(settings, material, inputs):
     return {
         "profiles": sweeps.profiles_by_wall_friction(
-            settings["eps"], settings["zeta_deg"], settings["zeta_w_deg"], settings["y_points"], material
+            settings["eps"], settings["slope_deg"], settings["zeta_w_deg"], settings["y_points"], material
         ),
         "slip_velocity": sweeps.slip_velocity_curve(
             settings["eps"],
-            settings["zeta_deg"],
+            settings["slope_deg"],
             settings["inset_zeta_w_max_deg"],
             settings["inset_points"],
             material,
@@ -32,18 +32,18 @@ def fig03_profiles(settings, material, inputs):
 
 def fig04a_critical_wall_friction(settings, material, inputs):
     eps = sweeps.log_spaced(settings["eps_min"], settings["eps_max"], settings["points"])
-    return {"critical": sweeps.critical_wall_friction_table(eps, [settings["zeta_deg"]], material)}
+    return {"critical": sweeps.critical_wall_friction_table(eps, [settings["slope_deg"]], material)}
 
 
 def fig04b_critical_wall_friction(settings, material, inputs):
-    slopes = sweeps.evenly_spaced(settings["zeta_min_deg"], settings["zeta_max_deg"], settings["points"])
+    slopes = sweeps.evenly_spaced(settings["slope_min_deg"], settings["slope_max_deg"], settings["points"])
     return {"critical": sweeps.critical_wall_friction_table([settings["eps"]], slopes, material)}
 
 
 def fig05_cross_sections(settings, material, inputs):
     return sweeps.reconstructed_cross_sections(
         settings["cases"],
-        settings["zeta_deg"],
+        settings["slope_deg"],
         settings["y_points"],
         settings["z_points"],
         settings["profile_y_hat"],
@@ -54,6 +54,6 @@ def fig05_cross_sections(settings, material, inputs):
 def depth_averaged_convergence(settings, material, inputs):
     return {
         "convergence": sweeps.depth_averaged_convergence(
-            settings["cases"], settings["zeta_deg"], settings["panels"], material
+            settings["cases"], settings["slope_deg"], settings["panels"], material
         )
     }

@@ -10,7 +10,7 @@ from chuteflow.measured import fitting
 from chuteflow.studies import sweeps
 from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
 
-MISFIT_COLUMNS = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
+MISFIT_COLUMNS = ["quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
                   "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
 """The columns of the misfit table, also when it has no rows."""
 
@@ -34,9 +34,9 @@ def measurements(settings, material, inputs):
 
 def fig09_mass_flux(settings, material, inputs):
     measured = pd.read_csv(inputs["measured"])
-    series = [(s["W_mm"], s["zeta_deg"]) for s in settings["series"]]
+    series = [(s["W_mm"], s["slope_deg"]) for s in settings["series"]]
     series += [
-        pair for pair in measured[["W_mm", "zeta_deg"]].drop_duplicates().itertuples(index=False, name=None)
+        pair for pair in measured[["W_mm", "slope_deg"]].drop_duplicates().itertuples(index=False, name=None)
         if pair not in series
     ]
     h0_mm = sweeps.evenly_spaced(settings["h0_min_mm"], settings["h0_max_mm"], settings["points"])

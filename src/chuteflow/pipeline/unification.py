@@ -10,7 +10,7 @@ from chuteflow.physics.walls import wall_of
 
 
 def x5_wall_law(settings, material, inputs):
-    channels = [unification.Channel(name, channel["h0_mm"] / channel["W_mm"], channel["zeta_deg"])
+    channels = [unification.Channel(name, channel["h0_mm"] / channel["W_mm"], channel["slope_deg"])
                 for name, channel in settings["channels"].items()]
     pairs = [{"name": pair["name"], "depth_averaged": wall_of(pair["depth_averaged"]), "full": wall_of(pair["full"])}
              for pair in settings["pairs"]]

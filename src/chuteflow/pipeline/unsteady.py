@@ -45,7 +45,7 @@ def _walls(case: Mapping) -> dict:
 
 
 def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
-    return Channel.from_mm(settings["W_mm"], settings["h0_mm"], settings["zeta_deg"], settings["zeta_w_deg"], material)
+    return Channel.from_mm(settings["W_mm"], settings["h0_mm"], settings["slope_deg"], settings["zeta_w_deg"], material)
 
 
 def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -75,7 +75,7 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
         final, final_coarse = errors["fine"][-1], errors["coarse"][-1]
         u_hat = fine["u"].isel(time=-1).values / channel.uniform_velocity_m_s
         rows.append({
-            "case": name, "W_mm": case["W_mm"], "h0_mm": case["h0_mm"], "zeta_deg": case["zeta_deg"],
+            "case": name, "W_mm": case["W_mm"], "h0_mm": case["h0_mm"], "slope_deg": case["slope_deg"],
             **_walls(case),
             "wall_condition": channel.solution.wall_condition, "cells_y": case["cells_y"],
             "end_time_s": float(time[-1]),
@@ -108,7 +108,7 @@ def x2_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X2: one width and mass flux fed at the top of the chute, at two resolutions."""
     return {
         name: simulate(claims.fed_chute_scenario(
-            settings["W_mm"] * MM, settings["M_kg_s"], settings["zeta_deg"], settings["zeta_w_deg"],
+            settings["W_mm"] * MM, settings["M_kg_s"], settings["slope_deg"], settings["zeta_w_deg"],
             settings["length_m"], settings["cells_x"] // divisor, settings["cells_y"] // divisor,
             settings["end_time_s"], settings["output_interval_s"], material))
         for name, divisor in RESOLUTIONS
@@ -135,13 +135,13 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
             level: claims.development_length(ds["x"].values, centreline[level], h_inf[level])
             for level, ds in runs.items()
         }
-        theory = claims.steady_thickness(case["M_kg_s"], width, case["zeta_deg"], case["zeta_w_deg"], material)
+        theory = claims.steady_thickness(case["M_kg_s"], width, case["slope_deg"], case["zeta_w_deg"], material)
         error = _grid_error(h_inf["fine"], h_inf["coarse"])
         flux = claims.mass_flux_profile(fine, density)
         far = fine["x"].values >= claims.FAR_FIELD[0] * case["length_m"]
-        channel = Channel(width, theory, case["zeta_deg"], case["zeta_w_deg"], material)
+        channel = Channel(width, theory, case["slope_deg"], case["zeta_w_deg"], material)
         rows.append({
-            "case": name, "W_mm": case["W_mm"], "zeta_deg": case["zeta_deg"], "zeta_w_deg": case["zeta_w_deg"],
+            "case": name, "W_mm": case["W_mm"], "slope_deg": case["slope_deg"], "zeta_w_deg": case["zeta_w_deg"],
             "M_kg_s": case["M_kg_s"], "length_m": case["length_m"], "cells_x": case["cells_x"],
             "cells_y": case["cells_y"],
             "h_inf_mm": h_inf["fine"] / MM, "h_inf_coarse_mm": h_inf["coarse"] / MM, "h_inf_error_mm": error / MM,
@@ -150,8 +150,8 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
             "development_length_m": development["fine"],
             "development_length_coarse_m": development["coarse"],
             "development_length_error_m": _grid_error(development["fine"], development["coarse"]),
-            "inflow_thickness_mm": claims.inviscid_thickness(case["M_kg_s"], width, case["zeta_deg"], material) / MM,
-            "froude": channel.uniform_velocity_m_s / math.sqrt(material.g_normal(case["zeta_deg"]) * theory),
+            "inflow_thickness_mm": claims.inviscid_thickness(case["M_kg_s"], width, case["slope_deg"], material) / MM,
+            "froude": channel.uniform_velocity_m_s / math.sqrt(material.g_normal(case["slope_deg"]) * theory),
             "far_flux_relative_error": float(np.abs(flux[far] / case["M_kg_s"] - 1.0).max()),
             "h_inf_last_interval_change_mm": (h_inf["fine"] - claims.far_field_thickness(fine, -2)) / MM,
             "wall_condition": channel.solution.wall_condition,
@@ -172,7 +172,7 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
 
 
 def _uniform_flow(settings: Mapping, viscous: bool, material: Material) -> UniformFlow:
-    return UniformFlow(settings["h0_mm"] * MM, settings["zeta_deg"], viscous, material)
+    return UniformFlow(settings["h0_mm"] * MM, settings["slope_deg"], viscous, material)
 
 
 def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -189,7 +189,7 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
             }
             theory = float(growth_rate(flow, 2.0 * math.pi / wavelength).real)
             rows.append({
-                "zeta_deg": flow.slope_deg, "h0_mm": settings["h0_mm"], "froude": flow.froude,
+                "slope_deg": flow.slope_deg, "h0_mm": settings["h0_mm"], "froude": flow.froude,
                 "wavelength_m": wavelength, "wavenumber_per_m": 2.0 * math.pi / wavelength, "viscous": viscous,
                 "cells_per_wavelength": settings["cells_per_wavelength"],
                 "sigma_measured_s": measured["fine"], "sigma_coarse_s": measured["coarse"],
@@ -211,7 +211,7 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
     cutoff = cutoff_wavenumber(viscous_flow)
     measured_viscous = growth[growth["viscous"]]
     cut = pd.DataFrame([{
-        "zeta_deg": viscous_flow.slope_deg, "h0_mm": settings["h0_mm"], "froude": viscous_flow.froude,
+        "slope_deg": viscous_flow.slope_deg, "h0_mm": settings["h0_mm"], "froude": viscous_flow.froude,
         "long_wave_coefficient_m2_s": long_wave_growth_coefficient(viscous_flow),
         "cutoff_wavenumber_per_m": cutoff, "cutoff_wavelength_m": 2.0 * math.pi / cutoff,
         "inviscid_sigma_at_cutoff_s": float(growth_rate(inviscid_flow, cutoff).real),
@@ -247,7 +247,7 @@ def x4_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X4: one box release (viscous or not, wall condition), at two resolutions."""
     return {
         name: simulate(claims.box_scenario(
-            settings["W_mm"] * MM, settings["zeta_deg"], settings["viscous"], settings["zeta_w_deg"],
+            settings["W_mm"] * MM, settings["slope_deg"], settings["viscous"], settings["zeta_w_deg"],
             settings["thickness_mm"] * MM, settings["box_length_m"], settings["length_m"],
             settings["cells_x"] // divisor, settings["cells_y"] // divisor, settings["end_time_s"],
             settings["output_interval_s"], material))

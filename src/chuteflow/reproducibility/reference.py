@@ -71,7 +71,7 @@ TOLERANCES: tuple[tuple[str, Tolerance], ...] = (
 
 
 KEY_COLUMNS = (
-    "case", "theory", "model", "quantity", "wall", "eps", "zeta_deg", "zeta_w_deg",
+    "case", "theory", "model", "quantity", "wall", "eps", "slope_deg", "zeta_w_deg",
     "W_mm", "h0_mm", "y_hat", "z_hat", "y_mm", "panels", "level", "regularisation",
 )
 """Columns that identify a row in a drift report."""

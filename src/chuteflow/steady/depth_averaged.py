@@ -160,9 +160,9 @@ class _Slope:
     K: float
 
     @classmethod
-    def at(cls, zeta_deg: float, material: Material) -> "_Slope":
-        gamma = material.gamma(zeta_deg)
-        tan_zeta = math.tan(math.radians(zeta_deg))
+    def at(cls, slope_deg: float, material: Material) -> "_Slope":
+        gamma = material.gamma(slope_deg)
+        tan_zeta = math.tan(math.radians(slope_deg))
         K = 9.0 * (material.mu2 - material.mu1) * gamma / ((1.0 + gamma) * tan_zeta)
         return cls(gamma=gamma, K=K)
 
@@ -310,7 +310,7 @@ class DepthAveragedSolution:
 
     eps: float
     """ε = h₀/W, the channel aspect ratio."""
-    zeta_deg: float
+    slope_deg: float
     """ζ [deg], the slope angle."""
     zeta_w_deg: float | None
     """ζ_w [deg], the constant wall-friction angle; ``None`` for no-slip walls or a wall law."""
@@ -343,7 +343,7 @@ class DepthAveragedSolution:
         y = require_within("y_hat", y_hat, 0.0, 1.0)
         if self._log_delta == -math.inf:  # frictionless walls: û ≡ 1
             return np.ones_like(y)
-        slope = _Slope.at(self.zeta_deg, self.material)
+        slope = _Slope.at(self.slope_deg, self.material)
         edges = _panel_edges(self._sigma_w, self.panels)
 
         def integral(a: float, b: float) -> float:
@@ -372,14 +372,14 @@ class DepthAveragedSolution:
         return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
 
 
-def _case(eps, zeta_deg, zeta_w_deg, material: Material, wall_law: WallLaw | None = None):
+def _case(eps, slope_deg, zeta_w_deg, material: Material, wall_law: WallLaw | None = None):
     """Checked (ε, ζ, ζ_w), the coefficients of (4.17), the wall law and its shear S(û_w).
 
     The law and the shear are ``None`` for no-slip walls; a constant ζ_w gives
     ``WallLaw.constant(ζ_w)``.  ``zeta_w_deg`` and ``wall_law`` exclude each other.
     """
     eps = check_aspect_ratio(eps)
-    zeta_deg = material.check_slope(zeta_deg)
+    slope_deg = material.check_slope(slope_deg)
     zeta_w_deg = check_wall_friction(zeta_w_deg)
     if wall_law is not None:
         if zeta_w_deg is not None:
@@ -390,13 +390,13 @@ def _case(eps, zeta_deg, zeta_w_deg, material: Material, wall_law: WallLaw | Non
             raise ValueError(f"wall_law = {wall_law!r} is not a chuteflow.physics.walls.WallLaw")
     elif zeta_w_deg is not None:
         wall_law = WallLaw.constant(zeta_w_deg)
-    shear = None if wall_law is None else _WallShear(wall_law, math.tan(math.radians(zeta_deg)))
-    return eps, zeta_deg, zeta_w_deg, _Slope.at(zeta_deg, material), wall_law, shear
+    shear = None if wall_law is None else _WallShear(wall_law, math.tan(math.radians(slope_deg)))
+    return eps, slope_deg, zeta_w_deg, _Slope.at(slope_deg, material), wall_law, shear
 
 
 def solve_depth_averaged(
     eps: float,
-    zeta_deg: float,
+    slope_deg: float,
     zeta_w_deg: float | None = None,
     *,
     material: Material = TABLE1,
@@ -413,8 +413,8 @@ def solve_depth_averaged(
     :class:`DepthAveragedConvergenceError` if the quadrature error estimate does not fall
     below ``tolerance``.
     """
-    eps, zeta_deg, zeta_w_deg, slope, wall_law, shear = _case(
-        eps, zeta_deg, zeta_w_deg, material, wall_law
+    eps, slope_deg, zeta_w_deg, slope, wall_law, shear = _case(
+        eps, slope_deg, zeta_w_deg, material, wall_law
     )
     tolerance = require_in_range("tolerance", tolerance, 0.0, 1.0)
 
@@ -422,13 +422,13 @@ def solve_depth_averaged(
         no_slip = _converged(slope, eps, None, tolerance)
         return DepthAveragedSolution(
             eps=eps,
-            zeta_deg=zeta_deg,
+            slope_deg=slope_deg,
             zeta_w_deg=zeta_w_deg,
             u_f=1.0,
             u_centre=1.0,
             u_wall=1.0,
             wall_condition="slip",
-            zeta_w_star_deg=_critical_angle_deg(zeta_deg, no_slip[0].critical_shear),
+            zeta_w_star_deg=_critical_angle_deg(slope_deg, no_slip[0].critical_shear),
             error_estimate=no_slip[1][-1],
             panels=no_slip[0].panels,
             error_history=no_slip[1],
@@ -440,13 +440,13 @@ def solve_depth_averaged(
     sticks = result.log_b_wall == 0.0
     return DepthAveragedSolution(
         eps=eps,
-        zeta_deg=zeta_deg,
+        slope_deg=slope_deg,
         zeta_w_deg=zeta_w_deg,
         u_f=result.u_f,
         u_centre=-math.expm1(result.log_delta),
         u_wall=0.0 if sticks else -math.expm1(result.log_b_wall),
         wall_condition="no-slip" if sticks else "slip",
-        zeta_w_star_deg=_critical_angle_deg(zeta_deg, result.critical_shear),
+        zeta_w_star_deg=_critical_angle_deg(slope_deg, result.critical_shear),
         error_estimate=history[-1],
         panels=result.panels,
         error_history=history,
@@ -457,8 +457,8 @@ def solve_depth_averaged(
     )
 
 
-def _critical_angle_deg(zeta_deg: float, critical_shear: float) -> float:
-    return math.degrees(math.atan(2.0 * critical_shear * math.tan(math.radians(zeta_deg)) / 9.0))
+def _critical_angle_deg(slope_deg: float, critical_shear: float) -> float:
+    return math.degrees(math.atan(2.0 * critical_shear * math.tan(math.radians(slope_deg)) / 9.0))
 
 
 def _converged(
@@ -488,7 +488,7 @@ def _converged(
 
 
 def critical_wall_friction_deg(
-    eps: float, zeta_deg: float, *, material: Material = TABLE1, tolerance: float = DEFAULT_TOLERANCE
+    eps: float, slope_deg: float, *, material: Material = TABLE1, tolerance: float = DEFAULT_TOLERANCE
 ) -> tuple[float, float]:
     """ζ_w*(ε, ζ) [deg] and its error estimate [deg], from the no-slip solution directly.
 
@@ -496,17 +496,17 @@ def critical_wall_friction_deg(
     solution (4.19): walls with ζ_w ≥ ζ_w* stick, walls with ζ_w < ζ_w* slip (§4, Figure 4);
     with a wall law the static angle decides, ζ_w1 ≥ ζ_w* (module docstring).
     """
-    eps, zeta_deg, _, slope, _, _ = _case(eps, zeta_deg, None, material)
+    eps, slope_deg, _, slope, _, _ = _case(eps, slope_deg, None, material)
     result, history = _converged(slope, eps, None, tolerance)
-    angle = _critical_angle_deg(zeta_deg, result.critical_shear)
+    angle = _critical_angle_deg(slope_deg, result.critical_shear)
     # history bounds the change of S*; dζ_w*/dS* = (2 tan ζ / 9) cos² ζ_w*
-    per_unit_shear = 2.0 * math.tan(math.radians(zeta_deg)) / 9.0 * math.cos(math.radians(angle)) ** 2
+    per_unit_shear = 2.0 * math.tan(math.radians(slope_deg)) / 9.0 * math.cos(math.radians(angle)) ** 2
     return angle, math.degrees(per_unit_shear * history[-1])
 
 
 def quadrature_refinement(
     eps: float,
-    zeta_deg: float,
+    slope_deg: float,
     zeta_w_deg: float | None = None,
     *,
     panels: tuple[int, ...] = (1, 2, 4, 8, 16, 32),
@@ -517,7 +517,7 @@ def quadrature_refinement(
     Each row holds ``panels`` (per segment, three segments of ``GAUSS_POINTS`` points each),
     ``u_f`` and ``zeta_w_star_deg``.
     """
-    eps, zeta_deg, zeta_w_deg, slope, _, shear = _case(eps, zeta_deg, zeta_w_deg, material)
+    eps, slope_deg, zeta_w_deg, slope, _, shear = _case(eps, slope_deg, zeta_w_deg, material)
     rows = []
     for count in panels:
         result = _solve_at(slope, eps, shear, count)
@@ -525,7 +525,7 @@ def quadrature_refinement(
             {
                 "panels": count,
                 "u_f": 1.0 if shear is not None and shear.frictionless else result.u_f,
-                "zeta_w_star_deg": _critical_angle_deg(zeta_deg, result.critical_shear),
+                "zeta_w_star_deg": _critical_angle_deg(slope_deg, result.critical_shear),
             }
         )
     return rows

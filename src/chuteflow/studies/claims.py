@@ -47,7 +47,7 @@ def relaxation_scenario(channel: Channel, cells_y: int, cells_x: int, length_m: 
                         end_time_s: float, output_interval_s: float) -> dict:
     """X1: the steady uniform thickness h₀ at the plug velocity ū₀ (4.8), periodic in x."""
     return {
-        "slope_deg": channel.zeta_deg, "material": _material(channel.material), "viscous": True,
+        "slope_deg": channel.slope_deg, "material": _material(channel.material), "viscous": True,
         "domain": {"length_m": length_m, "width_m": channel.width_m, "cells_x": cells_x,
                    "cells_y": cells_y, "x_boundary": "periodic", "walls": _walls(channel.zeta_w_deg)},
         "initial": {"kind": "uniform", "thickness_m": channel.thickness_m, "velocity_m_s": "steady"},
@@ -89,29 +89,29 @@ def efolding_time(time_s, error, above_final_factor: float, below_initial_fracti
             "fit_end_s": float(t[end - 1]), "fit_rms_log_residual": float(np.sqrt(np.mean(residual**2)))}
 
 
-def inviscid_thickness(mass_flux_kg_s: float, width_m: float, zeta_deg: float, material: Material) -> float:
+def inviscid_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, material: Material) -> float:
     """h with M₀(h) = M: the thickness of plug flow carrying M (5.8), in closed form."""
-    speed = material.uniform_velocity_m_s(zeta_deg, 1.0)  # ū₀ (4.8) per h^{3/2}
+    speed = material.uniform_velocity_m_s(slope_deg, 1.0)  # ū₀ (4.8) per h^{3/2}
     return (mass_flux_kg_s / (material.bulk_density_kg_m3 * width_m * speed)) ** 0.4
 
 
-def steady_thickness(mass_flux_kg_s: float, width_m: float, zeta_deg: float, zeta_w_deg: float | None,
+def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, zeta_w_deg: float | None,
                      material: Material) -> float:
     """h₀ with M(h₀) = M of the depth-averaged theory (5.6)–(5.7), to 1e-12 m (Brent's method).
 
     M(h₀) ≤ M₀(h₀) and both increase with h₀, so the root lies above the plug thickness.
     """
     def excess(h):
-        return Channel(width_m, h, zeta_deg, zeta_w_deg, material).mass_flux_kg_s - mass_flux_kg_s
+        return Channel(width_m, h, slope_deg, zeta_w_deg, material).mass_flux_kg_s - mass_flux_kg_s
 
-    low = inviscid_thickness(mass_flux_kg_s, width_m, zeta_deg, material)
+    low = inviscid_thickness(mass_flux_kg_s, width_m, slope_deg, material)
     high = 2.0 * low
     while excess(high) < 0.0:
         high *= 2.0
     return brentq(excess, low, high, xtol=1e-12)
 
 
-def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, zeta_deg: float, zeta_w_deg: float | None,
+def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, slope_deg: float, zeta_w_deg: float | None,
                        length_m: float, cells_x: int, cells_y: int, end_time_s: float,
                        output_interval_s: float, material: Material) -> dict:
     """X2: inflow of M at x = 0 as plug flow at its inviscid thickness (5.8), free outflow.
@@ -120,9 +120,9 @@ def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, zeta_deg: float, z
     cross it; the walls then slow the flow and it thickens towards the steady state, which
     does not depend on the start.
     """
-    plug = inviscid_thickness(mass_flux_kg_s, width_m, zeta_deg, material)
+    plug = inviscid_thickness(mass_flux_kg_s, width_m, slope_deg, material)
     return {
-        "slope_deg": zeta_deg, "material": _material(material), "viscous": True,
+        "slope_deg": slope_deg, "material": _material(material), "viscous": True,
         "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
                    "x_boundary": {"inflow": {"mass_flux_kg_s": mass_flux_kg_s, "thickness_m": plug}},
                    "walls": _walls(zeta_w_deg)},
@@ -203,12 +203,12 @@ def roll_wave_scenario(flow: UniformFlow, length_m: float, cells: int, amplitude
     }
 
 
-def box_scenario(width_m: float, zeta_deg: float, viscous: bool, zeta_w_deg: float | None, thickness_m: float,
+def box_scenario(width_m: float, slope_deg: float, viscous: bool, zeta_w_deg: float | None, thickness_m: float,
                  box_length_m: float, length_m: float, cells_x: int, cells_y: int, end_time_s: float,
                  output_interval_s: float, material: Material) -> dict:
     """X4: a box of grains over the whole width at the top of a dry, closed chute, released at rest."""
     return {
-        "slope_deg": zeta_deg, "material": _material(material), "viscous": viscous,
+        "slope_deg": slope_deg, "material": _material(material), "viscous": viscous,
         "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
                    "x_boundary": "closed", "walls": _walls(zeta_w_deg)},
         "initial": {"kind": "box", "thickness_m": thickness_m, "x0_m": 0.0, "x1_m": box_length_m},

@@ -34,7 +34,7 @@ def full_rheology_case(
     profile_y_hat: Sequence[float],
     material: Material = TABLE1,
 ) -> dict[str, pd.DataFrame]:
-    """Tables of one channel ``case`` (``name``, ``eps``, ``zeta_deg``, ``zeta_w_deg``).
+    """Tables of one channel ``case`` (``name``, ``eps``, ``slope_deg``, ``zeta_w_deg``).
 
     The solution on the finest of ``levels`` is tabulated. ``convergence`` holds û_f at each
     mesh level and, at the level ``regularisation_study_level``, for each regularisation r of
@@ -42,7 +42,7 @@ def full_rheology_case(
     (level, r) is solved once, starting from the nearest one solved before). The error estimate of û_f is the Richardson estimate of the mesh
     study plus the change of û_f from r = ``regularisation`` to the next smaller r studied.
     """
-    name, eps, zeta, zeta_w = case["name"], case["eps"], case["zeta_deg"], case["zeta_w_deg"]
+    name, eps, zeta, zeta_w = case["name"], case["eps"], case["slope_deg"], case["zeta_w_deg"]
     solver = CaseSolver(eps, zeta, zeta_w, material=material)
     study = convergence_study(eps, zeta, zeta_w, levels=tuple(levels), regularisation=regularisation,
                               solver=solver)
@@ -103,7 +103,7 @@ def depth_averaged_comparison(
     x = uniform_grid(points)
     frames = []
     for case in cases:
-        solution = solve_depth_averaged(case["eps"], case["zeta_deg"], case["zeta_w_deg"], material=material)
+        solution = solve_depth_averaged(case["eps"], case["slope_deg"], case["zeta_w_deg"], material=material)
         u = solution.velocity(x) if column == "y_hat" else width_averaged_velocity(solution, x)
         frames.append(pd.DataFrame({"case": case["name"], "theory": DEPTH_AVERAGED, column: x, "u_hat": u}))
     return pd.concat([*frames, *full], ignore_index=True)
@@ -124,10 +124,10 @@ def surface_velocity_comparison(
     ``measured`` is a validated surface-velocity table; rows of other channels are ignored.
     """
     channel = depth_averaged.iloc[0]
-    width, thickness, zeta = channel["W_mm"], channel["h0_mm"], channel["zeta_deg"]
+    width, thickness, zeta = channel["W_mm"], channel["h0_mm"], channel["slope_deg"]
     same = (
         np.isclose(measured["W_mm"], width) & np.isclose(measured["h0_mm"], thickness)
-        & np.isclose(measured["zeta_deg"], zeta)
+        & np.isclose(measured["slope_deg"], zeta)
     )
     points = measured[same]
     scale = material.uniform_velocity_m_s(zeta, thickness * 1e-3) if len(points) else np.nan
@@ -145,7 +145,7 @@ def surface_velocity_comparison(
         [depth_averaged[columns], full.assign(model=FULL, zeta_w_deg=zeta_w_deg)[columns], measured_rows],
         ignore_index=True,
     )
-    return table.assign(W_mm=width, h0_mm=thickness, zeta_deg=zeta, eps=thickness / width)
+    return table.assign(W_mm=width, h0_mm=thickness, slope_deg=zeta, eps=thickness / width)
 
 
 UF_STATUS = ("agree", "last digit", "differs")
@@ -173,7 +173,7 @@ def uf_checks(quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Materi
     """Reproduce each quoted û_f, with ``rounds_to_paper`` and ``status`` from :func:`quoted_agreement`.
 
     ``quoted`` has the columns ``case``, ``theory`` (``depth-averaged`` or ``full``), ``eps``,
-    ``zeta_deg``, ``wall``, ``zeta_w_deg`` and ``paper`` (``data/paper/quoted_uf.csv``, with
+    ``slope_deg``, ``wall``, ``zeta_w_deg`` and ``paper`` (``data/paper/quoted_uf.csv``, with
     ``paper`` read as text so that its printed digits are kept).  Depth-averaged values are
     solved here; full-rheology values are looked up by case in ``full_summary`` (the pipeline's
     per-case solves), whose parameters must match.
@@ -182,7 +182,7 @@ def uf_checks(quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Materi
     for row in quoted.itertuples(index=False):
         zeta_w = None if row.wall == "no-slip" else float(row.zeta_w_deg)
         if row.theory == DEPTH_AVERAGED:
-            solution = solve_depth_averaged(row.eps, row.zeta_deg, zeta_w, material=material)
+            solution = solve_depth_averaged(row.eps, row.slope_deg, zeta_w, material=material)
             value, error = solution.u_f, solution.error_estimate
         elif row.theory == FULL:
             value, error = _full_value(full_summary, row, zeta_w)
@@ -208,7 +208,7 @@ def _full_value(summary: pd.DataFrame, row, zeta_w: float | None) -> tuple[float
         raise ValueError(f"case = {row.case!r} has no full-rheology solve (cases: {list(summary['case'])})")
     solved = match.iloc[0]
     same = (
-        np.isclose(solved["eps"], row.eps) and np.isclose(solved["zeta_deg"], row.zeta_deg)
+        np.isclose(solved["eps"], row.eps) and np.isclose(solved["slope_deg"], row.slope_deg)
         and solved["wall"] == row.wall and (zeta_w is None or np.isclose(solved["zeta_w_deg"], zeta_w))
     )
     if not same:

@@ -38,7 +38,7 @@ def _profile_table(solution: DepthAveragedSolution, y: np.ndarray) -> pd.DataFra
     return pd.DataFrame(
         {
             "eps": solution.eps,
-            "zeta_deg": solution.zeta_deg,
+            "slope_deg": solution.slope_deg,
             "zeta_w_deg": np.nan if solution.zeta_w_deg is None else solution.zeta_w_deg,
             "wall_condition": solution.wall_condition,
             "y_hat": y,
@@ -49,19 +49,19 @@ def _profile_table(solution: DepthAveragedSolution, y: np.ndarray) -> pd.DataFra
 
 
 def profiles_by_aspect_ratio(
-    eps: Sequence[float], zeta_deg: float, points: int, material: Material = TABLE1
+    eps: Sequence[float], slope_deg: float, points: int, material: Material = TABLE1
 ) -> pd.DataFrame:
     """û(ŷ) with no-slip walls for each ε (Figure 2)."""
     y = uniform_grid(points)
     return pd.concat(
-        [_profile_table(solve_depth_averaged(a, zeta_deg, None, material=material), y) for a in eps],
+        [_profile_table(solve_depth_averaged(a, slope_deg, None, material=material), y) for a in eps],
         ignore_index=True,
     )
 
 
 def profiles_by_wall_friction(
     eps: float,
-    zeta_deg: float,
+    slope_deg: float,
     zeta_w_deg: Sequence[float],
     points: int,
     material: Material = TABLE1,
@@ -69,14 +69,14 @@ def profiles_by_wall_friction(
     """û(ŷ) with Coulomb walls for each ζ_w (Figure 3, main panel)."""
     y = uniform_grid(points)
     return pd.concat(
-        [_profile_table(solve_depth_averaged(eps, zeta_deg, w, material=material), y) for w in zeta_w_deg],
+        [_profile_table(solve_depth_averaged(eps, slope_deg, w, material=material), y) for w in zeta_w_deg],
         ignore_index=True,
     )
 
 
 def slip_velocity_curve(
     eps: float,
-    zeta_deg: float,
+    slope_deg: float,
     zeta_w_max_deg: float,
     points: int,
     material: Material = TABLE1,
@@ -84,11 +84,11 @@ def slip_velocity_curve(
     """û_w against ζ_w on [0, ζ_w,max], with ζ_w* of the same ε and ζ (Figure 3, inset)."""
     rows = []
     for angle in np.linspace(0.0, zeta_w_max_deg, points):
-        solution = solve_depth_averaged(eps, zeta_deg, float(angle), material=material)
+        solution = solve_depth_averaged(eps, slope_deg, float(angle), material=material)
         rows.append(
             {
                 "eps": eps,
-                "zeta_deg": zeta_deg,
+                "slope_deg": slope_deg,
                 "zeta_w_deg": float(angle),
                 "u_wall": solution.u_wall,
                 "wall_condition": solution.wall_condition,
@@ -100,17 +100,17 @@ def slip_velocity_curve(
 
 
 def critical_wall_friction_table(
-    eps: Sequence[float], zeta_deg: Sequence[float], material: Material = TABLE1
+    eps: Sequence[float], slope_deg: Sequence[float], material: Material = TABLE1
 ) -> pd.DataFrame:
-    """ζ_w*(ε, ζ) on the product of ``eps`` and ``zeta_deg`` (Figure 4)."""
+    """ζ_w*(ε, ζ) on the product of ``eps`` and ``slope_deg`` (Figure 4)."""
     rows = []
     for aspect in eps:
-        for angle in zeta_deg:
+        for angle in slope_deg:
             value, error = critical_wall_friction_deg(aspect, angle, material=material)
             rows.append(
                 {
                     "eps": aspect,
-                    "zeta_deg": angle,
+                    "slope_deg": angle,
                     "zeta_w_star_deg": value,
                     "error_estimate_deg": error,
                 }
@@ -130,7 +130,7 @@ def evenly_spaced(low: float, high: float, points: int) -> list[float]:
 
 def reconstructed_cross_sections(
     cases: Sequence[dict],
-    zeta_deg: float,
+    slope_deg: float,
     y_points: int,
     z_points: int,
     profile_y_hat: Sequence[float],
@@ -145,11 +145,11 @@ def reconstructed_cross_sections(
     y, z = uniform_grid(y_points), uniform_grid(z_points)
     fields, profiles, summary = [], [], []
     for case in cases:
-        solution = solve_depth_averaged(case["eps"], zeta_deg, case["zeta_w_deg"], material=material)
+        solution = solve_depth_averaged(case["eps"], slope_deg, case["zeta_w_deg"], material=material)
         fields.append(grid_table(case["name"], y, z, reconstructed_velocity(solution, y, z)))
         profile_y = np.asarray(profile_y_hat, dtype=float)
         profiles.append(grid_table(case["name"], profile_y, z, reconstructed_velocity(solution, profile_y, z)))
-        summary.append(case_summary(case, zeta_deg, solution.u_f, solution.error_estimate))
+        summary.append(case_summary(case, slope_deg, solution.u_f, solution.error_estimate))
     return {
         "fields": pd.concat(fields, ignore_index=True),
         "profiles": pd.concat(profiles, ignore_index=True),
@@ -163,12 +163,12 @@ def grid_table(name: str, y: np.ndarray, z: np.ndarray, u: np.ndarray) -> pd.Dat
     return pd.DataFrame({"case": name, "y_hat": yy.ravel(), "z_hat": zz.ravel(), "u_hat": u.ravel()})
 
 
-def case_summary(case: dict, zeta_deg: float, u_f: float, error_estimate: float) -> dict:
+def case_summary(case: dict, slope_deg: float, u_f: float, error_estimate: float) -> dict:
     """One row describing a named case and its mean velocity û_f."""
     return {
         "case": case["name"],
         "eps": case["eps"],
-        "zeta_deg": zeta_deg,
+        "slope_deg": slope_deg,
         "wall": wall_label(case["zeta_w_deg"]),
         "zeta_w_deg": case["zeta_w_deg"],
         "u_f": u_f,
@@ -177,7 +177,7 @@ def case_summary(case: dict, zeta_deg: float, u_f: float, error_estimate: float)
 
 
 def depth_averaged_convergence(
-    cases: Sequence[dict], zeta_deg: float, panels: Sequence[int], material: Material = TABLE1
+    cases: Sequence[dict], slope_deg: float, panels: Sequence[int], material: Material = TABLE1
 ) -> pd.DataFrame:
     """û_f of each case against the number of quadrature panels, with the observed order.
 
@@ -188,7 +188,7 @@ def depth_averaged_convergence(
     for case in cases:
         rows = pd.DataFrame(
             quadrature_refinement(
-                case["eps"], zeta_deg, case["zeta_w_deg"], panels=tuple(panels), material=material
+                case["eps"], slope_deg, case["zeta_w_deg"], panels=tuple(panels), material=material
             )
         )
         error = (rows["u_f"] - rows["u_f"].iloc[-1]).abs()
@@ -211,18 +211,18 @@ def mass_flux_table(
 
     ``series`` holds (W [mm], ζ [deg]) pairs and ``h0_mm`` the thicknesses [mm] at which
     each is evaluated; ``zeta_w_deg`` is the sidewall friction angle (10° in Figure 9,
-    ``None`` for no-slip walls).  Columns: ``W_mm``, ``zeta_deg``, ``zeta_w_deg`` (NaN for
+    ``None`` for no-slip walls).  Columns: ``W_mm``, ``slope_deg``, ``zeta_w_deg`` (NaN for
     no slip), ``h0_mm``, ``eps``, ``u_f`` (= M/M₀), ``u_f_error`` (quadrature error
     estimate of û_f), ``wall_condition``, ``M_kg_s`` and ``M0_kg_s``.
     """
     rows = []
-    for width_mm, zeta_deg in series:
+    for width_mm, slope_deg in series:
         for thickness_mm in h0_mm:
-            channel = Channel.from_mm(width_mm, thickness_mm, zeta_deg, zeta_w_deg, material)
+            channel = Channel.from_mm(width_mm, thickness_mm, slope_deg, zeta_w_deg, material)
             rows.append(
                 {
                     "W_mm": float(width_mm),
-                    "zeta_deg": channel.zeta_deg,
+                    "slope_deg": channel.slope_deg,
                     "zeta_w_deg": math.nan if zeta_w_deg is None else channel.zeta_w_deg,
                     "h0_mm": float(thickness_mm),
                     "eps": channel.eps,
@@ -239,7 +239,7 @@ def mass_flux_table(
 def surface_velocity_table(
     width_mm: float,
     h0_mm: float,
-    zeta_deg: float,
+    slope_deg: float,
     zeta_w_deg: Sequence[float | None],
     points: int,
     material: Material = TABLE1,
@@ -248,7 +248,7 @@ def surface_velocity_table(
 
     Figure 10 is W = 100 mm, h₀ = 4.55 mm, ζ = 26°; Figure 11 is W = 15 mm, h₀ = 3.01 mm,
     ζ = 28°; both use ζ_w = 10° and 3.3°.  ``points`` equally spaced ŷ on [0, 1].
-    Columns: ``W_mm``, ``h0_mm``, ``zeta_deg``, ``eps``, ``model`` (``"depth-averaged"``),
+    Columns: ``W_mm``, ``h0_mm``, ``slope_deg``, ``eps``, ``model`` (``"depth-averaged"``),
     ``zeta_w_deg`` (NaN for no slip), ``wall_condition``, ``y_hat``, ``y_mm``, ``us_hat``
     (= u_s/ū₀), ``us_m_s`` and ``u_f_error``.
     """
@@ -256,14 +256,14 @@ def surface_velocity_table(
     y_hat = np.linspace(0.0, 1.0, count)
     frames = []
     for angle in zeta_w_deg:
-        channel = Channel.from_mm(width_mm, h0_mm, zeta_deg, angle, material)
+        channel = Channel.from_mm(width_mm, h0_mm, slope_deg, angle, material)
         us_hat = channel.surface_velocity_hat(y_hat)
         frames.append(
             pd.DataFrame(
                 {
                     "W_mm": float(width_mm),
                     "h0_mm": float(h0_mm),
-                    "zeta_deg": channel.zeta_deg,
+                    "slope_deg": channel.slope_deg,
                     "eps": channel.eps,
                     "model": DEPTH_AVERAGED,
                     "zeta_w_deg": math.nan if angle is None else channel.zeta_w_deg,

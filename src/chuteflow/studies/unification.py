@@ -77,7 +77,7 @@ class Channel:
 
     name: str
     eps: float
-    zeta_deg: float
+    slope_deg: float
 
 
 _LAST_FULL: dict[tuple, object] = {}
@@ -86,16 +86,16 @@ channel starts from it (a warm start; fits solve many nearby walls)."""
 
 
 @lru_cache(maxsize=4096)
-def _surface_velocity(eps: float, zeta_deg: float, wall: Wall, full: bool, resolution: int,
+def _surface_velocity(eps: float, slope_deg: float, wall: Wall, full: bool, resolution: int,
                       material: Material, y_hat: tuple[float, ...]) -> np.ndarray:
     law = {} if wall is None else {"wall_law": wall}
     if full:
-        channel = (eps, zeta_deg, resolution, material)
-        solution = solve_full_rheology(eps, zeta_deg, material=material, resolution=resolution,
+        channel = (eps, slope_deg, resolution, material)
+        solution = solve_full_rheology(eps, slope_deg, material=material, resolution=resolution,
                                        start=_LAST_FULL.get(channel), **law)
         _LAST_FULL[channel] = solution
     else:
-        solution = solve_depth_averaged(eps, zeta_deg, material=material, **law)
+        solution = solve_depth_averaged(eps, slope_deg, material=material, **law)
     return surface_velocity(solution, np.array(y_hat))
 
 
@@ -110,7 +110,7 @@ class Comparison:
 
     def surface_velocity(self, wall: Wall, channel: Channel, *, full: bool) -> np.ndarray:
         """û_s on ``y_hat``: (5/3) û (5.9), or with ``full`` û(ŷ, 1) of (6.24); solves are kept."""
-        return _surface_velocity(channel.eps, channel.zeta_deg, wall, full, self.resolution,
+        return _surface_velocity(channel.eps, channel.slope_deg, wall, full, self.resolution,
                                  self.material, self.y_hat)
 
     def differences(self, depth_averaged: Wall, full: Wall) -> np.ndarray:

@@ -45,7 +45,7 @@ def _max_abs(a: np.ndarray, b: np.ndarray) -> float:
 
 def compare_point(
     eps: float,
-    zeta_deg: float,
+    slope_deg: float,
     zeta_w_deg: float | None = None,
     *,
     levels: Sequence[int],
@@ -63,10 +63,10 @@ def compare_point(
     start = time.perf_counter()
     levels = tuple(int(level) for level in levels)
     y = uniform_grid(int(require_in_range("y_points", y_points, 2, math.inf, low_open=False)))
-    depth_averaged = solve_depth_averaged(eps, zeta_deg, zeta_w_deg, material=material)
-    study = convergence_study(eps, zeta_deg, zeta_w_deg, levels=levels, material=material,
+    depth_averaged = solve_depth_averaged(eps, slope_deg, zeta_w_deg, material=material)
+    study = convergence_study(eps, slope_deg, zeta_w_deg, levels=levels, material=material,
                               regularisation=regularisation)
-    smoothed = solve_full_rheology(eps, zeta_deg, zeta_w_deg, material=material,
+    smoothed = solve_full_rheology(eps, slope_deg, zeta_w_deg, material=material,
                                    resolution=levels[-2],
                                    regularisation=regularisation * REGULARISATION_STEP)
     full = study.finest
@@ -96,7 +96,7 @@ def compare_point(
         "wall": wall_name(zeta_w_deg),
         "zeta_w_deg": math.nan if zeta_w_deg is None else float(zeta_w_deg),
         "eps": float(eps),
-        "zeta_deg": float(zeta_deg),
+        "slope_deg": float(slope_deg),
         "level": levels[-1],
         "u_f_da": depth_averaged.u_f,
         "u_f_da_error": da_error,
@@ -118,7 +118,7 @@ def compare_point(
 
 def column_table(
     wall: str,
-    zeta_deg: float,
+    slope_deg: float,
     points: Sequence[dict],
     *,
     regularisation: float,
@@ -130,7 +130,7 @@ def column_table(
     ``wall`` is ``"no-slip"`` or ζ_w in degrees (:func:`wall_name`); each point is a dict
     with ``eps``, the mesh ``levels`` of its full solve and ``case`` (the name of a channel
     the paper quotes, or ``""``). The columns are those of :func:`compare_point` after
-    ``case``: ``wall``, ``zeta_w_deg``, ``eps``, ``zeta_deg``, ``level`` (finest mesh level),
+    ``case``: ``wall``, ``zeta_w_deg``, ``eps``, ``slope_deg``, ``level`` (finest mesh level),
     ``u_f_da`` and ``u_f_da_error``, ``da_wall_condition``, ``u_f_full`` and
     ``u_f_full_error``, ``observed_order``, the measures ``rel_diff_u_f``,
     ``max_diff_profile`` and ``max_diff_surface`` each with its ``_error``, the flags
@@ -140,7 +140,7 @@ def column_table(
     zeta_w_deg = wall_angle(wall)
     rows = [
         {"case": point["case"],
-         **compare_point(point["eps"], zeta_deg, zeta_w_deg, levels=point["levels"],
+         **compare_point(point["eps"], slope_deg, zeta_w_deg, levels=point["levels"],
                          regularisation=regularisation, y_points=y_points, material=material)}
         for point in sorted(points, key=lambda point: point["eps"])
     ]
@@ -151,7 +151,7 @@ def map_table(columns: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """The whole map: the column tables stacked, sorted by wall type, ζ and ε."""
     table = pd.concat(columns, ignore_index=True)
     order = table["wall"].map(lambda name: -1.0 if name == NO_SLIP else float(name))
-    return (table.assign(_order=order).sort_values(["_order", "zeta_deg", "eps"])
+    return (table.assign(_order=order).sort_values(["_order", "slope_deg", "eps"])
             .drop(columns="_order").reset_index(drop=True))
 
 

@@ -92,7 +92,7 @@ class FullRheologySolution:
 
     eps: float
     """ε = h₀/W, the channel aspect ratio."""
-    zeta_deg: float
+    slope_deg: float
     """ζ [deg], the chute inclination."""
     zeta_w_deg: float | None
     """ζ_w [deg], the wall-friction angle; ``None`` for no-slip walls (6.28)."""
@@ -141,8 +141,8 @@ class FullRheologySolution:
         return self._field.integral_over_y(require_within("z_hat", z_hat, 0.0, 1.0)) / extent
 
 
-def _check_inputs(eps, zeta_deg, zeta_w_deg, material: Material):
-    return check_aspect_ratio(eps), material.check_slope(zeta_deg), check_wall_friction(zeta_w_deg)
+def _check_inputs(eps, slope_deg, zeta_w_deg, material: Material):
+    return check_aspect_ratio(eps), material.check_slope(slope_deg), check_wall_friction(zeta_w_deg)
 
 
 def _check_numerics(resolution, regularisation):
@@ -173,7 +173,7 @@ def wall_friction(zeta_w_deg: float | None, material: Material) -> float | None:
     return None if mu_w >= material.mu2 else mu_w
 
 
-def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=False,
+def scaled_section(eps, slope_deg, zeta_w_deg, material: Material, *, full_width=False,
                    wall_law: WallLaw | None = None):
     """The scaled problem (6.24)–(6.30) in stretched coordinates (Y = ŷ/ε, ẑ).
 
@@ -191,8 +191,8 @@ def scaled_section(eps, zeta_deg, zeta_w_deg, material: Material, *, full_width=
     mu_w = wall_friction(zeta_w_deg, material)
     return CrossSection(
         width=(1.0 if full_width else 0.5) / eps, depth=1.0,
-        tan_zeta=math.tan(math.radians(zeta_deg)), mu1=material.mu1, mu2=material.mu2,
-        a_coeff=2.5 * material.gamma(zeta_deg), mu_w=mu_w, symmetric=not full_width, **law)
+        tan_zeta=math.tan(math.radians(slope_deg)), mu1=material.mu1, mu2=material.mu2,
+        a_coeff=2.5 * material.gamma(slope_deg), mu_w=mu_w, symmetric=not full_width, **law)
 
 
 class CaseSolver:
@@ -206,14 +206,14 @@ class CaseSolver:
     nearby cases; the result agrees with a cold solve to the Newton tolerance).
     """
 
-    def __init__(self, eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+    def __init__(self, eps, slope_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                  full_width: bool = False, max_newton_iterations: int = 100,
                  progress: ProgressCallback | None = None, wall_law: WallLaw | None = None,
                  start: "FullRheologySolution | None" = None):
-        self.eps, self.zeta_deg, self.zeta_w_deg = _check_inputs(eps, zeta_deg, zeta_w_deg, material)
+        self.eps, self.slope_deg, self.zeta_w_deg = _check_inputs(eps, slope_deg, zeta_w_deg, material)
         self.full_width = full_width
         self.wall_law = wall_law
-        self.section = scaled_section(self.eps, self.zeta_deg, self.zeta_w_deg, material,
+        self.section = scaled_section(self.eps, self.slope_deg, self.zeta_w_deg, material,
                                       full_width=full_width, wall_law=wall_law)
         initial = None
         if start is not None:
@@ -242,7 +242,7 @@ class CaseSolver:
         if key not in self._solutions:
             width, grid, report = self.section.width, solve.field, solve.report
             self._solutions[key] = FullRheologySolution(
-                eps=self.eps, zeta_deg=self.zeta_deg, zeta_w_deg=self.zeta_w_deg,
+                eps=self.eps, slope_deg=self.slope_deg, zeta_w_deg=self.zeta_w_deg,
                 u_f=grid.integral() / width, u_surface_centre=float(grid(0.5 / self.eps, 1.0)),
                 u_wall_surface=float(grid(0.0, 1.0)), dofs=int(solve.u.size),
                 elements=(grid.y_nodes.size - 1) * (grid.z_nodes.size - 1),
@@ -255,13 +255,13 @@ class CaseSolver:
         return self._solutions[key]
 
 
-def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+def solve_full_rheology(eps, slope_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                         resolution: int = DEFAULT_RESOLUTION,
                         regularisation: float = DEFAULT_REGULARISATION,
                         full_width: bool = False, max_newton_iterations: int = 100,
                         wall_law: WallLaw | None = None,
                         start: FullRheologySolution | None = None) -> FullRheologySolution:
-    """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``zeta_deg`` and wall friction.
+    """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``slope_deg`` and wall friction.
 
     ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29);
     ``wall_law`` (instead of ``zeta_w_deg``) the rate-strengthening wall μ_w(|û|).
@@ -274,7 +274,7 @@ def solve_full_rheology(eps, zeta_deg, zeta_w_deg=None, *, material: Material = 
     ``ValueError`` for bad input and :class:`NewtonConvergenceError` (a ``RuntimeError``) with
     the residual history if a Newton stage needs more than ``max_newton_iterations`` iterations.
     """
-    solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, full_width=full_width,
+    solver = CaseSolver(eps, slope_deg, zeta_w_deg, material=material, full_width=full_width,
                         max_newton_iterations=max_newton_iterations, wall_law=wall_law,
                         start=start)
     return solver.solve(resolution, regularisation)
@@ -294,7 +294,7 @@ class DimensionalSolution:
         return self._field(np.minimum(y, self.width_m - y), np.asarray(z_m, dtype=float))
 
 
-def solve_dimensional(width_m, h0_m, zeta_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+def solve_dimensional(width_m, h0_m, slope_deg, zeta_w_deg=None, *, material: Material = TABLE1,
                       resolution: int = DEFAULT_RESOLUTION,
                       regularisation: float = DEFAULT_REGULARISATION) -> DimensionalSolution:
     """Solve the unscaled problem (6.13)–(6.22) in metres and seconds.
@@ -306,15 +306,15 @@ def solve_dimensional(width_m, h0_m, zeta_deg, zeta_w_deg=None, *, material: Mat
     """
     width = require_in_range("width_m", width_m, 0.0, math.inf)
     h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
-    _, zeta_deg, zeta_w_deg = _check_inputs(h0 / width, zeta_deg, zeta_w_deg, material)
+    _, slope_deg, zeta_w_deg = _check_inputs(h0 / width, slope_deg, zeta_w_deg, material)
     level, r = _check_numerics(resolution, regularisation)
-    zeta = math.radians(zeta_deg)
+    zeta = math.radians(slope_deg)
     pressure_scale = math.sqrt(material.solid_fraction * material.gravity_m_s2 * math.cos(zeta))
     section = CrossSection(
         width=0.5 * width, depth=h0, tan_zeta=math.tan(zeta), mu1=material.mu1, mu2=material.mu2,
         a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
         mu_w=wall_friction(zeta_w_deg, material), symmetric=True)
-    strain_scale = material.uniform_velocity_m_s(zeta_deg, h0) / h0
+    strain_scale = material.uniform_velocity_m_s(slope_deg, h0) / h0
     solve = SectionSolver(section, strain_scale=strain_scale).solve(level, r)
     return DimensionalSolution(width_m=width, h0_m=h0, _field=solve.field)
 
@@ -359,7 +359,7 @@ class ConvergenceStudy:
     """û_f over mesh levels, with Richardson extrapolation from the three finest."""
 
     eps: float
-    zeta_deg: float
+    slope_deg: float
     zeta_w_deg: float | None
     rows: tuple[ConvergenceLevel, ...]
     u_f_extrapolated: float
@@ -385,7 +385,7 @@ asymptotic value (the no-slip channels), the bare correction |u_f − u_f_extrap
 short of the true error."""
 
 
-def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
+def convergence_study(eps, slope_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
                       material: Material = TABLE1,
                       regularisation: float = DEFAULT_REGULARISATION,
                       solver: CaseSolver | None = None) -> ConvergenceStudy:
@@ -400,7 +400,7 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
     ratio = levels[-1] / levels[-2]
     if ratio <= 1.0 or not math.isclose(levels[-2] / levels[-3], ratio):
         raise ValueError(f"levels = {levels!r}: the three finest must grow by a common ratio > 1")
-    solver = solver or CaseSolver(eps, zeta_deg, zeta_w_deg, material=material)
+    solver = solver or CaseSolver(eps, slope_deg, zeta_w_deg, material=material)
     solutions = [solver.solve(level, regularisation) for level in levels]
     rows = tuple(ConvergenceLevel.of(s) for s in solutions)
     u1, u2, u3 = (row.u_f for row in rows[-3:])
@@ -411,7 +411,7 @@ def convergence_study(eps, zeta_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
         error = SAFETY_FACTOR * abs(extrapolated - u3)
     else:
         order, extrapolated, error = math.nan, u3, abs(d2)
-    return ConvergenceStudy(solver.eps, solver.zeta_deg, solver.zeta_w_deg, rows, extrapolated,
+    return ConvergenceStudy(solver.eps, solver.slope_deg, solver.zeta_w_deg, rows, extrapolated,
                             order, error, solutions[-1])
 
 
@@ -442,7 +442,7 @@ class EstimatedSolution:
         return {
             "theory": "full",
             "eps": solution.eps,
-            "zeta_deg": solution.zeta_deg,
+            "slope_deg": solution.slope_deg,
             "zeta_w_deg": solution.zeta_w_deg,
             **({"wall_law": solution.wall_law.as_dict()} if solution.wall_law else {}),
             "u_f": solution.u_f,
@@ -463,7 +463,7 @@ class EstimatedSolution:
         }
 
 
-def solve_with_error_estimate(eps, zeta_deg, zeta_w_deg=None, *,
+def solve_with_error_estimate(eps, slope_deg, zeta_w_deg=None, *,
                               resolution: int = DEFAULT_RESOLUTION,
                               regularisation: float = DEFAULT_REGULARISATION,
                               material: Material = TABLE1,
@@ -479,9 +479,9 @@ def solve_with_error_estimate(eps, zeta_deg, zeta_w_deg=None, *,
     if resolution != int(resolution) or resolution < 4 or int(resolution) % 4:
         raise ValueError(f"resolution = {resolution} must be a positive multiple of 4")
     resolution = int(resolution)
-    solver = CaseSolver(eps, zeta_deg, zeta_w_deg, material=material, progress=progress,
+    solver = CaseSolver(eps, slope_deg, zeta_w_deg, material=material, progress=progress,
                         wall_law=wall_law)
-    study = convergence_study(solver.eps, solver.zeta_deg, solver.zeta_w_deg,
+    study = convergence_study(solver.eps, solver.slope_deg, solver.zeta_w_deg,
                               levels=(resolution // 4, resolution // 2, resolution),
                               regularisation=regularisation, solver=solver)
     finer = solver.solve(resolution, regularisation / 10.0)
