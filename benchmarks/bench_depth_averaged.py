@@ -10,9 +10,10 @@ import os
 import time
 from statistics import median
 
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 
-CASES = [(0.01, 26.0, 7.0), (0.1, 26.0, None), (0.001, 26.0, None), (10.0, 28.5, 3.0)]
+CASES = [(0.01, 26.0, Wall.coulomb(7.0)), (0.1, 26.0, NO_SLIP), (0.001, 26.0, NO_SLIP), (10.0, 28.5, Wall.coulomb(3.0))]
 
 
 def timed(function, repeats: int = 20) -> float:
@@ -27,10 +28,10 @@ def timed(function, repeats: int = 20) -> float:
 
 def main() -> None:
     print(f"machine: {os.cpu_count()} cores")
-    for eps, zeta, zeta_w in CASES:
-        solve = timed(lambda: solve_depth_averaged(eps, zeta, zeta_w))
-        critical = timed(lambda: critical_wall_friction_deg(eps, zeta))
-        print(f"eps={eps:<6g} zeta={zeta:<5g} zeta_w={zeta_w!s:<5}  solve {solve * 1e3:6.1f} ms"
+    for eps, slope, wall in CASES:
+        solve = timed(lambda eps=eps, slope=slope, wall=wall: solve_depth_averaged(eps, slope, wall))
+        critical = timed(lambda eps=eps, slope=slope: critical_wall_friction_deg(eps, slope))
+        print(f"eps={eps:<6g} slope={slope:<5g} wall={wall.name:<7}  solve {solve * 1e3:6.1f} ms"
               f"   zeta_w* {critical * 1e3:6.1f} ms")
 
 

@@ -27,7 +27,7 @@ import numpy as np
 
 from chuteflow.measured import fitting
 from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
-from chuteflow.physics.walls import WallLaw
+from chuteflow.physics.walls import NO_SLIP, Wall
 
 CHANNELS = {"fig10": (100.0, 4.55, 26.0), "fig11": (15.0, 3.01, 28.0)}
 TRUE_ZETA_W_DEG = 3.3
@@ -37,7 +37,7 @@ DATA_LEVEL = 2 * DEFAULT_RESOLUTION
 """Mesh level of the full theory's synthetic data; the fits use the default level."""
 
 
-def synthetic(law: WallLaw, channels, points: int, noise: float, seed: int, theory: str):
+def synthetic(law: Wall, channels, points: int, noise: float, seed: int, theory: str):
     return fitting.synthetic_surface_velocity(law, channels, points, noise, np.random.default_rng(seed),
                                               theory=theory, resolution=DATA_LEVEL)
 
@@ -45,7 +45,7 @@ def synthetic(law: WallLaw, channels, points: int, noise: float, seed: int, theo
 def constant_fits(name: str, channels, seeds: int, theory: str) -> None:
     times, inside, mesh_errors, values = [], 0, [], []
     for seed in range(seeds):
-        table = synthetic(WallLaw.constant(TRUE_ZETA_W_DEG), channels, POINTS, NOISE_M_S, seed, theory)
+        table = synthetic(Wall.coulomb(TRUE_ZETA_W_DEG), channels, POINTS, NOISE_M_S, seed, theory)
         fitting.solution_for.cache_clear()  # time cold fits only
         start = time.perf_counter()
         result = fitting.fit_wall_friction(fitting.observations(table), theory=theory)
@@ -64,7 +64,7 @@ def constant_fits(name: str, channels, seeds: int, theory: str) -> None:
 
 
 def law_fit(theory: str) -> None:
-    law = WallLaw(2.0, 9.0, 0.3)
+    law = Wall(2.0, 9.0, 0.3)
     channels = [CHANNELS["fig10"], CHANNELS["fig11"], (30.0, 3.0, 27.0), (50.0, 6.0, 25.0)]
     table = synthetic(law, channels, 30, 0.005, 0, theory)
     start = time.perf_counter()
@@ -78,14 +78,14 @@ def law_fit(theory: str) -> None:
 def angles() -> None:
     width, thickness, zeta = CHANNELS["fig11"]
     y = np.linspace(0.0, 1.0, 51)
-    sticking = solve_full_rheology(thickness / width, zeta, None).velocity(y, 1.0)
+    sticking = solve_full_rheology(thickness / width, zeta, NO_SLIP).surface_velocity(y)
     for zeta_w in (20.0, 28.0, 28.999, 29.0):
-        solution = solve_full_rheology(thickness / width, zeta, zeta_w)
-        jump = np.sqrt(np.mean((solution.velocity(y, 1.0) - sticking) ** 2))
+        solution = solve_full_rheology(thickness / width, zeta, Wall.coulomb(zeta_w))
+        jump = np.sqrt(np.mean((solution.surface_velocity(y) - sticking) ** 2))
         print(f"fig11 channel, level {DEFAULT_RESOLUTION}, zeta_w = {zeta_w:g} deg: u(0, 1) = "
               f"{solution.u_wall_surface:.4f}, RMS of u_s minus the sticking walls' {jump:.4f}")
     for zeta_w in (15.0, 25.0, 27.0, 35.0):
-        table = synthetic(WallLaw.constant(zeta_w), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, "full")
+        table = synthetic(Wall.coulomb(zeta_w), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, "full")
         start = time.perf_counter()
         estimate = fitting.fit_wall_friction(fitting.observations(table), theory="full").parameters["zeta_w_deg"]
         print(f"full fit, 2 x {POINTS} points, true zeta_w = {zeta_w:g} deg ({time.perf_counter() - start:.1f} s): "
@@ -94,7 +94,7 @@ def angles() -> None:
 
 
 def profile(theory: str) -> None:
-    table = synthetic(WallLaw.constant(TRUE_ZETA_W_DEG), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, theory)
+    table = synthetic(Wall.coulomb(TRUE_ZETA_W_DEG), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, theory)
     data = fitting.observations(table)
     fitting.solution_for.cache_clear()
     profiler = cProfile.Profile()

@@ -1,5 +1,6 @@
 # Parameters of every table and figure. Validated against workflow/schemas/config.schema.yaml.
-# Angles in degrees; eps = h0/W is the channel aspect ratio.
+# Angles in degrees; eps = h0/W is the channel aspect ratio. A wall is no-slip, frictionless, a
+# Coulomb angle in degrees, or a rate-strengthening law {static_deg, dynamic_deg, scale}.
 
 # Overrides of the Table 1 material (chuteflow.physics.material.Material), e.g. {beta: 0.136, gravity_m_s2: 1.62}.
 material: {}
@@ -35,8 +36,8 @@ fig04b:
 cross_sections:
   slope_deg: 26.0
   cases:
-    - {name: wide_slip, eps: 0.01, zeta_w_deg: 7.0}
-    - {name: narrow_no_slip, eps: 0.1, zeta_w_deg: null}
+    - {name: wide_slip, eps: 0.01, wall: 7.0}
+    - {name: narrow_no_slip, eps: 0.1, wall: no-slip}
   y_points: 201
   z_points: 51
   profile_y_hat: [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
@@ -52,25 +53,25 @@ full_rheology:
   regularisation_study: [1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5]
   regularisation_study_level: 8
 
-# Figures 10-11: depth-averaged surface velocity at each zeta_w, full rheology at full_zeta_w_deg.
+# Figures 10-11: depth-averaged surface velocity between each of walls, full rheology between full_wall.
 fig10:
   W_mm: 100.0
   h0_mm: 4.55
   slope_deg: 26.0
-  zeta_w_deg: [10.0, 3.3]
-  full_zeta_w_deg: 10.0
+  walls: [10.0, 3.3]
+  full_wall: 10.0
   y_points: 201
 fig11:
   W_mm: 15.0
   h0_mm: 3.01
   slope_deg: 28.0
-  zeta_w_deg: [10.0, 3.3]
-  full_zeta_w_deg: 10.0
+  walls: [10.0, 3.3]
+  full_wall: 10.0
   y_points: 201
 
 # Figure 9: the paper does not list its series; these span its widths (15-600 mm) and slopes.
 fig09:
-  zeta_w_deg: 10.0
+  wall: 10.0
   series:
     - {W_mm: 15.0, slope_deg: 26.0}
     - {W_mm: 15.0, slope_deg: 28.0}
@@ -85,7 +86,7 @@ fig09:
 experiments:
   mass_flux: data/experiments/mass_flux.csv
   surface_velocity: data/experiments/surface_velocity.csv
-  zeta_w_deg: 10.0
+  wall: 10.0
 
 # Wall friction fitted to the measured files, when they exist (chuteflow fit): a constant
 # zeta_w and/or the rate-strengthening law (chuteflow.physics.walls), for the depth-averaged
@@ -107,7 +108,7 @@ x1:
   channels:
     - {name: w100, W_mm: 100.0, h0_mm: 4.55, slope_deg: 26.0, cells_y: 64, end_time_s: 6.0}
     - {name: w15, W_mm: 15.0, h0_mm: 3.01, slope_deg: 28.0, cells_y: 24, end_time_s: 14.0}
-  coulomb_zeta_w_deg: 3.3
+  wall: 3.3
   cells_x: 4
   length_m: 0.1
   output_interval_s: 0.05
@@ -119,7 +120,7 @@ x1:
 # outflow, walls zeta_w; h_inf is the width-averaged h over 0.7-0.9 of the length at the end.
 x2:
   slope_deg: 26.0
-  zeta_w_deg: 10.0
+  wall: 10.0
   series:
     - {name: w15, W_mm: 15.0, M_kg_s: [0.007, 0.012, 0.018, 0.025, 0.035], length_m: 0.6, cells_x: 30, cells_y: 12, end_time_s: 8.0}
     - {name: w100, W_mm: 100.0, M_kg_s: [0.07, 0.14, 0.25, 0.4, 0.7], length_m: 2.0, cells_x: 100, cells_y: 16, end_time_s: 10.0}
@@ -144,7 +145,7 @@ x3:
 x4:
   W_mm: 100.0
   slope_deg: 26.0
-  coulomb_zeta_w_deg: 3.3
+  wall: 3.3
   thickness_mm: 20.0
   box_length_m: 0.1
   length_m: 1.5

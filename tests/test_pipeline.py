@@ -45,8 +45,15 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
         ("narrow_no_slip", "depth-averaged"), ("narrow_no_slip", "full"),
         ("wide_slip", "depth-averaged"), ("wide_slip", "full"),
     ]
-    assert set(checks["status"]) <= {"agree", "last digit", "differs"}
     assert checks["rounds_to_paper"].dtype == bool
+    # The depth-averaged values do not depend on the small config's coarse meshes: 0.982474
+    # is one unit off the paper's 0.983, 0.811186 rounds to 0.811 (README).
+    depth_averaged = checks[checks["theory"] == "depth-averaged"].set_index("case")["status"].to_dict()
+    assert depth_averaged == {"wide_slip": "last digit", "narrow_no_slip": "agree"}
+    for row in checks.itertuples():
+        unit = 10.0 ** -len(str(row.paper).split(".")[1])
+        expected = "agree" if row.rounds_to_paper else "last digit" if row.abs_diff <= unit else "differs"
+        assert row.status == expected, row
     manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
     entry = manifest["artefacts"]["results/tables/fig02_profiles.csv"]
     assert entry["config"]["settings"]["eps"] == [0.05, 0.5]
@@ -157,7 +164,8 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
     case_dir = workdir / "results" / "cases" / "narrow_no_slip"
-    assert not any(case_dir.glob("*.csv")) if case_dir.exists() else True
+    assert case_dir.is_dir(), "Snakemake makes the output folder before the job starts"
+    assert not any(case_dir.glob("*.csv")), "a killed solve left a partial table"
     assert "full_rheology_case" in planned(workflow_dag(workdir, [target]))
     assert snakemake(workdir, "--unlock").returncode == 0  # a hard kill leaves the lock behind
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(small))  # a quicker re-run

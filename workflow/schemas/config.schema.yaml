@@ -18,9 +18,9 @@ definitions:
     exclusiveMaximum: 90
     description: Coulomb wall-friction angle zeta_w in degrees
   wall:
-    description: a wall, an angle in degrees (constant Coulomb friction), no-slip, or a rate-strengthening law
+    description: a wall, an angle in degrees (constant Coulomb friction), no-slip, frictionless (0 degrees), or a rate-strengthening law
     oneOf:
-      - {const: no-slip}
+      - {enum: [no-slip, frictionless]}
       - {$ref: "#/definitions/wall_deg"}
       - type: object
         additionalProperties: false
@@ -38,13 +38,13 @@ definitions:
     type: object
     description: a surface-velocity figure (10 or 11)
     additionalProperties: false
-    required: [W_mm, h0_mm, slope_deg, zeta_w_deg, full_zeta_w_deg, y_points]
+    required: [W_mm, h0_mm, slope_deg, walls, full_wall, y_points]
     properties:
       W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
       h0_mm: {type: number, exclusiveMinimum: 0, description: flow thickness in mm}
       slope_deg: {$ref: "#/definitions/slope_deg"}
-      zeta_w_deg: {type: array, minItems: 1, items: {$ref: "#/definitions/wall_deg"}, description: wall friction of the depth-averaged curves}
-      full_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      walls: {type: array, minItems: 1, items: {$ref: "#/definitions/wall"}, description: walls of the depth-averaged curves}
+      full_wall: {$ref: "#/definitions/wall"}
       y_points: {$ref: "#/definitions/points"}
 properties:
   material:
@@ -112,17 +112,15 @@ properties:
       cases:
         type: array
         minItems: 1
-        description: named channels; zeta_w_deg null means no-slip walls
+        description: named channels, each with its wall
         items:
           type: object
           additionalProperties: false
-          required: [name, eps, zeta_w_deg]
+          required: [name, eps, wall]
           properties:
             name: {type: string, pattern: "^[a-z0-9_]+$", description: case name used in tables}
             eps: {$ref: "#/definitions/eps"}
-            zeta_w_deg:
-              description: wall-friction angle in degrees, or null for no-slip walls
-              oneOf: [{type: "null"}, {$ref: "#/definitions/wall_deg"}]
+            wall: {$ref: "#/definitions/wall"}
       y_points: {$ref: "#/definitions/points"}
       z_points: {$ref: "#/definitions/points"}
       profile_y_hat:
@@ -161,9 +159,9 @@ properties:
     type: object
     description: Figure 9, mass flux against thickness
     additionalProperties: false
-    required: [zeta_w_deg, series, h0_min_mm, h0_max_mm, points]
+    required: [wall, series, h0_min_mm, h0_max_mm, points]
     properties:
-      zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      wall: {$ref: "#/definitions/wall"}
       series:
         type: array
         minItems: 1
@@ -182,11 +180,11 @@ properties:
     type: object
     description: measured-data files (optional) and the wall friction of the theory compared with them
     additionalProperties: false
-    required: [mass_flux, surface_velocity, zeta_w_deg]
+    required: [mass_flux, surface_velocity, wall]
     properties:
       mass_flux: {type: string, description: path of the mass-flux file (used if it exists)}
       surface_velocity: {type: string, description: path of the surface-velocity file (used if it exists)}
-      zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      wall: {$ref: "#/definitions/wall"}
   experiment_fit:
     type: object
     description: the wall-friction fit to the measured files (chuteflow.measured.fitting)
@@ -217,7 +215,7 @@ properties:
     type: object
     description: Figure X1 (beyond the paper), plug flow relaxing to the (4.17) profile, periodic in x
     additionalProperties: false
-    required: [channels, coulomb_zeta_w_deg, cells_x, length_m, output_interval_s, profile_times_s, fit_above_final_factor, fit_below_initial_fraction]
+    required: [channels, wall, cells_x, length_m, output_interval_s, profile_times_s, fit_above_final_factor, fit_below_initial_fraction]
     properties:
       channels:
         type: array
@@ -234,7 +232,7 @@ properties:
             slope_deg: {$ref: "#/definitions/slope_deg"}
             cells_y: {type: integer, minimum: 8, description: cells across the fine grid (the coarse grid has half)}
             end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
-      coulomb_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      wall: {$ref: "#/definitions/wall", description: the wall each channel is also run with (besides no-slip walls)}
       cells_x: {type: integer, minimum: 4, description: cells along the periodic x (the flow is x-independent)}
       length_m: {type: number, exclusiveMinimum: 0, description: periodic length in m}
       output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
@@ -245,10 +243,10 @@ properties:
     type: object
     description: Figure X2 (beyond the paper), the chute fed with mass flux M at x = 0
     additionalProperties: false
-    required: [slope_deg, zeta_w_deg, series, output_interval_s, stations_m]
+    required: [slope_deg, wall, series, output_interval_s, stations_m]
     properties:
       slope_deg: {$ref: "#/definitions/slope_deg"}
-      zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      wall: {$ref: "#/definitions/wall"}
       series:
         type: array
         minItems: 1
@@ -297,11 +295,11 @@ properties:
     type: object
     description: Figure X4 (beyond the paper), a box of grains released between walls onto the dry bed
     additionalProperties: false
-    required: [W_mm, slope_deg, coulomb_zeta_w_deg, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, front_threshold_mm, animation_fps]
+    required: [W_mm, slope_deg, wall, thickness_mm, box_length_m, length_m, cells_x, cells_y, end_time_s, output_interval_s, front_threshold_mm, animation_fps]
     properties:
       W_mm: {type: number, exclusiveMinimum: 0, description: channel width in mm}
       slope_deg: {$ref: "#/definitions/slope_deg"}
-      coulomb_zeta_w_deg: {$ref: "#/definitions/wall_deg"}
+      wall: {$ref: "#/definitions/wall", description: the slip wall of the viscous and inviscid runs (the viscous run is repeated between no-slip walls)}
       thickness_mm: {type: number, exclusiveMinimum: 0, description: thickness of the released box in mm}
       box_length_m: {type: number, exclusiveMinimum: 0, description: downslope length of the box in m}
       length_m: {type: number, exclusiveMinimum: 0, description: chute length in m (closed at both ends)}

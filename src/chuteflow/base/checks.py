@@ -1,8 +1,24 @@
 """Input checks shared by the models: each error names the parameter, its value and the valid range."""
 
 import math
+import re
 
 import numpy as np
+
+NUMBER = re.compile(r"[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?")
+"""A number as users write it, ``5e-3`` and ``1e9`` included (YAML 1.1, which PyYAML reads,
+takes exponents without a dot for text)."""
+
+
+def number_as_written(value):
+    """``value`` as a float if it is text that spells a number (``"5e-3"``, ``"1e9"``), else unchanged.
+
+    PyYAML reads ``5e-3`` and ``1e9`` as strings; config files, scenario files and command-line
+    overrides pass their values through this so that such numbers are numbers everywhere.
+    """
+    if isinstance(value, str) and NUMBER.fullmatch(value.strip()):
+        return float(value)
+    return value
 
 
 def require_finite(name: str, value: float) -> float:
@@ -61,10 +77,3 @@ def require_in_range(
 def check_aspect_ratio(eps: float) -> float:
     """Return ε = h₀/W if it is a positive finite number, else raise ``ValueError``."""
     return require_in_range("eps", eps, 0.0, math.inf)
-
-
-def check_wall_friction(zeta_w_deg: float | None) -> float | None:
-    """Return ζ_w in [0°, 90°), or ``None`` (no-slip walls); else raise ``ValueError``."""
-    if zeta_w_deg is None:
-        return None
-    return require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False)

@@ -1,4 +1,4 @@
-"""The grid of the Figure X6 map: wall types by name and the aspect ratios, without numerics.
+"""Parameter grids: the aspect ratios of the Figure X6 map, without numerics.
 
 Kept apart from :mod:`chuteflow.studies.validity` (which solves both theories, with pandas) so that the
 workflow can plan the map's jobs when it is parsed without importing the solvers.
@@ -7,25 +7,6 @@ workflow can plan the map's jobs when it is parsed without importing the solvers
 import math
 
 from chuteflow.base.checks import require_in_range
-
-NO_SLIP = "no-slip"
-"""Name of the no-slip wall type (4.19), (6.28) in the ``wall`` column and in job paths."""
-
-
-def wall_name(zeta_w_deg: float | None) -> str:
-    """``"no-slip"`` for ``None``, else ζ_w in degrees as written in the table (``"5.0"``)."""
-    return NO_SLIP if zeta_w_deg is None else str(float(zeta_w_deg))
-
-
-def wall_angle(name: str) -> float | None:
-    """Inverse of :func:`wall_name`: ``None`` for ``"no-slip"``, else ζ_w in degrees."""
-    if name == NO_SLIP:
-        return None
-    try:
-        return float(name)
-    except ValueError:
-        raise ValueError(f"wall = {name!r} is neither {NO_SLIP!r} nor a wall-friction angle") from None
-
 
 def aspect_ratios(eps_min: float, eps_max: float, per_decade: int) -> list[float]:
     """ε = 10^(k/``per_decade``) for every integer k with ``eps_min`` ≤ ε ≤ ``eps_max``.

@@ -43,13 +43,14 @@ def _material_override(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"{key}={value!r}: the value is not a number") from None
 
 
-def _wall_law(text: str):
-    from chuteflow.physics.walls import WallLaw
+def _wall(text: str):
+    """The ``--wall`` value: no-slip, frictionless, an angle in degrees, or the law's text."""
+    from chuteflow.physics.walls import Wall
 
     try:
-        return WallLaw.parse(text)
+        return Wall.of(text, "--wall")
     except ValueError as error:
-        raise argparse.ArgumentTypeError(str(error)) from None
+        raise argparse.ArgumentTypeError(str(error).removeprefix("--wall = ")) from None
 
 
 def _add_material_argument(parser: argparse.ArgumentParser) -> None:
@@ -70,39 +71,12 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--slope", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)"
     )
-    wall = parser.add_mutually_exclusive_group(required=True)
-    wall.add_argument("--no-slip", action="store_true", help="no-slip walls (4.19)")
-    wall.add_argument(
-        "--zeta-w", type=float, help="Coulomb wall-friction angle ζ_w in degrees, in [0, 90)"
-    )
-    wall.add_argument(
-        "--wall-law", type=_wall_law, metavar="static=DEG,dynamic=DEG,scale=S",
-        help="rate-strengthening wall friction μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|) "
-        "(chuteflow.physics.walls): static angle ζ_w1, dynamic angle ζ_w2 ≥ ζ_w1 [deg], "
-        "velocity scale S > 0 in units of ū₀ (4.8)",
-    )
-    _add_material_argument(parser)
     parser.add_argument(
-        "--profile", type=Path, metavar="FILE.csv",
-        help=f"write û(ŷ) at {DEFAULT_PROFILE_POINTS} equally spaced ŷ in [0, 1] "
-        "(and û_s(ŷ), the surface velocity); in m/s too with --width-mm",
+        "--wall", type=_wall, required=True, metavar="WALL",
+        help="the sidewalls: no-slip (4.19), frictionless, a Coulomb angle ζ_w in degrees in [0, 90) "
+        "(4.20)-(4.21), or the rate-strengthening law static=DEG,dynamic=DEG,scale=S, "
+        "μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|), S in units of ū₀",
     )
-    parser.add_argument("--json", action="store_true", help="print one JSON object")
-
-
-@dataclass(frozen=True)
-class Case:
-    """One channel as given on the command line."""
-
-    eps: float
-    slope_deg: float
-    zeta_w_deg: float | None
-    material: object
-    channel: object | None
-    """The :class:`~chuteflow.physics.channel.Channel` when W and h₀ were given, else ``None``
-    (only its scales ū₀, M₀ are used, so a wall law leaves its ζ_w at ``None``)."""
-    wall_law: object | None = None
-    """The :class:`~chuteflow.physics.walls.WallLaw` of ``--wall-law``, else ``None``."""
 
 
 def _material(pairs: list[tuple[str, float]]):
@@ -120,28 +94,26 @@ def _material(pairs: list[tuple[str, float]]):
         raise UsageError(f"--material: {error}") from None
 
 
-def _case(args: argparse.Namespace) -> Case:
-    from chuteflow.physics.channel import Channel
+def _channel(args: argparse.Namespace):
+    """The :class:`~chuteflow.steady.channel.Channel` given on the command line."""
+    from chuteflow.steady.channel import Channel
 
     material = _material(args.material)
-    zeta_w = None if args.no_slip else args.zeta_w
     if args.width_mm is None:
         if args.thickness_mm is not None:
             raise UsageError("--thickness-mm needs --width-mm (or give --eps alone)")
-        return Case(args.eps, args.slope, zeta_w, material, None, args.wall_law)
+        return Channel.scaled(args.eps, args.slope, args.wall, material)
     if args.thickness_mm is None:
         raise UsageError("--width-mm needs --thickness-mm")
-    channel = Channel.from_mm(args.width_mm, args.thickness_mm, args.slope, zeta_w, material)
-    return Case(channel.eps, args.slope, zeta_w, material, channel, args.wall_law)
+    return Channel.from_mm(args.width_mm, args.thickness_mm, args.slope, args.wall, material)
 
 
-def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
+def _si_quantities(channel, u_f: float, u_surface_centre: float) -> dict:
     """Dimensional values (4.8), (5.5)–(5.7), (5.9) of a scaled solution, when W and h₀ are known."""
-    if case.channel is None:
+    if not channel.is_dimensional:
         return {}
-    from chuteflow.physics.channel import MM
+    from chuteflow.steady.channel import MM
 
-    channel = case.channel
     return {
         "width_mm": channel.width_m / MM,
         "thickness_mm": channel.thickness_m / MM,
@@ -152,17 +124,17 @@ def _si_quantities(case: Case, u_f: float, u_surface_centre: float) -> dict:
     }
 
 
-def _write_profile(path: Path, case: Case, y_hat, columns: dict) -> None:
+def _write_profile(path: Path, channel, y_hat, columns: dict) -> None:
     """The profile table: ŷ, the scaled columns, and the same in SI units when W and h₀ are known."""
     import pandas as pd
 
     from chuteflow.reproducibility.artefacts import write_table
-    from chuteflow.physics.channel import MM
+    from chuteflow.steady.channel import MM
 
     table = {"y_hat": y_hat, **columns}
-    if case.channel is not None:
-        u0 = case.channel.uniform_velocity_m_s
-        table["y_mm"] = y_hat * case.channel.width_m / MM
+    if channel.is_dimensional:
+        u0 = channel.uniform_velocity_m_s
+        table["y_mm"] = y_hat * channel.width_m / MM
         table.update({name.replace("_hat", "_m_s"): u0 * values for name, values in columns.items()})
     write_table(pd.DataFrame(table), path)
 
@@ -170,29 +142,26 @@ def _write_profile(path: Path, case: Case, y_hat, columns: dict) -> None:
 def _depth_averaged(args: argparse.Namespace) -> dict:
     import numpy as np
 
-    from chuteflow.physics.bagnold import surface_velocity
-    from chuteflow.steady.depth_averaged import solve_depth_averaged
+    from chuteflow.steady.theory import DEPTH_AVERAGED
 
-    case = _case(args)
-    solution = solve_depth_averaged(case.eps, case.slope_deg, case.zeta_w_deg, material=case.material,
-                                    wall_law=case.wall_law)
+    channel = _channel(args)
+    solution = channel.solve(DEPTH_AVERAGED)
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
-        _write_profile(args.profile, case, y_hat,
-                       {"u_hat": solution.velocity(y_hat), "us_hat": surface_velocity(solution, y_hat)})
+        _write_profile(args.profile, channel, y_hat, {"u_hat": solution.depth_averaged_velocity(y_hat),
+                                                      "us_hat": solution.surface_velocity(y_hat)})
     return {
-        "theory": "depth-averaged",
+        "theory": DEPTH_AVERAGED,
         "eps": solution.eps,
         "slope_deg": solution.slope_deg,
-        "zeta_w_deg": solution.zeta_w_deg,
-        **({"wall_law": case.wall_law.as_dict()} if case.wall_law else {}),
+        "wall": solution.wall.name,
         "u_f": solution.u_f,
         "u_centre": solution.u_centre,
         "u_wall": solution.u_wall,
         "wall_condition": solution.wall_condition,
         "zeta_w_star_deg": solution.zeta_w_star_deg,
         "error_estimate": solution.error_estimate,
-        **_si_quantities(case, solution.u_f, float(surface_velocity(solution, 0.5))),
+        **_si_quantities(channel, solution.u_f, float(solution.surface_velocity(0.5))),
     }
 
 
@@ -218,10 +187,10 @@ def _full(args: argparse.Namespace) -> dict:
     from chuteflow.steady import full_rheology
     from chuteflow.cli.progress import Progress
 
-    case = _case(args)
+    channel = _channel(args)
     reporter = Progress("chuteflow full")
     estimate = full_rheology.solve_with_error_estimate(
-        case.eps, case.slope_deg, case.zeta_w_deg, material=case.material, wall_law=case.wall_law,
+        channel.eps, channel.slope_deg, channel.wall, material=channel.material,
         resolution=args.resolution, regularisation=args.regularisation,
         progress=lambda level, iteration, residual: reporter.report(
             f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"
@@ -230,9 +199,9 @@ def _full(args: argparse.Namespace) -> dict:
     solution = estimate.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
-        _write_profile(args.profile, case, y_hat,
-                       {"u_hat": solution.depth_averaged(y_hat), "us_hat": solution.velocity(y_hat, 1.0)})
-    return {**estimate.summary(), **_si_quantities(case, solution.u_f, solution.u_surface_centre)}
+        _write_profile(args.profile, channel, y_hat, {"u_hat": solution.depth_averaged_velocity(y_hat),
+                                                      "us_hat": solution.surface_velocity(y_hat)})
+    return {**estimate.summary(), **_si_quantities(channel, solution.u_f, solution.u_surface_centre)}
 
 
 def _add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
@@ -248,7 +217,8 @@ def _simulate(args: argparse.Namespace) -> dict:
 
 
 def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.measured.fitting import MODELS, THEORIES
+    from chuteflow.measured.fitting import MODELS
+    from chuteflow.steady.theory import THEORIES
     from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION
 
     parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
@@ -322,10 +292,11 @@ def _print_fit(result: dict) -> int:
 
 
 def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
-    from chuteflow.reproducibility.reference import REFERENCE_DIR, RESULTS_DIR
+    from chuteflow.reproducibility.reference import RESULTS_DIR
 
     parser.add_argument("--results", type=Path, default=RESULTS_DIR, help="new tables")
-    parser.add_argument("--reference", type=Path, default=REFERENCE_DIR, help="reference tables")
+    parser.add_argument("--reference", type=Path, required=True,
+                        help="the folder of reference tables (this repository's: tests/reference/tables)")
     parser.add_argument("--update", action="store_true", help="replace the references by the new tables")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
 
@@ -428,7 +399,9 @@ def _print_report(result: dict) -> int:
 OPTION_OF_PARAMETER = {
     "eps": "--eps",
     "slope_deg": "--slope",
-    "zeta_w_deg": "--zeta-w",
+    "static_deg": "--wall",
+    "dynamic_deg": "--wall",
+    "scale": "--wall",
     "width_mm": "--width-mm",
     "thickness_mm": "--thickness-mm",
     "resolution": "--resolution",

@@ -4,6 +4,8 @@ Kept apart from :mod:`chuteflow.figures` so that the workflow can build them whe
 without importing matplotlib.
 """
 
+from chuteflow.physics.walls import Wall
+
 CAPTIONS = {
     "fig02": (
         "Paper Figure 2. Depth-averaged velocity û(ŷ) solving (4.17)–(4.18) with no-slip walls "
@@ -40,27 +42,27 @@ CAPTIONS = {
     ),
     "fig09": (
         "Paper Figure 9. Mass flux M (5.6)–(5.7) against h₀ in [{fig09[h0_min_mm]}, {fig09[h0_max_mm]}] mm "
-        "for the channels {fig09[series]}: viscous theory with Coulomb walls at ζ_w = {fig09[zeta_w_deg]}° "
+        "for the channels {fig09[series]}: viscous theory with {fig09[wall]} "
         "(solid) and inviscid M₀ (5.8) (dashed); (b) log–log with a 5/2 slope. Measured points from "
         "{experiments[mass_flux]} when that file exists."
     ),
     "fig10": (
         "Paper Figure 10. Surface velocity û_s(ŷ) for W = {fig10[W_mm]} mm, h₀ = {fig10[h0_mm]} mm, "
-        "ζ = {fig10[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig10[zeta_w_deg]}° (solid, dash-dot) "
-        "and full μ(I) û(ŷ, 1) at ζ_w = {fig10[full_zeta_w_deg]}° (dashed). Measured points from "
+        "ζ = {fig10[slope_deg]}°: depth-averaged theory (5.9) with {fig10[walls]} (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) with {fig10[full_wall]} (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
     "fig11": (
         "Paper Figure 11. Surface velocity û_s(ŷ) for W = {fig11[W_mm]} mm, h₀ = {fig11[h0_mm]} mm, "
-        "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
-        "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
+        "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) with {fig11[walls]} (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) with {fig11[full_wall]} (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
     "x1": (
         "Beyond the paper, X1: relaxation to the steady theory (tests §3 against §4). The time-dependent "
         "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
-        "started from plug flow at ū₀ (4.8), with no-slip walls and Coulomb walls ζ_w = "
-        "{x1[coulomb_zeta_w_deg]}°. (a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
+        "started from plug flow at ū₀ (4.8), with no-slip walls and {x1[wall]}. "
+        "(a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
         "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
         "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
         "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."
@@ -68,7 +70,7 @@ CAPTIONS = {
     "x2": (
         "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
         "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
-        "ζ = {x2[slope_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
+        "ζ = {x2[slope_deg]}°, {x2[wall]}, channels {x2[series]}. (a) h(x) on the "
         "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
         "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
         "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "
@@ -87,13 +89,13 @@ CAPTIONS = {
         "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
         "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
         "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
-        "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
+        "viscous (top) against inviscid (bottom), {x4[wall]}. (b) Front "
         "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
-        "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
+        "no-slip walls and {x4[wall]}; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
     ),
     "x4_animation": (
         "Beyond the paper, X4(c): animation of h(x, y, t) of the box release of Figure X4, viscous (top) "
-        "and inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°, one frame every "
+        "and inviscid (bottom), {x4[wall]}, one frame every "
         "{x4[output_interval_s]} s."
     ),
     "x5": (
@@ -125,7 +127,7 @@ CAPTIONS = {
 
 def _channels(cases: list[dict]) -> str:
     return "; ".join(
-        f"ε = {c['eps']:g}, " + ("no-slip walls" if c["zeta_w_deg"] is None else f"ζ_w = {c['zeta_w_deg']:g}°")
+        f"ε = {c['eps']:g}, " + _wall_words(c["wall"])
         for c in cases
     )
 
@@ -135,14 +137,8 @@ def _listing(values) -> str:
 
 
 def _wall_words(wall) -> str:
-    """A config wall (:func:`chuteflow.physics.walls.wall_of`) in words."""
-    if isinstance(wall, dict):
-        return f"law ζ_w1 = {wall['static_deg']:g}°, ζ_w2 = {wall['dynamic_deg']:g}°, û_r = {wall['scale']:g}"
-    return "no-slip" if wall == "no-slip" else f"ζ_w = {wall:g}°"
-
-
-def _wall_type(wall) -> str:
-    return "no-slip walls" if wall == "no-slip" else f"Coulomb walls at ζ_w = {wall:g}°"
+    """A config wall (as :meth:`chuteflow.physics.walls.Wall.of` reads it) in words."""
+    return Wall.of(wall).words
 
 
 def caption(name: str, config: dict) -> str:
@@ -154,10 +150,10 @@ def caption(name: str, config: dict) -> str:
                            "profile_y_hat": _listing(sections["profile_y_hat"])},
         "fig02": {**config["fig02"], "eps": _listing(config["fig02"]["eps"])},
         "fig03": {**config["fig03"], "zeta_w_deg": _listing(config["fig03"]["zeta_w_deg"])},
-        "fig09": {**config["fig09"], "series": "; ".join(
+        "fig09": {**config["fig09"], "wall": _wall_words(config["fig09"]["wall"]), "series": "; ".join(
             f"W = {s['W_mm']:g} mm at ζ = {s['slope_deg']:g}°" for s in config["fig09"]["series"])},
-        "fig10": {**config["fig10"], "zeta_w_deg": _listing(config["fig10"]["zeta_w_deg"])},
-        "fig11": {**config["fig11"], "zeta_w_deg": _listing(config["fig11"]["zeta_w_deg"])},
+        **{figure: {**config[figure], "walls": ", ".join(map(_wall_words, config[figure]["walls"])),
+                    "full_wall": _wall_words(config[figure]["full_wall"])} for figure in ("fig10", "fig11")},
         "x5": {**config["x5"], "pairs": "; ".join(
             f"{p['name']} ({_wall_words(p['depth_averaged'])} / {_wall_words(p['full'])})" for p in config["x5"]["pairs"]),
             "full_wall": _wall_words(config["x5"]["full_wall"]),
@@ -171,12 +167,15 @@ def caption(name: str, config: dict) -> str:
                "channels": "; ".join(
                    f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['slope_deg']:g}°"
                    for c in config["x1"]["channels"]),
-               "cells_y": " and ".join(f"{c['cells_y']}" for c in config["x1"]["channels"])},
-        "x2": {**config["x2"], "stations_m": _listing(config["x2"]["stations_m"]), "series": "; ".join(
+               "cells_y": " and ".join(f"{c['cells_y']}" for c in config["x1"]["channels"]),
+               "wall": _wall_words(config["x1"]["wall"])},
+        "x4": {**config["x4"], "wall": _wall_words(config["x4"]["wall"])},
+        "x2": {**config["x2"], "wall": _wall_words(config["x2"]["wall"]),
+               "stations_m": _listing(config["x2"]["stations_m"]), "series": "; ".join(
             f"W = {s['W_mm']:g} mm with M = {_listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
             for s in config["x2"]["series"])},
         "validity_map": {**config["validity_map"],
                          **{key: _listing(config["validity_map"][key]) for key in ("slope_deg", "levels")},
-                         "walls": " and ".join(_wall_type(wall) for wall in config["validity_map"]["walls"])},
+                         "walls": " and ".join(_wall_words(wall) for wall in config["validity_map"]["walls"])},
     }
     return CAPTIONS[name].format(**readable)

@@ -1,7 +1,7 @@
 """The figure of ``chuteflow fit --plot``: measured points and the fitted theory.
 
 Surface velocities are drawn as û_s = u_s/ū₀ against ŷ = y/W, one colour per channel, with
-the fitted theory's û_s (:func:`chuteflow.measured.fitting.surface_velocity`: (5.9), or û(ŷ, 1) of the
+the fitted theory's û_s (the solution's ``surface_velocity``: (5.9), or û(ŷ, 1) of the
 full rheology) as a line; mass fluxes as M/M₀ = û_f against h₀, with the fitted
 û_f of each measured point.  Nothing here fits or solves beyond evaluating the fitted law.
 """
@@ -13,8 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from chuteflow.physics.channel import MM  # noqa: E402
-from chuteflow.measured.fitting import FitResult, Observations, predict, solution_for, surface_velocity  # noqa: E402
+from chuteflow.steady.channel import MM  # noqa: E402
+from chuteflow.measured.fitting import FitResult, Observations, predict, solution_for  # noqa: E402
 
 
 def _label(channel) -> str:
@@ -56,7 +56,7 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
         axis.errorbar(data.y_hat[mine], data.value[mine], yerr=data.sigma[mine] if data.weighted else None,
                       fmt="x", color=colour, label=_label(channel))
         solution = solution_for(channel.eps, channel.slope_deg, channel.material, result.law, result.theory)
-        axis.plot(y, surface_velocity(solution, y), color=colour)
+        axis.plot(y, solution.surface_velocity(y), color=colour)
     axis.set(xlabel="$\\hat y = y/W$", ylabel="$\\hat u_s = u_s/\\bar u_0$", xlim=(0, 1),
              title="surface velocity: data (x), fit (line)")
 

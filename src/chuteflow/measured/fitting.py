@@ -97,18 +97,17 @@ import pandas as pd
 
 from chuteflow.base.checks import require_in_range
 from chuteflow.base.roots import brentq
-from chuteflow.physics.bagnold import surface_velocity as bagnold_surface_velocity
-from chuteflow.physics.channel import Channel
+from chuteflow.steady.channel import Channel
 from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
+from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, THEORIES, check_theory
 from chuteflow.physics.material import TABLE1, Material
 from chuteflow.measured.schemas import ROW_COLUMN, MeasurementFileError, Problem
-from chuteflow.physics.walls import WallLaw
+from chuteflow.physics.walls import NO_SLIP, Wall
 
 MODELS = ("constant", "law")
 """The wall models :func:`fit_wall_friction` fits."""
 
-THEORIES = ("depth-averaged", "full")
 """The theories :func:`fit_wall_friction` fits (the value of the ``theory`` key of the result)."""
 
 STICKING_MARGIN_DEG = 1e-3
@@ -190,7 +189,7 @@ def observations(
             key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["slope_deg"]))
             if key not in channels:
                 try:
-                    made.append(Channel.from_mm(*key, None, material))
+                    made.append(Channel.from_mm(*key, NO_SLIP, material))
                 except ValueError as error:
                     raise MeasurementFileError(
                         [Problem(source, str(error), row=int(row.get(ROW_COLUMN, position)))]
@@ -219,14 +218,13 @@ def observations(
 class Theory:
     """The theory whose predictions are fitted: its name and, for the full one, its mesh level."""
 
-    name: str = "depth-averaged"
+    name: str = DEPTH_AVERAGED
     """One of :data:`THEORIES`."""
     resolution: int = DEFAULT_RESOLUTION
     """Mesh level of the full rheology (:func:`chuteflow.steady.full_rheology.solve_full_rheology`)."""
 
     def __post_init__(self) -> None:
-        if self.name not in THEORIES:
-            raise ValueError(f"theory = {self.name!r} is not one of {list(THEORIES)}")
+        check_theory(self.name)
         level = require_in_range("resolution", self.resolution, 1, MAX_RESOLUTION, low_open=False,
                                  high_open=False)
         if level != int(level):
@@ -236,7 +234,7 @@ class Theory:
     @property
     def is_full(self) -> bool:
         """Whether this is the full rheology, which has a mesh."""
-        return self.name == "full"
+        return self.name == FULL
 
     def refined(self) -> "Theory":
         """The same theory at twice the mesh level (the mesh check of a full-theory fit)."""
@@ -253,29 +251,22 @@ class Theory:
         return sticking_deg - STICKING_MARGIN_DEG if self.is_full else sticking_deg
 
 
-DEPTH_AVERAGED = Theory()
-"""The default theory of the fit."""
+DEFAULT_THEORY = Theory()
+"""The default theory of the fit: the depth-averaged one."""
 
 
 @lru_cache(maxsize=512)
-def solution_for(eps: float, slope_deg: float, material: Material, law: WallLaw,
-                 theory: Theory = DEPTH_AVERAGED):
+def solution_for(eps: float, slope_deg: float, material: Material, law: Wall,
+                 theory: Theory = DEFAULT_THEORY):
     """The solution of ``theory`` with ``law``, kept: the profile search, the plot and fits
     that start from the same guess solve the same channel at the same law again."""
     if theory.is_full:
-        return solve_full_rheology(eps, slope_deg, material=material, wall_law=law,
+        return solve_full_rheology(eps, slope_deg, law, material=material,
                                    resolution=theory.resolution)
-    return solve_depth_averaged(eps, slope_deg, material=material, wall_law=law)
+    return solve_depth_averaged(eps, slope_deg, law, material=material)
 
 
-def surface_velocity(solution, y_hat) -> np.ndarray:
-    """û_s(ŷ) of either theory's solution: û(ŷ, 1) of the full one, (5/3) û(ŷ) (5.9) otherwise."""
-    if isinstance(solution, FullRheologySolution):
-        return solution.velocity(y_hat, 1.0)
-    return bagnold_surface_velocity(solution, y_hat)
-
-
-def predict(data: Observations, law: WallLaw, theory: Theory = DEPTH_AVERAGED,
+def predict(data: Observations, law: Wall, theory: Theory = DEFAULT_THEORY,
             starts: dict[int, FullRheologySolution] | None = None) -> np.ndarray:
     """The theory at every point: û_s (:func:`surface_velocity`) or û_f = M/M₀ (5.5)–(5.7).
 
@@ -288,14 +279,14 @@ def predict(data: Observations, law: WallLaw, theory: Theory = DEPTH_AVERAGED,
             solution = solution_for(channel.eps, channel.slope_deg, channel.material, law, theory)
         else:
             solution = starts[k] = solve_full_rheology(
-                channel.eps, channel.slope_deg, material=channel.material, wall_law=law,
+                channel.eps, channel.slope_deg, law, material=channel.material,
                 resolution=theory.resolution, start=starts.get(k))
         mine = data.channel == k
         flux = mine & data.is_flux
         surface = mine & ~data.is_flux
         result[flux] = solution.u_f
         if surface.any():
-            result[surface] = surface_velocity(solution, data.y_hat[surface])
+            result[surface] = solution.surface_velocity(data.y_hat[surface])
     return result
 
 
@@ -338,14 +329,14 @@ class FitResult:
     """Number of measured points used."""
     weighted: bool
     """Whether residuals were divided by the measured uncertainties."""
-    law: WallLaw
-    """The law at the optimum (for ``constant``: ``WallLaw.constant(ζ_w)``)."""
+    law: Wall
+    """The law at the optimum (for ``constant``: ``Wall.coulomb(ζ_w)``)."""
     critical_deg: float
     """ζ_stick (module docstring): at and above it all measured walls stick; ζ_w*_max of the
     measured channels for the depth-averaged theory, ζ₂ for the full one."""
     evaluations: int
     """Model evaluations of the least-squares solve."""
-    theory: Theory = field(default=DEPTH_AVERAGED)
+    theory: Theory = field(default=DEFAULT_THEORY)
     """The theory fitted."""
     residual_rms_refined: float | None = None
     """Full theory: ``residual_rms`` of the fit repeated at twice the mesh level."""
@@ -388,7 +379,7 @@ class _Problem:
     least-squares iterates and finite-difference steps are nearby parameters), ``starts``.
     """
 
-    def __init__(self, data: Observations, law_of: Callable[[np.ndarray], WallLaw],
+    def __init__(self, data: Observations, law_of: Callable[[np.ndarray], Wall],
                  theory: Theory) -> None:
         self.data = data
         self.law_of = law_of
@@ -507,11 +498,11 @@ def fit_wall_friction(data: Observations, model: str = "constant", theory: str =
     search = fitted.search_bound_deg(critical)
     if model == "constant":
         def law_of(x):
-            return WallLaw.constant(min(x[0], critical))
+            return Wall.coulomb(min(x[0], critical))
         x0, lower, upper = [0.5 * search], [0.0], [search]
     else:
         def law_of(x):
-            return WallLaw.from_fit_parameters(min(x[0], critical), x[1], x[2])
+            return Wall.from_fit_parameters(min(x[0], critical), x[1], x[2])
         x0 = [0.5 * search, 5.0, 0.0]
         lower = [0.0, 0.0, math.log(SCALE_BOUNDS[0])]
         upper = [search, MAX_STRENGTHENING_DEG, math.log(SCALE_BOUNDS[1])]
@@ -677,7 +668,7 @@ def _jacobian_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
 
 
 def synthetic_surface_velocity(
-    law: WallLaw,
+    law: Wall,
     channels_mm: list[tuple[float, float, float]],
     points_per_channel: int,
     noise_m_s: float,
@@ -696,10 +687,10 @@ def synthetic_surface_velocity(
     generating = Theory(theory, resolution)
     rows = []
     for width, thickness, zeta in channels_mm:
-        channel = Channel.from_mm(width, thickness, zeta, None, material)
+        channel = Channel.from_mm(width, thickness, zeta, NO_SLIP, material)
         solution = solution_for(channel.eps, zeta, material, law, generating)
         y = np.linspace(0.0, width, points_per_channel)
-        us = channel.uniform_velocity_m_s * surface_velocity(solution, y / width)
+        us = channel.uniform_velocity_m_s * solution.surface_velocity(y / width)
         noisy = np.maximum(us + noise_m_s * rng.standard_normal(len(y)), 0.0)
         rows += [{"W_mm": width, "h0_mm": thickness, "slope_deg": zeta, "y_mm": yk, "us_m_s": uk,
                   "us_err_m_s": noise_m_s} for yk, uk in zip(y, noisy)]

@@ -12,8 +12,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from chuteflow.physics.channel import MM, Channel
+from chuteflow.steady.channel import MM, Channel
 from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
 from chuteflow.measured.schemas import (
     MASS_FLUX,
     MASS_FLUX_SCHEMA,
@@ -62,11 +63,11 @@ def load_surface_velocity(path: str | Path, material: Material | None = None) ->
 
 
 def _channel_for_row(
-    source: str, position: int, row: pd.Series, material: Material, zeta_w_deg: float | None
+    source: str, position: int, row: pd.Series, material: Material, wall: Wall
 ) -> Channel:
     """The :class:`Channel` of one measured row; a bad ζ (or ζ_w) is reported with its row."""
     try:
-        return Channel.from_mm(row["W_mm"], row["h0_mm"], row["slope_deg"], zeta_w_deg, material)
+        return Channel.from_mm(row["W_mm"], row["h0_mm"], row["slope_deg"], wall, material)
     except ValueError as error:
         data_row = int(row[ROW_COLUMN]) if ROW_COLUMN in row else position
         raise MeasurementFileError([Problem(source, str(error), row=data_row)]) from None
@@ -75,7 +76,7 @@ def _channel_for_row(
 def _with_theory(
     measured: pd.DataFrame,
     material: Material,
-    zeta_w_deg: float | None,
+    wall: Wall,
     columns: Callable[[Channel, pd.Series], dict[str, float]],
 ) -> pd.DataFrame:
     """``measured`` with the theory columns that ``columns(channel, row)`` gives each row."""
@@ -85,7 +86,7 @@ def _with_theory(
     for position, (_, row) in enumerate(measured.iterrows(), start=1):
         key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["slope_deg"]))
         if key not in cache:
-            cache[key] = _channel_for_row(source, position, row, material, zeta_w_deg)
+            cache[key] = _channel_for_row(source, position, row, material, wall)
         extra.append(columns(cache[key], row))
     result = pd.concat(
         [measured.reset_index(drop=True), pd.DataFrame(extra)], axis=1
@@ -95,12 +96,12 @@ def _with_theory(
 
 
 def mass_flux_theory(
-    measured: pd.DataFrame, material: Material, zeta_w_deg: float | None
+    measured: pd.DataFrame, material: Material, wall: Wall
 ) -> pd.DataFrame:
     """The measured mass fluxes with the theory at each measured (W, ζ, h₀) added.
 
     Added columns: ``eps``, ``zeta_w_deg``, ``M_viscous_kg_s`` (M of (5.6)–(5.7), the
-    depth-averaged solution with Coulomb walls at ``zeta_w_deg``, ``None`` for no slip),
+    depth-averaged solution with walls ``wall``),
     ``M_inviscid_kg_s`` (M₀ of (5.8)) and ``u_f_error`` (error estimate of û_f = M/M₀).
     """
     _require_columns(measured, MASS_FLUX_SCHEMA)
@@ -108,22 +109,22 @@ def mass_flux_theory(
     def columns(channel: Channel, _row: pd.Series) -> dict[str, float]:
         return {
             "eps": channel.eps,
-            "zeta_w_deg": math.nan if zeta_w_deg is None else channel.zeta_w_deg,
+            "zeta_w_deg": wall.zeta_w_deg,
             "M_viscous_kg_s": channel.mass_flux_kg_s,
             "M_inviscid_kg_s": channel.inviscid_mass_flux_kg_s,
             "u_f_error": channel.solution.error_estimate,
         }
 
-    return _with_theory(measured, material, zeta_w_deg, columns)
+    return _with_theory(measured, material, wall, columns)
 
 
 def surface_velocity_theory(
-    measured: pd.DataFrame, material: Material, zeta_w_deg: float | None
+    measured: pd.DataFrame, material: Material, wall: Wall
 ) -> pd.DataFrame:
     """The measured surface velocities with the theory at each measured (W, ζ, h₀, y) added.
 
     Added columns: ``eps``, ``zeta_w_deg``, ``y_hat`` (= y/W), ``us_viscous_m_s`` (u_s of
-    (5.9) from the depth-averaged solution with Coulomb walls at ``zeta_w_deg``),
+    (5.9) from the depth-averaged solution with walls ``wall``),
     ``us_inviscid_m_s`` ((5/3) ū₀, the inviscid û ≡ 1) and ``u_f_error``.
     """
     _require_columns(measured, SURFACE_VELOCITY_SCHEMA)
@@ -131,14 +132,14 @@ def surface_velocity_theory(
     def columns(channel: Channel, row: pd.Series) -> dict[str, float]:
         return {
             "eps": channel.eps,
-            "zeta_w_deg": math.nan if zeta_w_deg is None else channel.zeta_w_deg,
+            "zeta_w_deg": wall.zeta_w_deg,
             "y_hat": row["y_mm"] / row["W_mm"],
             "us_viscous_m_s": float(channel.surface_velocity_m_s(row["y_mm"] * MM)),
             "us_inviscid_m_s": channel.inviscid_surface_velocity_m_s,
             "u_f_error": channel.solution.error_estimate,
         }
 
-    return _with_theory(measured, material, zeta_w_deg, columns)
+    return _with_theory(measured, material, wall, columns)
 
 
 def _require_columns(measured: pd.DataFrame, schema: Schema) -> None:
@@ -164,7 +165,7 @@ def _misfit_table(
     measured_column: str,
     viscous_column: str,
     inviscid_column: str,
-    zeta_w_deg: float | None,
+    wall: Wall,
 ) -> pd.DataFrame:
     rows = []
     for key, group in table.groupby(list(series), sort=True):
@@ -176,7 +177,7 @@ def _misfit_table(
                 "W_mm": values["W_mm"],
                 "slope_deg": values["slope_deg"],
                 "h0_mm": values.get("h0_mm", math.nan),
-                "zeta_w_deg": math.nan if zeta_w_deg is None else float(zeta_w_deg),
+                "zeta_w_deg": wall.zeta_w_deg,
                 "points": len(used),
                 "points_excluded": len(group) - len(used),
                 "rms_rel_misfit_viscous": rms_relative_misfit(
@@ -191,7 +192,7 @@ def _misfit_table(
 
 
 def mass_flux_misfit(
-    measured: pd.DataFrame, material: Material, zeta_w_deg: float | None
+    measured: pd.DataFrame, material: Material, wall: Wall
 ) -> pd.DataFrame:
     """RMS relative misfit of the viscous (5.7) and inviscid (5.8) mass flux per series (W, ζ).
 
@@ -200,15 +201,15 @@ def mass_flux_misfit(
     ``points_excluded`` (always 0: M > 0 is enforced on loading),
     ``rms_rel_misfit_viscous`` and ``rms_rel_misfit_inviscid``.
     """
-    table = mass_flux_theory(measured, material, zeta_w_deg)
+    table = mass_flux_theory(measured, material, wall)
     return _misfit_table(
         table, MASS_FLUX, MASS_FLUX_SCHEMA.series,
-        "M_kg_s", "M_viscous_kg_s", "M_inviscid_kg_s", zeta_w_deg,
+        "M_kg_s", "M_viscous_kg_s", "M_inviscid_kg_s", wall,
     )
 
 
 def surface_velocity_misfit(
-    measured: pd.DataFrame, material: Material, zeta_w_deg: float | None
+    measured: pd.DataFrame, material: Material, wall: Wall
 ) -> pd.DataFrame:
     """RMS relative misfit of the viscous and inviscid surface velocity (5.9) per series (W, ζ, h₀).
 
@@ -216,8 +217,8 @@ def surface_velocity_misfit(
     ``h0_mm`` the series thickness.  Points measured at u_s = 0 (allowed in the file) have
     no relative misfit; they are left out and counted in ``points_excluded``.
     """
-    table = surface_velocity_theory(measured, material, zeta_w_deg)
+    table = surface_velocity_theory(measured, material, wall)
     return _misfit_table(
         table, SURFACE_VELOCITY, SURFACE_VELOCITY_SCHEMA.series,
-        "us_m_s", "us_viscous_m_s", "us_inviscid_m_s", zeta_w_deg,
+        "us_m_s", "us_viscous_m_s", "us_inviscid_m_s", wall,
     )

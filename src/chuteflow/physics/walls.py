@@ -1,4 +1,4 @@
-r"""A rate-strengthening sidewall friction law μ_w(û), the open question at the end of §7.
+r"""Sidewalls: no-slip, Coulomb, and a rate-strengthening friction law μ_w(û) (the open question at the end of §7).
 
 The paper takes a constant Coulomb coefficient μ_w = tan ζ_w at the sidewalls (after (4.15)),
 remarking that, since the basal coefficient (4.6) depends on the velocity, "one might anticipate
@@ -87,39 +87,55 @@ integrated, the wall term stays convex, so the total energy of (6.24)–(6.30) s
 import math
 from dataclasses import dataclass
 
-import numpy as np
+from chuteflow.base.checks import require_finite, require_in_range, require_within
+from chuteflow.physics.friction import saturating_coefficient, saturating_energy, saturating_slope
 
-from chuteflow.base.checks import require_in_range, require_within
-from chuteflow.base.grids import NO_SLIP
-
+NO_SLIP_NAME = "no-slip"
+"""The name of the no-slip wall (4.9), (4.19), (6.28) in config files, scenarios, tables and job paths."""
+FRICTIONLESS_NAME = "frictionless"
+"""Accepted in config files and scenarios for the Coulomb wall at 0° (the slip wall)."""
 LAW_KEYS = ("static", "dynamic", "scale")
-"""The keys of the text form ``static=DEG,dynamic=DEG,scale=S`` (:meth:`WallLaw.parse`)."""
+"""The keys of the text form ``static=DEG,dynamic=DEG,scale=S`` (:meth:`Wall.parse`)."""
+LAW_FIELDS = ("static_deg", "dynamic_deg", "scale")
+"""The keys of the mapping form ``{static_deg, dynamic_deg, scale}`` (:meth:`Wall.of`)."""
 
 
 @dataclass(frozen=True)
-class WallLaw:
-    """μ_w(û) = μ_w1 + (μ_w2 − μ_w1) |û|/(û_r + |û|), the rate-strengthening wall law.
+class Wall:
+    """A sidewall: no-slip, or the friction μ_w(û) = μ_w1 + (μ_w2 − μ_w1) |û|/(û_r + |û|).
+
+    The one wall type of every theory, scenario, config section, study and fit:
+
+    * :meth:`no_slip` (``static_deg`` is ``None``): û = 0 at the wall, (4.9), (4.19), (6.28);
+    * :meth:`coulomb` (ζ_w1 = ζ_w2 = ζ_w): the paper's constant Coulomb wall μ_w = tan ζ_w,
+      (4.11), (4.14)–(4.15), (6.29)–(6.30); :meth:`frictionless` is its 0° case;
+    * the rate-strengthening law (module docstring), ζ_w1 ≤ ζ_w2, û_r > 0.
 
     Velocities û are scaled with ū₀ (4.8).  Validated on construction: ζ_w1 in [0°, 90°),
     ζ_w2 in [ζ_w1, 90°), û_r in (0, ∞).
     """
 
-    static_deg: float
-    """ζ_w1 [deg]: the static wall-friction angle, μ_w1 = tan ζ_w1 = μ_w(0)."""
-    dynamic_deg: float
-    """ζ_w2 [deg]: the dynamic limit, μ_w2 = tan ζ_w2 = μ_w(∞) ≥ μ_w1."""
+    static_deg: float | None
+    """ζ_w1 [deg]: the static wall-friction angle, μ_w1 = tan ζ_w1 = μ_w(0); ``None`` for no slip."""
+    dynamic_deg: float | None = None
+    """ζ_w2 [deg]: the dynamic limit, μ_w2 = tan ζ_w2 = μ_w(∞) ≥ μ_w1 (``None`` for no slip)."""
     scale: float = 1.0
     """û_r [-]: the velocity scale, in units of ū₀ (4.8); μ_w(û_r) = (μ_w1 + μ_w2)/2."""
 
     def __post_init__(self) -> None:
+        if self.static_deg is None:
+            if self.dynamic_deg is not None:
+                raise ValueError(f"dynamic_deg = {self.dynamic_deg!r} needs a static_deg (a no-slip wall has neither)")
+            return
         object.__setattr__(
             self, "static_deg",
             require_in_range("static_deg", self.static_deg, 0.0, 90.0, low_open=False),
         )
+        dynamic = self.static_deg if self.dynamic_deg is None else self.dynamic_deg
         object.__setattr__(
             self, "dynamic_deg",
             require_in_range(
-                "dynamic_deg", self.dynamic_deg, self.static_deg, 90.0, low_open=False,
+                "dynamic_deg", dynamic, self.static_deg, 90.0, low_open=False,
                 why="the law must be rate-strengthening, ζ_w2 ≥ ζ_w1 (the static angle)",
             ),
         )
@@ -130,18 +146,60 @@ class WallLaw:
         )
 
     @classmethod
-    def constant(cls, zeta_w_deg: float) -> "WallLaw":
-        """The constant Coulomb wall μ_w = tan ζ_w of the paper (4.14)–(4.15), (6.29)–(6.30)."""
-        return cls(zeta_w_deg, zeta_w_deg)
+    def no_slip(cls) -> "Wall":
+        """The no-slip wall û = 0 (4.9), (4.19), (6.28)."""
+        return cls(None)
 
     @classmethod
-    def from_fit_parameters(cls, static_deg: float, strengthening_deg: float, log_scale: float) -> "WallLaw":
+    def coulomb(cls, zeta_w_deg: float) -> "Wall":
+        """The constant Coulomb wall μ_w = tan ζ_w of the paper (4.14)–(4.15), (6.29)–(6.30)."""
+        return cls(require_in_range("zeta_w_deg", zeta_w_deg, 0.0, 90.0, low_open=False))
+
+    @classmethod
+    def frictionless(cls) -> "Wall":
+        """The Coulomb wall at 0°: free slip, no wall shear."""
+        return cls.coulomb(0.0)
+
+    @classmethod
+    def from_fit_parameters(cls, static_deg: float, strengthening_deg: float, log_scale: float) -> "Wall":
         """The law of a least-squares parameter vector: ζ_w1, ζ_w2 − ζ_w1 ≥ 0 and ln û_r (so the
         fit's bounds keep ζ_w2 ≥ ζ_w1 and û_r > 0); ζ_w2 is capped below 90°."""
         return cls(static_deg, min(static_deg + strengthening_deg, 89.0), math.exp(log_scale))
 
     @classmethod
-    def parse(cls, text: str) -> "WallLaw":
+    def of(cls, value, key: str = "wall") -> "Wall":
+        """The wall written as users write it, in config files, scenarios and on the command line.
+
+        ``"no-slip"``; ``"frictionless"``; an angle ζ_w [deg] (a number, or text such as ``"7"``
+        or ``"5e-1"``: the constant Coulomb wall); a mapping ``{static_deg, dynamic_deg, scale}``
+        or the text ``static=DEG,dynamic=DEG,scale=S`` (the law); or a :class:`Wall`, returned
+        as it is.  Raises ``ValueError`` naming ``key`` and the bad value.
+        """
+        if isinstance(value, Wall):
+            return value
+        try:
+            if value == NO_SLIP_NAME:
+                return cls.no_slip()
+            if value == FRICTIONLESS_NAME:
+                return cls.frictionless()
+            if isinstance(value, dict):
+                if set(value) != set(LAW_FIELDS):
+                    raise ValueError(f"a law has exactly the keys {', '.join(LAW_FIELDS)}, not {', '.join(map(str, value))}")
+                return cls(*(require_finite(name, value[name]) for name in LAW_FIELDS))
+            if isinstance(value, str) and "=" in value:
+                return cls.parse(value)
+            if isinstance(value, bool) or value is None:
+                raise ValueError("not a wall")
+            return cls.coulomb(require_finite("zeta_w_deg", value))
+        except ValueError as error:
+            raise ValueError(
+                f"{key} = {value!r} is not a wall ({error}); a wall is {NO_SLIP_NAME!r}, "
+                f"{FRICTIONLESS_NAME!r}, an angle in degrees in [0, 90), or a law "
+                "{static_deg: DEG, dynamic_deg: DEG, scale: S}"
+            ) from None
+
+    @classmethod
+    def parse(cls, text: str) -> "Wall":
         """The law of the text ``static=DEG,dynamic=DEG,scale=S`` (keys in any order).
 
         ``scale`` may be left out when static = dynamic (a constant wall).  Raises
@@ -167,56 +225,82 @@ class WallLaw:
         return cls(values["static"], values["dynamic"], values.get("scale", 1.0))
 
     @property
-    def mu_static(self) -> float:
-        """μ_w1 = tan ζ_w1."""
-        return math.tan(math.radians(self.static_deg))
-
-    @property
-    def mu_dynamic(self) -> float:
-        """μ_w2 = tan ζ_w2."""
-        return math.tan(math.radians(self.dynamic_deg))
+    def is_no_slip(self) -> bool:
+        """Whether the wall is no-slip (û = 0)."""
+        return self.static_deg is None
 
     @property
     def is_constant(self) -> bool:
-        """Whether μ_w1 = μ_w2 (Coulomb wall; the scale û_r plays no part)."""
-        return self.static_deg == self.dynamic_deg
+        """Whether μ_w1 = μ_w2 (a Coulomb wall; the scale û_r plays no part).  False for no slip."""
+        return not self.is_no_slip and self.static_deg == self.dynamic_deg
+
+    @property
+    def zeta_w_deg(self) -> float:
+        """ζ_w [deg] of a Coulomb wall (NaN for no-slip walls and laws, as in the tables)."""
+        return self.static_deg if self.is_constant else math.nan
+
+    @property
+    def name(self) -> str:
+        """The wall in words, as in tables, job paths and config: ``"no-slip"``, the Coulomb angle
+        (``"5.0"``), or ``"static=…,dynamic=…,scale=…"`` for a law (read back by :meth:`of`)."""
+        if self.is_no_slip:
+            return NO_SLIP_NAME
+        if self.is_constant:
+            return str(float(self.static_deg))
+        return f"static={self.static_deg:g},dynamic={self.dynamic_deg:g},scale={self.scale:g}"
+
+    @property
+    def words(self) -> str:
+        """The wall in words for captions: ``no-slip walls``, ``Coulomb walls at ζ_w = 5°`` or
+        ``wall law ζ_w1 = 2°, ζ_w2 = 9°, û_r = 0.2``."""
+        if self.is_no_slip:
+            return "no-slip walls"
+        if self.is_constant:
+            return f"Coulomb walls at ζ_w = {self.static_deg:g}°"
+        return f"wall law ζ_w1 = {self.static_deg:g}°, ζ_w2 = {self.dynamic_deg:g}°, û_r = {self.scale:g}"
+
+    def _friction(self) -> None:
+        if self.is_no_slip:
+            raise ValueError("a no-slip wall has no friction coefficient")
+
+    @property
+    def mu_static(self) -> float:
+        """μ_w1 = tan ζ_w1 (``inf`` for a no-slip wall, the limit of infinite wall friction)."""
+        return math.inf if self.is_no_slip else math.tan(math.radians(self.static_deg))
+
+    @property
+    def mu_dynamic(self) -> float:
+        """μ_w2 = tan ζ_w2 (``inf`` for a no-slip wall)."""
+        return math.inf if self.is_no_slip else math.tan(math.radians(self.dynamic_deg))
 
     def coefficient(self, speed):
         """μ_w(|û|) at the slip speeds ``speed`` ≥ 0 (scaled with ū₀)."""
+        self._friction()
         return self.unchecked_coefficient(require_within("speed", speed, 0.0, math.inf))
 
     def unchecked_coefficient(self, speed):
         """:meth:`coefficient` without the range check, for a solver's inner loop (``speed`` ≥ 0)."""
-        return self.mu_static + (self.mu_dynamic - self.mu_static) * speed / (self.scale + speed)
+        return saturating_coefficient(speed, self.mu_static, self.mu_dynamic, self.scale)
 
     def slope(self, speed):
         """μ_w'(s) = (μ_w2 − μ_w1) û_r/(û_r + s)² ≥ 0 = Φ''(s): the convexity of the wall energy."""
-        s = require_within("speed", speed, 0.0, math.inf)
-        return (self.mu_dynamic - self.mu_static) * self.scale / (self.scale + s) ** 2
+        self._friction()
+        return saturating_slope(require_within("speed", speed, 0.0, math.inf), self.mu_static, self.mu_dynamic,
+                                self.scale)
 
     def energy(self, speed):
         """Φ(s) = ∫₀^s μ_w = μ_w2 s − (μ_w2 − μ_w1) û_r ln(1 + s/û_r), the wall energy density."""
-        s = require_within("speed", speed, 0.0, math.inf)
-        return self.mu_dynamic * s - (self.mu_dynamic - self.mu_static) * self.scale * np.log1p(
-            s / self.scale
-        )
+        self._friction()
+        return saturating_energy(require_within("speed", speed, 0.0, math.inf), self.mu_static, self.mu_dynamic,
+                                 self.scale)
 
     def as_dict(self) -> dict[str, float]:
-        """``{"static_deg", "dynamic_deg", "scale"}``: the law as plain numbers (JSON, tables)."""
+        """``{"static_deg", "dynamic_deg", "scale"}``: the wall as plain numbers (JSON, tables;
+        NaN angles for no slip)."""
+        if self.is_no_slip:
+            return {"static_deg": math.nan, "dynamic_deg": math.nan, "scale": math.nan}
         return {"static_deg": self.static_deg, "dynamic_deg": self.dynamic_deg, "scale": self.scale}
 
 
-def wall_of(value) -> "WallLaw | None":
-    """The wall of a config value: ``"no-slip"`` (``None``), an angle ζ_w [deg] (the constant
-    Coulomb wall) or a mapping ``{static_deg, dynamic_deg, scale}`` (the law).
-
-    Raises ``ValueError`` naming the bad value (the law's own checks name its parameter).
-    """
-    if value == NO_SLIP:
-        return None
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        return WallLaw.constant(float(value))
-    if isinstance(value, dict) and set(value) == {"static_deg", "dynamic_deg", "scale"}:
-        return WallLaw(**{key: float(item) for key, item in value.items()})
-    raise ValueError(f"wall = {value!r} is neither {NO_SLIP!r}, an angle in degrees, "
-                     "nor a law {static_deg: DEG, dynamic_deg: DEG, scale: S}")
+NO_SLIP = Wall.no_slip()
+"""The no-slip wall, the default of the steady solvers."""

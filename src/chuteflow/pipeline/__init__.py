@@ -19,8 +19,8 @@ from functools import cache
 from pathlib import Path
 
 from chuteflow.physics.material import Material
-from chuteflow.base.grids import aspect_ratios, wall_angle, wall_name
-from chuteflow.physics.walls import wall_of
+from chuteflow.base.grids import aspect_ratios
+from chuteflow.physics.walls import Wall
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
 """The tables :func:`chuteflow.studies.comparison.full_rheology_case` writes for each channel."""
@@ -36,7 +36,8 @@ def material_from_config(overrides: Mapping[str, float]) -> Material:
 
 
 def cross_section_cases(sections: Mapping) -> list[dict]:
-    """The channels of Figures 5–8 (config ``cross_sections``), each with its slope."""
+    """The channels of Figures 5–8 (config ``cross_sections``), each with its slope; walls as
+    written in the config (the studies read them with :meth:`~chuteflow.physics.walls.Wall.of`)."""
     return [{**case, "slope_deg": sections["slope_deg"]} for case in sections["cases"]]
 
 
@@ -49,7 +50,7 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
             "name": figure,
             "eps": surface["h0_mm"] / surface["W_mm"],
             "slope_deg": surface["slope_deg"],
-            "zeta_w_deg": surface["full_zeta_w_deg"],
+            "wall": surface["full_wall"],
         }
     return cases
 
@@ -75,9 +76,9 @@ def x5_settings(config: Mapping) -> dict:
         walls |= {f"x5.pairs[{index}].{theory}": pair[theory] for theory in ("depth_averaged", "full")}
     for key, wall in walls.items():
         try:
-            wall_of(wall)
+            Wall.of(wall, key)
         except ValueError as error:
-            raise ValueError(f"{key}: {error}") from None
+            raise ValueError(str(error)) from None
     return settings
 
 
@@ -91,26 +92,26 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
     x1, x2, x4 = config["x1"], config["x2"], config["x4"]
     shared = {key: x1[key] for key in ("cells_x", "length_m", "output_interval_s")}
     relaxation = {
-        f"{channel['name']}_{walls}": {**shared, **channel, "zeta_w_deg": angle}
+        f"{channel['name']}_{walls}": {**shared, **channel, "wall": wall}
         for channel in x1["channels"]
-        for walls, angle in (("no_slip", None), ("coulomb", x1["coulomb_zeta_w_deg"]))
+        for walls, wall in (("no_slip", "no-slip"), ("coulomb", x1["wall"]))
     }
     fed = {
         f"{series['name']}_m{number}": {
             **{key: value for key, value in series.items() if key != "M_kg_s"}, "M_kg_s": flux,
-            "slope_deg": x2["slope_deg"], "zeta_w_deg": x2["zeta_w_deg"],
+            "slope_deg": x2["slope_deg"], "wall": x2["wall"],
             "output_interval_s": x2["output_interval_s"],
         }
         for series in x2["series"]
         for number, flux in enumerate(series["M_kg_s"], start=1)
     }
-    box = {key: value for key, value in x4.items() if key not in ("coulomb_zeta_w_deg", "animation_fps")}
+    box = {key: value for key, value in x4.items() if key not in ("wall", "animation_fps")}
     released = {
-        name: {**box, "viscous": viscous, "zeta_w_deg": angle}
-        for name, viscous, angle in (
-            ("viscous_no_slip", True, None),
-            ("viscous_coulomb", True, x4["coulomb_zeta_w_deg"]),
-            ("inviscid_coulomb", False, x4["coulomb_zeta_w_deg"]),
+        name: {**box, "viscous": viscous, "wall": wall}
+        for name, viscous, wall in (
+            ("viscous_no_slip", True, "no-slip"),
+            ("viscous_coulomb", True, x4["wall"]),
+            ("inviscid_coulomb", False, x4["wall"]),
         )
     }
     return {"x1_run": relaxation, "x2_run": fed, "x4_run": released}
@@ -129,14 +130,14 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
     grid = config["validity_map"]
     eps = aspect_ratios(grid["eps_min"], grid["eps_max"], grid["eps_per_decade"])
     points = {
-        (wall_name(wall_angle(str(wall))), float(slope)): {
+        (Wall.of(wall, "validity_map.walls").name, float(slope)): {
             value: {"eps": value, "levels": list(grid["levels"]), "case": ""} for value in eps
         }
         for wall in grid["walls"]
         for slope in grid["slope_deg"]
     }
     for case in cross_section_cases(config["cross_sections"]):
-        column = points.setdefault((wall_name(case["zeta_w_deg"]), float(case["slope_deg"])), {})
+        column = points.setdefault((Wall.of(case["wall"]).name, float(case["slope_deg"])), {})
         on_grid = [value for value in column if math.isclose(value, case["eps"], rel_tol=1e-12)]
         for value in on_grid:
             del column[value]

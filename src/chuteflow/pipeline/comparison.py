@@ -8,6 +8,7 @@ import pandas as pd
 from chuteflow.studies import comparison
 from chuteflow.studies import sweeps
 from chuteflow.reproducibility.artefacts import read_tables
+from chuteflow.physics.walls import Wall
 from chuteflow.pipeline import cross_section_cases
 
 
@@ -36,12 +37,13 @@ def fig08_width_averaged(settings, material, inputs):
 
 def surface_velocity(settings, material, inputs):
     depth_averaged = sweeps.surface_velocity_table(
-        settings["W_mm"], settings["h0_mm"], settings["slope_deg"], settings["zeta_w_deg"],
+        settings["W_mm"], settings["h0_mm"], settings["slope_deg"],
+        [Wall.of(wall, f"walls[{i}]") for i, wall in enumerate(settings["walls"])],
         settings["y_points"], material,
     )
     return {
         "surface": comparison.surface_velocity_comparison(
-            depth_averaged, pd.read_csv(inputs["full"]), settings["full_zeta_w_deg"],
+            depth_averaged, pd.read_csv(inputs["full"]), Wall.of(settings["full_wall"], "full_wall"),
             pd.read_csv(inputs["measured"]), material,
         )
     }

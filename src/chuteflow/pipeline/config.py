@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import yaml
 
+from chuteflow.base.checks import number_as_written
 from chuteflow.measured.schemas import SCHEMAS, file_problems
 from chuteflow.pipeline import material_from_config, validity_columns, x5_settings
 
@@ -17,7 +18,8 @@ def coerce_config_values(config: dict) -> dict:
     """Turn the numbers, booleans and nulls that arrived as text back into values, in place.
 
     ``snakemake --config 'fig03={"slope_deg": 28.0}'`` hands nested values over as strings
-    (``'28.0'``); each string that YAML reads as a number, a boolean or null is replaced by that
+    (``'28.0'``), and YAML itself reads ``5e-3`` as text; each string that spells a number
+    (:func:`~chuteflow.base.checks.number_as_written`), a boolean or null is replaced by that
     value, so that a command-line override validates like the same value in the config file.
     Other strings (paths, case names) are left alone.  Returns ``config``.
     """
@@ -29,7 +31,7 @@ def coerce_config_values(config: dict) -> dict:
             return [coerce(item) for item in value]
         if isinstance(value, str):
             try:
-                parsed = yaml.safe_load(value)
+                parsed = number_as_written(yaml.safe_load(value))
             except yaml.YAMLError:
                 return value
             return parsed if parsed is None or isinstance(parsed, (bool, int, float)) else value

@@ -4,6 +4,7 @@ One function per table rule, named like the rule: ``rule(settings, material, inp
 the rule's tables keyed like its named outputs.
 """
 
+from chuteflow.pipeline import cross_section_cases
 from chuteflow.studies import sweeps
 
 
@@ -42,7 +43,7 @@ def fig04b_critical_wall_friction(settings, material, inputs):
 
 def fig05_cross_sections(settings, material, inputs):
     return sweeps.reconstructed_cross_sections(
-        settings["cases"],
+        cross_section_cases(settings),
         settings["slope_deg"],
         settings["y_points"],
         settings["z_points"],
@@ -54,6 +55,6 @@ def fig05_cross_sections(settings, material, inputs):
 def depth_averaged_convergence(settings, material, inputs):
     return {
         "convergence": sweeps.depth_averaged_convergence(
-            settings["cases"], settings["slope_deg"], settings["panels"], material
+            cross_section_cases(settings), settings["slope_deg"], settings["panels"], material
         )
     }

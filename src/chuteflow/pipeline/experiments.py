@@ -9,6 +9,7 @@ from chuteflow.measured import misfit as experiments
 from chuteflow.measured import fitting
 from chuteflow.studies import sweeps
 from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
+from chuteflow.physics.walls import Wall
 
 MISFIT_COLUMNS = ["quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
                   "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
@@ -40,12 +41,12 @@ def fig09_mass_flux(settings, material, inputs):
         if pair not in series
     ]
     h0_mm = sweeps.evenly_spaced(settings["h0_min_mm"], settings["h0_max_mm"], settings["points"])
-    return {"flux": sweeps.mass_flux_table(series, h0_mm, settings["zeta_w_deg"], material)}
+    return {"flux": sweeps.mass_flux_table(series, h0_mm, Wall.of(settings["wall"], "fig09.wall"), material)}
 
 
 def experiment_misfit(settings, material, inputs):
     misfits = [
-        misfit(table, material, settings["zeta_w_deg"])
+        misfit(table, material, Wall.of(settings["wall"], "experiments.wall"))
         for misfit, table in (
             (experiments.mass_flux_misfit, pd.read_csv(inputs[MASS_FLUX])),
             (experiments.surface_velocity_misfit, pd.read_csv(inputs[SURFACE_VELOCITY])),

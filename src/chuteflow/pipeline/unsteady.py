@@ -16,9 +16,10 @@ import pandas as pd
 import xarray as xr
 
 from chuteflow.studies import claims
-from chuteflow.physics.channel import MM, Channel
+from chuteflow.steady.channel import MM, Channel
 from chuteflow.reproducibility.artefacts import read_dataset
 from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
 from chuteflow.unsteady import simulate
 from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_rate, long_wave_growth_coefficient
 
@@ -39,13 +40,14 @@ def _grid_error(fine: float, coarse: float) -> float:
 
 
 def _walls(case: Mapping) -> dict:
-    """The wall columns of a case: its kind, and ζ_w (NaN for no-slip walls)."""
-    no_slip = case["zeta_w_deg"] is None
-    return {"walls": "no-slip" if no_slip else "coulomb", "zeta_w_deg": math.nan if no_slip else case["zeta_w_deg"]}
+    """The wall columns of a case: its name, and ζ_w of a Coulomb wall (NaN otherwise)."""
+    wall = Wall.of(case["wall"])
+    return {"wall": wall.name, "zeta_w_deg": wall.zeta_w_deg}
 
 
 def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
-    return Channel.from_mm(settings["W_mm"], settings["h0_mm"], settings["slope_deg"], settings["zeta_w_deg"], material)
+    return Channel.from_mm(settings["W_mm"], settings["h0_mm"], settings["slope_deg"], Wall.of(settings["wall"]),
+                           material)
 
 
 def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -92,7 +94,7 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
         history.append(pd.DataFrame({"case": name, "time_s": time, "error": errors["fine"],
                                      "error_coarse": errors["coarse"]}))
         y_hat = fine["y"].values / channel.width_m
-        theory = channel.solution.velocity(y_hat)
+        theory = channel.solution.depth_averaged_velocity(y_hat)
         for t in [*settings["profile_times_s"], float(time[-1])]:
             frame = int(np.argmin(np.abs(time - t)))
             profiles.append(pd.DataFrame({
@@ -108,7 +110,7 @@ def x2_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X2: one width and mass flux fed at the top of the chute, at two resolutions."""
     return {
         name: simulate(claims.fed_chute_scenario(
-            settings["W_mm"] * MM, settings["M_kg_s"], settings["slope_deg"], settings["zeta_w_deg"],
+            settings["W_mm"] * MM, settings["M_kg_s"], settings["slope_deg"], Wall.of(settings["wall"]),
             settings["length_m"], settings["cells_x"] // divisor, settings["cells_y"] // divisor,
             settings["end_time_s"], settings["output_interval_s"], material))
         for name, divisor in RESOLUTIONS
@@ -135,13 +137,14 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
             level: claims.development_length(ds["x"].values, centreline[level], h_inf[level])
             for level, ds in runs.items()
         }
-        theory = claims.steady_thickness(case["M_kg_s"], width, case["slope_deg"], case["zeta_w_deg"], material)
+        wall = Wall.of(case["wall"])
+        theory = claims.steady_thickness(case["M_kg_s"], width, case["slope_deg"], wall, material)
         error = _grid_error(h_inf["fine"], h_inf["coarse"])
         flux = claims.mass_flux_profile(fine, density)
         far = fine["x"].values >= claims.FAR_FIELD[0] * case["length_m"]
-        channel = Channel(width, theory, case["slope_deg"], case["zeta_w_deg"], material)
+        channel = Channel(width, theory, case["slope_deg"], wall, material)
         rows.append({
-            "case": name, "W_mm": case["W_mm"], "slope_deg": case["slope_deg"], "zeta_w_deg": case["zeta_w_deg"],
+            "case": name, "W_mm": case["W_mm"], "slope_deg": case["slope_deg"], "zeta_w_deg": wall.zeta_w_deg,
             "M_kg_s": case["M_kg_s"], "length_m": case["length_m"], "cells_x": case["cells_x"],
             "cells_y": case["cells_y"],
             "h_inf_mm": h_inf["fine"] / MM, "h_inf_coarse_mm": h_inf["coarse"] / MM, "h_inf_error_mm": error / MM,
@@ -247,7 +250,7 @@ def x4_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X4: one box release (viscous or not, wall condition), at two resolutions."""
     return {
         name: simulate(claims.box_scenario(
-            settings["W_mm"] * MM, settings["slope_deg"], settings["viscous"], settings["zeta_w_deg"],
+            settings["W_mm"] * MM, settings["slope_deg"], settings["viscous"], Wall.of(settings["wall"]),
             settings["thickness_mm"] * MM, settings["box_length_m"], settings["length_m"],
             settings["cells_x"] // divisor, settings["cells_y"] // divisor, settings["end_time_s"],
             settings["output_interval_s"], material))

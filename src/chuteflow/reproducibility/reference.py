@@ -1,7 +1,9 @@
 """Comparison of the pipeline's tables with the committed reference tables.
 
-``chuteflow check`` compares every CSV under ``results/tables/`` with its namesake under
-``tests/reference/tables/``, column by column, with the tolerances of :data:`TOLERANCES`.
+``chuteflow check --reference DIR`` compares every CSV under ``results/tables/`` with its
+namesake in the reference folder ``DIR`` (this repository keeps its own in
+``tests/reference/tables/``; the package does not assume it), column by column, with the
+tolerances of :data:`TOLERANCES`.
 A drift, a missing table or an extra table is reported and makes the check fail;
 ``chuteflow check --update`` copies the new tables over the references after a deliberate
 change.
@@ -16,7 +18,6 @@ import numpy as np
 import pandas as pd
 
 RESULTS_DIR = Path("results/tables")
-REFERENCE_DIR = Path("tests/reference/tables")
 
 
 @dataclass(frozen=True)
@@ -145,7 +146,7 @@ def compare_tables(name: str, reference: pd.DataFrame, new: pd.DataFrame, limit:
     return drifts
 
 
-def check(results: Path = RESULTS_DIR, reference: Path = REFERENCE_DIR) -> list[str]:
+def check(results: Path, reference: Path) -> list[str]:
     """Report lines for every drift, missing table and extra table; empty when all match."""
     new_names = {p.name for p in Path(results).glob("*.csv")}
     reference_names = {p.name for p in Path(reference).glob("*.csv")}
@@ -159,7 +160,7 @@ def check(results: Path = RESULTS_DIR, reference: Path = REFERENCE_DIR) -> list[
     return problems
 
 
-def update(results: Path = RESULTS_DIR, reference: Path = REFERENCE_DIR) -> list[str]:
+def update(results: Path, reference: Path) -> list[str]:
     """Replace the reference tables by the new ones; return the names written."""
     tables = sorted(Path(results).glob("*.csv"))
     if not tables:

@@ -59,10 +59,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from chuteflow.base.checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
+from chuteflow.base.checks import check_aspect_ratio, require_in_range, require_within
 from chuteflow.base.roots import brentq
 from chuteflow.physics.material import TABLE1, Material
-from chuteflow.physics.walls import WallLaw
+from chuteflow.physics.bagnold import SURFACE_FACTOR, bagnold_shape
+from chuteflow.physics.walls import NO_SLIP, Wall
 
 GAUSS_POINTS = 8
 """Gauss–Legendre points per quadrature panel."""
@@ -95,7 +96,7 @@ class _WallShear:
     bit for bit the constant Coulomb wall's 9 tan ζ_w / (2 tan ζ).
     """
 
-    law: WallLaw
+    law: Wall
     tan_zeta: float
 
     def at(self, log_b: float) -> float:
@@ -312,8 +313,9 @@ class DepthAveragedSolution:
     """ε = h₀/W, the channel aspect ratio."""
     slope_deg: float
     """ζ [deg], the slope angle."""
-    zeta_w_deg: float | None
-    """ζ_w [deg], the constant wall-friction angle; ``None`` for no-slip walls or a wall law."""
+    wall: Wall
+    """The sidewalls: no-slip (4.19), Coulomb (4.20)–(4.21), or the wall law μ_w(û_w) in place of
+    tan ζ_w there."""
     u_f: float
     """û_f, the mean velocity (5.5) scaled with ū₀."""
     u_centre: float
@@ -331,15 +333,25 @@ class DepthAveragedSolution:
     """Gauss–Legendre panels per segment of the converged quadrature."""
     error_history: tuple[float, ...]
     """Error estimates of the successive panel doublings."""
-    wall_law: WallLaw | None = None
-    """The wall law μ_w(û_w) of (4.20)–(4.21) (``WallLaw.constant(ζ_w)`` for a constant ζ_w);
-    ``None`` for no-slip walls."""
     material: Material = field(default=TABLE1, repr=False)
     _log_delta: float = field(default=-math.inf, repr=False)
     _sigma_w: float = field(default=0.0, repr=False)
 
-    def velocity(self, y_hat) -> np.ndarray:
-        """û(ŷ) at the points ``y_hat`` in [0, 1]."""
+    def velocity(self, y_hat, z_hat) -> np.ndarray:
+        """û(ŷ, ẑ) = û(ŷ) f(ẑ), the Bagnold reconstruction (5.1), at points (ŷ, ẑ) (broadcast)."""
+        y, z = np.broadcast_arrays(np.asarray(y_hat, dtype=float), np.asarray(z_hat, dtype=float))
+        return self.depth_averaged_velocity(y) * bagnold_shape(z)
+
+    def surface_velocity(self, y_hat) -> np.ndarray:
+        """û_s(ŷ) = f(1) û(ŷ) = (5/3) û(ŷ), the surface velocity (5.9)."""
+        return SURFACE_FACTOR * self.depth_averaged_velocity(y_hat)
+
+    def width_averaged_velocity(self, z_hat) -> np.ndarray:
+        """û_w(ẑ) = f(ẑ) ∫₀¹ û dŷ = û_f f(ẑ), the width average (5.4)."""
+        return self.u_f * bagnold_shape(z_hat)
+
+    def depth_averaged_velocity(self, y_hat) -> np.ndarray:
+        """û(ŷ), the solution of (4.17), at the points ``y_hat`` in [0, 1]."""
         y = require_within("y_hat", y_hat, 0.0, 1.0)
         if self._log_delta == -math.inf:  # frictionless walls: û ≡ 1
             return np.ones_like(y)
@@ -372,50 +384,33 @@ class DepthAveragedSolution:
         return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
 
 
-def _case(eps, slope_deg, zeta_w_deg, material: Material, wall_law: WallLaw | None = None):
-    """Checked (ε, ζ, ζ_w), the coefficients of (4.17), the wall law and its shear S(û_w).
-
-    The law and the shear are ``None`` for no-slip walls; a constant ζ_w gives
-    ``WallLaw.constant(ζ_w)``.  ``zeta_w_deg`` and ``wall_law`` exclude each other.
-    """
+def _case(eps, slope_deg, wall: Wall, material: Material):
+    """Checked (ε, ζ, wall), the coefficients of (4.17) and the wall shear S(û_w) (``None`` for
+    no-slip walls)."""
     eps = check_aspect_ratio(eps)
     slope_deg = material.check_slope(slope_deg)
-    zeta_w_deg = check_wall_friction(zeta_w_deg)
-    if wall_law is not None:
-        if zeta_w_deg is not None:
-            raise ValueError(
-                f"zeta_w_deg = {zeta_w_deg:g} and wall_law = {wall_law} are both given; give one"
-            )
-        if not isinstance(wall_law, WallLaw):
-            raise ValueError(f"wall_law = {wall_law!r} is not a chuteflow.physics.walls.WallLaw")
-    elif zeta_w_deg is not None:
-        wall_law = WallLaw.constant(zeta_w_deg)
-    shear = None if wall_law is None else _WallShear(wall_law, math.tan(math.radians(slope_deg)))
-    return eps, slope_deg, zeta_w_deg, _Slope.at(slope_deg, material), wall_law, shear
+    if not isinstance(wall, Wall):
+        raise ValueError(f"wall = {wall!r} is not a chuteflow.physics.walls.Wall (Wall.of reads the usual forms)")
+    shear = None if wall.is_no_slip else _WallShear(wall, math.tan(math.radians(slope_deg)))
+    return eps, slope_deg, _Slope.at(slope_deg, material), shear
 
 
 def solve_depth_averaged(
     eps: float,
     slope_deg: float,
-    zeta_w_deg: float | None = None,
+    wall: Wall = NO_SLIP,
     *,
     material: Material = TABLE1,
     tolerance: float = DEFAULT_TOLERANCE,
-    wall_law: WallLaw | None = None,
 ) -> DepthAveragedSolution:
-    """Solve (4.17)–(4.21) for aspect ratio ε, slope ζ and wall friction ζ_w (``None``: no slip).
+    """Solve (4.17)–(4.21) for aspect ratio ε, slope ζ and the sidewall ``wall``.
 
-    ``wall_law`` (a :class:`~chuteflow.physics.walls.WallLaw`, keyword only, instead of
-    ``zeta_w_deg``) puts the rate-strengthening μ_w(û_w) in place of tan ζ_w in (4.20)–(4.21);
-    ``zeta_w_deg`` alone is the constant law and gives the same numbers as before the law
-    existed.  Raises ``ValueError`` for ε ≤ 0, ζ outside (ζ₁, ζ₂), ζ_w outside [0°, 90°),
-    both ``zeta_w_deg`` and ``wall_law`` given, or non-finite input, and
-    :class:`DepthAveragedConvergenceError` if the quadrature error estimate does not fall
-    below ``tolerance``.
+    A Coulomb wall (:meth:`Wall.coulomb`) gives (4.20)–(4.21) with tan ζ_w; a rate-strengthening
+    law puts μ_w(û_w) in its place.  Raises ``ValueError`` for ε ≤ 0, ζ outside (ζ₁, ζ₂), or
+    non-finite input, and :class:`DepthAveragedConvergenceError` if the quadrature error
+    estimate does not fall below ``tolerance``.
     """
-    eps, slope_deg, zeta_w_deg, slope, wall_law, shear = _case(
-        eps, slope_deg, zeta_w_deg, material, wall_law
-    )
+    eps, slope_deg, slope, shear = _case(eps, slope_deg, wall, material)
     tolerance = require_in_range("tolerance", tolerance, 0.0, 1.0)
 
     if shear is not None and shear.frictionless:  # the inviscid solution û ≡ 1 is exact
@@ -423,7 +418,7 @@ def solve_depth_averaged(
         return DepthAveragedSolution(
             eps=eps,
             slope_deg=slope_deg,
-            zeta_w_deg=zeta_w_deg,
+            wall=wall,
             u_f=1.0,
             u_centre=1.0,
             u_wall=1.0,
@@ -432,7 +427,6 @@ def solve_depth_averaged(
             error_estimate=no_slip[1][-1],
             panels=no_slip[0].panels,
             error_history=no_slip[1],
-            wall_law=wall_law,
             material=material,
         )
 
@@ -441,7 +435,7 @@ def solve_depth_averaged(
     return DepthAveragedSolution(
         eps=eps,
         slope_deg=slope_deg,
-        zeta_w_deg=zeta_w_deg,
+        wall=wall,
         u_f=result.u_f,
         u_centre=-math.expm1(result.log_delta),
         u_wall=0.0 if sticks else -math.expm1(result.log_b_wall),
@@ -450,7 +444,6 @@ def solve_depth_averaged(
         error_estimate=history[-1],
         panels=result.panels,
         error_history=history,
-        wall_law=wall_law,
         material=material,
         _log_delta=result.log_delta,
         _sigma_w=result.sigma_w,
@@ -496,7 +489,7 @@ def critical_wall_friction_deg(
     solution (4.19): walls with ζ_w ≥ ζ_w* stick, walls with ζ_w < ζ_w* slip (§4, Figure 4);
     with a wall law the static angle decides, ζ_w1 ≥ ζ_w* (module docstring).
     """
-    eps, slope_deg, _, slope, _, _ = _case(eps, slope_deg, None, material)
+    eps, slope_deg, slope, _ = _case(eps, slope_deg, NO_SLIP, material)
     result, history = _converged(slope, eps, None, tolerance)
     angle = _critical_angle_deg(slope_deg, result.critical_shear)
     # history bounds the change of S*; dζ_w*/dS* = (2 tan ζ / 9) cos² ζ_w*
@@ -507,7 +500,7 @@ def critical_wall_friction_deg(
 def quadrature_refinement(
     eps: float,
     slope_deg: float,
-    zeta_w_deg: float | None = None,
+    wall: Wall = NO_SLIP,
     *,
     panels: tuple[int, ...] = (1, 2, 4, 8, 16, 32),
     material: Material = TABLE1,
@@ -517,7 +510,7 @@ def quadrature_refinement(
     Each row holds ``panels`` (per segment, three segments of ``GAUSS_POINTS`` points each),
     ``u_f`` and ``zeta_w_star_deg``.
     """
-    eps, slope_deg, zeta_w_deg, slope, _, shear = _case(eps, slope_deg, zeta_w_deg, material)
+    eps, slope_deg, slope, shear = _case(eps, slope_deg, wall, material)
     rows = []
     for count in panels:
         result = _solve_at(slope, eps, shear, count)

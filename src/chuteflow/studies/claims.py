@@ -23,8 +23,9 @@ import numpy as np
 import xarray as xr
 
 from chuteflow.base.roots import brentq
-from chuteflow.physics.channel import Channel
+from chuteflow.steady.channel import Channel
 from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity
 
@@ -35,8 +36,13 @@ FAR_FIELD = (0.7, 0.9)
 """The far-downstream window of a fed chute, as fractions of its length: clear of the outflow."""
 
 
-def _walls(zeta_w_deg: float | None):
-    return "no-slip" if zeta_w_deg is None else {"coulomb_deg": float(zeta_w_deg)}
+def _walls(wall: Wall):
+    """The scenario's ``domain.walls`` of ``wall``."""
+    if wall.is_no_slip:
+        return "no-slip"
+    if not wall.is_constant:
+        raise ValueError(f"wall = {wall.name}: the time-dependent scenarios take no-slip or Coulomb walls")
+    return {"coulomb_deg": wall.static_deg}
 
 
 def _material(material: Material) -> dict:
@@ -49,7 +55,7 @@ def relaxation_scenario(channel: Channel, cells_y: int, cells_x: int, length_m: 
     return {
         "slope_deg": channel.slope_deg, "material": _material(channel.material), "viscous": True,
         "domain": {"length_m": length_m, "width_m": channel.width_m, "cells_x": cells_x,
-                   "cells_y": cells_y, "x_boundary": "periodic", "walls": _walls(channel.zeta_w_deg)},
+                   "cells_y": cells_y, "x_boundary": "periodic", "walls": _walls(channel.wall)},
         "initial": {"kind": "uniform", "thickness_m": channel.thickness_m, "velocity_m_s": "steady"},
         "end_time_s": end_time_s, "output_interval_s": output_interval_s,
     }
@@ -58,7 +64,7 @@ def relaxation_scenario(channel: Channel, cells_y: int, cells_x: int, length_m: 
 def profile_error(dataset: xr.Dataset, channel: Channel) -> np.ndarray:
     """max over the cells of |û − û_(4.17)| at each output time, û = ū/ū₀ (4.16)."""
     u_hat = dataset["u"].values / channel.uniform_velocity_m_s
-    theory = channel.solution.velocity(dataset["y"].values / channel.width_m)
+    theory = channel.solution.depth_averaged_velocity(dataset["y"].values / channel.width_m)
     return np.abs(u_hat - theory[None, :, None]).max(axis=(1, 2))
 
 
@@ -95,14 +101,14 @@ def inviscid_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, 
     return (mass_flux_kg_s / (material.bulk_density_kg_m3 * width_m * speed)) ** 0.4
 
 
-def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, zeta_w_deg: float | None,
+def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, wall: Wall,
                      material: Material) -> float:
     """h₀ with M(h₀) = M of the depth-averaged theory (5.6)–(5.7), to 1e-12 m (Brent's method).
 
     M(h₀) ≤ M₀(h₀) and both increase with h₀, so the root lies above the plug thickness.
     """
     def excess(h):
-        return Channel(width_m, h, slope_deg, zeta_w_deg, material).mass_flux_kg_s - mass_flux_kg_s
+        return Channel(width_m, h, slope_deg, wall, material).mass_flux_kg_s - mass_flux_kg_s
 
     low = inviscid_thickness(mass_flux_kg_s, width_m, slope_deg, material)
     high = 2.0 * low
@@ -111,7 +117,7 @@ def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, ze
     return brentq(excess, low, high, xtol=1e-12)
 
 
-def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, slope_deg: float, zeta_w_deg: float | None,
+def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, slope_deg: float, wall: Wall,
                        length_m: float, cells_x: int, cells_y: int, end_time_s: float,
                        output_interval_s: float, material: Material) -> dict:
     """X2: inflow of M at x = 0 as plug flow at its inviscid thickness (5.8), free outflow.
@@ -125,7 +131,7 @@ def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, slope_deg: float, 
         "slope_deg": slope_deg, "material": _material(material), "viscous": True,
         "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
                    "x_boundary": {"inflow": {"mass_flux_kg_s": mass_flux_kg_s, "thickness_m": plug}},
-                   "walls": _walls(zeta_w_deg)},
+                   "walls": _walls(wall)},
         "initial": {"kind": "uniform", "thickness_m": plug, "velocity_m_s": "steady"},
         "end_time_s": end_time_s, "output_interval_s": output_interval_s,
     }
@@ -203,14 +209,14 @@ def roll_wave_scenario(flow: UniformFlow, length_m: float, cells: int, amplitude
     }
 
 
-def box_scenario(width_m: float, slope_deg: float, viscous: bool, zeta_w_deg: float | None, thickness_m: float,
+def box_scenario(width_m: float, slope_deg: float, viscous: bool, wall: Wall, thickness_m: float,
                  box_length_m: float, length_m: float, cells_x: int, cells_y: int, end_time_s: float,
                  output_interval_s: float, material: Material) -> dict:
     """X4: a box of grains over the whole width at the top of a dry, closed chute, released at rest."""
     return {
         "slope_deg": slope_deg, "material": _material(material), "viscous": viscous,
         "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
-                   "x_boundary": "closed", "walls": _walls(zeta_w_deg)},
+                   "x_boundary": "closed", "walls": _walls(wall)},
         "initial": {"kind": "box", "thickness_m": thickness_m, "x0_m": 0.0, "x1_m": box_length_m},
         "end_time_s": end_time_s, "output_interval_s": output_interval_s,
     }

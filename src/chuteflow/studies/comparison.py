@@ -12,14 +12,13 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from chuteflow.physics.bagnold import width_averaged_velocity
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.steady.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
 from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import Wall
+from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, check_theory
 from chuteflow.studies.sweeps import case_summary, grid_table, uniform_grid
 
-FULL = "full"
-DEPTH_AVERAGED = "depth-averaged"
 
 
 def full_rheology_case(
@@ -34,7 +33,7 @@ def full_rheology_case(
     profile_y_hat: Sequence[float],
     material: Material = TABLE1,
 ) -> dict[str, pd.DataFrame]:
-    """Tables of one channel ``case`` (``name``, ``eps``, ``slope_deg``, ``zeta_w_deg``).
+    """Tables of one channel ``case`` (``name``, ``eps``, ``slope_deg``, ``wall``).
 
     The solution on the finest of ``levels`` is tabulated. ``convergence`` holds û_f at each
     mesh level and, at the level ``regularisation_study_level``, for each regularisation r of
@@ -42,9 +41,9 @@ def full_rheology_case(
     (level, r) is solved once, starting from the nearest one solved before). The error estimate of û_f is the Richardson estimate of the mesh
     study plus the change of û_f from r = ``regularisation`` to the next smaller r studied.
     """
-    name, eps, zeta, zeta_w = case["name"], case["eps"], case["slope_deg"], case["zeta_w_deg"]
-    solver = CaseSolver(eps, zeta, zeta_w, material=material)
-    study = convergence_study(eps, zeta, zeta_w, levels=tuple(levels), regularisation=regularisation,
+    name, eps, slope, wall = case["name"], case["eps"], case["slope_deg"], Wall.of(case["wall"])
+    solver = CaseSolver(eps, slope, wall, material=material)
+    study = convergence_study(eps, slope, wall, levels=tuple(levels), regularisation=regularisation,
                               solver=solver)
     mesh_rows = pd.DataFrame([dataclasses.asdict(row) for row in study.rows]).rename(columns={"resolution": "level"})
     mesh_rows.insert(0, "study", "mesh")
@@ -69,7 +68,7 @@ def full_rheology_case(
     solution = study.finest
     y, z = uniform_grid(y_points), uniform_grid(z_points)
     profile_y = np.asarray(profile_y_hat, dtype=float)
-    summary = case_summary(case, zeta, solution.u_f, error)
+    summary = case_summary(case, slope, solution.u_f, error)
     summary.update(
         mesh_error_estimate=study.error_estimate,
         observed_order=study.observed_order,
@@ -83,13 +82,13 @@ def full_rheology_case(
         "fields": grid_table(name, y, z, solution.velocity(y[None, :], z[:, None])),
         "profiles": grid_table(name, profile_y, z, solution.velocity(profile_y[None, :], z[:, None])),
         "depth_averaged": pd.DataFrame(
-            {"case": name, "theory": FULL, "y_hat": y, "u_hat": solution.depth_averaged(y)}
+            {"case": name, "theory": FULL, "y_hat": y, "u_hat": solution.depth_averaged_velocity(y)}
         ),
         "width_averaged": pd.DataFrame(
-            {"case": name, "theory": FULL, "z_hat": z, "u_hat": solution.width_averaged(z)}
+            {"case": name, "theory": FULL, "z_hat": z, "u_hat": solution.width_averaged_velocity(z)}
         ),
         "surface": pd.DataFrame(
-            {"case": name, "y_hat": y, "us_hat": solution.velocity(y, np.ones_like(y))}
+            {"case": name, "y_hat": y, "us_hat": solution.surface_velocity(y)}
         ),
     }
 
@@ -103,8 +102,8 @@ def depth_averaged_comparison(
     x = uniform_grid(points)
     frames = []
     for case in cases:
-        solution = solve_depth_averaged(case["eps"], case["slope_deg"], case["zeta_w_deg"], material=material)
-        u = solution.velocity(x) if column == "y_hat" else width_averaged_velocity(solution, x)
+        solution = solve_depth_averaged(case["eps"], case["slope_deg"], Wall.of(case["wall"]), material=material)
+        u = solution.depth_averaged_velocity(x) if column == "y_hat" else solution.width_averaged_velocity(x)
         frames.append(pd.DataFrame({"case": case["name"], "theory": DEPTH_AVERAGED, column: x, "u_hat": u}))
     return pd.concat([*frames, *full], ignore_index=True)
 
@@ -113,14 +112,15 @@ MEASURED = "measured"
 
 
 def surface_velocity_comparison(
-    depth_averaged: pd.DataFrame, full: pd.DataFrame, zeta_w_deg: float, measured: pd.DataFrame,
+    depth_averaged: pd.DataFrame, full: pd.DataFrame, full_wall: Wall, measured: pd.DataFrame,
     material: Material = TABLE1,
 ) -> pd.DataFrame:
     """Surface velocity û_s(ŷ) of the depth-averaged theory (5.9), the full rheology û(ŷ, 1)
     and any measured points of the same channel, scaled with ū₀ (4.8) (Figures 10–11).
 
     Columns ``y_hat``, ``model`` (``depth-averaged``, ``full`` or ``measured``),
-    ``zeta_w_deg``, ``us_hat`` and ``us_err_hat`` (measured uncertainty, else NaN).
+    ``zeta_w_deg`` (of the theory's Coulomb wall; ``full_wall`` is the full rheology's),
+    ``us_hat`` and ``us_err_hat`` (measured uncertainty, else NaN).
     ``measured`` is a validated surface-velocity table; rows of other channels are ignored.
     """
     channel = depth_averaged.iloc[0]
@@ -142,7 +142,7 @@ def surface_velocity_comparison(
     )
     columns = ["y_hat", "model", "zeta_w_deg", "us_hat"]
     table = pd.concat(
-        [depth_averaged[columns], full.assign(model=FULL, zeta_w_deg=zeta_w_deg)[columns], measured_rows],
+        [depth_averaged[columns], full.assign(model=FULL, zeta_w_deg=full_wall.zeta_w_deg)[columns], measured_rows],
         ignore_index=True,
     )
     return table.assign(W_mm=width, h0_mm=thickness, slope_deg=zeta, eps=thickness / width)
@@ -173,21 +173,19 @@ def uf_checks(quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Materi
     """Reproduce each quoted û_f, with ``rounds_to_paper`` and ``status`` from :func:`quoted_agreement`.
 
     ``quoted`` has the columns ``case``, ``theory`` (``depth-averaged`` or ``full``), ``eps``,
-    ``slope_deg``, ``wall``, ``zeta_w_deg`` and ``paper`` (``data/paper/quoted_uf.csv``, with
+    ``slope_deg``, ``wall`` (as :meth:`Wall.of <chuteflow.physics.walls.Wall.of>` reads it) and ``paper`` (``data/paper/quoted_uf.csv``, with
     ``paper`` read as text so that its printed digits are kept).  Depth-averaged values are
     solved here; full-rheology values are looked up by case in ``full_summary`` (the pipeline's
     per-case solves), whose parameters must match.
     """
     rows = []
     for row in quoted.itertuples(index=False):
-        zeta_w = None if row.wall == "no-slip" else float(row.zeta_w_deg)
-        if row.theory == DEPTH_AVERAGED:
-            solution = solve_depth_averaged(row.eps, row.slope_deg, zeta_w, material=material)
+        wall = Wall.of(row.wall, f"quoted case {row.case!r}: wall")
+        if check_theory(row.theory) == DEPTH_AVERAGED:
+            solution = solve_depth_averaged(row.eps, row.slope_deg, wall, material=material)
             value, error = solution.u_f, solution.error_estimate
-        elif row.theory == FULL:
-            value, error = _full_value(full_summary, row, zeta_w)
         else:
-            raise ValueError(f"theory = {row.theory!r} is not one of {[DEPTH_AVERAGED, FULL]}")
+            value, error = _full_value(full_summary, row, wall)
         rounds, status = quoted_agreement(value, str(row.paper))
         rows.append(
             {
@@ -202,14 +200,14 @@ def uf_checks(quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Materi
     return pd.DataFrame(rows)
 
 
-def _full_value(summary: pd.DataFrame, row, zeta_w: float | None) -> tuple[float, float]:
+def _full_value(summary: pd.DataFrame, row, wall: Wall) -> tuple[float, float]:
     match = summary[summary["case"] == row.case]
     if len(match) != 1:
         raise ValueError(f"case = {row.case!r} has no full-rheology solve (cases: {list(summary['case'])})")
     solved = match.iloc[0]
     same = (
         np.isclose(solved["eps"], row.eps) and np.isclose(solved["slope_deg"], row.slope_deg)
-        and solved["wall"] == row.wall and (zeta_w is None or np.isclose(solved["zeta_w_deg"], zeta_w))
+        and Wall.of(solved["wall"]) == wall
     )
     if not same:
         raise ValueError(f"case = {row.case!r}: the quoted parameters differ from the solved ones")

@@ -12,8 +12,8 @@ import numpy as np
 import pandas as pd
 
 from chuteflow.base.checks import require_in_range
-from chuteflow.physics.bagnold import reconstructed_velocity
-from chuteflow.physics.channel import DEPTH_AVERAGED, Channel
+from chuteflow.steady.channel import Channel
+from chuteflow.steady.theory import DEPTH_AVERAGED
 from chuteflow.steady.depth_averaged import (
     DepthAveragedSolution,
     critical_wall_friction_deg,
@@ -21,11 +21,7 @@ from chuteflow.steady.depth_averaged import (
     solve_depth_averaged,
 )
 from chuteflow.physics.material import TABLE1, Material
-
-
-def wall_label(zeta_w_deg: float | None) -> str:
-    """``"no-slip"`` or ``"slip"``: the wall condition imposed (not the one the solution has)."""
-    return "no-slip" if zeta_w_deg is None else "slip"
+from chuteflow.physics.walls import NO_SLIP, Wall
 
 
 def uniform_grid(points: int) -> np.ndarray:
@@ -39,10 +35,10 @@ def _profile_table(solution: DepthAveragedSolution, y: np.ndarray) -> pd.DataFra
         {
             "eps": solution.eps,
             "slope_deg": solution.slope_deg,
-            "zeta_w_deg": np.nan if solution.zeta_w_deg is None else solution.zeta_w_deg,
+            "zeta_w_deg": solution.wall.zeta_w_deg,
             "wall_condition": solution.wall_condition,
             "y_hat": y,
-            "u_hat": solution.velocity(y),
+            "u_hat": solution.depth_averaged_velocity(y),
             "error_estimate": solution.error_estimate,
         }
     )
@@ -54,7 +50,7 @@ def profiles_by_aspect_ratio(
     """û(ŷ) with no-slip walls for each ε (Figure 2)."""
     y = uniform_grid(points)
     return pd.concat(
-        [_profile_table(solve_depth_averaged(a, slope_deg, None, material=material), y) for a in eps],
+        [_profile_table(solve_depth_averaged(a, slope_deg, NO_SLIP, material=material), y) for a in eps],
         ignore_index=True,
     )
 
@@ -69,7 +65,8 @@ def profiles_by_wall_friction(
     """û(ŷ) with Coulomb walls for each ζ_w (Figure 3, main panel)."""
     y = uniform_grid(points)
     return pd.concat(
-        [_profile_table(solve_depth_averaged(eps, slope_deg, w, material=material), y) for w in zeta_w_deg],
+        [_profile_table(solve_depth_averaged(eps, slope_deg, Wall.coulomb(w), material=material), y)
+         for w in zeta_w_deg],
         ignore_index=True,
     )
 
@@ -84,7 +81,7 @@ def slip_velocity_curve(
     """û_w against ζ_w on [0, ζ_w,max], with ζ_w* of the same ε and ζ (Figure 3, inset)."""
     rows = []
     for angle in np.linspace(0.0, zeta_w_max_deg, points):
-        solution = solve_depth_averaged(eps, slope_deg, float(angle), material=material)
+        solution = solve_depth_averaged(eps, slope_deg, Wall.coulomb(float(angle)), material=material)
         rows.append(
             {
                 "eps": eps,
@@ -138,17 +135,17 @@ def reconstructed_cross_sections(
 ) -> dict[str, pd.DataFrame]:
     """The Bagnold reconstruction û(ŷ)f(ẑ) (5.1), (5.3) of each case (Figure 5).
 
-    ``cases`` holds dicts with ``name``, ``eps`` and ``zeta_w_deg`` (``None`` for no slip).
+    ``cases`` holds dicts with ``name``, ``eps`` and ``wall`` (as :meth:`Wall.of` reads it).
     Returns the tables ``fields`` (û on a ŷ × ẑ grid), ``profiles`` (û(ẑ) at each ŷ of
     ``profile_y_hat``) and ``cases`` (one row per case with û_f and its error estimate).
     """
     y, z = uniform_grid(y_points), uniform_grid(z_points)
     fields, profiles, summary = [], [], []
     for case in cases:
-        solution = solve_depth_averaged(case["eps"], slope_deg, case["zeta_w_deg"], material=material)
-        fields.append(grid_table(case["name"], y, z, reconstructed_velocity(solution, y, z)))
+        solution = solve_depth_averaged(case["eps"], slope_deg, Wall.of(case["wall"]), material=material)
+        fields.append(grid_table(case["name"], y, z, solution.velocity(y[None, :], z[:, None])))
         profile_y = np.asarray(profile_y_hat, dtype=float)
-        profiles.append(grid_table(case["name"], profile_y, z, reconstructed_velocity(solution, profile_y, z)))
+        profiles.append(grid_table(case["name"], profile_y, z, solution.velocity(profile_y[None, :], z[:, None])))
         summary.append(case_summary(case, slope_deg, solution.u_f, solution.error_estimate))
     return {
         "fields": pd.concat(fields, ignore_index=True),
@@ -169,8 +166,8 @@ def case_summary(case: dict, slope_deg: float, u_f: float, error_estimate: float
         "case": case["name"],
         "eps": case["eps"],
         "slope_deg": slope_deg,
-        "wall": wall_label(case["zeta_w_deg"]),
-        "zeta_w_deg": case["zeta_w_deg"],
+        "wall": Wall.of(case["wall"]).name,
+        "zeta_w_deg": Wall.of(case["wall"]).zeta_w_deg,
         "u_f": u_f,
         "error_estimate": error_estimate,
     }
@@ -188,7 +185,7 @@ def depth_averaged_convergence(
     for case in cases:
         rows = pd.DataFrame(
             quadrature_refinement(
-                case["eps"], slope_deg, case["zeta_w_deg"], panels=tuple(panels), material=material
+                case["eps"], slope_deg, Wall.of(case["wall"]), panels=tuple(panels), material=material
             )
         )
         error = (rows["u_f"] - rows["u_f"].iloc[-1]).abs()
@@ -204,26 +201,25 @@ def depth_averaged_convergence(
 def mass_flux_table(
     series: Sequence[tuple[float, float]],
     h0_mm: Sequence[float],
-    zeta_w_deg: float | None,
+    wall: Wall,
     material: Material = TABLE1,
 ) -> pd.DataFrame:
     """M (5.6)–(5.7) and M₀ (5.8) against h₀ for each channel in ``series`` (Figure 9).
 
     ``series`` holds (W [mm], ζ [deg]) pairs and ``h0_mm`` the thicknesses [mm] at which
-    each is evaluated; ``zeta_w_deg`` is the sidewall friction angle (10° in Figure 9,
-    ``None`` for no-slip walls).  Columns: ``W_mm``, ``slope_deg``, ``zeta_w_deg`` (NaN for
+    each is evaluated; ``wall`` is the sidewall (Coulomb at 10° in Figure 9).  Columns: ``W_mm``, ``slope_deg``, ``zeta_w_deg`` (NaN for
     no slip), ``h0_mm``, ``eps``, ``u_f`` (= M/M₀), ``u_f_error`` (quadrature error
     estimate of û_f), ``wall_condition``, ``M_kg_s`` and ``M0_kg_s``.
     """
     rows = []
     for width_mm, slope_deg in series:
         for thickness_mm in h0_mm:
-            channel = Channel.from_mm(width_mm, thickness_mm, slope_deg, zeta_w_deg, material)
+            channel = Channel.from_mm(width_mm, thickness_mm, slope_deg, wall, material)
             rows.append(
                 {
                     "W_mm": float(width_mm),
                     "slope_deg": channel.slope_deg,
-                    "zeta_w_deg": math.nan if zeta_w_deg is None else channel.zeta_w_deg,
+                    "zeta_w_deg": wall.zeta_w_deg,
                     "h0_mm": float(thickness_mm),
                     "eps": channel.eps,
                     "u_f": channel.solution.u_f,
@@ -240,7 +236,7 @@ def surface_velocity_table(
     width_mm: float,
     h0_mm: float,
     slope_deg: float,
-    zeta_w_deg: Sequence[float | None],
+    walls: Sequence[Wall],
     points: int,
     material: Material = TABLE1,
 ) -> pd.DataFrame:
@@ -255,8 +251,8 @@ def surface_velocity_table(
     count = int(require_in_range("points", points, 2.0, math.inf, low_open=False))
     y_hat = np.linspace(0.0, 1.0, count)
     frames = []
-    for angle in zeta_w_deg:
-        channel = Channel.from_mm(width_mm, h0_mm, slope_deg, angle, material)
+    for wall in walls:
+        channel = Channel.from_mm(width_mm, h0_mm, slope_deg, wall, material)
         us_hat = channel.surface_velocity_hat(y_hat)
         frames.append(
             pd.DataFrame(
@@ -266,7 +262,7 @@ def surface_velocity_table(
                     "slope_deg": channel.slope_deg,
                     "eps": channel.eps,
                     "model": DEPTH_AVERAGED,
-                    "zeta_w_deg": math.nan if angle is None else channel.zeta_w_deg,
+                    "zeta_w_deg": wall.zeta_w_deg,
                     "wall_condition": channel.solution.wall_condition,
                     "y_hat": y_hat,
                     "y_mm": y_hat * float(width_mm),

@@ -26,7 +26,7 @@ Fits
 ``scipy.optimize.least_squares`` minimises the discrepancy over
 
 * a **common** wall, used by both theories: the law's static angle ζ_w1 ≥ a lower bound,
-  strengthening ζ_w2 − ζ_w1 ≥ 0 and log-scale ln û_r (:meth:`WallLaw.from_fit_parameters`),
+  strengthening ζ_w2 − ζ_w1 ≥ 0 and log-scale ln û_r (:meth:`Wall.from_fit_parameters`),
   searched as in :mod:`chuteflow.measured.fitting`;
 * the **depth-averaged** wall alone (a constant angle, or the law), the full rheology keeping a
   given wall (the question behind the paper's two constant angles).
@@ -51,13 +51,11 @@ import numpy as np
 import pandas as pd
 
 from chuteflow.steady.depth_averaged import solve_depth_averaged
-from chuteflow.measured.fitting import MAX_STRENGTHENING_DEG, MODELS, FitNotConverged, surface_velocity
+from chuteflow.measured.fitting import MAX_STRENGTHENING_DEG, MODELS, FitNotConverged
 from chuteflow.steady.full_rheology import solve_full_rheology
 from chuteflow.physics.material import TABLE1, Material
-from chuteflow.physics.walls import WallLaw
-
-Wall = WallLaw | None
-"""The wall of one theory: a law (constant or rate-strengthening), or ``None`` for no-slip."""
+from chuteflow.physics.walls import Wall
+from chuteflow.steady.channel import Channel
 
 SCALE_BOUNDS = (1e-2, 1e2)
 """Search range of the law's velocity scale û_r (units of ū₀).  Below 10⁻² the law is sticking
@@ -71,15 +69,6 @@ DIFF_STEP = 1e-4
 """Relative finite-difference step of the fits' Jacobians."""
 
 
-@dataclass(frozen=True)
-class Channel:
-    """One channel of the comparison: its name, aspect ratio ε = h₀/W and slope ζ [deg]."""
-
-    name: str
-    eps: float
-    slope_deg: float
-
-
 _LAST_FULL: dict[tuple, object] = {}
 """The last full-rheology solution of each (ε, ζ, level, material): the next solve of that
 channel starts from it (a warm start; fits solve many nearby walls)."""
@@ -88,15 +77,14 @@ channel starts from it (a warm start; fits solve many nearby walls)."""
 @lru_cache(maxsize=4096)
 def _surface_velocity(eps: float, slope_deg: float, wall: Wall, full: bool, resolution: int,
                       material: Material, y_hat: tuple[float, ...]) -> np.ndarray:
-    law = {} if wall is None else {"wall_law": wall}
     if full:
         channel = (eps, slope_deg, resolution, material)
-        solution = solve_full_rheology(eps, slope_deg, material=material, resolution=resolution,
-                                       start=_LAST_FULL.get(channel), **law)
+        solution = solve_full_rheology(eps, slope_deg, wall, material=material, resolution=resolution,
+                                       start=_LAST_FULL.get(channel))
         _LAST_FULL[channel] = solution
     else:
-        solution = solve_depth_averaged(eps, slope_deg, material=material, **law)
-    return surface_velocity(solution, np.array(y_hat))
+        solution = solve_depth_averaged(eps, slope_deg, wall, material=material)
+    return solution.surface_velocity(np.array(y_hat))
 
 
 @dataclass(frozen=True)
@@ -134,10 +122,10 @@ class Comparison:
         return discrepancy_of(self.differences(depth_averaged, full), self.y_hat)
 
     def fit(self, model: str, *, full: Wall | str = "common", min_static_deg: float = 0.0,
-            start: WallLaw | None = None) -> "WallFit":
+            start: Wall | None = None) -> "WallFit":
         """The wall of ``model`` (``"constant"`` or ``"law"``) that minimises the discrepancy.
 
-        ``full="common"`` fits one wall used by both theories; a :data:`Wall` keeps that wall in
+        ``full="common"`` fits one wall used by both theories; a :class:`Wall` keeps that wall in
         the full rheology and fits the depth-averaged one.  ζ_w (ζ_w1) ≥ ``min_static_deg``.
         ``start`` replaces the starts: by default the static angle starts 3° above its bound,
         and a law from each of :data:`LAW_STARTS` (module docstring).
@@ -173,7 +161,7 @@ class Comparison:
 class WallFit:
     """The result of :meth:`Comparison.fit`."""
 
-    law: WallLaw
+    law: Wall
     discrepancy: float
     evaluations: int
     """Discrepancy evaluations of all starts (the Jacobians' are not counted)."""
@@ -181,15 +169,15 @@ class WallFit:
     """The fitted parameters that end on a bound of their search range."""
 
 
-def _parametrisation(model: str, min_static_deg: float, start: WallLaw | None):
+def _parametrisation(model: str, min_static_deg: float, start: Wall | None):
     """The wall of a parameter vector, the initial vectors, the bounds and the parameters' names."""
     first = min_static_deg + 3.0 if start is None else start.static_deg
     if model == "constant":
-        return ((lambda x: WallLaw.constant(float(x[0]))), [[first]], ([min_static_deg], [60.0]),
+        return ((lambda x: Wall.coulomb(float(x[0]))), [[first]], ([min_static_deg], [60.0]),
                 ("zeta_w",))
     laws = LAW_STARTS if start is None else ((start.dynamic_deg - start.static_deg, start.scale),)
     log_bounds = [math.log(value) for value in SCALE_BOUNDS]
-    return ((lambda x: WallLaw.from_fit_parameters(*x)),
+    return ((lambda x: Wall.from_fit_parameters(*x)),
             [[first, strengthening, float(np.clip(math.log(scale), *log_bounds))] for strengthening, scale in laws],
             ([min_static_deg, 0.0, log_bounds[0]], [60.0, MAX_STRENGTHENING_DEG, log_bounds[1]]),
             ("zeta_w1", "zeta_w2 - zeta_w1", "scale"))
@@ -222,7 +210,7 @@ def discrepancy_of(differences: np.ndarray, y_hat) -> float:
 def wall_columns(prefix: str, wall: Wall) -> dict[str, float]:
     """``{prefix}_static_deg``, ``_dynamic_deg``, ``_scale`` of a wall: NaN for no-slip, and
     a NaN scale for a constant wall (where it plays no part)."""
-    if wall is None:
+    if wall.is_no_slip:
         values = (math.nan, math.nan, math.nan)
     else:
         values = (wall.static_deg, wall.dynamic_deg, math.nan if wall.is_constant else wall.scale)
@@ -297,14 +285,14 @@ def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits:
                       "us_full": fine.surface_velocity(full, channel, full=True)})
         for name, depth_averaged, full in walls for channel in channels
     ], ignore_index=True)
-    constants = [WallLaw.constant(angle) for angle in constant_sweep_deg]
+    constants = [Wall.coulomb(angle) for angle in constant_sweep_deg]
     sweep = pd.DataFrame([
         {"zeta_w_deg": wall.static_deg, **discrepancies(wall, wall, (wall, wall))} for wall in constants
     ])
     return {"cases": pd.DataFrame(cases), "profiles": profiles, "sweep": sweep}
 
 
-def _parameter_errors(law: WallLaw, before: WallLaw, *, moved: bool) -> dict[str, float]:
+def _parameter_errors(law: Wall, before: Wall, *, moved: bool) -> dict[str, float]:
     """The change of each parameter from the coarse fit ``before`` to the fine fit ``law``: its
     error estimate.  NaN when the fine fit did not move (its tolerances held at the start, as in
     a flat valley), where the change says nothing; the scale is NaN for a constant wall."""
@@ -317,7 +305,7 @@ def _parameter_errors(law: WallLaw, before: WallLaw, *, moved: bool) -> dict[str
 
 def describe(wall: Wall) -> str:
     """A wall in words: ``no-slip``, ``zeta_w = 10 deg`` or ``law 2/9 deg, scale 0.2``."""
-    if wall is None:
+    if wall.is_no_slip:
         return "no-slip"
     if wall.is_constant:
         return f"zeta_w = {wall.static_deg:g} deg"

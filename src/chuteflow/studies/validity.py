@@ -29,12 +29,11 @@ import numpy as np
 import pandas as pd
 
 from chuteflow.base.checks import require_in_range
-from chuteflow.physics.bagnold import SURFACE_FACTOR
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.steady.full_rheology import convergence_study, regularisation_error, solve_full_rheology
 from chuteflow.physics.material import TABLE1, Material
 from chuteflow.studies.sweeps import uniform_grid
-from chuteflow.base.grids import NO_SLIP, wall_angle, wall_name
+from chuteflow.physics.walls import NO_SLIP, Wall
 
 REGULARISATION_STEP = 0.1
 """The factor on r of the extra solve that estimates the regularisation error."""
@@ -46,7 +45,7 @@ def _max_abs(a: np.ndarray, b: np.ndarray) -> float:
 def compare_point(
     eps: float,
     slope_deg: float,
-    zeta_w_deg: float | None = None,
+    wall: Wall = NO_SLIP,
     *,
     levels: Sequence[int],
     regularisation: float,
@@ -63,10 +62,10 @@ def compare_point(
     start = time.perf_counter()
     levels = tuple(int(level) for level in levels)
     y = uniform_grid(int(require_in_range("y_points", y_points, 2, math.inf, low_open=False)))
-    depth_averaged = solve_depth_averaged(eps, slope_deg, zeta_w_deg, material=material)
-    study = convergence_study(eps, slope_deg, zeta_w_deg, levels=levels, material=material,
+    depth_averaged = solve_depth_averaged(eps, slope_deg, wall, material=material)
+    study = convergence_study(eps, slope_deg, wall, levels=levels, material=material,
                               regularisation=regularisation)
-    smoothed = solve_full_rheology(eps, slope_deg, zeta_w_deg, material=material,
+    smoothed = solve_full_rheology(eps, slope_deg, wall, material=material,
                                    resolution=levels[-2],
                                    regularisation=regularisation * REGULARISATION_STEP)
     full = study.finest
@@ -77,15 +76,13 @@ def compare_point(
     )
     u_f_difference = depth_averaged.u_f - full.u_f
 
-    profile_da = depth_averaged.velocity(y)
-    profile = full.depth_averaged(y)
-    profile_difference = _max_abs(profile_da, profile)
-    profile_error = _max_abs(profile, smoothed.depth_averaged(y)) + da_error
+    profile = full.depth_averaged_velocity(y)
+    profile_difference = _max_abs(depth_averaged.depth_averaged_velocity(y), profile)
+    profile_error = _max_abs(profile, smoothed.depth_averaged_velocity(y)) + da_error
 
-    top = np.ones_like(y)
-    surface = full.velocity(y, top)
-    surface_difference = _max_abs(SURFACE_FACTOR * profile_da, surface)  # (5.9)
-    surface_error = _max_abs(surface, smoothed.velocity(y, top)) + da_error
+    surface = full.surface_velocity(y)
+    surface_difference = _max_abs(depth_averaged.surface_velocity(y), surface)  # (5.9)
+    surface_error = _max_abs(surface, smoothed.surface_velocity(y)) + da_error
 
     resolved = {
         "resolved_u_f": abs(u_f_difference) > u_f_error + da_error,
@@ -93,8 +90,8 @@ def compare_point(
         "resolved_surface": surface_difference > surface_error,
     }
     return {
-        "wall": wall_name(zeta_w_deg),
-        "zeta_w_deg": math.nan if zeta_w_deg is None else float(zeta_w_deg),
+        "wall": wall.name,
+        "zeta_w_deg": wall.zeta_w_deg,
         "eps": float(eps),
         "slope_deg": float(slope_deg),
         "level": levels[-1],
@@ -127,7 +124,7 @@ def column_table(
 ) -> pd.DataFrame:
     """One (wall, ζ) column of the map: :func:`compare_point` at each of ``points``.
 
-    ``wall`` is ``"no-slip"`` or ζ_w in degrees (:func:`wall_name`); each point is a dict
+    ``wall`` is the wall's name (:attr:`Wall.name <chuteflow.physics.walls.Wall.name>`); each point is a dict
     with ``eps``, the mesh ``levels`` of its full solve and ``case`` (the name of a channel
     the paper quotes, or ``""``). The columns are those of :func:`compare_point` after
     ``case``: ``wall``, ``zeta_w_deg``, ``eps``, ``slope_deg``, ``level`` (finest mesh level),
@@ -137,10 +134,10 @@ def column_table(
     ``resolved_u_f``, ``resolved_profile``, ``resolved_surface`` and ``resolved`` (all
     three), and ``seconds``.
     """
-    zeta_w_deg = wall_angle(wall)
+    wall = Wall.of(wall)
     rows = [
         {"case": point["case"],
-         **compare_point(point["eps"], slope_deg, zeta_w_deg, levels=point["levels"],
+         **compare_point(point["eps"], slope_deg, wall, levels=point["levels"],
                          regularisation=regularisation, y_points=y_points, material=material)}
         for point in sorted(points, key=lambda point: point["eps"])
     ]
@@ -150,7 +147,7 @@ def column_table(
 def map_table(columns: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """The whole map: the column tables stacked, sorted by wall type, ζ and ε."""
     table = pd.concat(columns, ignore_index=True)
-    order = table["wall"].map(lambda name: -1.0 if name == NO_SLIP else float(name))
+    order = table["wall"].map(lambda name: Wall.of(name).mu_static)
     return (table.assign(_order=order).sort_values(["_order", "slope_deg", "eps"])
             .drop(columns="_order").reset_index(drop=True))
 

@@ -22,7 +22,7 @@ the Euler–Lagrange equation of the strictly convex energy
 
 and the wall integral is the weak form of (6.29): η ∂ₙu = −sgn(u) μ_w (1 − ẑ), where
 μ_w = tan ζ_w (so a wall sticks wherever the bulk cannot supply μ_w(1 − ẑ)).  With the
-rate-strengthening law of :mod:`chuteflow.physics.walls` (``wall_law=``), μ_w(|û|) applies
+rate-strengthening law of :class:`chuteflow.physics.walls.Wall`, μ_w(|û|) applies
 pointwise along the wall, û in units of ū₀ as the law's scale: μ_w |u| becomes Φ(|u|) =
 ∫₀^|u| μ_w, convex because μ_w' ≥ 0, so E stays convex and the same Newton method applies.
 
@@ -51,7 +51,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from chuteflow.base.checks import check_aspect_ratio, check_wall_friction, require_in_range, require_within
+from chuteflow.base.checks import check_aspect_ratio, require_in_range, require_within
 from chuteflow.steady.full_rheology.fem import (
     CrossSection,
     InitialGuess,
@@ -62,7 +62,7 @@ from chuteflow.steady.full_rheology.fem import (
     TensorField,
 )
 from chuteflow.physics.material import TABLE1, Material
-from chuteflow.physics.walls import WallLaw
+from chuteflow.physics.walls import NO_SLIP, Wall
 
 DEFAULT_RESOLUTION = 8
 """Mesh level of :func:`solve_full_rheology`: 16 cells in depth."""
@@ -94,8 +94,8 @@ class FullRheologySolution:
     """ε = h₀/W, the channel aspect ratio."""
     slope_deg: float
     """ζ [deg], the chute inclination."""
-    zeta_w_deg: float | None
-    """ζ_w [deg], the wall-friction angle; ``None`` for no-slip walls (6.28)."""
+    wall: Wall
+    """The sidewalls: no-slip (6.28), Coulomb (6.29)–(6.30), or the wall law μ_w(|û|)."""
     u_f: float
     """Mean velocity (5.5) scaled with ū₀: ∫∫ û dŷ dẑ over the unit cross-section."""
     u_surface_centre: float
@@ -119,8 +119,6 @@ class FullRheologySolution:
     line_search_seconds: float = 0.0
     full_width: bool = False
     """True if the whole channel was solved instead of the half with symmetry."""
-    wall_law: WallLaw | None = None
-    """The wall law when one was given instead of ``zeta_w_deg``."""
     _field: TensorField | None = field(default=None, repr=False, compare=False)
 
     def _Y(self, y_hat):
@@ -131,18 +129,24 @@ class FullRheologySolution:
         """û at points (ŷ, ẑ) in [0, 1]², broadcast; ŷ > 1/2 by symmetry unless full width."""
         return self._field(self._Y(y_hat), require_within("z_hat", z_hat, 0.0, 1.0))
 
-    def depth_averaged(self, y_hat) -> np.ndarray:
+    def depth_averaged_velocity(self, y_hat) -> np.ndarray:
         """∫₀¹ û dẑ at ŷ (figure 7)."""
         return self._field.integral_over_z(self._Y(y_hat))
 
-    def width_averaged(self, z_hat) -> np.ndarray:
+    def surface_velocity(self, y_hat) -> np.ndarray:
+        """û_s(ŷ) = û(ŷ, 1), the computed surface velocity (Figures 10–11)."""
+        return self.velocity(y_hat, 1.0)
+
+    def width_averaged_velocity(self, z_hat) -> np.ndarray:
         """û_w(ẑ) = ∫₀¹ û dŷ, (5.4) scaled with (6.23) (figure 8)."""
         extent = self._field.y_nodes[-1]
         return self._field.integral_over_y(require_within("z_hat", z_hat, 0.0, 1.0)) / extent
 
 
-def _check_inputs(eps, slope_deg, zeta_w_deg, material: Material):
-    return check_aspect_ratio(eps), material.check_slope(slope_deg), check_wall_friction(zeta_w_deg)
+def _check_inputs(eps, slope_deg, wall: Wall, material: Material):
+    if not isinstance(wall, Wall):
+        raise ValueError(f"wall = {wall!r} is not a chuteflow.physics.walls.Wall (Wall.of reads the usual forms)")
+    return check_aspect_ratio(eps), material.check_slope(slope_deg), wall
 
 
 def _check_numerics(resolution, regularisation):
@@ -153,8 +157,8 @@ def _check_numerics(resolution, regularisation):
     return int(level), r
 
 
-def wall_friction(zeta_w_deg: float | None, material: Material) -> float | None:
-    """μ_w = tan ζ_w of the Coulomb walls (6.29), or ``None``: solved as no-slip walls (6.28).
+def wall_friction(wall: Wall, material: Material) -> float | None:
+    """μ_w1 = tan ζ_w1 of the walls' static friction (6.29), or ``None``: solved as no-slip walls (6.28).
 
     Those are no-slip walls, and walls with μ_w ≥ μ₂.  The bulk's stress ratio is below μ₂,
     so such a wall can never carry more than μ₂p, and a Coulomb wall with μ_w ≥ μ₂ and the
@@ -167,28 +171,20 @@ def wall_friction(zeta_w_deg: float | None, material: Material) -> float | None:
     vanishes on refinement.  Only the value at the corner node itself, û(0, 1), changes at
     ζ₂ (from the slip just off the wall, ≈ 0.65, to 0), not the solution.
     """
-    if zeta_w_deg is None:
-        return None
-    mu_w = math.tan(math.radians(zeta_w_deg))
-    return None if mu_w >= material.mu2 else mu_w
+    return None if wall.mu_static >= material.mu2 else wall.mu_static
 
 
-def scaled_section(eps, slope_deg, zeta_w_deg, material: Material, *, full_width=False,
-                   wall_law: WallLaw | None = None):
+def scaled_section(eps, slope_deg, wall: Wall, material: Material, *, full_width=False):
     """The scaled problem (6.24)–(6.30) in stretched coordinates (Y = ŷ/ε, ẑ).
 
-    A ``wall_law`` with equal angles is the constant wall of that angle, exactly; otherwise its
-    static coefficient decides sticking as μ_w does in :func:`wall_friction`, and its scale is
-    in units of ū₀, the velocity unit of the scaled problem.
+    A Coulomb wall is the law with equal angles, exactly; a law's static coefficient decides
+    sticking as in :func:`wall_friction`, and its scale is in units of ū₀, the velocity unit of
+    the scaled problem.
     """
+    mu_w = wall_friction(wall, material)
     law = {}
-    if wall_law is not None:
-        if zeta_w_deg is not None:
-            raise ValueError(f"zeta_w_deg = {zeta_w_deg:g} and wall_law = {wall_law} are both given; give one")
-        zeta_w_deg = wall_law.static_deg
-        if not wall_law.is_constant and wall_friction(zeta_w_deg, material) is not None:
-            law = {"mu_w_dynamic": wall_law.mu_dynamic, "wall_velocity_scale": wall_law.scale}
-    mu_w = wall_friction(zeta_w_deg, material)
+    if mu_w is not None and not wall.is_constant:
+        law = {"mu_w_dynamic": wall.mu_dynamic, "wall_velocity_scale": wall.scale}
     return CrossSection(
         width=(1.0 if full_width else 0.5) / eps, depth=1.0,
         tan_zeta=math.tan(math.radians(slope_deg)), mu1=material.mu1, mu2=material.mu2,
@@ -206,15 +202,13 @@ class CaseSolver:
     nearby cases; the result agrees with a cold solve to the Newton tolerance).
     """
 
-    def __init__(self, eps, slope_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+    def __init__(self, eps, slope_deg, wall: Wall = NO_SLIP, *, material: Material = TABLE1,
                  full_width: bool = False, max_newton_iterations: int = 100,
-                 progress: ProgressCallback | None = None, wall_law: WallLaw | None = None,
+                 progress: ProgressCallback | None = None,
                  start: "FullRheologySolution | None" = None):
-        self.eps, self.slope_deg, self.zeta_w_deg = _check_inputs(eps, slope_deg, zeta_w_deg, material)
+        self.eps, self.slope_deg, self.wall = _check_inputs(eps, slope_deg, wall, material)
         self.full_width = full_width
-        self.wall_law = wall_law
-        self.section = scaled_section(self.eps, self.slope_deg, self.zeta_w_deg, material,
-                                      full_width=full_width, wall_law=wall_law)
+        self.section = scaled_section(self.eps, self.slope_deg, self.wall, material, full_width=full_width)
         initial = None
         if start is not None:
             if start.eps != self.eps or start.full_width != full_width:
@@ -242,7 +236,7 @@ class CaseSolver:
         if key not in self._solutions:
             width, grid, report = self.section.width, solve.field, solve.report
             self._solutions[key] = FullRheologySolution(
-                eps=self.eps, slope_deg=self.slope_deg, zeta_w_deg=self.zeta_w_deg,
+                eps=self.eps, slope_deg=self.slope_deg, wall=self.wall,
                 u_f=grid.integral() / width, u_surface_centre=float(grid(0.5 / self.eps, 1.0)),
                 u_wall_surface=float(grid(0.0, 1.0)), dofs=int(solve.u.size),
                 elements=(grid.y_nodes.size - 1) * (grid.z_nodes.size - 1),
@@ -251,20 +245,19 @@ class CaseSolver:
                 resolution=solve.level, assembly_seconds=report.assembly_seconds,
                 linear_solve_seconds=report.solve_seconds,
                 line_search_seconds=report.energy_seconds, full_width=self.full_width,
-                wall_law=self.wall_law, _field=grid)
+                _field=grid)
         return self._solutions[key]
 
 
-def solve_full_rheology(eps, slope_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+def solve_full_rheology(eps, slope_deg, wall: Wall = NO_SLIP, *, material: Material = TABLE1,
                         resolution: int = DEFAULT_RESOLUTION,
                         regularisation: float = DEFAULT_REGULARISATION,
                         full_width: bool = False, max_newton_iterations: int = 100,
-                        wall_law: WallLaw | None = None,
                         start: FullRheologySolution | None = None) -> FullRheologySolution:
-    """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``slope_deg`` and wall friction.
+    """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``slope_deg`` and the sidewall ``wall``.
 
-    ``zeta_w_deg=None`` gives no-slip walls (6.28), a number in [0, 90) Coulomb slip (6.29);
-    ``wall_law`` (instead of ``zeta_w_deg``) the rate-strengthening wall μ_w(|û|).
+    A no-slip wall gives (6.28), a Coulomb wall slip (6.29)–(6.30), a law the rate-strengthening
+    wall μ_w(|û|).
     ``resolution`` is the mesh level (16 cells in depth at the default 8); ``regularisation``
     the final r (see the module docstring). ``full_width=True`` solves the whole channel
     instead of using the symmetry about ŷ = 1/2. Levels above 4 start from the solution at
@@ -274,9 +267,8 @@ def solve_full_rheology(eps, slope_deg, zeta_w_deg=None, *, material: Material =
     ``ValueError`` for bad input and :class:`NewtonConvergenceError` (a ``RuntimeError``) with
     the residual history if a Newton stage needs more than ``max_newton_iterations`` iterations.
     """
-    solver = CaseSolver(eps, slope_deg, zeta_w_deg, material=material, full_width=full_width,
-                        max_newton_iterations=max_newton_iterations, wall_law=wall_law,
-                        start=start)
+    solver = CaseSolver(eps, slope_deg, wall, material=material, full_width=full_width,
+                        max_newton_iterations=max_newton_iterations, start=start)
     return solver.solve(resolution, regularisation)
 
 
@@ -294,7 +286,7 @@ class DimensionalSolution:
         return self._field(np.minimum(y, self.width_m - y), np.asarray(z_m, dtype=float))
 
 
-def solve_dimensional(width_m, h0_m, slope_deg, zeta_w_deg=None, *, material: Material = TABLE1,
+def solve_dimensional(width_m, h0_m, slope_deg, wall: Wall = NO_SLIP, *, material: Material = TABLE1,
                       resolution: int = DEFAULT_RESOLUTION,
                       regularisation: float = DEFAULT_REGULARISATION) -> DimensionalSolution:
     """Solve the unscaled problem (6.13)–(6.22) in metres and seconds.
@@ -306,14 +298,14 @@ def solve_dimensional(width_m, h0_m, slope_deg, zeta_w_deg=None, *, material: Ma
     """
     width = require_in_range("width_m", width_m, 0.0, math.inf)
     h0 = require_in_range("h0_m", h0_m, 0.0, math.inf)
-    _, slope_deg, zeta_w_deg = _check_inputs(h0 / width, slope_deg, zeta_w_deg, material)
+    _, slope_deg, wall = _check_inputs(h0 / width, slope_deg, wall, material)
     level, r = _check_numerics(resolution, regularisation)
     zeta = math.radians(slope_deg)
     pressure_scale = math.sqrt(material.solid_fraction * material.gravity_m_s2 * math.cos(zeta))
     section = CrossSection(
         width=0.5 * width, depth=h0, tan_zeta=math.tan(zeta), mu1=material.mu1, mu2=material.mu2,
         a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
-        mu_w=wall_friction(zeta_w_deg, material), symmetric=True)
+        mu_w=wall_friction(wall, material), symmetric=True)
     strain_scale = material.uniform_velocity_m_s(slope_deg, h0) / h0
     solve = SectionSolver(section, strain_scale=strain_scale).solve(level, r)
     return DimensionalSolution(width_m=width, h0_m=h0, _field=solve.field)
@@ -360,7 +352,7 @@ class ConvergenceStudy:
 
     eps: float
     slope_deg: float
-    zeta_w_deg: float | None
+    wall: Wall
     rows: tuple[ConvergenceLevel, ...]
     u_f_extrapolated: float
     observed_order: float
@@ -385,7 +377,7 @@ asymptotic value (the no-slip channels), the bare correction |u_f − u_f_extrap
 short of the true error."""
 
 
-def convergence_study(eps, slope_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
+def convergence_study(eps, slope_deg, wall: Wall = NO_SLIP, *, levels=(4, 8, 16),
                       material: Material = TABLE1,
                       regularisation: float = DEFAULT_REGULARISATION,
                       solver: CaseSolver | None = None) -> ConvergenceStudy:
@@ -400,7 +392,7 @@ def convergence_study(eps, slope_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
     ratio = levels[-1] / levels[-2]
     if ratio <= 1.0 or not math.isclose(levels[-2] / levels[-3], ratio):
         raise ValueError(f"levels = {levels!r}: the three finest must grow by a common ratio > 1")
-    solver = solver or CaseSolver(eps, slope_deg, zeta_w_deg, material=material)
+    solver = solver or CaseSolver(eps, slope_deg, wall, material=material)
     solutions = [solver.solve(level, regularisation) for level in levels]
     rows = tuple(ConvergenceLevel.of(s) for s in solutions)
     u1, u2, u3 = (row.u_f for row in rows[-3:])
@@ -411,7 +403,7 @@ def convergence_study(eps, slope_deg, zeta_w_deg=None, *, levels=(4, 8, 16),
         error = SAFETY_FACTOR * abs(extrapolated - u3)
     else:
         order, extrapolated, error = math.nan, u3, abs(d2)
-    return ConvergenceStudy(solver.eps, solver.slope_deg, solver.zeta_w_deg, rows, extrapolated,
+    return ConvergenceStudy(solver.eps, solver.slope_deg, solver.wall, rows, extrapolated,
                             order, error, solutions[-1])
 
 
@@ -443,8 +435,7 @@ class EstimatedSolution:
             "theory": "full",
             "eps": solution.eps,
             "slope_deg": solution.slope_deg,
-            "zeta_w_deg": solution.zeta_w_deg,
-            **({"wall_law": solution.wall_law.as_dict()} if solution.wall_law else {}),
+            "wall": solution.wall.name,
             "u_f": solution.u_f,
             "u_surface_centre": solution.u_surface_centre,
             "u_wall_surface": solution.u_wall_surface,
@@ -463,25 +454,22 @@ class EstimatedSolution:
         }
 
 
-def solve_with_error_estimate(eps, slope_deg, zeta_w_deg=None, *,
+def solve_with_error_estimate(eps, slope_deg, wall: Wall = NO_SLIP, *,
                               resolution: int = DEFAULT_RESOLUTION,
                               regularisation: float = DEFAULT_REGULARISATION,
                               material: Material = TABLE1,
-                              progress: ProgressCallback | None = None,
-                              wall_law: WallLaw | None = None) -> EstimatedSolution:
+                              progress: ProgressCallback | None = None) -> EstimatedSolution:
     """Solve one case at mesh level ``resolution`` with an error estimate of its û_f.
 
     Levels resolution/4 and /2 give the Richardson (mesh) estimate, and a continuation of the
     finest solution to r/10 the regularisation estimate; each solve starts from the previous
-    one. ``progress(level, iteration, residual)`` is called at every Newton iterate;
-    ``wall_law`` as in :func:`solve_full_rheology`.
+    one. ``progress(level, iteration, residual)`` is called at every Newton iterate.
     """
     if resolution != int(resolution) or resolution < 4 or int(resolution) % 4:
         raise ValueError(f"resolution = {resolution} must be a positive multiple of 4")
     resolution = int(resolution)
-    solver = CaseSolver(eps, slope_deg, zeta_w_deg, material=material, progress=progress,
-                        wall_law=wall_law)
-    study = convergence_study(solver.eps, solver.slope_deg, solver.zeta_w_deg,
+    solver = CaseSolver(eps, slope_deg, wall, material=material, progress=progress)
+    study = convergence_study(solver.eps, solver.slope_deg, solver.wall,
                               levels=(resolution // 4, resolution // 2, resolution),
                               regularisation=regularisation, solver=solver)
     finer = solver.solve(resolution, regularisation / 10.0)

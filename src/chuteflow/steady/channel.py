@@ -1,7 +1,8 @@
-"""The dimensional layer: one chute channel in SI units, its fluxes and surface velocity (§5, §7).
+"""One chute channel: its width, thickness, slope and walls, the steady solutions of both
+theories in it, and the quantities measured in §7 (§4, §5, §7).
 
-The depth-averaged theory is solved in scaled variables, ū = ū₀ û and y = W ŷ (4.16), with
-ū₀ the steady uniform velocity (4.8).  A :class:`Channel` fixes W, h₀, ζ and ζ_w and turns
+The theories are solved in scaled variables, ū = ū₀ û and y = W ŷ (4.16), with ū₀ the steady
+uniform velocity (4.8).  A :class:`Channel` fixes W, h₀ (or ε alone), ζ and the wall and turns
 the scaled solution into the quantities measured in §7: the mass flux M (5.6)–(5.7), its
 inviscid value M₀ (5.8) and the surface velocity u_s (5.9).
 
@@ -16,46 +17,55 @@ from functools import cached_property
 
 import numpy as np
 
-from chuteflow.base.checks import check_wall_friction, require_in_range
-from chuteflow.physics.bagnold import SURFACE_FACTOR, surface_velocity
-from chuteflow.steady.depth_averaged import DepthAveragedSolution, solve_depth_averaged
+from chuteflow.base.checks import check_aspect_ratio, require_in_range
+from chuteflow.physics.bagnold import SURFACE_FACTOR
 from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import NO_SLIP, Wall
+from chuteflow.steady.depth_averaged import DepthAveragedSolution, solve_depth_averaged
+from chuteflow.steady.theory import DEPTH_AVERAGED, check_theory
 
 MM = 1.0e-3
 """One millimetre in metres: the tables and measurement files use millimetres."""
-
-DEPTH_AVERAGED = "depth-averaged"
-"""Value of the ``model`` column for the reconstructed depth-averaged theory (5.9)."""
 
 
 @dataclass(frozen=True)
 class Channel:
     """A steady uniform flow of thickness h₀ in a channel of width W inclined at ζ (§4, §5).
 
-    The depth-averaged solution is computed on first use and cached on the instance.
+    The one channel type of the package: the steady theories solve it (:meth:`solve`), the
+    studies and fits compare and fit it, and the command line builds it.  A *scaled* channel
+    (:meth:`scaled`) is known by its aspect ratio ε alone, which is all the scaled problems
+    (4.17)–(4.21) and (6.24)–(6.30) need; its dimensional quantities then raise.  The
+    depth-averaged solution is computed on first use and cached on the instance.
     """
 
-    width_m: float
-    """W [m]: the distance between the sidewalls (> 0)."""
-    thickness_m: float
-    """h₀ [m]: the uniform flow thickness (> 0)."""
+    width_m: float | None
+    """W [m]: the distance between the sidewalls (> 0); ``None`` for a scaled channel."""
+    thickness_m: float | None
+    """h₀ [m]: the uniform flow thickness (> 0); ``None`` for a scaled channel."""
     slope_deg: float
     """ζ [deg]: the chute inclination, in (ζ₁, ζ₂) of ``material``."""
-    zeta_w_deg: float | None = None
-    """ζ_w [deg]: the sidewall friction angle of the Coulomb condition (4.14)–(4.15), in
-    [0, 90); ``None`` for no-slip walls (4.9)."""
+    wall: Wall = NO_SLIP
+    """The sidewalls: no-slip (4.9), Coulomb (4.14)–(4.15), or the rate-strengthening law."""
     material: Material = field(default=TABLE1, repr=False)
     """The granular material and base (Table 1)."""
+    name: str = ""
+    """A label (the figure or case it belongs to), for tables."""
+    aspect_ratio: float | None = field(default=None, repr=False)
+    """ε of a scaled channel (:meth:`scaled`); derived from W and h₀ otherwise."""
 
     def __post_init__(self) -> None:
-        object.__setattr__(
-            self, "width_m", require_in_range("width_m", self.width_m, 0.0, math.inf)
-        )
-        object.__setattr__(
-            self, "thickness_m", require_in_range("thickness_m", self.thickness_m, 0.0, math.inf)
-        )
+        if self.width_m is None and self.thickness_m is None:
+            if self.aspect_ratio is None:
+                raise ValueError("a channel needs width_m and thickness_m, or an aspect ratio eps (Channel.scaled)")
+            object.__setattr__(self, "aspect_ratio", check_aspect_ratio(self.aspect_ratio))
+        else:
+            object.__setattr__(self, "width_m", require_in_range("width_m", self.width_m, 0.0, math.inf))
+            object.__setattr__(self, "thickness_m", require_in_range("thickness_m", self.thickness_m, 0.0, math.inf))
+            object.__setattr__(self, "aspect_ratio", self.thickness_m / self.width_m)
         object.__setattr__(self, "slope_deg", self.material.check_slope(self.slope_deg))
-        object.__setattr__(self, "zeta_w_deg", check_wall_friction(self.zeta_w_deg))
+        if not isinstance(self.wall, Wall):
+            raise ValueError(f"wall = {self.wall!r} is not a chuteflow.physics.walls.Wall (Wall.of reads the usual forms)")
 
     @classmethod
     def from_mm(
@@ -63,30 +73,66 @@ class Channel:
         width_mm: float,
         thickness_mm: float,
         slope_deg: float,
-        zeta_w_deg: float | None = None,
+        wall: Wall = NO_SLIP,
         material: Material = TABLE1,
+        name: str = "",
     ) -> "Channel":
         """The channel of width W = ``width_mm`` [mm] and thickness h₀ = ``thickness_mm`` [mm]."""
         width = require_in_range("width_mm", width_mm, 0.0, math.inf)
         thickness = require_in_range("thickness_mm", thickness_mm, 0.0, math.inf)
-        return cls(width * MM, thickness * MM, slope_deg, zeta_w_deg, material)
+        return cls(width * MM, thickness * MM, slope_deg, wall, material, name)
+
+    @classmethod
+    def scaled(cls, eps: float, slope_deg: float, wall: Wall = NO_SLIP, material: Material = TABLE1,
+               name: str = "") -> "Channel":
+        """The channel of aspect ratio ε = h₀/W alone (no dimensional quantities)."""
+        return cls(None, None, slope_deg, wall, material, name, aspect_ratio=eps)
+
+    @property
+    def is_dimensional(self) -> bool:
+        """Whether W and h₀ are known (so ū₀, M and u_s in SI units are)."""
+        return self.width_m is not None
+
+    def with_wall(self, wall: Wall) -> "Channel":
+        """The same channel between other walls."""
+        return Channel(self.width_m, self.thickness_m, self.slope_deg, wall, self.material, self.name,
+                       aspect_ratio=self.aspect_ratio)
+
+    def solve(self, theory: str = DEPTH_AVERAGED, **options):
+        """The scaled solution of ``theory`` (:data:`~chuteflow.steady.theory.THEORIES`) in this channel.
+
+        Both solutions offer ``u_f``, ``depth_averaged_velocity(ŷ)``, ``surface_velocity(ŷ)``,
+        ``width_averaged_velocity(ẑ)`` and ``velocity(ŷ, ẑ)``.  ``options`` go to the solver
+        (:func:`~chuteflow.steady.depth_averaged.solve_depth_averaged` or
+        :func:`~chuteflow.steady.full_rheology.solve_full_rheology`: ``resolution``, ``start``, …).
+        """
+        if check_theory(theory) == DEPTH_AVERAGED:
+            if not options:
+                return self.solution
+            return solve_depth_averaged(self.eps, self.slope_deg, self.wall, material=self.material, **options)
+        from chuteflow.steady.full_rheology import solve_full_rheology  # scikit-fem only when needed
+
+        return solve_full_rheology(self.eps, self.slope_deg, self.wall, material=self.material, **options)
+
+    def _dimensional(self) -> None:
+        if not self.is_dimensional:
+            raise ValueError(f"the scaled channel eps = {self.eps:g} has no width or thickness (give W and h0)")
 
     @property
     def eps(self) -> float:
         """ε = h₀/W [-], the channel aspect ratio (§4.1)."""
-        return self.thickness_m / self.width_m
+        return self.aspect_ratio
 
     @property
     def uniform_velocity_m_s(self) -> float:
         """ū₀ = β√(g cos ζ) h₀^{3/2}/(𝓛γ) [m s⁻¹], the inviscid depth-averaged velocity (4.8)."""
+        self._dimensional()
         return self.material.uniform_velocity_m_s(self.slope_deg, self.thickness_m)
 
     @cached_property
     def solution(self) -> DepthAveragedSolution:
         """The scaled depth-averaged solution û(ŷ) of (4.17)–(4.21) at ε, ζ and ζ_w."""
-        return solve_depth_averaged(
-            self.eps, self.slope_deg, self.zeta_w_deg, material=self.material
-        )
+        return solve_depth_averaged(self.eps, self.slope_deg, self.wall, material=self.material)
 
     def _y_hat(self, y_m) -> np.ndarray:
         """ŷ = y/W (4.16b), after checking that every y lies in [0, W]."""
@@ -100,11 +146,11 @@ class Channel:
 
     def depth_averaged_velocity_m_s(self, y_m) -> np.ndarray:
         """ū(y) = ū₀ û(y/W) [m s⁻¹] at the cross-slope positions ``y_m`` [m] in [0, W] (4.16)."""
-        return self.uniform_velocity_m_s * self.solution.velocity(self._y_hat(y_m))
+        return self.uniform_velocity_m_s * self.solution.depth_averaged_velocity(self._y_hat(y_m))
 
     def surface_velocity_hat(self, y_hat) -> np.ndarray:
         """û_s(ŷ) = (5/3) û(ŷ) = u_s/ū₀ [-], the scaled surface velocity (5.9) at ŷ in [0, 1]."""
-        return surface_velocity(self.solution, y_hat)
+        return self.solution.surface_velocity(y_hat)
 
     def surface_velocity_m_s(self, y_m) -> np.ndarray:
         """u_s(y) = ū(y) f(1) = (5/3) ū(y) [m s⁻¹], the surface velocity (5.9) at ``y_m`` [m]."""
@@ -132,6 +178,7 @@ class Channel:
 
     def volume_flux_of(self, u_f: float) -> float:
         """Q = h₀ W ū₀ û_f [m³ s⁻¹] (5.6) of a scaled mean velocity ``u_f`` of either theory."""
+        self._dimensional()
         return self.thickness_m * self.width_m * self.uniform_velocity_m_s * u_f
 
     def mass_flux_of(self, u_f: float) -> float:
@@ -145,6 +192,7 @@ class Channel:
         Evaluated from the closed form of (5.8), not from ū₀, so that M₀ = ρ*Φ h₀ W ū₀ is a
         check of (4.8); M/M₀ = û_f.
         """
+        self._dimensional()
         m = self.material
         return (
             m.grain_density_kg_m3
