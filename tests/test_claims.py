@@ -7,10 +7,11 @@ import pytest
 import xarray as xr
 import yaml
 
-from chuteflow.studies import claims
-from chuteflow.physics.channel import Channel
 from chuteflow.physics.material import TABLE1
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.pipeline import unsteady_cases
+from chuteflow.steady.channel import Channel
+from chuteflow.studies import claims
 from workflow_runs import REPOSITORY
 
 
@@ -65,8 +66,8 @@ def test_the_thickness_inversions_give_back_the_mass_flux():
     width, zeta = 0.015, 26.0
     plug = claims.inviscid_thickness(0.02, width, zeta, TABLE1)
     assert Channel(width, plug, zeta).inviscid_mass_flux_kg_s == pytest.approx(0.02, rel=1e-12)
-    steady = claims.steady_thickness(0.02, width, zeta, 10.0, TABLE1)
-    assert Channel(width, steady, zeta, 10.0).mass_flux_kg_s == pytest.approx(0.02, rel=1e-9)
+    steady = claims.steady_thickness(0.02, width, zeta, Wall.coulomb(10.0), TABLE1)
+    assert Channel(width, steady, zeta, Wall.coulomb(10.0)).mass_flux_kg_s == pytest.approx(0.02, rel=1e-9)
     assert steady > plug  # the walls slow the flow, so it is thicker
 
 
@@ -83,8 +84,9 @@ def test_the_case_plan_has_one_job_per_channel_wall_flux_and_release():
     config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
     cases = unsteady_cases(config)
     assert len(cases["x1_run"]) == 2 * len(config["x1"]["channels"])
-    assert cases["x1_run"]["w15_no_slip"]["zeta_w_deg"] is None
-    assert cases["x1_run"]["w15_coulomb"]["zeta_w_deg"] == config["x1"]["coulomb_zeta_w_deg"]
+    assert Wall.of(cases["x1_run"]["w15_no_slip"]["wall"]) == NO_SLIP
+    coulomb = Wall.of(cases["x1_run"]["w15_coulomb"]["wall"])
+    assert coulomb == Wall.of(config["x1"]["wall"]) and coulomb.is_constant
     assert len(cases["x2_run"]) == sum(len(series["M_kg_s"]) for series in config["x2"]["series"])
     assert cases["x2_run"]["w100_m2"]["M_kg_s"] == config["x2"]["series"][1]["M_kg_s"][1]
-    assert not any(case["zeta_w_deg"] is None and not case["viscous"] for case in cases["x4_run"].values())
+    assert not any(Wall.of(case["wall"]).is_no_slip and not case["viscous"] for case in cases["x4_run"].values())

@@ -10,28 +10,46 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 
 
 def test_json_output_has_the_documented_keys(capsys):
-    assert main(["depth-averaged", "--eps", "0.01", "--slope", "26", "--zeta-w", "7", "--json"]) == 0
+    assert main(["depth-averaged", "--eps", "0.01", "--slope", "26", "--wall", "7", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
-    assert {"u_f", "u_wall", "wall_condition", "zeta_w_star_deg", "error_estimate"} <= set(result)
-    assert result["u_f"] == solve_depth_averaged(0.01, 26, 7).u_f
+    assert {"wall", "u_f", "u_wall", "wall_condition", "zeta_w_star_deg", "error_estimate"} <= set(result)
+    assert result["u_f"] == solve_depth_averaged(0.01, 26, Wall.coulomb(7)).u_f
+    assert result["wall"] == "7.0"
     assert result["wall_condition"] == "slip"
 
 
+@pytest.mark.parametrize(
+    ("text", "wall"),
+    [
+        pytest.param("no-slip", NO_SLIP, id="no-slip"),
+        pytest.param("frictionless", Wall.frictionless(), id="frictionless"),
+        pytest.param("5e-1", Wall.coulomb(0.5), id="angle"),
+        pytest.param("static=2,dynamic=9,scale=0.2", Wall(2.0, 9.0, 0.2), id="law"),
+    ],
+)
+def test_every_wall_form_solves_that_wall(text, wall, capsys):
+    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", text, "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["wall"] == wall.name
+    assert result["u_f"] == solve_depth_averaged(0.1, 26.0, wall).u_f
+
+
 def test_no_slip_and_sticking_walls_report_no_slip(capsys):
-    main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip", "--json"])
+    main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip", "--json"])
     no_slip = json.loads(capsys.readouterr().out)
-    main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--zeta-w", "30", "--json"])
+    main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "30", "--json"])
     sticking = json.loads(capsys.readouterr().out)
     assert no_slip["wall_condition"] == sticking["wall_condition"] == "no-slip"
     assert sticking["u_wall"] == 0.0 and sticking["u_f"] == no_slip["u_f"]
 
 
 def test_plain_output_is_a_readable_table(capsys):
-    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip"]) == 0
+    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip"]) == 0
     out = capsys.readouterr().out
     assert "u_f" in out and "no-slip" in out
 
@@ -39,12 +57,18 @@ def test_plain_output_is_a_readable_table(capsys):
 @pytest.mark.parametrize(
     ("arguments", "named"),
     [
-        pytest.param(["--eps", "0.1", "--slope", "30", "--no-slip"], "slope_deg", id="slope-out-of-range"),
-        pytest.param(["--eps", "-1", "--slope", "26", "--no-slip"], "eps", id="negative-eps"),
-        pytest.param(["--eps", "0.1", "--slope", "26", "--zeta-w", "95"], "zeta_w_deg", id="wall-angle"),
-        pytest.param(["--eps", "0.1", "--slope", "26"], "--no-slip", id="no-wall-condition"),
-        pytest.param(["--eps", "0.1", "--slope", "26", "--no-slip", "--zeta-w", "3"], "--zeta-w", id="both-walls"),
-        pytest.param(["--eps", "wide", "--slope", "26", "--no-slip"], "--eps", id="not-a-number"),
+        pytest.param(["--eps", "0.1", "--slope", "30", "--wall", "no-slip"], "slope_deg", id="slope-out-of-range"),
+        pytest.param(["--eps", "-1", "--slope", "26", "--wall", "no-slip"], "eps", id="negative-eps"),
+        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "95"], "--wall: '95' is not a wall (zeta_w_deg = 95",
+                     id="wall-angle"),
+        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "steep"], "--wall: 'steep' is not a wall",
+                     id="wall-text"),
+        pytest.param(["--eps", "0.1", "--slope", "26"], "--wall", id="no-wall-condition"),
+        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "static=9,dynamic=2,scale=1"], "--wall: ",
+                     id="rate-weakening-law"),
+        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "static=2,dynamic=9,speed=1"], "--wall: ",
+                     id="unknown-law-key"),
+        pytest.param(["--eps", "wide", "--slope", "26", "--wall", "no-slip"], "--eps", id="not-a-number"),
     ],
 )
 def test_misuse_exits_2_with_one_line_naming_the_parameter(arguments, named, capsys):
@@ -67,11 +91,13 @@ INSTALLED = str(Path(sys.executable).with_name("chuteflow"))  # the script pip p
 
 def test_installed_entry_point_exit_codes():
     ok = subprocess.run(
-        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip"], capture_output=True, text=True
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip"], capture_output=True,
+        text=True,
     )
     assert ok.returncode == 0, ok.stderr
     bad = subprocess.run(
-        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "40", "--no-slip"], capture_output=True, text=True
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "40", "--wall", "no-slip"], capture_output=True,
+        text=True,
     )
     assert bad.returncode == 2 and "--slope: slope_deg = 40" in bad.stderr
     helped = subprocess.run([INSTALLED, "--help"], capture_output=True, text=True)
@@ -80,13 +106,13 @@ def test_installed_entry_point_exit_codes():
 
 def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
     """--width-mm/--thickness-mm is --eps = h0/W, and adds u0, the mean velocity, M and u_s in SI units."""
-    from chuteflow.physics.channel import Channel
+    from chuteflow.steady.channel import Channel
 
-    argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--slope", "26", "--zeta-w", "3.3",
+    argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--slope", "26", "--wall", "3.3",
             "--json", "--profile", str(tmp_path / "profile.csv")]
     assert main(argv) == 0
     result = json.loads(capsys.readouterr().out)
-    channel = Channel.from_mm(100.0, 4.55, 26.0, 3.3)
+    channel = Channel.from_mm(100.0, 4.55, 26.0, Wall.coulomb(3.3))
     assert result["eps"] == pytest.approx(0.0455, rel=1e-14)
     assert result["u_f"] == channel.solution.u_f
     assert result["u0_m_s"] == channel.uniform_velocity_m_s
@@ -103,14 +129,15 @@ def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
 def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys):
     from chuteflow.physics.material import Material
 
-    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip", "--json",
+    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip", "--json",
                  "--material", "zeta1_deg=20", "--material", "zeta2_deg=30"]) == 0
     result = json.loads(capsys.readouterr().out)
-    expected = solve_depth_averaged(0.1, 26.0, None, material=Material(zeta1_deg=20.0, zeta2_deg=30.0))
-    assert result["u_f"] == expected.u_f != solve_depth_averaged(0.1, 26.0, None).u_f
+    expected = solve_depth_averaged(0.1, 26.0, NO_SLIP, material=Material(zeta1_deg=20.0, zeta2_deg=30.0))
+    assert result["u_f"] == expected.u_f != solve_depth_averaged(0.1, 26.0, NO_SLIP).u_f
     for bad, named in [("bta=0.1", "unknown key(s) ['bta']"), ("beta=-1", "--material: beta = -1"),
                        ("beta", "is not KEY=VALUE")]:
-        assert exit_status(["depth-averaged", "--eps", "0.1", "--slope", "26", "--no-slip", "--material", bad]) == 2
+        assert exit_status(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip",
+                            "--material", bad]) == 2
         error = capsys.readouterr().err
         assert named in error and error.count("\n") == 1
 
@@ -125,7 +152,7 @@ def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys
     ],
 )
 def test_channel_options_that_do_not_fit_exit_2(arguments, named, capsys):
-    assert exit_status(["depth-averaged", *arguments, "--slope", "26", "--no-slip"]) == 2
+    assert exit_status(["depth-averaged", *arguments, "--slope", "26", "--wall", "no-slip"]) == 2
     assert named in capsys.readouterr().err
 
 

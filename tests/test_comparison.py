@@ -7,16 +7,16 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.studies.comparison import quoted_agreement, surface_velocity_comparison, uf_checks
+from chuteflow.physics.material import TABLE1
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.steady.full_rheology import SAFETY_FACTOR
-from chuteflow.physics.material import TABLE1
+from chuteflow.studies.comparison import quoted_agreement, surface_velocity_comparison, uf_checks
 
 
 def quoted(theory, paper, case="narrow_no_slip"):
     return pd.DataFrame(
-        [{"case": case, "theory": theory, "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip",
-          "zeta_w_deg": np.nan, "paper": paper}]
+        [{"case": case, "theory": theory, "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip", "paper": paper}]
     )
 
 
@@ -44,7 +44,7 @@ def test_status_follows_the_digits_the_paper_quotes(value, quoted_text, rounds, 
 
 
 def test_uf_checks_reads_the_paper_digits_from_the_text():
-    value = solve_depth_averaged(0.1, 26.0, None).u_f  # 0.811186...
+    value = solve_depth_averaged(0.1, 26.0, NO_SLIP).u_f  # 0.811186...
     row = uf_checks(quoted("depth-averaged", "0.811"), FULL_SUMMARY).iloc[0]
     assert (row["reproduced"], row["rounds_to_paper"], row["status"]) == (value, True, "agree")
     assert row["abs_diff"] == pytest.approx(value - 0.811)
@@ -72,7 +72,7 @@ def test_surface_comparison_scales_only_the_matching_measurements():
         {"W_mm": [100.0, 15.0], "h0_mm": [4.55, 3.01], "slope_deg": [26.0, 28.0], "y_mm": [50.0, 7.5],
          "us_m_s": [0.4, 0.2], "us_err_m_s": [0.02, 0.01]}
     )
-    table = surface_velocity_comparison(depth_averaged, full, 10.0, measured, TABLE1)
+    table = surface_velocity_comparison(depth_averaged, full, Wall.coulomb(10.0), measured, TABLE1)
     points = table[table["model"] == "measured"]
     scale = TABLE1.uniform_velocity_m_s(26.0, 4.55e-3)
     np.testing.assert_allclose(points[["y_hat", "us_hat", "us_err_hat"]].to_numpy(), [[0.5, 0.4 / scale, 0.02 / scale]])
@@ -80,7 +80,7 @@ def test_surface_comparison_scales_only_the_matching_measurements():
 
 
 def test_cli_full_reports_a_converged_value_with_its_error_estimate(capsys):
-    assert main(["full", "--eps", "0.1", "--slope", "26", "--no-slip", "--resolution", "4", "--json"]) == 0
+    assert main(["full", "--eps", "0.1", "--slope", "26", "--wall", "no-slip", "--resolution", "4", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     keys = {"u_f", "u_surface_centre", "u_wall_surface", "error_estimate", "dofs", "newton_iterations", "seconds"}
     assert keys <= set(result)

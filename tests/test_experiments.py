@@ -9,7 +9,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chuteflow.physics.channel import Channel
 from chuteflow.measured.misfit import (
     load_mass_flux,
     load_measurements,
@@ -21,13 +20,15 @@ from chuteflow.measured.misfit import (
     surface_velocity_misfit,
     surface_velocity_theory,
 )
-from chuteflow.physics.material import TABLE1
 from chuteflow.measured.schemas import (
     MASS_FLUX_SCHEMA,
     SURFACE_VELOCITY_SCHEMA,
     MeasurementFileError,
     file_problems,
 )
+from chuteflow.physics.material import TABLE1
+from chuteflow.physics.walls import Wall
+from chuteflow.steady.channel import Channel
 
 MASS_HEADER = "W_mm,slope_deg,h0_mm,M_kg_s"
 SURFACE_HEADER = "W_mm,h0_mm,slope_deg,y_mm,us_m_s"
@@ -179,12 +180,14 @@ def test_slope_outside_theory_range_names_row(tmp_path, loader, theory, text):
     path = write(tmp_path, text)
     measured = loader(path)
     with pytest.raises(MeasurementFileError, match=rf"{path}: data row 2: slope_deg = .* is outside"):
-        theory(measured, TABLE1, 10.0)
+        theory(measured, TABLE1, Wall.coulomb(10.0))
 
 
 def test_theory_needs_schema_columns():
     with pytest.raises(ValueError, match=r"lacks the mass_flux column\(s\) \['M_kg_s'\]"):
-        mass_flux_theory(pd.DataFrame({"W_mm": [15.0], "slope_deg": [26.0], "h0_mm": [3.0]}), TABLE1, 10.0)
+        mass_flux_theory(
+            pd.DataFrame({"W_mm": [15.0], "slope_deg": [26.0], "h0_mm": [3.0]}), TABLE1, Wall.coulomb(10.0)
+        )
 
 
 def test_rms_relative_misfit():
@@ -192,18 +195,18 @@ def test_rms_relative_misfit():
     assert rms_relative_misfit([2.0, 2.0, 2.0], [2.0, 2.0, 2.0]) == 0.0
 
 
-WALL_ANGLES = [pytest.param(10.0, id="zeta_w-10"), pytest.param(3.3, id="zeta_w-3.3")]
+WALLS = [pytest.param(Wall.coulomb(10.0), id="zeta_w-10"), pytest.param(Wall.coulomb(3.3), id="zeta_w-3.3")]
 """ζ_w of Figures 9–11 (walls stick at 26° and 28°) and the reduced 3.3° (walls slip)."""
 
 MASS_SERIES = [(15.0, 26.0, [2.0, 3.0, 4.5]), (100.0, 28.0, [3.0, 6.0])]
 
 
-def theory_mass_flux_file(tmp_path, factor: float, zeta_w_deg, inviscid: bool = False):
+def theory_mass_flux_file(tmp_path, factor: float, wall: Wall, inviscid: bool = False):
     """A mass_flux.csv whose M is ``factor`` times the theory (viscous, or inviscid M₀)."""
     lines = [MASS_HEADER]
     for width, zeta, thicknesses in MASS_SERIES:
         for h0 in thicknesses:
-            channel = Channel.from_mm(width, h0, zeta, zeta_w_deg)
+            channel = Channel.from_mm(width, h0, zeta, wall)
             m = channel.inviscid_mass_flux_kg_s if inviscid else channel.mass_flux_kg_s
             lines.append(f"{width!r},{zeta!r},{h0!r},{factor * m!r}")
     return write(tmp_path, "\n".join(lines) + "\n", name="mass_flux.csv")
@@ -218,11 +221,11 @@ def theory_mass_flux_file(tmp_path, factor: float, zeta_w_deg, inviscid: bool = 
         pytest.param(0.9, 0.1 / 0.9, id="10-percent-below"),
     ],
 )
-@pytest.mark.parametrize("zeta_w_deg", WALL_ANGLES)
-def test_mass_flux_misfit(tmp_path, factor, expected, zeta_w_deg):
+@pytest.mark.parametrize("wall", WALLS)
+def test_mass_flux_misfit(tmp_path, factor, expected, wall):
     """A file made from the viscous theory has the expected viscous misfit, per series."""
-    measured = load_mass_flux(theory_mass_flux_file(tmp_path, factor, zeta_w_deg))
-    misfit = mass_flux_misfit(measured, TABLE1, zeta_w_deg)
+    measured = load_mass_flux(theory_mass_flux_file(tmp_path, factor, wall))
+    misfit = mass_flux_misfit(measured, TABLE1, wall)
     assert list(misfit.columns) == [
         "quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
         "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid",
@@ -230,7 +233,7 @@ def test_mass_flux_misfit(tmp_path, factor, expected, zeta_w_deg):
     assert misfit[["W_mm", "slope_deg", "points"]].values.tolist() == [[15.0, 26.0, 3], [100.0, 28.0, 2]]
     assert (misfit["quantity"] == "mass_flux").all()
     assert misfit["h0_mm"].isna().all()
-    assert (misfit["zeta_w_deg"] == zeta_w_deg).all()
+    assert (misfit["zeta_w_deg"] == wall.zeta_w_deg).all()
     np.testing.assert_allclose(misfit["rms_rel_misfit_viscous"], expected, atol=1e-12)
     if factor == 1.0:  # M₀ exceeds M, most in the narrow channel
         inviscid = misfit["rms_rel_misfit_inviscid"]
@@ -240,8 +243,8 @@ def test_mass_flux_misfit(tmp_path, factor, expected, zeta_w_deg):
 
 def test_mass_flux_misfit_of_inviscid_file(tmp_path):
     """A file equal to M₀ (5.8) has zero inviscid misfit and a viscous misfit of 1 − û_f scale."""
-    measured = load_mass_flux(theory_mass_flux_file(tmp_path, 1.0, 10.0, inviscid=True))
-    misfit = mass_flux_misfit(measured, TABLE1, 10.0)
+    measured = load_mass_flux(theory_mass_flux_file(tmp_path, 1.0, Wall.coulomb(10.0), inviscid=True))
+    misfit = mass_flux_misfit(measured, TABLE1, Wall.coulomb(10.0))
     np.testing.assert_allclose(misfit["rms_rel_misfit_inviscid"], 0.0, atol=1e-12)
     assert (misfit["rms_rel_misfit_viscous"] > 0.01).all()
 
@@ -249,11 +252,11 @@ def test_mass_flux_misfit_of_inviscid_file(tmp_path):
 SURFACE_SERIES = [(100.0, 4.55, 26.0), (15.0, 3.01, 28.0)]
 
 
-def theory_surface_file(tmp_path, factor: float, zeta_w_deg, y_hat):
+def theory_surface_file(tmp_path, factor: float, wall: Wall, y_hat):
     """A surface_velocity.csv whose u_s is ``factor`` times the viscous theory (5.9)."""
     lines = [SURFACE_HEADER]
     for width, h0, zeta in SURFACE_SERIES:
-        channel = Channel.from_mm(width, h0, zeta, zeta_w_deg)
+        channel = Channel.from_mm(width, h0, zeta, wall)
         for y in y_hat:
             u_s = max(float(channel.surface_velocity_m_s(y * width * 1e-3)), 0.0)
             lines.append(f"{width!r},{h0!r},{zeta!r},{y * width!r},{factor * u_s!r}")
@@ -264,12 +267,12 @@ def theory_surface_file(tmp_path, factor: float, zeta_w_deg, y_hat):
     ("factor", "expected"),
     [pytest.param(1.0, 0.0, id="equal-to-theory"), pytest.param(1.1, 0.1 / 1.1, id="10-percent-above")],
 )
-@pytest.mark.parametrize("zeta_w_deg", WALL_ANGLES)
-def test_surface_velocity_misfit(tmp_path, factor, expected, zeta_w_deg):
+@pytest.mark.parametrize("wall", WALLS)
+def test_surface_velocity_misfit(tmp_path, factor, expected, wall):
     """A file made from the viscous theory (5.9) has the expected misfit for each profile."""
     y_hat = [0.05, 0.2, 0.35, 0.5, 0.65, 0.9]
-    measured = load_surface_velocity(theory_surface_file(tmp_path, factor, zeta_w_deg, y_hat))
-    misfit = surface_velocity_misfit(measured, TABLE1, zeta_w_deg)
+    measured = load_surface_velocity(theory_surface_file(tmp_path, factor, wall, y_hat))
+    misfit = surface_velocity_misfit(measured, TABLE1, wall)
     assert misfit[["W_mm", "slope_deg", "h0_mm", "points"]].values.tolist() == [
         [15.0, 28.0, 3.01, 6], [100.0, 26.0, 4.55, 6],
     ]
@@ -280,8 +283,8 @@ def test_surface_velocity_misfit(tmp_path, factor, expected, zeta_w_deg):
 
 def test_surface_velocity_at_stuck_wall_is_excluded(tmp_path):
     """With ζ_w = 10° the walls stick, so u_s(0) = 0: that point has no relative misfit."""
-    measured = load_surface_velocity(theory_surface_file(tmp_path, 1.0, 10.0, [0.0, 0.25, 0.5]))
-    misfit = surface_velocity_misfit(measured, TABLE1, 10.0)
+    measured = load_surface_velocity(theory_surface_file(tmp_path, 1.0, Wall.coulomb(10.0), [0.0, 0.25, 0.5]))
+    misfit = surface_velocity_misfit(measured, TABLE1, Wall.coulomb(10.0))
     assert misfit["points"].tolist() == [2, 2]
     assert misfit["points_excluded"].tolist() == [1, 1]
     np.testing.assert_allclose(misfit["rms_rel_misfit_viscous"], 0.0, atol=1e-12)
@@ -289,8 +292,8 @@ def test_surface_velocity_at_stuck_wall_is_excluded(tmp_path):
 
 def test_surface_velocity_theory_columns(tmp_path):
     """The per-point theory: inviscid u_s = (5/3) ū₀ everywhere; viscous u_s below it."""
-    measured = load_surface_velocity(theory_surface_file(tmp_path, 1.0, 3.3, [0.1, 0.5]))
-    table = surface_velocity_theory(measured, TABLE1, 3.3)
+    measured = load_surface_velocity(theory_surface_file(tmp_path, 1.0, Wall.coulomb(3.3), [0.1, 0.5]))
+    table = surface_velocity_theory(measured, TABLE1, Wall.coulomb(3.3))
     for column in ("eps", "zeta_w_deg", "y_hat", "us_viscous_m_s", "us_inviscid_m_s", "u_f_error"):
         assert column in table.columns
     u0 = np.array(

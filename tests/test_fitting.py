@@ -6,11 +6,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from chuteflow.measured import fitting
-from chuteflow.physics.channel import Channel
 from chuteflow.cli import main
+from chuteflow.measured import fitting
 from chuteflow.measured.schemas import ROW_COLUMN, MeasurementFileError
-from chuteflow.physics.walls import WallLaw
+from chuteflow.physics.walls import Wall
+from chuteflow.steady.channel import Channel
 
 NARROW = (15.0, 3.01, 28.0)
 """The channel of Figure 11 (W [mm], h₀ [mm], ζ [deg]); ζ_w* ≈ 7.1°."""
@@ -22,7 +22,7 @@ FULL_LEVEL = 2
 
 def synthetic(zeta_w_deg, seed, points=10, noise=0.01, channels=(NARROW,), **theory):
     rng = np.random.default_rng(seed)
-    return fitting.synthetic_surface_velocity(WallLaw.constant(zeta_w_deg), list(channels), points, noise, rng,
+    return fitting.synthetic_surface_velocity(Wall.coulomb(zeta_w_deg), list(channels), points, noise, rng,
                                               **theory)
 
 
@@ -46,7 +46,7 @@ def test_surface_velocity_and_mass_flux_together():
     surface = synthetic(true, 3, points=15).drop(columns="us_err_m_s")
     rows = []
     for h0 in np.linspace(2.0, 6.0, 3):
-        channel = Channel.from_mm(15.0, h0, 28.0, true)
+        channel = Channel.from_mm(15.0, h0, 28.0, Wall.coulomb(true))
         rows.append({"W_mm": 15.0, "slope_deg": 28.0, "h0_mm": h0,
                      "M_kg_s": channel.mass_flux_kg_s * (1 + 0.005 * rng.standard_normal())})
     flux = pd.DataFrame(rows).assign(**{ROW_COLUMN: range(1, 4)})
@@ -69,7 +69,7 @@ def test_law_from_one_channel_is_not_identifiable():
     """One channel has one slip velocity: μ_w is sampled at one point, so the three law
     parameters cannot all be determined."""
     rng = np.random.default_rng(2)
-    table = fitting.synthetic_surface_velocity(WallLaw(2.0, 9.0, 0.3), [NARROW], 10, 0.005, rng)
+    table = fitting.synthetic_surface_velocity(Wall(2.0, 9.0, 0.3), [NARROW], 10, 0.005, rng)
     result = fitting.fit_wall_friction(fitting.observations(table), "law")
     assert not all(e.identifiable for e in result.parameters.values())
     assert set(result.parameters) == {"static_deg", "dynamic_deg", "scale"}
@@ -80,7 +80,7 @@ def test_law_with_sticking_walls_determines_nothing():
     nearly sticks too, so no parameter is determined."""
     result = fitting.fit_wall_friction(
         fitting.observations(fitting.synthetic_surface_velocity(
-            WallLaw(20.0, 30.0, 1.0), [NARROW], 12, 0.01, np.random.default_rng(0))),
+            Wall(20.0, 30.0, 1.0), [NARROW], 12, 0.01, np.random.default_rng(0))),
         "law",
     )
     assert not any(e.identifiable for e in result.parameters.values())

@@ -5,12 +5,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from chuteflow.studies import unification
 from chuteflow.measured.fitting import FitNotConverged
+from chuteflow.physics.walls import Wall
 from chuteflow.pipeline import x5_settings
-from chuteflow.physics.walls import WallLaw
+from chuteflow.steady.channel import Channel
+from chuteflow.studies import unification
 
-CHANNELS = (unification.Channel("fig10", 4.55 / 100.0, 26.0), unification.Channel("fig11", 3.01 / 15.0, 28.0))
+CHANNELS = (Channel.scaled(4.55 / 100.0, 26.0, name="fig10"), Channel.scaled(3.01 / 15.0, 28.0, name="fig11"))
 
 
 def comparison(level: int, points: int = 11) -> unification.Comparison:
@@ -29,7 +30,7 @@ def test_the_grid_nests_and_its_weights_integrate_linear_functions_exactly():
 
 def test_frictionless_walls_agree_to_the_mesh_error_which_falls_under_refinement():
     """Both theories give û_s = 5/3 without wall friction: D → 0 with the full rheology's mesh."""
-    frictionless = WallLaw.constant(0.0)
+    frictionless = Wall.coulomb(0.0)
     values = [comparison(level).discrepancy(frictionless, frictionless) for level in (1, 2, 4)]
     assert values[2] < values[1] < values[0] < 0.05
     assert np.log2(values[1] / values[2]) > 1.0
@@ -37,22 +38,22 @@ def test_frictionless_walls_agree_to_the_mesh_error_which_falls_under_refinement
 
 def test_the_discrepancy_is_the_rms_of_the_channels_and_grows_with_wall_friction():
     compare = comparison(2)
-    ten, paper = WallLaw.constant(10.0), WallLaw.constant(3.3)
+    ten, paper = Wall.coulomb(10.0), Wall.coulomb(3.3)
     each = unification.channel_discrepancies(compare.differences(ten, ten), compare.y_hat)
     assert compare.discrepancy(ten, ten) == pytest.approx(np.sqrt(np.mean(each**2)), rel=1e-14)
     assert compare.discrepancy(paper, ten) < compare.discrepancy(ten, ten)
-    assert compare.discrepancy(WallLaw.constant(1.0), WallLaw.constant(1.0)) < compare.discrepancy(ten, ten)
+    assert compare.discrepancy(Wall.coulomb(1.0), Wall.coulomb(1.0)) < compare.discrepancy(ten, ten)
 
 
 def test_a_depth_averaged_fit_ends_at_a_minimum_inside_its_range():
     compare = comparison(1)
-    full = WallLaw.constant(10.0)
+    full = Wall.coulomb(10.0)
     fit = compare.fit("constant", full=full)
     angle = fit.law.static_deg
     assert 0.5 < angle < 10.0 and fit.at_bounds == ()
     assert fit.discrepancy == pytest.approx(compare.discrepancy(fit.law, full), rel=1e-12)
     for step in (-0.3, 0.3):
-        assert compare.discrepancy(WallLaw.constant(angle + step), full) > fit.discrepancy
+        assert compare.discrepancy(Wall.coulomb(angle + step), full) > fit.discrepancy
 
 
 def test_a_bounded_common_fit_honours_its_bound_and_says_when_it_ends_on_it():
@@ -69,8 +70,10 @@ def test_the_fit_names_a_bad_model():
 @pytest.mark.parametrize("edit, message", [
     ({"levels": [8, 4]}, "x5.levels = \\[8, 4\\]"),
     ({"constant_sweep": {"min_deg": 5.0, "max_deg": 5.0, "points": 3}}, "min_deg = 5.0 must be below"),
-    ({"full_wall": {"static_deg": 9.0, "dynamic_deg": 2.0, "scale": 0.2}}, "x5.full_wall: dynamic_deg = 2"),
-    ({"pairs": [{"name": "a", "depth_averaged": "sticky", "full": 10.0}]}, "x5.pairs\\[0\\].depth_averaged: wall = 'sticky'"),
+    ({"full_wall": {"static_deg": 9.0, "dynamic_deg": 2.0, "scale": 0.2}},
+     "x5.full_wall = .* is not a wall \\(dynamic_deg = 2"),
+    ({"pairs": [{"name": "a", "depth_averaged": "sticky", "full": 10.0}]},
+     "x5.pairs\\[0\\].depth_averaged = 'sticky' is not a wall"),
 ])
 def test_bad_x5_settings_name_their_key(edit, message):
     config = {"x5": {"pairs": [], "full_wall": 10.0, "min_static_deg": 3.3,
@@ -90,10 +93,9 @@ def test_the_caption_states_the_answer_of_the_reference_table():
     import yaml
 
     from chuteflow.figures.captions import caption
-    from chuteflow.reproducibility.reference import REFERENCE_DIR
 
     repository = Path(__file__).resolve().parents[1]
-    table = pd.read_csv(repository / REFERENCE_DIR / "x5_wall_law.csv")
+    table = pd.read_csv(repository / "tests" / "reference" / "tables" / "x5_wall_law.csv")
     common = table[table["fitted"] == "common"]
     free, bounded = common[common["min_static_deg"] == 0.0], common[common["min_static_deg"] > 0.0]
     assert len(free) and len(bounded)
@@ -110,4 +112,4 @@ def test_a_fit_that_does_not_converge_raises_with_its_history(monkeypatch):
     original = scipy.optimize.least_squares
     monkeypatch.setattr(scipy.optimize, "least_squares", lambda *a, **k: original(*a, **k, max_nfev=2))
     with pytest.raises(FitNotConverged, match="last discrepancies: "):
-        comparison(1).fit("constant", full=WallLaw.constant(10.0))
+        comparison(1).fit("constant", full=Wall.coulomb(10.0))

@@ -10,12 +10,17 @@ import numpy as np
 import pytest
 
 from chuteflow import TABLE1
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
 from chuteflow.unsteady.exact import CoulombDamBreak
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import (
-    UniformFlow, cutoff_wavenumber, eigenmode_velocity, growth_rate, long_wave_growth_coefficient,
+    UniformFlow,
+    cutoff_wavenumber,
+    eigenmode_velocity,
+    growth_rate,
+    long_wave_growth_coefficient,
 )
 
 DAM = CoulombDamBreak(thickness_m=0.01, dam_position_m=0.6, slope_deg=26.0, friction_deg=20.0)
@@ -151,25 +156,25 @@ def test_viscous_term_damps_short_waves_that_grow_without_it():
 
 EPS, H0 = 0.1, 0.001
 """ε of the paper's no-slip case; h₀ = 1 mm relaxes in 0.6 s (the friction relaxation time is ∝ h₀^{3/2})."""
-STAR = solve_depth_averaged(EPS, 26.0, 0.0).zeta_w_star_deg
+STAR = solve_depth_averaged(EPS, 26.0, Wall.frictionless()).zeta_w_star_deg
 
 
 @pytest.mark.parametrize(
-    ("zeta_w", "end"),
-    [pytest.param(None, 0.6, id="no-slip"), pytest.param(STAR - 3.0, 0.7, id="coulomb-slip"),
-     pytest.param(STAR + 3.0, 0.6, id="coulomb-sticks")],
+    ("wall", "end"),
+    [pytest.param(NO_SLIP, 0.6, id="no-slip"), pytest.param(Wall.coulomb(STAR - 3.0), 0.7, id="coulomb-slip"),
+     pytest.param(Wall.coulomb(STAR + 3.0), 0.6, id="coulomb-sticks")],
 )
-def test_channel_flow_relaxes_to_the_solution_of_4_17(zeta_w, end):
-    walls = "no-slip" if zeta_w is None else {"coulomb_deg": zeta_w}
+def test_channel_flow_relaxes_to_the_solution_of_4_17(wall, end):
+    walls = "no-slip" if wall.is_no_slip else {"coulomb_deg": wall.zeta_w_deg}
     ds = periodic_uniform(H0, 4, end, interval=0.1, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45,
                           length_m=20 * H0)
-    steady = solve_depth_averaged(EPS, 26.0, zeta_w)
+    steady = solve_depth_averaged(EPS, 26.0, wall)
     u_hat = ds["u"].isel(time=-1).values[:, 0] / TABLE1.uniform_velocity_m_s(26.0, H0)
-    error = np.abs(u_hat - steady.velocity(ds["y"].values * EPS / H0)).max()
+    error = np.abs(u_hat - steady.depth_averaged_velocity(ds["y"].values * EPS / H0)).max()
     assert error <= 1e-3
     change = np.abs(ds["u"].values[-1] - ds["u"].values[-2]).max() / TABLE1.uniform_velocity_m_s(26.0, H0)
     assert change < 1e-4, "not yet steady"
-    assert (steady.wall_condition == "no-slip") == (zeta_w is None or zeta_w > STAR)
+    assert (steady.wall_condition == "no-slip") == (wall.is_no_slip or wall.zeta_w_deg > STAR)
 
 
 # (e) conservation and symmetry ------------------------------------------------------------

@@ -1,6 +1,5 @@
 """The map of Figure X6: differences between the depth-averaged theory and the full rheology."""
 
-import math
 import re
 from pathlib import Path
 
@@ -8,11 +7,11 @@ import pandas as pd
 import pytest
 import yaml
 
-from chuteflow.studies import comparison
 from chuteflow import pipeline
-from chuteflow.studies import validity
 from chuteflow.base import grids as validity_grid
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.pipeline.config import check_config
+from chuteflow.studies import comparison, validity
 
 COARSE = (1, 2, 4)
 """Mesh levels of these tests: each point solves in well under a second."""
@@ -24,13 +23,13 @@ NUMERICS = {"regularisation": 1e-4, "y_points": 101}
 def narrow_no_slip() -> pd.DataFrame:
     """The paper's narrow channel (ε = 0.1, no-slip walls, ζ = 26°) as a map column."""
     point = {"eps": 0.1, "levels": COARSE, "case": "narrow_no_slip"}
-    return validity.column_table(validity_grid.NO_SLIP, 26.0, [point], **NUMERICS)
+    return validity.column_table(NO_SLIP.name, 26.0, [point], **NUMERICS)
 
 
 def test_the_mean_velocity_difference_vanishes_as_the_channel_widens(narrow_no_slip):
     """Both theories give û_f = 1 − O(ε): the relative difference falls with ε."""
     narrow = narrow_no_slip.iloc[0]
-    wide = validity.compare_point(0.01, 26.0, None, levels=COARSE, **NUMERICS)
+    wide = validity.compare_point(0.01, 26.0, NO_SLIP, levels=COARSE, **NUMERICS)
     assert narrow["resolved_u_f"] and wide["resolved_u_f"]
     assert narrow["rel_diff_u_f"] > 0 and wide["rel_diff_u_f"] > 0  # the theory is too fast
     assert wide["rel_diff_u_f"] < narrow["rel_diff_u_f"] / 5
@@ -40,7 +39,7 @@ def test_the_mean_velocity_difference_vanishes_as_the_channel_widens(narrow_no_s
 def test_frictionless_walls_leave_no_resolved_difference():
     """With ζ_w = 0 both theories are the uniform Bagnold flow, û_f = 1 (exactly so in the
     depth-averaged theory), so every difference is discretisation error and is marked."""
-    row = validity.compare_point(1.0, 26.0, 0.0, levels=COARSE, **NUMERICS)
+    row = validity.compare_point(1.0, 26.0, Wall.frictionless(), levels=COARSE, **NUMERICS)
     assert row["u_f_da"] == 1.0
     assert row["u_f_full"] == pytest.approx(1.0, abs=1e-5)
     for measure, flag in (("rel_diff_u_f", "resolved_u_f"), ("max_diff_profile", "resolved_profile"),
@@ -51,7 +50,7 @@ def test_frictionless_walls_leave_no_resolved_difference():
 
 
 def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narrow_no_slip):
-    case = {"name": "narrow_no_slip", "eps": 0.1, "slope_deg": 26.0, "zeta_w_deg": None}
+    case = {"name": "narrow_no_slip", "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip"}
     full = comparison.full_rheology_case(
         case, levels=COARSE, regularisation=NUMERICS["regularisation"],
         regularisation_study=[1e-4, 1e-5], regularisation_study_level=2, y_points=3, z_points=3,
@@ -59,7 +58,7 @@ def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narro
     )["summary"]
     quoted = pd.DataFrame(
         [{"case": "narrow_no_slip", "theory": theory, "eps": 0.1, "slope_deg": 26, "wall": "no-slip",
-          "zeta_w_deg": math.nan, "paper": paper, "source": "test"}
+          "paper": paper, "source": "test"}
          for theory, paper in (("depth-averaged", 0.811), ("full", 0.755))]
     )
     checks = comparison.uf_checks(quoted, full).set_index("theory")["reproduced"]
@@ -90,7 +89,8 @@ def test_the_aspect_ratio_grid_holds_the_quoted_channels_exactly(per_decade, exp
     ("call", "message"),
     [pytest.param(lambda: validity_grid.aspect_ratios(0.2, 0.3, 1), r"no 10\^\(k/1\) lies in", id="empty-grid"),
      pytest.param(lambda: validity_grid.aspect_ratios(0.3, 0.2, 1), "eps_max = 0.2 is outside", id="reversed"),
-     pytest.param(lambda: validity_grid.wall_angle("slippery"), "wall = 'slippery' is neither", id="wall")],
+     pytest.param(lambda: validity.column_table("slippery", 26.0, [], **NUMERICS), "wall = 'slippery' is not a wall",
+                  id="wall")],
 )
 def test_bad_map_settings_name_the_parameter(call, message):
     with pytest.raises(ValueError, match=message):
@@ -98,8 +98,8 @@ def test_bad_map_settings_name_the_parameter(call, message):
 
 
 def test_wall_names_round_trip():
-    assert validity_grid.wall_name(None) == "no-slip" and validity_grid.wall_angle("no-slip") is None
-    assert validity_grid.wall_name(5) == "5.0" and validity_grid.wall_angle("5.0") == 5.0
+    assert NO_SLIP.name == "no-slip" and Wall.of("no-slip") == NO_SLIP
+    assert Wall.coulomb(5).name == "5.0" and Wall.of("5.0") == Wall.coulomb(5.0)
 
 
 def shipped_config() -> dict:
@@ -110,7 +110,7 @@ def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channe
     config = shipped_config()
     columns = pipeline.validity_columns(config)
     grid = config["validity_map"]
-    walls = [validity_grid.wall_name(validity_grid.wall_angle(str(wall))) for wall in grid["walls"]]
+    walls = [Wall.of(wall).name for wall in grid["walls"]]
     assert walls == ["no-slip", "5.0"]
     assert set(columns) == {(wall, str(slope)) for wall in walls for slope in grid["slope_deg"]} | {("7.0", "26.0")}
     narrow = columns[("no-slip", "26.0")]["points"]

@@ -14,3 +14,4 @@ dependencies:
   - matplotlib-base=3.11.2
   - pyyaml=6.0.4
   - xarray=2026.9.0
+  - scikit-fem=12.0.2

@@ -43,6 +43,15 @@ def _material_override(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"{key}={value!r}: the value is not a number") from None
 
 
+class _Once(argparse.Action):
+    """Store an option that may be given only once (two walls would contradict each other)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if getattr(namespace, self.dest, None) is not None:
+            parser.error(f"{option_string} is given twice; give one wall")
+        setattr(namespace, self.dest, values)
+
+
 def _wall(text: str):
     """The ``--wall`` value: no-slip, frictionless, an angle in degrees, or the law's text."""
     from chuteflow.physics.walls import Wall
@@ -76,7 +85,15 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
         help="the sidewalls: no-slip (4.19), frictionless, a Coulomb angle ζ_w in degrees in [0, 90) "
         "(4.20)-(4.21), or the rate-strengthening law static=DEG,dynamic=DEG,scale=S, "
         "μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|), S in units of ū₀",
+        action=_Once,
     )
+    _add_material_argument(parser)
+    parser.add_argument(
+        "--profile", type=Path, metavar="FILE.csv",
+        help=f"write û(ŷ) at {DEFAULT_PROFILE_POINTS} equally spaced ŷ in [0, 1] "
+        "(and û_s(ŷ), the surface velocity); in m/s too with --width-mm",
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def _material(pairs: list[tuple[str, float]]):

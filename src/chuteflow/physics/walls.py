@@ -247,7 +247,7 @@ class Wall:
             return NO_SLIP_NAME
         if self.is_constant:
             return str(float(self.static_deg))
-        return f"static={self.static_deg:g},dynamic={self.dynamic_deg:g},scale={self.scale:g}"
+        return f"static={_exact(self.static_deg)},dynamic={_exact(self.dynamic_deg)},scale={_exact(self.scale)}"
 
     @property
     def words(self) -> str:
@@ -300,6 +300,12 @@ class Wall:
         if self.is_no_slip:
             return {"static_deg": math.nan, "dynamic_deg": math.nan, "scale": math.nan}
         return {"static_deg": self.static_deg, "dynamic_deg": self.dynamic_deg, "scale": self.scale}
+
+
+def _exact(number: float) -> str:
+    """``number`` in the fewest digits that read back as the same float (``2``, ``8.423456789``)."""
+    short = f"{number:g}"
+    return short if float(short) == number else repr(float(number))
 
 
 NO_SLIP = Wall.no_slip()

@@ -147,7 +147,7 @@ def column_table(
 def map_table(columns: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """The whole map: the column tables stacked, sorted by wall type, ζ and ε."""
     table = pd.concat(columns, ignore_index=True)
-    order = table["wall"].map(lambda name: Wall.of(name).mu_static)
+    order = table["wall"].map(lambda name: -1.0 if Wall.of(name).is_no_slip else Wall.of(name).mu_static)
     return (table.assign(_order=order).sort_values(["_order", "slope_deg", "eps"])
             .drop(columns="_order").reset_index(drop=True))
 
