@@ -14,4 +14,5 @@ dependencies:
   - matplotlib-base=3.11.2
   - pyyaml=6.0.4
   - xarray=2026.9.0
+  - scikit-fem=12.0.2
   - numba=0.68.1

@@ -5,7 +5,7 @@ this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.f
 :mod:`.comparison`, :mod:`.experiments`, :mod:`.unsteady` (Figures X1–X4), :mod:`.unification`
 (X5) and :mod:`.validity` (X6); figures are drawn by :mod:`.figures`.  The module of a rule is
 found from the sources (:func:`builder_module`), so the workflow can list as each job's code
-exactly the modules that job imports (:mod:`chuteflow.import_graph`).
+exactly the modules that job imports (:mod:`chuteflow.reproducibility.import_graph`).
 
 This module and :mod:`.config` are light (no pandas, scipy or matplotlib): the workflow
 imports them when it is parsed, to check the config and the measured data and to plan the jobs.
@@ -18,12 +18,12 @@ from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 
-from chuteflow.materials import Material
-from chuteflow.validity_grid import aspect_ratios, wall_angle, wall_name
-from chuteflow.wall_friction import wall_of
+from chuteflow.physics.material import Material
+from chuteflow.base.grids import aspect_ratios
+from chuteflow.physics.walls import Wall
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
-"""The tables :func:`chuteflow.comparison.full_rheology_case` writes for each channel."""
+"""The tables :func:`chuteflow.studies.comparison.full_rheology_case` writes for each channel."""
 
 BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "unification", "validity",
                    "unsteady")
@@ -36,8 +36,9 @@ def material_from_config(overrides: Mapping[str, float]) -> Material:
 
 
 def cross_section_cases(sections: Mapping) -> list[dict]:
-    """The channels of Figures 5–8 (config ``cross_sections``), each with its slope."""
-    return [{**case, "zeta_deg": sections["zeta_deg"]} for case in sections["cases"]]
+    """The channels of Figures 5–8 (config ``cross_sections``), each with its slope; walls as
+    written in the config (the studies read them with :meth:`~chuteflow.physics.walls.Wall.of`)."""
+    return [{**case, "slope_deg": sections["slope_deg"]} for case in sections["cases"]]
 
 
 def full_rheology_cases(config: Mapping) -> dict[str, dict]:
@@ -48,15 +49,15 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
         cases[figure] = {
             "name": figure,
             "eps": surface["h0_mm"] / surface["W_mm"],
-            "zeta_deg": surface["zeta_deg"],
-            "zeta_w_deg": surface["full_zeta_w_deg"],
+            "slope_deg": surface["slope_deg"],
+            "wall": surface["full_wall"],
         }
     return cases
 
 
 def experimental_channels(config: Mapping) -> dict[str, dict]:
-    """The measured channels of Figures 10 and 11 by figure: their ``W_mm``, ``h0_mm``, ``zeta_deg``."""
-    return {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "zeta_deg")}
+    """The measured channels of Figures 10 and 11 by figure: their ``W_mm``, ``h0_mm``, ``slope_deg``."""
+    return {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "slope_deg")}
             for figure in ("fig10", "fig11")}
 
 
@@ -75,9 +76,9 @@ def x5_settings(config: Mapping) -> dict:
         walls |= {f"x5.pairs[{index}].{theory}": pair[theory] for theory in ("depth_averaged", "full")}
     for key, wall in walls.items():
         try:
-            wall_of(wall)
+            Wall.of(wall, key)
         except ValueError as error:
-            raise ValueError(f"{key}: {error}") from None
+            raise ValueError(str(error)) from None
     return settings
 
 
@@ -91,26 +92,26 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
     x1, x2, x4 = config["x1"], config["x2"], config["x4"]
     shared = {key: x1[key] for key in ("cells_x", "length_m", "output_interval_s")}
     relaxation = {
-        f"{channel['name']}_{walls}": {**shared, **channel, "zeta_w_deg": angle}
+        f"{channel['name']}_{walls}": {**shared, **channel, "wall": wall}
         for channel in x1["channels"]
-        for walls, angle in (("no_slip", None), ("coulomb", x1["coulomb_zeta_w_deg"]))
+        for walls, wall in (("no_slip", "no-slip"), ("coulomb", x1["wall"]))
     }
     fed = {
         f"{series['name']}_m{number}": {
             **{key: value for key, value in series.items() if key != "M_kg_s"}, "M_kg_s": flux,
-            "zeta_deg": x2["zeta_deg"], "zeta_w_deg": x2["zeta_w_deg"],
+            "slope_deg": x2["slope_deg"], "wall": x2["wall"],
             "output_interval_s": x2["output_interval_s"],
         }
         for series in x2["series"]
         for number, flux in enumerate(series["M_kg_s"], start=1)
     }
-    box = {key: value for key, value in x4.items() if key not in ("coulomb_zeta_w_deg", "animation_fps")}
+    box = {key: value for key, value in x4.items() if key not in ("wall", "animation_fps")}
     released = {
-        name: {**box, "viscous": viscous, "zeta_w_deg": angle}
-        for name, viscous, angle in (
-            ("viscous_no_slip", True, None),
-            ("viscous_coulomb", True, x4["coulomb_zeta_w_deg"]),
-            ("inviscid_coulomb", False, x4["coulomb_zeta_w_deg"]),
+        name: {**box, "viscous": viscous, "wall": wall}
+        for name, viscous, wall in (
+            ("viscous_no_slip", True, "no-slip"),
+            ("viscous_coulomb", True, x4["wall"]),
+            ("inviscid_coulomb", False, x4["wall"]),
         )
     }
     return {"x1_run": relaxation, "x2_run": fed, "x4_run": released}
@@ -120,7 +121,7 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
     """The columns of the Figure X6 map, keyed by (wall, ζ) as written in their job paths.
 
     Each (wall, ζ) of ``validity_map`` holds the ε grid of
-    :func:`~chuteflow.validity_grid.aspect_ratios`, solved on ``validity_map.levels``. The
+    :func:`~chuteflow.base.grids.aspect_ratios`, solved on ``validity_map.levels``. The
     channels of ``cross_sections`` (the cases the paper quotes) are added, or replace the grid
     point they fall on, solved on the ``full_rheology`` levels as in ``uf_checks``; a channel
     whose wall type is not on the map gets a column of its own. The values are the settings of
@@ -129,14 +130,14 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
     grid = config["validity_map"]
     eps = aspect_ratios(grid["eps_min"], grid["eps_max"], grid["eps_per_decade"])
     points = {
-        (wall_name(wall_angle(str(wall))), float(zeta)): {
+        (Wall.of(wall, "validity_map.walls").name, float(slope)): {
             value: {"eps": value, "levels": list(grid["levels"]), "case": ""} for value in eps
         }
         for wall in grid["walls"]
-        for zeta in grid["zeta_deg"]
+        for slope in grid["slope_deg"]
     }
     for case in cross_section_cases(config["cross_sections"]):
-        column = points.setdefault((wall_name(case["zeta_w_deg"]), float(case["zeta_deg"])), {})
+        column = points.setdefault((Wall.of(case["wall"]).name, float(case["slope_deg"])), {})
         on_grid = [value for value in column if math.isclose(value, case["eps"], rel_tol=1e-12)]
         for value in on_grid:
             del column[value]
@@ -144,11 +145,11 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
             "eps": case["eps"], "levels": list(config["full_rheology"]["levels"]), "case": case["name"]
         }
     return {
-        (wall, str(zeta)): {
-            "wall": wall, "zeta_deg": zeta, "points": sorted(column.values(), key=lambda p: p["eps"]),
+        (wall, str(slope)): {
+            "wall": wall, "slope_deg": slope, "points": sorted(column.values(), key=lambda p: p["eps"]),
             "regularisation": config["full_rheology"]["regularisation"], "y_points": grid["y_points"],
         }
-        for (wall, zeta), column in points.items()
+        for (wall, slope), column in points.items()
     }
 
 
