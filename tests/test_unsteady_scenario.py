@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 
 from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
+from chuteflow.physics.walls import Wall
 from chuteflow.unsteady.scenario import Scenario, yaml_number
 
 GOOD = {
@@ -58,8 +59,9 @@ def test_the_good_scenario_is_accepted_and_frozen():
         pytest.param("cfl", 1.5, "cfl", id="cfl-above-one"),
         pytest.param("domain.cells_x", 8.5, "domain.cells_x: 8.5 is not an integer", id="float-cells"),
         pytest.param("domain.cells_y", ..., "domain.cells_y: missing", id="missing-cells-y"),
-        pytest.param("domain.walls", "sticky", "'sticky' is not one of no-slip, frictionless", id="bad-walls"),
-        pytest.param("domain.walls", {"coulomb_deg": 95.0}, "domain.walls.coulomb_deg", id="wall-angle"),
+        pytest.param("domain.walls", "sticky", "domain.walls = 'sticky' is not a wall", id="bad-walls"),
+        pytest.param("domain.walls", 95.0, "domain.walls", id="wall-angle"),
+        pytest.param("domain.walls", {"coulomb_deg": 5.0}, "domain.walls", id="old-wall-form"),
         pytest.param("basal_friction", {"coulomb": 20}, "basal_friction", id="bad-friction"),
         pytest.param("viscous", "yes please", "viscous", id="viscous-not-bool"),
         pytest.param("output_interval_s", 1.0, "output_interval_s", id="interval-beyond-end"),
@@ -144,3 +146,14 @@ def test_a_grid_too_large_for_memory_is_refused_before_allocation():
     mapping["domain"].update(cells_x=100_000, cells_y=100_000)
     with pytest.raises(ValueError, match=r"100000 × 100000 cells need about [\d.]+ TB of memory, but .* is available"):
         simulate(mapping)
+
+
+def test_walls_are_the_one_wall_type():
+    """no-slip, frictionless (Coulomb 0°), an angle (also as text: 5e-1), or the rate-dependent law."""
+    for given, expected in [("no-slip", Wall.no_slip()), ("frictionless", Wall.frictionless()), (3.3, Wall.coulomb(3.3)),
+                            ("5e-1", Wall.coulomb(0.5)),
+                            ({"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5}, Wall(3.0, 12.0, 0.5))]:
+        assert scenario_from_mapping(changed("domain.walls", given)).domain.walls == expected
+    with pytest.raises(ValueError, match="rate-dependent wall law needs viscous: true"):
+        inviscid = changed("domain.walls", {"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5})
+        scenario_from_mapping({**inviscid, "viscous": False})

@@ -169,7 +169,7 @@ STAR = solve_depth_averaged(EPS, 26.0, Wall.frictionless()).zeta_w_star_deg
      pytest.param(Wall.coulomb(STAR + 3.0), 0.6, id="coulomb-sticks")],
 )
 def test_channel_flow_relaxes_to_the_solution_of_4_17(wall, end):
-    walls = "no-slip" if wall.is_no_slip else {"coulomb_deg": wall.zeta_w_deg}
+    walls = "no-slip" if wall.is_no_slip else wall.zeta_w_deg
     ds = periodic_uniform(H0, 4, end, interval=0.1, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45,
                           length_m=20 * H0)
     steady = solve_depth_averaged(EPS, 26.0, wall)
@@ -228,7 +228,7 @@ def test_inviscid_coulomb_walls_slow_the_wall_cells_until_they_stick():
     ds = simulate({
         "slope_deg": 26.0, "basal_friction": {"coulomb_deg": 26.0}, "viscous": False,
         "domain": {"length_m": 0.05, "width_m": width, "cells_x": 4, "cells_y": cells_y,
-                   "x_boundary": "periodic", "walls": {"coulomb_deg": zeta_w}},
+                   "x_boundary": "periodic", "walls": zeta_w},
         "initial": {"kind": "uniform", "thickness_m": h, "velocity_m_s": u_start},
         "end_time_s": 0.5, "output_interval_s": 0.05,
     })
@@ -284,3 +284,13 @@ def test_inflow_fills_a_dry_chute_with_a_closed_mass_balance():
     result = summary(ds)
     assert result["mass_kg_final"] > 0.5 * 0.05 * 0.5 and result["min_h_m"] >= 0.0
     assert abs(result["mass_balance_relative_error"]) < 1e-12
+
+
+def test_a_rate_dependent_wall_law_slows_the_wall_between_its_static_and_dynamic_coulomb_walls():
+    """μ_w(û) lies between tan ζ_w1 and tan ζ_w2, so the wall cells' speed lies between the two Coulomb runs'."""
+    def wall_speed(walls):
+        ds = periodic_uniform(0.005, 4, 0.3, width=0.05, cells_y=10, walls=walls)
+        return float(ds["u"].isel(time=-1).values[0].mean())
+
+    slip, law, grip = wall_speed(1.0), wall_speed({"static_deg": 1.0, "dynamic_deg": 8.0, "scale": 1.0}), wall_speed(8.0)
+    assert slip > law > grip, (slip, law, grip)

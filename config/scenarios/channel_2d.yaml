@@ -10,7 +10,7 @@ domain:
   cells_x: 4
   cells_y: 40
   x_boundary: periodic
-  walls: {coulomb_deg: 5.0}
+  walls: 5.0
 initial:
   kind: uniform
   thickness_m: 0.005

@@ -37,12 +37,12 @@ FAR_FIELD = (0.7, 0.9)
 
 
 def _walls(wall: Wall):
-    """The scenario's ``domain.walls`` of ``wall``."""
+    """The scenario's ``domain.walls`` of ``wall`` (chuteflow.unsteady.scenario)."""
     if wall.is_no_slip:
         return "no-slip"
-    if not wall.is_constant:
-        raise ValueError(f"wall = {wall.name}: the time-dependent scenarios take no-slip or Coulomb walls")
-    return {"coulomb_deg": wall.static_deg}
+    if wall.is_constant:
+        return wall.static_deg
+    return {"static_deg": wall.static_deg, "dynamic_deg": wall.dynamic_deg, "scale": wall.scale}
 
 
 def _material(material: Material) -> dict:

@@ -18,8 +18,8 @@ _TINY = np.finfo(np.float64).tiny
 DRY = 1e-10
 """DRY_THICKNESS_M of :mod:`.grid` (a cell with h at most this is dry); repeated as a compile-time constant."""
 
-WALL_FRICTIONLESS, WALL_NO_SLIP, WALL_COULOMB = 0, 1, 2
-"""Wall kinds as the viscous kernel takes them."""
+WALL_FRICTIONLESS, WALL_NO_SLIP, WALL_FRICTION = 0, 1, 2
+"""Wall kinds as the viscous kernel takes them (WALL_FRICTION: Coulomb or the rate-dependent law)."""
 
 
 @njit(cache=True, error_model="numpy")
@@ -130,14 +130,20 @@ def _face_power(a, b):
 
 
 @njit(cache=True, error_model="numpy")
-def _wall_stress(h1, u1, u2, nu, dy, walls, wall_mu):
-    """σ_xy at a wall, outward sign (:func:`.viscous.wall_stress`)."""
+def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
+    """σ_xy at a wall, outward sign (:mod:`.viscous`): the no-slip stress, capped for friction walls at
+    ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] − wall[0]) û/(wall[2] + û) with
+    û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has wall[0] = wall[1] = tan ζ_w g cos ζ)."""
     if walls == WALL_FRICTIONLESS:
         return 0.0
     no_slip = nu * h1**1.5 * (9.0 * u1 - u2) / (6.0 * dy)
     if walls == WALL_NO_SLIP:
         return no_slip
-    bound = 0.5 * wall_mu * h1 * h1
+    mu_g = wall[0]
+    if wall[1] != wall[0] and h1 > DRY:
+        speed = abs(u1) / (wall[3] * h1 * math.sqrt(h1))
+        mu_g += (wall[1] - wall[0]) * speed / (wall[2] + speed)
+    bound = 0.5 * mu_g * h1 * h1
     return min(max(no_slip, -bound), bound)
 
 
@@ -174,7 +180,7 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
 
 
 @njit(cache=True, error_model="numpy")
-def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall_mu, rate):
+def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate):
     """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to ``rate[1:]``."""
     ny, nx = rate.shape[1], rate.shape[2]
     for i in range(nx):
@@ -182,11 +188,11 @@ def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall_mu, rate):
         for m in range(ny + 1):
             r = ghosts - 1 + m
             if m == 0:
-                sigma_yx = _wall_stress(h[ghosts, col], u[ghosts, col], u[ghosts + 1, col], nu, dy, walls, wall_mu)
+                sigma_yx = _wall_stress(h[ghosts, col], u[ghosts, col], u[ghosts + 1, col], nu, dy, walls, wall)
                 sigma_yy = nu * _face_power(h[r, col], h[r + 1, col]) * (v[r + 1, col] - v[r, col]) / dy
             elif m == ny:
                 top = ghosts + ny - 1
-                sigma_yx = -_wall_stress(h[top, col], u[top, col], u[top - 1, col], nu, dy, walls, wall_mu)
+                sigma_yx = -_wall_stress(h[top, col], u[top, col], u[top - 1, col], nu, dy, walls, wall)
                 sigma_yy = nu * _face_power(h[r, col], h[r + 1, col]) * (v[r + 1, col] - v[r, col]) / dy
             else:
                 coefficient = nu * _face_power(h[r, col], h[r + 1, col])
@@ -323,7 +329,7 @@ def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, su
 
 
 @njit(cache=True, error_model="numpy")
-def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall_mu, out, boundary_mass, speeds_x,
+def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall, out, boundary_mass, speeds_x,
          speeds_y):
     """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps plus, if
     ν > 0, the viscous stress; returns the largest x- and y-face speeds."""
@@ -337,7 +343,7 @@ def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall_mu,
     if nu > 0.0:
         viscous_x(h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out)
         if two_dimensional:
-            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall_mu, out)
+            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, out)
     return speeds_x.max(), speed_y
 
 
@@ -393,11 +399,12 @@ NEGATIVE_ROUNDOFF = 1e-14
 """h above −NEGATIVE_ROUNDOFF·max h is round-off and set to 0 (:mod:`.solver`)."""
 
 
-(G_NORMAL, G_ALONG, MU1, MU2, SPEED_SCALE, WALL_INVISCID, DX, DY, NU, WALL_MU, CFL, FLUX, AMPLITUDE, PERIOD,
- INFLOW_THICKNESS) = range(15)
+(G_NORMAL, G_ALONG, MU1, MU2, SPEED_SCALE, WALL_INVISCID, DX, DY, NU, CFL, FLUX, AMPLITUDE, PERIOD,
+ INFLOW_THICKNESS, WALL) = range(15)
 """Positions in the ``params`` array of :func:`integrate`: g cos ζ, g sin ζ, μ₁, μ₂, the speed scale
-and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; tan ζ_w g cos ζ of Coulomb walls;
-the Courant number; the inflow q, forcing amplitude a and period T; the inflow thickness."""
+and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; the Courant number; the inflow
+q, forcing amplitude a and period T; the inflow thickness; from WALL on, the four numbers of the
+wall law of :func:`_wall_stress`."""
 
 MAX_RETRIES = 10
 """Δt halvings before a step is given up."""
@@ -442,7 +449,7 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
         pad_primitive(stage, kind, two_dimensional, g_normal, inflow_flux(params, t + tableau[k, 1] * dt),
                       params[INFLOW_THICKNESS], supercritical, h, u, v)
         speed_x, speed_y = rate(h, u, v, two_dimensional, g_normal, dx, dy, kind == INFLOW, params[NU], walls,
-                                params[WALL_MU], dq, boundary_mass, speeds_x, speeds_y)
+                                params[WALL:], dq, boundary_mass, speeds_x, speeds_y)
         if dt * (speed_x / dx + speed_y / dy) >= 1.0:  # NaN speeds go on, to be named as such below
             return STEP_COURANT, 0.0
         net = 0.0
@@ -511,7 +518,7 @@ def _load() -> None:
     """Load (or, with an empty cache, compile) the time loop at import, as a Fortran extension is
     loaded at import: a run's first step then costs what the others do.  One step of a small
     dry-bed state in each dimensionality."""
-    params = np.zeros(15)
+    params = np.zeros(WALL + 4)
     params[G_NORMAL], params[DX], params[DY], params[CFL], params[PERIOD] = 9.0, 1.0, 1.0, 0.4, np.inf
     for rows, two_dimensional in ((1, False), (4, True)):
         state = np.zeros((3, rows, 4))

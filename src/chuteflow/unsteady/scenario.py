@@ -18,8 +18,12 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
                                # {inflow: {mass_flux_kg_s: M > 0, thickness_m: h_in > 0,
                                #           [perturbation]: {amplitude: a, period_s: T}}}
                                # a in [0, 1), T > 0: the inflow flux is M (1 + a sin 2πt/T)
-      walls: no-slip           # two-dimensional runs only: no-slip (4.19) | frictionless |
-                               # {coulomb_deg: ζ_w in [0, 90)} (4.11)
+      walls: no-slip           # two-dimensional runs only, one Wall (chuteflow.physics.walls):
+                               # no-slip (4.19) | frictionless (Coulomb at 0°) |
+                               # ζ_w in [0, 90), a Coulomb wall (4.11), e.g. walls: 3.3 |
+                               # {static_deg: ζ_w1, dynamic_deg: ζ_w2, scale: û_r}, the
+                               # rate-dependent law μ_w(û), û = |ū|/ū₀(h) with ū₀ of (4.8)
+                               # (needs basal_friction: pouliquen and viscous: true)
     initial:
       kind: uniform            # uniform | dam_break | box
       thickness_m: 0.005       # ≥ 0
@@ -57,6 +61,7 @@ import yaml
 
 from chuteflow.base.checks import require_in_range
 from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
 
 INITIAL_KINDS = ("uniform", "dam_break", "box")
 MIN_CELLS = 4
@@ -76,10 +81,8 @@ class Domain:
     """Cells along y (1 in one dimension)."""
     x_boundary: str
     """``"periodic"``, ``"closed"`` or ``"inflow"`` (with free outflow at x = L)."""
-    walls: str | None
-    """``"no-slip"``, ``"frictionless"`` or ``"coulomb"``; ``None`` in one dimension."""
-    wall_friction_deg: float | None = None
-    """ζ_w [deg] of Coulomb walls (4.11)."""
+    walls: Wall | None
+    """The sidewalls (:class:`chuteflow.physics.walls.Wall`); ``None`` in one dimension."""
     inflow_mass_flux_kg_s: float | None = None
     """M [kg s⁻¹] entering at x = 0 (per metre of width in one dimension)."""
     inflow_thickness_m: float | None = None
@@ -240,21 +243,14 @@ def _domain(value) -> Domain:
         for key in ("cells_y", "walls"):
             if value.get(key) is not None:
                 raise _key_error(f"domain.{key}", "only for a two-dimensional run (give width_m)")
-        cells_y, walls, wall_friction = 1, None, None
+        cells_y, walls = 1, None
     else:
         width = _number("domain.width_m", width, 0.0, math.inf)
         for key in ("cells_y", "walls"):
             if key not in value:
                 raise _key_error(f"domain.{key}", "missing (required with width_m)")
         cells_y = _integer("domain.cells_y", value["cells_y"], MIN_CELLS)
-        walls, wall_friction = value["walls"], None
-        if isinstance(walls, Mapping):
-            wall_friction = _angle(
-                "domain.walls.coulomb_deg", _single_key("domain.walls", walls, "coulomb_deg")
-            )
-            walls = "coulomb"
-        else:
-            _choice("domain.walls", walls, ("no-slip", "frictionless"))
+        walls = _wall(value["walls"])
     boundary = value.get("x_boundary", "periodic")
     flux = thickness = period = None
     amplitude = 0.0
@@ -274,9 +270,17 @@ def _domain(value) -> Domain:
         _choice("domain.x_boundary", boundary, ("periodic", "closed"))
     return Domain(
         length_m=length, width_m=width, cells_x=cells_x, cells_y=cells_y, x_boundary=boundary,
-        walls=walls, wall_friction_deg=wall_friction, inflow_mass_flux_kg_s=flux,
+        walls=walls, inflow_mass_flux_kg_s=flux,
         inflow_thickness_m=thickness, inflow_amplitude=amplitude, inflow_period_s=period,
     )
+
+
+def _wall(value) -> Wall:
+    """``domain.walls`` as the one wall type of the project (the parsing is :meth:`Wall.of`'s)."""
+    try:
+        return Wall.of(yaml_number(value), "domain.walls")
+    except ValueError as error:
+        raise _key_error("domain.walls", str(error)) from None
 
 
 _INITIAL_KEYS = {
@@ -354,8 +358,12 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         except ValueError as error:
             raise _key_error("slope_deg", f"{error}; with viscous: true ζ must lie in (ζ₁, ζ₂)") from None
     domain = _domain(mapping["domain"])
-    if domain.walls == "no-slip" and not viscous:
+    if domain.walls is not None and domain.walls.is_no_slip and not viscous:
         raise _key_error("domain.walls", "no-slip walls need viscous: true (no shear stress without it)")
+    if domain.walls is not None and not domain.walls.is_no_slip and not domain.walls.is_constant:
+        if not viscous or coulomb is not None:
+            raise _key_error("domain.walls", "a rate-dependent wall law needs viscous: true and basal_friction: "
+                             "pouliquen (its û = |ū|/ū₀(h) is scaled with the uniform velocity (4.8))")
 
     def steady_velocity(thickness: float) -> float:
         if coulomb is not None:

@@ -71,8 +71,10 @@ class Model:
     boundaries: Boundaries
     sources: Sources
     nu: float
-    walls: str | None
-    wall_mu_g: float
+    walls: int
+    """The wall kind of :mod:`.kernels` (frictionless also in one dimension)."""
+    wall_law: np.ndarray
+    """The wall numbers of :func:`.kernels._wall_stress`: μ_w1 g cos ζ, μ_w2 g cos ζ, û_r, ū₀/h^{3/2}."""
     cfl: float
 
     @classmethod
@@ -91,9 +93,15 @@ class Model:
             domain.x_boundary, grid.two_dimensional, g_normal, inflow_flux, domain.inflow_thickness_m or 0.0,
             domain.inflow_amplitude, domain.inflow_period_s or math.inf,
         )
-        wall_mu_g = 0.0
-        if domain.walls == "coulomb":
-            wall_mu_g = math.tan(math.radians(domain.wall_friction_deg)) * g_normal
+        wall = domain.walls
+        walls, wall_law = kernels.WALL_FRICTIONLESS, np.array([0.0, 0.0, 1.0, 1.0])
+        if wall is not None and wall.is_no_slip:
+            walls = kernels.WALL_NO_SLIP
+        elif wall is not None and wall.dynamic_deg > 0.0:
+            walls = kernels.WALL_FRICTION
+            u0_coefficient = 1.0 if wall.is_constant else material.uniform_velocity_m_s(scenario.slope_deg, 1.0)
+            wall_law = np.array([math.tan(math.radians(wall.static_deg)) * g_normal,
+                                 math.tan(math.radians(wall.dynamic_deg)) * g_normal, wall.scale, u0_coefficient])
         if scenario.coulomb_deg is None:
             mu1, mu2 = material.mu1, material.mu2
             speed_scale = material.beta * math.sqrt(g_normal) / material.length_scale_m
@@ -103,9 +111,9 @@ class Model:
         sources = Sources(
             g_normal=g_normal, g_along=g * math.sin(zeta), mu1=mu1, mu2=mu2,
             speed_scale=speed_scale,
-            wall_mu_g_over_2dy=wall_mu_g / (2.0 * grid.dy) if not scenario.viscous else 0.0,
+            wall_mu_g_over_2dy=wall_law[0] / (2.0 * grid.dy) if not scenario.viscous else 0.0,
         )
-        return cls(grid, boundaries, sources, scenario.viscosity, domain.walls, wall_mu_g, scenario.cfl)
+        return cls(grid, boundaries, sources, scenario.viscosity, walls, wall_law, scenario.cfl)
 
     def rate(self, q: np.ndarray, t: float) -> "Rate":
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
@@ -117,7 +125,7 @@ class Model:
         )
         if self.nu:
             viscous.add_viscous_rate(
-                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
+                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_law
             )
         return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 
@@ -127,8 +135,8 @@ class Model:
         sources, bounds, grid = self.sources, self.boundaries, self.grid
         return np.array([
             sources.g_normal, sources.g_along, sources.mu1, sources.mu2, sources.speed_scale,
-            sources.wall_mu_g_over_2dy, grid.dx, grid.dy, self.nu, self.wall_mu_g, self.cfl, bounds.inflow_flux,
-            bounds.inflow_amplitude, bounds.inflow_period, bounds.inflow_thickness,
+            sources.wall_mu_g_over_2dy, grid.dx, grid.dy, self.nu, self.cfl, bounds.inflow_flux,
+            bounds.inflow_amplitude, bounds.inflow_period, bounds.inflow_thickness, *self.wall_law,
         ])
 
     def integrate(self, q: np.ndarray, t: float, target: float, max_steps: int, step_number: int) -> "Advance":
@@ -141,7 +149,7 @@ class Model:
         bounds = self.boundaries
         work = np.empty_like(q)
         outcome, reached, steps, inflow, dt = kernels.integrate(
-            q, t, target, max_steps, bounds.kind, viscous.WALL_KINDS.get(self.walls, kernels.WALL_FRICTIONLESS),
+            q, t, target, max_steps, bounds.kind, self.walls,
             self.grid.two_dimensional, bool(bounds.inflow_supercritical), self.params, kernels.SSP_RK3, work)
         if outcome != kernels.STEP_OK:
             problem = ("Courant condition broken in a stage" if outcome == kernels.STEP_COURANT

@@ -66,23 +66,20 @@ def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return 2.0 * a * b / np.maximum(a + b, np.finfo(float).tiny)
 
 
-WALL_KINDS = {"frictionless": kernels.WALL_FRICTIONLESS, "no-slip": kernels.WALL_NO_SLIP, "coulomb": kernels.WALL_COULOMB}
-
-
 def add_viscous_rate(rate: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: float,
-                     dy: float, two_dimensional: bool, walls: str | None, wall_mu_g: float) -> None:
+                     dy: float, two_dimensional: bool, walls: int, wall_law: np.ndarray) -> None:
     """Add the viscous rates of (hū, hv̄) on the interior cells, from the ghost-padded h, ū, v̄, to ``rate[1:]``.
 
     ``rate`` is the (3, ny, nx) rate of the flux (:func:`.flux.flux_divergence`), which this
-    completes; ``wall_mu_g`` is tan ζ_w g cos ζ of Coulomb walls.  The loops are the compiled
+    completes; ``walls`` and ``wall_law`` are the wall kind and numbers of :class:`.solver.Model`.  The loops are the compiled
     :func:`.kernels.viscous_x` and :func:`.kernels.viscous_y` (the no-slip wall stress,
     σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy), capped at ½ tan ζ_w g cos ζ h₁² for Coulomb walls).
     """
     g = GHOSTS
-    wall_sign = -1.0 if walls == "no-slip" else 1.0
+    wall_sign = -1.0 if walls == kernels.WALL_NO_SLIP else 1.0
     kernels.viscous_x(h, u, v, g if two_dimensional else 0, g, nu, dx, dy, two_dimensional, wall_sign, rate)
     if two_dimensional:
-        kernels.viscous_y(h, u, v, g, nu, dx, dy, WALL_KINDS[walls], wall_mu_g, rate)
+        kernels.viscous_y(h, u, v, g, nu, dx, dy, walls, wall_law, rate)
 
 
 def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:
