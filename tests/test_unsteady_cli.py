@@ -2,6 +2,10 @@
 
 import json
 import re
+import signal
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -71,7 +75,7 @@ def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
     def failing(*_args, **_kwargs):
         raise SolverFailure("step 3 at t = 0.1 s: h = -1 m at x = 0.05 m")
 
-    monkeypatch.setattr(simulate_command, "simulate", failing)
+    monkeypatch.setattr(simulate_command, "frames", failing)
     scenario = tmp_path / "run.yaml"
     scenario.write_text(SCENARIO)
     assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc")]) == 1
@@ -88,3 +92,66 @@ def test_progress_goes_to_stderr_once_a_run_is_long(tmp_path, capsys, monkeypatc
     json.loads(captured.out)
     assert re.match(r"chuteflow simulate: +[0-9.]+ s, t = [0-9.e-]+ / [0-9.]+ s, \d+ steps, dt = ", captured.err)
     assert captured.err.count("\n") == 1  # then at most one line every 2 s
+
+
+LONG_RUN = """\
+slope_deg: 26.0
+viscous: true
+domain: {length_m: 0.5, cells_x: 1000, x_boundary: periodic}
+initial: {kind: uniform, thickness_m: 5e-3, velocity_m_s: steady, perturbation: {amplitude: 1e-2, wavelength_m: 0.1}}
+end_time_s: 2.0
+output_interval_s: 0.05
+"""
+
+
+def _frames_in(path) -> int:
+    try:
+        with xr.open_dataset(path, engine="scipy") as ds:
+            return ds.sizes["time"]
+    except (OSError, ValueError, TypeError):
+        return 0
+
+
+def _start_and_signal(tmp_path, number, frames_before=3):
+    """A long ``chuteflow simulate`` run, sent ``number`` once its file holds ``frames_before`` frames."""
+    scenario = tmp_path / "long.yaml"
+    scenario.write_text(LONG_RUN)
+    out = tmp_path / "long.nc"
+    process = subprocess.Popen([sys.executable, "-m", "chuteflow", "simulate", str(scenario), "--out", str(out)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120.0
+    while _frames_in(out) < frames_before and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    process.send_signal(number)
+    _, stderr = process.communicate(timeout=120)
+    return process.returncode, stderr, scenario, out
+
+
+@pytest.mark.parametrize(("number", "status"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_stopped_run_keeps_its_frames_and_says_when_it_stopped(tmp_path, number, status):
+    code, stderr, _, out = _start_and_signal(tmp_path, number)
+    assert code == status, stderr
+    assert stderr.count("\n") == 1 and f"stopped by {signal.Signals(number).name} at t = " in stderr
+    with xr.open_dataset(out, engine="scipy") as ds:
+        assert 3 <= ds.sizes["time"] < 41 and np.all(np.diff(ds["time"].values) > 0)
+        assert np.isfinite(ds["h"].values).all()
+
+
+def test_a_resumed_run_gives_the_frames_of_an_uninterrupted_one(tmp_path):
+    code, stderr, scenario, out = _start_and_signal(tmp_path, signal.SIGTERM)
+    assert code == 143, stderr
+    assert main(["simulate", str(scenario), "--out", str(out), "--resume"]) == 0
+    whole = tmp_path / "whole.nc"
+    assert main(["simulate", str(scenario), "--out", str(whole)]) == 0
+    with xr.open_dataset(out, engine="scipy") as resumed, xr.open_dataset(whole, engine="scipy") as reference:
+        assert resumed.sizes["time"] == reference.sizes["time"] == 41
+        for name in ("h", "u", "mass", "mass_in", "time", "steps"):
+            assert np.allclose(resumed[name].values, reference[name].values, rtol=1e-12, atol=0.0), name
+
+
+def test_after_sigkill_the_file_is_readable_up_to_the_last_completed_frame(tmp_path):
+    code, _, _, out = _start_and_signal(tmp_path, signal.SIGKILL, frames_before=2)
+    assert code == -signal.SIGKILL
+    with xr.open_dataset(out, engine="scipy") as ds:
+        assert ds.sizes["time"] >= 2 and np.isfinite(ds["h"].values).all()
+        assert np.allclose(ds["time"].values, 0.05 * np.arange(ds.sizes["time"]))

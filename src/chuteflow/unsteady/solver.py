@@ -40,7 +40,7 @@ Time step
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -200,6 +200,19 @@ def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
 
 
 @dataclass
+class Frame:
+    """The state at one output time."""
+
+    t: float
+    q: np.ndarray
+    """(h, hū, hv̄), shape (3, ny, nx)."""
+    steps: int
+    """Steps taken since t = 0."""
+    net_inflow: float
+    """Cumulative volume in through the x-boundaries since t = 0."""
+
+
+@dataclass
 class Run:
     """Frames of a finished run and its statistics."""
 
@@ -229,27 +242,51 @@ STEPS_PER_CALL = 200
 """Steps the compiled loop takes between two calls of the progress callback."""
 
 
-def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
-    """Integrate ``scenario`` to its end time; ``progress(t, steps, dt)`` is called every
-    :data:`STEPS_PER_CALL` steps and at each frame."""
+class Stopped(Exception):  # noqa: N818 (not an error: the run was asked to stop)
+    """The run was asked to stop (``should_stop``) between two calls of the compiled loop."""
+
+    def __init__(self, t: float):
+        super().__init__(f"stopped at t = {t:.6g} s")
+        self.t = t
+
+
+def frames(scenario: Scenario, progress: ProgressCallback | None = None, start: Frame | None = None,
+           should_stop: Callable[[], bool] | None = None) -> Iterator[Frame]:
+    """The frames of ``scenario`` as they are computed: t = 0 first, or, from ``start`` (a frame of
+    an earlier run of the same scenario), the frames after it.
+
+    ``progress(t, steps, dt)`` is called every :data:`STEPS_PER_CALL` steps and at each frame;
+    ``should_stop()`` is asked as often, and raises :class:`Stopped` when true.
+    """
     model = Model.of(scenario)
     grid = model.grid
     grid.check_memory()
-    q = initial_state(grid, scenario.initial)
-    if not np.any(q[0] > 0.0) and scenario.domain.x_boundary != "inflow":
-        raise ValueError("scenario key initial: the initial state has no material in any cell")
     times = output_times(scenario)
-    frames = [q.copy()]
-    inflow = [0.0]
-    total_inflow, t, steps = 0.0, 0.0, 0
-    start = time.perf_counter()
-    for target in times[1:]:
+    if start is None:
+        q = initial_state(grid, scenario.initial)
+        if not np.any(q[0] > 0.0) and scenario.domain.x_boundary != "inflow":
+            raise ValueError("scenario key initial: the initial state has no material in any cell")
+        t, steps, total_inflow = 0.0, 0, 0.0
+        yield Frame(t, q.copy(), steps, total_inflow)
+    else:
+        q, t, steps, total_inflow = start.q.copy(), start.t, start.steps, start.net_inflow
+    for target in times[times > t * (1.0 + 1e-12)]:
         while target - t > 1e-12 * target:
             result = model.integrate(q, t, target, STEPS_PER_CALL, steps)
             t, steps = result.t, steps + result.steps
             total_inflow += result.net_inflow
             if progress is not None:
                 progress(t, steps, result.last_dt)
-        frames.append(q.copy())
-        inflow.append(total_inflow)
-    return Run(times, np.array(frames), np.array(inflow), steps, time.perf_counter() - start, grid)
+            if should_stop is not None and should_stop():
+                raise Stopped(t)
+        yield Frame(t, q.copy(), steps, total_inflow)
+
+
+def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
+    """Integrate ``scenario`` to its end time, keeping every frame (:func:`frames`)."""
+    clock = time.perf_counter()
+    kept = list(frames(scenario, progress))
+    return Run(
+        np.array([f.t for f in kept]), np.array([f.q for f in kept]), np.array([f.net_inflow for f in kept]),
+        kept[-1].steps, time.perf_counter() - clock, Grid.of(scenario.domain),
+    )
