@@ -27,7 +27,7 @@ OUT = REPOSITORY / "results" / "benchmarks" / "peers.md"
 
 
 def run(command: list[str]) -> str:
-    """stdout of ``command`` (its progress goes to our stderr)."""
+    """Stdout of ``command`` (its progress goes to our stderr)."""
     print("$", " ".join(command), file=sys.stderr, flush=True)
     return subprocess.run(command, check=True, capture_output=True, text=True, cwd=REPOSITORY).stdout
 
@@ -55,21 +55,32 @@ def cpu_at(curve: list[tuple[float, float]], error: float) -> tuple[float, bool]
 
 
 def roll_wave_summary(rows) -> str:
-    """Same-error CPU ratios, same-grid errors and observed orders of the roll-wave table."""
+    """Same-error CPU ratios, same-grid errors and observed orders of the roll-wave table, with the
+    errors of both codes measured against PyClaw's reference and against chuteflow's.
+    """
     ours, peer = rows["chuteflow"], rows["pyclaw"]
-    curve = [(cpu, own) for _, cpu, own, _ in peer]  # PyClaw's errors against its own reference
-    lines = ["\nroll waves, both errors against PyClaw's reference:\n",
-             "| cells | chuteflow error | PyClaw error | chuteflow order | PyClaw order | "
-             "CPU ratio same grid | CPU ratio at chuteflow's error |", "|---|---|---|---|---|---|---|"]
-    for k, ((n, cpu, _, error), (_, peer_cpu, peer_error, _)) in enumerate(zip(ours, peer, strict=True)):
-        same, extrapolated = cpu_at(curve, error)
-        orders = ["", ""]
-        if k:
-            m = ours[k - 1][0]
-            orders = [f"{math.log(ours[k - 1][3] / error) / math.log(n / m):.2f}",
-                      f"{math.log(peer[k - 1][2] / peer_error) / math.log(n / m):.2f}"]
-        lines.append(f"| {n} | {error:.3e} | {peer_error:.3e} | {orders[0]} | {orders[1]} | {cpu / peer_cpu:.2f} | "
-                     f"{cpu / same:.2f}{' (extrapolated)' if extrapolated else ''} |")
+    lines = []
+    for reference, mine, theirs in (("PyClaw's", 3, 2), ("chuteflow's", 2, 3)):
+        curve = [(row[1], row[theirs]) for row in peer]
+        lines += [
+            f"\nroll waves, both errors against {reference} 4000-cell reference:\n",
+            "| cells | chuteflow error | PyClaw error | chuteflow order | PyClaw order | "
+            "CPU ratio same grid | CPU ratio at chuteflow's error |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for k, (row, peer_row) in enumerate(zip(ours, peer, strict=True)):
+            same, extrapolated = cpu_at(curve, row[mine])
+            orders = ["", ""]
+            if k:
+                step = math.log(row[0] / ours[k - 1][0])
+                orders = [
+                    f"{math.log(ours[k - 1][mine] / row[mine]) / step:.2f}",
+                    f"{math.log(peer[k - 1][theirs] / peer_row[theirs]) / step:.2f}",
+                ]
+            lines.append(
+                f"| {row[0]} | {row[mine]:.3e} | {peer_row[theirs]:.3e} | {orders[0]} | {orders[1]} | "
+                f"{row[1] / peer_row[1]:.2f} | {row[1] / same:.2f}{' (extrapolated)' if extrapolated else ''} |"
+            )
     return "\n".join(lines)
 
 
@@ -85,13 +96,40 @@ def main(argv=None) -> None:
     sections = [run([python, str(MACHINE_UNIT)]).strip()]
     dam_breaks = ",".join(p for p in args.problems.split(",") if p in ("1d", "2d"))
     if dam_breaks:
-        sections.append(run([args.pyclaw_python, str(PEERS / "compare.py"), "--pyclaw-python", args.pyclaw_python,
-                             "--chuteflow-python", python, "--chuteflow-cli", chuteflow_cli,
-                             "--repeats", str(args.repeats), "--problems", dam_breaks + ",process"]))
+        sections.append(
+            run(
+                [
+                    args.pyclaw_python,
+                    str(PEERS / "compare.py"),
+                    "--pyclaw-python",
+                    args.pyclaw_python,
+                    "--chuteflow-python",
+                    python,
+                    "--chuteflow-cli",
+                    chuteflow_cli,
+                    "--repeats",
+                    str(args.repeats),
+                    "--problems",
+                    dam_breaks + ",process",
+                ]
+            )
+        )
     if "roll" in args.problems:
         cells = "250,500,1000" if args.quick else "250,500,1000,2000"
-        table = run([args.pyclaw_python, str(PEERS / "compare_roll_waves.py"), "--pyclaw-python", args.pyclaw_python,
-                     "--chuteflow-python", python, "--cells", cells, "--repeats", str(args.repeats)])
+        table = run(
+            [
+                args.pyclaw_python,
+                str(PEERS / "compare_roll_waves.py"),
+                "--pyclaw-python",
+                args.pyclaw_python,
+                "--chuteflow-python",
+                python,
+                "--cells",
+                cells,
+                "--repeats",
+                str(args.repeats),
+            ]
+        )
         sections += [table, roll_wave_summary(roll_wave_rows(table))]
     text = "\n\n".join(sections)
     OUT.parent.mkdir(parents=True, exist_ok=True)

@@ -12,8 +12,8 @@ import pytest
 import xarray as xr
 
 from chuteflow.cli import main
-from chuteflow.unsteady import SolverFailure, scenario_from_mapping
 from chuteflow.cli import simulate as simulate_command
+from chuteflow.unsteady import SolverFailure, scenario_from_mapping
 from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.solver import Model
 
@@ -27,8 +27,17 @@ end_time_s: 0.05
 output_interval_s: 0.025
 """
 
-SUMMARY_KEYS = {"end_time_s", "steps", "mass_kg_initial", "mass_kg_final", "mass_relative_change",
-                "min_h_m", "max_h_m", "front_x_m", "seconds"}
+SUMMARY_KEYS = {
+    "end_time_s",
+    "steps",
+    "mass_kg_initial",
+    "mass_kg_final",
+    "mass_relative_change",
+    "min_h_m",
+    "max_h_m",
+    "front_x_m",
+    "seconds",
+}
 
 
 def test_simulate_writes_netcdf_and_one_json_object(tmp_path, capsys):
@@ -58,10 +67,15 @@ def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys):
 
 
 def test_solver_failure_names_where_and_when():
-    scenario = scenario_from_mapping({
-        "slope_deg": 26.0, "domain": {"length_m": 0.1, "cells_x": 8},
-        "initial": {"kind": "uniform", "thickness_m": 0.005}, "end_time_s": 1.0, "output_interval_s": 1.0,
-    })
+    scenario = scenario_from_mapping(
+        {
+            "slope_deg": 26.0,
+            "domain": {"length_m": 0.1, "cells_x": 8},
+            "initial": {"kind": "uniform", "thickness_m": 0.005},
+            "end_time_s": 1.0,
+            "output_interval_s": 1.0,
+        }
+    )
     model = Model.of(scenario)
     q = initial_state(model.grid, scenario.initial)
     q[0, 0, 3] = np.nan
@@ -117,8 +131,12 @@ def _start_and_signal(tmp_path, number, frames_before=3):
     scenario = tmp_path / "long.yaml"
     scenario.write_text(LONG_RUN)
     out = tmp_path / "long.nc"
-    process = subprocess.Popen([sys.executable, "-m", "chuteflow", "simulate", str(scenario), "--out", str(out)],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "chuteflow", "simulate", str(scenario), "--out", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.monotonic() + 120.0
     while _frames_in(out) < frames_before and process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)

@@ -16,12 +16,16 @@ def _inflow(thickness_m, forcing=None, initial_thickness=0.008):
     inflow = {"mass_flux_kg_s": FLUX, "thickness_m": thickness_m}
     if forcing is not None:
         inflow["perturbation"] = forcing
-    return scenario_from_mapping({
-        "slope_deg": 26.0, "viscous": True,
-        "domain": {"length_m": 0.1, "cells_x": 16, "x_boundary": {"inflow": inflow}},
-        "initial": {"kind": "uniform", "thickness_m": initial_thickness},
-        "end_time_s": 0.2, "output_interval_s": 0.1,
-    })
+    return scenario_from_mapping(
+        {
+            "slope_deg": 26.0,
+            "viscous": True,
+            "domain": {"length_m": 0.1, "cells_x": 16, "x_boundary": {"inflow": inflow}},
+            "initial": {"kind": "uniform", "thickness_m": initial_thickness},
+            "end_time_s": 0.2,
+            "output_interval_s": 0.1,
+        }
+    )
 
 
 @pytest.mark.parametrize("inflow_thickness", [0.002, 0.0005])  # subcritical, supercritical
@@ -47,11 +51,14 @@ def test_a_periodic_forcing_modulates_the_inflow_flux_and_the_mass_balance_close
     assert abs(mass[-1] - mass[0] - mass_in[-1]) < 1e-12 * mass[0]
 
 
-@pytest.mark.parametrize("forcing, key", [
-    ({"amplitude": 1.5, "period_s": 1.0}, "perturbation.amplitude"),
-    ({"amplitude": 0.1, "period_s": 0.0}, "perturbation.period_s"),
-    ({"amplitude": 0.1}, "perturbation.period_s"),
-])
+@pytest.mark.parametrize(
+    "forcing, key",
+    [
+        ({"amplitude": 1.5, "period_s": 1.0}, "perturbation.amplitude"),
+        ({"amplitude": 0.1, "period_s": 0.0}, "perturbation.period_s"),
+        ({"amplitude": 0.1}, "perturbation.period_s"),
+    ],
+)
 def test_a_bad_forcing_is_named(forcing, key):
     with pytest.raises(ValueError, match=f"domain.x_boundary.inflow.{key}"):
         _inflow(0.002, forcing)

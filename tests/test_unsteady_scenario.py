@@ -5,16 +5,22 @@ from pathlib import Path
 
 import pytest
 
-from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
 from chuteflow.physics.walls import Wall
+from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
 from chuteflow.unsteady.scenario import Scenario, yaml_number
 
 GOOD = {
     "slope_deg": 26.0,
     "basal_friction": "pouliquen",
     "viscous": True,
-    "domain": {"length_m": 0.1, "width_m": 0.05, "cells_x": 8, "cells_y": 8,
-               "x_boundary": "periodic", "walls": "no-slip"},
+    "domain": {
+        "length_m": 0.1,
+        "width_m": 0.05,
+        "cells_x": 8,
+        "cells_y": 8,
+        "x_boundary": "periodic",
+        "walls": "no-slip",
+    },
     "initial": {"kind": "box", "thickness_m": 0.005, "x0_m": 0.02, "x1_m": 0.06},
     "end_time_s": 0.01,
     "output_interval_s": 0.01,
@@ -52,8 +58,9 @@ def test_the_good_scenario_is_accepted_and_frozen():
         pytest.param("slope_deg", 30.0, "slope_deg", id="slope-above-zeta2-viscous"),
         pytest.param("slope_deg", 18.0, "(18.9, 29)", id="slope-below-zeta1-viscous"),
         pytest.param("initial.thickness_m", -0.001, "initial.thickness_m = -0.001", id="negative-thickness"),
-        pytest.param("initial.x1_m", 0.2, "initial.x1_m = 0.2 is outside the valid range (0.02, 0.1]",
-                     id="box-outside-domain"),
+        pytest.param(
+            "initial.x1_m", 0.2, "initial.x1_m = 0.2 is outside the valid range (0.02, 0.1]", id="box-outside-domain"
+        ),
         pytest.param("initial.y1_m", 0.06, "initial.y1_m", id="box-outside-width"),
         pytest.param("cfl", 1.0, "cfl = 1 is outside the valid range (0, 1)", id="cfl-one"),
         pytest.param("cfl", 1.5, "cfl", id="cfl-above-one"),
@@ -150,9 +157,13 @@ def test_a_grid_too_large_for_memory_is_refused_before_allocation():
 
 def test_walls_are_the_one_wall_type():
     """no-slip, frictionless (Coulomb 0°), an angle (also as text: 5e-1), or the rate-dependent law."""
-    for given, expected in [("no-slip", Wall.no_slip()), ("frictionless", Wall.frictionless()), (3.3, Wall.coulomb(3.3)),
-                            ("5e-1", Wall.coulomb(0.5)),
-                            ({"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5}, Wall(3.0, 12.0, 0.5))]:
+    for given, expected in [
+        ("no-slip", Wall.no_slip()),
+        ("frictionless", Wall.frictionless()),
+        (3.3, Wall.coulomb(3.3)),
+        ("5e-1", Wall.coulomb(0.5)),
+        ({"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5}, Wall(3.0, 12.0, 0.5)),
+    ]:
         assert scenario_from_mapping(changed("domain.walls", given)).domain.walls == expected
     with pytest.raises(ValueError, match="rate-dependent wall law needs viscous: true"):
         inviscid = changed("domain.walls", {"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5})

@@ -34,12 +34,17 @@ WINDOW_START = 0.4
 
 
 def dam_break(cells: int):
-    return simulate({
-        "slope_deg": DAM.slope_deg, "basal_friction": {"coulomb_deg": DAM.friction_deg}, "viscous": False,
-        "domain": {"length_m": 1.2, "cells_x": cells, "x_boundary": "closed"},
-        "initial": {"kind": "dam_break", "thickness_m": DAM.thickness_m, "dam_position_m": DAM.dam_position_m},
-        "end_time_s": DAM_TIME, "output_interval_s": DAM_TIME / 5,
-    })
+    return simulate(
+        {
+            "slope_deg": DAM.slope_deg,
+            "basal_friction": {"coulomb_deg": DAM.friction_deg},
+            "viscous": False,
+            "domain": {"length_m": 1.2, "cells_x": cells, "x_boundary": "closed"},
+            "initial": {"kind": "dam_break", "thickness_m": DAM.thickness_m, "dam_position_m": DAM.dam_position_m},
+            "end_time_s": DAM_TIME,
+            "output_interval_s": DAM_TIME / 5,
+        }
+    )
 
 
 def periodic_uniform(thickness, cells, end, interval=None, viscous=True, perturbation=None, width=None, **extra):
@@ -49,13 +54,21 @@ def periodic_uniform(thickness, cells, end, interval=None, viscous=True, perturb
     initial = {"kind": "uniform", "thickness_m": thickness, "velocity_m_s": "steady"}
     if perturbation:
         initial["perturbation"] = perturbation
-    return simulate({
-        "slope_deg": 26.0, "viscous": viscous, "domain": domain, "initial": initial,
-        "end_time_s": end, "output_interval_s": interval or end, **extra,
-    })
+    return simulate(
+        {
+            "slope_deg": 26.0,
+            "viscous": viscous,
+            "domain": domain,
+            "initial": initial,
+            "end_time_s": end,
+            "output_interval_s": interval or end,
+            **extra,
+        }
+    )
 
 
 # (a) dam break with Coulomb friction ------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def dam_breaks():
@@ -94,6 +107,7 @@ def test_dam_break_keeps_h_non_negative_and_conserves_mass(dam_breaks):
 
 # (b) steady uniform flow stays steady -----------------------------------------------------
 
+
 def test_steady_uniform_flow_stays_uniform_in_one_dimension():
     ds = periodic_uniform(0.005, 32, 0.5)
     u0 = TABLE1.uniform_velocity_m_s(26.0, 0.005)
@@ -110,15 +124,26 @@ def test_steady_uniform_flow_stays_uniform_between_frictionless_walls():
 
 # (c) linear stability ---------------------------------------------------------------------
 
+
 def measured_growth_rate(thickness, wavelength, cells, end, viscous=True):
     """Slope of ln |ĥ_k(t)| for a run started from the growing eigenmode of the dispersion relation."""
     flow = UniformFlow(thickness, 26.0, viscous)
     amplitude = 1e-4
     ratio = eigenmode_velocity(flow, 2 * math.pi / wavelength)  # û/ĥ
-    ds = periodic_uniform(thickness, cells, end, interval=end / 5, viscous=viscous, length_m=wavelength,
-                          perturbation={"amplitude": amplitude, "wavelength_m": wavelength,
-                                        "velocity_amplitude_m_s": abs(ratio) * amplitude * thickness,
-                                        "velocity_phase_deg": math.degrees(np.angle(ratio))})
+    ds = periodic_uniform(
+        thickness,
+        cells,
+        end,
+        interval=end / 5,
+        viscous=viscous,
+        length_m=wavelength,
+        perturbation={
+            "amplitude": amplitude,
+            "wavelength_m": wavelength,
+            "velocity_amplitude_m_s": abs(ratio) * amplitude * thickness,
+            "velocity_phase_deg": math.degrees(np.angle(ratio)),
+        },
+    )
     mode = np.abs(np.fft.rfft(ds["h"].values, axis=1)[:, 1])
     return np.polyfit(ds["time"].values, np.log(mode), 1)[0]
 
@@ -165,13 +190,15 @@ STAR = solve_depth_averaged(EPS, 26.0, Wall.frictionless()).zeta_w_star_deg
 
 @pytest.mark.parametrize(
     ("wall", "end"),
-    [pytest.param(NO_SLIP, 0.6, id="no-slip"), pytest.param(Wall.coulomb(STAR - 3.0), 0.7, id="coulomb-slip"),
-     pytest.param(Wall.coulomb(STAR + 3.0), 0.6, id="coulomb-sticks")],
+    [
+        pytest.param(NO_SLIP, 0.6, id="no-slip"),
+        pytest.param(Wall.coulomb(STAR - 3.0), 0.7, id="coulomb-slip"),
+        pytest.param(Wall.coulomb(STAR + 3.0), 0.6, id="coulomb-sticks"),
+    ],
 )
 def test_channel_flow_relaxes_to_the_solution_of_4_17(wall, end):
     walls = "no-slip" if wall.is_no_slip else wall.zeta_w_deg
-    ds = periodic_uniform(H0, 4, end, interval=0.1, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45,
-                          length_m=20 * H0)
+    ds = periodic_uniform(H0, 4, end, interval=0.1, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45, length_m=20 * H0)
     steady = solve_depth_averaged(EPS, 26.0, wall)
     u_hat = ds["u"].isel(time=-1).values[:, 0] / TABLE1.uniform_velocity_m_s(26.0, H0)
     error = np.abs(u_hat - steady.depth_averaged_velocity(ds["y"].values * EPS / H0)).max()
@@ -183,6 +210,7 @@ def test_channel_flow_relaxes_to_the_solution_of_4_17(wall, end):
 
 # (e) conservation and symmetry ------------------------------------------------------------
 
+
 def test_mass_is_conserved_in_periodic_runs():
     ds = periodic_uniform(0.005, 32, 0.3, perturbation={"amplitude": 0.2, "wavelength_m": 0.05})
     mass = ds["mass"].values
@@ -190,13 +218,23 @@ def test_mass_is_conserved_in_periodic_runs():
 
 
 def test_a_problem_symmetric_in_y_stays_symmetric():
-    ds = simulate({
-        "slope_deg": 26.0, "viscous": True,
-        "domain": {"length_m": 0.2, "width_m": 0.1, "cells_x": 20, "cells_y": 10,
-                   "x_boundary": "closed", "walls": "no-slip"},
-        "initial": {"kind": "box", "thickness_m": 0.01, "x0_m": 0.02, "x1_m": 0.08, "y0_m": 0.03, "y1_m": 0.07},
-        "end_time_s": 0.2, "output_interval_s": 0.1,
-    })
+    ds = simulate(
+        {
+            "slope_deg": 26.0,
+            "viscous": True,
+            "domain": {
+                "length_m": 0.2,
+                "width_m": 0.1,
+                "cells_x": 20,
+                "cells_y": 10,
+                "x_boundary": "closed",
+                "walls": "no-slip",
+            },
+            "initial": {"kind": "box", "thickness_m": 0.01, "x0_m": 0.02, "x1_m": 0.08, "y0_m": 0.03, "y1_m": 0.07},
+            "end_time_s": 0.2,
+            "output_interval_s": 0.1,
+        }
+    )
     h, u, v = (ds[name].values for name in ("h", "u", "v"))
     assert np.abs(h - h[:, ::-1]).max() <= 1e-12 * h.max()
     assert np.abs(u - u[:, ::-1]).max() <= 1e-12 * np.abs(u).max()
@@ -207,14 +245,20 @@ def test_a_problem_symmetric_in_y_stays_symmetric():
 
 # friction stops the flow and never reverses it ---------------------------------------------
 
+
 def test_coulomb_friction_stops_the_flow_and_keeps_it_stopped():
     delta, zeta, u_start = 30.0, 26.0, 0.5
-    ds = simulate({
-        "slope_deg": zeta, "basal_friction": {"coulomb_deg": delta}, "viscous": False,
-        "domain": {"length_m": 0.1, "cells_x": 8, "x_boundary": "periodic"},
-        "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": u_start},
-        "end_time_s": 1.0, "output_interval_s": 0.1,
-    })
+    ds = simulate(
+        {
+            "slope_deg": zeta,
+            "basal_friction": {"coulomb_deg": delta},
+            "viscous": False,
+            "domain": {"length_m": 0.1, "cells_x": 8, "x_boundary": "periodic"},
+            "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": u_start},
+            "end_time_s": 1.0,
+            "output_interval_s": 0.1,
+        }
+    )
     g = TABLE1.gravity_m_s2
     deceleration = g * math.cos(math.radians(zeta)) * (math.tan(math.radians(delta)) - math.tan(math.radians(zeta)))
     expected = np.maximum(u_start - deceleration * ds["time"].values, 0.0)
@@ -225,13 +269,24 @@ def test_coulomb_friction_stops_the_flow_and_keeps_it_stopped():
 def test_inviscid_coulomb_walls_slow_the_wall_cells_until_they_stick():
     """Basal friction tan δ = tan ζ balances gravity; only the wall traction (4.11) acts, on the wall rows."""
     zeta_w, width, cells_y, u_start, h = 10.0, 0.05, 5, 0.1, 0.005
-    ds = simulate({
-        "slope_deg": 26.0, "basal_friction": {"coulomb_deg": 26.0}, "viscous": False,
-        "domain": {"length_m": 0.05, "width_m": width, "cells_x": 4, "cells_y": cells_y,
-                   "x_boundary": "periodic", "walls": zeta_w},
-        "initial": {"kind": "uniform", "thickness_m": h, "velocity_m_s": u_start},
-        "end_time_s": 0.5, "output_interval_s": 0.05,
-    })
+    ds = simulate(
+        {
+            "slope_deg": 26.0,
+            "basal_friction": {"coulomb_deg": 26.0},
+            "viscous": False,
+            "domain": {
+                "length_m": 0.05,
+                "width_m": width,
+                "cells_x": 4,
+                "cells_y": cells_y,
+                "x_boundary": "periodic",
+                "walls": zeta_w,
+            },
+            "initial": {"kind": "uniform", "thickness_m": h, "velocity_m_s": u_start},
+            "end_time_s": 0.5,
+            "output_interval_s": 0.05,
+        }
+    )
     g_normal = TABLE1.gravity_m_s2 * math.cos(math.radians(26.0))
     deceleration = 0.5 * math.tan(math.radians(zeta_w)) * g_normal * h / (width / cells_y)
     expected = np.maximum(u_start - deceleration * ds["time"].values, 0.0)
@@ -242,45 +297,69 @@ def test_inviscid_coulomb_walls_slow_the_wall_cells_until_they_stick():
 
 
 def test_pouliquen_friction_holds_a_layer_at_rest_below_zeta1():
-    ds = simulate({
-        "slope_deg": 15.0, "viscous": False,
-        "domain": {"length_m": 0.1, "cells_x": 8, "x_boundary": "periodic"},
-        "initial": {"kind": "uniform", "thickness_m": 0.005},
-        "end_time_s": 0.2, "output_interval_s": 0.1,
-    })
+    ds = simulate(
+        {
+            "slope_deg": 15.0,
+            "viscous": False,
+            "domain": {"length_m": 0.1, "cells_x": 8, "x_boundary": "periodic"},
+            "initial": {"kind": "uniform", "thickness_m": 0.005},
+            "end_time_s": 0.2,
+            "output_interval_s": 0.1,
+        }
+    )
     assert np.all(ds["u"].values == 0.0)
 
 
 # inflow and outflow ------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize(
     ("thickness", "inflow_thickness"),
-    [pytest.param(0.005, 0.005, id="supercritical-imposes-h"),
-     pytest.param(0.0015, 0.0012, id="subcritical-h-from-the-flow")],
+    [
+        pytest.param(0.005, 0.005, id="supercritical-imposes-h"),
+        pytest.param(0.0015, 0.0012, id="subcritical-h-from-the-flow"),
+    ],
 )
 def test_inflow_of_the_uniform_flux_keeps_the_uniform_flow(thickness, inflow_thickness):
     u0 = TABLE1.uniform_velocity_m_s(26.0, thickness)
     flux = TABLE1.bulk_density_kg_m3 * thickness * u0
-    ds = simulate({
-        "slope_deg": 26.0, "viscous": True,
-        "domain": {"length_m": 0.1, "cells_x": 16,
-                   "x_boundary": {"inflow": {"mass_flux_kg_s": flux, "thickness_m": inflow_thickness}}},
-        "initial": {"kind": "uniform", "thickness_m": thickness, "velocity_m_s": "steady"},
-        "end_time_s": 0.5, "output_interval_s": 0.5,
-    })
+    ds = simulate(
+        {
+            "slope_deg": 26.0,
+            "viscous": True,
+            "domain": {
+                "length_m": 0.1,
+                "cells_x": 16,
+                "x_boundary": {"inflow": {"mass_flux_kg_s": flux, "thickness_m": inflow_thickness}},
+            },
+            "initial": {"kind": "uniform", "thickness_m": thickness, "velocity_m_s": "steady"},
+            "end_time_s": 0.5,
+            "output_interval_s": 0.5,
+        }
+    )
     assert np.abs(ds["h"].values / thickness - 1.0).max() < 1e-10
     assert np.abs(ds["u"].values / u0 - 1.0).max() < 1e-10
     assert abs(summary(ds)["mass_balance_relative_error"]) < 1e-12
 
 
 def test_inflow_fills_a_dry_chute_with_a_closed_mass_balance():
-    ds = simulate({
-        "slope_deg": 26.0, "viscous": True,
-        "domain": {"length_m": 0.2, "width_m": 0.05, "cells_x": 20, "cells_y": 5, "walls": "no-slip",
-                   "x_boundary": {"inflow": {"mass_flux_kg_s": 0.05, "thickness_m": 0.004}}},
-        "initial": {"kind": "uniform", "thickness_m": 0.0},
-        "end_time_s": 0.5, "output_interval_s": 0.25,
-    })
+    ds = simulate(
+        {
+            "slope_deg": 26.0,
+            "viscous": True,
+            "domain": {
+                "length_m": 0.2,
+                "width_m": 0.05,
+                "cells_x": 20,
+                "cells_y": 5,
+                "walls": "no-slip",
+                "x_boundary": {"inflow": {"mass_flux_kg_s": 0.05, "thickness_m": 0.004}},
+            },
+            "initial": {"kind": "uniform", "thickness_m": 0.0},
+            "end_time_s": 0.5,
+            "output_interval_s": 0.25,
+        }
+    )
     result = summary(ds)
     assert result["mass_kg_final"] > 0.5 * 0.05 * 0.5 and result["min_h_m"] >= 0.0
     assert abs(result["mass_balance_relative_error"]) < 1e-12
@@ -288,9 +367,14 @@ def test_inflow_fills_a_dry_chute_with_a_closed_mass_balance():
 
 def test_a_rate_dependent_wall_law_slows_the_wall_between_its_static_and_dynamic_coulomb_walls():
     """μ_w(û) lies between tan ζ_w1 and tan ζ_w2, so the wall cells' speed lies between the two Coulomb runs'."""
+
     def wall_speed(walls):
         ds = periodic_uniform(0.005, 4, 0.3, width=0.05, cells_y=10, walls=walls)
         return float(ds["u"].isel(time=-1).values[0].mean())
 
-    slip, law, grip = wall_speed(1.0), wall_speed({"static_deg": 1.0, "dynamic_deg": 8.0, "scale": 1.0}), wall_speed(8.0)
+    slip, law, grip = (
+        wall_speed(1.0),
+        wall_speed({"static_deg": 1.0, "dynamic_deg": 8.0, "scale": 1.0}),
+        wall_speed(8.0),
+    )
     assert slip > law > grip, (slip, law, grip)

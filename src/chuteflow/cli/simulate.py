@@ -49,8 +49,9 @@ def run(args: argparse.Namespace) -> dict:
     def progress(t: float, steps: int, dt: float) -> None:
         reporter.report(f"t = {t:.4g} / {scenario.end_time_s:.4g} s, {steps} steps, dt = {dt:.3g} s")
 
-    previous = {number: signal.signal(number, lambda number, _frame: received.append(number))
-                for number in STOP_SIGNALS}
+    previous = {
+        number: signal.signal(number, lambda number, _frame: received.append(number)) for number in STOP_SIGNALS
+    }
     clock = time.perf_counter()
     try:
         if args.resume:
@@ -63,16 +64,21 @@ def run(args: argparse.Namespace) -> dict:
             out.append(frame)
     except Stopped as stop:
         number = received[0]
-        print(f"chuteflow simulate: stopped by {signal.Signals(number).name} at t = {stop.t:.6g} s; "
-              f"{args.out} holds the frames up to t = {_last_time(args.out):.6g} s (continue with --resume)",
-              file=sys.stderr)
+        print(
+            f"chuteflow simulate: stopped by {signal.Signals(number).name} at t = {stop.t:.6g} s; "
+            f"{args.out} holds the frames up to t = {_last_time(args.out):.6g} s (continue with --resume)",
+            file=sys.stderr,
+        )
         raise SystemExit(128 + number) from None
     finally:
         for number, handler in previous.items():
             signal.signal(number, handler)
     with xr.open_dataset(args.out, engine="scipy") as dataset:
-        return {"scenario": str(args.scenario), "out": str(args.out),
-                **summary(dataset, seconds=time.perf_counter() - clock)}
+        return {
+            "scenario": str(args.scenario),
+            "out": str(args.out),
+            **summary(dataset, seconds=time.perf_counter() - clock),
+        }
 
 
 def _last_time(path: Path) -> float:

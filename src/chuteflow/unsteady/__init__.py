@@ -6,7 +6,8 @@
 dataclass), ``grid`` (cells and state), ``boundaries`` (ghost cells), ``flux``
 (central-upwind transport), ``viscous`` (the stress (3.1) and the wall traction (4.11)),
 ``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the time
-loop: Strang splitting of the sources around SSP-RK3), ``output`` (Dataset, netCDF, summary), ``stability`` (the linear dispersion
+loop: Strang splitting of the sources around SSP-RK3), ``output`` (Dataset, netCDF, summary),
+``stability`` (the linear dispersion
 relation) and ``command`` (the ``chuteflow simulate`` sub-command).
 """
 
@@ -20,7 +21,12 @@ from chuteflow.unsteady.scenario import Scenario, load_scenario, scenario_from_m
 from chuteflow.unsteady.solver import ProgressCallback, SolverFailure, run
 
 __all__ = [
-    "Scenario", "SolverFailure", "load_scenario", "scenario_from_mapping", "simulate", "summary",
+    "Scenario",
+    "SolverFailure",
+    "load_scenario",
+    "scenario_from_mapping",
+    "simulate",
+    "summary",
     "write_netcdf",
 ]
 

@@ -6,7 +6,8 @@ in y, enough for the second-order reconstruction of :mod:`chuteflow.unsteady.flu
 x-boundaries
     *periodic*: wrapped.  *closed*: mirrored with hū reversed (an impermeable end).
     *inflow* at x = 0 with volume flux q = M/(ρW) per unit width (M/ρ in one
-    dimension), or q (1 + a sin 2πt/T) with a periodic forcing, and *free outflow* at x = L.  At the inflow the characteristics decide
+    dimension), or q (1 + a sin 2πt/T) with a periodic forcing, and *free outflow* at x = L.
+    At the inflow the characteristics decide
     what is imposed: ū ± c with c = √(g h cos ζ).  If the given inflow state
     (q, h_in) is supercritical, Fr = q/(h_in c_in) ≥ 1, both characteristics enter and
     h = h_in, hū = q are imposed.  If it is subcritical, only q is imposed; the
@@ -34,7 +35,6 @@ from chuteflow.unsteady import kernels
 
 GHOSTS = kernels.GHOSTS
 """Ghost cells on each side: the reconstruction needs the neighbours' neighbours."""
-
 
 
 @dataclass(frozen=True)
@@ -73,10 +73,21 @@ class Boundaries:
 
 def pad(q: np.ndarray, bounds: Boundaries, t: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The primitive fields (h, ū, v̄) at time ``t`` with their ghost cells, each of shape
-    (ny + 2G, nx + 2G), or (1, nx + 2G) in 1-D (the compiled :func:`.kernels.pad_primitive`)."""
+    (ny + 2G, nx + 2G), or (1, nx + 2G) in 1-D (the compiled :func:`.kernels.pad_primitive`).
+    """
     g = GHOSTS
     rows = q.shape[1] + 2 * g if bounds.two_dimensional else 1
     h, u, v = (np.empty((rows, q.shape[2] + 2 * g)) for _ in range(3))
-    kernels.pad_primitive(q, bounds.kind, bounds.two_dimensional, bounds.g_normal, bounds.inflow_flux_at(t),
-                          bounds.inflow_thickness, bounds.inflow_supercritical, h, u, v)
+    kernels.pad_primitive(
+        q,
+        bounds.kind,
+        bounds.two_dimensional,
+        bounds.g_normal,
+        bounds.inflow_flux_at(t),
+        bounds.inflow_thickness,
+        bounds.inflow_supercritical,
+        h,
+        u,
+        v,
+    )
     return h, u, v

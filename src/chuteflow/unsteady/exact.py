@@ -40,12 +40,12 @@ class CoulombDamBreak:
 
     @property
     def g_normal(self) -> float:
-        """g cos ζ [m s⁻²]."""
+        """G cos ζ [m s⁻²]."""
         return self.material.g_normal(self.slope_deg)
 
     @property
     def acceleration(self) -> float:
-        """m = g cos ζ (tan ζ − tan δ) [m s⁻²]."""
+        """M = g cos ζ (tan ζ − tan δ) [m s⁻²]."""
         return self.g_normal * (math.tan(math.radians(self.slope_deg)) - math.tan(math.radians(self.friction_deg)))
 
     @property

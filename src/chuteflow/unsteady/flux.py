@@ -56,8 +56,16 @@ from chuteflow.unsteady import kernels
 from chuteflow.unsteady.boundaries import GHOSTS
 
 
-def flux_divergence(h: np.ndarray, u: np.ndarray, v: np.ndarray, dx: float, dy: float,
-                    two_dimensional: bool, g_normal: float, inflow: bool = False):
+def flux_divergence(
+    h: np.ndarray,
+    u: np.ndarray,
+    v: np.ndarray,
+    dx: float,
+    dy: float,
+    two_dimensional: bool,
+    g_normal: float,
+    inflow: bool = False,
+):
     """−∂F/∂x − ∂G/∂y on the interior cells, from the ghost-padded h, ū, v̄.
 
     With ``inflow`` the x = 0 face carries the physical flux F of the boundary state held

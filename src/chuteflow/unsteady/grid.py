@@ -73,7 +73,7 @@ class Grid:
 
     @property
     def cell_area(self) -> float:
-        """dx dy [m²] (dx [m] per metre of width in one dimension)."""
+        """Dx dy [m²] (dx [m] per metre of width in one dimension)."""
         return self.dx * self.dy
 
 
@@ -109,7 +109,7 @@ def inverse_thickness(h: np.ndarray) -> np.ndarray:
 
 
 def initial_state(grid: Grid, initial: Initial) -> np.ndarray:
-    """q at t = 0 for the ``initial`` section of the scenario."""
+    """Q at t = 0 for the ``initial`` section of the scenario."""
     x = grid.x[None, :]
     y = grid.y[:, None]
     h = np.full((grid.ny, grid.nx), initial.thickness_m)

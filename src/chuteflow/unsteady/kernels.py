@@ -36,7 +36,7 @@ def _offsets(a, b, c):
 
 @njit(cache=True, error_model="numpy")
 def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
-    """Mass, normal- and tangential-momentum flux and the largest |speed| at one face (:func:`.flux.central_upwind_flux`)."""
+    """Mass, normal- and tangential-momentum flux and the largest |speed| at one face (:mod:`.flux`)."""
     c_l = math.sqrt(g * h_l)
     c_r = math.sqrt(g * h_r)
     a_plus = max(n_l + c_l, n_r + c_r, 0.0)
@@ -46,8 +46,9 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     q_r = h_r * n_r
     product = a_plus * a_minus
     mass = (a_plus * q_l - a_minus * q_r + product * (h_r - h_l)) * inverse_span
-    normal = (a_plus * (q_l * n_l + 0.5 * g * h_l * h_l) - a_minus * (q_r * n_r + 0.5 * g * h_r * h_r)
-              + product * (q_r - q_l)) * inverse_span
+    normal = (
+        a_plus * (q_l * n_l + 0.5 * g * h_l * h_l) - a_minus * (q_r * n_r + 0.5 * g * h_r * h_r) + product * (q_r - q_l)
+    ) * inverse_span
     tangential = max(mass, 0.0) * t_l + min(mass, 0.0) * t_r
     return mass, normal, tangential, max(a_plus, -a_minus)
 
@@ -133,7 +134,8 @@ def _face_power(a, b):
 def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
     """σ_xy at a wall, outward sign (:mod:`.viscous`): the no-slip stress, capped for friction walls at
     ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] − wall[0]) û/(wall[2] + û) with
-    û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has wall[0] = wall[1] = tan ζ_w g cos ζ)."""
+    û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has wall[0] = wall[1] = tan ζ_w g cos ζ).
+    """
     if walls == WALL_FRICTIONLESS:
         return 0.0
     no_slip = nu * h1**1.5 * (9.0 * u1 - u2) / (6.0 * dy)
@@ -168,8 +170,11 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
                 down = row - 1
                 s_up = wall_sign if up >= nyp - ghosts else 1.0
                 s_down = wall_sign if down < ghosts else 1.0
-                du_dy = 0.25 * ((s_up * u[up, i] - s_down * u[down, i])
-                                + (s_up * u[up, i + 1] - s_down * u[down, i + 1])) / dy
+                du_dy = (
+                    0.25
+                    * ((s_up * u[up, i] - s_down * u[down, i]) + (s_up * u[up, i + 1] - s_down * u[down, i + 1]))
+                    / dy
+                )
                 sigma_xy = 0.5 * coefficient * (du_dy + (v[row, i + 1] - v[row, i]) / dx)
             if k > 0:
                 rate[1, j, k - 1] += sigma_xx / dx
@@ -242,7 +247,8 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
     """Gravity and friction over Δt into ``out``: the implicit-midpoint step of
     :meth:`.sources.Sources.step` (backward Euler over Δt where the half step stops the cell
     or turns its velocity); h is copied.  ``wall_coefficient`` is
-    tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls, applied to the first and last rows."""
+    tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls, applied to the first and last rows.
+    """
     ny, nx = q.shape[1], q.shape[2]
     for j in range(ny):
         wall = wall_coefficient if (j == 0 or j == ny - 1) else 0.0
@@ -250,7 +256,8 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
             h, hu, hv = q[0, j, i], q[1, j, i], q[2, j, i]
             out[0, j, i] = h
             half_u, half_v = _backward_euler(
-                h, hu, hv, 0.5 * dt, g_normal, g_along, mu1, mu2, speed_scale, 0.5 * dt * wall * h)
+                h, hu, hv, 0.5 * dt, g_normal, g_along, mu1, mu2, speed_scale, 0.5 * dt * wall * h
+            )
             new_u = 2.0 * half_u - hu
             new_v = 2.0 * half_v - hv
             if half_u * new_u + half_v * new_v <= 0.0:
@@ -271,7 +278,8 @@ NEWTON_ITERATIONS = 40
 @njit(cache=True, error_model="numpy")
 def subcritical_inflow_thickness(flux, invariant, g_normal):
     """h_b with q/h_b − 2√(g cos ζ h_b) = R₋ (:mod:`.boundaries`): Newton on the cubic
-    2c³ + R₋c² − q g cos ζ = 0 from a point above its one positive root, where it is convex."""
+    2c³ + R₋c² − q g cos ζ = 0 from a point above its one positive root, where it is convex.
+    """
     target = flux * g_normal
     c = max(-invariant, 0.0) + target ** (1.0 / 3.0)
     for _ in range(NEWTON_ITERATIONS):
@@ -285,7 +293,8 @@ def subcritical_inflow_thickness(flux, invariant, g_normal):
 @njit(cache=True, error_model="numpy")
 def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, supercritical, h, u, v):
     """Fill the ghost-padded primitive fields h, ū, v̄ (ū = hū/h, 0 where dry) from the state q
-    and the boundary conditions of :mod:`.boundaries` (``flux`` is the inflow q(t))."""
+    and the boundary conditions of :mod:`.boundaries` (``flux`` is the inflow q(t)).
+    """
     g = GHOSTS
     ny, nx = q.shape[1], q.shape[2]
     r0 = g if two_dimensional else 0
@@ -307,7 +316,10 @@ def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, su
             if left >= 0:
                 h[row, k], u[row, k], v[row, k] = h[row, left], sign * u[row, left], v[row, left]
             h[row, g + nx + k], u[row, g + nx + k], v[row, g + nx + k] = (
-                h[row, right], sign * u[row, right], v[row, right])
+                h[row, right],
+                sign * u[row, right],
+                v[row, right],
+            )
         if kind == INFLOW:
             if supercritical:
                 boundary = inflow_thickness
@@ -329,10 +341,10 @@ def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, su
 
 
 @njit(cache=True, error_model="numpy")
-def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall, out, boundary_mass, speeds_x,
-         speeds_y):
+def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y):
     """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps plus, if
-    ν > 0, the viscous stress; returns the largest x- and y-face speeds."""
+    ν > 0, the viscous stress; returns the largest x- and y-face speeds.
+    """
     out[:] = 0.0
     row0 = GHOSTS if two_dimensional else 0
     x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, inflow, out, speeds_x, boundary_mass)
@@ -376,19 +388,23 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
         speed_y = 0.0
         for i in range(g, nxp - g):
             for row in range(g, nyp - g + 1):
-                speed = max(abs(v[row - 1, i]) + math.sqrt(g_normal * h[row - 1, i]),
-                            abs(v[row, i]) + math.sqrt(g_normal * h[row, i]))
+                speed = max(
+                    abs(v[row - 1, i]) + math.sqrt(g_normal * h[row - 1, i]),
+                    abs(v[row, i]) + math.sqrt(g_normal * h[row, i]),
+                )
                 speed_y = max(speed_y, speed)
         rate += speed_y / dy
     return rate, nu * worst
 
 
-SSP_RK3 = np.array([
-    # c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k
-    [1.0, 0.0, 1.0 / 6.0],
-    [0.25, 1.0, 1.0 / 6.0],
-    [2.0 / 3.0, 0.5, 2.0 / 3.0],
-])
+SSP_RK3 = np.array(
+    [
+        # c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k
+        [1.0, 0.0, 1.0 / 6.0],
+        [0.25, 1.0, 1.0 / 6.0],
+        [2.0 / 3.0, 0.5, 2.0 / 3.0],
+    ]
+)
 """Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
 (1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
 
@@ -399,8 +415,23 @@ NEGATIVE_ROUNDOFF = 1e-14
 """h above −NEGATIVE_ROUNDOFF·max h is round-off and set to 0 (:mod:`.solver`)."""
 
 
-(G_NORMAL, G_ALONG, MU1, MU2, SPEED_SCALE, WALL_INVISCID, DX, DY, NU, CFL, FLUX, AMPLITUDE, PERIOD,
- INFLOW_THICKNESS, WALL) = range(15)
+(
+    G_NORMAL,
+    G_ALONG,
+    MU1,
+    MU2,
+    SPEED_SCALE,
+    WALL_INVISCID,
+    DX,
+    DY,
+    NU,
+    CFL,
+    FLUX,
+    AMPLITUDE,
+    PERIOD,
+    INFLOW_THICKNESS,
+    WALL,
+) = range(15)
 """Positions in the ``params`` array of :func:`integrate`: g cos ζ, g sin ζ, μ₁, μ₂, the speed scale
 and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; the Courant number; the inflow
 q, forcing amplitude a and period T; the inflow thickness; from WALL on, the four numbers of the
@@ -422,8 +453,18 @@ def inflow_flux(params, t):
 @njit(cache=True, error_model="numpy")
 def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v):
     """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (:meth:`.solver.Model.time_step`)."""
-    pad_primitive(q, kind, two_dimensional, params[G_NORMAL], inflow_flux(params, t), params[INFLOW_THICKNESS],
-                  supercritical, h, u, v)
+    pad_primitive(
+        q,
+        kind,
+        two_dimensional,
+        params[G_NORMAL],
+        inflow_flux(params, t),
+        params[INFLOW_THICKNESS],
+        supercritical,
+        h,
+        u,
+        v,
+    )
     rate, viscous = time_step_rates(h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU])
     combined = rate + viscous / VISCOUS_SAFETY
     return min(params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
@@ -432,7 +473,8 @@ def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, 
 @njit(cache=True, error_model="numpy")
 def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, out):
     """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
-    through the x-boundaries during the step, per metre of width in one dimension)."""
+    through the x-boundaries during the step, per metre of width in one dimension).
+    """
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
     dq = np.empty_like(q)
@@ -440,16 +482,50 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
     speeds_x = np.empty(ny)
     speeds_y = np.empty(nx)
     start = np.empty_like(q)
-    sources(q, 0.5 * dt, g_normal, params[G_ALONG], params[MU1], params[MU2], params[SPEED_SCALE],
-            params[WALL_INVISCID], start)
+    sources(
+        q,
+        0.5 * dt,
+        g_normal,
+        params[G_ALONG],
+        params[MU1],
+        params[MU2],
+        params[SPEED_SCALE],
+        params[WALL_INVISCID],
+        start,
+    )
     stage = start.copy()
     inflow = 0.0
     for k in range(tableau.shape[0]):
         weight, final_weight = tableau[k, 0], tableau[k, 2]
-        pad_primitive(stage, kind, two_dimensional, g_normal, inflow_flux(params, t + tableau[k, 1] * dt),
-                      params[INFLOW_THICKNESS], supercritical, h, u, v)
-        speed_x, speed_y = rate(h, u, v, two_dimensional, g_normal, dx, dy, kind == INFLOW, params[NU], walls,
-                                params[WALL:], dq, boundary_mass, speeds_x, speeds_y)
+        pad_primitive(
+            stage,
+            kind,
+            two_dimensional,
+            g_normal,
+            inflow_flux(params, t + tableau[k, 1] * dt),
+            params[INFLOW_THICKNESS],
+            supercritical,
+            h,
+            u,
+            v,
+        )
+        speed_x, speed_y = rate(
+            h,
+            u,
+            v,
+            two_dimensional,
+            g_normal,
+            dx,
+            dy,
+            kind == INFLOW,
+            params[NU],
+            walls,
+            params[WALL:],
+            dq,
+            boundary_mass,
+            speeds_x,
+            speeds_y,
+        )
         if dt * (speed_x / dx + speed_y / dy) >= 1.0:  # NaN speeds go on, to be named as such below
             return STEP_COURANT, 0.0
         net = 0.0
@@ -460,8 +536,17 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
             for j in range(ny):
                 for i in range(nx):
                     stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
-    sources(stage, 0.5 * dt, g_normal, params[G_ALONG], params[MU1], params[MU2], params[SPEED_SCALE],
-            params[WALL_INVISCID], out)
+    sources(
+        stage,
+        0.5 * dt,
+        g_normal,
+        params[G_ALONG],
+        params[MU1],
+        params[MU2],
+        params[SPEED_SCALE],
+        params[WALL_INVISCID],
+        out,
+    )
     largest = 0.0
     for j in range(ny):
         for i in range(nx):
@@ -500,8 +585,9 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
         outcome = STEP_BAD
         volume = 0.0
         for _ in range(MAX_RETRIES + 1):
-            outcome, volume = _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v,
-                                    work)
+            outcome, volume = _step(
+                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, work
+            )
             if outcome == STEP_OK:
                 break
             dt *= 0.5
@@ -517,14 +603,26 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
 def _load() -> None:
     """Load (or, with an empty cache, compile) the time loop at import, as a Fortran extension is
     loaded at import: a run's first step then costs what the others do.  One step of a small
-    dry-bed state in each dimensionality."""
+    dry-bed state in each dimensionality.
+    """
     params = np.zeros(WALL + 4)
     params[G_NORMAL], params[DX], params[DY], params[CFL], params[PERIOD] = 9.0, 1.0, 1.0, 0.4, np.inf
     for rows, two_dimensional in ((1, False), (4, True)):
         state = np.zeros((3, rows, 4))
         state[0, :, 0] = 1.0
-        integrate(state, 0.0, 1e-3, 1, PERIODIC, WALL_FRICTIONLESS, two_dimensional, False, params, SSP_RK3,
-                  np.empty_like(state))
+        integrate(
+            state,
+            0.0,
+            1e-3,
+            1,
+            PERIODIC,
+            WALL_FRICTIONLESS,
+            two_dimensional,
+            False,
+            params,
+            SSP_RK3,
+            np.empty_like(state),
+        )
 
 
 _load()

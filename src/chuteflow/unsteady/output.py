@@ -32,7 +32,8 @@ def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
 
 def _frames_dataset(times, frames, net_inflow, steps, grid: Grid, scenario: Scenario) -> xr.Dataset:
     """h, ū, v̄, mass and mass_in of the states ``frames`` (frames, 3, ny, nx) at ``times``, and the
-    cumulative ``steps`` at each (left out if ``None``)."""
+    cumulative ``steps`` at each (left out if ``None``).
+    """
     u, v = velocities(frames.transpose(1, 0, 2, 3))
     h = frames[:, 0]
     density = scenario.material.bulk_density_kg_m3
@@ -48,16 +49,25 @@ def _frames_dataset(times, frames, net_inflow, steps, grid: Grid, scenario: Scen
     else:
         dims = ("time", "x")
         fields = {"h": h[:, 0], "u": u[:, 0], "v": v[:, 0]}
-    names = {"h": "flow thickness", "u": "depth-averaged downslope velocity",
-             "v": "depth-averaged cross-slope velocity"}
+    names = {
+        "h": "flow thickness",
+        "u": "depth-averaged downslope velocity",
+        "v": "depth-averaged cross-slope velocity",
+    }
     data = {
         name: (dims, values, {"units": "m" if name == "h" else "m s-1", "long_name": names[name]})
         for name, values in fields.items()
     }
-    data["mass"] = ("time", density * grid.cell_area * h.sum(axis=(1, 2)),
-                    {"units": mass_unit, "long_name": "mass in the domain"})
-    data["mass_in"] = ("time", density * np.asarray(net_inflow),
-                       {"units": mass_unit, "long_name": "cumulative mass in through the x-boundaries"})
+    data["mass"] = (
+        "time",
+        density * grid.cell_area * h.sum(axis=(1, 2)),
+        {"units": mass_unit, "long_name": "mass in the domain"},
+    )
+    data["mass_in"] = (
+        "time",
+        density * np.asarray(net_inflow),
+        {"units": mass_unit, "long_name": "cumulative mass in through the x-boundaries"},
+    )
     if steps is not None:
         data["steps"] = ("time", np.asarray(steps, dtype=np.int32), {"long_name": "time steps taken since t = 0"})
     attrs = {
@@ -81,15 +91,17 @@ class FrameFile:
     def __init__(self, path: Path, grid: Grid, scenario: Scenario):
         self.path, self.grid, self.scenario = Path(path), grid, scenario
         with netcdf_file(self.path, "r", mmap=False) as reader:
-            self.layout = [(name, var.data.dtype.newbyteorder(">"), var.data.shape[1:])
-                           for name, var in reader.variables.items() if var.isrec]
+            self.layout = [
+                (name, var.data.dtype.newbyteorder(">"), var.data.shape[1:])
+                for name, var in reader.variables.items()
+                if var.isrec
+            ]
             self.records = reader._recs  # noqa: SLF001 (the record count of the header)
 
     @classmethod
     def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> "FrameFile":
         """A new file at ``path`` (replacing any) holding ``frame``."""
-        dataset = _frames_dataset(np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], grid,
-                                  scenario)
+        dataset = _frames_dataset(np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], grid, scenario)
         dataset.to_netcdf(path, engine="scipy", unlimited_dims=["time"])
         return cls(Path(path), grid, scenario)
 
@@ -102,14 +114,19 @@ class FrameFile:
                 raise ValueError(f"--resume: {path} holds a run of another scenario")
             last = dataset.isel(time=-1)
             h, u, v = (np.asarray(last[name].values, dtype=float).reshape(grid.ny, grid.nx) for name in "huv")
-            frame = Frame(float(last["time"]), np.stack([h, h * u, h * v]), int(last["steps"]),
-                          float(last["mass_in"]) / scenario.material.bulk_density_kg_m3)
+            frame = Frame(
+                float(last["time"]),
+                np.stack([h, h * u, h * v]),
+                int(last["steps"]),
+                float(last["mass_in"]) / scenario.material.bulk_density_kg_m3,
+            )
         return cls(Path(path), grid, scenario), frame
 
     def append(self, frame: Frame) -> None:
         """Add ``frame`` as the next record: data first, then the record count, each made durable."""
-        values = _frames_dataset(np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], self.grid,
-                                 self.scenario)
+        values = _frames_dataset(
+            np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], self.grid, self.scenario
+        )
         padded = len(self.layout) > 1
         record = bytearray()
         for name, dtype, shape in self.layout:

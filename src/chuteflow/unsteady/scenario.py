@@ -233,9 +233,7 @@ def _material(value) -> Material:
 
 
 def _domain(value) -> Domain:
-    _check_keys(
-        value, "domain", {"length_m", "cells_x"}, {"width_m", "cells_y", "x_boundary", "walls"}
-    )
+    _check_keys(value, "domain", {"length_m", "cells_x"}, {"width_m", "cells_y", "x_boundary", "walls"})
     length = _number("domain.length_m", value["length_m"], 0.0, math.inf)
     cells_x = _integer("domain.cells_x", value["cells_x"], MIN_CELLS)
     width = value.get("width_m")
@@ -269,9 +267,16 @@ def _domain(value) -> Domain:
     else:
         _choice("domain.x_boundary", boundary, ("periodic", "closed"))
     return Domain(
-        length_m=length, width_m=width, cells_x=cells_x, cells_y=cells_y, x_boundary=boundary,
-        walls=walls, inflow_mass_flux_kg_s=flux,
-        inflow_thickness_m=thickness, inflow_amplitude=amplitude, inflow_period_s=period,
+        length_m=length,
+        width_m=width,
+        cells_x=cells_x,
+        cells_y=cells_y,
+        x_boundary=boundary,
+        walls=walls,
+        inflow_mass_flux_kg_s=flux,
+        inflow_thickness_m=thickness,
+        inflow_amplitude=amplitude,
+        inflow_period_s=period,
     )
 
 
@@ -307,18 +312,24 @@ def _initial(value, domain: Domain, steady_velocity) -> Initial:
             return Initial(kind, thickness, velocity)
         perturbation = value["perturbation"]
         key = "initial.perturbation"
-        _check_keys(perturbation, key, {"amplitude", "wavelength_m"},
-                    {"velocity_amplitude_m_s", "velocity_phase_deg"})
+        _check_keys(perturbation, key, {"amplitude", "wavelength_m"}, {"velocity_amplitude_m_s", "velocity_phase_deg"})
         return Initial(
-            kind, thickness, velocity,
+            kind,
+            thickness,
+            velocity,
             amplitude=_number(f"{key}.amplitude", perturbation["amplitude"], 0.0, 1.0, low_open=False),
             wavelength_m=_number(f"{key}.wavelength_m", perturbation["wavelength_m"], 0.0, math.inf),
             velocity_amplitude_m_s=_number(
-                f"{key}.velocity_amplitude_m_s", perturbation.get("velocity_amplitude_m_s", 0.0),
-                -math.inf, math.inf),
+                f"{key}.velocity_amplitude_m_s", perturbation.get("velocity_amplitude_m_s", 0.0), -math.inf, math.inf
+            ),
             velocity_phase_deg=_number(
-                f"{key}.velocity_phase_deg", perturbation.get("velocity_phase_deg", 0.0), -360.0, 360.0,
-                low_open=False, high_open=False),
+                f"{key}.velocity_phase_deg",
+                perturbation.get("velocity_phase_deg", 0.0),
+                -360.0,
+                360.0,
+                low_open=False,
+                high_open=False,
+            ),
         )
     if kind == "dam_break":
         dam = _number("initial.dam_position_m", value["dam_position_m"], 0.0, domain.length_m)
@@ -340,7 +351,9 @@ def _initial(value, domain: Domain, steady_velocity) -> Initial:
 def scenario_from_mapping(mapping: Mapping) -> Scenario:
     """Check ``mapping`` (the parsed YAML) against the schema of this module; return the scenario."""
     _check_keys(
-        mapping, "", {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
+        mapping,
+        "",
+        {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
         {"material", "basal_friction", "viscous", "cfl"},
     )
     material = _material(mapping.get("material", {}) or {})
@@ -362,8 +375,11 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         raise _key_error("domain.walls", "no-slip walls need viscous: true (no shear stress without it)")
     if domain.walls is not None and not domain.walls.is_no_slip and not domain.walls.is_constant:
         if not viscous or coulomb is not None:
-            raise _key_error("domain.walls", "a rate-dependent wall law needs viscous: true and basal_friction: "
-                             "pouliquen (its û = |ū|/ū₀(h) is scaled with the uniform velocity (4.8))")
+            raise _key_error(
+                "domain.walls",
+                "a rate-dependent wall law needs viscous: true and basal_friction: "
+                "pouliquen (its û = |ū|/ū₀(h) is scaled with the uniform velocity (4.8))",
+            )
 
     def steady_velocity(thickness: float) -> float:
         if coulomb is not None:
@@ -378,8 +394,15 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
     interval = _number("output_interval_s", mapping["output_interval_s"], 0.0, end_time, high_open=False)
     cfl = _number("cfl", mapping.get("cfl", 0.4), 0.0, 1.0)
     return Scenario(
-        slope_deg=slope, material=material, coulomb_deg=coulomb, viscous=viscous, domain=domain,
-        initial=initial, end_time_s=end_time, output_interval_s=interval, cfl=cfl,
+        slope_deg=slope,
+        material=material,
+        coulomb_deg=coulomb,
+        viscous=viscous,
+        domain=domain,
+        initial=initial,
+        end_time_s=end_time,
+        output_interval_s=interval,
+        cfl=cfl,
         mapping_json=json.dumps(mapping, sort_keys=True),
     )
 

@@ -90,8 +90,13 @@ class Model:
         if domain.x_boundary == "inflow":
             inflow_flux = domain.inflow_mass_flux_kg_s / (material.bulk_density_kg_m3 * grid.dy * grid.ny)
         boundaries = Boundaries(
-            domain.x_boundary, grid.two_dimensional, g_normal, inflow_flux, domain.inflow_thickness_m or 0.0,
-            domain.inflow_amplitude, domain.inflow_period_s or math.inf,
+            domain.x_boundary,
+            grid.two_dimensional,
+            g_normal,
+            inflow_flux,
+            domain.inflow_thickness_m or 0.0,
+            domain.inflow_amplitude,
+            domain.inflow_period_s or math.inf,
         )
         wall = domain.walls
         walls, wall_law = kernels.WALL_FRICTIONLESS, np.array([0.0, 0.0, 1.0, 1.0])
@@ -100,8 +105,14 @@ class Model:
         elif wall is not None and wall.dynamic_deg > 0.0:
             walls = kernels.WALL_FRICTION
             u0_coefficient = 1.0 if wall.is_constant else material.uniform_velocity_m_s(scenario.slope_deg, 1.0)
-            wall_law = np.array([math.tan(math.radians(wall.static_deg)) * g_normal,
-                                 math.tan(math.radians(wall.dynamic_deg)) * g_normal, wall.scale, u0_coefficient])
+            wall_law = np.array(
+                [
+                    math.tan(math.radians(wall.static_deg)) * g_normal,
+                    math.tan(math.radians(wall.dynamic_deg)) * g_normal,
+                    wall.scale,
+                    u0_coefficient,
+                ]
+            )
         if scenario.coulomb_deg is None:
             mu1, mu2 = material.mu1, material.mu2
             speed_scale = material.beta * math.sqrt(g_normal) / material.length_scale_m
@@ -109,7 +120,10 @@ class Model:
             mu1 = mu2 = math.tan(math.radians(scenario.coulomb_deg))
             speed_scale = 0.0
         sources = Sources(
-            g_normal=g_normal, g_along=g * math.sin(zeta), mu1=mu1, mu2=mu2,
+            g_normal=g_normal,
+            g_along=g * math.sin(zeta),
+            mu1=mu1,
+            mu2=mu2,
             speed_scale=speed_scale,
             wall_mu_g_over_2dy=wall_law[0] / (2.0 * grid.dy) if not scenario.viscous else 0.0,
         )
@@ -120,7 +134,13 @@ class Model:
         grid = self.grid
         h, u, v = pad(q, self.boundaries, t)
         dq, speed_x, speed_y, (left, right) = flux_divergence(
-            h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal,
+            h,
+            u,
+            v,
+            grid.dx,
+            grid.dy,
+            grid.two_dimensional,
+            self.boundaries.g_normal,
             inflow=self.boundaries.x_boundary == "inflow",
         )
         if self.nu:
@@ -133,11 +153,25 @@ class Model:
     def params(self) -> np.ndarray:
         """The numbers of :func:`.kernels.integrate`, in the order of its ``params`` indices."""
         sources, bounds, grid = self.sources, self.boundaries, self.grid
-        return np.array([
-            sources.g_normal, sources.g_along, sources.mu1, sources.mu2, sources.speed_scale,
-            sources.wall_mu_g_over_2dy, grid.dx, grid.dy, self.nu, self.cfl, bounds.inflow_flux,
-            bounds.inflow_amplitude, bounds.inflow_period, bounds.inflow_thickness, *self.wall_law,
-        ])
+        return np.array(
+            [
+                sources.g_normal,
+                sources.g_along,
+                sources.mu1,
+                sources.mu2,
+                sources.speed_scale,
+                sources.wall_mu_g_over_2dy,
+                grid.dx,
+                grid.dy,
+                self.nu,
+                self.cfl,
+                bounds.inflow_flux,
+                bounds.inflow_amplitude,
+                bounds.inflow_period,
+                bounds.inflow_thickness,
+                *self.wall_law,
+            ]
+        )
 
     def integrate(self, q: np.ndarray, t: float, target: float, max_steps: int, step_number: int) -> "Advance":
         """Advance q in place from t towards ``target`` by at most ``max_steps`` steps (:func:`.kernels.integrate`).
@@ -149,11 +183,22 @@ class Model:
         bounds = self.boundaries
         work = np.empty_like(q)
         outcome, reached, steps, inflow, dt = kernels.integrate(
-            q, t, target, max_steps, bounds.kind, self.walls,
-            self.grid.two_dimensional, bool(bounds.inflow_supercritical), self.params, kernels.SSP_RK3, work)
+            q,
+            t,
+            target,
+            max_steps,
+            bounds.kind,
+            self.walls,
+            self.grid.two_dimensional,
+            bool(bounds.inflow_supercritical),
+            self.params,
+            kernels.SSP_RK3,
+            work,
+        )
         if outcome != kernels.STEP_OK:
-            problem = ("Courant condition broken in a stage" if outcome == kernels.STEP_COURANT
-                       else _bad_cell(work, self.grid))
+            problem = (
+                "Courant condition broken in a stage" if outcome == kernels.STEP_COURANT else _bad_cell(work, self.grid)
+            )
             raise SolverFailure(
                 f"step {step_number + steps} at t = {reached:.6g} s: {problem} after {MAX_RETRIES} halvings of the "
                 f"time step (last dt = {dt:.3g} s)"
@@ -250,8 +295,12 @@ class Stopped(Exception):  # noqa: N818 (not an error: the run was asked to stop
         self.t = t
 
 
-def frames(scenario: Scenario, progress: ProgressCallback | None = None, start: Frame | None = None,
-           should_stop: Callable[[], bool] | None = None) -> Iterator[Frame]:
+def frames(
+    scenario: Scenario,
+    progress: ProgressCallback | None = None,
+    start: Frame | None = None,
+    should_stop: Callable[[], bool] | None = None,
+) -> Iterator[Frame]:
     """The frames of ``scenario`` as they are computed: t = 0 first, or, from ``start`` (a frame of
     an earlier run of the same scenario), the frames after it.
 
@@ -287,6 +336,10 @@ def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
     clock = time.perf_counter()
     kept = list(frames(scenario, progress))
     return Run(
-        np.array([f.t for f in kept]), np.array([f.q for f in kept]), np.array([f.net_inflow for f in kept]),
-        kept[-1].steps, time.perf_counter() - clock, Grid.of(scenario.domain),
+        np.array([f.t for f in kept]),
+        np.array([f.q for f in kept]),
+        np.array([f.net_inflow for f in kept]),
+        kept[-1].steps,
+        time.perf_counter() - clock,
+        Grid.of(scenario.domain),
     )

@@ -69,8 +69,10 @@ class Sources:
 
     def step(self, q: np.ndarray, dt: float) -> np.ndarray:
         """Δt of gravity and friction at second order: the implicit midpoint step of the docstring
-        (a new state; q is kept), by the compiled :func:`.kernels.sources`."""
+        (a new state; q is kept), by the compiled :func:`.kernels.sources`.
+        """
         new = np.empty_like(q)
-        kernels.sources(q, dt, self.g_normal, self.g_along, self.mu1, self.mu2, self.speed_scale,
-                        self.wall_mu_g_over_2dy, new)
+        kernels.sources(
+            q, dt, self.g_normal, self.g_along, self.mu1, self.mu2, self.speed_scale, self.wall_mu_g_over_2dy, new
+        )
         return new

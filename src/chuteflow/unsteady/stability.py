@@ -74,7 +74,7 @@ class UniformFlow:
 
     @property
     def g_normal(self) -> float:
-        """g cos ζ [m s⁻²]."""
+        """G cos ζ [m s⁻²]."""
         return self.material.g_normal(self.slope_deg)
 
     @property
@@ -137,8 +137,7 @@ def cutoff_wavenumber(flow: UniformFlow, k_max: float = 1e6) -> float:
     """k_c [m⁻¹] above which all waves decay (viscous flow with Fr > 2/3)."""
     if not flow.viscous or flow.froude <= 2.0 / 3.0:
         raise ValueError(
-            f"no viscous cut-off: needs viscous flow with Fr > 2/3 (Fr = {flow.froude:.4g}, "
-            f"viscous = {flow.viscous})"
+            f"no viscous cut-off: needs viscous flow with Fr > 2/3 (Fr = {flow.froude:.4g}, viscous = {flow.viscous})"
         )
 
     def real_part(log_k: float) -> float:

@@ -66,12 +66,23 @@ def _harmonic_mean(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return 2.0 * a * b / np.maximum(a + b, np.finfo(float).tiny)
 
 
-def add_viscous_rate(rate: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarray, nu: float, dx: float,
-                     dy: float, two_dimensional: bool, walls: int, wall_law: np.ndarray) -> None:
+def add_viscous_rate(
+    rate: np.ndarray,
+    h: np.ndarray,
+    u: np.ndarray,
+    v: np.ndarray,
+    nu: float,
+    dx: float,
+    dy: float,
+    two_dimensional: bool,
+    walls: int,
+    wall_law: np.ndarray,
+) -> None:
     """Add the viscous rates of (hū, hv̄) on the interior cells, from the ghost-padded h, ū, v̄, to ``rate[1:]``.
 
     ``rate`` is the (3, ny, nx) rate of the flux (:func:`.flux.flux_divergence`), which this
-    completes; ``walls`` and ``wall_law`` are the wall kind and numbers of :class:`.solver.Model`.  The loops are the compiled
+    completes; ``walls`` and ``wall_law`` are the wall kind and numbers of :class:`.solver.Model`.
+    The loops are the compiled
     :func:`.kernels.viscous_x` and :func:`.kernels.viscous_y` (the no-slip wall stress,
     σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy), capped at ½ tan ζ_w g cos ζ h₁² for Coulomb walls).
     """
@@ -85,7 +96,8 @@ def add_viscous_rate(rate: np.ndarray, h: np.ndarray, u: np.ndarray, v: np.ndarr
 def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:
     """h̄^{3/2} on the x-faces (between columns g−1 … nx+g−1 and their right neighbours, interior
     rows) and, in two dimensions, on the y-faces (rows g−1 … ny+g−1 and their upper neighbours,
-    interior columns) of the ghost-padded thickness ``h``, h̄ the harmonic mean of the two cells."""
+    interior columns) of the ghost-padded thickness ``h``, h̄ the harmonic mean of the two cells.
+    """
     g = GHOSTS
     rows = slice(g, -g) if two_dimensional else slice(None)
     x_faces = _harmonic_mean(h[rows, g - 1 : -g], h[rows, g : -g + 1]) ** 1.5
@@ -95,10 +107,10 @@ def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.nd
     return x_faces, _harmonic_mean(h[g - 1 : -g, cols], h[g : -g + 1, cols]) ** 1.5
 
 
-def viscous_time_step(padded_h: np.ndarray, faces, nu: float, dx: float, dy: float,
-                      two_dimensional: bool) -> float:
+def viscous_time_step(padded_h: np.ndarray, faces, nu: float, dx: float, dy: float, two_dimensional: bool) -> float:
     """The viscous Δt limit of the module docstring for the ghost-padded thickness, whose
-    :func:`face_powers` are ``faces``, or ∞ if ν = 0."""
+    :func:`face_powers` are ``faces``, or ∞ if ν = 0.
+    """
     if nu == 0.0:
         return np.inf
     g = GHOSTS
