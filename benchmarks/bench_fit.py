@@ -26,6 +26,8 @@ import time
 import numpy as np
 
 from chuteflow.measured import fitting
+from chuteflow.measured import synthetic
+from chuteflow.measured.observations import observations
 from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
 from chuteflow.physics.walls import NO_SLIP, Wall
 
@@ -37,18 +39,18 @@ DATA_LEVEL = 2 * DEFAULT_RESOLUTION
 """Mesh level of the full theory's synthetic data; the fits use the default level."""
 
 
-def synthetic(law: Wall, channels, points: int, noise: float, seed: int, theory: str):
-    return fitting.synthetic_surface_velocity(law, channels, points, noise, np.random.default_rng(seed),
-                                              theory=theory, resolution=DATA_LEVEL)
+def generated(law: Wall, channels, points: int, noise: float, seed: int, theory: str):
+    return synthetic.surface_velocity(law, channels, points, noise, np.random.default_rng(seed),
+                                      theory=theory, resolution=DATA_LEVEL)
 
 
 def constant_fits(name: str, channels, seeds: int, theory: str) -> None:
     times, inside, mesh_errors, values = [], 0, [], []
     for seed in range(seeds):
-        table = synthetic(Wall.coulomb(TRUE_ZETA_W_DEG), channels, POINTS, NOISE_M_S, seed, theory)
+        table = generated(Wall.coulomb(TRUE_ZETA_W_DEG), channels, POINTS, NOISE_M_S, seed, theory)
         fitting.solution_for.cache_clear()  # time cold fits only
         start = time.perf_counter()
-        result = fitting.fit_wall_friction(fitting.observations(table), theory=theory)
+        result = fitting.fit_wall_friction(observations(table), theory=theory)
         times.append(time.perf_counter() - start)
         estimate = result.parameters["zeta_w_deg"]
         inside += estimate.ci_low <= TRUE_ZETA_W_DEG <= estimate.ci_high
@@ -66,9 +68,9 @@ def constant_fits(name: str, channels, seeds: int, theory: str) -> None:
 def law_fit(theory: str) -> None:
     law = Wall(2.0, 9.0, 0.3)
     channels = [CHANNELS["fig10"], CHANNELS["fig11"], (30.0, 3.0, 27.0), (50.0, 6.0, 25.0)]
-    table = synthetic(law, channels, 30, 0.005, 0, theory)
+    table = generated(law, channels, 30, 0.005, 0, theory)
     start = time.perf_counter()
-    result = fitting.fit_wall_friction(fitting.observations(table), "law", theory=theory)
+    result = fitting.fit_wall_friction(observations(table), "law", theory=theory)
     print(f"{theory} law fit, 4 channels x 30 points, true {law}: {time.perf_counter() - start:.1f} s, "
           f"{result.evaluations} evaluations")
     for name, estimate in result.parameters.items():
@@ -85,17 +87,17 @@ def angles() -> None:
         print(f"fig11 channel, level {DEFAULT_RESOLUTION}, zeta_w = {zeta_w:g} deg: u(0, 1) = "
               f"{solution.u_wall_surface:.4f}, RMS of u_s minus the sticking walls' {jump:.4f}")
     for zeta_w in (15.0, 25.0, 27.0, 35.0):
-        table = synthetic(Wall.coulomb(zeta_w), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, "full")
+        table = generated(Wall.coulomb(zeta_w), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, "full")
         start = time.perf_counter()
-        estimate = fitting.fit_wall_friction(fitting.observations(table), theory="full").parameters["zeta_w_deg"]
+        estimate = fitting.fit_wall_friction(observations(table), theory="full").parameters["zeta_w_deg"]
         print(f"full fit, 2 x {POINTS} points, true zeta_w = {zeta_w:g} deg ({time.perf_counter() - start:.1f} s): "
               + (f"{estimate.value:.3f} [{estimate.ci_low:.3f}, {estimate.ci_high:.3f}], mesh error "
                  f"{estimate.mesh_error:.2g}" if estimate.identifiable else estimate.note))
 
 
 def profile(theory: str) -> None:
-    table = synthetic(Wall.coulomb(TRUE_ZETA_W_DEG), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, theory)
-    data = fitting.observations(table)
+    table = generated(Wall.coulomb(TRUE_ZETA_W_DEG), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, theory)
+    data = observations(table)
     fitting.solution_for.cache_clear()
     profiler = cProfile.Profile()
     profiler.runcall(fitting.fit_wall_friction, data, theory=theory)

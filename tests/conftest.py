@@ -22,6 +22,10 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import pytest  # noqa: E402
 
+# The tests live in folders by kind (unit/<subpackage>, verification, workflow, docs) and are
+# imported by path (``--import-mode=importlib``); their shared helpers (workflow_runs) sit here.
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
 SHARED = "CHUTEFLOW_TEST_SHARED"
 """Environment variable naming the folder the cold run is made in, shared by the workers."""
 

@@ -9,7 +9,7 @@ import ast
 import re
 from pathlib import Path
 
-REPOSITORY = Path(__file__).resolve().parents[2]
+REPOSITORY = Path(__file__).resolve().parents[2]  # tests/unit/ -> the repository
 PACKAGE = REPOSITORY / "src" / "chuteflow"
 ROW = re.compile(r"^\| `(\w+)/` \| (\d+) \|", re.M)
 

@@ -162,7 +162,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     from chuteflow.steady.theory import DEPTH_AVERAGED
 
     channel = _channel(args)
-    solution = channel.solve(DEPTH_AVERAGED)
+    solution = channel.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, channel, y_hat, {"u_hat": solution.depth_averaged_velocity(y_hat),
@@ -257,6 +257,7 @@ def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _fit(args: argparse.Namespace) -> dict:
     from chuteflow.measured import fitting
+    from chuteflow.measured.observations import observations
     from chuteflow.measured.misfit import load_measurements
     from chuteflow.measured.schemas import MASS_FLUX, SURFACE_VELOCITY
 
@@ -274,7 +275,7 @@ def _fit(args: argparse.Namespace) -> dict:
             tables[schema] = load_measurements(path, schema, material)
         except (FileNotFoundError, ValueError) as error:
             raise UsageError(f"{option}: {error}") from None
-    data = fitting.observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
+    data = observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
     numerics = {} if args.resolution is None else {"resolution": args.resolution}
     result = fitting.fit_wall_friction(data, args.model, args.theory, **numerics)
     output = result.as_dict()

@@ -14,7 +14,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from chuteflow.steady.channel import MM  # noqa: E402
-from chuteflow.measured.fitting import FitResult, Observations, predict, solution_for  # noqa: E402
+from chuteflow.measured.fitting import FitResult, predict, solution_for  # noqa: E402
+from chuteflow.measured.observations import Observations  # noqa: E402
 
 
 def _label(channel) -> str:

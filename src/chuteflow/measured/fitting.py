@@ -93,17 +93,15 @@ from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
-import pandas as pd
 
 from chuteflow.base.checks import require_in_range
 from chuteflow.base.roots import brentq
-from chuteflow.steady.channel import Channel
 from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
-from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, THEORIES, check_theory
-from chuteflow.physics.material import TABLE1, Material
-from chuteflow.measured.schemas import ROW_COLUMN, MeasurementFileError, Problem
-from chuteflow.physics.walls import NO_SLIP, Wall
+from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, check_theory
+from chuteflow.physics.material import Material
+from chuteflow.measured.observations import Observations
+from chuteflow.physics.walls import Wall
 
 MODELS = ("constant", "law")
 """The wall models :func:`fit_wall_friction` fits."""
@@ -138,80 +136,6 @@ MAX_EVALUATIONS = 100
 
 class FitNotConverged(RuntimeError):
     """``least_squares`` stopped without meeting its tolerances; the message has the RSS history."""
-
-
-@dataclass(frozen=True)
-class Observations:
-    """Measured points, scaled: one row per point, with the channel (W, h₀, ζ) it belongs to."""
-
-    channels: tuple[Channel, ...]
-    """The distinct measured channels (wall friction unset; used for ε, ū₀ and M₀)."""
-    channel: np.ndarray
-    """Index into ``channels`` of each point."""
-    y_hat: np.ndarray
-    """ŷ = y/W of a surface-velocity point; NaN for a mass-flux point."""
-    value: np.ndarray
-    """Measured u_s/ū₀ or M/M₀."""
-    sigma: np.ndarray
-    """Scaled uncertainty of each point (ones when the data are unweighted)."""
-    weighted: bool
-    """Whether the residuals are divided by the measured uncertainties."""
-
-    @property
-    def points(self) -> int:
-        """Number of points."""
-        return len(self.value)
-
-    @property
-    def is_flux(self) -> np.ndarray:
-        """Which points are mass fluxes."""
-        return np.isnan(self.y_hat)
-
-
-def observations(
-    surface_velocity: pd.DataFrame | None = None,
-    mass_flux: pd.DataFrame | None = None,
-    material: Material = TABLE1,
-) -> Observations:
-    """The points of validated measurement tables (:func:`chuteflow.measured.misfit.load_measurements`).
-
-    A slope outside (ζ₁, ζ₂) of ``material`` raises :class:`MeasurementFileError` naming the
-    file and data row.
-    """
-    channels: dict[tuple[float, float, float], int] = {}
-    made: list[Channel] = []
-    rows: list[tuple[int, float, float, float]] = []  # channel, ŷ, value, σ (NaN: none given)
-    for table, is_flux in ((surface_velocity, False), (mass_flux, True)):
-        if table is None:
-            continue
-        source = table.attrs.get("source", "measured table")
-        for position, row in enumerate(table.to_dict("records"), start=1):
-            key = (float(row["W_mm"]), float(row["h0_mm"]), float(row["slope_deg"]))
-            if key not in channels:
-                try:
-                    made.append(Channel.from_mm(*key, NO_SLIP, material))
-                except ValueError as error:
-                    raise MeasurementFileError(
-                        [Problem(source, str(error), row=int(row.get(ROW_COLUMN, position)))]
-                    ) from None
-                channels[key] = len(made) - 1
-            channel = made[channels[key]]
-            if is_flux:
-                scale = channel.inviscid_mass_flux_kg_s
-                rows.append((channels[key], math.nan, row["M_kg_s"] / scale,
-                             row.get("M_err_kg_s", math.nan) / scale))
-            else:
-                scale = channel.uniform_velocity_m_s
-                rows.append((channels[key], row["y_mm"] / row["W_mm"], row["us_m_s"] / scale,
-                             row.get("us_err_m_s", math.nan) / scale))
-    if not rows:
-        raise ValueError("no measurements: give a surface-velocity and/or a mass-flux file")
-    index, y_hat, value, sigma = (np.array(column) for column in zip(*rows))
-    weighted = bool(np.all(sigma > 0.0))  # NaN compares False
-    return Observations(
-        channels=tuple(made), channel=index.astype(int), y_hat=y_hat, value=value,
-        sigma=sigma if weighted else np.ones_like(value), weighted=weighted,
-    )
 
 
 @dataclass(frozen=True)
@@ -665,33 +589,3 @@ def _jacobian_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
                                 math.exp(estimate.ci_high), True)
         estimates[name] = estimate
     return estimates
-
-
-def synthetic_surface_velocity(
-    law: Wall,
-    channels_mm: list[tuple[float, float, float]],
-    points_per_channel: int,
-    noise_m_s: float,
-    rng: np.random.Generator,
-    material: Material = TABLE1,
-    theory: str = "depth-averaged",
-    resolution: int = DEFAULT_RESOLUTION,
-) -> pd.DataFrame:
-    """Surface velocities generated from ``theory`` with ``law`` plus Gaussian noise, for tests.
-
-    Not measurements: rows in the ``surface_velocity`` schema for each (W, h₀, ζ) of
-    ``channels_mm``, at ``points_per_channel`` evenly spaced y, with noise of standard
-    deviation ``noise_m_s`` and that value in ``us_err_m_s``.  ``resolution`` is the mesh level
-    of the full theory.
-    """
-    generating = Theory(theory, resolution)
-    rows = []
-    for width, thickness, zeta in channels_mm:
-        channel = Channel.from_mm(width, thickness, zeta, NO_SLIP, material)
-        solution = solution_for(channel.eps, zeta, material, law, generating)
-        y = np.linspace(0.0, width, points_per_channel)
-        us = channel.uniform_velocity_m_s * solution.surface_velocity(y / width)
-        noisy = np.maximum(us + noise_m_s * rng.standard_normal(len(y)), 0.0)
-        rows += [{"W_mm": width, "h0_mm": thickness, "slope_deg": zeta, "y_mm": yk, "us_m_s": uk,
-                  "us_err_m_s": noise_m_s} for yk, uk in zip(y, noisy)]
-    return pd.DataFrame(rows)

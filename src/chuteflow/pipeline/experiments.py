@@ -7,6 +7,7 @@ import pandas as pd
 
 from chuteflow.measured import misfit as experiments
 from chuteflow.measured import fitting
+from chuteflow.measured.observations import observations
 from chuteflow.studies import sweeps
 from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
 from chuteflow.physics.walls import Wall
@@ -67,7 +68,7 @@ def experiment_fit(settings, material, inputs):
         tables[name] = table if len(table) else None
     if all(table is None for table in tables.values()):
         return {"fit": pd.DataFrame(columns=FIT_COLUMNS)}
-    data = fitting.observations(tables[SURFACE_VELOCITY], tables[MASS_FLUX], material)
+    data = observations(tables[SURFACE_VELOCITY], tables[MASS_FLUX], material)
     rows = []
     for theory in settings["theories"]:
         full = theory == "full"

@@ -22,7 +22,6 @@ from chuteflow.physics.bagnold import SURFACE_FACTOR
 from chuteflow.physics.material import TABLE1, Material
 from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import DepthAveragedSolution, solve_depth_averaged
-from chuteflow.steady.theory import DEPTH_AVERAGED, check_theory
 
 MM = 1.0e-3
 """One millimetre in metres: the tables and measurement files use millimetres."""
@@ -32,7 +31,8 @@ MM = 1.0e-3
 class Channel:
     """A steady uniform flow of thickness h₀ in a channel of width W inclined at ζ (§4, §5).
 
-    The one channel type of the package: the steady theories solve it (:meth:`solve`), the
+    The one channel type of the package: the steady theories solve it
+    (:func:`chuteflow.steady.solve.solve`; :attr:`solution` is the depth-averaged one), the
     studies and fits compare and fit it, and the command line builds it.  A *scaled* channel
     (:meth:`scaled`) is known by its aspect ratio ε alone, which is all the scaled problems
     (4.17)–(4.21) and (6.24)–(6.30) need; its dimensional quantities then raise.  The
@@ -97,22 +97,6 @@ class Channel:
         """The same channel between other walls."""
         return Channel(self.width_m, self.thickness_m, self.slope_deg, wall, self.material, self.name,
                        aspect_ratio=self.aspect_ratio)
-
-    def solve(self, theory: str = DEPTH_AVERAGED, **options):
-        """The scaled solution of ``theory`` (:data:`~chuteflow.steady.theory.THEORIES`) in this channel.
-
-        Both solutions offer ``u_f``, ``depth_averaged_velocity(ŷ)``, ``surface_velocity(ŷ)``,
-        ``width_averaged_velocity(ẑ)`` and ``velocity(ŷ, ẑ)``.  ``options`` go to the solver
-        (:func:`~chuteflow.steady.depth_averaged.solve_depth_averaged` or
-        :func:`~chuteflow.steady.full_rheology.solve_full_rheology`: ``resolution``, ``start``, …).
-        """
-        if check_theory(theory) == DEPTH_AVERAGED:
-            if not options:
-                return self.solution
-            return solve_depth_averaged(self.eps, self.slope_deg, self.wall, material=self.material, **options)
-        from chuteflow.steady.full_rheology import solve_full_rheology  # scikit-fem only when needed
-
-        return solve_full_rheology(self.eps, self.slope_deg, self.wall, material=self.material, **options)
 
     def _dimensional(self) -> None:
         if not self.is_dimensional:

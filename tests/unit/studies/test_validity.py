@@ -1,11 +1,12 @@
 """The map of Figure X6: differences between the depth-averaged theory and the full rheology."""
 
 import re
-from pathlib import Path
 
 import pandas as pd
 import pytest
 import yaml
+
+from workflow_runs import REPOSITORY
 
 from chuteflow import pipeline
 from chuteflow.base import grids as validity_grid
@@ -103,7 +104,7 @@ def test_wall_names_round_trip():
 
 
 def shipped_config() -> dict:
-    return yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text())
+    return yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
 
 
 def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channels():

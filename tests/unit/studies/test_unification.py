@@ -1,9 +1,10 @@
 """Figure X5's comparison of the two theories' surface velocities (chuteflow.studies.unification)."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
+
+from workflow_runs import REPOSITORY
 
 from chuteflow.measured.fitting import FitNotConverged
 from chuteflow.physics.walls import Wall
@@ -94,7 +95,7 @@ def test_the_caption_states_the_answer_of_the_reference_table():
 
     from chuteflow.figures.captions import caption
 
-    repository = Path(__file__).resolve().parents[1]
+    repository = REPOSITORY
     table = pd.read_csv(repository / "tests" / "reference" / "tables" / "x5_wall_law.csv")
     common = table[table["fitted"] == "common"]
     free, bounded = common[common["min_static_deg"] == 0.0], common[common["min_static_deg"] > 0.0]

@@ -1,9 +1,10 @@
 """Scenario checks of chuteflow.unsteady.scenario: each bad key, type or range is named before any step (f)."""
 
 import copy
-from pathlib import Path
 
 import pytest
+
+from workflow_runs import REPOSITORY
 
 from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
 from chuteflow.unsteady.scenario import Scenario
@@ -112,7 +113,7 @@ def test_a_bad_scenario_stops_before_any_time_step():
 
 
 def test_every_example_scenario_is_valid():
-    paths = sorted((Path(__file__).parents[1] / "config" / "scenarios").glob("*.yaml"))
+    paths = sorted((REPOSITORY / "config" / "scenarios").glob("*.yaml"))
     kinds = {load_scenario(path).initial.kind for path in paths}
     boundaries = {load_scenario(path).domain.x_boundary for path in paths}
     assert kinds == {"uniform", "dam_break", "box"} and boundaries == {"periodic", "closed", "inflow"}

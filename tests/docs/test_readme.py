@@ -58,7 +58,7 @@ def fast_variant(command: str) -> str | None:
     """
     command = INSTALL.sub("", command)
     if command.startswith(".venv/bin/python -m pytest"):
-        return command + " --collect-only -q -n 0 tests/test_readme.py"
+        return command + " --collect-only -q -n 0 tests/docs/test_readme.py"
     if command.startswith(".venv/bin/snakemake") and "--report" not in command:
         return command + " --dry-run"
     if command.startswith((".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow",
@@ -107,7 +107,7 @@ def test_the_readme_opens_with_the_two_set_up_commands():
 def check_command(command: str, workdir: Path, capfd) -> None:
     """Run the README ``command`` (its fast variant) in ``workdir``; it must exit with status 0."""
     variant = fast_variant(command)
-    assert variant is not None, f"README command {command!r} is not covered by tests/test_readme.py"
+    assert variant is not None, f"README command {command!r} is not covered by tests/docs/test_readme.py"
     command = shlex.split(variant)
     if command[0] in ENTRY_POINTS and not {"&&", "|", ";"} & set(command):
         status = run_in_process(command, workdir)

@@ -4,18 +4,19 @@ import csv
 import json
 import math
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_bvp
+
+from workflow_runs import REPOSITORY
 
 from chuteflow.physics.friction import scaled_basal_friction
 from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.channel import Channel
 from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 
-QUOTED = Path(__file__).parents[1] / "data" / "paper" / "quoted_uf.csv"
+QUOTED = REPOSITORY / "data" / "paper" / "quoted_uf.csv"
 
 
 def quoted_cases(theory):
