@@ -69,7 +69,7 @@ def compare_point(
                                    resolution=levels[-2],
                                    regularisation=regularisation * REGULARISATION_STEP)
     full = study.finest
-    da_error = depth_averaged.error_estimate
+    depth_averaged_error = depth_averaged.error_estimate
 
     u_f_error = study.error_estimate + regularisation_error(
         {regularisation: study.rows[-2].u_f, smoothed.regularisation: smoothed.u_f}, regularisation
@@ -78,14 +78,14 @@ def compare_point(
 
     profile = full.depth_averaged_velocity(y)
     profile_difference = _max_abs(depth_averaged.depth_averaged_velocity(y), profile)
-    profile_error = _max_abs(profile, smoothed.depth_averaged_velocity(y)) + da_error
+    profile_error = _max_abs(profile, smoothed.depth_averaged_velocity(y)) + depth_averaged_error
 
     surface = full.surface_velocity(y)
     surface_difference = _max_abs(depth_averaged.surface_velocity(y), surface)  # (5.9)
-    surface_error = _max_abs(surface, smoothed.surface_velocity(y)) + da_error
+    surface_error = _max_abs(surface, smoothed.surface_velocity(y)) + depth_averaged_error
 
     resolved = {
-        "resolved_u_f": abs(u_f_difference) > u_f_error + da_error,
+        "resolved_u_f": abs(u_f_difference) > u_f_error + depth_averaged_error,
         "resolved_profile": profile_difference > profile_error,
         "resolved_surface": surface_difference > surface_error,
     }
@@ -95,14 +95,14 @@ def compare_point(
         "eps": float(eps),
         "slope_deg": float(slope_deg),
         "level": levels[-1],
-        "u_f_da": depth_averaged.u_f,
-        "u_f_da_error": da_error,
-        "da_wall_condition": depth_averaged.wall_condition,
+        "u_f_depth_averaged": depth_averaged.u_f,
+        "u_f_depth_averaged_error": depth_averaged_error,
+        "depth_averaged_wall_condition": depth_averaged.wall_condition,
         "u_f_full": full.u_f,
         "u_f_full_error": u_f_error,
         "observed_order": study.observed_order,
         "rel_diff_u_f": u_f_difference / full.u_f,
-        "rel_diff_u_f_error": (u_f_error + da_error) / full.u_f,
+        "rel_diff_u_f_error": (u_f_error + depth_averaged_error) / full.u_f,
         "max_diff_profile": profile_difference,
         "max_diff_profile_error": profile_error,
         "max_diff_surface": surface_difference,
@@ -128,7 +128,7 @@ def column_table(
     with ``eps``, the mesh ``levels`` of its full solve and ``case`` (the name of a channel
     the paper quotes, or ``""``). The columns are those of :func:`compare_point` after
     ``case``: ``wall``, ``zeta_w_deg``, ``eps``, ``slope_deg``, ``level`` (finest mesh level),
-    ``u_f_da`` and ``u_f_da_error``, ``da_wall_condition``, ``u_f_full`` and
+    ``u_f_depth_averaged`` and ``u_f_depth_averaged_error``, ``depth_averaged_wall_condition``, ``u_f_full`` and
     ``u_f_full_error``, ``observed_order``, the measures ``rel_diff_u_f``,
     ``max_diff_profile`` and ``max_diff_surface`` each with its ``_error``, the flags
     ``resolved_u_f``, ``resolved_profile``, ``resolved_surface`` and ``resolved`` (all
@@ -165,7 +165,7 @@ def check_quoted_cases(validity_map: pd.DataFrame, checks: pd.DataFrame) -> None
     """
     quoted = validity_map[validity_map["case"].fillna("") != ""]
     for row in quoted.itertuples(index=False):
-        for column, theory in (("u_f_da", "depth-averaged"), ("u_f_full", "full")):
+        for column, theory in (("u_f_depth_averaged", "depth-averaged"), ("u_f_full", "full")):
             match = checks[(checks["case"] == row.case) & (checks["theory"] == theory)]
             if len(match) != 1:
                 raise ValueError(f"case = {row.case!r} has no {theory} row in the u_f checks")

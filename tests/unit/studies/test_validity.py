@@ -41,7 +41,7 @@ def test_frictionless_walls_leave_no_resolved_difference():
     """With ζ_w = 0 both theories are the uniform Bagnold flow, û_f = 1 (exactly so in the
     depth-averaged theory), so every difference is discretisation error and is marked."""
     row = validity.compare_point(1.0, 26.0, Wall.frictionless(), levels=COARSE, **NUMERICS)
-    assert row["u_f_da"] == 1.0
+    assert row["u_f_depth_averaged"] == 1.0
     assert row["u_f_full"] == pytest.approx(1.0, abs=1e-5)
     for measure, flag in (("rel_diff_u_f", "resolved_u_f"), ("max_diff_profile", "resolved_profile"),
                           ("max_diff_surface", "resolved_surface")):
@@ -70,7 +70,7 @@ def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narro
 
 def test_a_quoted_channel_solved_differently_stops_the_map(narrow_no_slip):
     checks = pd.DataFrame({"case": "narrow_no_slip", "theory": ["depth-averaged", "full"],
-                           "reproduced": [narrow_no_slip["u_f_da"].iloc[0], 0.757781453584]})
+                           "reproduced": [narrow_no_slip["u_f_depth_averaged"].iloc[0], 0.757781453584]})
     with pytest.raises(ValueError, match="case = 'narrow_no_slip': u_f_full = "):
         validity.check_quoted_cases(narrow_no_slip, checks)
 
