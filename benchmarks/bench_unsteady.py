@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from chuteflow import TABLE1
+from chuteflow.physics.walls import Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
 from chuteflow.unsteady import viscous as viscous_stress
@@ -60,7 +61,7 @@ def throughput(viscous: bool) -> dict:
     mapping = {
         "slope_deg": 26.0, "viscous": viscous,
         "domain": {"length_m": 1.0, "width_m": 0.25, "cells_x": 400, "cells_y": 100,
-                   "x_boundary": "periodic", "walls": {"coulomb_deg": 5.0}},
+                   "x_boundary": "periodic", "walls": 5.0},
         "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": "steady",
                     "perturbation": {"amplitude": 0.1, "wavelength_m": 0.1}},
         "end_time_s": 0.1, "output_interval_s": 0.1,
@@ -141,14 +142,14 @@ def growth_study(thickness: float, wavelength: float, end: float, grids, viscous
 def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
     eps, h0 = 0.1, 0.001
     u0 = TABLE1.uniform_velocity_m_s(26.0, h0)
-    steady = solve_depth_averaged(eps, 26.0, zeta_w)
+    steady = solve_depth_averaged(eps, 26.0, Wall.no_slip() if zeta_w is None else Wall.coulomb(zeta_w))
     rows = []
     for cells in grids:
         ds, seconds = timed({
             "slope_deg": 26.0, "viscous": True,
             "domain": {"length_m": 20 * h0, "width_m": h0 / eps, "cells_x": 4, "cells_y": cells,
                        "x_boundary": "periodic",
-                       "walls": "no-slip" if zeta_w is None else {"coulomb_deg": zeta_w}},
+                       "walls": "no-slip" if zeta_w is None else zeta_w},
             "initial": {"kind": "uniform", "thickness_m": h0, "velocity_m_s": "steady"},
             "end_time_s": end, "output_interval_s": 0.1, "cfl": 0.45,
         })
@@ -170,7 +171,7 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="drop the finest grid of each study")
     quick = parser.parse_args().quick
     trim = (lambda grids: grids[:-1]) if quick else (lambda grids: grids)
-    star = solve_depth_averaged(0.1, 26.0, 0.0).zeta_w_star_deg
+    star = solve_depth_averaged(0.1, 26.0, Wall.frictionless()).zeta_w_star_deg
     results = {
         "machine_cores": os.cpu_count(),
         "throughput": [throughput(False), throughput(True)],
