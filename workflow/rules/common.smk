@@ -8,7 +8,8 @@ from snakemake.utils import validate
 SOURCES = "src"
 sys.path.insert(0, str(Path(workflow.basedir).parent / SOURCES))
 
-from chuteflow.figures.captions import caption
+from chuteflow.figures import FIGURES
+from chuteflow.figures.x4 import animation_caption
 from chuteflow.reproducibility.import_graph import module_files, script_imports
 from chuteflow.reproducibility.provenance import code_hash
 from chuteflow.pipeline import (
@@ -32,7 +33,7 @@ if MEASURED_DATA_PROBLEMS:
     raise ValueError("\n".join(MEASURED_DATA_PROBLEMS))
 
 TABLES = "results/tables"
-FIGURES = "results/figures"
+FIGURES_DIR = "results/figures"
 BENCHMARKS = "logs/benchmarks"
 CASES = "results/cases"
 UNSTEADY = "results/unsteady"
@@ -59,7 +60,10 @@ def table_code(rule_name):
     return code("make_tables.py", builder_module(rule_name))
 
 
-FIGURE_CODE = code("make_figure.py")
+FIGURE_CODE = {
+    name: code("make_figure.py", figure.module) for name, figure in FIGURES.items()
+}
+"""The code of each figure's job: the adapter and the figure's own module, with their imports."""
 MANIFEST_CODE = code("make_manifest.py")
 ANIMATION_CODE = code("make_animation.py")
 
@@ -138,16 +142,37 @@ def measured_files(wildcards):
     return {name: path for name, path in files.items() if Path(path).is_file()}
 
 
-def figure_tables(wildcards):
-    """The named tables that figure `wildcards.figure` is drawn from."""
-    return FIGURE_TABLES[wildcards.figure]
+def table_path(figure, table):
+    """The path of the ``table`` that ``figure`` declares: the named output of the rule that
+    makes it, with its wildcards filled in."""
+    if not hasattr(rules, table.rule):
+        raise ValueError(f"figure {figure!r} reads a table of rule {table.rule!r}, which is no rule")
+    outputs = getattr(rules, table.rule).output
+    if not hasattr(outputs, table.output):
+        raise ValueError(
+            f"figure {figure!r} reads output {table.output!r} of rule {table.rule!r}, "
+            f"whose outputs are {list(outputs.keys())}"
+        )
+    return expand(getattr(outputs, table.output), **dict(table.wildcards))[0]
+
+
+def figure_tables(name):
+    """The tables figure ``name`` declares, by keyword: {keyword: path}."""
+    return {
+        key: table_path(name, table) for key, table in FIGURES[name].tables.items()
+    }
+
+
+def figure_inputs(wildcards):
+    """The code and the named tables of the job of figure ``wildcards.figure``."""
+    return {"code": FIGURE_CODE[wildcards.figure], **FIGURE_TABLES[wildcards.figure]}
 
 
 def all_outputs():
     """Every figure (PDF and PNG) and the summary tables."""
     figures = expand(
-        f"{FIGURES}/{{figure}}.{{ext}}",
-        figure=sorted(FIGURE_TABLES),
+        f"{FIGURES_DIR}/{{figure}}.{{ext}}",
+        figure=sorted(FIGURES),
         ext=["pdf", "png"],
     )
     return figures + SUMMARY_TABLES + [str(path) for path in rules.x4_animation.output]
@@ -247,15 +272,14 @@ def manifest_jobs():
     jobs += [
         {
             "rule": "figure",
-            "outputs": expand(f"{FIGURES}/{figure}.{{ext}}", ext=["pdf", "png"]),
+            "outputs": expand(f"{FIGURES_DIR}/{figure}.{{ext}}", ext=["pdf", "png"]),
             "settings": {
-                "tables": {
-                    key: str(path) for key, path in FIGURE_TABLES[figure].items()
-                }
+                "tables": FIGURE_TABLES[figure],
+                "config": FIGURES[figure].settings(config),
             },
-            "code": FIGURE_CODE,
+            "code": FIGURE_CODE[figure],
             "benchmark": benchmark_of(rules.figure, figure=figure),
         }
-        for figure in sorted(FIGURE_TABLES)
+        for figure in sorted(FIGURES)
     ]
     return jobs

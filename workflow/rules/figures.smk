@@ -1,26 +1,9 @@
-# Figures: each is drawn from tables only, and written as PDF and PNG.
+# Figures: each declared once, in its own module of chuteflow.figures (FIGURES): the tables
+# it reads, its config sections, its caption and its drawing. Drawn from tables only, and
+# written as PDF and PNG.
 
-FIGURE_TABLES = {
-    "fig02": {"profiles": rules.fig02_profiles.output.profiles},
-    "fig03": dict(rules.fig03_profiles.output.items()),
-    "fig04": {
-        "against_eps": rules.fig04a_critical_wall_friction.output.critical,
-        "against_slope": rules.fig04b_critical_wall_friction.output.critical,
-    },
-    "fig05": dict(rules.fig05_cross_sections.output.items()),
-    "fig06": dict(rules.fig06_cross_sections.output.items()),
-    "fig07": {"profiles": rules.fig07_depth_averaged.output.profiles},
-    "fig08": {"profiles": rules.fig08_width_averaged.output.profiles},
-    "fig10": {"surface": f"{TABLES}/fig10_surface_velocity.csv"},
-    "fig11": {"surface": f"{TABLES}/fig11_surface_velocity.csv"},
-    "fig09": {
-        "flux": rules.fig09_mass_flux.output.flux,
-        "measured": rules.measurements.output.mass_flux,
-    },
-    **UNSTEADY_FIGURE_TABLES,
-    "x5": dict(rules.x5_wall_law.output.items()),
-    "x6": dict(rules.x6_validity_map.output.items()),
-}
+FIGURE_TABLES = {name: figure_tables(name) for name in FIGURES}
+FIGURE_CAPTIONS = {name: figure.caption_for(config) for name, figure in FIGURES.items()}
 
 SUMMARY_TABLES = [
     rules.uf_checks.output.checks,
@@ -33,12 +16,11 @@ SUMMARY_TABLES = [
 
 rule figure:
     input:
-        FIGURE_CODE,
-        unpack(figure_tables),
+        unpack(figure_inputs),
     output:
-        pdf=f"{FIGURES}/{{figure}}.pdf",
+        pdf=f"{FIGURES_DIR}/{{figure}}.pdf",
         png=report(
-            f"{FIGURES}/{{figure}}.png",
+            f"{FIGURES_DIR}/{{figure}}.png",
             caption="../report/figure.rst",
             category="Figures",
             labels={"figure": "{figure}"},
@@ -48,14 +30,39 @@ rule figure:
     benchmark:
         benchmark_file("figure_{figure}")
     wildcard_constraints:
-        figure="fig[0-9][0-9]|x[0-9]",
+        figure="|".join(FIGURES),
     conda:
         "../envs/chuteflow.yaml"
     params:
-        caption=lambda wildcards: caption(wildcards.figure, config),
-        code_version=code_hash(FIGURE_CODE)[0],
+        caption=lambda wildcards: FIGURE_CAPTIONS[wildcards.figure],
+        code_version=lambda wildcards: code_hash(FIGURE_CODE[wildcards.figure])[0],
     script:
         "../scripts/make_figure.py"
+
+
+rule x4_animation:
+    input:
+        ANIMATION_CODE,
+        viscous=FIGURE_TABLES["x4"]["viscous"],
+        inviscid=FIGURE_TABLES["x4"]["inviscid"],
+    output:
+        report(
+            f"{FIGURES_DIR}/x4.gif",
+            caption="../report/figure.rst",
+            category="Figures",
+            labels={"figure": "x4 animation"},
+        ),
+    log:
+        "logs/figures/x4_animation.log",
+    benchmark:
+        benchmark_file("x4_animation")
+    conda:
+        "../envs/chuteflow.yaml"
+    params:
+        caption=animation_caption(config),
+        fps=config["x4"]["animation_fps"],
+    script:
+        "../scripts/make_animation.py"
 
 
 MANIFEST_JOBS = manifest_jobs()

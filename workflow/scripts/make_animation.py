@@ -6,7 +6,7 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
-from chuteflow.pipeline.figures import draw_animation  # noqa: E402
+from chuteflow.figures.x4 import animate  # noqa: E402
 
-draw_animation(dict(snakemake.input.items()), snakemake.output[0], snakemake.params.fps)
+animate(snakemake.input.viscous, snakemake.input.inviscid, snakemake.output[0], snakemake.params.fps)
 print("wrote", *snakemake.output)

@@ -322,3 +322,31 @@ def describe(wall: Wall) -> str:
     if wall.is_constant:
         return f"zeta_w = {wall.static_deg:g} deg"
     return f"law {wall.static_deg:g}/{wall.dynamic_deg:g} deg, scale {wall.scale:g}"
+
+
+def _wall_label(row: pd.Series, theory: str) -> str:
+    """A wall of the X5 table in words (columns ``{theory}_static_deg``, …)."""
+    static, dynamic, scale = (row[f"{theory}_{key}"] for key in ("static_deg", "dynamic_deg", "scale"))
+    if np.isnan(static):
+        return "no-slip"
+    if np.isnan(scale):
+        return f"$\\zeta_w$ = {static:.3g}°"
+    return f"$\\zeta_{{w1}}$ = {static:.2g}°, $\\zeta_{{w2}}$ = {dynamic:.2g}°, $\\hat u_r$ = {scale:.2g}"
+
+
+def x5_answer(cases: pd.DataFrame) -> str:
+    """The answer of Figure X5 in words, from its table: whether each fitted common wall makes
+    the two theories agree within the error estimate, and the discrepancy of each given pair."""
+    def verdict(row: pd.Series) -> str:
+        agree = row["discrepancy"] <= row["discrepancy_error"]
+        frictionless = row["depth_averaged_dynamic_deg"] < 0.5
+        return (f"({_wall_label(row, 'depth_averaged')}) D = {row['discrepancy']:.3g} ± "
+                f"{row['discrepancy_error']:.1g}: "
+                + ("agreement within the error" if agree else "the theories differ")
+                + (", frictionless walls (both give 5/3)" if agree and frictionless else ""))
+
+    common = cases[cases["fitted"] == "common"]
+    fits = "\n".join(f"Best {row['case']} {verdict(row)}." for _, row in common.iterrows())
+    pairs = "; ".join(f"{row.case}: D = {row.discrepancy:.3f}"
+                      for row in cases[cases["fitted"] == "none"].itertuples(index=False))
+    return f"{fits or 'No common wall fitted (config x5.fits).'}\nGiven pairs: {pairs}."
