@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 
 from chuteflow.reproducibility.import_graph import module_path
+from chuteflow.figures import figure
 from chuteflow.pipeline import builder_module
 from workflow_runs import FIGURES, REPOSITORY, parsed_workflow, planned, planned_jobs, workflow_dag
 
@@ -54,14 +55,20 @@ def package_modules(source_root: Path) -> list[str]:
 
 
 def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
-    """Jobs whose code runs ``module``, and every job downstream of one of them."""
+    """Jobs whose code runs ``module``, and every job downstream of one of them.
+
+    A table job runs its script and its rule's builder module, a figure job its script and the
+    module that declares the figure."""
     source_root = workdir / "src"
     runs_it = set()
     for job in dag.jobs:
         script = job.rule.script
         if script is None:
             continue
-        entry = builder_module(job.rule.name) if Path(script).name == "make_tables.py" else None
+        entry = {
+            "make_tables.py": lambda: builder_module(job.rule.name),
+            "make_figure.py": lambda: figure(job.wildcards_dict["figure"]).module,
+        }.get(Path(script).name, lambda: None)()
         if module in modules_run_by(workdir / "workflow" / "rules" / script, entry, source_root):
             runs_it.add(job)
     pending, affected = list(runs_it), set(runs_it)

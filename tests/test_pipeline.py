@@ -8,11 +8,13 @@ import subprocess
 import sys
 import time
 
+import matplotlib.image
 import numpy as np
 import pandas as pd
 import pytest
 import yaml
 
+from chuteflow.pipeline.figures import draw_figure
 from chuteflow.reproducibility.reference import tolerance_for
 from workflow_runs import (
     FIGURES,
@@ -30,6 +32,11 @@ from workflow_runs import (
 pytestmark = pytest.mark.pipeline
 
 
+def tables_of(manifest: dict, figure: str) -> dict[str, str]:
+    """The tables figure ``figure`` was drawn from, as the manifest records them."""
+    return manifest["artefacts"][f"results/figures/{figure}.png"]["config"]["tables"]
+
+
 @pytest.fixture
 def workdir(tmp_path):
     return make_workdir(tmp_path / "workdir", small_config())
@@ -37,9 +44,18 @@ def workdir(tmp_path):
 
 def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     workdir, _ = completed
+    manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
     for figure in FIGURES:
-        for extension in ("pdf", "png"):
-            assert (workdir / "results" / "figures" / f"{figure}.{extension}").stat().st_size > 1000
+        assert (workdir / "results" / "figures" / f"{figure}.pdf").read_bytes()[:5] == b"%PDF-", figure
+        image = matplotlib.image.imread(workdir / "results" / "figures" / f"{figure}.png")
+        assert image.ndim == 3 and image.std() > 0, figure  # a picture, not a blank canvas
+        tables = tables_of(manifest, figure)
+        assert tables and all((workdir / path).is_file() for path in tables.values()), figure
+    fig07 = draw_figure("fig07", {key: str(workdir / path) for key, path in tables_of(manifest, "fig07").items()})
+    profiles = pd.read_csv(workdir / tables_of(manifest, "fig07")["profiles"])
+    lines = fig07.axes[0].get_lines()
+    for line, (_, group) in zip(lines, profiles.groupby(["case", "theory"], sort=False), strict=True):
+        np.testing.assert_array_equal(line.get_xydata(), group[["y_hat", "u_hat"]].to_numpy())
     checks = pd.read_csv(workdir / "results" / "tables" / "uf_checks.csv")
     assert sorted(zip(checks["case"], checks["theory"])) == [
         ("narrow_no_slip", "depth-averaged"), ("narrow_no_slip", "full"),
@@ -47,7 +63,6 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     ]
     assert set(checks["status"]) <= {"agree", "last digit", "differs"}
     assert checks["rounds_to_paper"].dtype == bool
-    manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
     entry = manifest["artefacts"]["results/tables/fig02_profiles.csv"]
     assert entry["config"]["settings"]["eps"] == [0.05, 0.5]
     assert entry["wall_seconds"] > 0
@@ -55,7 +70,6 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
     assert "src/chuteflow/steady/full_rheology/__init__.py" not in entry["code_files"]
     assert len(entry["code_sha256"]) == 64
     assert set(manifest["packages"]) >= {"numpy", "scipy", "xarray", "snakemake"}
-    assert all(f"results/figures/{f}.png" in manifest["artefacts"] for f in FIGURES)
 
 
 def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(completed):

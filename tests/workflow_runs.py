@@ -16,10 +16,12 @@ from snakemake.api import SnakemakeApi
 from snakemake.cli import main as snakemake_main
 from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, Quietness, ResourceSettings
 
+from chuteflow.figures import FIGURES as DECLARED_FIGURES
+
 REPOSITORY = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-FIGURES = ("fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11",
-           "x1", "x2", "x3", "x4", "x5", "x6")
+FIGURES = tuple(sorted(DECLARED_FIGURES))
+"""Every figure the workflow draws, from the figures' declarations (:data:`chuteflow.figures.FIGURES`)."""
 WORKFLOW_FILES = ("workflow", "config", "data", "src")
 
 
@@ -110,9 +112,14 @@ def planned_jobs(workdir, *arguments) -> dict[str, int]:
     """Rule → number of jobs that a dry run would execute (from Snakemake's job table)."""
     run = snakemake(workdir, "--dry-run", *arguments)
     assert run.returncode == 0, run.stdout[-3000:]
-    lines = run.stdout.splitlines()
-    if "Nothing to be done" in run.stdout + run.stderr:
+    return job_counts(run.stdout + run.stderr)
+
+
+def job_counts(console: str) -> dict[str, int]:
+    """Rule → number of jobs in the job table that a (dry) run printed to ``console``."""
+    if "Nothing to be done" in console:
         return {}
+    lines = console.splitlines()
     start = next(k for k, line in enumerate(lines) if line.split() == ["job", "count"])
     counts = {}
     for line in lines[start + 2:]:

@@ -146,7 +146,9 @@ def table_path(figure, table):
     """The path of the ``table`` that ``figure`` declares: the named output of the rule that
     makes it, with its wildcards filled in."""
     if not hasattr(rules, table.rule):
-        raise ValueError(f"figure {figure!r} reads a table of rule {table.rule!r}, which is no rule")
+        raise ValueError(
+            f"figure {figure!r} reads a table of rule {table.rule!r}, which is no rule"
+        )
     outputs = getattr(rules, table.rule).output
     if not hasattr(outputs, table.output):
         raise ValueError(
@@ -158,9 +160,7 @@ def table_path(figure, table):
 
 def figure_tables(name):
     """The tables figure ``name`` declares, by keyword: {keyword: path}."""
-    return {
-        key: table_path(name, table) for key, table in FIGURES[name].tables.items()
-    }
+    return {key: table_path(name, table) for key, table in FIGURES[name].tables.items()}
 
 
 def figure_inputs(wildcards):
@@ -275,7 +275,7 @@ def manifest_jobs():
             "outputs": expand(f"{FIGURES_DIR}/{figure}.{{ext}}", ext=["pdf", "png"]),
             "settings": {
                 "tables": FIGURE_TABLES[figure],
-                "config": FIGURES[figure].settings(config),
+                "settings": FIGURES[figure].settings(config),
             },
             "code": FIGURE_CODE[figure],
             "benchmark": benchmark_of(rules.figure, figure=figure),

@@ -1,0 +1,191 @@
+"""The figures draw what their tables hold, and each figure is declared once.
+
+The figures are drawn from the reference tables (``tests/reference/tables/``, a cold run of the
+shipped config) and their matplotlib axes are read back: each curve's data must be the
+table's columns, in the order and style the caption describes.
+"""
+
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+from chuteflow.figures import FIGURES, figure  # noqa: E402
+from chuteflow.figures.declaration import Figure, table  # noqa: E402
+from chuteflow.pipeline.figures import draw_figure  # noqa: E402
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+TABLES = REPOSITORY / "tests" / "reference" / "tables"
+
+
+@pytest.fixture
+def drawn():
+    """draw(name, keyword=file name, …): figure ``name`` drawn from reference tables, closed after the test."""
+    figures = []
+
+    def draw(name, **files):
+        drawn_figure = draw_figure(name, {key: str(TABLES / file) for key, file in files.items()})
+        figures.append(drawn_figure)
+        return drawn_figure
+
+    yield draw
+    for drawn_figure in figures:
+        plt.close(drawn_figure)
+
+
+def reference(name: str) -> pd.DataFrame:
+    return pd.read_csv(TABLES / name)
+
+
+def assert_line(line, x, y):
+    np.testing.assert_array_equal(line.get_xydata(), np.column_stack([np.asarray(x), np.asarray(y)]))
+
+
+def test_figure_2_draws_each_aspect_ratio_of_its_table_and_the_inviscid_line(drawn):
+    profiles = reference("fig02_profiles.csv")
+    lines = drawn("fig02", profiles="fig02_profiles.csv").axes[0].get_lines()
+    groups = list(profiles.groupby("eps"))
+    assert len(groups) == 7 and len(lines) == len(groups) + 1
+    for line, (eps, group) in zip(lines, groups):
+        assert line.get_label() == f"$\\varepsilon = {eps:g}$"
+        assert_line(line, group["y_hat"], group["u_hat"])
+    inviscid = lines[-1]
+    assert list(inviscid.get_ydata()) == [1.0, 1.0] and inviscid.get_linestyle() == "--"
+
+
+def test_figure_3_draws_each_wall_angle_and_the_inset_wall_velocity_with_the_critical_angle(drawn):
+    profiles = reference("fig03_profiles.csv")
+    slip = reference("fig03_slip_velocity.csv")
+    axis = drawn("fig03", profiles="fig03_profiles.csv", slip_velocity="fig03_slip_velocity.csv").axes[0]
+    for line, (angle, group) in zip(axis.get_lines(), profiles.groupby("zeta_w_deg")):
+        assert line.get_label() == f"$\\zeta_w = {angle:g}^\\circ$"
+        assert_line(line, group["y_hat"], group["u_hat"])
+    assert len(axis.get_lines()) == profiles["zeta_w_deg"].nunique() + 1
+    (inset,) = axis.child_axes
+    curve, critical = inset.get_lines()
+    assert_line(curve, slip["zeta_w_deg"], slip["u_wall"])
+    assert list(critical.get_xdata()) == [slip["zeta_w_star_deg"].iloc[0]] * 2
+
+
+def test_figure_4_bounds_the_no_slip_region_by_the_critical_angle_in_both_panels(drawn):
+    left, right = drawn("fig04", against_eps="fig04a_critical_wall_friction.csv",
+                        against_slope="fig04b_critical_wall_friction.csv").axes
+    by_eps = reference("fig04a_critical_wall_friction.csv").sort_values("eps")
+    by_slope = reference("fig04b_critical_wall_friction.csv").sort_values("slope_deg")
+    (boundary,) = left.get_lines()
+    assert_line(boundary, by_eps["eps"], by_eps["zeta_w_star_deg"])
+    assert left.get_xscale() == "log"
+    (boundary,) = right.get_lines()
+    assert_line(boundary, by_slope["slope_deg"], by_slope["zeta_w_star_deg"])
+
+
+@pytest.mark.parametrize(
+    ("name", "file", "x", "vertical"),
+    [("fig07", "fig07_depth_averaged.csv", "y_hat", False), ("fig08", "fig08_width_averaged.csv", "z_hat", True)],
+)
+def test_figures_7_and_8_draw_both_theories_of_each_channel_solid_and_dashed(drawn, name, file, x, vertical):
+    profiles = reference(file)
+    lines = drawn(name, profiles=file).axes[0].get_lines()
+    groups = list(profiles.groupby(["case", "theory"], sort=False))
+    assert len(lines) == len(groups) == 4
+    for line, ((case, theory), group) in zip(lines, groups):
+        assert line.get_label() == f"{case.replace('_', ' ')}, {theory}"
+        assert line.get_linestyle() == {"depth-averaged": "-", "full": "--"}[theory]
+        values = (group["u_hat"], group[x]) if vertical else (group[x], group["u_hat"])
+        assert_line(line, *values)
+
+
+def test_figure_9_draws_the_viscous_and_inviscid_flux_of_each_series_on_both_axes(drawn):
+    flux = reference("fig09_mass_flux.csv")
+    linear, logarithmic = drawn("fig09", flux="fig09_mass_flux.csv", measured="measured_mass_flux.csv").axes
+    series = list(flux.groupby(["W_mm", "slope_deg"], sort=False))
+    assert len(series) == 5
+    for axis in (linear, logarithmic):
+        lines = axis.get_lines()
+        for k, (_, group) in enumerate(series):
+            assert_line(lines[2 * k], group["h0_mm"], group["M_kg_s"])
+            assert_line(lines[2 * k + 1], group["h0_mm"], group["M0_kg_s"])
+            assert lines[2 * k + 1].get_linestyle() == "--"
+        texts = [text.get_text() for text in axis.texts]
+        assert texts == ["no measured data supplied"]  # the reference run has no measured file
+    assert len(linear.get_lines()) == 2 * len(series)
+    assert logarithmic.get_lines()[-1].get_label() == "slope 5/2"
+
+
+@pytest.mark.parametrize("name", ["fig10", "fig11"])
+def test_figures_10_and_11_draw_each_model_and_wall_of_the_surface_table(drawn, name):
+    surface = reference(f"{name}_surface_velocity.csv")
+    lines = drawn(name, surface=f"{name}_surface_velocity.csv").axes[0].get_lines()
+    expected = [
+        (model, angle, group)
+        for model in ("depth-averaged", "full")
+        for angle, group in surface[surface["model"] == model].groupby("zeta_w_deg", sort=False)
+    ]
+    assert [line.get_label() for line in lines] == [f"{m}, $\\zeta_w = {a:g}^\\circ$" for m, a, _ in expected]
+    assert [line.get_linestyle() for line in lines] == ["-", "-.", "--"]
+    for line, (_, _, group) in zip(lines, expected):
+        assert_line(line, group["y_hat"], group["us_hat"])
+
+
+def test_figure_x2_draws_the_centreline_of_each_fed_chute_run(drawn):
+    summary = reference("x2_fed_chute.csv")
+    centreline = reference("x2_centreline.csv")
+    figure_x2 = drawn("x2", fed_chute="x2_fed_chute.csv", centreline="x2_centreline.csv",
+                      stations="x2_stations.csv", flux="fig09_mass_flux.csv")
+    panels = [axis for axis in figure_x2.axes if axis.get_title().startswith("(a)")]
+    assert len(panels) == summary["W_mm"].nunique() == 2
+    for axis, (width, rows) in zip(panels, summary.groupby("W_mm", sort=False)):
+        lines = [line for line in axis.get_lines() if line.get_label().startswith("M = ")]
+        assert len(lines) == len(rows)
+        for line, row in zip(lines, rows.itertuples()):
+            group = centreline[centreline["case"] == row.case]
+            assert_line(line, group["x_m"], group["h_mm"])
+
+
+def test_the_registry_holds_the_sixteen_figures_each_drawn_by_its_own_module():
+    assert sorted(FIGURES) == [f"fig{n:02d}" for n in range(2, 12)] + [f"x{n}" for n in range(1, 7)]
+    for name, declared in FIGURES.items():
+        assert declared.module == f"chuteflow.figures.{name}"
+        assert declared.in_paper == name.startswith("fig")
+    with pytest.raises(ValueError, match="'fig99' is not one of"):
+        figure("fig99")
+
+
+def test_every_caption_is_filled_from_the_shipped_config():
+    config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
+    for name, declared in FIGURES.items():
+        text = declared.caption_for(config)
+        assert "{" not in text and "}" not in text, name
+        assert text.startswith("Paper Figure" if declared.in_paper else "Beyond the paper"), name
+
+
+def test_a_caption_reads_only_the_config_sections_its_figure_declares():
+    config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
+    honest = Figure(name="x9", tables={}, config=("fig02",), caption="ζ = {fig02[slope_deg]}°", draw=lambda: None)
+    assert honest.caption_for(config) == f"ζ = {config['fig02']['slope_deg']}°"
+    undeclared = Figure(name="x9", tables={}, config=("fig02",), caption="{fig03[eps]}", draw=lambda: None)
+    with pytest.raises(KeyError, match="fig03"):
+        undeclared.caption_for(config)
+    with pytest.raises(ValueError, match="reads the config sections \\['fig02'\\], which the config lacks"):
+        honest.caption_for({})
+
+
+def test_a_declaration_whose_drawing_does_not_take_its_tables_is_refused():
+    def draw(profiles):
+        return None
+
+    with pytest.raises(ValueError, match="draw takes \\['profiles'\\], but the declared tables are \\['surface'\\]"):
+        Figure(name="x9", tables={"surface": table("surface_velocity", "surface", figure="fig10")}, config=(),
+               caption="", draw=draw)
+
+
+def test_a_figure_is_drawn_from_its_declared_tables_only():
+    with pytest.raises(ValueError, match="the inputs lack \\['slip_velocity'\\]"):
+        draw_figure("fig03", {"profiles": str(TABLES / "fig03_profiles.csv"), "code": "make_figure.py"})
