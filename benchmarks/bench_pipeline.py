@@ -20,8 +20,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from chuteflow.figures import FIGURES
+
 REPOSITORY = Path(__file__).resolve().parents[1]
-PAPER_FIGURES = [f"results/figures/fig{n:02d}.{ext}" for n in range(2, 12) for ext in ("pdf", "png")]
+PAPER_FIGURES = [f"results/figures/{name}.{ext}" for name, figure in sorted(FIGURES.items()) if figure.in_paper
+                 for ext in ("pdf", "png")]
 PARTS = {
     "the paper (Figures 2-11 and the summary tables)": [
         *PAPER_FIGURES, "results/tables/uf_checks.csv", "results/tables/depth_averaged_convergence.csv",

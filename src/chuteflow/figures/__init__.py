@@ -7,6 +7,14 @@ figure adds the figure to the workflow, its report and its manifest, with no lis
 Shared drawing helpers are in :mod:`.style`, the caption wording helpers in :mod:`.captions`;
 :mod:`.fit` is the figure of ``chuteflow fit --plot``, not one of the pipeline's.
 
+To add a figure ``x7``: write ``x7.py`` with a ``draw(**tables)`` function and ``FIGURE =
+Figure(name="x7", tables={...}, config=("x7",), caption="...", draw=draw)``, each table the
+named output of the rule that makes it (:func:`~chuteflow.figures.declaration.table`); add its
+section ``x7`` to ``config/config.yaml`` and to ``workflow/schemas/config.schema.yaml``, and, if it
+brings tables of its own, their rules and reference tables.  ``snakemake -j2
+results/figures/x7.pdf`` then draws it, and ``snakemake -j2`` includes it in the report and the
+manifest (``tests/test_add_a_figure.py`` does exactly this).
+
 Nothing here solves an equation, and nothing here imports matplotlib until a figure is drawn.
 """
 
