@@ -8,6 +8,7 @@ def draw(profiles: str):
     """Figure 2: û(ŷ) with no-slip walls for several ε at fixed ζ."""
     import numpy as np
     import pandas as pd
+
     from chuteflow.figures.style import plt, profile_axes
 
     table = pd.read_csv(profiles)
@@ -28,8 +29,10 @@ FIGURE = Figure(
     name="fig02",
     tables={"profiles": table("fig02_profiles", "profiles")},
     config=("fig02",),
-    caption="Paper Figure 2. Depth-averaged velocity û(ŷ) solving (4.17)–(4.18) with no-slip walls "
-    "(4.19) at ζ = {fig02[slope_deg]}°, for ε = {fig02[eps]}; dashed: the inviscid solution û = 1.",
+    caption=(
+        "Paper Figure 2. Depth-averaged velocity û(ŷ) solving (4.17)–(4.18) with no-slip walls "
+        "(4.19) at ζ = {fig02[slope_deg]}°, for ε = {fig02[eps]}; dashed: the inviscid solution û = 1."
+    ),
     draw=draw,
     words=_words,
 )

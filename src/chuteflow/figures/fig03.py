@@ -8,6 +8,7 @@ def draw(profiles: str, slip_velocity: str):
     """Figure 3: û(ŷ) with Coulomb walls for several ζ_w; inset û_w(ζ_w) with ζ_w* marked."""
     import numpy as np
     import pandas as pd
+
     from chuteflow.figures.style import plt, profile_axes
 
     table = pd.read_csv(profiles)
@@ -51,9 +52,11 @@ FIGURE = Figure(
     name="fig03",
     tables=tables_of("fig03_profiles", "profiles", "slip_velocity"),
     config=("fig03",),
-    caption="Paper Figure 3. û(ŷ) solving (4.17) with Coulomb walls (4.20)–(4.21) at ε = {fig03[eps]}, "
-    "ζ = {fig03[slope_deg]}°, for ζ_w = {fig03[zeta_w_deg]}°. Inset: wall velocity û_w against ζ_w "
-    "on [0°, {fig03[inset_zeta_w_max_deg]}°]; the walls stick (û_w = 0) for ζ_w ≥ ζ_w*, marked.",
+    caption=(
+        "Paper Figure 3. û(ŷ) solving (4.17) with Coulomb walls (4.20)–(4.21) at ε = {fig03[eps]}, "
+        "ζ = {fig03[slope_deg]}°, for ζ_w = {fig03[zeta_w_deg]}°. Inset: wall velocity û_w against ζ_w "
+        "on [0°, {fig03[inset_zeta_w_max_deg]}°]; the walls stick (û_w = 0) for ζ_w ≥ ζ_w*, marked."
+    ),
     draw=draw,
     words=_words,
 )

@@ -6,6 +6,7 @@ from chuteflow.figures.declaration import Figure, table
 def draw(against_eps: str, against_slope: str):
     """Figure 4: slip (white) and no-slip (shaded) regions bounded by ζ_w*(ε, ζ)."""
     import pandas as pd
+
     from chuteflow.figures.style import plt
 
     by_eps = pd.read_csv(against_eps).sort_values("eps")
@@ -40,9 +41,11 @@ FIGURE = Figure(
         "against_slope": table("fig04b_critical_wall_friction", "critical"),
     },
     config=("fig04a", "fig04b"),
-    caption="Paper Figure 4. Critical wall friction ζ_w* of (4.17)–(4.21), above which the walls stick "
-    "(shaded) and below which they slip (white): (a) against ε in [{fig04a[eps_min]}, "
-    "{fig04a[eps_max]}] at ζ = {fig04a[slope_deg]}°; (b) against ζ in [{fig04b[slope_min_deg]}°, "
-    "{fig04b[slope_max_deg]}°] at ε = {fig04b[eps]}.",
+    caption=(
+        "Paper Figure 4. Critical wall friction ζ_w* of (4.17)–(4.21), above which the walls stick "
+        "(shaded) and below which they slip (white): (a) against ε in [{fig04a[eps_min]}, "
+        "{fig04a[eps_max]}] at ζ = {fig04a[slope_deg]}°; (b) against ζ in [{fig04b[slope_min_deg]}°, "
+        "{fig04b[slope_max_deg]}°] at ε = {fig04b[eps]}."
+    ),
     draw=draw,
 )

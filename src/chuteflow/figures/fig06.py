@@ -20,9 +20,11 @@ FIGURE = Figure(
     name="fig06",
     tables=tables_of("fig06_cross_sections", "fields", "profiles", "cases"),
     config=("cross_sections", "full_rheology"),
-    caption="Paper Figure 6. Full μ(I)-rheology solution of (6.24)–(6.30) for the channels of Figure 5, "
-    "on the finest of the mesh levels {full_rheology[levels]}, regularisation r = {full_rheology[regularisation]:g}; "
-    "black line: û = û_f. Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}.",
+    caption=(
+        "Paper Figure 6. Full μ(I)-rheology solution of (6.24)–(6.30) for the channels of Figure 5, "
+        "on the finest of the mesh levels {full_rheology[levels]}, regularisation r = {full_rheology[regularisation]:g}; "
+        "black line: û = û_f. Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}."
+    ),
     draw=draw,
     words=_words,
 )

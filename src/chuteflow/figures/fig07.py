@@ -17,8 +17,10 @@ FIGURE = Figure(
     name="fig07",
     tables={"profiles": table("fig07_depth_averaged", "profiles")},
     config=("cross_sections",),
-    caption="Paper Figure 7. Depth-averaged velocity û(ŷ): depth-averaged theory (4.17) (solid) against the "
-    "depth average of the full μ(I) solution (6.24)–(6.30) (dashed), channels {cross_sections[cases]}.",
+    caption=(
+        "Paper Figure 7. Depth-averaged velocity û(ŷ): depth-averaged theory (4.17) (solid) against the "
+        "depth average of the full μ(I) solution (6.24)–(6.30) (dashed), channels {cross_sections[cases]}."
+    ),
     draw=draw,
     words=captions.cross_sections_words,
 )

@@ -17,8 +17,10 @@ FIGURE = Figure(
     name="fig08",
     tables={"profiles": table("fig08_width_averaged", "profiles")},
     config=("cross_sections",),
-    caption="Paper Figure 8. Width-averaged velocity û_w(ẑ) (5.4): reconstructed depth-averaged theory "
-    "(solid) against the full μ(I) solution (dashed), channels {cross_sections[cases]}.",
+    caption=(
+        "Paper Figure 8. Width-averaged velocity û_w(ẑ) (5.4): reconstructed depth-averaged theory "
+        "(solid) against the full μ(I) solution (dashed), channels {cross_sections[cases]}."
+    ),
     draw=draw,
     words=captions.cross_sections_words,
 )

@@ -9,6 +9,7 @@ def draw(flux: str, measured: str):
     inviscid theory (dashed, 5.8); (a) linear axes, (b) log–log with a 5/2 slope guide."""
     import numpy as np
     import pandas as pd
+
     from chuteflow.figures.style import no_data_note, plt
 
     theory = pd.read_csv(flux)
@@ -52,10 +53,12 @@ FIGURE = Figure(
     name="fig09",
     tables={"flux": table("fig09_mass_flux", "flux"), "measured": table("measurements", "mass_flux")},
     config=("fig09", "experiments"),
-    caption="Paper Figure 9. Mass flux M (5.6)–(5.7) against h₀ in [{fig09[h0_min_mm]}, {fig09[h0_max_mm]}] mm "
-    "for the channels {fig09[series]}: viscous theory with Coulomb walls at ζ_w = {fig09[zeta_w_deg]}° "
-    "(solid) and inviscid M₀ (5.8) (dashed); (b) log–log with a 5/2 slope. Measured points from "
-    "{experiments[mass_flux]} when that file exists.",
+    caption=(
+        "Paper Figure 9. Mass flux M (5.6)–(5.7) against h₀ in [{fig09[h0_min_mm]}, {fig09[h0_max_mm]}] mm "
+        "for the channels {fig09[series]}: viscous theory with Coulomb walls at ζ_w = {fig09[zeta_w_deg]}° "
+        "(solid) and inviscid M₀ (5.8) (dashed); (b) log–log with a 5/2 slope. Measured points from "
+        "{experiments[mass_flux]} when that file exists."
+    ),
     draw=draw,
     words=_words,
 )

@@ -20,10 +20,12 @@ FIGURE = Figure(
     name="fig10",
     tables={"surface": table("surface_velocity", "surface", figure="fig10")},
     config=("fig10", "experiments"),
-    caption="Paper Figure 10. Surface velocity û_s(ŷ) for W = {fig10[W_mm]} mm, h₀ = {fig10[h0_mm]} mm, "
-    "ζ = {fig10[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig10[zeta_w_deg]}° (solid, dash-dot) "
-    "and full μ(I) û(ŷ, 1) at ζ_w = {fig10[full_zeta_w_deg]}° (dashed). Measured points from "
-    "{experiments[surface_velocity]} when that file exists.",
+    caption=(
+        "Paper Figure 10. Surface velocity û_s(ŷ) for W = {fig10[W_mm]} mm, h₀ = {fig10[h0_mm]} mm, "
+        "ζ = {fig10[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig10[zeta_w_deg]}° (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) at ζ_w = {fig10[full_zeta_w_deg]}° (dashed). Measured points from "
+        "{experiments[surface_velocity]} when that file exists."
+    ),
     draw=draw,
     words=_words,
 )

@@ -20,10 +20,12 @@ FIGURE = Figure(
     name="fig11",
     tables={"surface": table("surface_velocity", "surface", figure="fig11")},
     config=("fig11", "experiments"),
-    caption="Paper Figure 11. Surface velocity û_s(ŷ) for W = {fig11[W_mm]} mm, h₀ = {fig11[h0_mm]} mm, "
-    "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
-    "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
-    "{experiments[surface_velocity]} when that file exists.",
+    caption=(
+        "Paper Figure 11. Surface velocity û_s(ŷ) for W = {fig11[W_mm]} mm, h₀ = {fig11[h0_mm]} mm, "
+        "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
+        "{experiments[surface_velocity]} when that file exists."
+    ),
     draw=draw,
     words=_words,
 )

@@ -8,6 +8,7 @@ def draw(relaxation: str, history: str, profiles: str):
     """X1: (a) û(ŷ) relaxing onto (4.17) per case; (b) max |û − û_(4.17)| against t with τ."""
     import numpy as np
     import pandas as pd
+
     from chuteflow.figures.style import plt
 
     summary = pd.read_csv(relaxation)
@@ -67,13 +68,15 @@ FIGURE = Figure(
     name="x1",
     tables=tables_of("x1_relaxation", "relaxation", "history", "profiles"),
     config=("x1",),
-    caption="Beyond the paper, X1: relaxation to the steady theory (tests §3 against §4). The time-dependent "
-    "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
-    "started from plug flow at ū₀ (4.8), with no-slip walls and Coulomb walls ζ_w = "
-    "{x1[coulomb_zeta_w_deg]}°. (a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
-    "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
-    "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
-    "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv).",
+    caption=(
+        "Beyond the paper, X1: relaxation to the steady theory (tests §3 against §4). The time-dependent "
+        "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
+        "started from plug flow at ū₀ (4.8), with no-slip walls and Coulomb walls ζ_w = "
+        "{x1[coulomb_zeta_w_deg]}°. (a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
+        "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
+        "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
+        "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."
+    ),
     draw=draw,
     words=_words,
 )

@@ -9,6 +9,7 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     (d) h∞ on the Figure 9 curve M(h₀) (5.6); (e) h∞ − h₀ with the grid error."""
     import numpy as np
     import pandas as pd
+
     from chuteflow.figures.style import plt
 
     summary = pd.read_csv(fed_chute)
@@ -86,13 +87,15 @@ FIGURE = Figure(
     tables={**tables_of("x2_fed_chute", "fed_chute", "centreline", "stations"),
              "flux": table("fig09_mass_flux", "flux")},
     config=("x2",),
-    caption="Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
-    "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
-    "ζ = {x2[slope_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
-    "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
-    "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
-    "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "
-    "(results/tables/fig09_mass_flux.csv and x2_fed_chute.csv).",
+    caption=(
+        "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
+        "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
+        "ζ = {x2[slope_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
+        "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
+        "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
+        "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "
+        "(results/tables/fig09_mass_flux.csv and x2_fed_chute.csv)."
+    ),
     draw=draw,
     words=_words,
 )

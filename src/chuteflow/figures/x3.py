@@ -7,6 +7,7 @@ def draw(growth: str, dispersion: str, cutoff: str, train: str):
     """X3: (a) growth rate against k, measured and the dispersion relation, with k_c; (b) the
     roll-wave train h(x) at the end; (c) h(x, t)."""
     import pandas as pd
+
     from chuteflow.figures.style import plt
     from chuteflow.reproducibility.artefacts import read_dataset
 
@@ -49,12 +50,14 @@ FIGURE = Figure(
     tables={**tables_of("x3_growth_rates", "growth", "dispersion", "cutoff"),
              "train": table("x3_roll_waves", "train")},
     config=("x3",),
-    caption="Beyond the paper, X3: roll waves and the viscous cut-off (tests §2.2). Steady uniform flow, "
-    "h₀ = {x3[h0_mm]} mm, ζ = {x3[slope_deg]}°. (a) Growth rate Re σ of a linear eigenmode against "
-    "wavenumber, measured in one-wavelength periodic 1-D runs of {x3[cells_per_wavelength]} cells "
-    "(points), against the dispersion relation of (3.7)–(3.8) (lines), viscous and inviscid; the "
-    "viscous cut-off k_c is marked. (b) h(x) at the end of a 1-D chute fed with the flux "
-    "M(1 + {x3[roll_waves][amplitude]:g} sin 2πt/T), T = {x3[roll_waves][period_s]} s: a nonlinear "
-    "roll-wave train; (c) h(x, t) as a space–time plot (results/tables/x3_growth_rates.csv, x3_cutoff.csv).",
+    caption=(
+        "Beyond the paper, X3: roll waves and the viscous cut-off (tests §2.2). Steady uniform flow, "
+        "h₀ = {x3[h0_mm]} mm, ζ = {x3[slope_deg]}°. (a) Growth rate Re σ of a linear eigenmode against "
+        "wavenumber, measured in one-wavelength periodic 1-D runs of {x3[cells_per_wavelength]} cells "
+        "(points), against the dispersion relation of (3.7)–(3.8) (lines), viscous and inviscid; the "
+        "viscous cut-off k_c is marked. (b) h(x) at the end of a 1-D chute fed with the flux "
+        "M(1 + {x3[roll_waves][amplitude]:g} sin 2πt/T), T = {x3[roll_waves][period_s]} s: a nonlinear "
+        "roll-wave train; (c) h(x, t) as a space–time plot (results/tables/x3_growth_rates.csv, x3_cutoff.csv)."
+    ),
     draw=draw,
 )

@@ -6,6 +6,7 @@ from chuteflow.figures.declaration import Figure, table, tables_of
 def draw(speeds: str, fronts: str, viscous: str, inviscid: str):
     """X4: (a) h(x, y) maps at four times, viscous against inviscid; (b) front position against t."""
     import pandas as pd
+
     from chuteflow.figures.style import plt
 
     summary = pd.read_csv(speeds)
@@ -112,12 +113,14 @@ FIGURE = Figure(
         "inviscid": table("x4_run", "fine", case="inviscid_coulomb"),
     },
     config=("x4",),
-    caption="Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
-    "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
-    "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
-    "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
-    "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
-    "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv).",
+    caption=(
+        "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
+        "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
+        "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
+        "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
+        "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
+        "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
+    ),
     draw=draw,
 )
 

@@ -104,17 +104,19 @@ FIGURE = Figure(
     name="x5",
     tables=tables_of("x5_wall_law", "wall_law", "profiles", "sweep"),
     config=("x5",),
-    caption="Beyond the paper, Figure X5: the paper's open question (end of §7), one wall law for both "
-    "theories? Surface velocity û_s of the depth-averaged theory with the Bagnold factor (5.9) "
-    "(dashed) and of the full μ(I)-rheology (6.24)–(6.30), û(ŷ, 1) (solid), in the channels of "
-    "Figures 10 and 11, for the wall pairs {x5[pairs]} and the best common wall; (c) the discrepancy "
-    "D (RMS of the difference over both channels and the channel width) against the static angle of "
-    "a common wall: constant angles {x5[constant_sweep]}, the least-squares fits {x5[fits]} "
-    "(chuteflow.physics.walls's rate-strengthening law; depth-averaged fits against the full "
-    "rheology at {x5[full_wall]}), and as lines the pairs of different walls. Full solves on mesh "
-    "levels {x5[levels]} (values and error estimates from both). The title states the answer "
-    "computed from x5_wall_law.csv. For the shipped config it is that the theories agree only for "
-    "frictionless walls: no law of this family with wall friction unifies them.",
+    caption=(
+        "Beyond the paper, Figure X5: the paper's open question (end of §7), one wall law for both "
+        "theories? Surface velocity û_s of the depth-averaged theory with the Bagnold factor (5.9) "
+        "(dashed) and of the full μ(I)-rheology (6.24)–(6.30), û(ŷ, 1) (solid), in the channels of "
+        "Figures 10 and 11, for the wall pairs {x5[pairs]} and the best common wall; (c) the discrepancy "
+        "D (RMS of the difference over both channels and the channel width) against the static angle of "
+        "a common wall: constant angles {x5[constant_sweep]}, the least-squares fits {x5[fits]} "
+        "(chuteflow.physics.walls's rate-strengthening law; depth-averaged fits against the full "
+        "rheology at {x5[full_wall]}), and as lines the pairs of different walls. Full solves on mesh "
+        "levels {x5[levels]} (values and error estimates from both). The title states the answer "
+        "computed from x5_wall_law.csv. For the shipped config it is that the theories agree only for "
+        "frictionless walls: no law of this family with wall friction unifies them."
+    ),
     draw=draw,
     words=_words,
 )

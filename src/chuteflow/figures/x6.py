@@ -126,14 +126,16 @@ FIGURE = Figure(
     name="x6",
     tables=tables_of("x6_validity_map", "validity_map", "channels"),
     config=("validity_map", "full_rheology"),
-    caption="Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
-    "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
-    "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]}, "
-    "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
-    "and ζ = {validity_map[slope_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
-    "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
-    "5 %, 10 %. Grey crosses: differences within the full solution's error estimate (unresolved). "
-    "Stars: the channels of §6 (Figures 5–8); triangles: the channels of Figures 10–11.",
+    caption=(
+        "Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
+        "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
+        "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]}, "
+        "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
+        "and ζ = {validity_map[slope_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
+        "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
+        "5 %, 10 %. Grey crosses: differences within the full solution's error estimate (unresolved). "
+        "Stars: the channels of §6 (Figures 5–8); triangles: the channels of Figures 10–11."
+    ),
     draw=draw,
     words=_words,
 )
