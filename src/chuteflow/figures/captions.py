@@ -8,6 +8,8 @@ workflow calls when it is parsed (nothing here imports matplotlib).
 
 from collections.abc import Mapping
 
+from chuteflow.physics.walls import Wall
+
 
 def listing(values) -> str:
     """Numbers (``%g``) or names, comma-separated."""
@@ -16,22 +18,12 @@ def listing(values) -> str:
 
 def channels(cases: list[dict]) -> str:
     """The channels of config ``cross_sections.cases`` in words."""
-    return "; ".join(
-        f"ε = {c['eps']:g}, " + ("no-slip walls" if c["zeta_w_deg"] is None else f"ζ_w = {c['zeta_w_deg']:g}°")
-        for c in cases
-    )
+    return "; ".join(f"ε = {c['eps']:g}, " + wall_words(c["wall"]) for c in cases)
 
 
 def wall_words(wall) -> str:
-    """A config wall (:func:`chuteflow.physics.walls.wall_of`) in words."""
-    if isinstance(wall, dict):
-        return f"law ζ_w1 = {wall['static_deg']:g}°, ζ_w2 = {wall['dynamic_deg']:g}°, û_r = {wall['scale']:g}"
-    return "no-slip" if wall == "no-slip" else f"ζ_w = {wall:g}°"
-
-
-def wall_type(wall) -> str:
-    """A wall type of config ``validity_map.walls`` in words."""
-    return "no-slip walls" if wall == "no-slip" else f"Coulomb walls at ζ_w = {wall:g}°"
+    """A config wall (as :meth:`chuteflow.physics.walls.Wall.of` reads it) in words."""
+    return Wall.of(wall).words
 
 
 def cross_sections_words(config: Mapping) -> dict:

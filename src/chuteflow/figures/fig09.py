@@ -44,9 +44,9 @@ def draw(flux: str, measured: str):
 
 
 def _words(config) -> dict:
-    """Section ``fig09`` with its series in words."""
+    """Section ``fig09`` with its wall and series in words."""
     series = "; ".join(f"W = {s['W_mm']:g} mm at ζ = {s['slope_deg']:g}°" for s in config["fig09"]["series"])
-    return {"fig09": {**config["fig09"], "series": series}}
+    return {"fig09": {**config["fig09"], "wall": captions.wall_words(config["fig09"]["wall"]), "series": series}}
 
 
 FIGURE = Figure(
@@ -55,7 +55,7 @@ FIGURE = Figure(
     config=("fig09", "experiments"),
     caption=(
         "Paper Figure 9. Mass flux M (5.6)–(5.7) against h₀ in [{fig09[h0_min_mm]}, {fig09[h0_max_mm]}] mm "
-        "for the channels {fig09[series]}: viscous theory with Coulomb walls at ζ_w = {fig09[zeta_w_deg]}° "
+        "for the channels {fig09[series]}: viscous theory with {fig09[wall]} "
         "(solid) and inviscid M₀ (5.8) (dashed); (b) log–log with a 5/2 slope. Measured points from "
         "{experiments[mass_flux]} when that file exists."
     ),

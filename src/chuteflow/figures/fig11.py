@@ -12,8 +12,10 @@ def draw(surface: str):
 
 
 def _words(config) -> dict:
-    """Section ``fig11`` with the wall angles of its depth-averaged curves written as a list."""
-    return {"fig11": {**config["fig11"], "zeta_w_deg": captions.listing(config["fig11"]["zeta_w_deg"])}}
+    """Section ``fig11`` with the walls of its curves in words."""
+    section = config["fig11"]
+    return {"fig11": {**section, "walls": ", ".join(map(captions.wall_words, section["walls"])),
+                     "full_wall": captions.wall_words(section["full_wall"])}}
 
 
 FIGURE = Figure(
@@ -22,8 +24,8 @@ FIGURE = Figure(
     config=("fig11", "experiments"),
     caption=(
         "Paper Figure 11. Surface velocity û_s(ŷ) for W = {fig11[W_mm]} mm, h₀ = {fig11[h0_mm]} mm, "
-        "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) at ζ_w = {fig11[zeta_w_deg]}° (solid, dash-dot) "
-        "and full μ(I) û(ŷ, 1) at ζ_w = {fig11[full_zeta_w_deg]}° (dashed). Measured points from "
+        "ζ = {fig11[slope_deg]}°: depth-averaged theory (5.9) with {fig11[walls]} (solid, dash-dot) "
+        "and full μ(I) û(ŷ, 1) with {fig11[full_wall]} (dashed). Measured points from "
         "{experiments[surface_velocity]} when that file exists."
     ),
     draw=draw,

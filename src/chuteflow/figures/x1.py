@@ -56,12 +56,13 @@ def _case_label(case: str) -> str:
 
 
 def _words(config) -> dict:
-    """Section ``x1`` with its channels, times and grids in words."""
+    """Section ``x1`` with its channels, times, grids and wall in words."""
     x1 = config["x1"]
     channels = "; ".join(f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['slope_deg']:g}°"
                          for c in x1["channels"])
     return {"x1": {**x1, "profile_times_s": captions.listing(x1["profile_times_s"]), "channels": channels,
-                   "cells_y": " and ".join(f"{c['cells_y']}" for c in x1["channels"])}}
+                   "cells_y": " and ".join(f"{c['cells_y']}" for c in x1["channels"]),
+                   "wall": captions.wall_words(x1["wall"])}}
 
 
 FIGURE = Figure(
@@ -71,8 +72,8 @@ FIGURE = Figure(
     caption=(
         "Beyond the paper, X1: relaxation to the steady theory (tests §3 against §4). The time-dependent "
         "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
-        "started from plug flow at ū₀ (4.8), with no-slip walls and Coulomb walls ζ_w = "
-        "{x1[coulomb_zeta_w_deg]}°. (a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
+        "started from plug flow at ū₀ (4.8), with no-slip walls and {x1[wall]}. "
+        "(a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
         "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
         "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
         "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."

@@ -74,12 +74,13 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
 
 
 def _words(config) -> dict:
-    """Section ``x2`` with its stations and series in words."""
+    """Section ``x2`` with its wall, stations and series in words."""
     x2 = config["x2"]
     series = "; ".join(
         f"W = {s['W_mm']:g} mm with M = {captions.listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
         for s in x2["series"])
-    return {"x2": {**x2, "stations_m": captions.listing(x2["stations_m"]), "series": series}}
+    return {"x2": {**x2, "wall": captions.wall_words(x2["wall"]), "stations_m": captions.listing(x2["stations_m"]),
+                   "series": series}}
 
 
 FIGURE = Figure(
@@ -90,7 +91,7 @@ FIGURE = Figure(
     caption=(
         "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
         "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
-        "ζ = {x2[slope_deg]}°, walls ζ_w = {x2[zeta_w_deg]}°, channels {x2[series]}. (a) h(x) on the "
+        "ζ = {x2[slope_deg]}°, {x2[wall]}, channels {x2[series]}. (a) h(x) on the "
         "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
         "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
         "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "

@@ -1,5 +1,6 @@
 """Figure X4, beyond the paper: an avalanche released between walls, and its animation X4(c)."""
 
+from chuteflow.figures import captions
 from chuteflow.figures.declaration import Figure, table, tables_of
 
 
@@ -105,6 +106,11 @@ def animate(viscous: str, inviscid: str, path: str, fps: int) -> None:
     plt.close(figure)
 
 
+def _words(config) -> dict:
+    """Section ``x4`` with its wall in words."""
+    return {"x4": {**config["x4"], "wall": captions.wall_words(config["x4"]["wall"])}}
+
+
 FIGURE = Figure(
     name="x4",
     tables={
@@ -117,16 +123,17 @@ FIGURE = Figure(
         "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
         "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
         "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
-        "viscous (top) against inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°. (b) Front "
+        "viscous (top) against inviscid (bottom), {x4[wall]}. (b) Front "
         "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
-        "no-slip and Coulomb walls; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
+        "no-slip walls and {x4[wall]}; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
     ),
     draw=draw,
+    words=_words,
 )
 
 ANIMATION_CAPTION = (
     "Beyond the paper, X4(c): animation of h(x, y, t) of the box release of Figure X4, viscous (top) "
-    "and inviscid (bottom), Coulomb walls ζ_w = {x4[coulomb_zeta_w_deg]}°, one frame every "
+    "and inviscid (bottom), {x4[wall]}, one frame every "
     "{x4[output_interval_s]} s."
 )
 """The report caption of the animation of X4(c) (rule ``x4_animation``), over config section ``x4``."""
@@ -134,4 +141,4 @@ ANIMATION_CAPTION = (
 
 def animation_caption(config) -> str:
     """The caption of the animation of X4(c), filled in from ``config``."""
-    return ANIMATION_CAPTION.format(x4=config["x4"])
+    return ANIMATION_CAPTION.format(**_words(config))

@@ -116,7 +116,7 @@ def _wall_title(wall: str) -> str:
 def _words(config) -> dict:
     """Sections ``validity_map`` and ``full_rheology`` in words."""
     grid = config["validity_map"]
-    walls = " and ".join(captions.wall_type(wall) for wall in grid["walls"])
+    walls = " and ".join(captions.wall_words(wall) for wall in grid["walls"])
     return {"validity_map": {**grid, **{key: captions.listing(grid[key]) for key in ("slope_deg", "levels")},
                              "walls": walls},
             **captions.full_rheology_words(config)}
