@@ -23,12 +23,19 @@ from pathlib import Path
 from chuteflow.figures import FIGURES
 
 REPOSITORY = Path(__file__).resolve().parents[1]
-PAPER_FIGURES = [f"results/figures/{name}.{ext}" for name, figure in sorted(FIGURES.items()) if figure.in_paper
-                 for ext in ("pdf", "png")]
+PAPER_FIGURES = [
+    f"results/figures/{name}.{ext}"
+    for name, figure in sorted(FIGURES.items())
+    if figure.in_paper
+    for ext in ("pdf", "png")
+]
 PARTS = {
     "the paper (Figures 2-11 and the summary tables)": [
-        *PAPER_FIGURES, "results/tables/uf_checks.csv", "results/tables/depth_averaged_convergence.csv",
-        "results/tables/full_rheology_convergence.csv", "results/tables/experiment_misfit.csv",
+        *PAPER_FIGURES,
+        "results/tables/uf_checks.csv",
+        "results/tables/depth_averaged_convergence.csv",
+        "results/tables/full_rheology_convergence.csv",
+        "results/tables/experiment_misfit.csv",
         "results/tables/experiment_fit.csv",
     ],
     "depth-averaged (Figures 2-5, convergence)": [
@@ -36,12 +43,16 @@ PARTS = {
         "results/tables/depth_averaged_convergence.csv",
     ],
     "full rheology (Figures 6-8, 10-11 tables, convergence)": [
-        "results/tables/fig06_fields.csv", "results/tables/fig07_depth_averaged.csv",
-        "results/tables/fig08_width_averaged.csv", "results/tables/fig10_surface_velocity.csv",
-        "results/tables/fig11_surface_velocity.csv", "results/tables/full_rheology_convergence.csv",
+        "results/tables/fig06_fields.csv",
+        "results/tables/fig07_depth_averaged.csv",
+        "results/tables/fig08_width_averaged.csv",
+        "results/tables/fig10_surface_velocity.csv",
+        "results/tables/fig11_surface_velocity.csv",
+        "results/tables/full_rheology_convergence.csv",
     ],
     "beyond the paper (Figures X1-X4, time-dependent runs)": [
-        *(f"results/figures/x{n}.pdf" for n in range(1, 5)), "results/figures/x4.gif",
+        *(f"results/figures/x{n}.pdf" for n in range(1, 5)),
+        "results/figures/x4.gif",
     ],
     "beyond the paper (Figure X5, one wall law for both theories)": ["results/figures/x5.pdf"],
     "beyond the paper (Figure X6, the validity map)": ["results/figures/x6.pdf"],
@@ -52,8 +63,7 @@ def timed_run(workdir: Path, targets: list[str]) -> tuple[float, float]:
     """(wall seconds, CPU seconds) of ``snakemake -j2 targets`` in ``workdir``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "snakemake", "-j2", *targets], cwd=workdir, check=True,
-                   capture_output=True)
+    subprocess.run([sys.executable, "-m", "snakemake", "-j2", *targets], cwd=workdir, check=True, capture_output=True)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)

@@ -57,7 +57,9 @@ def add_figure(workdir) -> list[str]:
     schema_file = workdir / "workflow" / "schemas" / "config.schema.yaml"
     schema = yaml.safe_load(schema_file.read_text())
     schema["properties"]["x10"] = {
-        "type": "object", "description": "Figure X10 (added by a test)", "additionalProperties": False,
+        "type": "object",
+        "description": "Figure X10 (added by a test)",
+        "additionalProperties": False,
         "required": ["note"],
         "properties": {"note": {"type": "string", "description": "words for the caption", "default": ""}},
     }
@@ -81,7 +83,8 @@ def test_a_figure_is_added_by_its_module_config_section_and_schema_entry_alone(c
     entry = json.loads((workdir / "results" / "manifest.json").read_text())["artefacts"]["results/figures/x10.png"]
     assert entry["rule"] == "figure"
     assert entry["config"] == {
-        "tables": {"profiles": "results/tables/fig02_profiles.csv"}, "settings": {"x10": {"note": "drawn by an added module"}}
+        "tables": {"profiles": "results/tables/fig02_profiles.csv"},
+        "settings": {"x10": {"note": "drawn by an added module"}},
     }
     assert "src/chuteflow/figures/x10.py" in entry["code_files"]
     assert "src/chuteflow/figures/x6.py" not in entry["code_files"]

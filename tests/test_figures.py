@@ -75,8 +75,9 @@ def test_figure_3_draws_each_wall_angle_and_the_inset_wall_velocity_with_the_cri
 
 
 def test_figure_4_bounds_the_no_slip_region_by_the_critical_angle_in_both_panels(drawn):
-    left, right = drawn("fig04", against_eps="fig04a_critical_wall_friction.csv",
-                        against_slope="fig04b_critical_wall_friction.csv").axes
+    left, right = drawn(
+        "fig04", against_eps="fig04a_critical_wall_friction.csv", against_slope="fig04b_critical_wall_friction.csv"
+    ).axes
     by_eps = reference("fig04a_critical_wall_friction.csv").sort_values("eps")
     by_slope = reference("fig04b_critical_wall_friction.csv").sort_values("slope_deg")
     (boundary,) = left.get_lines()
@@ -137,11 +138,16 @@ def test_figures_10_and_11_draw_each_model_and_wall_of_the_surface_table(drawn, 
 def test_figure_x2_draws_the_centreline_of_each_fed_chute_run(drawn):
     summary = reference("x2_fed_chute.csv")
     centreline = reference("x2_centreline.csv")
-    figure_x2 = drawn("x2", fed_chute="x2_fed_chute.csv", centreline="x2_centreline.csv",
-                      stations="x2_stations.csv", flux="fig09_mass_flux.csv")
+    figure_x2 = drawn(
+        "x2",
+        fed_chute="x2_fed_chute.csv",
+        centreline="x2_centreline.csv",
+        stations="x2_stations.csv",
+        flux="fig09_mass_flux.csv",
+    )
     panels = [axis for axis in figure_x2.axes if axis.get_title().startswith("(a)")]
     assert len(panels) == summary["W_mm"].nunique() == 2
-    for axis, (width, rows) in zip(panels, summary.groupby("W_mm", sort=False)):
+    for axis, (_, rows) in zip(panels, summary.groupby("W_mm", sort=False)):
         lines = [line for line in axis.get_lines() if line.get_label().startswith("M = ")]
         assert len(lines) == len(rows)
         for line, row in zip(lines, rows.itertuples()):
@@ -182,8 +188,13 @@ def test_a_declaration_whose_drawing_does_not_take_its_tables_is_refused():
         return None
 
     with pytest.raises(ValueError, match="draw takes \\['profiles'\\], but the declared tables are \\['surface'\\]"):
-        Figure(name="x9", tables={"surface": table("surface_velocity", "surface", figure="fig10")}, config=(),
-               caption="", draw=draw)
+        Figure(
+            name="x9",
+            tables={"surface": table("surface_velocity", "surface", figure="fig10")},
+            config=(),
+            caption="",
+            draw=draw,
+        )
 
 
 def test_a_figure_is_drawn_from_its_declared_tables_only():

@@ -35,7 +35,8 @@ def _declares_a_figure(path: Path) -> bool:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     return any(
         isinstance(target, ast.Name) and target.id == DECLARATION
-        for node in tree.body if isinstance(node, ast.Assign | ast.AnnAssign)
+        for node in tree.body
+        if isinstance(node, ast.Assign | ast.AnnAssign)
         for target in (node.targets if isinstance(node, ast.Assign) else [node.target])
     )
 
@@ -51,8 +52,9 @@ def _registry() -> dict[str, Figure]:
         if not isinstance(declared, Figure):
             raise TypeError(f"{__name__}.{module.name}.{DECLARATION} is a {type(declared).__name__}, not a Figure")
         if declared.name != module.name:
-            raise ValueError(f"{__name__}.{module.name} declares the figure {declared.name!r}: "
-                             f"a figure is named after its module")
+            raise ValueError(
+                f"{__name__}.{module.name} declares the figure {declared.name!r}: a figure is named after its module"
+            )
         found[declared.name] = declared
     return found
 

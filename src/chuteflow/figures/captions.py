@@ -29,8 +29,13 @@ def wall_words(wall) -> str:
 def cross_sections_words(config: Mapping) -> dict:
     """Section ``cross_sections`` (Figures 5–8) with its channels and profile positions in words."""
     sections = config["cross_sections"]
-    return {"cross_sections": {**sections, "cases": channels(sections["cases"]),
-                               "profile_y_hat": listing(sections["profile_y_hat"])}}
+    return {
+        "cross_sections": {
+            **sections,
+            "cases": channels(sections["cases"]),
+            "profile_y_hat": listing(sections["profile_y_hat"]),
+        }
+    }
 
 
 def full_rheology_words(config: Mapping) -> dict:

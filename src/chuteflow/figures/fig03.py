@@ -16,13 +16,10 @@ def draw(profiles: str, slip_velocity: str):
     figure, axis = plt.subplots(figsize=(6.0, 3.8))
     colours = plt.cm.plasma(np.linspace(0.0, 0.85, table["zeta_w_deg"].nunique()))
     for colour, (angle, group) in zip(colours, table.groupby("zeta_w_deg")):
-        axis.plot(
-            group["y_hat"], group["u_hat"], color=colour, label=f"$\\zeta_w = {angle:g}^\\circ$"
-        )
+        axis.plot(group["y_hat"], group["u_hat"], color=colour, label=f"$\\zeta_w = {angle:g}^\\circ$")
     profile_axes(
         axis,
-        f"Coulomb walls, $\\varepsilon = {table['eps'].iloc[0]:g}$, "
-        f"$\\zeta = {table['slope_deg'].iloc[0]:g}^\\circ$",
+        f"Coulomb walls, $\\varepsilon = {table['eps'].iloc[0]:g}$, $\\zeta = {table['slope_deg'].iloc[0]:g}^\\circ$",
     )
     inset = axis.inset_axes([0.33, 0.1, 0.34, 0.4])
     inset.plot(inset_table["zeta_w_deg"], inset_table["u_wall"], color="k", linewidth=1.2)

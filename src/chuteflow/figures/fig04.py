@@ -12,11 +12,11 @@ def draw(against_eps: str, against_slope: str):
     by_eps = pd.read_csv(against_eps).sort_values("eps")
     by_slope = pd.read_csv(against_slope).sort_values("slope_deg")
     figure, (left, right) = plt.subplots(1, 2, figsize=(7.5, 3.2), constrained_layout=True)
-    _phase_panel(left, by_eps["eps"].to_numpy(), by_eps["zeta_w_star_deg"].to_numpy(),
-                 "$\\varepsilon$", log_x=True)
+    _phase_panel(left, by_eps["eps"].to_numpy(), by_eps["zeta_w_star_deg"].to_numpy(), "$\\varepsilon$", log_x=True)
     left.set_title(f"(a) $\\zeta = {by_eps['slope_deg'].iloc[0]:g}^\\circ$")
-    _phase_panel(right, by_slope["slope_deg"].to_numpy(), by_slope["zeta_w_star_deg"].to_numpy(),
-                 "$\\zeta$ (deg)", log_x=False)
+    _phase_panel(
+        right, by_slope["slope_deg"].to_numpy(), by_slope["zeta_w_star_deg"].to_numpy(), "$\\zeta$ (deg)", log_x=False
+    )
     right.set_title(f"(b) $\\varepsilon = {by_slope['eps'].iloc[0]:g}$")
     return figure
 

@@ -22,7 +22,8 @@ FIGURE = Figure(
     config=("cross_sections", "full_rheology"),
     caption=(
         "Paper Figure 6. Full μ(I)-rheology solution of (6.24)–(6.30) for the channels of Figure 5, "
-        "on the finest of the mesh levels {full_rheology[levels]}, regularisation r = {full_rheology[regularisation]:g}; "
+        "on the finest of the mesh levels {full_rheology[levels]}, "
+        "regularisation r = {full_rheology[regularisation]:g}; "
         "black line: û = û_f. Right: vertical profiles at ŷ = {cross_sections[profile_y_hat]}."
     ),
     draw=draw,

@@ -6,7 +6,8 @@ from chuteflow.figures.declaration import Figure, table
 
 def draw(flux: str, measured: str):
     """Figure 9: mass flux M against h₀, viscous theory with Coulomb walls (solid, 5.6–5.7) and
-    inviscid theory (dashed, 5.8); (a) linear axes, (b) log–log with a 5/2 slope guide."""
+    inviscid theory (dashed, 5.8); (a) linear axes, (b) log–log with a 5/2 slope guide.
+    """
     import numpy as np
     import pandas as pd
 
@@ -24,18 +25,26 @@ def draw(flux: str, measured: str):
             axis.plot(group["h0_mm"], group["M_kg_s"], color=colour, label=label)
             axis.plot(group["h0_mm"], group["M0_kg_s"], color=colour, linestyle="--", linewidth=0.9)
             if len(points):
-                axis.errorbar(points["h0_mm"], points["M_kg_s"], yerr=points.get("M_err_kg_s"),
-                              xerr=points.get("h0_err_mm"), fmt="x", color=colour, markersize=4,
-                              linewidth=0.8)
+                axis.errorbar(
+                    points["h0_mm"],
+                    points["M_kg_s"],
+                    yerr=points.get("M_err_kg_s"),
+                    xerr=points.get("h0_err_mm"),
+                    fmt="x",
+                    color=colour,
+                    markersize=4,
+                    linewidth=0.8,
+                )
     h0 = np.array([theory["h0_mm"].min(), theory["h0_mm"].max()])
     anchor = theory["M0_kg_s"].min()
-    logarithmic.plot(h0, anchor * (h0 / h0[0]) ** 2.5 * 0.5, color="k", linewidth=0.8, linestyle=":",
-                     label="slope 5/2")
+    logarithmic.plot(h0, anchor * (h0 / h0[0]) ** 2.5 * 0.5, color="k", linewidth=0.8, linestyle=":", label="slope 5/2")
     walls = theory["zeta_w_deg"].iloc[0]
-    linear.set(xlabel="$h_0$ (mm)", ylabel="$M$ (kg s$^{-1}$)",
-               title=f"(a) solid: $\\zeta_w = {walls:g}^\\circ$, dashed: inviscid (5.8)")
-    logarithmic.set(xscale="log", yscale="log", xlabel="$h_0$ (mm)", ylabel="$M$ (kg s$^{-1}$)",
-                    title="(b) log–log")
+    linear.set(
+        xlabel="$h_0$ (mm)",
+        ylabel="$M$ (kg s$^{-1}$)",
+        title=f"(a) solid: $\\zeta_w = {walls:g}^\\circ$, dashed: inviscid (5.8)",
+    )
+    logarithmic.set(xscale="log", yscale="log", xlabel="$h_0$ (mm)", ylabel="$M$ (kg s$^{-1}$)", title="(b) log–log")
     logarithmic.legend(loc="upper left", frameon=False, fontsize=7)
     if data.empty:
         for axis in (linear, logarithmic):

@@ -14,8 +14,13 @@ def draw(surface: str):
 def _words(config) -> dict:
     """Section ``fig10`` with the walls of its curves in words."""
     section = config["fig10"]
-    return {"fig10": {**section, "walls": ", ".join(map(captions.wall_words, section["walls"])),
-                     "full_wall": captions.wall_words(section["full_wall"])}}
+    return {
+        "fig10": {
+            **section,
+            "walls": ", ".join(map(captions.wall_words, section["walls"])),
+            "full_wall": captions.wall_words(section["full_wall"]),
+        }
+    }
 
 
 FIGURE = Figure(

@@ -38,11 +38,22 @@ NO_DATA_NOTE = "no measured data supplied"
 
 
 def no_data_note(axis) -> None:
-    axis.text(0.98, 0.02, NO_DATA_NOTE, transform=axis.transAxes, ha="right", va="bottom",
-              fontsize=7, color="0.4", style="italic")
+    """Note on ``axis`` that no measured data were supplied (Figures 9–11 without measured files)."""
+    axis.text(
+        0.98,
+        0.02,
+        NO_DATA_NOTE,
+        transform=axis.transAxes,
+        ha="right",
+        va="bottom",
+        fontsize=7,
+        color="0.4",
+        style="italic",
+    )
 
 
 def case_title(case: pd.Series) -> str:
+    """The channel of a row of a cross-section case table in words, for a panel title."""
     wall = "no slip" if case["wall"] == "no-slip" else f"slip, $\\zeta_w = {case['zeta_w_deg']:g}^\\circ$"
     return f"$\\varepsilon = {case['eps']:g}$, {wall}"
 
@@ -57,28 +68,47 @@ def cross_section_figure(fields: str, profiles: str, cases: str, theory: str):
     profile_table = pd.read_csv(profiles)
     case_table = pd.read_csv(cases)
     figure, axes = plt.subplots(
-        len(case_table), 2, figsize=(7.5, 2.9 * len(case_table)), squeeze=False,
-        gridspec_kw={"width_ratios": [1.6, 1.0]}, constrained_layout=True,
+        len(case_table),
+        2,
+        figsize=(7.5, 2.9 * len(case_table)),
+        squeeze=False,
+        gridspec_kw={"width_ratios": [1.6, 1.0]},
+        constrained_layout=True,
     )
     for (field_axis, profile_axis), (_, case) in zip(axes, case_table.iterrows()):
-        grid = field_table[field_table["case"] == case["case"]].pivot(
-            index="z_hat", columns="y_hat", values="u_hat"
-        )
+        grid = field_table[field_table["case"] == case["case"]].pivot(index="z_hat", columns="y_hat", values="u_hat")
         mesh = field_axis.pcolormesh(
-            grid.columns, grid.index, grid.to_numpy(), shading="gouraud", cmap="viridis",
-            vmin=0.0, rasterized=True,
+            grid.columns,
+            grid.index,
+            grid.to_numpy(),
+            shading="gouraud",
+            cmap="viridis",
+            vmin=0.0,
+            rasterized=True,
         )
-        field_axis.contour(grid.columns, grid.index, grid.to_numpy(), levels=[case["u_f"]],
-                           colors="k", linewidths=1.0)
+        field_axis.contour(grid.columns, grid.index, grid.to_numpy(), levels=[case["u_f"]], colors="k", linewidths=1.0)
         figure.colorbar(mesh, ax=field_axis, label="$\\hat u$")
-        field_axis.set(xlabel="$\\hat y$", ylabel="$\\hat z$",
-                       title=f"{theory}: {case_title(case)}, $\\hat u_f = {case['u_f']:.3f}$")
+        field_axis.set(
+            xlabel="$\\hat y$",
+            ylabel="$\\hat z$",
+            title=f"{theory}: {case_title(case)}, $\\hat u_f = {case['u_f']:.3f}$",
+        )
         for y_hat, group in profile_table[profile_table["case"] == case["case"]].groupby("y_hat"):
             edge = np.isclose(y_hat, 0.0) or np.isclose(y_hat, 0.5)
-            profile_axis.plot(group["u_hat"], group["z_hat"], color="k",
-                              linestyle="-" if edge else "--", linewidth=1.8 if edge else 0.8)
-        profile_axis.set(xlabel="$\\hat u$", ylabel="$\\hat z$", ylim=(0, 1), xlim=(0, None),
-                         title="$\\hat y = 0, 0.05, \\ldots, 0.5$")
+            profile_axis.plot(
+                group["u_hat"],
+                group["z_hat"],
+                color="k",
+                linestyle="-" if edge else "--",
+                linewidth=1.8 if edge else 0.8,
+            )
+        profile_axis.set(
+            xlabel="$\\hat u$",
+            ylabel="$\\hat z$",
+            ylim=(0, 1),
+            xlim=(0, None),
+            title="$\\hat y = 0, 0.05, \\ldots, 0.5$",
+        )
     return figure
 
 
@@ -86,14 +116,18 @@ THEORY_STYLE = {"depth-averaged": "-", "full": "--"}
 
 
 def theory_comparison(profiles: str, x: str, xlabel: str, ylabel: str, vertical: bool):
+    """Figures 7 and 8: û against ``x`` (swapped if ``vertical``), one colour per case, solid for the
+    depth-averaged theory and dashed for the full rheology.
+    """
     table = pd.read_csv(profiles)
     figure, axis = plt.subplots(figsize=(5.5, 3.8))
     cases = list(dict.fromkeys(table["case"]))
     colours = dict(zip(cases, plt.cm.tab10(np.arange(len(cases)))))
     for (case, theory), group in table.groupby(["case", "theory"], sort=False):
         values = (group["u_hat"], group[x]) if vertical else (group[x], group["u_hat"])
-        axis.plot(*values, color=colours[case], linestyle=THEORY_STYLE[theory],
-                  label=f"{case.replace('_', ' ')}, {theory}")
+        axis.plot(
+            *values, color=colours[case], linestyle=THEORY_STYLE[theory], label=f"{case.replace('_', ' ')}, {theory}"
+        )
     axis.set(xlabel=xlabel, ylabel=ylabel)
     axis.legend(frameon=False, fontsize=7)
     return figure
@@ -103,23 +137,43 @@ SURFACE_STYLE = {("depth-averaged", 0): "-", ("depth-averaged", 1): "-.", ("full
 
 
 def surface_figure(surface: str):
+    """Figures 10 and 11: û_s(ŷ) of each model and wall of the surface table, and the measured points."""
     table = pd.read_csv(surface)
     figure, axis = plt.subplots(figsize=(5.5, 3.6))
     for model in ("depth-averaged", "full"):
         rows = table[table["model"] == model]
         for rank, (angle, group) in enumerate(rows.groupby("zeta_w_deg", sort=False)):
-            axis.plot(group["y_hat"], group["us_hat"], color="k",
-                      linestyle=SURFACE_STYLE.get((model, rank), ":"),
-                      label=f"{model}, $\\zeta_w = {angle:g}^\\circ$")
+            axis.plot(
+                group["y_hat"],
+                group["us_hat"],
+                color="k",
+                linestyle=SURFACE_STYLE.get((model, rank), ":"),
+                label=f"{model}, $\\zeta_w = {angle:g}^\\circ$",
+            )
     measured = table[table["model"] == "measured"]
     if len(measured):
-        axis.errorbar(measured["y_hat"], measured["us_hat"], yerr=measured["us_err_hat"], fmt="x",
-                      color="tab:red", markersize=4, linewidth=0.8, label="measured")
+        axis.errorbar(
+            measured["y_hat"],
+            measured["us_hat"],
+            yerr=measured["us_err_hat"],
+            fmt="x",
+            color="tab:red",
+            markersize=4,
+            linewidth=0.8,
+            label="measured",
+        )
     else:
         no_data_note(axis)
     first = table.iloc[0]
-    axis.set(xlabel="$\\hat y$", ylabel="$\\hat u_s$", xlim=(0, 1), ylim=(0, None),
-             title=(f"W = {first['W_mm']:g} mm, $h_0$ = {first['h0_mm']:g} mm "
-                    f"($\\varepsilon = {first['eps']:.3g}$), $\\zeta = {first['slope_deg']:g}^\\circ$"))
+    axis.set(
+        xlabel="$\\hat y$",
+        ylabel="$\\hat u_s$",
+        xlim=(0, 1),
+        ylim=(0, None),
+        title=(
+            f"W = {first['W_mm']:g} mm, $h_0$ = {first['h0_mm']:g} mm "
+            f"($\\varepsilon = {first['eps']:.3g}$), $\\zeta = {first['slope_deg']:g}^\\circ$"
+        ),
+    )
     axis.legend(frameon=False, fontsize=7, loc="lower center")
     return figure

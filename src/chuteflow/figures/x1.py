@@ -28,24 +28,39 @@ def draw(relaxation: str, history: str, profiles: str):
             axis.plot(frame["y_hat"], frame["u_hat"], ".", color=shade, markersize=3, label=f"t = {t:g} s")
         frame = group[group["time_s"] == times[-1]]
         axis.plot(frame["y_hat"], frame["u_hat_theory"], "k-", linewidth=1.0, label="(4.17)")
-        axis.set(xlabel="$\\hat y$", xlim=(0, 1), ylim=(0, 1.1),
-                 title=f"(a) {_case_label(row.case)}, $\\zeta = {row.slope_deg:g}^\\circ$", ylabel="$\\hat u$")
+        axis.set(
+            xlabel="$\\hat y$",
+            xlim=(0, 1),
+            ylim=(0, 1.1),
+            title=f"(a) {_case_label(row.case)}, $\\zeta = {row.slope_deg:g}^\\circ$",
+            ylabel="$\\hat u$",
+        )
         axis.title.set_fontsize(8)
         if times != legend_times:  # a legend wherever the times shown change (each channel's first panel)
             axis.legend(frameon=False, fontsize=6, loc="lower center")
             legend_times = times
     for column, channel in enumerate(dict.fromkeys(case.split("_")[0] for case in cases)):
-        axis = figure.add_subplot(grid[1, column * len(cases) // 2:(column + 1) * len(cases) // 2])
+        axis = figure.add_subplot(grid[1, column * len(cases) // 2 : (column + 1) * len(cases) // 2])
         for row in summary[summary["case"].str.startswith(channel + "_")].itertuples():
             group = errors[errors["case"] == row.case]
-            axis.semilogy(group["time_s"], group["error"], color=colours[row.case],
-                          label=(f"{_case_label(row.case)}: $\\tau$ = {row.efolding_time_s:.3f} ± "
-                                 f"{row.efolding_time_error_s:.3f} s, final {row.final_error:.1e}"))
-            axis.semilogy(group["time_s"], group["error_coarse"], color=colours[row.case], linestyle="--",
-                          linewidth=0.8)
+            axis.semilogy(
+                group["time_s"],
+                group["error"],
+                color=colours[row.case],
+                label=(
+                    f"{_case_label(row.case)}: $\\tau$ = {row.efolding_time_s:.3f} ± "
+                    f"{row.efolding_time_error_s:.3f} s, final {row.final_error:.1e}"
+                ),
+            )
+            axis.semilogy(
+                group["time_s"], group["error_coarse"], color=colours[row.case], linestyle="--", linewidth=0.8
+            )
             axis.axvspan(row.fit_start_s, row.fit_end_s, color=colours[row.case], alpha=0.08)
-        axis.set(xlabel="t (s)", ylabel="max $|\\hat u - \\hat u_{(4.17)}|$",
-                 title=f"(b) W = {channel[1:]} mm: solid fine, dashed coarse grid; shaded: fit window")
+        axis.set(
+            xlabel="t (s)",
+            ylabel="max $|\\hat u - \\hat u_{(4.17)}|$",
+            title=f"(b) W = {channel[1:]} mm: solid fine, dashed coarse grid; shaded: fit window",
+        )
         axis.legend(frameon=False, fontsize=7)
     return figure
 
@@ -58,11 +73,18 @@ def _case_label(case: str) -> str:
 def _words(config) -> dict:
     """Section ``x1`` with its channels, times, grids and wall in words."""
     x1 = config["x1"]
-    channels = "; ".join(f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['slope_deg']:g}°"
-                         for c in x1["channels"])
-    return {"x1": {**x1, "profile_times_s": captions.listing(x1["profile_times_s"]), "channels": channels,
-                   "cells_y": " and ".join(f"{c['cells_y']}" for c in x1["channels"]),
-                   "wall": captions.wall_words(x1["wall"])}}
+    channels = "; ".join(
+        f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['slope_deg']:g}°" for c in x1["channels"]
+    )
+    return {
+        "x1": {
+            **x1,
+            "profile_times_s": captions.listing(x1["profile_times_s"]),
+            "channels": channels,
+            "cells_y": " and ".join(f"{c['cells_y']}" for c in x1["channels"]),
+            "wall": captions.wall_words(x1["wall"]),
+        }
+    }
 
 
 FIGURE = Figure(
@@ -74,7 +96,8 @@ FIGURE = Figure(
         "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
         "started from plug flow at ū₀ (4.8), with no-slip walls and {x1[wall]}. "
         "(a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
-        "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
+        "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), "
+        "max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
         "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
         "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."
     ),

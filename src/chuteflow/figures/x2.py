@@ -6,7 +6,8 @@ from chuteflow.figures.declaration import Figure, table, tables_of
 
 def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     """X2: (a) centreline h(x); (b) ū(y) at stations against (4.17); (c) development length;
-    (d) h∞ on the Figure 9 curve M(h₀) (5.6); (e) h∞ − h₀ with the grid error."""
+    (d) h∞ on the Figure 9 curve M(h₀) (5.6); (e) h∞ − h₀ with the grid error.
+    """
     import numpy as np
     import pandas as pd
 
@@ -18,8 +19,9 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     curve = pd.read_csv(flux)
     widths = list(dict.fromkeys(summary["W_mm"]))
     colours = dict(zip(widths, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
-    figure, axes = plt.subplot_mosaic([["a0", "a1", "b"], ["c", "d", "e"]], figsize=(12.0, 6.8),
-                                      constrained_layout=True)
+    figure, axes = plt.subplot_mosaic(
+        [["a0", "a1", "b"], ["c", "d", "e"]], figsize=(12.0, 6.8), constrained_layout=True
+    )
     for index, width in enumerate(widths):
         axis = axes[f"a{index}"]
         rows = summary[summary["W_mm"] == width]
@@ -30,8 +32,11 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
             axis.axhline(row.h0_theory_mm, color=shade, linewidth=0.6, linestyle=":")
             if row.development_length_m > 0:
                 axis.axvline(row.development_length_m, color=shade, linewidth=0.6, linestyle="--")
-        axis.set(xlabel="x (m)", ylabel="h on the centreline (mm)",
-                 title=f"(a) W = {width:g} mm; dotted: $h_0(M)$ of (5.6), dashed: development length")
+        axis.set(
+            xlabel="x (m)",
+            ylabel="h on the centreline (mm)",
+            title=f"(a) W = {width:g} mm; dotted: $h_0(M)$ of (5.6), dashed: development length",
+        )
         axis.title.set_fontsize(8)
         axis.legend(frameon=False, fontsize=6)
     axis = axes["b"]
@@ -41,34 +46,82 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         stations_x = list(dict.fromkeys(group["x_m"]))
         styles = dict(zip(stations_x, ("o", "s", "^", "v", "d")))
         for station, frame in group.groupby("x_m"):
-            axis.plot(frame["y_hat"], frame["u_m_s"], styles[station], color=colours[width], markersize=3,
-                      fillstyle="none", label=f"W = {width:g} mm, x = {station:g} m")
+            axis.plot(
+                frame["y_hat"],
+                frame["u_m_s"],
+                styles[station],
+                color=colours[width],
+                markersize=3,
+                fillstyle="none",
+                label=f"W = {width:g} mm, x = {station:g} m",
+            )
         axis.plot(frame["y_hat"], frame["u_theory_m_s"], color=colours[width], linewidth=1.0)
-    axis.set(xlabel="$y/W$", ylabel="$\\bar u$ (m s$^{-1}$)", xlim=(0, 1),
-             ylim=(0, 1.4 * profiles["u_m_s"].max()),  # room for the legend above the profiles
-             title="(b) largest M: points computed, line (4.17) at $h_0(M)$")
+    axis.set(
+        xlabel="$y/W$",
+        ylabel="$\\bar u$ (m s$^{-1}$)",
+        xlim=(0, 1),
+        ylim=(0, 1.4 * profiles["u_m_s"].max()),  # room for the legend above the profiles
+        title="(b) largest M: points computed, line (4.17) at $h_0(M)$",
+    )
     axis.legend(frameon=False, fontsize=6, loc="upper center", ncols=2)
     for width in widths:
         rows = summary[summary["W_mm"] == width]
         label = f"W = {width:g} mm"
-        axes["c"].errorbar(rows["M_kg_s"], rows["development_length_m"], yerr=rows["development_length_error_m"],
-                           fmt="o-", color=colours[width], markersize=4, capsize=2, label=label)
+        axes["c"].errorbar(
+            rows["M_kg_s"],
+            rows["development_length_m"],
+            yerr=rows["development_length_error_m"],
+            fmt="o-",
+            color=colours[width],
+            markersize=4,
+            capsize=2,
+            label=label,
+        )
         series = curve[(curve["W_mm"] == width) & (curve["slope_deg"] == rows["slope_deg"].iloc[0])]
         axes["d"].plot(series["h0_mm"], series["M_kg_s"], color=colours[width], label=f"{label}, (5.6) Figure 9")
-        axes["d"].errorbar(rows["h_inf_mm"], rows["M_kg_s"], xerr=rows["h_inf_error_mm"], fmt="o",
-                           color=colours[width], markersize=4, fillstyle="none", capsize=2,
-                           label=f"{label}, $h_\\infty$ computed")
-        axes["e"].errorbar(rows["M_kg_s"], rows["difference_mm"], yerr=rows["h_inf_error_mm"], fmt="o",
-                           color=colours[width], markersize=4, capsize=2, label=label)
-    axes["c"].set(xscale="log", xlabel="M (kg s$^{-1}$)", ylabel="development length (m)",
-                  title="(c) h within 1 % of $h_\\infty$ downstream of it")
+        axes["d"].errorbar(
+            rows["h_inf_mm"],
+            rows["M_kg_s"],
+            xerr=rows["h_inf_error_mm"],
+            fmt="o",
+            color=colours[width],
+            markersize=4,
+            fillstyle="none",
+            capsize=2,
+            label=f"{label}, $h_\\infty$ computed",
+        )
+        axes["e"].errorbar(
+            rows["M_kg_s"],
+            rows["difference_mm"],
+            yerr=rows["h_inf_error_mm"],
+            fmt="o",
+            color=colours[width],
+            markersize=4,
+            capsize=2,
+            label=label,
+        )
+    axes["c"].set(
+        xscale="log",
+        xlabel="M (kg s$^{-1}$)",
+        ylabel="development length (m)",
+        title="(c) h within 1 % of $h_\\infty$ downstream of it",
+    )
     axes["c"].legend(frameon=False, fontsize=7)
-    axes["d"].set(xlabel="$h_0$, $h_\\infty$ (mm)", ylabel="M (kg s$^{-1}$)", yscale="log", xlim=(0, None),
-                  title="(d) $h_\\infty$ on the steady theory's M($h_0$)")
+    axes["d"].set(
+        xlabel="$h_0$, $h_\\infty$ (mm)",
+        ylabel="M (kg s$^{-1}$)",
+        yscale="log",
+        xlim=(0, None),
+        title="(d) $h_\\infty$ on the steady theory's M($h_0$)",
+    )
     axes["d"].legend(frameon=False, fontsize=6)
     axes["e"].axhline(0.0, color="k", linewidth=0.8)
-    axes["e"].set(xscale="log", xlabel="M (kg s$^{-1}$)", ylabel="$h_\\infty - h_0(M)$ (mm)",
-                  title="(e) difference, bars: grid error of $h_\\infty$")
+    axes["e"].set(
+        xscale="log",
+        xlabel="M (kg s$^{-1}$)",
+        ylabel="$h_\\infty - h_0(M)$ (mm)",
+        title="(e) difference, bars: grid error of $h_\\infty$",
+    )
     axes["e"].legend(frameon=False, fontsize=7)
     return figure
 
@@ -78,15 +131,24 @@ def _words(config) -> dict:
     x2 = config["x2"]
     series = "; ".join(
         f"W = {s['W_mm']:g} mm with M = {captions.listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
-        for s in x2["series"])
-    return {"x2": {**x2, "wall": captions.wall_words(x2["wall"]), "stations_m": captions.listing(x2["stations_m"]),
-                   "series": series}}
+        for s in x2["series"]
+    )
+    return {
+        "x2": {
+            **x2,
+            "wall": captions.wall_words(x2["wall"]),
+            "stations_m": captions.listing(x2["stations_m"]),
+            "series": series,
+        }
+    }
 
 
 FIGURE = Figure(
     name="x2",
-    tables={**tables_of("x2_fed_chute", "fed_chute", "centreline", "stations"),
-             "flux": table("fig09_mass_flux", "flux")},
+    tables={
+        **tables_of("x2_fed_chute", "fed_chute", "centreline", "stations"),
+        "flux": table("fig09_mass_flux", "flux"),
+    },
     config=("x2",),
     caption=(
         "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "

@@ -15,33 +15,48 @@ def draw(speeds: str, fronts: str, viscous: str, inviscid: str):
     runs, time, limit, x_max = _x4_runs(viscous, inviscid)
     chosen = [0, len(time) // 4, len(time) // 2, len(time) - 1]
     layout = [[f"{name}{k}", "b"] for k in range(len(chosen)) for name in runs]
-    figure, axes = plt.subplot_mosaic(layout, figsize=(12.0, 7.0), constrained_layout=True,
-                                      width_ratios=[1.6, 1.0])
+    figure, axes = plt.subplot_mosaic(layout, figsize=(12.0, 7.0), constrained_layout=True, width_ratios=[1.6, 1.0])
     for k, frame in enumerate(chosen):
         for name, run in runs.items():
             axis = axes[f"{name}{k}"]
             mesh = _thickness_strip(axis, run, frame, limit)
             axis.set(xlim=(0, x_max), ylabel="y (mm)")
-            axis.text(0.99, 0.8, f"{name}, t = {time[frame]:g} s", transform=axis.transAxes, ha="right",
-                      fontsize=7, color="k")
+            axis.text(
+                0.99, 0.8, f"{name}, t = {time[frame]:g} s", transform=axis.transAxes, ha="right", fontsize=7, color="k"
+            )
             if not (k == len(chosen) - 1 and name == "inviscid"):
                 axis.tick_params(labelbottom=False)
     axes[f"inviscid{len(chosen) - 1}"].set_xlabel("x (m)")
     axes["viscous0"].set_title("(a) h(x, y), Coulomb walls (y stretched)")
-    figure.colorbar(mesh, ax=[axes[f"{name}{k}"] for k in range(len(chosen)) for name in runs],
-                    label=f"h (mm); the scale ends at the largest h at t = {time[chosen[1]]:g} s, "
-                    "thicker is shown black", shrink=0.6, location="bottom", extend="max")
+    figure.colorbar(
+        mesh,
+        ax=[axes[f"{name}{k}"] for k in range(len(chosen)) for name in runs],
+        label=f"h (mm); the scale ends at the largest h at t = {time[chosen[1]]:g} s, thicker is shown black",
+        shrink=0.6,
+        location="bottom",
+        extend="max",
+    )
     axis = axes["b"]
-    styles = {"viscous_no_slip": ("tab:blue", "viscous, no-slip"), "viscous_coulomb": ("tab:green", "viscous, Coulomb"),
-              "inviscid_coulomb": ("tab:red", "inviscid, Coulomb")}
+    styles = {
+        "viscous_no_slip": ("tab:blue", "viscous, no-slip"),
+        "viscous_coulomb": ("tab:green", "viscous, Coulomb"),
+        "inviscid_coulomb": ("tab:red", "inviscid, Coulomb"),
+    }
     for row in summary.itertuples():
         colour, label = styles.get(row.case, ("k", row.case))
         group = positions[positions["case"] == row.case]
-        axis.plot(group["time_s"], group["front_m"], color=colour,
-                  label=f"{label}: {row.front_speed_m_s:.3f} ± {row.front_speed_error_m_s:.3f} m/s")
+        axis.plot(
+            group["time_s"],
+            group["front_m"],
+            color=colour,
+            label=f"{label}: {row.front_speed_m_s:.3f} ± {row.front_speed_error_m_s:.3f} m/s",
+        )
         axis.plot(group["time_s"], group["front_coarse_m"], color=colour, linestyle="--", linewidth=0.8)
-    axis.set(xlabel="t (s)", ylabel="front position (m)",
-             title="(b) front; dashed: coarse grid; speeds over the run's second half")
+    axis.set(
+        xlabel="t (s)",
+        ylabel="front position (m)",
+        title="(b) front; dashed: coarse grid; speeds over the run's second half",
+    )
     axis.legend(frameon=False, fontsize=7, loc="upper left")
     return figure
 
@@ -51,13 +66,22 @@ def _thickness_strip(axis, dataset, frame: int, limit_mm: float):
     x = dataset["x"].values
     y = dataset["y"].values
     extent = (0.0, x[-1] + x[0], 0.0, (y[-1] + y[0]) * 1e3)
-    return axis.imshow(dataset["h"].isel(time=frame).values * 1e3, origin="lower", extent=extent,
-                       aspect="auto", cmap="magma_r", vmin=0.0, vmax=limit_mm, interpolation="nearest")
+    return axis.imshow(
+        dataset["h"].isel(time=frame).values * 1e3,
+        origin="lower",
+        extent=extent,
+        aspect="auto",
+        cmap="magma_r",
+        vmin=0.0,
+        vmax=limit_mm,
+        interpolation="nearest",
+    )
 
 
 def _x4_runs(viscous: str, inviscid: str):
     """The two X4 runs by name, their times, the colour limit (the largest h [mm] a quarter of the
-    way through) and the x extent reached by any front at any time."""
+    way through) and the x extent reached by any front at any time.
+    """
     from chuteflow.reproducibility.artefacts import read_dataset
     from chuteflow.unsteady.output import FRONT_THICKNESS_M
 
@@ -122,7 +146,8 @@ FIGURE = Figure(
     caption=(
         "Beyond the paper, X4: an avalanche released between walls (the 2-D equations in use, §8). A box "
         "h = {x4[thickness_mm]} mm, {x4[box_length_m]} m long over the whole width W = {x4[W_mm]} mm, "
-        "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. (a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
+        "released at rest at ζ = {x4[slope_deg]}° onto the dry bed. "
+        "(a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
         "viscous (top) against inviscid (bottom), {x4[wall]}. (b) Front "
         "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
         "no-slip walls and {x4[wall]}; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."

@@ -47,33 +47,67 @@ def draw(wall_law: str, profiles: str, sweep: str):
                 drawn.append(full_wall)
             us = rows["us_depth_averaged"].to_numpy()
             axis.plot(y, np.concatenate([us, us[::-1]]), color=colours[row.case], linestyle="--", linewidth=1.3)
-            handles.append(Line2D([], [], color=colours[row.case],
-                                  label=f"{row.case}: $D_c$ = {per_channel[row.case]:.3f}"))
-        handles += [Line2D([], [], color="0.3", label="full μ(I), $\\hat u(\\hat y, 1)$"),
-                    Line2D([], [], color="0.3", linestyle="--", label="depth-averaged, $\\frac{5}{3}\\hat u$ (5.9)")]
-        axis.set(xlabel="$\\hat y$", ylabel="$\\hat u_s$", xlim=(0, 1), ylim=(0, 1.8),
-                 title=f"channel of {channel.replace('fig', 'Figure ')}")
+            handles.append(
+                Line2D([], [], color=colours[row.case], label=f"{row.case}: $D_c$ = {per_channel[row.case]:.3f}")
+            )
+        handles += [
+            Line2D([], [], color="0.3", label="full μ(I), $\\hat u(\\hat y, 1)$"),
+            Line2D([], [], color="0.3", linestyle="--", label="depth-averaged, $\\frac{5}{3}\\hat u$ (5.9)"),
+        ]
+        axis.set(
+            xlabel="$\\hat y$",
+            ylabel="$\\hat u_s$",
+            xlim=(0, 1),
+            ylim=(0, 1.8),
+            title=f"channel of {channel.replace('fig', 'Figure ')}",
+        )
         axis.legend(handles=handles, loc="lower center", fontsize=7, frameon=True, framealpha=0.9)
     axis = axes["sweep"]
-    axis.errorbar(constants["zeta_w_deg"], constants["discrepancy"], yerr=constants["discrepancy_error"],
-                  color="k", marker=".", label="common constant $\\zeta_w$")
+    axis.errorbar(
+        constants["zeta_w_deg"],
+        constants["discrepancy"],
+        yerr=constants["discrepancy_error"],
+        color="k",
+        marker=".",
+        label="common constant $\\zeta_w$",
+    )
     common = cases[cases["fitted"] == "common"]
     for row in common.itertuples(index=False):
         bounded = row.min_static_deg > 0.0
-        axis.plot(row.depth_averaged_static_deg, row.discrepancy, "s" if bounded else "*",
-                  color="tab:blue" if bounded else "tab:red", markersize=8 if bounded else 12, label=row.case,
-                  clip_on=False, zorder=5)
-    given = cases[(cases["fitted"] == "none") & cases.apply(_common, axis=1) & cases["depth_averaged_static_deg"].notna()]
+        axis.plot(
+            row.depth_averaged_static_deg,
+            row.discrepancy,
+            "s" if bounded else "*",
+            color="tab:blue" if bounded else "tab:red",
+            markersize=8 if bounded else 12,
+            label=row.case,
+            clip_on=False,
+            zorder=5,
+        )
+    given = cases[
+        (cases["fitted"] == "none") & cases.apply(_common, axis=1) & cases["depth_averaged_static_deg"].notna()
+    ]
     for row in given.itertuples(index=False):
-        axis.plot(row.depth_averaged_static_deg, row.discrepancy, "D", color=colours[row.case], markersize=6,
-                  markeredgecolor="k", label=row.case, zorder=4)
+        axis.plot(
+            row.depth_averaged_static_deg,
+            row.discrepancy,
+            "D",
+            color=colours[row.case],
+            markersize=6,
+            markeredgecolor="k",
+            label=row.case,
+            zorder=4,
+        )
     lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
     styles = itertools.cycle((":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))))
     for row, style in zip(lines.itertuples(index=False), styles):
         axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=row.case)
-    axis.set(xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
-             ylabel="discrepancy D of $\\hat u_s$, both channels", ylim=(0, None),
-             title="discrepancy of the two theories")
+    axis.set(
+        xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
+        ylabel="discrepancy D of $\\hat u_s$, both channels",
+        ylim=(0, None),
+        title="discrepancy of the two theories",
+    )
     axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2, fontsize=7, frameon=False)
     figure.suptitle("Figure X5. One wall law for both theories?  " + x5_answer(cases), fontsize=9)
     return figure
@@ -92,12 +126,21 @@ def _words(config) -> dict:
     x5 = config["x5"]
     wall = captions.wall_words
     pairs = "; ".join(f"{p['name']} ({wall(p['depth_averaged'])} / {wall(p['full'])})" for p in x5["pairs"])
-    fits = "; ".join(f"{f['walls']} {f['model']}" + (f" with ζ_w1 ≥ {f['min_static_deg']:g}°"
-                                                     if f.get("min_static_deg") else "")
-                     for f in x5["fits"])
+    fits = "; ".join(
+        f"{f['walls']} {f['model']}" + (f" with ζ_w1 ≥ {f['min_static_deg']:g}°" if f.get("min_static_deg") else "")
+        for f in x5["fits"]
+    )
     sweep = "{min_deg:g}°–{max_deg:g}° ({points} angles)".format(**x5["constant_sweep"])
-    return {"x5": {**x5, "pairs": pairs, "full_wall": wall(x5["full_wall"]), "fits": fits, "constant_sweep": sweep,
-                   "levels": captions.listing(x5["levels"])}}
+    return {
+        "x5": {
+            **x5,
+            "pairs": pairs,
+            "full_wall": wall(x5["full_wall"]),
+            "fits": fits,
+            "constant_sweep": sweep,
+            "levels": captions.listing(x5["levels"]),
+        }
+    }
 
 
 FIGURE = Figure(

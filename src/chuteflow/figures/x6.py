@@ -21,34 +21,52 @@ def draw(validity_map: str, channels: str):
 
     table = pd.read_csv(validity_map, dtype={"wall": str, "case": str})
     marks = pd.read_csv(channels)
-    walls = [wall for wall, rows in table.groupby("wall", sort=False)
-             if rows["slope_deg"].nunique() > 1 and rows["eps"].nunique() > 1]
+    walls = [
+        wall
+        for wall, rows in table.groupby("wall", sort=False)
+        if rows["slope_deg"].nunique() > 1 and rows["eps"].nunique() > 1
+    ]
     if not walls:
         raise ValueError(f"{validity_map}: no wall type has two slopes and two aspect ratios to map")
     quoted = table[table["case"].notna()]
-    figure, axes = plt.subplots(len(walls), len(VALIDITY_PANELS), figsize=(11.0, 3.2 * len(walls)),
-                                squeeze=False, sharex=True, sharey=True, constrained_layout=True)
+    figure, axes = plt.subplots(
+        len(walls),
+        len(VALIDITY_PANELS),
+        figsize=(11.0, 3.2 * len(walls)),
+        squeeze=False,
+        sharex=True,
+        sharey=True,
+        constrained_layout=True,
+    )
     for row_axes, wall in zip(axes, walls):
         rows = table[table["wall"] == wall]
-        grid = {name: rows.pivot(index="slope_deg", columns="eps", values=name)
-                for name in ("rel_diff_u_f", *(flag for _, flag, _, _ in VALIDITY_PANELS),
-                             *(measure for measure, _, _, _ in VALIDITY_PANELS))}
+        grid = {
+            name: rows.pivot(index="slope_deg", columns="eps", values=name)
+            for name in (
+                "rel_diff_u_f",
+                *(flag for _, flag, _, _ in VALIDITY_PANELS),
+                *(measure for measure, _, _, _ in VALIDITY_PANELS),
+            )
+        }
         eps, zeta = grid["rel_diff_u_f"].columns.to_numpy(), grid["rel_diff_u_f"].index.to_numpy()
-        agreement = np.ma.masked_where(~grid["resolved_u_f"].to_numpy(dtype=bool),
-                                       np.abs(grid["rel_diff_u_f"].to_numpy()))
+        agreement = np.ma.masked_where(
+            ~grid["resolved_u_f"].to_numpy(dtype=bool), np.abs(grid["rel_diff_u_f"].to_numpy())
+        )
         for column, (axis, (measure, flag, title, label)) in enumerate(zip(row_axes, VALIDITY_PANELS)):
             resolved = grid[flag].to_numpy(dtype=bool)
             values = np.abs(grid[measure].to_numpy())
             positive = table[measure].abs()
-            mesh = axis.pcolormesh(_cell_edges(eps, log=True), _cell_edges(zeta, log=False),
-                                   np.ma.masked_where(~resolved, values), cmap="viridis",
-                                   norm=LogNorm(positive[positive > 0].min(), positive.max()))
+            mesh = axis.pcolormesh(
+                _cell_edges(eps, log=True),
+                _cell_edges(zeta, log=False),
+                np.ma.masked_where(~resolved, values),
+                cmap="viridis",
+                norm=LogNorm(positive[positive > 0].min(), positive.max()),
+            )
             figure.colorbar(mesh, ax=axis, label=label, shrink=0.9)
             ee, zz = np.meshgrid(eps, zeta)
-            axis.plot(ee[~resolved], zz[~resolved], "x", color="0.5", markersize=5,
-                      label="unresolved")
-            lines = axis.contour(ee, zz, agreement, levels=sorted(AGREEMENT_LEVELS), colors="k",
-                                 linewidths=0.9)
+            axis.plot(ee[~resolved], zz[~resolved], "x", color="0.5", markersize=5, label="unresolved")
+            lines = axis.contour(ee, zz, agreement, levels=sorted(AGREEMENT_LEVELS), colors="k", linewidths=0.9)
             axis.clabel(lines, fmt=AGREEMENT_LEVELS, fontsize=7)
             for case in quoted.itertuples(index=False):
                 same_wall = case.wall == wall or (case.wall not in walls and wall != "no-slip")
@@ -57,18 +75,47 @@ def draw(validity_map: str, channels: str):
                 walls_note = "" if case.wall == wall else f", $\\zeta_w = {float(case.wall):g}^\\circ$"
                 value = getattr(case, measure)
                 text = f"{value:+.2%}" if measure == "rel_diff_u_f" else f"{value:.3g}"
-                axis.plot(case.eps, case.slope_deg, "*", color="tab:red", markersize=11,
-                          markeredgecolor="w", label="paper's channels (§6), with their value")
-                axis.annotate(f"{text}{walls_note}", (case.eps, case.slope_deg), xytext=(6, 5),
-                              textcoords="offset points", fontsize=7, color="tab:red", bbox=LABEL_BOX)
+                axis.plot(
+                    case.eps,
+                    case.slope_deg,
+                    "*",
+                    color="tab:red",
+                    markersize=11,
+                    markeredgecolor="w",
+                    label="paper's channels (§6), with their value",
+                )
+                axis.annotate(
+                    f"{text}{walls_note}",
+                    (case.eps, case.slope_deg),
+                    xytext=(6, 5),
+                    textcoords="offset points",
+                    fontsize=7,
+                    color="tab:red",
+                    bbox=LABEL_BOX,
+                )
             for channel in marks.itertuples(index=False):
-                axis.plot(channel.eps, channel.slope_deg, "^", color="tab:orange",
-                          markeredgecolor="k", markersize=7, label="channels of Figs 10-11")
-                axis.annotate(channel.channel.replace("fig", "Fig. "), (channel.eps, channel.slope_deg),
-                              xytext=(5, -10), textcoords="offset points", fontsize=7, bbox=LABEL_BOX)
+                axis.plot(
+                    channel.eps,
+                    channel.slope_deg,
+                    "^",
+                    color="tab:orange",
+                    markeredgecolor="k",
+                    markersize=7,
+                    label="channels of Figs 10-11",
+                )
+                axis.annotate(
+                    channel.channel.replace("fig", "Fig. "),
+                    (channel.eps, channel.slope_deg),
+                    xytext=(5, -10),
+                    textcoords="offset points",
+                    fontsize=7,
+                    bbox=LABEL_BOX,
+                )
             axis.set_xscale("log")
-            axis.set(xlim=(_cell_edges(eps, True)[0], _cell_edges(eps, True)[-1]),
-                     ylim=(_cell_edges(zeta, False)[0], _cell_edges(zeta, False)[-1]))
+            axis.set(
+                xlim=(_cell_edges(eps, True)[0], _cell_edges(eps, True)[-1]),
+                ylim=(_cell_edges(zeta, False)[0], _cell_edges(zeta, False)[-1]),
+            )
             axis.set_title(f"{_wall_title(wall)}: {title}", fontsize=8)
             if column == 0:
                 axis.set_ylabel("$\\zeta$ (deg)")
@@ -76,18 +123,24 @@ def draw(validity_map: str, channels: str):
         axis.set_xlabel("$\\varepsilon = h_0/W$")
     handles, labels = axes[0, 0].get_legend_handles_labels()
     unique = dict(zip(labels, handles))
-    figure.legend(unique.values(), unique.keys(), loc="outside lower center", ncols=len(unique),
-                  frameon=False)
+    figure.legend(unique.values(), unique.keys(), loc="outside lower center", ncols=len(unique), frameon=False)
     return figure
 
 
 VALIDITY_PANELS = (
-    ("rel_diff_u_f", "resolved_u_f", "mean velocity",
-     "$|\\hat u_{f,DA} - \\hat u_{f,full}|\\,/\\,\\hat u_{f,full}$"),
-    ("max_diff_profile", "resolved_profile", "depth-averaged profile",
-     "$\\max_{\\hat y}\\,|\\hat u_{DA} - \\int_0^1 \\hat u\\,d\\hat z|$"),
-    ("max_diff_surface", "resolved_surface", "surface velocity (5.9)",
-     "$\\max_{\\hat y}\\,|\\frac{5}{3}\\hat u_{DA} - \\hat u(\\hat y, 1)|$"),
+    ("rel_diff_u_f", "resolved_u_f", "mean velocity", "$|\\hat u_{f,DA} - \\hat u_{f,full}|\\,/\\,\\hat u_{f,full}$"),
+    (
+        "max_diff_profile",
+        "resolved_profile",
+        "depth-averaged profile",
+        "$\\max_{\\hat y}\\,|\\hat u_{DA} - \\int_0^1 \\hat u\\,d\\hat z|$",
+    ),
+    (
+        "max_diff_surface",
+        "resolved_surface",
+        "surface velocity (5.9)",
+        "$\\max_{\\hat y}\\,|\\frac{5}{3}\\hat u_{DA} - \\hat u(\\hat y, 1)|$",
+    ),
 )
 """(measure, its resolved flag, panel title, colour-bar label) of each column of Figure X6."""
 
@@ -117,9 +170,14 @@ def _words(config) -> dict:
     """Sections ``validity_map`` and ``full_rheology`` in words."""
     grid = config["validity_map"]
     walls = " and ".join(captions.wall_words(wall) for wall in grid["walls"])
-    return {"validity_map": {**grid, **{key: captions.listing(grid[key]) for key in ("slope_deg", "levels")},
-                             "walls": walls},
-            **captions.full_rheology_words(config)}
+    return {
+        "validity_map": {
+            **grid,
+            **{key: captions.listing(grid[key]) for key in ("slope_deg", "levels")},
+            "walls": walls,
+        },
+        **captions.full_rheology_words(config),
+    }
 
 
 FIGURE = Figure(

@@ -7,7 +7,8 @@ from chuteflow.figures import figure
 
 def draw_figure(name: str, inputs: Mapping[str, str]):
     """The figure ``name`` drawn from the tables it declares, taken from ``inputs`` (keyword → path;
-    other inputs, such as the job's code files, are not passed on)."""
+    other inputs, such as the job's code files, are not passed on).
+    """
     declared = figure(name)
     missing = sorted(set(declared.tables) - set(inputs))
     if missing:
