@@ -42,29 +42,42 @@ def _declares_a_figure(path: Path) -> bool:
 
 
 @cache
+def _module_names() -> list[str]:
+    """The modules of this package that declare a figure, by name (read once per process)."""
+    folder = Path(__path__[0])
+    return sorted(
+        module.name
+        for module in pkgutil.iter_modules(__path__)
+        if not module.ispkg
+        and (folder / f"{module.name}.py").is_file()
+        and _declares_a_figure(folder / f"{module.name}.py")
+    )
+
+
+@cache
+def _declaration(module_name: str) -> Figure:
+    """The declaration of the module ``module_name``, imported and checked."""
+    declared = getattr(importlib.import_module(f"{__name__}.{module_name}"), DECLARATION)
+    if not isinstance(declared, Figure):
+        raise TypeError(f"{__name__}.{module_name}.{DECLARATION} is a {type(declared).__name__}, not a Figure")
+    if declared.name != module_name:
+        raise ValueError(
+            f"{__name__}.{module_name} declares the figure {declared.name!r}: a figure is named after its module"
+        )
+    return declared
+
+
 def _registry() -> dict[str, Figure]:
-    found: dict[str, Figure] = {}
-    for module in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
-        path = Path(__path__[0]) / f"{module.name}.py"
-        if module.ispkg or not path.is_file() or not _declares_a_figure(path):
-            continue
-        declared = getattr(importlib.import_module(f"{__name__}.{module.name}"), DECLARATION)
-        if not isinstance(declared, Figure):
-            raise TypeError(f"{__name__}.{module.name}.{DECLARATION} is a {type(declared).__name__}, not a Figure")
-        if declared.name != module.name:
-            raise ValueError(
-                f"{__name__}.{module.name} declares the figure {declared.name!r}: a figure is named after its module"
-            )
-        found[declared.name] = declared
-    return found
+    return {name: _declaration(name) for name in _module_names()}
 
 
 def figure(name: str) -> Figure:
-    """The declaration of the figure ``name``; raises ``ValueError`` listing the figures otherwise."""
-    figures = _registry()
-    if name not in figures:
-        raise ValueError(f"figure = {name!r} is not one of {sorted(figures)}")
-    return figures[name]
+    """The declaration of the figure ``name``, importing its module only (a figure's job runs the
+    code of its own module, and no other figure's); raises ``ValueError`` listing the figures otherwise.
+    """
+    if name not in _module_names():
+        raise ValueError(f"figure = {name!r} is not one of {_module_names()}")
+    return _declaration(name)
 
 
 def __getattr__(attribute: str):
