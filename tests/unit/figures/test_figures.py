@@ -21,7 +21,7 @@ from chuteflow.figures import FIGURES, figure  # noqa: E402
 from chuteflow.figures.declaration import Figure, table  # noqa: E402
 from chuteflow.pipeline.figures import draw_figure  # noqa: E402
 
-REPOSITORY = Path(__file__).resolve().parents[1]
+REPOSITORY = Path(__file__).resolve().parents[3]
 TABLES = REPOSITORY / "tests" / "reference" / "tables"
 
 
