@@ -58,17 +58,19 @@ def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
     """Jobs whose code runs ``module``, and every job downstream of one of them.
 
     A table job runs its script and its rule's builder module, a figure job its script and the
-    module that declares the figure."""
+    module that declares the figure.
+    """
     source_root = workdir / "src"
     runs_it = set()
     for job in dag.jobs:
         script = job.rule.script
         if script is None:
             continue
-        entry = {
-            "make_tables.py": lambda: builder_module(job.rule.name),
-            "make_figure.py": lambda: figure(job.wildcards_dict["figure"]).module,
-        }.get(Path(script).name, lambda: None)()
+        entry = None
+        if Path(script).name == "make_tables.py":
+            entry = builder_module(job.rule.name)
+        elif Path(script).name == "make_figure.py":
+            entry = figure(job.wildcards_dict["figure"]).module
         if module in modules_run_by(workdir / "workflow" / "rules" / script, entry, source_root):
             runs_it.add(job)
     pending, affected = list(runs_it), set(runs_it)
