@@ -16,8 +16,7 @@ from chuteflow.steady.full_rheology import (
     solve_full_rheology,
     solve_with_error_estimate,
 )
-from chuteflow.steady.full_rheology.fem import SectionSolver, TensorField, mesh_nodes
-from chuteflow.steady.full_rheology.tensor_q2 import TensorQ2
+from chuteflow.steady.full_rheology.fem import SectionSolver, _Model
 from chuteflow.physics.material import TABLE1
 
 Y = np.array([0.0, 0.02, 0.1, 0.3, 0.5, 0.7, 0.95, 1.0])
@@ -147,9 +146,9 @@ def test_regularisation_error_is_the_change_to_the_next_smaller_r():
 
 def test_field_quadrature_is_exact_for_polynomials_of_the_element_degree():
     section = scaled_section(0.1, 26.0, None, TABLE1)
-    fe = TensorQ2(*mesh_nodes(section, 2))
-    y, z = fe.nodes
-    field = TensorField(fe, y**2 * z + z**2)  # Q2 interpolates it exactly
+    fe = _Model(section, 2).fe
+    y, z = fe.doflocs
+    field = fe.field(y**2 * z + z**2)  # Q2 interpolates it exactly
     width = section.width
     assert field.integral() == pytest.approx(width**3 / 6 + width / 3, rel=1e-12)
     np.testing.assert_allclose(field.integral_over_y(Z), width**3 / 3 * Z + width * Z**2, rtol=1e-12)

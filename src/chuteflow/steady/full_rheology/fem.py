@@ -25,10 +25,11 @@ The regularised integrand has gradient η_r p with η_r = (H − z) μ(q_r)/q_r 
 are η_r (across p) and η_r r²/q_r² + Ψ'' q²/q_r² (along p), both positive for z < H, so E is
 strictly convex and Newton with Armijo backtracking on E converges from any start.
 
-Q2 elements on a tensor-product mesh of rectangles (:mod:`chuteflow.steady.full_rheology.tensor_q2`, 5 × 5 Gauss
-points per cell): in z the nodes are graded towards both the base and the surface, in y towards
-each wall, with geometric growth away from the wall when the half-width exceeds the depth (see
-:func:`graded_nodes`).
+Q2 elements (scikit-fem's :class:`skfem.ElementQuad2` on its tensor mesh :class:`skfem.MeshQuad`,
+5 × 5 Gauss points per cell, :mod:`chuteflow.steady.full_rheology.discretisation`): in z the nodes
+are graded towards both the base and the surface, in y towards each wall, with geometric growth
+away from the wall when the half-width exceeds the depth (see :func:`graded_nodes`). In the
+scaled variables of §6 (y = Y = ŷ/ε, H = 1) this is the discrete form of (6.24)–(6.30).
 """
 
 import math
@@ -38,7 +39,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.steady.full_rheology.tensor_q2 import TensorQ2, quadratics
+from chuteflow.steady.full_rheology import forms
+from chuteflow.steady.full_rheology.discretisation import Discretisation
+from chuteflow.steady.full_rheology.nodal_field import TensorField
 
 
 class NewtonConvergenceError(RuntimeError):
@@ -150,83 +153,64 @@ ProgressCallback = Callable[[int, int, float], None]
 class _Model:
     """The discrete energy of one cross-section on one mesh, its gradient and Hessian.
 
-    A field u is an array on the node grid of :class:`~chuteflow.steady.full_rheology.tensor_q2.TensorQ2`; its
+    A field u is a vector over the DOFs of the scikit-fem
+    :class:`~chuteflow.steady.full_rheology.discretisation.Discretisation` (``fe``); its
     Dirichlet DOFs (base, and no-slip walls) are zero.
     """
 
     def __init__(self, section: CrossSection, level: int):
         self.section = section
         self.level = level
-        self.fe = TensorQ2(*mesh_nodes(section, level))
+        walls = ("wall",) if section.symmetric else ("wall", "far_wall")
+        friction = () if section.mu_w is None else walls
+        sticking = walls if section.mu_w is None else ()
+        self.fe = Discretisation(*mesh_nodes(section, level), walls=friction, sticking=sticking)
+        self.walls = [] if section.mu_w is None else [0, self.fe.grid_shape[0] - 1][:len(walls)]
+        """Friction walls by node line (0: y = 0; the last line: y = ``width``)."""
         self.pressure = np.clip(section.depth - self.fe.z_points, 0.0, None)
         self.a = section.a_coeff * np.sqrt(self.pressure)
-        last = self.fe.shape[0] - 1
-        walls = [0] if section.symmetric else [0, last]
-        self.walls = [] if section.mu_w is None else walls
-        zw = self.fe.z_axis.points
-        self.wall_pressure = np.clip(section.depth - zw, 0.0, None)
-        self.wall_weight = 0.0 if section.mu_w is None else section.mu_w * self.wall_pressure
-        sticking = [] if section.mu_w is not None else walls
-        self.fix_first, self.fix_last = 0 in sticking, last in sticking
-        self.free = np.zeros(self.fe.shape, dtype=bool)
-        self.free[:, 1:] = True
-        self.free[sticking] = False
-        self.load = float(np.linalg.norm(self.fe.vector(-section.tan_zeta, 0.0, 0.0)[self.free]))
+        if friction:
+            self.wall_pressure = np.clip(section.depth - self.fe.wall_z, 0.0, None)
+        self.free = self.fe.free
+        self.driving = self.fe.load(-section.tan_zeta)
+        """−∫ tan ζ φ_i, the driving term of (6.24)."""
+        self.load = float(np.linalg.norm(self.driving[self.free]))
         """‖∫ tan ζ φ_i‖₂ over the free DOFs, the scale of the residual."""
-
-    def _strain(self, u, r: float):
-        _, u_y, u_z = self.fe.at_points(u)
-        return u_y, u_z, np.sqrt(u_y**2 + u_z**2 + r * r)
 
     def energy(self, u, r: float, r_w: float) -> float:
         """E_r(u): ∫ Ψ_r − tan ζ u plus the wall friction work ∫ μ_w (H − z) √(u² + r_w²)."""
-        s = self.section
-        value, u_y, u_z = self.fe.at_points(u)
-        qr = np.sqrt(u_y**2 + u_z**2 + r * r)
-        psi = self.pressure * (s.mu2 * qr - (s.mu2 - s.mu1) * self.a * np.log1p(qr / self.a))
-        total = self.fe.integral(psi - s.tan_zeta * value)
-        for line in self.walls:
-            uw = self.fe.line_values(u[line])
-            speed = np.sqrt(uw**2 + r_w**2)
-            if s.mu_w_dynamic is None:
-                total += self.fe.line_integral(self.wall_weight * speed)
-            else:  # ∫ (H − z) Φ(√(u² + r_w²)) dz
-                total += self.fe.line_integral(self.wall_pressure * s.wall_law_terms(speed)[0])
+        _, u_y, u_z = self.fe.at_points(u)
+        q_r = np.sqrt(u_y**2 + u_z**2 + r * r)
+        total = self.fe.integral(forms.bulk_energy_density(self.section, self.pressure, self.a, q_r))
+        total += float(self.driving @ u)
+        if self.walls:
+            speed = np.sqrt(self.fe.wall_values(u) ** 2 + r_w**2)
+            total += self.fe.wall_integral(forms.wall_energy_density(self.section, self.wall_pressure, speed))
         return total
 
     def gradient_and_hessian(self, u, r: float, r_w: float, theta: float = 1.0):
-        """∂E/∂u on the node grid and the Hessian with its p⊗p part scaled by ``theta``.
+        """∂E/∂u (zero on the fixed DOFs) and the Hessian with its p⊗p part scaled by ``theta``.
 
         Gradient: ∫ η_r ∇u·∇φ − tan ζ φ (+ wall: μ_w (H − z) u/√(u² + r_w²) φ, weak (6.29)).
         Hessian: ∫ η_r ∇φ·∇φ' + β (p·∇φ)(p·∇φ'), p = ∇u, β = (Ψ'' − η_r)/q_r²
         (+ wall: κ φ φ', κ = μ_w (H − z) r_w²/(u² + r_w²)^{3/2} at ``theta`` = 1).
         """
-        s = self.section
-        u_y, u_z, qr = self._strain(u, r)
-        mu = s.mu2 - (s.mu2 - s.mu1) * self.a / (self.a + qr)
-        eta = self.pressure * mu / qr
-        psi2 = self.pressure * (s.mu2 - s.mu1) * self.a / (self.a + qr) ** 2
-        beta = theta * (psi2 - eta) / qr**2
-        gradient = self.fe.vector(-s.tan_zeta, eta * u_y, eta * u_z)
-        hessian = self.fe.matrix(eta + beta * u_y**2, beta * u_y * u_z, eta + beta * u_z**2)
-        for line in self.walls:
-            uw = self.fe.line_values(u[line])
-            root = np.sqrt(uw**2 + r_w**2)
-            if s.mu_w_dynamic is None:
-                gradient[line] += self.fe.line_vector(self.wall_weight * uw / root)
-                kappa = self.wall_weight * (1.0 / root - theta * uw**2 / root**3)
-            else:  # (H − z)[μ_w(s) u/s]' = (H − z)[μ_w(s)(1/s − u²/s³) + μ_w'(s) u²/s²] ≥ 0
-                _, mu, slope = s.wall_law_terms(root)
-                gradient[line] += self.fe.line_vector(self.wall_pressure * mu * uw / root)
-                kappa = self.wall_pressure * (mu * (1.0 / root - theta * uw**2 / root**3)
-                                              + theta * slope * uw**2 / root**2)
-            hessian.add_to_line(line, self.fe.line_matrix(kappa))
-        return gradient, hessian
+        _, u_y, u_z = self.fe.at_points(u)
+        q_r = np.sqrt(u_y**2 + u_z**2 + r * r)
+        eta, c_yy, c_yz, c_zz = forms.bulk_tangent(self.section, self.pressure, self.a, u_y, u_z, q_r, theta)
+        gradient = self.fe.vector(eta * u_y, eta * u_z) + self.driving
+        cells, wall = self.fe.cell_matrices(c_yy, c_yz, c_zz), None
+        if self.walls:
+            traction, stiffness = forms.wall_traction_and_stiffness(
+                self.section, self.wall_pressure, self.fe.wall_values(u), r_w, theta)
+            gradient += self.fe.wall_vector(traction)
+            wall = self.fe.wall_matrices(stiffness)
+        gradient[~self.free] = 0.0
+        return gradient, self.fe.matrix(cells, wall)
 
     def newton_step(self, gradient, hessian):
         """δ with H δ = −∂E/∂u on the free DOFs."""
-        return hessian.solve(-gradient, first_row=1, fix_first_line=self.fix_first,
-                             fix_last_line=self.fix_last)
+        return hessian.solve(-gradient)
 
 
 @dataclass
@@ -387,7 +371,7 @@ class SectionSolver:
                start: SectionSolve | InitialGuess | None) -> SectionSolve:
         t0 = time.perf_counter()
         model = _Model(self.section, level)
-        y, z = model.fe.nodes
+        y, z = model.fe.doflocs
         u0 = initial_guess(self.section, y, z) if start is None else start.field(y, z)
         rs = regularisation_schedule(regularisation, None if start is None else start.regularisation)
         schedule = [(r * self.strain_scale, r * self.strain_scale * self.section.depth) for r in rs]
@@ -396,67 +380,4 @@ class SectionSolver:
                      max_iterations=self.max_newton_iterations, report=report,
                      progress=self.progress)
         return SectionSolve(level, regularisation, model, u, report, time.perf_counter() - t0,
-                            TensorField(model.fe, u))
-
-
-class TensorField:
-    """A Q2 field on a tensor-product mesh as a grid of nodal values, with exact quadrature.
-
-    On each cell the field is the tensor product of quadratics through the cell's end and
-    mid nodes, so Lagrange interpolation reproduces it and Simpson's rule integrates it exactly.
-    """
-
-    def __init__(self, fe: TensorQ2, u):
-        self.y_nodes = fe.y_axis.nodes
-        self.z_nodes = fe.z_axis.nodes
-        values = np.array(u, dtype=float)
-        if values.shape != fe.shape:
-            raise ValueError(f"u has shape {values.shape}, the node grid {fe.shape}")
-        values.setflags(write=False)
-        self.values = values
-        self.y_weights = _simpson_weights(self.y_nodes)
-        self.z_weights = _simpson_weights(self.z_nodes)
-
-    def __call__(self, y, z):
-        """Field at points (y, z) (broadcast)."""
-        y, z = np.broadcast_arrays(np.asarray(y, dtype=float), np.asarray(z, dtype=float))
-        jy, wy = _lagrange(self.y_nodes, y.ravel())
-        jz, wz = _lagrange(self.z_nodes, z.ravel())
-        out = np.zeros(y.size)
-        for a in range(3):
-            for b in range(3):
-                out += wy[:, a] * wz[:, b] * self.values[jy[:, a], jz[:, b]]
-        return out.reshape(y.shape)
-
-    def integral_over_z(self, y):
-        """∫ u dz over the whole depth at positions y."""
-        column = self.values @ self.z_weights
-        jy, wy = _lagrange(self.y_nodes, np.ravel(y))
-        return np.sum(wy * column[jy], axis=1).reshape(np.shape(y))
-
-    def integral_over_y(self, z):
-        """∫ u dy over the whole mesh width at heights z."""
-        row = self.y_weights @ self.values
-        jz, wz = _lagrange(self.z_nodes, np.ravel(z))
-        return np.sum(wz * row[jz], axis=1).reshape(np.shape(z))
-
-    def integral(self) -> float:
-        """∫∫ u dy dz."""
-        return float(self.y_weights @ self.values @ self.z_weights)
-
-
-def _simpson_weights(nodes):
-    h = np.diff(nodes)
-    weights = np.zeros(2 * nodes.size - 1)
-    weights[0:-1:2] += h / 6.0
-    weights[1::2] += 4.0 * h / 6.0
-    weights[2::2] += h / 6.0
-    return weights
-
-
-def _lagrange(nodes, x):
-    """Fine-grid indices (n, 3) and quadratic Lagrange weights (n, 3) of the cells holding x."""
-    cell = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
-    x0, x2 = nodes[cell], nodes[cell + 1]
-    t = (x - x0) / (x2 - x0)
-    return 2 * cell[:, None] + np.arange(3), quadratics(t)[0]
+                            model.fe.field(u))
