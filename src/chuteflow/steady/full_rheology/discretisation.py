@@ -19,11 +19,11 @@ from skfem import Basis, ElementQuad2, FacetBasis, MeshQuad
 from chuteflow.steady.full_rheology.nodal_field import TensorField
 
 
-def _point_arrays(basis):
-    """Basis values (cells, 9, points) and gradients ∂/∂y, ∂/∂z of the same shape."""
-    values = np.stack([np.asarray(phi[0]) for phi in basis.basis], axis=1)
-    grads = np.stack([phi[0].grad for phi in basis.basis], axis=2)  # (2, cells, 9, points)
-    return values, grads[0], grads[1]
+def _reference_arrays(element, basis):
+    """Values (9, points) and gradients (2, 9, points) of the element's basis functions at the
+    quadrature points ``basis.X`` of the reference square, the same for every cell."""
+    local = [element.lbasis(basis.X, i) for i in range(basis.Nbfun)]
+    return np.array([phi for phi, _ in local]), np.array([grad for _, grad in local]).transpose(1, 0, 2)
 
 
 class Discretisation:
@@ -48,14 +48,28 @@ class Discretisation:
         self.basis = Basis(self.mesh, self.element)
         self.size = self.basis.N
         self.dofs = self.basis.element_dofs.T  # (cells, 9)
-        self.phi, self.phi_y, self.phi_z = _point_arrays(self.basis)
+        self.phi, self.grad = _reference_arrays(self.element, self.basis)
+        self.inverse_jacobian = self.basis.mapping.invDF(self.basis.X)  # (2, 2, cells, points)
+        """J⁻¹ at the quadrature points: ∇φ = J⁻ᵀ ∇̂φ (scikit-fem's H1 mapping)."""
         self.dx = self.basis.dx
+        g = self.grad
+        self.grad_products = {(a, b): np.einsum("kq,mq->qkm", g[a], g[b]).reshape(g.shape[2], -1)
+                              for a in range(2) for b in range(2)}
+        """∂̂_a φ_k ∂̂_b φ_m at each quadrature point, (points, 81)."""
         self.y_points, self.z_points = np.asarray(self.basis.global_coordinates())
         fixed = np.concatenate([self.basis.get_dofs(name).all() for name in ("base", *sticking)])
         self.free = np.ones(self.size, dtype=bool)
         self.free[fixed] = False
         self.walls = walls
-        entries = [(self.dofs, self.dofs)]
+        if self.element.interior_dofs != 1 or self.dofs.shape[1] != 9:
+            raise ValueError(f"{type(self.element).__name__} has {self.element.interior_dofs} interior "
+                             f"DOFs of {self.dofs.shape[1]}; the condensation expects Q2's one of nine")
+        self.interior = self.dofs[:, -1]
+        """The cell-centre DOF of each cell (scikit-fem numbers a cell's interior DOF last)."""
+        self.kept = self.free.copy()
+        self.kept[self.interior] = False
+        """Free DOFs other than the cell centres: those of the condensed system."""
+        entries = [self.dofs[:, :-1]]
         if walls:
             facets = np.concatenate([self.mesh.boundaries[name] for name in walls])
             self.wall_basis = FacetBasis(self.mesh, self.element, facets=facets)
@@ -63,10 +77,10 @@ class Discretisation:
             self.wall_phi = np.stack([np.asarray(phi[0]) for phi in self.wall_basis.basis], axis=1)
             self.wall_dx = self.wall_basis.dx
             self.wall_z = np.asarray(self.wall_basis.global_coordinates())[1]
-            entries.append((self.wall_dofs, self.wall_dofs))
-        rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d, _ in entries])
-        cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for _, d in entries])
-        self.pattern = SparsityPattern(rows, cols, self.free)
+            entries.append(self.wall_dofs[:, :-1])  # the cell centre vanishes on the wall
+        rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d in entries])
+        cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for d in entries])
+        self.pattern = SparsityPattern(rows, cols, self.kept)
         y_grid, z_grid = _node_grid(self.y_nodes), _node_grid(self.z_nodes)
         iy = np.searchsorted(y_grid, self.basis.doflocs[0] - 1e-12 * max(1.0, abs(y1)))
         iz = np.searchsorted(z_grid, self.basis.doflocs[1] - 1e-12 * max(1.0, self.z_nodes[-1]))
@@ -95,8 +109,11 @@ class Discretisation:
 
     def at_points(self, u):
         """u, ∂u/∂y and ∂u/∂z at the cell quadrature points, each (cells, points)."""
-        local = np.asarray(u)[self.dofs][:, None, :]  # (cells, 1, 9)
-        return (local @ self.phi)[:, 0], (local @ self.phi_y)[:, 0], (local @ self.phi_z)[:, 0]
+        local = np.asarray(u)[self.dofs]  # (cells, 9)
+        reference = [local @ self.grad[0], local @ self.grad[1]]
+        j = self.inverse_jacobian
+        return (local @ self.phi, j[0, 0] * reference[0] + j[1, 0] * reference[1],
+                j[0, 1] * reference[0] + j[1, 1] * reference[1])
 
     def integral(self, f) -> float:
         """∫∫ f dy dz of a point array ``f`` (cells, points)."""
@@ -104,21 +121,30 @@ class Discretisation:
 
     def vector(self, f_y, f_z):
         """The DOF vector ∫∫ f_y ∂φ/∂y + f_z ∂φ/∂z over the basis functions φ."""
-        local = self.phi_y @ (self.dx * f_y)[..., None] + self.phi_z @ (self.dx * f_z)[..., None]
+        j = self.inverse_jacobian
+        local = sum((self.dx * (j[a, 0] * f_y + j[a, 1] * f_z)) @ self.grad[a].T for a in range(2))
         return np.bincount(self.dofs.ravel(), weights=local.ravel(), minlength=self.size)
 
     def load(self, f: float):
         """The DOF vector ∫∫ f φ of a constant ``f``."""
-        local = f * np.sum(self.dx[:, None, :] * self.phi, axis=2)
+        local = f * self.dx @ self.phi.T
         return np.bincount(self.dofs.ravel(), weights=local.ravel(), minlength=self.size)
 
     def cell_matrices(self, c_yy, c_yz, c_zz):
-        """Element matrices (cells, 9, 9) of ∫∫ ∇φ_k · C ∇φ_m, C = [[c_yy, c_yz], [c_yz, c_zz]]."""
-        w_yy, w_yz, w_zz = ((self.dx * c)[:, None, :] for c in (c_yy, c_yz, c_zz))
-        g_y, g_z = self.phi_y, self.phi_z
-        b_y = w_yy * g_y + w_yz * g_z
-        b_z = w_yz * g_y + w_zz * g_z
-        return g_y @ b_y.transpose(0, 2, 1) + g_z @ b_z.transpose(0, 2, 1)
+        """Element matrices (cells, 81) of ∫∫ ∇φ_k · C ∇φ_m, C = [[c_yy, c_yz], [c_yz, c_zz]].
+
+        With ∇φ = J⁻ᵀ∇̂φ the integrand is ∇̂φ_k · C' ∇̂φ_m, C' = J⁻¹ C J⁻ᵀ, so each element
+        matrix is three products of the (cells, points) weights with the reference tables.
+        """
+        j = self.inverse_jacobian
+        c = ((c_yy, c_yz), (c_yz, c_zz))
+
+        def weight(a, b):  # dx (J⁻¹ C J⁻ᵀ)_ab
+            return self.dx * sum(j[a, k] * c[k][m] * j[b, m] for k in range(2) for m in range(2))
+
+        products = self.grad_products
+        return (weight(0, 0) @ products[0, 0] + weight(1, 1) @ products[1, 1]
+                + weight(0, 1) @ (products[0, 1] + products[1, 0]))
 
     def wall_values(self, u):
         """u at the wall quadrature points (facets, points)."""
@@ -140,8 +166,7 @@ class Discretisation:
 
     def matrix(self, cells, wall=None) -> "TangentMatrix":
         """The matrix on the free DOFs summed from element matrices of the cells (and walls)."""
-        parts = [cells.ravel()] if wall is None else [cells.ravel(), wall.ravel()]
-        return TangentMatrix(self.pattern.matrix(np.concatenate(parts)), self.free)
+        return TangentMatrix(self, cells, wall)
 
 
 class SparsityPattern:
@@ -171,24 +196,47 @@ class SparsityPattern:
 
 
 class TangentMatrix:
-    """A symmetric matrix on the free DOFs of a field, solved by scipy's sparse LU (SuperLU)."""
+    """A symmetric matrix on the free DOFs, from element matrices, with its cell centres condensed.
 
-    def __init__(self, matrix: csc_array, free):
-        self.matrix = matrix
-        self.free = free
+    A cell-centre DOF couples only inside its cell, so each is eliminated in its cell (static
+    condensation, batched over cells): the Schur complement K_bb − K_bc K_cb / K_cc of the eight
+    other DOFs is summed into the :class:`SparsityPattern`, solved by scipy's sparse LU (SuperLU,
+    minimum-degree ordering on AᵀA + A), and the centres are recovered cell by cell.
+    """
+
+    def __init__(self, fe: Discretisation, cells, wall=None):
+        self.fe, self.cells, self.wall = fe, cells.reshape(-1, 9, 9), wall
+        self.pivot = self.cells[:, -1, -1]
+        self.to_centre = self.cells[:, -1, :-1]
+        schur = self.cells[:, :-1, :-1] - self.cells[:, :-1, -1:] * (self.to_centre / self.pivot[:, None])[:, None, :]
+        values = [schur.ravel()]
+        if wall is not None:
+            values.append(wall.reshape(-1, 9, 9)[:, :-1, :-1].ravel())
+        self.matrix = fe.pattern.matrix(np.concatenate(values))
 
     def solve(self, rhs):
         """x with A x = ``rhs`` on the free DOFs and x = 0 on the others."""
         from scipy.sparse.linalg import spsolve
 
+        fe = self.fe
+        centre = rhs[fe.interior]
+        moved = self.cells[:, :-1, -1] * (centre / self.pivot)[:, None]
+        reduced = rhs - np.bincount(fe.dofs[:, :-1].ravel(), weights=moved.ravel(), minlength=fe.size)
         x = np.zeros_like(rhs)
-        x[self.free] = spsolve(self.matrix, rhs[self.free], permc_spec="MMD_AT_PLUS_A")
+        x[fe.kept] = spsolve(self.matrix, reduced[fe.kept], permc_spec="MMD_AT_PLUS_A")
+        x[fe.interior] = (centre - np.sum(self.to_centre * x[fe.dofs[:, :-1]], axis=1)) / self.pivot
         return x
 
     def dense(self):
         """The matrix over all DOFs, zero in the rows and columns of fixed DOFs; for tests."""
-        out = np.zeros((self.free.size, self.free.size))
-        out[np.ix_(self.free, self.free)] = self.matrix.toarray()
+        fe, out = self.fe, np.zeros((self.fe.size, self.fe.size))
+        blocks = [(fe.dofs, self.cells)]
+        if self.wall is not None:
+            blocks.append((fe.wall_dofs, self.wall.reshape(-1, 9, 9)))
+        for dofs, local in blocks:
+            np.add.at(out, (dofs[:, :, None], dofs[:, None, :]), local)
+        out[~fe.free] = 0.0
+        out[:, ~fe.free] = 0.0
         return out
 
 

@@ -347,6 +347,8 @@ class SectionSolver:
         self.progress = progress
         self.solves: dict[tuple[int, float], SectionSolve] = {}
         """Every solve so far, in the order solved."""
+        self._models: dict[int, _Model] = {}
+        """The discrete problem of each mesh level solved, set up once (mesh, bases, pattern)."""
 
     def solve(self, level: int, regularisation: float) -> SectionSolve:
         """The solution at mesh ``level`` and final regularisation r = ``regularisation``."""
@@ -370,7 +372,9 @@ class SectionSolver:
     def _solve(self, level: int, regularisation: float,
                start: SectionSolve | InitialGuess | None) -> SectionSolve:
         t0 = time.perf_counter()
-        model = _Model(self.section, level)
+        if level not in self._models:
+            self._models[level] = _Model(self.section, level)
+        model = self._models[level]
         y, z = model.fe.doflocs
         u0 = initial_guess(self.section, y, z) if start is None else start.field(y, z)
         rs = regularisation_schedule(regularisation, None if start is None else start.regularisation)
