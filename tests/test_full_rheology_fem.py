@@ -8,6 +8,7 @@ import skfem
 from skfem import BilinearForm, ElementQuad2, FacetBasis, LinearForm, MeshQuad
 
 from chuteflow.physics.material import TABLE1
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.full_rheology import convergence_study, scaled_section
 from chuteflow.steady.full_rheology.discretisation import Discretisation
 from chuteflow.steady.full_rheology.fem import _Model
@@ -24,8 +25,11 @@ def coefficients(y, z):
 @BilinearForm
 def anisotropic_diffusion(u, v, w):
     c_yy, c_yz, c_zz = coefficients(*w.x)
-    return (c_yy * u.grad[0] * v.grad[0] + c_yz * (u.grad[0] * v.grad[1] + u.grad[1] * v.grad[0])
-            + c_zz * u.grad[1] * v.grad[1])
+    return (
+        c_yy * u.grad[0] * v.grad[0]
+        + c_yz * (u.grad[0] * v.grad[1] + u.grad[1] * v.grad[0])
+        + c_zz * u.grad[1] * v.grad[1]
+    )
 
 
 @BilinearForm
@@ -40,7 +44,7 @@ def fe():
 
 
 def test_the_solver_core_is_scikit_fem():
-    model = _Model(scaled_section(0.1, 26.0, 7.0, TABLE1), 2)
+    model = _Model(scaled_section(0.1, 26.0, Wall.coulomb(7.0), TABLE1), 2)
     assert isinstance(model.fe.basis, skfem.CellBasis)
     assert isinstance(model.fe.basis.elem, ElementQuad2)
     assert isinstance(model.fe.mesh, MeshQuad)
@@ -62,8 +66,7 @@ def test_vectors_and_wall_terms_equal_scikit_fem(fe):
         y, z = w.x
         return z * v.grad[0] + y * z * v.grad[1]
 
-    np.testing.assert_allclose(fe.vector(fe.z_points, fe.y_points * fe.z_points), flux.assemble(fe.basis),
-                               atol=1e-15)
+    np.testing.assert_allclose(fe.vector(fe.z_points, fe.y_points * fe.z_points), flux.assemble(fe.basis), atol=1e-15)
     np.testing.assert_allclose(fe.load(-0.5), LinearForm(lambda v, _: -0.5 * v).assemble(fe.basis), atol=1e-15)
     reference = wall_mass.assemble(fe.wall_basis).toarray()
     local = fe.wall_matrices(1.0 - fe.wall_z)
@@ -75,7 +78,9 @@ def test_vectors_and_wall_terms_equal_scikit_fem(fe):
     assert fe.wall_integral(fe.wall_values(u)) == pytest.approx(expected, rel=1e-14)
 
 
-@pytest.mark.parametrize("sticking", [pytest.param((), id="friction-walls"), pytest.param(("wall",), id="no-slip-wall")])
+@pytest.mark.parametrize(
+    "sticking", [pytest.param((), id="friction-walls"), pytest.param(("wall",), id="no-slip-wall")]
+)
 def test_condensed_solve_equals_a_dense_solve(sticking):
     walls = () if sticking else ("wall", "far_wall")
     fe = Discretisation(Y_NODES, Z_NODES, walls=walls, sticking=sticking)
@@ -90,7 +95,8 @@ def test_condensed_solve_equals_a_dense_solve(sticking):
 
 def _poisson_error(cells: int) -> float:
     """L2 error of −Δu = (5π²/4) u on the unit square for u = sin(πy) sin(πz/2): u = 0 on y = 0 and
-    z = 0 (Dirichlet DOFs, as the wall and base), ∂u/∂n = π cos(πy) sin(πz/2) on y = 1, 0 on z = 1."""
+    z = 0 (Dirichlet DOFs, as the wall and base), ∂u/∂n = π cos(πy) sin(πz/2) on y = 1, 0 on z = 1.
+    """
     nodes = 0.5 * (1.0 - np.cos(np.pi * np.linspace(0.0, 1.0, cells + 1)))  # graded to both ends
     fe = Discretisation(nodes, nodes, walls=(), sticking=("wall",))
 
@@ -124,6 +130,7 @@ def test_q2_discretisation_converges_at_third_order_in_l2():
 
 def test_no_slip_mean_velocity_converges_at_second_order():
     """û_f of the no-slip channel (ε = 0.1, ζ = 26°) over levels 2, 4, 8: the Richardson order is
-    the expected 2 (issue 16), not merely positive (the bound of test_full_rheology.py)."""
-    study = convergence_study(0.1, 26.0, None, levels=(2, 4, 8))
+    the expected 2 (issue 16), not merely positive (the bound of test_full_rheology.py).
+    """
+    study = convergence_study(0.1, 26.0, NO_SLIP, levels=(2, 4, 8))
     assert abs(study.observed_order - 2.0) <= 0.3, study

@@ -1,7 +1,7 @@
 """The figure of ``chuteflow fit --plot``: measured points and the fitted theory.
 
 Surface velocities are drawn as û_s = u_s/ū₀ against ŷ = y/W, one colour per channel, with
-the fitted theory's û_s (:func:`chuteflow.measured.fitting.surface_velocity`: (5.9), or û(ŷ, 1) of the
+the fitted theory's û_s (the solution's ``surface_velocity``: (5.9), or û(ŷ, 1) of the
 full rheology) as a line; mass fluxes as M/M₀ = û_f against h₀, with the fitted
 û_f of each measured point.  Nothing here fits or solves beyond evaluating the fitted law.
 """
@@ -13,13 +13,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from chuteflow.physics.channel import MM  # noqa: E402
-from chuteflow.measured.fitting import FitResult, Observations, predict, solution_for, surface_velocity  # noqa: E402
+from chuteflow.steady.channel import MM  # noqa: E402
+from chuteflow.measured.fitting import FitResult, Observations, predict, solution_for  # noqa: E402
 
 
 def _label(channel) -> str:
     return (f"W = {channel.width_m / MM:g} mm, h₀ = {channel.thickness_m / MM:g} mm, "
-            f"ζ = {channel.zeta_deg:g}°")
+            f"ζ = {channel.slope_deg:g}°")
 
 
 def draw_fit(data: Observations, result: FitResult, path) -> None:
@@ -55,17 +55,17 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
         colour = f"C{k % 10}"
         axis.errorbar(data.y_hat[mine], data.value[mine], yerr=data.sigma[mine] if data.weighted else None,
                       fmt="x", color=colour, label=_label(channel))
-        solution = solution_for(channel.eps, channel.zeta_deg, channel.material, result.law, result.theory)
-        axis.plot(y, surface_velocity(solution, y), color=colour)
+        solution = solution_for(channel.eps, channel.slope_deg, channel.material, result.law, result.theory)
+        axis.plot(y, solution.surface_velocity(y), color=colour)
     axis.set(xlabel="$\\hat y = y/W$", ylabel="$\\hat u_s = u_s/\\bar u_0$", xlim=(0, 1),
              title="surface velocity: data (x), fit (line)")
 
 
 def _draw_flux(axis, data: Observations, fitted: np.ndarray) -> None:
     """M/M₀ against h₀, one colour per series (W, ζ)."""
-    series = sorted({(c.width_m / MM, c.zeta_deg) for c in data.channels})
+    series = sorted({(c.width_m / MM, c.slope_deg) for c in data.channels})
     for s, (width, zeta) in enumerate(series):
-        members = [k for k, c in enumerate(data.channels) if (c.width_m / MM, c.zeta_deg) == (width, zeta)]
+        members = [k for k, c in enumerate(data.channels) if (c.width_m / MM, c.slope_deg) == (width, zeta)]
         mine = data.is_flux & np.isin(data.channel, members)
         if not mine.any():
             continue

@@ -9,8 +9,9 @@ from chuteflow.measured import misfit as experiments
 from chuteflow.measured import fitting
 from chuteflow.studies import sweeps
 from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
+from chuteflow.physics.walls import Wall
 
-MISFIT_COLUMNS = ["quantity", "W_mm", "zeta_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
+MISFIT_COLUMNS = ["quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
                   "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
 """The columns of the misfit table, also when it has no rows."""
 
@@ -34,18 +35,18 @@ def measurements(settings, material, inputs):
 
 def fig09_mass_flux(settings, material, inputs):
     measured = pd.read_csv(inputs["measured"])
-    series = [(s["W_mm"], s["zeta_deg"]) for s in settings["series"]]
+    series = [(s["W_mm"], s["slope_deg"]) for s in settings["series"]]
     series += [
-        pair for pair in measured[["W_mm", "zeta_deg"]].drop_duplicates().itertuples(index=False, name=None)
+        pair for pair in measured[["W_mm", "slope_deg"]].drop_duplicates().itertuples(index=False, name=None)
         if pair not in series
     ]
     h0_mm = sweeps.evenly_spaced(settings["h0_min_mm"], settings["h0_max_mm"], settings["points"])
-    return {"flux": sweeps.mass_flux_table(series, h0_mm, settings["zeta_w_deg"], material)}
+    return {"flux": sweeps.mass_flux_table(series, h0_mm, Wall.of(settings["wall"], "fig09.wall"), material)}
 
 
 def experiment_misfit(settings, material, inputs):
     misfits = [
-        misfit(table, material, settings["zeta_w_deg"])
+        misfit(table, material, Wall.of(settings["wall"], "experiments.wall"))
         for misfit, table in (
             (experiments.mass_flux_misfit, pd.read_csv(inputs[MASS_FLUX])),
             (experiments.surface_velocity_misfit, pd.read_csv(inputs[SURFACE_VELOCITY])),

@@ -21,7 +21,8 @@ from chuteflow.steady.full_rheology.nodal_field import TensorField
 
 def _reference_arrays(element, basis):
     """Values (9, points) and gradients (2, 9, points) of the element's basis functions at the
-    quadrature points ``basis.X`` of the reference square, the same for every cell."""
+    quadrature points ``basis.X`` of the reference square, the same for every cell.
+    """
     local = [element.lbasis(basis.X, i) for i in range(basis.Nbfun)]
     return np.array([phi for phi, _ in local]), np.array([grad for _, grad in local]).transpose(1, 0, 2)
 
@@ -39,11 +40,13 @@ class Discretisation:
         self.y_nodes = np.asarray(y_nodes, dtype=float)
         self.z_nodes = np.asarray(z_nodes, dtype=float)
         y0, y1 = self.y_nodes[0], self.y_nodes[-1]
-        self.mesh = MeshQuad.init_tensor(self.y_nodes, self.z_nodes).with_boundaries({
-            "base": lambda x: x[1] == self.z_nodes[0],
-            "wall": lambda x: x[0] == y0,
-            "far_wall": lambda x: x[0] == y1,
-        })
+        self.mesh = MeshQuad.init_tensor(self.y_nodes, self.z_nodes).with_boundaries(
+            {
+                "base": lambda x: x[1] == self.z_nodes[0],
+                "wall": lambda x: x[0] == y0,
+                "far_wall": lambda x: x[0] == y1,
+            }
+        )
         self.element = ElementQuad2()
         self.basis = Basis(self.mesh, self.element)
         self.size = self.basis.N
@@ -53,8 +56,9 @@ class Discretisation:
         """J⁻¹ at the quadrature points: ∇φ = J⁻ᵀ ∇̂φ (scikit-fem's H1 mapping)."""
         self.dx = self.basis.dx
         g = self.grad
-        self.grad_products = {(a, b): np.einsum("kq,mq->qkm", g[a], g[b]).reshape(g.shape[2], -1)
-                              for a in range(2) for b in range(2)}
+        self.grad_products = {
+            (a, b): np.einsum("kq,mq->qkm", g[a], g[b]).reshape(g.shape[2], -1) for a in range(2) for b in range(2)
+        }
         """∂̂_a φ_k ∂̂_b φ_m at each quadrature point, (points, 81)."""
         self.y_points, self.z_points = np.asarray(self.basis.global_coordinates())
         fixed = np.concatenate([self.basis.get_dofs(name).all() for name in ("base", *sticking)])
@@ -62,8 +66,10 @@ class Discretisation:
         self.free[fixed] = False
         self.walls = walls
         if self.element.interior_dofs != 1 or self.dofs.shape[1] != 9:
-            raise ValueError(f"{type(self.element).__name__} has {self.element.interior_dofs} interior "
-                             f"DOFs of {self.dofs.shape[1]}; the condensation expects Q2's one of nine")
+            raise ValueError(
+                f"{type(self.element).__name__} has {self.element.interior_dofs} interior "
+                f"DOFs of {self.dofs.shape[1]}; the condensation expects Q2's one of nine"
+            )
         self.interior = self.dofs[:, -1]
         """The cell-centre DOF of each cell (scikit-fem numbers a cell's interior DOF last)."""
         self.kept = self.free.copy()
@@ -112,8 +118,11 @@ class Discretisation:
         local = np.asarray(u)[self.dofs]  # (cells, 9)
         reference = [local @ self.grad[0], local @ self.grad[1]]
         j = self.inverse_jacobian
-        return (local @ self.phi, j[0, 0] * reference[0] + j[1, 0] * reference[1],
-                j[0, 1] * reference[0] + j[1, 1] * reference[1])
+        return (
+            local @ self.phi,
+            j[0, 0] * reference[0] + j[1, 0] * reference[1],
+            j[0, 1] * reference[0] + j[1, 1] * reference[1],
+        )
 
     def integral(self, f) -> float:
         """∫∫ f dy dz of a point array ``f`` (cells, points)."""
@@ -143,11 +152,14 @@ class Discretisation:
             return self.dx * sum(j[a, k] * c[k][m] * j[b, m] for k in range(2) for m in range(2))
 
         products = self.grad_products
-        return (weight(0, 0) @ products[0, 0] + weight(1, 1) @ products[1, 1]
-                + weight(0, 1) @ (products[0, 1] + products[1, 0]))
+        return (
+            weight(0, 0) @ products[0, 0]
+            + weight(1, 1) @ products[1, 1]
+            + weight(0, 1) @ (products[0, 1] + products[1, 0])
+        )
 
     def wall_values(self, u):
-        """u at the wall quadrature points (facets, points)."""
+        """U at the wall quadrature points (facets, points)."""
         return (np.asarray(u)[self.wall_dofs][:, None, :] @ self.wall_phi)[:, 0]
 
     def wall_integral(self, f) -> float:
@@ -215,7 +227,7 @@ class TangentMatrix:
         self.matrix = fe.pattern.matrix(np.concatenate(values))
 
     def solve(self, rhs):
-        """x with A x = ``rhs`` on the free DOFs and x = 0 on the others."""
+        """X with A x = ``rhs`` on the free DOFs and x = 0 on the others."""
         from scipy.sparse.linalg import spsolve
 
         fe = self.fe

@@ -44,7 +44,8 @@ def wall_energy_density(section, pressure, speed):
 
 def wall_traction_and_stiffness(section, pressure, u, r_w: float, theta: float):
     """(t, κ): the wall traction t = (H − z) μ_w(s) u/s of the weak form of (6.29), s = √(u² + r_w²),
-    and its derivative κ = (H − z)[μ_w(s)(1/s − θ u²/s³) + θ μ_w'(s) u²/s²] ≥ 0."""
+    and its derivative κ = (H − z)[μ_w(s)(1/s − θ u²/s³) + θ μ_w'(s) u²/s²] ≥ 0.
+    """
     root = np.sqrt(u**2 + r_w**2)
     if section.mu_w_dynamic is None:
         mu, slope = section.mu_w, 0.0
