@@ -159,7 +159,7 @@ class Discretisation:
         )
 
     def wall_values(self, u):
-        """U at the wall quadrature points (facets, points)."""
+        """The field u at the wall quadrature points (facets, points)."""
         return (np.asarray(u)[self.wall_dofs][:, None, :] @ self.wall_phi)[:, 0]
 
     def wall_integral(self, f) -> float:
@@ -227,7 +227,7 @@ class TangentMatrix:
         self.matrix = fe.pattern.matrix(np.concatenate(values))
 
     def solve(self, rhs):
-        """X with A x = ``rhs`` on the free DOFs and x = 0 on the others."""
+        """The solution x of A x = ``rhs`` on the free DOFs, with x = 0 on the others."""
         from scipy.sparse.linalg import spsolve
 
         fe = self.fe
