@@ -188,7 +188,8 @@ def scaled_section(eps, slope_deg, wall: Wall, material: Material, *, full_width
     return CrossSection(
         width=(1.0 if full_width else 0.5) / eps, depth=1.0,
         tan_zeta=math.tan(math.radians(slope_deg)), mu1=material.mu1, mu2=material.mu2,
-        a_coeff=2.5 * material.gamma(slope_deg), mu_w=mu_w, symmetric=not full_width, **law)
+        a_coeff=2.5 * material.gamma(slope_deg), gamma=material.gamma(slope_deg), mu_w=mu_w,
+        symmetric=not full_width, **law)
 
 
 class CaseSolver:
@@ -304,7 +305,7 @@ def solve_dimensional(width_m, h0_m, slope_deg, wall: Wall = NO_SLIP, *, materia
     pressure_scale = math.sqrt(material.solid_fraction * material.gravity_m_s2 * math.cos(zeta))
     section = CrossSection(
         width=0.5 * width, depth=h0, tan_zeta=math.tan(zeta), mu1=material.mu1, mu2=material.mu2,
-        a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
+        a_coeff=material.I0 * pressure_scale / material.grain_diameter_m, gamma=material.gamma(slope_deg),
         mu_w=wall_friction(wall, material), symmetric=True)
     strain_scale = material.uniform_velocity_m_s(slope_deg, h0) / h0
     solve = SectionSolver(section, strain_scale=strain_scale).solve(level, r)

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from chuteflow.physics.friction import saturating_coefficient, saturating_energy, saturating_slope
 from chuteflow.steady.full_rheology import forms
 from chuteflow.steady.full_rheology.discretisation import Discretisation
 from chuteflow.steady.full_rheology.nodal_field import TensorField
@@ -66,6 +67,8 @@ class CrossSection:
     mu2: float
     a_coeff: float
     """a_c in a(z) = a_c √(H − z), the strain rate at which I = I₀."""
+    gamma: float
+    """γ = (μ₂ − tan ζ)/(tan ζ − μ₁) (4.4), :meth:`chuteflow.physics.material.Material.gamma`."""
     mu_w: float | None
     """Wall friction tan ζ_w of (6.18); ``None`` for no-slip walls (6.17).  With a wall law,
     its static coefficient μ_w1."""
@@ -83,15 +86,13 @@ class CrossSection:
         Φ(s) = μ_w2 s − (μ_w2 − μ_w1) U ln(1 + s/U) = ∫₀^s μ_w is the wall energy density; it
         is convex (Φ'' = μ_w' ≥ 0) and non-decreasing, so Φ(√(u² + r_w²)) is convex in u.
         """
-        mu1, mu2, scale = self.mu_w, self.mu_w_dynamic, self.wall_velocity_scale
-        energy = mu2 * speed - (mu2 - mu1) * scale * np.log1p(speed / scale)
-        return energy, mu1 + (mu2 - mu1) * speed / (scale + speed), (mu2 - mu1) * scale / (scale + speed) ** 2
+        law = (self.mu_w, self.mu_w_dynamic, self.wall_velocity_scale)
+        return saturating_energy(speed, *law), saturating_coefficient(speed, *law), saturating_slope(speed, *law)
 
     @property
     def bagnold_coeff(self) -> float:
         """The frictionless solution is u = (2 a_c / 3γ)(H^{3/2} − (H − z)^{3/2}) (2.18)."""
-        gamma = (self.mu2 - self.tan_zeta) / (self.tan_zeta - self.mu1)
-        return 2.0 * self.a_coeff / (3.0 * gamma)
+        return 2.0 * self.a_coeff / (3.0 * self.gamma)
 
     def bagnold(self, z):
         """Frictionless (1-D) velocity at height z."""

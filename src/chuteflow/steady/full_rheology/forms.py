@@ -10,16 +10,18 @@ walls (6.28) are Dirichlet DOFs instead) are those of the docstring of
 
 import numpy as np
 
+from chuteflow.physics.friction import saturating_coefficient, saturating_energy, saturating_slope
+
 
 def bulk_energy_density(section, pressure, a, q_r):
     """Ψ(z, q_r) = (H − z)[μ₂ q_r − (μ₂ − μ₁) a ln(1 + q_r/a)], with ∂Ψ/∂q = (H − z) μ(I)."""
-    return pressure * (section.mu2 * q_r - (section.mu2 - section.mu1) * a * np.log1p(q_r / a))
+    return pressure * saturating_energy(q_r, section.mu1, section.mu2, a)
 
 
 def bulk_viscosity(section, pressure, a, q_r):
     """(η_r, Ψ''): η_r = (H − z) μ(q_r)/q_r of (6.25) and Ψ'' = (H − z)(μ₂ − μ₁) a/(a + q_r)²."""
-    mu = section.mu2 - (section.mu2 - section.mu1) * a / (a + q_r)
-    return pressure * mu / q_r, pressure * (section.mu2 - section.mu1) * a / (a + q_r) ** 2
+    mu = saturating_coefficient(q_r, section.mu1, section.mu2, a)
+    return pressure * mu / q_r, pressure * saturating_slope(q_r, section.mu1, section.mu2, a)
 
 
 def bulk_tangent(section, pressure, a, u_y, u_z, q_r, theta: float):
