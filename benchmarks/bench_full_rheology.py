@@ -2,7 +2,7 @@
 
 Prints, per case, the solves of ``chuteflow full`` at the default resolution (levels 2, 4, 8
 at r = 10⁻⁴, then level 8 continued to r = 10⁻⁵), each with its own Newton iterations, wall
-time and its split into assembly (point values, gradient and Hessian), block solves and the
+time and its split into assembly (point values, gradient and Hessian), sparse solves and the
 Armijo line search (energy evaluations); the remainder is mesh set-up and interpolation of the
 start. Then a cProfile of the whole estimate for case B. Run:
 ``python benchmarks/bench_full_rheology.py`` (``chuteflow`` is imported first, so BLAS runs on
@@ -12,11 +12,12 @@ one thread as in the command line).
 import cProfile
 import pstats
 
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION, CaseSolver, solve_with_error_estimate
 
 CASES = {
-    "A: eps=0.01, slip 7deg": (0.01, 26.0, 7.0),
-    "B: eps=0.1, no-slip": (0.1, 26.0, None),
+    "A: eps=0.01, slip 7deg": (0.01, 26.0, Wall.coulomb(7.0)),
+    "B: eps=0.1, no-slip": (0.1, 26.0, NO_SLIP),
 }
 
 
