@@ -4,6 +4,7 @@ import contextlib
 import io
 import json
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -178,3 +179,76 @@ def cold_run(shared: Path) -> None:
 
 if __name__ == "__main__":  # started in the background by tests/conftest.py
     cold_run(Path(sys.argv[1]))
+
+
+SLURM_PROFILE = "workflow/profiles/slurm"
+LOCAL_SLURM = ("--workflow-profile", "none", "--default-resources", "slurm_account=none", "slurm_partition=debug",
+               "--slurm-init-seconds-before-status-checks", "3")
+"""What a run on the local one-node SLURM adds to the profile, as the README's "Running on a
+cluster" does: no workflow profile (workflow/profiles/default is for local runs), the local
+account and partition, and a first status check after 3 s instead of 20 s."""
+
+
+def slurm_absent() -> str | None:
+    """Why no SLURM cluster can take jobs here (``sinfo`` missing, failing or silent), or ``None``."""
+    if shutil.which("sinfo") is None or shutil.which("sbatch") is None:
+        return "SLURM is absent: no sinfo/sbatch on PATH (.ci/run starts a local one)"
+    try:
+        probe = subprocess.run(["sinfo", "--noheader", "--responding", "--format=%a %t"],
+                               capture_output=True, text=True, timeout=20)
+    except subprocess.TimeoutExpired:
+        return "SLURM is absent: sinfo did not answer within 20 s"
+    if probe.returncode != 0:
+        return f"SLURM is absent: sinfo failed ({probe.stderr.strip()[:200]})"
+    if not any(line.split()[:1] == ["up"] for line in probe.stdout.splitlines()):
+        return f"SLURM is absent: no responding partition is up (sinfo: {probe.stdout.strip()[:200]!r})"
+    return None
+
+
+def slurm_snakemake(workdir, *arguments, timeout_s: float = 900, env: dict | None = None) -> Run:
+    """``snakemake --profile workflow/profiles/slurm`` on the local SLURM in ``workdir``, as its own
+    process. On timeout it gets SIGINT (SIGTERM only makes Snakemake wait for its jobs)."""
+    process = subprocess.Popen([*SNAKEMAKE, "--profile", SLURM_PROFILE, *LOCAL_SLURM, *arguments], cwd=workdir,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    try:
+        console, _ = process.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        process.send_signal(signal.SIGINT)
+        console, _ = process.communicate(timeout=60)
+        raise AssertionError(f"snakemake on SLURM took more than {timeout_s} s:\n{console[-3000:]}")
+    return Run(process.returncode, console)
+
+
+@dataclass(frozen=True)
+class SlurmJob:
+    """One submission: its SLURM job id, its log, and the outputs of the Snakemake jobs it ran."""
+
+    job_id: int
+    log: Path
+    outputs: tuple[str, ...]
+
+
+def slurm_jobs(workdir: Path) -> list[SlurmJob]:
+    """The submissions of the runs in ``workdir``, from the SLURM logs the profile keeps
+    (``.snakemake/slurm_logs/<rule_or_group>/<wildcards>/<job id>.log``). A log holds what
+    Snakemake printed in the job: each job it ran, as ``rule <name>:`` and ``output: ...``."""
+    jobs = []
+    for log in sorted((Path(workdir) / ".snakemake" / "slurm_logs").rglob("*.log")):
+        outputs, in_rule = [], False
+        for line in log.read_text(errors="replace").splitlines():
+            if line.startswith(("rule ", "localrule ")):
+                in_rule = True
+            elif in_rule and line.strip().startswith("output: "):
+                outputs += [path.strip() for path in line.strip().removeprefix("output: ").split(",")]
+                in_rule = False
+        jobs.append(SlurmJob(int(log.stem), log, tuple(dict.fromkeys(outputs))))
+    return jobs
+
+
+def slurm_states(job_ids) -> dict[int, str]:
+    """SLURM job id → state (``COMPLETED``, ``FAILED``, ...) as ``squeue --states=all`` lists it
+    (finished jobs stay listed for MinJobAge seconds)."""
+    listing = subprocess.run(["squeue", "--noheader", "--states=all", "--format=%i %T",
+                              "--jobs=" + ",".join(str(j) for j in job_ids)],
+                             capture_output=True, text=True, timeout=30, check=True)
+    return {int(i): state for i, state in (line.split() for line in listing.stdout.splitlines())}
