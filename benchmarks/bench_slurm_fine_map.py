@@ -100,9 +100,9 @@ def main() -> int:
     if not args.full:
         fine["validity_map"].update(SUBSET)
     (workdir / "config" / "fine_map.yaml").write_text(yaml.safe_dump(fine))
-    command = ["nice", "-n", "10", *SNAKEMAKE, "--workflow-profile", "none", "--profile", SLURM_PROFILE,
-               "--default-resources", f"slurm_account={args.account}", f"slurm_partition={args.partition}",
-               "--configfile", "config/fine_map.yaml", *TARGETS]
+    command = ["nice", "-n", "10", *SNAKEMAKE, *TARGETS, "--workflow-profile", "none", "--profile", SLURM_PROFILE,
+               "--configfile", "config/fine_map.yaml",
+               "--default-resources", f"slurm_account={args.account}", f"slurm_partition={args.partition}"]
     print("in", workdir, ":", " ".join(command[3:]), flush=True)
     reniced = renice(SLURMD_PID, 10)
     start = time.perf_counter()

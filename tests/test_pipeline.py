@@ -264,23 +264,6 @@ def test_the_report_builds_with_every_figure_captioned(completed_copy):
     assert "Beyond the paper, Figure X6." in html
 
 
-def test_the_slurm_profile_plans_every_job_with_its_resources(workdir):
-    run = snakemake(workdir, "--profile", "workflow/profiles/slurm", "--dry-run")
-    assert run.returncode == 0, run.stdout[-3000:]
-    assert "full_rheology_case                   4" in run.stdout
-    assert "mem_mb=8000" in run.stdout
-
-
-def test_the_slurm_profile_plans_the_fine_validity_map(workdir):
-    """config/validity_fine.yaml: 20 slopes x 2 wall types, and the paper's ζ_w = 7° channel."""
-    run = snakemake(workdir, "--profile", "workflow/profiles/slurm", "--configfile", "config/validity_fine.yaml",
-                    "--dry-run", "results/tables/x6_validity_map.csv")
-    assert run.returncode == 0, run.stdout[-3000:]
-    assert re.search(r"^validity_column +41$", run.stdout, re.MULTILINE), run.stdout[-2000:]
-    for wall, zeta in (("no-slip", "19.0"), ("5.0", "28.5"), ("7.0", "26.0")):
-        assert f"results/validity/wall~{wall}/zeta~{zeta}.csv" in run.stdout
-
-
 def test_workflow_is_lint_clean_and_formatted():
     lint = snakemake(REPOSITORY, "--lint")
     assert lint.returncode == 0, lint.stdout

@@ -248,7 +248,7 @@ def slurm_jobs(workdir: Path) -> list[SlurmJob]:
 def slurm_states(job_ids) -> dict[int, str]:
     """SLURM job id → state (``COMPLETED``, ``FAILED``, ...) as ``squeue --states=all`` lists it
     (finished jobs stay listed for MinJobAge seconds)."""
-    listing = subprocess.run(["squeue", "--noheader", "--states=all", "--format=%i %T",
+    listing = subprocess.run(["squeue", "--noheader", "--states=all", "--format=%i %T", "--sort=i",
                               "--jobs=" + ",".join(str(j) for j in job_ids)],
                              capture_output=True, text=True, timeout=30, check=True)
     return {int(i): state for i, state in (line.split() for line in listing.stdout.splitlines())}
