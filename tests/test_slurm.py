@@ -37,10 +37,12 @@ from workflow_runs import (
 
 pytestmark = pytest.mark.pipeline
 
-SLICE = [f"results/figures/{figure}.{extension}" for figure in ("fig02", "fig07", "x1", "x6")
-         for extension in ("pdf", "png")]
-"""A depth-averaged table (Figure 2), two full-rheology cases (Figure 7), the time-dependent runs
-of Figure X1 and the columns of Figure X6, with the tables gathered from them and their figures."""
+SLICE = [*(f"results/figures/{figure}.{extension}" for figure in ("fig02", "fig10", "x1") for extension in ("pdf", "png")),
+         "results/validity/wall~no-slip/zeta~26.0.csv"]
+"""A depth-averaged table and its figure (Figure 2), a full-rheology case with the table and
+figure drawn from it (Figure 10), the two time-dependent runs of Figure X1 with its table and
+figure, and one column of the Figure X6 map (the map itself also needs the u_f checks and so
+two more full solves: left out to keep the test short)."""
 
 PROFILE = yaml.safe_load((REPOSITORY / SLURM_PROFILE / "config.yaml").read_text())
 ABSENT = slurm_absent()
@@ -128,7 +130,7 @@ def test_a_slice_runs_as_slurm_jobs_with_the_tables_of_a_local_run(tmp_path):
     and field equals that of a local ``snakemake -j2`` run of the same slice."""
     local = make_workdir(tmp_path / "local", small_config())
     on_slurm = make_workdir(tmp_path / "slurm", small_config())
-    dag_jobs = workflow_dag(on_slurm, SLICE).needrun_jobs()
+    dag_jobs = list(workflow_dag(on_slurm, SLICE).needrun_jobs())
     expected = {str(path): job.rule.name for job in dag_jobs for path in job.output}
     reference = subprocess.Popen([*SNAKEMAKE, "-j2", *SLICE], cwd=local, stdout=subprocess.PIPE,
                                  stderr=subprocess.STDOUT, text=True)
@@ -154,7 +156,7 @@ def test_a_slice_runs_as_slurm_jobs_with_the_tables_of_a_local_run(tmp_path):
 
     tables = data_files(on_slurm / "results")
     assert [p.relative_to(on_slurm) for p in tables] == [p.relative_to(local) for p in data_files(local / "results")]
-    assert len(tables) >= 20
+    assert len(tables) >= 15
     for folder in sorted({p.parent for p in tables if p.suffix == ".csv"}):
         check = subprocess.run([sys.executable, "-m", "chuteflow", "check", "--results", str(folder),
                                 "--reference", str(local / folder.relative_to(on_slurm))],
@@ -187,8 +189,7 @@ def make_one_solve_fail_when_asked(workdir: Path) -> None:
 def test_a_failing_slurm_job_stops_the_run_names_its_log_keeps_the_rest_and_a_rerun_resumes(tmp_path):
     workdir = make_workdir(tmp_path / "workdir", small_config())
     make_one_solve_fail_when_asked(workdir)
-    targets = [f"results/tables/{FAILING}_surface_velocity.csv", "results/validity/wall~no-slip/zeta~26.0.csv",
-               "results/figures/fig02.png"]
+    targets = [f"results/cases/{FAILING}/summary.csv", "results/validity/wall~no-slip/zeta~26.0.csv"]
     expected = dag_outputs(workdir, targets)
     failing = sorted(o for o, r in expected.items() if r == "full_rheology_case")
     assert failing and all(f"/{FAILING}/" in o for o in failing)
@@ -201,8 +202,10 @@ def test_a_failing_slurm_job_stops_the_run_names_its_log_keeps_the_rest_and_a_re
     assert len(attempts) == 1 + PROFILE["retries"], "the profile's retry was not made"
     for job in attempts:
         assert str(job.log.relative_to(workdir)) in console, console[-3000:]
-        assert "a deliberate failure of fig11" in job.log.read_text()
-    assert "RuntimeError: a deliberate failure of fig11" in console  # the job's own log, printed
+        log = job.log.read_text()
+        assert "CalledProcessError" in log and "log: logs/cases/fig11.log" in log, log[-2000:]
+    # The job's own log (its traceback; the SLURM log holds Snakemake's output), printed:
+    assert "RuntimeError: a deliberate failure of fig11" in console
     listed = subprocess.run(["squeue", "--noheader", "--states=all", "--format=%i %T %m", "--sort=i",
                              "--jobs=" + ",".join(str(job.job_id) for job in attempts)],
                             capture_output=True, text=True, check=True).stdout.split()
@@ -212,11 +215,11 @@ def test_a_failing_slurm_job_stops_the_run_names_its_log_keeps_the_rest_and_a_re
     assert not any((workdir / o).exists() for o in failing), "partial output of the failed job"
     assert not (workdir / targets[0]).exists()
     finished = {o: (workdir / o).stat().st_mtime_ns for o in expected if (workdir / o).exists()}
-    assert finished, "nothing finished beside the failing job"
+    assert targets[1] in finished, "the job beside the failing one was not kept"
 
     plan = planned(workflow_dag(workdir, targets))
     assert plan.pop("full_rheology_case") == 1
-    assert set(plan) <= {"surface_velocity", "measurements", "validity_column", "fig02_profiles", "figure"}
+    assert plan == {}, "jobs that had finished would run again"
     rerun = slurm_snakemake(workdir, *targets)
     assert rerun.returncode == 0, rerun.stdout[-3000:]
     assert all((workdir / o).exists() for o in expected)

@@ -34,7 +34,7 @@ rerun-incomplete: true
 # Shared file systems can show a job's outputs late on the submitting node.
 latency-wait: 60
 # Small jobs (seconds each: the depth-averaged tables, the tables gathered from the solves, the
-# figures) are submitted together: Snakemake joins every three unconnected pieces of group
+# figures) are submitted together: Snakemake joins every two unconnected pieces of group
 # "gather" (a table with the figure drawn from it, say) into one SLURM job, so a cluster does
 # not pay one queue round trip per few-second job. Inside a submission the plugin (2.8.0) runs
 # the jobs one after another, so a larger number only makes the submissions longer; `cores: 1`
@@ -63,7 +63,7 @@ groups:
   - x6_validity_map=gather
   - figure=gather
 group-components:
-  - gather=3
+  - gather=2
 # Per-rule limits (runtime in minutes, mem_mb in MB, one CPU each: every step is single-threaded)
 # from the benchmark files of a cold `snakemake -j2` of config/config.yaml (logs/benchmarks/*.tsv,
 # on a loaded two-core machine; README, "Running on a cluster", has the measured values):
