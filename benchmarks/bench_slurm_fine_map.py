@@ -2,11 +2,14 @@
 
     .venv/bin/python benchmarks/bench_slurm_fine_map.py [--full] [--partition debug] [--account none]
 
-A fresh copy of the workflow (the shipped config) builds ``results/figures/x6.{pdf,png}`` through
-the SLURM profile, with the validity_map section of ``config/validity_fine.yaml`` (``--full``:
-40 x 20 points per wall type, 41 columns) or, by default, its 19 x 10 subset (ε = 10^(k/8) in
-[0.005, 1], every point of the coarse default map and one between each pair; ζ = 19, 20, …,
-28°; the same levels 4, 8, 16 and 401 profile points; 21 columns). It prints the wall time,
+A fresh copy of the workflow (the shipped config) builds the X6 map through the SLURM profile,
+with the validity_map section of ``config/validity_fine.yaml``: with ``--full`` all of it
+(40 x 20 points per wall type, 41 columns, and the figure), by default only its columns at
+ζ = 26°, where the README reads the map's answer off (40 aspect ratios ε = 10^(k/17) in
+[0.005, 1] per wall type on levels 4, 8, 16 with 401 profile points: 3 columns with the paper's
+ζ_w = 7° channel; the table only, since the figure's contours need more than one slope).
+A column of the fine map costs minutes of CPU, so on this shared two-core machine the whole map
+(41 columns) would take hours. It prints the wall time,
 the SLURM jobs and submissions (from the SLURM logs the profile keeps), each solve's measured
 wall time and peak memory (its ``benchmark:`` file), and the map's answer at ζ = 26°: the
 largest ε up to which |Δū_f|/ū_f stays within 1, 5 and 10 % for each wall type, against the
@@ -37,9 +40,9 @@ sys.path.insert(0, str(REPOSITORY / "tests"))
 
 from workflow_runs import SLURM_PROFILE, SNAKEMAKE, make_workdir, slurm_absent, slurm_jobs  # noqa: E402
 
-SUBSET = {"eps_per_decade": 8, "zeta_deg": [19.0, 20.0, 21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0, 28.0]}
+SUBSET = {"zeta_deg": [26.0]}
 """What the default run changes in config/validity_fine.yaml's validity_map section."""
-TARGETS = ["results/figures/x6.pdf", "results/figures/x6.png"]
+TARGETS = {"full": ["results/figures/x6.pdf", "results/figures/x6.png"], "subset": ["results/tables/x6_validity_map.csv"]}
 THRESHOLDS = (0.01, 0.05, 0.10)
 SLOPE_DEG = 26.0
 SLURMD_PID = Path("/run/local-slurm/slurmd.pid")
@@ -100,7 +103,7 @@ def main() -> int:
     if not args.full:
         fine["validity_map"].update(SUBSET)
     (workdir / "config" / "fine_map.yaml").write_text(yaml.safe_dump(fine))
-    command = ["nice", "-n", "10", *SNAKEMAKE, *TARGETS, "--workflow-profile", "none", "--profile", SLURM_PROFILE,
+    command = ["nice", "-n", "10", *SNAKEMAKE, *TARGETS["full" if args.full else "subset"], "--workflow-profile", "none", "--profile", SLURM_PROFILE,
                "--configfile", "config/fine_map.yaml",
                "--default-resources", f"slurm_account={args.account}", f"slurm_partition={args.partition}"]
     print("in", workdir, ":", " ".join(command[3:]), flush=True)
@@ -123,7 +126,7 @@ def main() -> int:
     coarse_table = pd.read_csv(REPOSITORY / "tests" / "reference" / "tables" / "x6_validity_map.csv")
     columns = benchmark_rows(workdir, "validity_column")
     result = {
-        "map": "config/validity_fine.yaml" if args.full else "19 x 10 subset of config/validity_fine.yaml",
+        "map": "config/validity_fine.yaml" if args.full else "config/validity_fine.yaml at zeta = 26 deg",
         "points": int(fine_table["case"].isna().sum()), "columns": len(columns),
         "wall_seconds": round(seconds, 1), "snakemake_jobs": snakemake_jobs, "slurm_submissions": len(submissions),
         "group_submissions": sum(1 for s in submissions if s.log.parent.name.startswith("group_")
