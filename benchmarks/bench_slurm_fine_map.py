@@ -40,9 +40,12 @@ sys.path.insert(0, str(REPOSITORY / "tests"))
 
 from workflow_runs import SLURM_PROFILE, SNAKEMAKE, make_workdir, slurm_absent, slurm_jobs  # noqa: E402
 
-SUBSET = {"zeta_deg": [26.0]}
+SUBSET = {"slope_deg": [26.0]}
 """What the default run changes in config/validity_fine.yaml's validity_map section."""
-TARGETS = {"full": ["results/figures/x6.pdf", "results/figures/x6.png"], "subset": ["results/tables/x6_validity_map.csv"]}
+TARGETS = {
+    "full": ["results/figures/x6.pdf", "results/figures/x6.png"],
+    "subset": ["results/tables/x6_validity_map.csv"],
+}
 THRESHOLDS = (0.01, 0.05, 0.10)
 SLOPE_DEG = 26.0
 SLURMD_PID = Path("/run/local-slurm/slurmd.pid")
@@ -50,11 +53,12 @@ SLURMD_PID = Path("/run/local-slurm/slurmd.pid")
 
 def valid_up_to(table: pd.DataFrame, wall: str, threshold: float, slope_deg: float = SLOPE_DEG) -> float:
     """The largest ε of the map at ``slope_deg`` up to which every |Δū_f|/ū_f of ``wall`` is within
-    ``threshold`` (the README's "within 1 % for ε ≤ …"); NaN if the smallest ε already exceeds it."""
-    column = table[(table["wall"].astype(str) == wall) & (table["zeta_deg"] == slope_deg)
-                   & table["case"].isna()].sort_values("eps")
+    ``threshold`` (the README's "within 1 % for ε ≤ …"); NaN if the smallest ε already exceeds it.
+    """
+    slope = table["slope_deg"] if "slope_deg" in table else table["zeta_deg"]  # the name before 2026-12-16
+    column = table[(table["wall"].astype(str) == wall) & (slope == slope_deg) & table["case"].isna()].sort_values("eps")
     if column.empty:
-        raise ValueError(f"the map has no column wall = {wall!r}, zeta_deg = {slope_deg:g}")
+        raise ValueError(f"the map has no column wall = {wall!r}, slope_deg = {slope_deg:g}")
     within = column["rel_diff_u_f"].abs().to_numpy() <= threshold
     if not within[0]:
         return math.nan
@@ -63,7 +67,7 @@ def valid_up_to(table: pd.DataFrame, wall: str, threshold: float, slope_deg: flo
 
 
 def answer(table: pd.DataFrame) -> dict[str, dict[str, float]]:
-    """wall → {"1%": ε, "5%": ε, "10%": ε} at ζ = 26°."""
+    """Wall → {"1%": ε, "5%": ε, "10%": ε} at ζ = 26°."""
     walls = [w for w in dict.fromkeys(table.loc[table["case"].isna(), "wall"].astype(str))]
     return {wall: {f"{t:.0%}": valid_up_to(table, wall, t) for t in THRESHOLDS} for wall in walls}
 
@@ -73,8 +77,14 @@ def benchmark_rows(workdir: Path, prefix: str) -> list[dict]:
     for path in sorted((workdir / "logs" / "benchmarks").glob(f"{prefix}*.tsv")):
         with path.open(newline="") as handle:
             row = next(csv.DictReader(handle, delimiter="\t"))
-        rows.append({"job": path.stem, "s": float(row["s"]), "max_rss_mb": float(row["max_rss"]),
-                     "cpu_s": float(row["cpu_time"])})
+        rows.append(
+            {
+                "job": path.stem,
+                "s": float(row["s"]),
+                "max_rss_mb": float(row["max_rss"]),
+                "cpu_s": float(row["cpu_time"]),
+            }
+        )
     return rows
 
 
@@ -82,8 +92,10 @@ def renice(pid_file: Path, value: int) -> bool:
     """Set the nice value of the process in ``pid_file`` (slurmd: the jobs inherit it)."""
     if not pid_file.exists() or os.geteuid() != 0:
         return False
-    return subprocess.run(["renice", "-n", str(value), "-p", pid_file.read_text().strip()],
-                          capture_output=True).returncode == 0
+    return (
+        subprocess.run(["renice", "-n", str(value), "-p", pid_file.read_text().strip()], capture_output=True).returncode
+        == 0
+    )
 
 
 def main() -> int:
@@ -93,7 +105,16 @@ def main() -> int:
     parser.add_argument("--account", default="none")
     parser.add_argument("--workdir", type=Path, help="where to build (default: a new temporary folder)")
     parser.add_argument("--json", type=Path, help="also write the numbers to this file")
+    parser.add_argument(
+        "--report-only",
+        action="store_true",
+        help="only read off the numbers of an earlier run in --workdir (its wall time from Snakemake's log)",
+    )
     args = parser.parse_args()
+    if args.report_only:
+        logs = sorted((args.workdir / ".snakemake" / "log").glob("*.snakemake.log"))
+        started = time.mktime(time.strptime(logs[-1].name.split(".")[0], "%Y-%m-%dT%H%M%S"))
+        return report(args, args.workdir, logs[-1].stat().st_mtime - started, reniced=None)
     absent = slurm_absent()
     if absent:
         print(absent, file=sys.stderr)
@@ -103,9 +124,22 @@ def main() -> int:
     if not args.full:
         fine["validity_map"].update(SUBSET)
     (workdir / "config" / "fine_map.yaml").write_text(yaml.safe_dump(fine))
-    command = ["nice", "-n", "10", *SNAKEMAKE, *TARGETS["full" if args.full else "subset"], "--workflow-profile", "none", "--profile", SLURM_PROFILE,
-               "--configfile", "config/fine_map.yaml",
-               "--default-resources", f"slurm_account={args.account}", f"slurm_partition={args.partition}"]
+    command = [
+        "nice",
+        "-n",
+        "10",
+        *SNAKEMAKE,
+        *TARGETS["full" if args.full else "subset"],
+        "--workflow-profile",
+        "none",
+        "--profile",
+        SLURM_PROFILE,
+        "--configfile",
+        "config/fine_map.yaml",
+        "--default-resources",
+        f"slurm_account={args.account}",
+        f"slurm_partition={args.partition}",
+    ]
     print("in", workdir, ":", " ".join(command[3:]), flush=True)
     reniced = renice(SLURMD_PID, 10)
     start = time.perf_counter()
@@ -119,23 +153,38 @@ def main() -> int:
     if run.returncode != 0:
         print((run.stdout + run.stderr)[-4000:], file=sys.stderr)
         return run.returncode
+    return report(args, workdir, seconds, reniced)
+
+
+def report(args, workdir: Path, seconds: float, reniced: bool | None) -> int:
+    """Print (and with ``--json`` write) the numbers of the run in ``workdir``."""
     submissions = slurm_jobs(workdir)
-    snakemake_jobs = sum(1 for s in submissions for line in s.log.read_text().splitlines()
-                         if line.startswith("localrule "))
+    snakemake_jobs = sum(
+        1 for s in submissions for line in s.log.read_text().splitlines() if line.startswith("localrule ")
+    )
     fine_table = pd.read_csv(workdir / "results" / "tables" / "x6_validity_map.csv")
     coarse_table = pd.read_csv(REPOSITORY / "tests" / "reference" / "tables" / "x6_validity_map.csv")
     columns = benchmark_rows(workdir, "validity_column")
     result = {
         "map": "config/validity_fine.yaml" if args.full else "config/validity_fine.yaml at zeta = 26 deg",
-        "points": int(fine_table["case"].isna().sum()), "columns": len(columns),
-        "wall_seconds": round(seconds, 1), "snakemake_jobs": snakemake_jobs, "slurm_submissions": len(submissions),
-        "group_submissions": sum(1 for s in submissions if s.log.parent.name.startswith("group_")
-                                 or s.log.parent.parent.name.startswith("group_")),
-        "column_seconds_max": max(c["s"] for c in columns), "column_seconds_median": sorted(c["s"] for c in columns)[len(columns) // 2],
+        "points": int(fine_table["case"].isna().sum()),
+        "columns": len(columns),
+        "wall_seconds": round(seconds, 1),
+        "snakemake_jobs": snakemake_jobs,
+        "slurm_submissions": len(submissions),
+        "group_submissions": sum(
+            1
+            for s in submissions
+            if s.log.parent.name.startswith("group_") or s.log.parent.parent.name.startswith("group_")
+        ),
+        "column_seconds_max": max(c["s"] for c in columns),
+        "column_seconds_median": sorted(c["s"] for c in columns)[len(columns) // 2],
         "column_cpu_seconds_total": round(sum(c["cpu_s"] for c in columns), 1),
         "column_max_rss_mb": max(c["max_rss_mb"] for c in columns),
         "unresolved_points": int((~fine_table.loc[fine_table["case"].isna(), "resolved"].astype(bool)).sum()),
-        "answer_fine": answer(fine_table), "answer_coarse": answer(coarse_table), "reniced_jobs": reniced,
+        "answer_fine": answer(fine_table),
+        "answer_coarse": answer(coarse_table),
+        "reniced_jobs": reniced,
     }
     print(json.dumps(result, indent=1))
     if args.json:

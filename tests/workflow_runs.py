@@ -33,13 +33,13 @@ def small_config() -> dict:
     config["fig04b"]["points"] = 5
     config["cross_sections"].update(y_points=21, z_points=11)
     config["depth_averaged_convergence"]["panels"] = [1, 2, 4]
-    config["fig09"].update(series=[{"W_mm": 15.0, "zeta_deg": 26.0}], points=4)
+    config["fig09"].update(series=[{"W_mm": 15.0, "slope_deg": 26.0}], points=4)
     config["full_rheology"].update(
         levels=[1, 2, 4], regularisation_study=[1e-3, 1e-4, 1e-5], regularisation_study_level=2
     )
     config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
     config["x1"].update(
-        channels=[{"name": "w100", "W_mm": 100.0, "h0_mm": 4.55, "zeta_deg": 26.0, "cells_y": 24, "end_time_s": 2.0}],
+        channels=[{"name": "w100", "W_mm": 100.0, "h0_mm": 4.55, "slope_deg": 26.0, "cells_y": 24, "end_time_s": 2.0}],
         profile_times_s=[0.0, 0.5], fit_above_final_factor=3.0, output_interval_s=0.02,
     )
     config["x2"].update(series=[{"name": "w100", "W_mm": 100.0, "M_kg_s": [0.14], "length_m": 0.5, "cells_x": 16,
@@ -56,7 +56,7 @@ def small_config() -> dict:
         constant_sweep={"min_deg": 0.0, "max_deg": 10.0, "points": 2}, levels=[1, 2], y_points=5,
     )
     config["validity_map"].update(
-        walls=["no-slip"], zeta_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
+        walls=["no-slip"], slope_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
         levels=[1, 2, 4], y_points=11,
     )
     return config
@@ -207,7 +207,8 @@ def slurm_absent() -> str | None:
 
 def slurm_snakemake(workdir, *arguments, timeout_s: float = 900, env: dict | None = None) -> Run:
     """``snakemake --profile workflow/profiles/slurm`` on the local SLURM in ``workdir``, as its own
-    process. On timeout it gets SIGINT (SIGTERM only makes Snakemake wait for its jobs)."""
+    process. On timeout it gets SIGINT (SIGTERM only makes Snakemake wait for its jobs).
+    """
     process = subprocess.Popen([*SNAKEMAKE, "--profile", SLURM_PROFILE, *LOCAL_SLURM, *arguments], cwd=workdir,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     try:
@@ -215,7 +216,7 @@ def slurm_snakemake(workdir, *arguments, timeout_s: float = 900, env: dict | Non
     except subprocess.TimeoutExpired:
         process.send_signal(signal.SIGINT)
         console, _ = process.communicate(timeout=60)
-        raise AssertionError(f"snakemake on SLURM took more than {timeout_s} s:\n{console[-3000:]}")
+        raise AssertionError(f"snakemake on SLURM took more than {timeout_s} s:\n{console[-3000:]}") from None
     return Run(process.returncode, console)
 
 
@@ -231,7 +232,8 @@ class SlurmJob:
 def slurm_jobs(workdir: Path) -> list[SlurmJob]:
     """The submissions of the runs in ``workdir``, from the SLURM logs the profile keeps
     (``.snakemake/slurm_logs/<rule_or_group>/<wildcards>/<job id>.log``). A log holds what
-    Snakemake printed in the job: each job it ran, as ``rule <name>:`` and ``output: ...``."""
+    Snakemake printed in the job: each job it ran, as ``rule <name>:`` and ``output: ...``.
+    """
     jobs = []
     for log in sorted((Path(workdir) / ".snakemake" / "slurm_logs").rglob("*.log")):
         outputs, in_rule = [], False
@@ -247,7 +249,8 @@ def slurm_jobs(workdir: Path) -> list[SlurmJob]:
 
 def slurm_states(job_ids) -> dict[int, str]:
     """SLURM job id → state (``COMPLETED``, ``FAILED``, ...) as ``squeue --states=all`` lists it
-    (finished jobs stay listed for MinJobAge seconds)."""
+    (finished jobs stay listed for MinJobAge seconds).
+    """
     listing = subprocess.run(["squeue", "--noheader", "--states=all", "--format=%i %T", "--sort=i",
                               "--jobs=" + ",".join(str(j) for j in job_ids)],
                              capture_output=True, text=True, timeout=30, check=True)
