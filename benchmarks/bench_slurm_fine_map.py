@@ -1,19 +1,21 @@
 """The fine map of Figure X6 run once through SLURM with workflow/profiles/slurm (a benchmark, not a test).
 
-    .venv/bin/python benchmarks/bench_slurm_fine_map.py [--full] [--partition debug] [--account none]
+    .venv/bin/python benchmarks/bench_slurm_fine_map.py [--map 19x10|slope-26|full] [--partition debug] [--account none]
 
 A fresh copy of the workflow (the shipped config) builds the X6 map through the SLURM profile,
-with the validity_map section of ``config/validity_fine.yaml``: with ``--full`` all of it
-(40 x 20 points per wall type, 41 columns, and the figure), by default only its columns at
-ζ = 26°, where the README reads the map's answer off (40 aspect ratios ε = 10^(k/17) in
-[0.005, 1] per wall type on levels 4, 8, 16 with 401 profile points: 3 columns with the paper's
-ζ_w = 7° channel; the table only, since the figure's contours need more than one slope).
-A column of the fine map costs minutes of CPU, so on this shared two-core machine the whole map
-(41 columns) would take hours. It prints the wall time,
+with the validity_map section of ``config/validity_fine.yaml`` (40 aspect ratios ε = 10^(k/17)
+in [0.005, 1] by 20 slopes per wall type, on levels 4, 8, 16 with 401 profile points), or part
+of it: ``--map 19x10`` (the default) every other aspect ratio (ε = 10^(k/8): every point of the
+coarse default map and one between each pair) at ζ = 19, 20, …, 28° (21 columns with the
+paper's ζ_w = 7° channel) and the figure; ``--map slope-26`` all 40 aspect ratios at ζ = 26°
+only, where the README reads the map's answer off (3 columns; the table, since the figure's
+contours need more than one slope); ``--map full`` all 41 columns and the figure, which takes
+more than an hour of this shared two-core machine. It prints the wall time,
 the SLURM jobs and submissions (from the SLURM logs the profile keeps), each solve's measured
 wall time and peak memory (its ``benchmark:`` file), and the map's answer at ζ = 26°: the
 largest ε up to which |Δū_f|/ū_f stays within 1, 5 and 10 % for each wall type, against the
 same read-off of the coarse default map (``tests/reference/tables/x6_validity_map.csv``).
+``--report-only --workdir DIR`` prints the numbers of an earlier run again.
 
 It runs on a live SLURM (``bash ../shared/slurm/start-local-slurm.sh`` makes one on this
 machine). Snakemake runs under ``nice -n 10``, and so do the jobs: on the local cluster (run as
@@ -40,23 +42,27 @@ sys.path.insert(0, str(REPOSITORY / "tests"))
 
 from workflow_runs import SLURM_PROFILE, SNAKEMAKE, make_workdir, slurm_absent, slurm_jobs  # noqa: E402
 
-SUBSET = {"slope_deg": [26.0]}
-"""What the default run changes in config/validity_fine.yaml's validity_map section."""
-TARGETS = {
-    "full": ["results/figures/x6.pdf", "results/figures/x6.png"],
-    "subset": ["results/tables/x6_validity_map.csv"],
+SUBSETS = {
+    "19x10": {"eps_per_decade": 8, "slope_deg": [19.0, 20.0, 21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0, 28.0]},
+    "slope-26": {"slope_deg": [26.0]},
+    "full": {},
 }
+"""What each run changes in config/validity_fine.yaml's validity_map section."""
+FIGURE = ["results/figures/x6.pdf", "results/figures/x6.png"]
+TARGETS = {"19x10": FIGURE, "slope-26": ["results/tables/x6_validity_map.csv"], "full": FIGURE}
 THRESHOLDS = (0.01, 0.05, 0.10)
 SLOPE_DEG = 26.0
 SLURMD_PID = Path("/run/local-slurm/slurmd.pid")
 
 
 def valid_up_to(table: pd.DataFrame, wall: str, threshold: float, slope_deg: float = SLOPE_DEG) -> float:
-    """The largest ε of the map at ``slope_deg`` up to which every |Δū_f|/ū_f of ``wall`` is within
-    ``threshold`` (the README's "within 1 % for ε ≤ …"); NaN if the smallest ε already exceeds it.
+    """The largest ε of the map at ``slope_deg`` up to which every |Δū_f|/ū_f of ``wall`` is within ``threshold``.
+
+    As the README reads the map ("within 1 % for ε ≤ …"); the paper's channels (rows with a
+    ``case``) are points of their column. NaN if the smallest ε already exceeds it.
     """
     slope = table["slope_deg"] if "slope_deg" in table else table["zeta_deg"]  # the name before 2026-12-16
-    column = table[(table["wall"].astype(str) == wall) & (slope == slope_deg) & table["case"].isna()].sort_values("eps")
+    column = table[(table["wall"].astype(str) == wall) & (slope == slope_deg)].sort_values("eps")
     if column.empty:
         raise ValueError(f"the map has no column wall = {wall!r}, slope_deg = {slope_deg:g}")
     within = column["rel_diff_u_f"].abs().to_numpy() <= threshold
@@ -67,8 +73,10 @@ def valid_up_to(table: pd.DataFrame, wall: str, threshold: float, slope_deg: flo
 
 
 def answer(table: pd.DataFrame) -> dict[str, dict[str, float]]:
-    """Wall → {"1%": ε, "5%": ε, "10%": ε} at ζ = 26°."""
-    walls = [w for w in dict.fromkeys(table.loc[table["case"].isna(), "wall"].astype(str))]
+    """Each wall type's {"1%": ε, "5%": ε, "10%": ε} at ζ = 26° (the map's wall types, not the
+    one-point column of the paper's ζ_w = 7° channel).
+    """
+    walls = [wall for wall, rows in table.groupby(table["wall"].astype(str), sort=False) if len(rows) > 1]
     return {wall: {f"{t:.0%}": valid_up_to(table, wall, t) for t in THRESHOLDS} for wall in walls}
 
 
@@ -100,7 +108,7 @@ def renice(pid_file: Path, value: int) -> bool:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--full", action="store_true", help="the whole config/validity_fine.yaml (41 columns)")
+    parser.add_argument("--map", choices=sorted(SUBSETS), default="19x10", help="which part of the fine map")
     parser.add_argument("--partition", default="debug")
     parser.add_argument("--account", default="none")
     parser.add_argument("--workdir", type=Path, help="where to build (default: a new temporary folder)")
@@ -121,15 +129,14 @@ def main() -> int:
         return 2
     workdir = make_workdir(args.workdir or Path(tempfile.mkdtemp(prefix="chuteflow-fine-map-")) / "repo")
     fine = yaml.safe_load((REPOSITORY / "config" / "validity_fine.yaml").read_text())
-    if not args.full:
-        fine["validity_map"].update(SUBSET)
+    fine["validity_map"].update(SUBSETS[args.map])
     (workdir / "config" / "fine_map.yaml").write_text(yaml.safe_dump(fine))
     command = [
         "nice",
         "-n",
         "10",
         *SNAKEMAKE,
-        *TARGETS["full" if args.full else "subset"],
+        *TARGETS[args.map],
         "--workflow-profile",
         "none",
         "--profile",
@@ -166,8 +173,12 @@ def report(args, workdir: Path, seconds: float, reniced: bool | None) -> int:
     coarse_table = pd.read_csv(REPOSITORY / "tests" / "reference" / "tables" / "x6_validity_map.csv")
     columns = benchmark_rows(workdir, "validity_column")
     result = {
-        "map": "config/validity_fine.yaml" if args.full else "config/validity_fine.yaml at zeta = 26 deg",
-        "points": int(fine_table["case"].isna().sum()),
+        "map": {
+            "full": "config/validity_fine.yaml",
+            "19x10": "19 x 10 subset of config/validity_fine.yaml",
+            "slope-26": "config/validity_fine.yaml at slope 26 deg",
+        }[args.map],
+        "points": len(fine_table),
         "columns": len(columns),
         "wall_seconds": round(seconds, 1),
         "snakemake_jobs": snakemake_jobs,
@@ -181,7 +192,7 @@ def report(args, workdir: Path, seconds: float, reniced: bool | None) -> int:
         "column_seconds_median": sorted(c["s"] for c in columns)[len(columns) // 2],
         "column_cpu_seconds_total": round(sum(c["cpu_s"] for c in columns), 1),
         "column_max_rss_mb": max(c["max_rss_mb"] for c in columns),
-        "unresolved_points": int((~fine_table.loc[fine_table["case"].isna(), "resolved"].astype(bool)).sum()),
+        "unresolved_points": int((~fine_table["resolved"].astype(bool)).sum()),
         "answer_fine": answer(fine_table),
         "answer_coarse": answer(coarse_table),
         "reniced_jobs": reniced,
