@@ -73,7 +73,10 @@ def assert_identical(first: Path, second: Path) -> None:
     """Every table entry the same to the last digit (wall times aside); netCDF fields identical."""
     if first.suffix == ".nc":
         with xr.open_dataset(first) as a, xr.open_dataset(second) as b:
-            xr.testing.assert_identical(a.load(), b.load())
+            a, b = a.load(), b.load()
+        for dataset in (a, b):  # the run's wall time is an attribute, like the tables' seconds columns
+            dataset.attrs = {key: value for key, value in dataset.attrs.items() if "seconds" not in key}
+        xr.testing.assert_identical(a, b)
         return
     a, b = pd.read_csv(first), pd.read_csv(second)
     timings = [c for c in a.columns if tolerance_for(c).absolute is None and "seconds" in c]
