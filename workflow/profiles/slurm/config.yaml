@@ -11,8 +11,9 @@ jobs: 100
 # CPUs a grouped submission (below) asks for: its jobs run one after another, so one.
 cores: 1
 default-resources:
-  # The only two settings a user must change. With these placeholders sbatch stops at once
-  # with "invalid account or account/partition combination" / "invalid partition specified".
+  # The only two settings a user must change. With these placeholders sbatch refuses the first
+  # job (invalid partition); the plugin (2.8.0) reports only "Error in group/rule ...
+  # message: None" and the run stops after the retry.
   slurm_account: "SET_YOUR_ACCOUNT"
   slurm_partition: "SET_YOUR_PARTITION"
 # Job status with squeue, not the plugin's default sacct: without accounting storage sacct
@@ -25,7 +26,7 @@ slurm-init-seconds-before-status-checks: 20
 # it names the SLURM job id of every Snakemake job. The plugin deletes logs older than 10 days.
 slurm-keep-successful-logs: true
 # A job the scheduler kills (node failure, preemption, memory or time limit) is submitted
-# once more; the memory-hungry rules ask for more on each attempt (workflow/rules/common.smk).
+# once more; the memory-hungry rules ask for more on each attempt ("1000 * attempt" below).
 retries: 1
 # A failing job's log (its traceback) is printed on the console with the SLURM log's path.
 show-failed-logs: true
