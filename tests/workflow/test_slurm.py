@@ -220,8 +220,8 @@ def test_a_slice_runs_as_slurm_jobs_with_the_tables_of_a_local_run(tmp_path):
         assert check.returncode == 0, check.stdout + check.stderr
     for table in tables:
         assert_identical(local / table.relative_to(on_slurm), table)
-    for target in SLICE:
-        assert (on_slurm / target).stat().st_size > 1000
+    for target in SLICE:  # the figures are drawn (the column table was compared above)
+        assert target.endswith(".csv") or (on_slurm / target).stat().st_size > 1000, target
 
 
 FAILING = "fig11"
