@@ -156,7 +156,7 @@ def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
         u_hat = ds["u"].values[:, :, 0] / u0
         rows.append({
             "cells_y": cells, "seconds": seconds, "steps": int(ds.attrs["steps"]),
-            "max_error": float(np.abs(u_hat[-1] - steady.velocity(ds["y"].values * eps / h0)).max()),
+            "max_error": float(np.abs(u_hat[-1] - steady.depth_averaged_velocity(ds["y"].values * eps / h0)).max()),
             "last_frame_change": float(np.abs(u_hat[-1] - u_hat[-2]).max()),
             "u_f": float(u_hat[-1].mean()), "u_f_4_17": steady.u_f, "wall_condition_4_17": steady.wall_condition,
             "mass_relative_change": summary(ds)["mass_relative_change"],

@@ -17,13 +17,7 @@ import sys
 import time
 from pathlib import Path
 
-import xarray as xr
-
 from chuteflow.cli.progress import Progress
-from chuteflow.unsteady import load_scenario, summary
-from chuteflow.unsteady.grid import Grid
-from chuteflow.unsteady.output import FrameFile
-from chuteflow.unsteady.solver import Stopped, frames
 
 PROGRESS_DELAY_S = 3.0
 """Runs report progress on stderr once they have lasted this long."""
@@ -41,7 +35,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> dict:
-    """Run the scenario of ``args`` into ``args.out``; return the summary."""
+    """Run the scenario of ``args`` into ``args.out``; return the summary.
+
+    The solver (numba, xarray) is imported here, not with the parser, so ``chuteflow --help``
+    and the other sub-commands do not pay for it.
+    """
+    import xarray as xr
+
+    from chuteflow.unsteady import load_scenario, summary
+    from chuteflow.unsteady.grid import Grid
+    from chuteflow.unsteady.output import FrameFile
+    from chuteflow.unsteady.solver import Stopped, frames
+
     scenario = load_scenario(args.scenario)
     reporter = Progress("chuteflow simulate", delay=PROGRESS_DELAY_S, every=2.0)
     received: list[int] = []
@@ -82,5 +87,7 @@ def run(args: argparse.Namespace) -> dict:
 
 
 def _last_time(path: Path) -> float:
+    import xarray as xr
+
     with xr.open_dataset(path, engine="scipy") as dataset:
         return float(dataset["time"].values[-1])

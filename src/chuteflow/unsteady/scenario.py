@@ -42,7 +42,7 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
     [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.5 guarantees h ≥ 0
 
 Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
-:func:`yaml_number`).  A grid whose arrays would not fit in the available memory is refused
+:func:`~chuteflow.base.checks.number_as_written`).  A grid whose arrays would not fit in the available memory is refused
 before anything is allocated (:meth:`chuteflow.unsteady.grid.Grid.check_memory`).
 
 A one-dimensional run is per metre of width: its mass is in kg m⁻¹ and an inflow's
@@ -59,7 +59,7 @@ from pathlib import Path
 
 import yaml
 
-from chuteflow.base.checks import require_in_range
+from chuteflow.base.checks import number_as_written, require_in_range
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
 
@@ -166,26 +166,8 @@ def _check_keys(mapping, where: str, required: set[str], optional: set[str]) -> 
         raise _key_error(f"{prefix}{key}", "missing")
 
 
-def yaml_number(value):
-    """``value`` with a string that spells a number (``"5e-3"``, ``"1e9"``) turned into a float.
-
-    PyYAML follows YAML 1.1, whose floats need a dot, so ``5e-3`` and ``1e9`` arrive as
-    strings; this is the one place they become numbers (the scenario parser uses it for every
-    numeric key; a configuration reader can too).  Anything else is returned unchanged, so the
-    caller's type check still names a bad value.
-    """
-    if isinstance(value, str):
-        try:
-            number = float(value)
-        except ValueError:
-            return value
-        if math.isfinite(number):
-            return number
-    return value
-
-
 def _number(key: str, value, low: float, high: float, **interval) -> float:
-    value = yaml_number(value)
+    value = number_as_written(value)
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise _key_error(key, f"{value!r} is not a number")
     try:
@@ -195,7 +177,7 @@ def _number(key: str, value, low: float, high: float, **interval) -> float:
 
 
 def _integer(key: str, value, low: int) -> int:
-    value = yaml_number(value)
+    value = number_as_written(value)
     if isinstance(value, float) and value.is_integer():
         value = int(value)
     if isinstance(value, bool) or not isinstance(value, int):
@@ -283,7 +265,7 @@ def _domain(value) -> Domain:
 def _wall(value) -> Wall:
     """``domain.walls`` as the one wall type of the project (the parsing is :meth:`Wall.of`'s)."""
     try:
-        return Wall.of(yaml_number(value), "domain.walls")
+        return Wall.of(number_as_written(value), "domain.walls")
     except ValueError as error:
         raise _key_error("domain.walls", str(error)) from None
 
