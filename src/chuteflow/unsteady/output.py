@@ -100,8 +100,9 @@ class FrameFile:
 
     @classmethod
     def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> "FrameFile":
-        """A new file at ``path`` (replacing any) holding ``frame``."""
+        """A new file at ``path`` (replacing any; its folder made if missing) holding ``frame``."""
         dataset = _frames_dataset(np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], grid, scenario)
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
         dataset.to_netcdf(path, engine="scipy", unlimited_dims=["time"])
         return cls(Path(path), grid, scenario)
 

@@ -15,6 +15,7 @@ from chuteflow.cli import main
 from chuteflow.cli import simulate as simulate_command
 from chuteflow.unsteady import SolverFailure, scenario_from_mapping
 from chuteflow.unsteady.grid import initial_state
+from chuteflow.unsteady import solver
 from chuteflow.unsteady.solver import Model
 
 SCENARIO = """\
@@ -89,7 +90,7 @@ def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
     def failing(*_args, **_kwargs):
         raise SolverFailure("step 3 at t = 0.1 s: h = -1 m at x = 0.05 m")
 
-    monkeypatch.setattr(simulate_command, "frames", failing)
+    monkeypatch.setattr(solver, "frames", failing)  # the command imports the solver when it runs
     scenario = tmp_path / "run.yaml"
     scenario.write_text(SCENARIO)
     assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc")]) == 1
