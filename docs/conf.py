@@ -78,11 +78,17 @@ nitpick_ignore_regex = [
     (r"py:.*", r"(.*\.)?_[A-Za-z].*"),
     # Stale in chuteflow.measured.fitting.predict: the solutions' surface_velocity method is meant.
     (r"py:func", r"surface_velocity"),
-    (r"py:.*", r"(numpy|np|pandas|pd|xarray|xr|scipy|matplotlib|argparse|pathlib|collections|typing|"
-               r"dataclasses|enum|os|io|json|datetime|types|concurrent|subprocess|yaml)(\..*)?"),
-    (r"py:.*", r"(NDArray|ArrayLike|Path|Callable|Iterable|Iterator|Sequence|Mapping|MutableMapping|"
-               r"Any|Literal|Self|TextIO|Axes|Figure|DataFrame|Dataset|Series|ndarray|Namespace|"
-               r"ArgumentParser|ModuleType|Generator|Hashable)"),
+    (
+        r"py:.*",
+        r"(numpy|np|pandas|pd|xarray|xr|scipy|matplotlib|argparse|pathlib|collections|typing|"
+        r"dataclasses|enum|os|io|json|datetime|types|concurrent|subprocess|yaml)(\..*)?",
+    ),
+    (
+        r"py:.*",
+        r"(NDArray|ArrayLike|Path|Callable|Iterable|Iterator|Sequence|Mapping|MutableMapping|"
+        r"Any|Literal|Self|TextIO|Axes|Figure|DataFrame|Dataset|Series|ndarray|Namespace|"
+        r"ArgumentParser|ModuleType|Generator|Hashable)",
+    ),
 ]
 
 html_theme = "furo"

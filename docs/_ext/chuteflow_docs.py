@@ -93,8 +93,14 @@ def _type_of(node: dict, schema: dict) -> str:
 def _range_of(node: dict, schema: dict) -> str:
     node = _resolve(node, schema)
     bounds = []
-    for key, sign in (("minimum", "≥"), ("exclusiveMinimum", ">"), ("maximum", "≤"), ("exclusiveMaximum", "<"),
-                      ("minItems", "items ≥"), ("maxItems", "items ≤")):
+    for key, sign in (
+        ("minimum", "≥"),
+        ("exclusiveMinimum", ">"),
+        ("maximum", "≤"),
+        ("exclusiveMaximum", "<"),
+        ("minItems", "items ≥"),
+        ("maxItems", "items ≤"),
+    ):
         if key in node:
             bounds.append(f"{sign} {node[key]}")
     if node.get("type") == "array" and isinstance(node.get("items"), dict):
@@ -410,12 +416,19 @@ def generate(repository: Path = REPOSITORY, out: Path = GENERATED, results: Path
         text = text_file.read_text(encoding="utf-8") if text_file.exists() else None
         emit(
             f"gallery/{name}.md",
-            figure_page(name, figure_caption(name, config), figure_tables(name, manifest),
-                        config_sections(name, config), f"img/{name}.png", text),
+            figure_page(
+                name,
+                figure_caption(name, config),
+                figure_tables(name, manifest),
+                config_sections(name, config),
+                f"img/{name}.png",
+                text,
+            ),
         )
     if missing:
         raise RuntimeError(
-            "the gallery shows the pipeline's figures, and these are missing: " + ", ".join(missing)
+            "the gallery shows the pipeline's figures, and these are missing: "
+            + ", ".join(missing)
             + ". Run `.venv/bin/snakemake -j2` first."
         )
     return written
@@ -444,8 +457,13 @@ def _resolve_short_reference(app, env, node, contnode):
     for scope in filter(lambda s: s is not None, scopes):
         matches = [name for name in objects if name.startswith(scope) and name.endswith("." + target)]
         if not matches and prefix and not scope:
-            matches = [name for name in objects if name.startswith(prefix + ".") and name.endswith("." + last)
-                       and name.count(".") == target.count(".") + 1]
+            matches = [
+                name
+                for name in objects
+                if name.startswith(prefix + ".")
+                and name.endswith("." + last)
+                and name.count(".") == target.count(".") + 1
+            ]
         if len(matches) == 1:
             from sphinx.util.nodes import make_refnode
 

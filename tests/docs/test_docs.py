@@ -33,7 +33,9 @@ def repository_copy(tmp_path):
         shutil.copyfile(REPOSITORY / relative, tmp_path / relative)
     (tmp_path / "results" / "figures").mkdir(parents=True)
     (tmp_path / "results" / "tables").mkdir(parents=True)
-    (tmp_path / "results" / "tables" / "fig02_profiles.csv").write_text("eps,y_hat,u_hat,slope_deg,u_m_s\n0.1,0,0,26,0\n")
+    (tmp_path / "results" / "tables" / "fig02_profiles.csv").write_text(
+        "eps,y_hat,u_hat,slope_deg,u_m_s\n0.1,0,0,26,0\n"
+    )
     for name in FIGURES:
         (tmp_path / "results" / "figures" / f"{name}.png").write_bytes(b"\x89PNG stand-in")
     return tmp_path
@@ -43,10 +45,15 @@ def test_a_key_added_to_the_schema_appears_on_the_config_page_without_editing_it
     schema_path = repository_copy / "workflow/schemas/config.schema.yaml"
     schema = yaml.safe_load(schema_path.read_text())
     schema["properties"]["fig02"]["properties"]["line_width_pt"] = {
-        "type": "number", "exclusiveMinimum": 0, "description": "width of the profile lines, a key no page mentions"}
+        "type": "number",
+        "exclusiveMinimum": 0,
+        "description": "width of the profile lines, a key no page mentions",
+    }
     schema["properties"]["brand_new_section"] = {
-        "type": "object", "description": "a section added for this test",
-        "properties": {"answer": {"type": "integer", "minimum": 42, "description": "the added leaf"}}}
+        "type": "object",
+        "description": "a section added for this test",
+        "properties": {"answer": {"type": "integer", "minimum": 42, "description": "the added leaf"}},
+    }
     schema_path.write_text(yaml.safe_dump(schema, sort_keys=False, allow_unicode=True))
 
     docs.generate(repository_copy, repository_copy / "generated")
