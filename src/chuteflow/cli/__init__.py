@@ -43,6 +43,15 @@ def _material_override(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(f"{key}={value!r}: the value is not a number") from None
 
 
+class _Once(argparse.Action):
+    """Store an option that may be given only once (two walls would contradict each other)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if getattr(namespace, self.dest, None) is not None:
+            parser.error(f"{option_string} is given twice; give one wall")
+        setattr(namespace, self.dest, values)
+
+
 def _wall(text: str):
     """The ``--wall`` value: no-slip, frictionless, an angle in degrees, or the law's text."""
     from chuteflow.physics.walls import Wall
@@ -76,7 +85,15 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
         help="the sidewalls: no-slip (4.19), frictionless, a Coulomb angle ζ_w in degrees in [0, 90) "
         "(4.20)-(4.21), or the rate-strengthening law static=DEG,dynamic=DEG,scale=S, "
         "μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|), S in units of ū₀",
+        action=_Once,
     )
+    _add_material_argument(parser)
+    parser.add_argument(
+        "--profile", type=Path, metavar="FILE.csv",
+        help=f"write û(ŷ) at {DEFAULT_PROFILE_POINTS} equally spaced ŷ in [0, 1] "
+        "(and û_s(ŷ), the surface velocity); in m/s too with --width-mm",
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def _material(pairs: list[tuple[str, float]]):
@@ -145,7 +162,7 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     from chuteflow.steady.theory import DEPTH_AVERAGED
 
     channel = _channel(args)
-    solution = channel.solve(DEPTH_AVERAGED)
+    solution = channel.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
         _write_profile(args.profile, channel, y_hat, {"u_hat": solution.depth_averaged_velocity(y_hat),
@@ -240,6 +257,7 @@ def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _fit(args: argparse.Namespace) -> dict:
     from chuteflow.measured import fitting
+    from chuteflow.measured.observations import observations
     from chuteflow.measured.misfit import load_measurements
     from chuteflow.measured.schemas import MASS_FLUX, SURFACE_VELOCITY
 
@@ -257,7 +275,7 @@ def _fit(args: argparse.Namespace) -> dict:
             tables[schema] = load_measurements(path, schema, material)
         except (FileNotFoundError, ValueError) as error:
             raise UsageError(f"{option}: {error}") from None
-    data = fitting.observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
+    data = observations(tables.get(SURFACE_VELOCITY), tables.get(MASS_FLUX), material)
     numerics = {} if args.resolution is None else {"resolution": args.resolution}
     result = fitting.fit_wall_friction(data, args.model, args.theory, **numerics)
     output = result.as_dict()
