@@ -29,6 +29,8 @@ DOCS = Path(__file__).resolve().parents[1]
 REPOSITORY = DOCS.parent
 GENERATED = DOCS / "_generated"
 FIGURE_NAME = re.compile(r"fig[0-9][0-9]|x[0-9]")
+EQUATION = re.compile(r"\(\d\.\d+\)(?:–\(\d\.\d+\))?")
+"""An equation number or range of the paper as the captions cite it: (4.17), (6.24)–(6.30)."""
 
 # ----------------------------------------------------------------------------------------------
 # The figure list
@@ -340,6 +342,9 @@ def figure_page(name: str, caption: str, tables: list[str], sections: dict, imag
         "```",
         "",
     ]
+    equations = list(dict.fromkeys(EQUATION.findall(caption)))
+    if equations:
+        lines += ["Equations of the paper it shows: " + ", ".join(equations) + ".", ""]
     if text is not None:
         lines += [text.rstrip(), ""]
     lines += ["## Parameters", "", "From `config/config.yaml` (see {doc}`/reference/config`):", "", "```yaml"]
@@ -480,27 +485,58 @@ _LITERAL = re.compile(r"(``.*?``|:[a-z:]+:`[^`]*`|`[^`]*`_?)")
 def escape_bars(lines: list[str]) -> list[str]:
     """``|û|`` is an absolute value in these docstrings, not an RST substitution: escape the bars.
 
-    Bars inside inline literals, roles (``:math:``) and the indented body of a ``::`` block or a
-    directive (``.. math::``) are left alone, and so are table rows (lines starting with ``|`` or
-    ``+``).
+    Bars inside inline literals and roles (``:math:``), in a directive (``.. math:: |u|``) and the
+    indented body of a directive or a ``::`` block are left alone, and so are table rows (lines
+    that start and end with ``|``) and grid-table borders.
     """
     out, block_indent = [], None
     for line in lines:
-        stripped = line.lstrip()
-        indent = len(line) - len(stripped)
+        stripped = line.strip()
+        indent = len(line) - len(line.lstrip())
         if block_indent is not None:
             if not stripped or indent > block_indent:
                 out.append(line)
                 continue
             block_indent = None
-        if stripped.startswith(("|", "+")) or "|" not in line:
+        directive = stripped.startswith(".. ") and "::" in stripped
+        table = (
+            stripped.startswith("|") and stripped.endswith("|") and stripped.count("|") > 2
+        ) or stripped.startswith(("+-", "+="))
+        if directive or table or "|" not in line:
             out.append(line)
         else:
             parts = _LITERAL.split(line)
             out.append("".join(part if i % 2 else part.replace("|", "\\|") for i, part in enumerate(parts)))
-        if stripped.endswith("::"):
+        if directive or stripped.endswith("::"):
             block_indent = indent
     return out
+
+
+def _escape_help(data):
+    """The parsed parser of sphinx-argparse with the bars of every help text escaped (``|û|``)."""
+    if isinstance(data, dict):
+        return {
+            key: escape_bars([value])[0] if key == "help" and isinstance(value, str) else _escape_help(value)
+            for key, value in data.items()
+        }
+    if isinstance(data, list):
+        return [_escape_help(item) for item in data]
+    return data
+
+
+def _patch_sphinx_argparse() -> None:
+    """Help texts are RST to sphinx-argparse; the CLI's ``|û|`` must not become a substitution."""
+    import sphinxarg.ext
+
+    parse = sphinxarg.ext.parse_parser
+    if getattr(parse, "escapes_bars", False):
+        return
+
+    def parse_parser(*args, **kwargs):
+        return _escape_help(parse(*args, **kwargs))
+
+    parse_parser.escapes_bars = True
+    sphinxarg.ext.parse_parser = parse_parser
 
 
 def _on_docstring(app, what, name, obj, options, lines) -> None:
@@ -510,6 +546,7 @@ def _on_docstring(app, what, name, obj, options, lines) -> None:
 def setup(app):
     """Register the generation step (runs before Sphinx reads any page) and the reference resolver."""
     _register_parsers()
+    _patch_sphinx_argparse()
     app.connect("builder-inited", _on_builder_inited)
     app.connect("missing-reference", _resolve_short_reference)
     app.connect("autodoc-process-docstring", _on_docstring, priority=400)

@@ -101,6 +101,7 @@ def test_every_figure_of_the_pipeline_gets_a_gallery_page(docs, repository_copy)
     page = (gallery / "fig07.md").read_text()
     assert "Paper Figure 7." in page and ".venv/bin/snakemake -j2 results/figures/fig07.png" in page
     assert "cross_sections:" in page  # the config section its caption reads
+    assert "Equations of the paper it shows: (4.17), (6.24)–(6.30)." in page
     assert "X1: relaxation to the steady theory" in (gallery / "x1.md").read_text().splitlines()[1]
     assert "## The answer" in (gallery / "x1.md").read_text()  # the moved README text
 
