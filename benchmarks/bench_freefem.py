@@ -40,7 +40,7 @@ CASES = {
         "args": (0.01, 26.0, 7.0),
         "resolution": 8,
         "reference_levels": (8, 16, 32),
-        "chuteflow": ["--eps", "0.01", "--slope", "26", "--zeta-w", "7"],
+        "chuteflow": ["--eps", "0.01", "--slope", "26", "--wall", "7"],
         "freefem": A_FREEFEM,
     },
     # FreeFem++'s mesh error on A (about 4e-8) is below our default level's (about 1e-7):
@@ -49,14 +49,14 @@ CASES = {
         "args": (0.01, 26.0, 7.0),
         "resolution": 12,
         "reference_levels": (8, 16, 32),
-        "chuteflow": ["--eps", "0.01", "--slope", "26", "--zeta-w", "7", "--resolution", "12"],
+        "chuteflow": ["--eps", "0.01", "--slope", "26", "--wall", "7", "--resolution", "12"],
         "freefem": A_FREEFEM,
     },
     "B: eps=0.1, no-slip": {
-        "args": (0.1, 26.0, None),
+        "args": (0.1, 26.0, "no-slip"),
         "resolution": 8,
         "reference_levels": (8, 16, 32),
-        "chuteflow": ["--eps", "0.1", "--slope", "26", "--no-slip"],
+        "chuteflow": ["--eps", "0.1", "--slope", "26", "--wall", "no-slip"],
         "freefem": ["-eps", "0.1", "-slip", "0", "-nY", "40", "-nz", "20",
                     "-aY", "4", "-bz", "0.9", "-delta", "1e-4", "-deltau", "1e-4"],
     },
@@ -81,18 +81,28 @@ def freefem_result(stdout: str, key: str) -> float:
 
 
 SOLVER_ONLY = (
-    "import json, sys; from chuteflow.steady.full_rheology import solve_with_error_estimate; "
-    "print(json.dumps(solve_with_error_estimate(*json.loads(sys.argv[1]), "
+    "import json, sys; from chuteflow.physics.walls import Wall; "
+    "from chuteflow.steady.full_rheology import solve_with_error_estimate; "
+    "eps, slope, wall = json.loads(sys.argv[1]); "
+    "print(json.dumps(solve_with_error_estimate(eps, slope, Wall.of(wall), "
     "resolution=int(sys.argv[2])).summary()))"
 )
 """The solve of ``chuteflow full`` without the command-line module."""
+
+
+def _arguments(case):
+    """(eps, slope_deg, Wall) of a case, whose wall is written as on the command line."""
+    from chuteflow.physics.walls import Wall
+
+    eps, slope, wall = case["args"]
+    return eps, slope, Wall.of(wall)
 
 
 def reference(case):
     """Richardson extrapolation of the reference levels at r = 10⁻⁵, and its error estimate."""
     from chuteflow.steady.full_rheology import convergence_study
 
-    study = convergence_study(*case["args"], levels=case["reference_levels"], regularisation=1e-5)
+    study = convergence_study(*_arguments(case), levels=case["reference_levels"], regularisation=1e-5)
     return study.u_f_extrapolated, study.error_estimate
 
 
@@ -100,7 +110,7 @@ def mesh_error_runs(case, script, value):
     """|û_f − reference| of both codes at r = δ = 10⁻⁵ on the benchmarked meshes (untimed)."""
     from chuteflow.steady.full_rheology import CaseSolver
 
-    solver = CaseSolver(*case["args"])
+    solver = CaseSolver(*_arguments(case))
     for level in (case["resolution"] // 4, case["resolution"] // 2, case["resolution"]):
         solver.solve(level, 1e-4)
     ours = solver.solve(case["resolution"], 1e-5).u_f
