@@ -16,7 +16,13 @@ from pathlib import Path
 DOCS = Path(__file__).resolve().parent
 sys.path.insert(0, str(DOCS / "_ext"))
 
+import shutil  # noqa: E402
+
 import chuteflow  # noqa: E402
+
+# autosummary rewrites its pages on every build but never deletes one: start from none, so a
+# module that was moved or removed does not leave a stale page behind.
+shutil.rmtree(DOCS / "api" / "generated", ignore_errors=True)
 
 project = "chuteflow"
 author = "the chuteflow authors"
@@ -78,10 +84,12 @@ nitpick_ignore_regex = [
     (r"py:.*", r"(.*\.)?_[A-Za-z].*"),
     # Stale in chuteflow.measured.fitting.predict: the solutions' surface_velocity method is meant.
     (r"py:func", r"surface_velocity"),
+    # Ambiguous in the class docstring of chuteflow.steady.full_rheology.discretisation.Discretisation.
+    (r"py:attr", r"size"),
     (
         r"py:.*",
         r"(numpy|np|pandas|pd|xarray|xr|scipy|matplotlib|argparse|pathlib|collections|typing|"
-        r"dataclasses|enum|os|io|json|datetime|types|concurrent|subprocess|yaml)(\..*)?",
+        r"dataclasses|enum|os|io|json|datetime|types|concurrent|subprocess|yaml|skfem)(\..*)?",
     ),
     (
         r"py:.*",
