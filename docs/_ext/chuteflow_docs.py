@@ -330,9 +330,12 @@ def figure_page(name: str, caption: str, tables: list[str], sections: dict, imag
     """The gallery page of one figure: the PNG, its caption, parameters, tables and rebuild command."""
     title = caption.split(".", 1)[0]
     number = title.replace("Paper ", "") if is_paper_figure(name) else name.upper()
+    heading = f"# {number}" + ("" if is_paper_figure(name) else f": {_subject(caption)}")
+    if text is not None and text.startswith("# "):  # the page text names its own title
+        heading, _, text = text.partition("\n")
     lines = [
         f"({name})=",
-        f"# {number}" + ("" if is_paper_figure(name) else f": {_subject(caption)}"),
+        heading,
         "",
         f"```{{figure}} {image}",
         f":alt: {number}",
