@@ -8,10 +8,11 @@ CONTRIBUTING.md defines them), and one gallery page per figure of the pipeline f
 list, the captions and the manifest of the last run. Each generator is a plain function from
 data to Markdown, so ``tests/docs/test_docs.py`` can call it on a modified input.
 
-The figure list is :func:`figure_names`: today the names of
-:data:`chuteflow.figures.captions.CAPTIONS`; when the registry ``chuteflow.figures.FIGURES``
-lands, it is read from there instead (the first branch of :func:`figure_names`), and nothing
-else changes.
+The figure list is :func:`figure_names`: the names of the registry
+:data:`chuteflow.figures.FIGURES` (one declaration per figure module), and before the registry
+the names of ``chuteflow.figures.captions.CAPTIONS``; the config sections of a page come from
+the declaration too (:func:`config_sections`), its caption from
+:func:`chuteflow.figures.captions.caption`.
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ EQUATION = re.compile(r"\(\d\.\d+\)(?:–\(\d\.\d+\))?")
 
 
 def figure_names() -> list[str]:
-    """Every figure the pipeline draws, in the order of the captions (fig02 … fig11, x1 … x6)."""
+    """Every figure the pipeline draws (fig02 … fig11, x1 … x6), from the registry of declarations."""
     import chuteflow.figures as figures
 
     registry = getattr(figures, "FIGURES", None)  # the registry of declarations, once it lands
@@ -317,12 +318,19 @@ def figure_tables(name: str, manifest: dict) -> list[str]:
 
 
 def config_sections(name: str, config: dict) -> dict:
-    """The config sections a figure's caption reads (``{fig10[W_mm]}`` reads ``fig10``)."""
-    import string
+    """The config sections figure ``name`` reads: its declaration's ``config`` (the registry), or,
+    before the registry, the sections its caption template reads (``{fig10[W_mm]}`` reads ``fig10``).
+    """
+    import chuteflow.figures as figures
 
-    from chuteflow.figures.captions import CAPTIONS
+    if hasattr(figures, "figure"):
+        used = set(figures.figure(name).config)
+    else:
+        import string
 
-    used = {field.split("[")[0] for _, field, _, _ in string.Formatter().parse(CAPTIONS[name]) if field}
+        from chuteflow.figures.captions import CAPTIONS
+
+        used = {field.split("[")[0] for _, field, _, _ in string.Formatter().parse(CAPTIONS[name]) if field}
     return {section: config[section] for section in config if section in used}
 
 
