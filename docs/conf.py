@@ -17,8 +17,14 @@ DOCS = Path(__file__).resolve().parent
 sys.path.insert(0, str(DOCS / "_ext"))
 
 import shutil  # noqa: E402
+import types  # noqa: E402
 
 import chuteflow  # noqa: E402
+
+# ``python -m chuteflow`` runs the CLI when imported; autosummary imports every submodule while it
+# scans the package. An empty stand-in keeps it from parsing sphinx-build's arguments (the API
+# pages leave the module out: docs/_templates/autosummary/module.rst).
+sys.modules.setdefault("chuteflow.__main__", types.ModuleType("chuteflow.__main__"))
 
 # autosummary rewrites its pages on every build but never deletes one: start from none, so a
 # module that was moved or removed does not leave a stale page behind.
@@ -86,6 +92,8 @@ nitpick_ignore_regex = [
     (r"py:func", r"surface_velocity"),
     # Ambiguous in the class docstring of chuteflow.steady.full_rheology.discretisation.Discretisation.
     (r"py:attr", r"size"),
+    # Python's builtins (no intersphinx offline).
+    (r"py:.*", r"(str|int|float|bool|bytes|dict|list|tuple|set|object|type)(\..*)?"),
     (
         r"py:.*",
         r"(numpy|np|pandas|pd|xarray|xr|scipy|matplotlib|argparse|pathlib|collections|typing|"
