@@ -28,13 +28,16 @@ from pathlib import Path
 import numpy as np
 
 from chuteflow import TABLE1
+from chuteflow.physics.walls import Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import simulate, summary
+from chuteflow.unsteady import viscous as viscous_stress
+from chuteflow.unsteady.boundaries import pad
 from chuteflow.unsteady.exact import CoulombDamBreak
+from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.scenario import scenario_from_mapping
 from chuteflow.unsteady.solver import Model
-from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity, growth_rate
 
 OUT = Path("results/benchmarks/unsteady.json")
@@ -58,7 +61,7 @@ def throughput(viscous: bool) -> dict:
     mapping = {
         "slope_deg": 26.0, "viscous": viscous,
         "domain": {"length_m": 1.0, "width_m": 0.25, "cells_x": 400, "cells_y": 100,
-                   "x_boundary": "periodic", "walls": {"coulomb_deg": 5.0}},
+                   "x_boundary": "periodic", "walls": 5.0},
         "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": "steady",
                     "perturbation": {"amplitude": 0.1, "wavelength_m": 0.1}},
         "end_time_s": 0.1, "output_interval_s": 0.1,
@@ -68,7 +71,11 @@ def throughput(viscous: bool) -> dict:
     wall = time.perf_counter() - wall
     model = Model.of(scenario_from_mapping(mapping))
     q = initial_state(model.grid, scenario_from_mapping(mapping).initial)
-    _, speed_x, speed_y, _, viscous_dt = model.rate(q, 0.0)
+    rate = model.rate(q, 0.0)
+    speed_x, speed_y = rate.speed_x, rate.speed_y
+    padded_h = pad(q, model.boundaries)[0]
+    viscous_dt = viscous_stress.viscous_time_step(padded_h, viscous_stress.face_powers(padded_h, True), model.nu,
+                                                  model.grid.dx, model.grid.dy, True)
     cells = 400 * 100
     steps = int(ds.attrs["steps"])
     return {
@@ -135,21 +142,21 @@ def growth_study(thickness: float, wavelength: float, end: float, grids, viscous
 def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
     eps, h0 = 0.1, 0.001
     u0 = TABLE1.uniform_velocity_m_s(26.0, h0)
-    steady = solve_depth_averaged(eps, 26.0, zeta_w)
+    steady = solve_depth_averaged(eps, 26.0, Wall.no_slip() if zeta_w is None else Wall.coulomb(zeta_w))
     rows = []
     for cells in grids:
         ds, seconds = timed({
             "slope_deg": 26.0, "viscous": True,
             "domain": {"length_m": 20 * h0, "width_m": h0 / eps, "cells_x": 4, "cells_y": cells,
                        "x_boundary": "periodic",
-                       "walls": "no-slip" if zeta_w is None else {"coulomb_deg": zeta_w}},
+                       "walls": "no-slip" if zeta_w is None else zeta_w},
             "initial": {"kind": "uniform", "thickness_m": h0, "velocity_m_s": "steady"},
             "end_time_s": end, "output_interval_s": 0.1, "cfl": 0.45,
         })
         u_hat = ds["u"].values[:, :, 0] / u0
         rows.append({
             "cells_y": cells, "seconds": seconds, "steps": int(ds.attrs["steps"]),
-            "max_error": float(np.abs(u_hat[-1] - steady.velocity(ds["y"].values * eps / h0)).max()),
+            "max_error": float(np.abs(u_hat[-1] - steady.depth_averaged_velocity(ds["y"].values * eps / h0)).max()),
             "last_frame_change": float(np.abs(u_hat[-1] - u_hat[-2]).max()),
             "u_f": float(u_hat[-1].mean()), "u_f_4_17": steady.u_f, "wall_condition_4_17": steady.wall_condition,
             "mass_relative_change": summary(ds)["mass_relative_change"],
@@ -164,7 +171,7 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="drop the finest grid of each study")
     quick = parser.parse_args().quick
     trim = (lambda grids: grids[:-1]) if quick else (lambda grids: grids)
-    star = solve_depth_averaged(0.1, 26.0, 0.0).zeta_w_star_deg
+    star = solve_depth_averaged(0.1, 26.0, Wall.frictionless()).zeta_w_star_deg
     results = {
         "machine_cores": os.cpu_count(),
         "throughput": [throughput(False), throughput(True)],

@@ -15,3 +15,4 @@ dependencies:
   - pyyaml=6.0.4
   - xarray=2026.9.0
   - scikit-fem=12.0.2
+  - numba=0.68.1

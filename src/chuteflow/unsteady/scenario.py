@@ -18,8 +18,12 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
                                # {inflow: {mass_flux_kg_s: M > 0, thickness_m: h_in > 0,
                                #           [perturbation]: {amplitude: a, period_s: T}}}
                                # a in [0, 1), T > 0: the inflow flux is M (1 + a sin 2πt/T)
-      walls: no-slip           # two-dimensional runs only: no-slip (4.19) | frictionless |
-                               # {coulomb_deg: ζ_w in [0, 90)} (4.11)
+      walls: no-slip           # two-dimensional runs only, one Wall (chuteflow.physics.walls):
+                               # no-slip (4.19) | frictionless (Coulomb at 0°) |
+                               # ζ_w in [0, 90), a Coulomb wall (4.11), e.g. walls: 3.3 |
+                               # {static_deg: ζ_w1, dynamic_deg: ζ_w2, scale: û_r}, the
+                               # rate-dependent law μ_w(û), û = |ū|/ū₀(h) with ū₀ of (4.8)
+                               # (needs basal_friction: pouliquen and viscous: true)
     initial:
       kind: uniform            # uniform | dam_break | box
       thickness_m: 0.005       # ≥ 0
@@ -37,6 +41,10 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
     output_interval_s: 0.05    # in (0, end_time_s]
     [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.5 guarantees h ≥ 0
 
+Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
+:func:`~chuteflow.base.checks.number_as_written`).  A grid whose arrays would not fit in the available memory is refused
+before anything is allocated (:meth:`chuteflow.unsteady.grid.Grid.check_memory`).
+
 A one-dimensional run is per metre of width: its mass is in kg m⁻¹ and an inflow's
 ``mass_flux_kg_s`` is per metre of width (kg s⁻¹ m⁻¹).  In two dimensions the inflow mass
 flux is spread uniformly over the width.  No-slip walls need the viscous term: without it
@@ -51,8 +59,9 @@ from pathlib import Path
 
 import yaml
 
-from chuteflow.base.checks import require_in_range
+from chuteflow.base.checks import number_as_written, require_in_range
 from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
 
 INITIAL_KINDS = ("uniform", "dam_break", "box")
 MIN_CELLS = 4
@@ -72,10 +81,8 @@ class Domain:
     """Cells along y (1 in one dimension)."""
     x_boundary: str
     """``"periodic"``, ``"closed"`` or ``"inflow"`` (with free outflow at x = L)."""
-    walls: str | None
-    """``"no-slip"``, ``"frictionless"`` or ``"coulomb"``; ``None`` in one dimension."""
-    wall_friction_deg: float | None = None
-    """ζ_w [deg] of Coulomb walls (4.11)."""
+    walls: Wall | None
+    """The sidewalls (:class:`chuteflow.physics.walls.Wall`); ``None`` in one dimension."""
     inflow_mass_flux_kg_s: float | None = None
     """M [kg s⁻¹] entering at x = 0 (per metre of width in one dimension)."""
     inflow_thickness_m: float | None = None
@@ -160,6 +167,7 @@ def _check_keys(mapping, where: str, required: set[str], optional: set[str]) -> 
 
 
 def _number(key: str, value, low: float, high: float, **interval) -> float:
+    value = number_as_written(value)
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise _key_error(key, f"{value!r} is not a number")
     try:
@@ -169,6 +177,9 @@ def _number(key: str, value, low: float, high: float, **interval) -> float:
 
 
 def _integer(key: str, value, low: int) -> int:
+    value = number_as_written(value)
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
     if isinstance(value, bool) or not isinstance(value, int):
         raise _key_error(key, f"{value!r} is not an integer")
     if value < low:
@@ -196,18 +207,15 @@ def _single_key(key: str, value, name: str) -> Mapping:
 def _material(value) -> Material:
     names = {field.name for field in fields(Material)}
     _check_keys(value, "material", set(), names)
-    for name, number in value.items():
-        _number(f"material.{name}", number, -math.inf, math.inf)
+    numbers = {name: _number(f"material.{name}", number, -math.inf, math.inf) for name, number in value.items()}
     try:
-        return Material(**value)
+        return Material(**numbers)
     except ValueError as error:
         raise _key_error("material", str(error)) from None
 
 
 def _domain(value) -> Domain:
-    _check_keys(
-        value, "domain", {"length_m", "cells_x"}, {"width_m", "cells_y", "x_boundary", "walls"}
-    )
+    _check_keys(value, "domain", {"length_m", "cells_x"}, {"width_m", "cells_y", "x_boundary", "walls"})
     length = _number("domain.length_m", value["length_m"], 0.0, math.inf)
     cells_x = _integer("domain.cells_x", value["cells_x"], MIN_CELLS)
     width = value.get("width_m")
@@ -215,21 +223,14 @@ def _domain(value) -> Domain:
         for key in ("cells_y", "walls"):
             if value.get(key) is not None:
                 raise _key_error(f"domain.{key}", "only for a two-dimensional run (give width_m)")
-        cells_y, walls, wall_friction = 1, None, None
+        cells_y, walls = 1, None
     else:
         width = _number("domain.width_m", width, 0.0, math.inf)
         for key in ("cells_y", "walls"):
             if key not in value:
                 raise _key_error(f"domain.{key}", "missing (required with width_m)")
         cells_y = _integer("domain.cells_y", value["cells_y"], MIN_CELLS)
-        walls, wall_friction = value["walls"], None
-        if isinstance(walls, Mapping):
-            wall_friction = _angle(
-                "domain.walls.coulomb_deg", _single_key("domain.walls", walls, "coulomb_deg")
-            )
-            walls = "coulomb"
-        else:
-            _choice("domain.walls", walls, ("no-slip", "frictionless"))
+        walls = _wall(value["walls"])
     boundary = value.get("x_boundary", "periodic")
     flux = thickness = period = None
     amplitude = 0.0
@@ -248,10 +249,25 @@ def _domain(value) -> Domain:
     else:
         _choice("domain.x_boundary", boundary, ("periodic", "closed"))
     return Domain(
-        length_m=length, width_m=width, cells_x=cells_x, cells_y=cells_y, x_boundary=boundary,
-        walls=walls, wall_friction_deg=wall_friction, inflow_mass_flux_kg_s=flux,
-        inflow_thickness_m=thickness, inflow_amplitude=amplitude, inflow_period_s=period,
+        length_m=length,
+        width_m=width,
+        cells_x=cells_x,
+        cells_y=cells_y,
+        x_boundary=boundary,
+        walls=walls,
+        inflow_mass_flux_kg_s=flux,
+        inflow_thickness_m=thickness,
+        inflow_amplitude=amplitude,
+        inflow_period_s=period,
     )
+
+
+def _wall(value) -> Wall:
+    """``domain.walls`` as the one wall type of the project (the parsing is :meth:`Wall.of`'s)."""
+    try:
+        return Wall.of(number_as_written(value), "domain.walls")
+    except ValueError as error:
+        raise _key_error("domain.walls", str(error)) from None
 
 
 _INITIAL_KEYS = {
@@ -278,18 +294,24 @@ def _initial(value, domain: Domain, steady_velocity) -> Initial:
             return Initial(kind, thickness, velocity)
         perturbation = value["perturbation"]
         key = "initial.perturbation"
-        _check_keys(perturbation, key, {"amplitude", "wavelength_m"},
-                    {"velocity_amplitude_m_s", "velocity_phase_deg"})
+        _check_keys(perturbation, key, {"amplitude", "wavelength_m"}, {"velocity_amplitude_m_s", "velocity_phase_deg"})
         return Initial(
-            kind, thickness, velocity,
+            kind,
+            thickness,
+            velocity,
             amplitude=_number(f"{key}.amplitude", perturbation["amplitude"], 0.0, 1.0, low_open=False),
             wavelength_m=_number(f"{key}.wavelength_m", perturbation["wavelength_m"], 0.0, math.inf),
             velocity_amplitude_m_s=_number(
-                f"{key}.velocity_amplitude_m_s", perturbation.get("velocity_amplitude_m_s", 0.0),
-                -math.inf, math.inf),
+                f"{key}.velocity_amplitude_m_s", perturbation.get("velocity_amplitude_m_s", 0.0), -math.inf, math.inf
+            ),
             velocity_phase_deg=_number(
-                f"{key}.velocity_phase_deg", perturbation.get("velocity_phase_deg", 0.0), -360.0, 360.0,
-                low_open=False, high_open=False),
+                f"{key}.velocity_phase_deg",
+                perturbation.get("velocity_phase_deg", 0.0),
+                -360.0,
+                360.0,
+                low_open=False,
+                high_open=False,
+            ),
         )
     if kind == "dam_break":
         dam = _number("initial.dam_position_m", value["dam_position_m"], 0.0, domain.length_m)
@@ -311,7 +333,9 @@ def _initial(value, domain: Domain, steady_velocity) -> Initial:
 def scenario_from_mapping(mapping: Mapping) -> Scenario:
     """Check ``mapping`` (the parsed YAML) against the schema of this module; return the scenario."""
     _check_keys(
-        mapping, "", {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
+        mapping,
+        "",
+        {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
         {"material", "basal_friction", "viscous", "cfl"},
     )
     material = _material(mapping.get("material", {}) or {})
@@ -329,8 +353,15 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         except ValueError as error:
             raise _key_error("slope_deg", f"{error}; with viscous: true ζ must lie in (ζ₁, ζ₂)") from None
     domain = _domain(mapping["domain"])
-    if domain.walls == "no-slip" and not viscous:
+    if domain.walls is not None and domain.walls.is_no_slip and not viscous:
         raise _key_error("domain.walls", "no-slip walls need viscous: true (no shear stress without it)")
+    if domain.walls is not None and not domain.walls.is_no_slip and not domain.walls.is_constant:
+        if not viscous or coulomb is not None:
+            raise _key_error(
+                "domain.walls",
+                "a rate-dependent wall law needs viscous: true and basal_friction: "
+                "pouliquen (its û = |ū|/ū₀(h) is scaled with the uniform velocity (4.8))",
+            )
 
     def steady_velocity(thickness: float) -> float:
         if coulomb is not None:
@@ -345,8 +376,15 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
     interval = _number("output_interval_s", mapping["output_interval_s"], 0.0, end_time, high_open=False)
     cfl = _number("cfl", mapping.get("cfl", 0.4), 0.0, 1.0)
     return Scenario(
-        slope_deg=slope, material=material, coulomb_deg=coulomb, viscous=viscous, domain=domain,
-        initial=initial, end_time_s=end_time, output_interval_s=interval, cfl=cfl,
+        slope_deg=slope,
+        material=material,
+        coulomb_deg=coulomb,
+        viscous=viscous,
+        domain=domain,
+        initial=initial,
+        end_time_s=end_time,
+        output_interval_s=interval,
+        cfl=cfl,
         mapping_json=json.dumps(mapping, sort_keys=True),
     )
 

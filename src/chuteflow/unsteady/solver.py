@@ -1,55 +1,61 @@
-r"""The time loop: SSP-RK2 stages of flux, viscous stress and implicit sources; frames at fixed times.
+r"""The time loop: a Strang splitting of the sources around an SSP-RK3 step of flux and viscous stress.
 
-One step of size Δt is Heun's strong-stability-preserving Runge–Kutta method
-(Shu & Osher 1988) with the implicit source update S_Δt of
-:mod:`chuteflow.unsteady.sources` closing each forward-Euler stage,
+One step of size Δt is
+
+.. math:: q^{n+1} = S_{\Delta t/2}\,H_{\Delta t}\,S_{\Delta t/2}\,q^n,
+
+S_τ the second-order (implicit-midpoint) gravity-and-friction step of
+:mod:`chuteflow.unsteady.sources`, and H_Δt the three-stage, third-order
+strong-stability-preserving Runge–Kutta method of Shu & Osher (1988) for
+∂_t q = R(q), R the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate
+of :mod:`chuteflow.unsteady.viscous`:
 
 .. math::
 
-    q^{(1)} = S_{\Delta t}\big(q^n + \Delta t\,R(q^n)\big),\quad
-    q^{(2)} = S_{\Delta t}\big(q^{(1)} + \Delta t\,R(q^{(1)})\big),\quad
-    q^{n+1} = \tfrac12\big(q^n + q^{(2)}\big),
+    q^{(1)} = q + \Delta t R(q),\quad
+    q^{(2)} = \tfrac34 q + \tfrac14\big(q^{(1)} + \Delta t R(q^{(1)})\big),\quad
+    H_{\Delta t} q = \tfrac13 q + \tfrac23\big(q^{(2)} + \Delta t R(q^{(2)})\big).
 
-where R is the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate of
-:mod:`chuteflow.unsteady.viscous`.  A cell that the friction stops in both stages is at
-rest at the end of the step (the average would otherwise leave half its old velocity,
-halving it every step without ever reaching zero); the step ends at rest exactly when
-the flow would stop within it.  A state with R(q) = 0 and S_Δt(q) = q (a steady
-uniform flow) is a fixed point for every Δt.  Each stage is a convex combination of
-forward-Euler steps, so positivity of h carries over from the single stage; the sources
-conserve h, so mass changes only through the boundary fluxes (none in periodic and
-closed runs: there it is conserved to round-off).  Second order in time for the flux
-and viscous terms; the source update is first order, but its relaxation time
-1/(g cos ζ ∂μ_b/∂ū) ≈ 1 s (Table 1, h = 5 mm) is thousands of steps.
+Strang splitting is second order in time when each part is (Strang 1968), so the sources
+(friction, gravity) are now coupled to the flux at second order; the earlier scheme closed
+each SSP-RK2 stage with a first-order source update, and on the roll-wave benchmark half
+of its error came from that (see ``benchmarks/bench_peers.py``).  The last operation is
+the source step, which stops a cell exactly when friction holds it and never reverses a
+velocity.  A state with R(q) = 0 and S_τ(q) = q (a steady uniform flow) is a fixed point
+for every Δt.  Each RK stage is a convex combination of forward-Euler steps, so positivity
+of h carries over from the single stage; the sources conserve h, so mass changes only
+through the boundary fluxes (none in periodic and closed runs: there it is conserved to
+round-off).
 
 Time step
-    Δt = cfl / (max a_x/Δx + max a_y/Δy) from the one-sided speeds of the first stage,
-    reduced where needed so that the Courant number plus Δt/Δt_ν (the viscous limit of
-    :mod:`chuteflow.unsteady.viscous`) is at most 1 (:meth:`Model.stable_time_step`),
-    and capped by the next output time.  If a stage produces h < 0,
-    a non-finite value, or speeds for which Δt breaks the Courant condition (cfl ≥ 1),
-    the step is retried with half the Δt; after :data:`MAX_RETRIES` halvings the run
-    stops with :class:`SolverFailure`, naming the time, step and cell.
+    Δt = cfl / (a_x/Δx + a_y/Δy), a_x, a_y bounds of the one-sided speeds |ū| + √(g'h) over
+    the two cells of each face (:meth:`Model.time_step`), reduced where needed so that
+    the Courant number plus Δt/Δt_ν (the viscous limit of
+    :mod:`chuteflow.unsteady.viscous`) is at most 1, and capped by the next output time.
+    If a stage produces h < 0, a non-finite value, or speeds for which Δt breaks the
+    Courant condition (cfl ≥ 1), the step is retried with half the Δt; after
+    :data:`MAX_RETRIES` halvings the run stops with :class:`SolverFailure`, naming the
+    time, step and cell.
 """
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.unsteady import viscous
+from chuteflow.unsteady import kernels, viscous
 from chuteflow.unsteady.boundaries import Boundaries, pad
 from chuteflow.unsteady.flux import flux_divergence
-from chuteflow.unsteady.grid import Grid, initial_state, velocities
+from chuteflow.unsteady.grid import Grid, initial_state
 from chuteflow.unsteady.scenario import Scenario
 from chuteflow.unsteady.sources import Sources
 
-MAX_RETRIES = 10
+MAX_RETRIES = kernels.MAX_RETRIES
 """Δt halvings before a step is given up."""
 
-NEGATIVE_ROUNDOFF = 1e-14
+NEGATIVE_ROUNDOFF = kernels.NEGATIVE_ROUNDOFF
 """h above −NEGATIVE_ROUNDOFF·max h is taken as round-off and set to 0."""
 
 
@@ -65,8 +71,10 @@ class Model:
     boundaries: Boundaries
     sources: Sources
     nu: float
-    walls: str | None
-    wall_mu_g: float
+    walls: int
+    """The wall kind of :mod:`.kernels` (frictionless also in one dimension)."""
+    wall_law: np.ndarray
+    """The wall numbers of :func:`.kernels._wall_stress`: μ_w1 g cos ζ, μ_w2 g cos ζ, û_r, ū₀/h^{3/2}."""
     cfl: float
 
     @classmethod
@@ -82,12 +90,29 @@ class Model:
         if domain.x_boundary == "inflow":
             inflow_flux = domain.inflow_mass_flux_kg_s / (material.bulk_density_kg_m3 * grid.dy * grid.ny)
         boundaries = Boundaries(
-            domain.x_boundary, grid.two_dimensional, g_normal, inflow_flux, domain.inflow_thickness_m or 0.0,
-            domain.inflow_amplitude, domain.inflow_period_s or math.inf,
+            domain.x_boundary,
+            grid.two_dimensional,
+            g_normal,
+            inflow_flux,
+            domain.inflow_thickness_m or 0.0,
+            domain.inflow_amplitude,
+            domain.inflow_period_s or math.inf,
         )
-        wall_mu_g = 0.0
-        if domain.walls == "coulomb":
-            wall_mu_g = math.tan(math.radians(domain.wall_friction_deg)) * g_normal
+        wall = domain.walls
+        walls, wall_law = kernels.WALL_FRICTIONLESS, np.array([0.0, 0.0, 1.0, 1.0])
+        if wall is not None and wall.is_no_slip:
+            walls = kernels.WALL_NO_SLIP
+        elif wall is not None and wall.dynamic_deg > 0.0:
+            walls = kernels.WALL_FRICTION
+            u0_coefficient = 1.0 if wall.is_constant else material.uniform_velocity_m_s(scenario.slope_deg, 1.0)
+            wall_law = np.array(
+                [
+                    math.tan(math.radians(wall.static_deg)) * g_normal,
+                    math.tan(math.radians(wall.dynamic_deg)) * g_normal,
+                    wall.scale,
+                    u0_coefficient,
+                ]
+            )
         if scenario.coulomb_deg is None:
             mu1, mu2 = material.mu1, material.mu2
             speed_scale = material.beta * math.sqrt(g_normal) / material.length_scale_m
@@ -95,58 +120,115 @@ class Model:
             mu1 = mu2 = math.tan(math.radians(scenario.coulomb_deg))
             speed_scale = 0.0
         sources = Sources(
-            g_normal=g_normal, g_along=g * math.sin(zeta), mu1=mu1, mu2=mu2,
+            g_normal=g_normal,
+            g_along=g * math.sin(zeta),
+            mu1=mu1,
+            mu2=mu2,
             speed_scale=speed_scale,
-            wall_mu_g_over_2dy=wall_mu_g / (2.0 * grid.dy) if not scenario.viscous else 0.0,
+            wall_mu_g_over_2dy=wall_law[0] / (2.0 * grid.dy) if not scenario.viscous else 0.0,
         )
-        return cls(grid, boundaries, sources, scenario.viscosity, domain.walls, wall_mu_g, scenario.cfl)
+        return cls(grid, boundaries, sources, scenario.viscosity, walls, wall_law, scenario.cfl)
 
-    def rate(self, q: np.ndarray, t: float, viscous_limit: bool = True):
-        """(R(q), max x-speed, max y-speed, net volume flux in through the x-boundaries, viscous Δt limit) at time t.
-
-        The viscous limit is computed only if ``viscous_limit`` (else ∞).
-        """
+    def rate(self, q: np.ndarray, t: float) -> "Rate":
+        """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
         grid = self.grid
-        padded = pad(q, self.boundaries, t)
-        u, v = velocities(padded)
-        h = padded[0]
-        rate, speed_x, speed_y, (left, right) = flux_divergence(
-            h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal,
+        h, u, v = pad(q, self.boundaries, t)
+        dq, speed_x, speed_y, (left, right) = flux_divergence(
+            h,
+            u,
+            v,
+            grid.dx,
+            grid.dy,
+            grid.two_dimensional,
+            self.boundaries.g_normal,
             inflow=self.boundaries.x_boundary == "inflow",
         )
-        viscous_dt = np.inf
         if self.nu:
-            faces = viscous.face_powers(h, grid.two_dimensional)
-            rate[1:] += viscous.viscous_rate(
-                h, u, v, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_mu_g
+            viscous.add_viscous_rate(
+                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_law
             )
-            if viscous_limit:
-                viscous_dt = viscous.viscous_time_step(h, faces, self.nu, grid.dx, grid.dy, grid.two_dimensional)
-        net_inflow = float((left.sum() - right.sum()) * grid.dy)
-        return rate, speed_x, speed_y, net_inflow, viscous_dt
+        return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 
-    def courant(self, speed_x: float, speed_y: float, dt: float) -> float:
-        """Δt (a_x/Δx + a_y/Δy)."""
-        return dt * (speed_x / self.grid.dx + speed_y / self.grid.dy)
+    @property
+    def params(self) -> np.ndarray:
+        """The numbers of :func:`.kernels.integrate`, in the order of its ``params`` indices."""
+        sources, bounds, grid = self.sources, self.boundaries, self.grid
+        return np.array(
+            [
+                sources.g_normal,
+                sources.g_along,
+                sources.mu1,
+                sources.mu2,
+                sources.speed_scale,
+                sources.wall_mu_g_over_2dy,
+                grid.dx,
+                grid.dy,
+                self.nu,
+                self.cfl,
+                bounds.inflow_flux,
+                bounds.inflow_amplitude,
+                bounds.inflow_period,
+                bounds.inflow_thickness,
+                *self.wall_law,
+            ]
+        )
 
-    def stable_time_step(self, speed_x: float, speed_y: float, viscous_dt: float) -> float:
-        """The Δt of the Courant number ``cfl``, and with Δt (a_x/Δx + a_y/Δy) + Δt/Δt_ν ≤ 1.
+    def integrate(self, q: np.ndarray, t: float, target: float, max_steps: int, step_number: int) -> "Advance":
+        """Advance q in place from t towards ``target`` by at most ``max_steps`` steps (:func:`.kernels.integrate`).
 
-        The second condition is that of a forward-Euler stage of upwind advection plus
-        central diffusion (Courant number + 2r ≤ 1): the numerical diffusion of the flux
-        adds to the physical one, so each limit alone is not enough when both bind.
+        The time step is the Courant number ``cfl`` with Courant number + Δt/Δt_ν ≤ 1
+        (module docstring), capped at the target.  Raises :class:`SolverFailure` naming the
+        step, time and cell if a step fails :data:`MAX_RETRIES` halvings.
         """
-        rate = speed_x / self.grid.dx + speed_y / self.grid.dy
-        combined = rate + 1.0 / viscous_dt
-        return min(self.cfl / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
+        bounds = self.boundaries
+        work = np.empty_like(q)
+        outcome, reached, steps, inflow, dt = kernels.integrate(
+            q,
+            t,
+            target,
+            max_steps,
+            bounds.kind,
+            self.walls,
+            self.grid.two_dimensional,
+            bool(bounds.inflow_supercritical),
+            self.params,
+            kernels.SSP_RK3,
+            work,
+        )
+        if outcome != kernels.STEP_OK:
+            problem = (
+                "Courant condition broken in a stage" if outcome == kernels.STEP_COURANT else _bad_cell(work, self.grid)
+            )
+            raise SolverFailure(
+                f"step {step_number + steps} at t = {reached:.6g} s: {problem} after {MAX_RETRIES} halvings of the "
+                f"time step (last dt = {dt:.3g} s)"
+            )
+        return Advance(reached, steps, inflow, dt)
 
-    def stage(self, q: np.ndarray, rate: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """S_Δt(q + Δt R): one forward-Euler stage closed by the implicit sources.
 
-        Returns the new state and the mask of cells the friction holds at rest.
-        """
-        new = q + dt * rate
-        return new, self.sources.apply(new, dt)
+@dataclass(frozen=True)
+class Advance:
+    """What :meth:`Model.integrate` did."""
+
+    t: float
+    steps: int
+    net_inflow: float
+    """Volume through the x-boundaries [m³, or m² per metre of width]."""
+    last_dt: float
+
+
+@dataclass(frozen=True)
+class Rate:
+    """R(q) and what the time loop needs from the same flux evaluation."""
+
+    dq: np.ndarray
+    """∂q/∂t of the flux divergence and the viscous stress on the interior cells."""
+    speed_x: float
+    """Largest one-sided speed on the x-faces [m s⁻¹]."""
+    speed_y: float
+    """Largest one-sided speed on the y-faces [m s⁻¹] (0 in one dimension)."""
+    net_inflow: float
+    """Volume flux in through the x-boundaries [m³ s⁻¹, or m² s⁻¹ per metre of width]."""
 
 
 def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
@@ -163,40 +245,16 @@ def _bad_cell(q: np.ndarray, grid: Grid) -> str | None:
 
 
 @dataclass
-class Step:
-    """The outcome of one accepted time step."""
+class Frame:
+    """The state at one output time."""
 
+    t: float
     q: np.ndarray
-    dt: float
+    """(h, hū, hv̄), shape (3, ny, nx)."""
+    steps: int
+    """Steps taken since t = 0."""
     net_inflow: float
-    """Volume through the x-boundaries during the step [m³, or m² per metre of width]."""
-
-
-def advance(model: Model, q: np.ndarray, t: float, max_dt: float, step_number: int) -> Step:
-    """One SSP-RK2 step of at most ``max_dt`` (module docstring), retried with half Δt on failure."""
-    rate0, speed_x, speed_y, inflow0, viscous_dt = model.rate(q, t)
-    dt = min(model.stable_time_step(speed_x, speed_y, viscous_dt), max_dt)
-    problem = "no stable time step"
-    for _ in range(MAX_RETRIES + 1):
-        with np.errstate(invalid="ignore"):  # h < 0 from a too-long step: caught below as NaN
-            first, stopped = model.stage(q, rate0, dt)
-            rate1, speed_x1, speed_y1, inflow1, _ = model.rate(first, t + dt, viscous_limit=False)
-        if model.courant(speed_x1, speed_y1, dt) >= 1.0:
-            problem = "Courant condition broken in the second stage"
-        else:
-            with np.errstate(invalid="ignore"):
-                second, stopped_again = model.stage(first, rate1, dt)
-            new = 0.5 * (q + second)
-            new[1:] *= ~(stopped & stopped_again)
-            problem = _bad_cell(new, model.grid)  # a bad first stage makes the average bad too
-            if problem is None:
-                np.maximum(new[0], 0.0, out=new[0])
-                return Step(new, dt, 0.5 * dt * (inflow0 + inflow1))
-        dt *= 0.5
-    raise SolverFailure(
-        f"step {step_number} at t = {t:.6g} s: {problem} after {MAX_RETRIES} halvings of the time "
-        f"step (last dt = {2.0 * dt:.3g} s)"
-    )
+    """Cumulative volume in through the x-boundaries since t = 0."""
 
 
 @dataclass
@@ -225,26 +283,63 @@ def output_times(scenario: Scenario) -> np.ndarray:
 ProgressCallback = Callable[[float, int, float], None]
 
 
-def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
-    """Integrate ``scenario`` to its end time; ``progress(t, steps, dt)`` is called after each step."""
+STEPS_PER_CALL = 200
+"""Steps the compiled loop takes between two calls of the progress callback."""
+
+
+class Stopped(Exception):  # noqa: N818 (not an error: the run was asked to stop)
+    """The run was asked to stop (``should_stop``) between two calls of the compiled loop."""
+
+    def __init__(self, t: float):
+        super().__init__(f"stopped at t = {t:.6g} s")
+        self.t = t
+
+
+def frames(
+    scenario: Scenario,
+    progress: ProgressCallback | None = None,
+    start: Frame | None = None,
+    should_stop: Callable[[], bool] | None = None,
+) -> Iterator[Frame]:
+    """The frames of ``scenario`` as they are computed: t = 0 first, or, from ``start`` (a frame of
+    an earlier run of the same scenario), the frames after it.
+
+    ``progress(t, steps, dt)`` is called every :data:`STEPS_PER_CALL` steps and at each frame;
+    ``should_stop()`` is asked as often, and raises :class:`Stopped` when true.
+    """
     model = Model.of(scenario)
     grid = model.grid
-    q = initial_state(grid, scenario.initial)
-    if not np.any(q[0] > 0.0) and scenario.domain.x_boundary != "inflow":
-        raise ValueError("scenario key initial: the initial state has no material in any cell")
+    grid.check_memory()
     times = output_times(scenario)
-    frames = [q.copy()]
-    inflow = [0.0]
-    total_inflow, t, steps = 0.0, 0.0, 0
-    start = time.perf_counter()
-    for target in times[1:]:
+    if start is None:
+        q = initial_state(grid, scenario.initial)
+        if not np.any(q[0] > 0.0) and scenario.domain.x_boundary != "inflow":
+            raise ValueError("scenario key initial: the initial state has no material in any cell")
+        t, steps, total_inflow = 0.0, 0, 0.0
+        yield Frame(t, q.copy(), steps, total_inflow)
+    else:
+        q, t, steps, total_inflow = start.q.copy(), start.t, start.steps, start.net_inflow
+    for target in times[times > t * (1.0 + 1e-12)]:
         while target - t > 1e-12 * target:
-            result = advance(model, q, t, target - t, steps)
-            q, steps = result.q, steps + 1
+            result = model.integrate(q, t, target, STEPS_PER_CALL, steps)
+            t, steps = result.t, steps + result.steps
             total_inflow += result.net_inflow
-            t = target if target - (t + result.dt) <= 1e-12 * target else t + result.dt
             if progress is not None:
-                progress(t, steps, result.dt)
-        frames.append(q.copy())
-        inflow.append(total_inflow)
-    return Run(times, np.array(frames), np.array(inflow), steps, time.perf_counter() - start, grid)
+                progress(t, steps, result.last_dt)
+            if should_stop is not None and should_stop():
+                raise Stopped(t)
+        yield Frame(t, q.copy(), steps, total_inflow)
+
+
+def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
+    """Integrate ``scenario`` to its end time, keeping every frame (:func:`frames`)."""
+    clock = time.perf_counter()
+    kept = list(frames(scenario, progress))
+    return Run(
+        np.array([f.t for f in kept]),
+        np.array([f.q for f in kept]),
+        np.array([f.net_inflow for f in kept]),
+        kept[-1].steps,
+        time.perf_counter() - clock,
+        Grid.of(scenario.domain),
+    )

@@ -28,6 +28,15 @@ unconditionally stable.  At a steady uniform state (μ_b(h₀, ū₀) = tan ζ, 
 ū₀ itself, to round-off, for every Δt: the scheme keeps the steady uniform flow of each
 basal law steady.
 
+Second order: :meth:`Sources.step` is the implicit midpoint rule built from this update,
+q^{n+1} = 2 S_{Δt/2}(q^n) − q^n (for an autonomous ODE, a backward-Euler half step followed
+by linear extrapolation is the implicit midpoint rule: second order, A-stable), which the
+time loop uses in a Strang splitting.  It keeps both properties of the update: where the
+half step stops a cell, or where the extrapolation would turn the velocity against the
+half-step one (friction that stops the flow within Δt), the cell takes the backward-Euler
+update over the whole Δt instead, which stops it exactly or shortens its velocity.  The
+steady uniform flow is a fixed point of S_{Δt/2}, so also of the midpoint step.
+
 Coulomb sidewalls without the viscous term apply the wall traction (4.11),
 ½ tan ζ_w g cos ζ h², as the same kind of stopping update on ū of the cells next to a
 wall: ū ← sgn(ū) max(|ū| − Δt tan ζ_w g cos ζ h/(2Δy), 0).  With the viscous term the
@@ -38,9 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from chuteflow.unsteady.grid import DRY_THICKNESS_M, inverse_thickness
-
-_TINY = np.finfo(float).tiny
+from chuteflow.unsteady import kernels
 
 
 @dataclass(frozen=True)
@@ -60,34 +67,12 @@ class Sources:
     wall_mu_g_over_2dy: float = 0.0
     """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (two dimensions), else 0."""
 
-    def apply(self, q: np.ndarray, dt: float) -> np.ndarray:
-        """Add Δt of gravity and friction to q in place (the implicit update above).
-
-        Returns the mask of cells the friction holds at rest.
+    def step(self, q: np.ndarray, dt: float) -> np.ndarray:
+        """Δt of gravity and friction at second order: the implicit midpoint step of the docstring
+        (a new state; q is kept), by the compiled :func:`.kernels.sources`.
         """
-        h = q[0]
-        inverse = inverse_thickness(h)
-        u = q[1] * inverse + dt * self.g_along
-        v = q[2] * inverse
-        drive = np.hypot(u, v)
-        damping = dt * self.g_normal
-        if self.speed_scale == 0.0:
-            speed = np.maximum(drive - damping * self.mu1, 0.0)
-        else:  # both root formulas, blended arithmetically (np.where is slow); see the docstring
-            a = self.speed_scale * h**1.5
-            b = a + damping * self.mu2 - drive
-            c = a * (damping * self.mu1 - drive)
-            root = np.sqrt(np.maximum(b * b - 4.0 * c, 0.0))
-            large = 0.5 * (root - b)
-            small = -2.0 * c / np.maximum(b + root, _TINY)
-            speed = (large + (b > 0.0) * (small - large)) * (drive > damping * self.mu1)
-        ratio = speed / np.maximum(drive, _TINY) * (h > DRY_THICKNESS_M)
-        u *= ratio
-        v *= ratio
-        if self.wall_mu_g_over_2dy:
-            for row in (0, -1):
-                loss = dt * self.wall_mu_g_over_2dy * h[row]
-                u[row] = np.copysign(np.maximum(np.abs(u[row]) - loss, 0.0), u[row])
-        q[1] = h * u
-        q[2] = h * v
-        return (u == 0.0) & (v == 0.0)
+        new = np.empty_like(q)
+        kernels.sources(
+            q, dt, self.g_normal, self.g_along, self.mu1, self.mu2, self.speed_scale, self.wall_mu_g_over_2dy, new
+        )
+        return new

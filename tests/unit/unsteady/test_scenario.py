@@ -6,15 +6,23 @@ import pytest
 
 from workflow_runs import REPOSITORY
 
+from chuteflow.physics.walls import Wall
 from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
+from chuteflow.base.checks import number_as_written
 from chuteflow.unsteady.scenario import Scenario
 
 GOOD = {
     "slope_deg": 26.0,
     "basal_friction": "pouliquen",
     "viscous": True,
-    "domain": {"length_m": 0.1, "width_m": 0.05, "cells_x": 8, "cells_y": 8,
-               "x_boundary": "periodic", "walls": "no-slip"},
+    "domain": {
+        "length_m": 0.1,
+        "width_m": 0.05,
+        "cells_x": 8,
+        "cells_y": 8,
+        "x_boundary": "periodic",
+        "walls": "no-slip",
+    },
     "initial": {"kind": "box", "thickness_m": 0.005, "x0_m": 0.02, "x1_m": 0.06},
     "end_time_s": 0.01,
     "output_interval_s": 0.01,
@@ -52,15 +60,17 @@ def test_the_good_scenario_is_accepted_and_frozen():
         pytest.param("slope_deg", 30.0, "slope_deg", id="slope-above-zeta2-viscous"),
         pytest.param("slope_deg", 18.0, "(18.9, 29)", id="slope-below-zeta1-viscous"),
         pytest.param("initial.thickness_m", -0.001, "initial.thickness_m = -0.001", id="negative-thickness"),
-        pytest.param("initial.x1_m", 0.2, "initial.x1_m = 0.2 is outside the valid range (0.02, 0.1]",
-                     id="box-outside-domain"),
+        pytest.param(
+            "initial.x1_m", 0.2, "initial.x1_m = 0.2 is outside the valid range (0.02, 0.1]", id="box-outside-domain"
+        ),
         pytest.param("initial.y1_m", 0.06, "initial.y1_m", id="box-outside-width"),
         pytest.param("cfl", 1.0, "cfl = 1 is outside the valid range (0, 1)", id="cfl-one"),
         pytest.param("cfl", 1.5, "cfl", id="cfl-above-one"),
         pytest.param("domain.cells_x", 8.5, "domain.cells_x: 8.5 is not an integer", id="float-cells"),
         pytest.param("domain.cells_y", ..., "domain.cells_y: missing", id="missing-cells-y"),
-        pytest.param("domain.walls", "sticky", "'sticky' is not one of no-slip, frictionless", id="bad-walls"),
-        pytest.param("domain.walls", {"coulomb_deg": 95.0}, "domain.walls.coulomb_deg", id="wall-angle"),
+        pytest.param("domain.walls", "sticky", "domain.walls = 'sticky' is not a wall", id="bad-walls"),
+        pytest.param("domain.walls", 95.0, "domain.walls", id="wall-angle"),
+        pytest.param("domain.walls", {"coulomb_deg": 5.0}, "domain.walls", id="old-wall-form"),
         pytest.param("basal_friction", {"coulomb": 20}, "basal_friction", id="bad-friction"),
         pytest.param("viscous", "yes please", "viscous", id="viscous-not-bool"),
         pytest.param("output_interval_s", 1.0, "output_interval_s", id="interval-beyond-end"),
@@ -117,3 +127,46 @@ def test_every_example_scenario_is_valid():
     kinds = {load_scenario(path).initial.kind for path in paths}
     boundaries = {load_scenario(path).domain.x_boundary for path in paths}
     assert kinds == {"uniform", "dam_break", "box"} and boundaries == {"periodic", "closed", "inflow"}
+
+
+def test_numbers_written_without_a_dot_are_numbers(tmp_path):
+    """PyYAML reads 5e-3 and 1e9 as strings (YAML 1.1); the scenario takes them as numbers."""
+    text = """\
+slope_deg: 26.0
+viscous: false
+basal_friction: {coulomb_deg: 2e1}
+domain: {length_m: 1e-1, cells_x: 1e1}
+initial: {kind: uniform, thickness_m: 5e-3}
+end_time_s: 1e-2
+output_interval_s: 5e-3
+"""
+    path = tmp_path / "exponents.yaml"
+    path.write_text(text)
+    scenario = load_scenario(path)
+    assert scenario.initial.thickness_m == 5e-3 and scenario.domain.cells_x == 10
+    assert scenario.coulomb_deg == 20.0 and scenario.end_time_s == 1e-2
+    assert number_as_written("1e9") == 1e9 and number_as_written("steady") == "steady" and number_as_written("nan") == "nan"
+    with pytest.raises(ValueError, match="scenario key initial.thickness_m: 'five' is not a number"):
+        scenario_from_mapping({**GOOD, "initial": {**GOOD["initial"], "thickness_m": "five"}})
+
+
+def test_a_grid_too_large_for_memory_is_refused_before_allocation():
+    mapping = copy.deepcopy(GOOD)
+    mapping["domain"].update(cells_x=100_000, cells_y=100_000)
+    with pytest.raises(ValueError, match=r"100000 × 100000 cells need about [\d.]+ TB of memory, but .* is available"):
+        simulate(mapping)
+
+
+def test_walls_are_the_one_wall_type():
+    """no-slip, frictionless (Coulomb 0°), an angle (also as text: 5e-1), or the rate-dependent law."""
+    for given, expected in [
+        ("no-slip", Wall.no_slip()),
+        ("frictionless", Wall.frictionless()),
+        (3.3, Wall.coulomb(3.3)),
+        ("5e-1", Wall.coulomb(0.5)),
+        ({"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5}, Wall(3.0, 12.0, 0.5)),
+    ]:
+        assert scenario_from_mapping(changed("domain.walls", given)).domain.walls == expected
+    with pytest.raises(ValueError, match="rate-dependent wall law needs viscous: true"):
+        inviscid = changed("domain.walls", {"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5})
+        scenario_from_mapping({**inviscid, "viscous": False})

@@ -1,0 +1,628 @@
+r"""Compiled (numba) loops of the time step: the x and y flux sweeps, the viscous stress, the sources.
+
+Each kernel is the per-cell form of the scheme its caller documents: :mod:`.flux`
+(Koren κ = 1/3 reconstruction and central-upwind flux), :mod:`.viscous` (the stress (3.1) on
+faces and the wall traction (4.11), (4.19)) and :mod:`.sources` (the implicit gravity and
+friction update of (2.4)–(2.6) and its midpoint step).  The arrays are the ghost-padded
+fields of :mod:`.boundaries`; the result arrays cover the interior cells.  ``cache=True``
+keeps the compiled code on disk beside this file, so only the first run after an install
+compiles (about 4 s of CPU here).
+"""
+
+import math
+
+import numpy as np
+from numba import njit
+
+_TINY = np.finfo(np.float64).tiny
+DRY = 1e-10
+"""DRY_THICKNESS_M of :mod:`.grid` (a cell with h at most this is dry); repeated as a compile-time constant."""
+
+WALL_FRICTIONLESS, WALL_NO_SLIP, WALL_FRICTION = 0, 1, 2
+"""Wall kinds as the viscous kernel takes them (WALL_FRICTION: Coulomb or the rate-dependent law)."""
+
+
+@njit(cache=True, error_model="numpy")
+def _offsets(a, b, c):
+    """Koren-limited (q_{i+1/2}^- − q_i, q_i − q_{i−1/2}^+) of the cell b between a and c."""
+    minus = b - a
+    plus = c - b
+    if minus * plus <= 0.0:
+        return 0.0, 0.0
+    bound = min(abs(minus), abs(plus))
+    sign = 1.0 if plus > 0.0 else -1.0
+    return sign * min(bound, abs(minus + 2.0 * plus) / 6.0), sign * min(bound, abs(plus + 2.0 * minus) / 6.0)
+
+
+@njit(cache=True, error_model="numpy")
+def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
+    """Mass, normal- and tangential-momentum flux and the largest |speed| at one face (:mod:`.flux`)."""
+    c_l = math.sqrt(g * h_l)
+    c_r = math.sqrt(g * h_r)
+    a_plus = max(n_l + c_l, n_r + c_r, 0.0)
+    a_minus = min(n_l - c_l, n_r - c_r, 0.0)
+    inverse_span = 1.0 / max(a_plus - a_minus, _TINY)
+    q_l = h_l * n_l
+    q_r = h_r * n_r
+    product = a_plus * a_minus
+    mass = (a_plus * q_l - a_minus * q_r + product * (h_r - h_l)) * inverse_span
+    normal = (
+        a_plus * (q_l * n_l + 0.5 * g * h_l * h_l) - a_minus * (q_r * n_r + 0.5 * g * h_r * h_r) + product * (q_r - q_l)
+    ) * inverse_span
+    tangential = max(mass, 0.0) * t_l + min(mass, 0.0) * t_r
+    return mass, normal, tangential, max(a_plus, -a_minus)
+
+
+@njit(cache=True, error_model="numpy")
+def _face(h, n, t, i0, i1, i2, i3, g):
+    """The flux between cells i1 and i2 of one line (i0, i3 their outer neighbours), from the reconstruction."""
+    rh, _ = _offsets(h[i0], h[i1], h[i2])
+    rn, _ = _offsets(n[i0], n[i1], n[i2])
+    rt, _ = _offsets(t[i0], t[i1], t[i2])
+    _, lh = _offsets(h[i1], h[i2], h[i3])
+    _, ln = _offsets(n[i1], n[i2], n[i3])
+    _, lt = _offsets(t[i1], t[i2], t[i3])
+    return _central_upwind(h[i1] + rh, n[i1] + rn, t[i1] + rt, h[i2] - lh, n[i2] - ln, t[i2] - lt, g)
+
+
+@njit(cache=True, error_model="numpy")
+def x_sweep(h, u, v, row0, ghosts, g, dx, inflow, rate, speeds, boundary_mass):
+    """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields; per row, the largest x-face speed
+    into ``speeds`` and the mass flux through x = 0 and x = L into ``boundary_mass`` (2, ny).
+
+    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  With ``inflow``
+    the x = 0 face carries the physical flux of the first ghost cell's state (:func:`.flux.flux_divergence`).
+    """
+    ny, nx = rate.shape[1], rate.shape[2]
+    for j in range(ny):
+        row = row0 + j
+        hr, ur, vr = h[row], u[row], v[row]
+        largest = 0.0
+        for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
+            i = ghosts - 1 + k
+            mass, normal, tangential, speed = _face(hr, ur, vr, i - 1, i, i + 1, i + 2, g)
+            if inflow and k == 0:
+                mass = hr[i] * ur[i]
+                normal = mass * ur[i] + 0.5 * g * hr[i] * hr[i]
+                tangential = 0.0
+            largest = max(largest, speed)
+            if k > 0:
+                rate[0, j, k - 1] -= mass / dx
+                rate[1, j, k - 1] -= normal / dx
+                rate[2, j, k - 1] -= tangential / dx
+            else:
+                boundary_mass[0, j] = mass
+            if k < nx:
+                rate[0, j, k] += mass / dx
+                rate[1, j, k] += normal / dx
+                rate[2, j, k] += tangential / dx
+            else:
+                boundary_mass[1, j] = mass
+        speeds[j] = largest
+
+
+@njit(cache=True, error_model="numpy")
+def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
+    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields; per column, the largest y-face speed."""
+    ny, nx = rate.shape[1], rate.shape[2]
+    for i in range(nx):
+        col = ghosts + i
+        hc, vc, uc = h[:, col], v[:, col], u[:, col]
+        largest = 0.0
+        for m in range(ny + 1):  # the face between padded rows ghosts − 1 + m and ghosts + m
+            r = ghosts - 1 + m
+            mass, normal, tangential, speed = _face(hc, vc, uc, r - 1, r, r + 1, r + 2, g)
+            largest = max(largest, speed)
+            if m > 0:
+                rate[0, m - 1, i] -= mass / dy
+                rate[2, m - 1, i] -= normal / dy
+                rate[1, m - 1, i] -= tangential / dy
+            if m < ny:
+                rate[0, m, i] += mass / dy
+                rate[2, m, i] += normal / dy
+                rate[1, m, i] += tangential / dy
+        speeds[i] = largest
+
+
+@njit(cache=True, error_model="numpy")
+def _face_power(a, b):
+    """h̄^{3/2} of the harmonic mean of two cells' thicknesses."""
+    return (2.0 * a * b / max(a + b, _TINY)) ** 1.5
+
+
+@njit(cache=True, error_model="numpy")
+def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
+    """σ_xy at a wall, outward sign (:mod:`.viscous`): the no-slip stress, capped for friction walls at
+    ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] − wall[0]) û/(wall[2] + û) with
+    û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has wall[0] = wall[1] = tan ζ_w g cos ζ).
+    """
+    if walls == WALL_FRICTIONLESS:
+        return 0.0
+    no_slip = nu * h1**1.5 * (9.0 * u1 - u2) / (6.0 * dy)
+    if walls == WALL_NO_SLIP:
+        return no_slip
+    mu_g = wall[0]
+    if wall[1] != wall[0] and h1 > DRY:
+        speed = abs(u1) / (wall[3] * h1 * math.sqrt(h1))
+        mu_g += (wall[1] - wall[0]) * speed / (wall[2] + speed)
+    bound = 0.5 * mu_g * h1 * h1
+    return min(max(no_slip, -bound), bound)
+
+
+@njit(cache=True, error_model="numpy")
+def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate):
+    """Add the x-face part of the viscous rates (:func:`.viscous.viscous_rate`) to ``rate[1:]``.
+
+    ``wall_sign`` is −1 for no-slip walls (the ghost velocity of a wall at rest, used by the
+    tangential derivatives), else +1.
+    """
+    ny, nx = rate.shape[1], rate.shape[2]
+    nyp = h.shape[0]
+    for j in range(ny):
+        row = row0 + j
+        for k in range(nx + 1):
+            i = ghosts - 1 + k
+            coefficient = nu * _face_power(h[row, i], h[row, i + 1])
+            sigma_xx = coefficient * (u[row, i + 1] - u[row, i]) / dx
+            sigma_xy = 0.0
+            if two_dimensional:
+                up = row + 1
+                down = row - 1
+                s_up = wall_sign if up >= nyp - ghosts else 1.0
+                s_down = wall_sign if down < ghosts else 1.0
+                du_dy = (
+                    0.25
+                    * ((s_up * u[up, i] - s_down * u[down, i]) + (s_up * u[up, i + 1] - s_down * u[down, i + 1]))
+                    / dy
+                )
+                sigma_xy = 0.5 * coefficient * (du_dy + (v[row, i + 1] - v[row, i]) / dx)
+            if k > 0:
+                rate[1, j, k - 1] += sigma_xx / dx
+                rate[2, j, k - 1] += sigma_xy / dx
+            if k < nx:
+                rate[1, j, k] -= sigma_xx / dx
+                rate[2, j, k] -= sigma_xy / dx
+
+
+@njit(cache=True, error_model="numpy")
+def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate):
+    """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to ``rate[1:]``."""
+    ny, nx = rate.shape[1], rate.shape[2]
+    for i in range(nx):
+        col = ghosts + i
+        for m in range(ny + 1):
+            r = ghosts - 1 + m
+            if m == 0:
+                sigma_yx = _wall_stress(h[ghosts, col], u[ghosts, col], u[ghosts + 1, col], nu, dy, walls, wall)
+                sigma_yy = nu * _face_power(h[r, col], h[r + 1, col]) * (v[r + 1, col] - v[r, col]) / dy
+            elif m == ny:
+                top = ghosts + ny - 1
+                sigma_yx = -_wall_stress(h[top, col], u[top, col], u[top - 1, col], nu, dy, walls, wall)
+                sigma_yy = nu * _face_power(h[r, col], h[r + 1, col]) * (v[r + 1, col] - v[r, col]) / dy
+            else:
+                coefficient = nu * _face_power(h[r, col], h[r + 1, col])
+                dv_dx = 0.25 * ((v[r, col + 1] - v[r, col - 1]) + (v[r + 1, col + 1] - v[r + 1, col - 1])) / dx
+                sigma_yx = 0.5 * coefficient * ((u[r + 1, col] - u[r, col]) / dy + dv_dx)
+                sigma_yy = coefficient * (v[r + 1, col] - v[r, col]) / dy
+            if m > 0:
+                rate[1, m - 1, i] += sigma_yx / dy
+                rate[2, m - 1, i] += sigma_yy / dy
+            if m < ny:
+                rate[1, m, i] -= sigma_yx / dy
+                rate[2, m, i] -= sigma_yy / dy
+
+
+@njit(cache=True, error_model="numpy")
+def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_loss):
+    """(hū, hv̄) after Δt of the implicit (backward-Euler) update of :mod:`.sources` in one cell.
+
+    ``wall_loss`` is Δt tan ζ_w g cos ζ h/(2Δy) in a wall row of an inviscid Coulomb-wall run, else 0.
+    """
+    if h <= DRY:
+        return 0.0, 0.0
+    u = hu / h + dt * g_along
+    v = hv / h
+    drive = math.hypot(u, v)
+    damping = dt * g_normal
+    if drive <= damping * mu1:
+        speed = 0.0
+    elif speed_scale == 0.0:
+        speed = drive - damping * mu1
+    else:
+        a = speed_scale * h**1.5
+        b = a + damping * mu2 - drive
+        c = a * (damping * mu1 - drive)
+        root = math.sqrt(max(b * b - 4.0 * c, 0.0))
+        speed = -2.0 * c / max(b + root, _TINY) if b > 0.0 else 0.5 * (root - b)
+    ratio = speed / max(drive, _TINY)
+    u *= ratio
+    v *= ratio
+    if wall_loss > 0.0:
+        u = math.copysign(max(abs(u) - wall_loss, 0.0), u)
+    return h * u, h * v
+
+
+@njit(cache=True, error_model="numpy")
+def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out):
+    """Gravity and friction over Δt into ``out``: the implicit-midpoint step of
+    :meth:`.sources.Sources.step` (backward Euler over Δt where the half step stops the cell
+    or turns its velocity); h is copied.  ``wall_coefficient`` is
+    tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls, applied to the first and last rows.
+    """
+    ny, nx = q.shape[1], q.shape[2]
+    for j in range(ny):
+        wall = wall_coefficient if (j == 0 or j == ny - 1) else 0.0
+        for i in range(nx):
+            h, hu, hv = q[0, j, i], q[1, j, i], q[2, j, i]
+            out[0, j, i] = h
+            half_u, half_v = _backward_euler(
+                h, hu, hv, 0.5 * dt, g_normal, g_along, mu1, mu2, speed_scale, 0.5 * dt * wall * h
+            )
+            new_u = 2.0 * half_u - hu
+            new_v = 2.0 * half_v - hv
+            if half_u * new_u + half_v * new_v <= 0.0:
+                new_u, new_v = _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, dt * wall * h)
+            out[1, j, i] = new_u
+            out[2, j, i] = new_v
+
+
+PERIODIC, CLOSED, INFLOW = 0, 1, 2
+"""x-boundary kinds as :func:`pad_primitive` takes them."""
+
+GHOSTS = 2
+"""GHOSTS of :mod:`.boundaries`, as a compile-time constant."""
+
+NEWTON_ITERATIONS = 40
+
+
+@njit(cache=True, error_model="numpy")
+def subcritical_inflow_thickness(flux, invariant, g_normal):
+    """h_b with q/h_b − 2√(g cos ζ h_b) = R₋ (:mod:`.boundaries`): Newton on the cubic
+    2c³ + R₋c² − q g cos ζ = 0 from a point above its one positive root, where it is convex.
+    """
+    target = flux * g_normal
+    c = max(-invariant, 0.0) + target ** (1.0 / 3.0)
+    for _ in range(NEWTON_ITERATIONS):
+        step = (2.0 * c**3 + invariant * c**2 - target) / (6.0 * c**2 + 2.0 * invariant * c)
+        c -= step
+        if abs(step) <= 1e-15 * c:
+            break
+    return c * c / g_normal
+
+
+@njit(cache=True, error_model="numpy")
+def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, supercritical, h, u, v):
+    """Fill the ghost-padded primitive fields h, ū, v̄ (ū = hū/h, 0 where dry) from the state q
+    and the boundary conditions of :mod:`.boundaries` (``flux`` is the inflow q(t)).
+    """
+    g = GHOSTS
+    ny, nx = q.shape[1], q.shape[2]
+    r0 = g if two_dimensional else 0
+    for j in range(ny):
+        row = r0 + j
+        for i in range(nx):
+            depth = q[0, j, i]
+            inverse = 1.0 / depth if depth > DRY else 0.0
+            h[row, g + i] = depth
+            u[row, g + i] = q[1, j, i] * inverse
+            v[row, g + i] = q[2, j, i] * inverse
+        for k in range(g):
+            if kind == PERIODIC:
+                left, right, sign = g + nx - g + k, g + k, 1.0
+            elif kind == CLOSED:
+                left, right, sign = g + g - 1 - k, g + nx - 1 - k, -1.0
+            else:
+                left, right, sign = -1, g + nx - 1, 1.0
+            if left >= 0:
+                h[row, k], u[row, k], v[row, k] = h[row, left], sign * u[row, left], v[row, left]
+            h[row, g + nx + k], u[row, g + nx + k], v[row, g + nx + k] = (
+                h[row, right],
+                sign * u[row, right],
+                v[row, right],
+            )
+        if kind == INFLOW:
+            if supercritical:
+                boundary = inflow_thickness
+            else:
+                h1 = q[0, j, 0]
+                u1 = q[1, j, 0] / h1 if h1 > 0.0 else 0.0
+                boundary = subcritical_inflow_thickness(flux, u1 - 2.0 * math.sqrt(g_normal * h1), g_normal)
+            for k in range(g):
+                h[row, k] = boundary
+                u[row, k] = flux / boundary if boundary > DRY else 0.0
+                v[row, k] = 0.0
+    if two_dimensional:  # sidewalls: mirrored, v̄ reversed
+        for k in range(g):
+            for i in range(h.shape[1]):
+                inner, outer = g + k, g - 1 - k
+                h[outer, i], u[outer, i], v[outer, i] = h[inner, i], u[inner, i], -v[inner, i]
+                inner, outer = g + ny - 1 - k, g + ny + k
+                h[outer, i], u[outer, i], v[outer, i] = h[inner, i], u[inner, i], -v[inner, i]
+
+
+@njit(cache=True, error_model="numpy")
+def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y):
+    """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps plus, if
+    ν > 0, the viscous stress; returns the largest x- and y-face speeds.
+    """
+    out[:] = 0.0
+    row0 = GHOSTS if two_dimensional else 0
+    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, inflow, out, speeds_x, boundary_mass)
+    speed_y = 0.0
+    if two_dimensional:
+        y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y)
+        speed_y = speeds_y.max()
+    if nu > 0.0:
+        viscous_x(h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out)
+        if two_dimensional:
+            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, out)
+    return speeds_x.max(), speed_y
+
+
+@njit(cache=True, error_model="numpy")
+def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
+    """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell) from the padded primitive fields.
+
+    a_x bounds the one-sided speeds of every x-face by the larger |ū| + √(g' h) of its two
+    cells (:meth:`.solver.Model.time_step`); the second number is the viscous bound of
+    :func:`.viscous.viscous_time_step` (0 if ν = 0).
+    """
+    g = GHOSTS
+    nyp, nxp = h.shape
+    rows = range(g, nyp - g) if two_dimensional else range(nyp)
+    speed_x = 0.0
+    worst = 0.0
+    for row in rows:
+        previous = abs(u[row, g - 1]) + math.sqrt(g_normal * h[row, g - 1])
+        for i in range(g, nxp - g + 1):
+            speed = abs(u[row, i]) + math.sqrt(g_normal * h[row, i])
+            speed_x = max(speed_x, previous, speed)
+            previous = speed
+            if nu > 0.0 and i < nxp - g and h[row, i] > 0.0:
+                total = (_face_power(h[row, i - 1], h[row, i]) + _face_power(h[row, i], h[row, i + 1])) / dx**2
+                if two_dimensional:
+                    total += (_face_power(h[row - 1, i], h[row, i]) + _face_power(h[row, i], h[row + 1, i])) / dy**2
+                worst = max(worst, total / h[row, i])
+    rate = speed_x / dx
+    if two_dimensional:
+        speed_y = 0.0
+        for i in range(g, nxp - g):
+            for row in range(g, nyp - g + 1):
+                speed = max(
+                    abs(v[row - 1, i]) + math.sqrt(g_normal * h[row - 1, i]),
+                    abs(v[row, i]) + math.sqrt(g_normal * h[row, i]),
+                )
+                speed_y = max(speed_y, speed)
+        rate += speed_y / dy
+    return rate, nu * worst
+
+
+SSP_RK3 = np.array(
+    [
+        # c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k
+        [1.0, 0.0, 1.0 / 6.0],
+        [0.25, 1.0, 1.0 / 6.0],
+        [2.0 / 3.0, 0.5, 2.0 / 3.0],
+    ]
+)
+"""Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
+(1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
+
+STEP_OK, STEP_COURANT, STEP_BAD = 0, 1, 2
+"""Outcomes of :func:`advance`."""
+
+NEGATIVE_ROUNDOFF = 1e-14
+"""h above −NEGATIVE_ROUNDOFF·max h is round-off and set to 0 (:mod:`.solver`)."""
+
+
+(
+    G_NORMAL,
+    G_ALONG,
+    MU1,
+    MU2,
+    SPEED_SCALE,
+    WALL_INVISCID,
+    DX,
+    DY,
+    NU,
+    CFL,
+    FLUX,
+    AMPLITUDE,
+    PERIOD,
+    INFLOW_THICKNESS,
+    WALL,
+) = range(15)
+"""Positions in the ``params`` array of :func:`integrate`: g cos ζ, g sin ζ, μ₁, μ₂, the speed scale
+and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; the Courant number; the inflow
+q, forcing amplitude a and period T; the inflow thickness; from WALL on, the four numbers of the
+wall law of :func:`_wall_stress`."""
+
+MAX_RETRIES = 10
+"""Δt halvings before a step is given up."""
+
+VISCOUS_SAFETY = 0.9
+"""Fraction of the forward-Euler viscous bound used as Δt_ν (:mod:`.viscous`)."""
+
+
+@njit(cache=True, error_model="numpy")
+def inflow_flux(params, t):
+    """q(t) = q (1 + a sin 2πt/T)."""
+    return params[FLUX] * (1.0 + params[AMPLITUDE] * math.sin(2.0 * math.pi * t / params[PERIOD]))
+
+
+@njit(cache=True, error_model="numpy")
+def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v):
+    """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (:meth:`.solver.Model.time_step`)."""
+    pad_primitive(
+        q,
+        kind,
+        two_dimensional,
+        params[G_NORMAL],
+        inflow_flux(params, t),
+        params[INFLOW_THICKNESS],
+        supercritical,
+        h,
+        u,
+        v,
+    )
+    rate, viscous = time_step_rates(h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU])
+    combined = rate + viscous / VISCOUS_SAFETY
+    return min(params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
+
+
+@njit(cache=True, error_model="numpy")
+def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, out):
+    """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
+    through the x-boundaries during the step, per metre of width in one dimension).
+    """
+    ny, nx = q.shape[1], q.shape[2]
+    dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
+    dq = np.empty_like(q)
+    boundary_mass = np.empty((2, ny))
+    speeds_x = np.empty(ny)
+    speeds_y = np.empty(nx)
+    start = np.empty_like(q)
+    sources(
+        q,
+        0.5 * dt,
+        g_normal,
+        params[G_ALONG],
+        params[MU1],
+        params[MU2],
+        params[SPEED_SCALE],
+        params[WALL_INVISCID],
+        start,
+    )
+    stage = start.copy()
+    inflow = 0.0
+    for k in range(tableau.shape[0]):
+        weight, final_weight = tableau[k, 0], tableau[k, 2]
+        pad_primitive(
+            stage,
+            kind,
+            two_dimensional,
+            g_normal,
+            inflow_flux(params, t + tableau[k, 1] * dt),
+            params[INFLOW_THICKNESS],
+            supercritical,
+            h,
+            u,
+            v,
+        )
+        speed_x, speed_y = rate(
+            h,
+            u,
+            v,
+            two_dimensional,
+            g_normal,
+            dx,
+            dy,
+            kind == INFLOW,
+            params[NU],
+            walls,
+            params[WALL:],
+            dq,
+            boundary_mass,
+            speeds_x,
+            speeds_y,
+        )
+        if dt * (speed_x / dx + speed_y / dy) >= 1.0:  # NaN speeds go on, to be named as such below
+            return STEP_COURANT, 0.0
+        net = 0.0
+        for j in range(ny):
+            net += boundary_mass[0, j] - boundary_mass[1, j]
+        inflow += final_weight * net * dy
+        for c in range(3):
+            for j in range(ny):
+                for i in range(nx):
+                    stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
+    sources(
+        stage,
+        0.5 * dt,
+        g_normal,
+        params[G_ALONG],
+        params[MU1],
+        params[MU2],
+        params[SPEED_SCALE],
+        params[WALL_INVISCID],
+        out,
+    )
+    largest = 0.0
+    for j in range(ny):
+        for i in range(nx):
+            for c in range(3):
+                if not math.isfinite(out[c, j, i]):
+                    return STEP_BAD, 0.0
+            largest = max(largest, out[0, j, i])
+    for j in range(ny):
+        for i in range(nx):
+            if out[0, j, i] < -NEGATIVE_ROUNDOFF * largest:
+                return STEP_BAD, 0.0
+    for j in range(ny):
+        for i in range(nx):
+            out[0, j, i] = max(out[0, j, i], 0.0)
+    return STEP_OK, dt * inflow
+
+
+@njit(cache=True, error_model="numpy")
+def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritical, params, tableau, work):
+    """Advance q (in place) from t towards ``target`` by at most ``max_steps`` steps of the largest
+    stable Δt (capped at the target), each retried with half Δt up to :data:`MAX_RETRIES` times.
+
+    Returns (outcome, t reached, steps taken, inflow volume, last Δt).  On failure q is the
+    state before the failed step and ``work`` holds the last attempt's result.
+    """
+    g = GHOSTS
+    nyp = q.shape[1] + 2 * g if two_dimensional else 1
+    h = np.empty((nyp, q.shape[2] + 2 * g))
+    u = np.empty_like(h)
+    v = np.empty_like(h)
+    steps = 0
+    inflow = 0.0
+    dt = 0.0
+    while target - t > 1e-12 * target and steps < max_steps:
+        dt = min(stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v), target - t)
+        outcome = STEP_BAD
+        volume = 0.0
+        for _ in range(MAX_RETRIES + 1):
+            outcome, volume = _step(
+                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, work
+            )
+            if outcome == STEP_OK:
+                break
+            dt *= 0.5
+        if outcome != STEP_OK:
+            return outcome, t, steps, inflow, 2.0 * dt
+        q[...] = work
+        inflow += volume
+        t = target if target - (t + dt) <= 1e-12 * target else t + dt
+        steps += 1
+    return STEP_OK, t, steps, inflow, dt
+
+
+def _load() -> None:
+    """Load (or, with an empty cache, compile) the time loop at import, as a Fortran extension is
+    loaded at import: a run's first step then costs what the others do.  One step of a small
+    dry-bed state in each dimensionality.
+    """
+    params = np.zeros(WALL + 4)
+    params[G_NORMAL], params[DX], params[DY], params[CFL], params[PERIOD] = 9.0, 1.0, 1.0, 0.4, np.inf
+    for rows, two_dimensional in ((1, False), (4, True)):
+        state = np.zeros((3, rows, 4))
+        state[0, :, 0] = 1.0
+        integrate(
+            state,
+            0.0,
+            1e-3,
+            1,
+            PERIODIC,
+            WALL_FRICTIONLESS,
+            two_dimensional,
+            False,
+            params,
+            SSP_RK3,
+            np.empty_like(state),
+        )
+
+
+_load()
