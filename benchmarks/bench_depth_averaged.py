@@ -31,8 +31,10 @@ def main() -> None:
     for eps, slope, wall in CASES:
         solve = timed(lambda eps=eps, slope=slope, wall=wall: solve_depth_averaged(eps, slope, wall))
         critical = timed(lambda eps=eps, slope=slope: critical_wall_friction_deg(eps, slope))
-        print(f"eps={eps:<6g} slope={slope:<5g} wall={wall.name:<7}  solve {solve * 1e3:6.1f} ms"
-              f"   zeta_w* {critical * 1e3:6.1f} ms")
+        print(
+            f"eps={eps:<6g} slope={slope:<5g} wall={wall.name:<7}  solve {solve * 1e3:6.1f} ms"
+            f"   zeta_w* {critical * 1e3:6.1f} ms"
+        )
 
 
 if __name__ == "__main__":

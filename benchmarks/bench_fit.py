@@ -25,11 +25,10 @@ import time
 
 import numpy as np
 
-from chuteflow.measured import fitting
-from chuteflow.measured import synthetic
+from chuteflow.measured import fitting, synthetic
 from chuteflow.measured.observations import observations
-from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
 from chuteflow.physics.walls import NO_SLIP, Wall
+from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, solve_full_rheology
 
 CHANNELS = {"fig10": (100.0, 4.55, 26.0), "fig11": (15.0, 3.01, 28.0)}
 TRUE_ZETA_W_DEG = 3.3
@@ -40,8 +39,9 @@ DATA_LEVEL = 2 * DEFAULT_RESOLUTION
 
 
 def generated(law: Wall, channels, points: int, noise: float, seed: int, theory: str):
-    return synthetic.surface_velocity(law, channels, points, noise, np.random.default_rng(seed),
-                                      theory=theory, resolution=DATA_LEVEL)
+    return synthetic.surface_velocity(
+        law, channels, points, noise, np.random.default_rng(seed), theory=theory, resolution=DATA_LEVEL
+    )
 
 
 def constant_fits(name: str, channels, seeds: int, theory: str) -> None:
@@ -56,13 +56,17 @@ def constant_fits(name: str, channels, seeds: int, theory: str) -> None:
         inside += estimate.ci_low <= TRUE_ZETA_W_DEG <= estimate.ci_high
         values.append(estimate.value)
         mesh_errors.append(estimate.mesh_error)
-    print(f"{name}: {theory} constant fit, {len(channels)} x {POINTS} points: median {np.median(times):.3f} s, "
-          f"max {max(times):.3f} s; 95 % interval covers the true {TRUE_ZETA_W_DEG} deg in {inside}/{seeds} "
-          f"seeds; estimates mean {np.mean(values):.4f}, std {np.std(values, ddof=1):.4f} deg")
+    print(
+        f"{name}: {theory} constant fit, {len(channels)} x {POINTS} points: median {np.median(times):.3f} s, "
+        f"max {max(times):.3f} s; 95 % interval covers the true {TRUE_ZETA_W_DEG} deg in {inside}/{seeds} "
+        f"seeds; estimates mean {np.mean(values):.4f}, std {np.std(values, ddof=1):.4f} deg"
+    )
     if theory == "full":
-        print(f"  mesh error (change at level {2 * DEFAULT_RESOLUTION}): median {np.median(mesh_errors):.2e}, "
-              f"max {max(mesh_errors):.2e} deg; interval half-width of the last fit "
-              f"{(estimate.ci_high - estimate.ci_low) / 2:.3f} deg")
+        print(
+            f"  mesh error (change at level {2 * DEFAULT_RESOLUTION}): median {np.median(mesh_errors):.2e}, "
+            f"max {max(mesh_errors):.2e} deg; interval half-width of the last fit "
+            f"{(estimate.ci_high - estimate.ci_low) / 2:.3f} deg"
+        )
 
 
 def law_fit(theory: str) -> None:
@@ -71,8 +75,10 @@ def law_fit(theory: str) -> None:
     table = generated(law, channels, 30, 0.005, 0, theory)
     start = time.perf_counter()
     result = fitting.fit_wall_friction(observations(table), "law", theory=theory)
-    print(f"{theory} law fit, 4 channels x 30 points, true {law}: {time.perf_counter() - start:.1f} s, "
-          f"{result.evaluations} evaluations")
+    print(
+        f"{theory} law fit, 4 channels x 30 points, true {law}: {time.perf_counter() - start:.1f} s, "
+        f"{result.evaluations} evaluations"
+    )
     for name, estimate in result.parameters.items():
         print(f"  {name}: {estimate.as_dict() | {'mesh_error': estimate.mesh_error}}")
 
@@ -84,15 +90,23 @@ def angles() -> None:
     for zeta_w in (20.0, 28.0, 28.999, 29.0):
         solution = solve_full_rheology(thickness / width, zeta, Wall.coulomb(zeta_w))
         jump = np.sqrt(np.mean((solution.surface_velocity(y) - sticking) ** 2))
-        print(f"fig11 channel, level {DEFAULT_RESOLUTION}, zeta_w = {zeta_w:g} deg: u(0, 1) = "
-              f"{solution.u_wall_surface:.4f}, RMS of u_s minus the sticking walls' {jump:.4f}")
+        print(
+            f"fig11 channel, level {DEFAULT_RESOLUTION}, zeta_w = {zeta_w:g} deg: u(0, 1) = "
+            f"{solution.u_wall_surface:.4f}, RMS of u_s minus the sticking walls' {jump:.4f}"
+        )
     for zeta_w in (15.0, 25.0, 27.0, 35.0):
         table = generated(Wall.coulomb(zeta_w), list(CHANNELS.values()), POINTS, NOISE_M_S, 0, "full")
         start = time.perf_counter()
         estimate = fitting.fit_wall_friction(observations(table), theory="full").parameters["zeta_w_deg"]
-        print(f"full fit, 2 x {POINTS} points, true zeta_w = {zeta_w:g} deg ({time.perf_counter() - start:.1f} s): "
-              + (f"{estimate.value:.3f} [{estimate.ci_low:.3f}, {estimate.ci_high:.3f}], mesh error "
-                 f"{estimate.mesh_error:.2g}" if estimate.identifiable else estimate.note))
+        print(
+            f"full fit, 2 x {POINTS} points, true zeta_w = {zeta_w:g} deg ({time.perf_counter() - start:.1f} s): "
+            + (
+                f"{estimate.value:.3f} [{estimate.ci_low:.3f}, {estimate.ci_high:.3f}], mesh error "
+                f"{estimate.mesh_error:.2g}"
+                if estimate.identifiable
+                else estimate.note
+            )
+        )
 
 
 def profile(theory: str) -> None:
@@ -113,8 +127,11 @@ def main() -> None:
     parser.add_argument("--profile", action="store_true", help="profile one constant fit")
     args = parser.parse_args()
     print(f"machine: {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}")
-    fits = ({"fig10 + fig11": list(CHANNELS.values())} if args.theory == "full"
-            else {name: [channel] for name, channel in CHANNELS.items()})
+    fits = (
+        {"fig10 + fig11": list(CHANNELS.values())}
+        if args.theory == "full"
+        else {name: [channel] for name, channel in CHANNELS.items()}
+    )
     for name, channels in fits.items() if args.seeds > 0 else ():
         constant_fits(name, channels, args.seeds, args.theory)
     if args.law:

@@ -33,8 +33,26 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 FREEFEM = "FreeFem++-nw"
 
-A_FREEFEM = ["-eps", "0.01", "-slip", "1", "-zetaw", "7", "-nY", "80", "-nz", "20", "-aY", "6",
-             "-bz", "0.7", "-delta", "1e-4", "-deltau", "1e-4"]
+A_FREEFEM = [
+    "-eps",
+    "0.01",
+    "-slip",
+    "1",
+    "-zetaw",
+    "7",
+    "-nY",
+    "80",
+    "-nz",
+    "20",
+    "-aY",
+    "6",
+    "-bz",
+    "0.7",
+    "-delta",
+    "1e-4",
+    "-deltau",
+    "1e-4",
+]
 CASES = {
     "A: eps=0.01, zeta_w=7deg": {
         "args": (0.01, 26.0, 7.0),
@@ -57,8 +75,24 @@ CASES = {
         "resolution": 8,
         "reference_levels": (8, 16, 32),
         "chuteflow": ["--eps", "0.1", "--slope", "26", "--wall", "no-slip"],
-        "freefem": ["-eps", "0.1", "-slip", "0", "-nY", "40", "-nz", "20",
-                    "-aY", "4", "-bz", "0.9", "-delta", "1e-4", "-deltau", "1e-4"],
+        "freefem": [
+            "-eps",
+            "0.1",
+            "-slip",
+            "0",
+            "-nY",
+            "40",
+            "-nz",
+            "20",
+            "-aY",
+            "4",
+            "-bz",
+            "0.9",
+            "-delta",
+            "1e-4",
+            "-deltau",
+            "1e-4",
+        ],
     },
 }
 
@@ -133,8 +167,7 @@ def main(argv=None) -> int:
         return 0
     chuteflow = Path(sys.executable).parent / "chuteflow"
     print("CPU seconds (user + sys) per whole process; ratio = chuteflow full / FreeFem++")
-    print(f"{'case':<26}{'rep':>4}{'chuteflow':>11}{'solver only':>13}{'FreeFem++':>11}"
-          f"{'ratio':>8}{'solver/FF':>11}")
+    print(f"{'case':<26}{'rep':>4}{'chuteflow':>11}{'solver only':>13}{'FreeFem++':>11}{'ratio':>8}{'solver/FF':>11}")
     results, references = {}, {}
     for name, case in CASES.items():
         ours, bare, theirs = [], [], []
@@ -142,22 +175,27 @@ def main(argv=None) -> int:
             cpu, out = child_cpu([chuteflow, "full", *case["chuteflow"], "--json"])
             ours.append(cpu)
             summary = json.loads(out)
-            cpu, _ = child_cpu([sys.executable, "-c", SOLVER_ONLY, json.dumps(case["args"]),
-                                str(case["resolution"])])
+            cpu, _ = child_cpu([sys.executable, "-c", SOLVER_ONLY, json.dumps(case["args"]), str(case["resolution"])])
             bare.append(cpu)
             cpu, out = child_cpu([FREEFEM, "-v", "0", script.name, *case["freefem"]], cwd=script.parent)
             theirs.append(cpu)
-            print(f"{name:<26}{repetition + 1:>4}{ours[-1]:>11.3f}{bare[-1]:>13.3f}{theirs[-1]:>11.3f}"
-                  f"{ours[-1] / theirs[-1]:>8.3f}{bare[-1] / theirs[-1]:>11.3f}")
+            print(
+                f"{name:<26}{repetition + 1:>4}{ours[-1]:>11.3f}{bare[-1]:>13.3f}{theirs[-1]:>11.3f}"
+                f"{ours[-1] / theirs[-1]:>8.3f}{bare[-1] / theirs[-1]:>11.3f}"
+            )
         median = [sorted(values)[len(values) // 2] for values in (ours, bare, theirs)]
         results[name] = (median, summary, freefem_result(out, "uf"))
         solves = zip(summary["levels"], summary["regularisations"], summary["newton_iterations_per_solve"])
-        print(f"  Newton iterations: chuteflow {', '.join(f'level {lv} r={r:g}: {n}' for lv, r, n in solves)};"
-              f" FreeFem++ {freefem_result(out, 'newton_total'):.0f}")
+        print(
+            f"  Newton iterations: chuteflow {', '.join(f'level {lv} r={r:g}: {n}' for lv, r, n in solves)};"
+            f" FreeFem++ {freefem_result(out, 'newton_total'):.0f}"
+        )
     print()
-    print(f"{'case':<26}{'ratio':>7}{'solver/FF':>10}{'u_f ours':>12}{'estimate':>10}"
-          f"{'|error|':>10}{'u_f FreeFem':>13}{'|error|':>10}{'reference':>13}{'ref. est.':>10}"
-          f"{'mesh err ours':>14}{'mesh err FF':>12}")
+    print(
+        f"{'case':<26}{'ratio':>7}{'solver/FF':>10}{'u_f ours':>12}{'estimate':>10}"
+        f"{'|error|':>10}{'u_f FreeFem':>13}{'|error|':>10}{'reference':>13}{'ref. est.':>10}"
+        f"{'mesh err ours':>14}{'mesh err FF':>12}"
+    )
     print("(ratios of the medians)")
     for name, ((ours_med, bare_med, theirs_med), summary, ff) in results.items():
         key = (CASES[name]["args"], CASES[name]["reference_levels"])
@@ -167,10 +205,12 @@ def main(argv=None) -> int:
         error = abs(summary["u_f"] - value)
         mesh_ours, mesh_freefem = mesh_error_runs(CASES[name], script, value)
         bound = "" if error <= summary["error_estimate"] else "  (error exceeds estimate)"
-        print(f"{name:<26}{ours_med / theirs_med:>7.3f}{bare_med / theirs_med:>10.3f}"
-              f"{summary['u_f']:>12.7f}{summary['error_estimate']:>10.1e}{error:>10.1e}"
-              f"{ff:>13.7f}{abs(ff - value):>10.1e}{value:>13.8f}{estimate:>10.1e}"
-              f"{mesh_ours:>14.1e}{mesh_freefem:>12.1e}{bound}")
+        print(
+            f"{name:<26}{ours_med / theirs_med:>7.3f}{bare_med / theirs_med:>10.3f}"
+            f"{summary['u_f']:>12.7f}{summary['error_estimate']:>10.1e}{error:>10.1e}"
+            f"{ff:>13.7f}{abs(ff - value):>10.1e}{value:>13.8f}{estimate:>10.1e}"
+            f"{mesh_ours:>14.1e}{mesh_freefem:>12.1e}{bound}"
+        )
     return 0
 
 

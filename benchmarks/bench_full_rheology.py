@@ -13,7 +13,12 @@ import cProfile
 import pstats
 
 from chuteflow.physics.walls import NO_SLIP, Wall
-from chuteflow.steady.full_rheology import DEFAULT_REGULARISATION, DEFAULT_RESOLUTION, CaseSolver, solve_with_error_estimate
+from chuteflow.steady.full_rheology import (
+    DEFAULT_REGULARISATION,
+    DEFAULT_RESOLUTION,
+    CaseSolver,
+    solve_with_error_estimate,
+)
 
 CASES = {
     "A: eps=0.01, slip 7deg": (0.01, 26.0, Wall.coulomb(7.0)),
@@ -22,19 +27,25 @@ CASES = {
 
 
 def main():
-    print(f"{'case':<24}{'level':>6}{'r':>8}{'dofs':>8}{'u_f':>12}{'newton':>8}{'total s':>9}"
-          f"{'asm s':>8}{'solve s':>9}{'search s':>9}{'other s':>9}")
-    solves = [(level, DEFAULT_REGULARISATION) for level in
-              (DEFAULT_RESOLUTION // 4, DEFAULT_RESOLUTION // 2, DEFAULT_RESOLUTION)]
+    print(
+        f"{'case':<24}{'level':>6}{'r':>8}{'dofs':>8}{'u_f':>12}{'newton':>8}{'total s':>9}"
+        f"{'asm s':>8}{'solve s':>9}{'search s':>9}{'other s':>9}"
+    )
+    solves = [
+        (level, DEFAULT_REGULARISATION)
+        for level in (DEFAULT_RESOLUTION // 4, DEFAULT_RESOLUTION // 2, DEFAULT_RESOLUTION)
+    ]
     solves.append((DEFAULT_RESOLUTION, DEFAULT_REGULARISATION / 10))
     for name, args in CASES.items():
         solver = CaseSolver(*args)
         for level, r in solves:
             s = solver.solve(level, r)
             other = s.seconds - s.assembly_seconds - s.linear_solve_seconds - s.line_search_seconds
-            print(f"{name:<24}{level:>6}{r:>8.0e}{s.dofs:>8}{s.u_f:>12.7f}{s.newton_iterations:>8}"
-                  f"{s.seconds:>9.3f}{s.assembly_seconds:>8.3f}{s.linear_solve_seconds:>9.3f}"
-                  f"{s.line_search_seconds:>9.3f}{other:>9.3f}")
+            print(
+                f"{name:<24}{level:>6}{r:>8.0e}{s.dofs:>8}{s.u_f:>12.7f}{s.newton_iterations:>8}"
+                f"{s.seconds:>9.3f}{s.assembly_seconds:>8.3f}{s.linear_solve_seconds:>9.3f}"
+                f"{s.line_search_seconds:>9.3f}{other:>9.3f}"
+            )
     profiler = cProfile.Profile()
     profiler.runcall(solve_with_error_estimate, *CASES["B: eps=0.1, no-slip"])
     pstats.Stats(profiler).sort_stats("tottime").print_stats(15)

@@ -45,9 +45,7 @@ OUT = Path("results/benchmarks/unsteady.json")
 
 def orders(errors: list[float], ratio: float = 2.0) -> list[float | None]:
     """Observed orders log(e_coarse/e_fine)/log(ratio) between successive grids."""
-    return [None] + [
-        math.log(a / b) / math.log(ratio) if a > 0 and b > 0 else None for a, b in zip(errors, errors[1:])
-    ]
+    return [None] + [math.log(a / b) / math.log(ratio) if a > 0 and b > 0 else None for a, b in zip(errors, errors[1:])]
 
 
 def timed(mapping: dict):
@@ -59,12 +57,24 @@ def timed(mapping: dict):
 
 def throughput(viscous: bool) -> dict:
     mapping = {
-        "slope_deg": 26.0, "viscous": viscous,
-        "domain": {"length_m": 1.0, "width_m": 0.25, "cells_x": 400, "cells_y": 100,
-                   "x_boundary": "periodic", "walls": 5.0},
-        "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": "steady",
-                    "perturbation": {"amplitude": 0.1, "wavelength_m": 0.1}},
-        "end_time_s": 0.1, "output_interval_s": 0.1,
+        "slope_deg": 26.0,
+        "viscous": viscous,
+        "domain": {
+            "length_m": 1.0,
+            "width_m": 0.25,
+            "cells_x": 400,
+            "cells_y": 100,
+            "x_boundary": "periodic",
+            "walls": 5.0,
+        },
+        "initial": {
+            "kind": "uniform",
+            "thickness_m": 0.005,
+            "velocity_m_s": "steady",
+            "perturbation": {"amplitude": 0.1, "wavelength_m": 0.1},
+        },
+        "end_time_s": 0.1,
+        "output_interval_s": 0.1,
     }
     wall = time.perf_counter()
     ds, seconds = timed(mapping)
@@ -74,12 +84,17 @@ def throughput(viscous: bool) -> dict:
     rate = model.rate(q, 0.0)
     speed_x, speed_y = rate.speed_x, rate.speed_y
     padded_h = pad(q, model.boundaries)[0]
-    viscous_dt = viscous_stress.viscous_time_step(padded_h, viscous_stress.face_powers(padded_h, True), model.nu,
-                                                  model.grid.dx, model.grid.dy, True)
+    viscous_dt = viscous_stress.viscous_time_step(
+        padded_h, viscous_stress.face_powers(padded_h, True), model.nu, model.grid.dx, model.grid.dy, True
+    )
     cells = 400 * 100
     steps = int(ds.attrs["steps"])
     return {
-        "viscous": viscous, "cells": cells, "steps": steps, "cpu_seconds": seconds, "wall_seconds": wall,
+        "viscous": viscous,
+        "cells": cells,
+        "steps": steps,
+        "cpu_seconds": seconds,
+        "wall_seconds": wall,
         "cell_updates_per_cpu_s": cells * steps / seconds,
         "advective_dt_s": model.cfl / (speed_x / model.grid.dx + speed_y / model.grid.dy),
         "viscous_dt_s": viscous_dt,
@@ -90,23 +105,32 @@ def dam_break_study(grids) -> list[dict]:
     dam = CoulombDamBreak(thickness_m=0.01, dam_position_m=0.6, slope_deg=26.0, friction_deg=20.0)
     end, rows = 0.5, []
     for cells in grids:
-        ds, seconds = timed({
-            "slope_deg": 26.0, "basal_friction": {"coulomb_deg": 20.0}, "viscous": False,
-            "domain": {"length_m": 1.2, "cells_x": cells, "x_boundary": "closed"},
-            "initial": {"kind": "dam_break", "thickness_m": 0.01, "dam_position_m": 0.6},
-            "end_time_s": end, "output_interval_s": end,
-        })
+        ds, seconds = timed(
+            {
+                "slope_deg": 26.0,
+                "basal_friction": {"coulomb_deg": 20.0},
+                "viscous": False,
+                "domain": {"length_m": 1.2, "cells_x": cells, "x_boundary": "closed"},
+                "initial": {"kind": "dam_break", "thickness_m": 0.01, "dam_position_m": 0.6},
+                "end_time_s": end,
+                "output_interval_s": end,
+            }
+        )
         x, h = ds["x"].values, ds["h"].isel(time=-1).values
         window = x > 0.4
-        rows.append({
-            "cells": cells, "seconds": seconds,
-            "l1_error_m2": float(np.abs(h - dam.thickness(x, end))[window].sum() * 1.2 / cells),
-            "front_error_m": abs(front_position(ds, threshold_m=0.01 * dam.thickness_m)
-                                 - dam.front(end, 0.01 * dam.thickness_m)),
-            "summary_front_minus_exact_tip_m": front_position(ds) - dam.front(end),
-            "min_h_m": summary(ds)["min_h_m"],
-            "mass_relative_change": summary(ds)["mass_relative_change"],
-        })
+        rows.append(
+            {
+                "cells": cells,
+                "seconds": seconds,
+                "l1_error_m2": float(np.abs(h - dam.thickness(x, end))[window].sum() * 1.2 / cells),
+                "front_error_m": abs(
+                    front_position(ds, threshold_m=0.01 * dam.thickness_m) - dam.front(end, 0.01 * dam.thickness_m)
+                ),
+                "summary_front_minus_exact_tip_m": front_position(ds) - dam.front(end),
+                "min_h_m": summary(ds)["min_h_m"],
+                "mass_relative_change": summary(ds)["mass_relative_change"],
+            }
+        )
     for key in ("l1_error_m2", "front_error_m"):
         for row, order in zip(rows, orders([row[key] for row in rows])):
             row[key.replace("error", "order").rsplit("_", 1)[0]] = order
@@ -120,20 +144,38 @@ def growth_study(thickness: float, wavelength: float, end: float, grids, viscous
     ratio = eigenmode_velocity(flow, k)
     rows = []
     for cells in grids:
-        ds, seconds = timed({
-            "slope_deg": 26.0, "viscous": viscous,
-            "domain": {"length_m": wavelength, "cells_x": cells, "x_boundary": "periodic"},
-            "initial": {"kind": "uniform", "thickness_m": thickness, "velocity_m_s": "steady",
-                        "perturbation": {"amplitude": 1e-4, "wavelength_m": wavelength,
-                                         "velocity_amplitude_m_s": abs(ratio) * 1e-4 * thickness,
-                                         "velocity_phase_deg": math.degrees(np.angle(ratio))}},
-            "end_time_s": end, "output_interval_s": end / 5,
-        })
+        ds, seconds = timed(
+            {
+                "slope_deg": 26.0,
+                "viscous": viscous,
+                "domain": {"length_m": wavelength, "cells_x": cells, "x_boundary": "periodic"},
+                "initial": {
+                    "kind": "uniform",
+                    "thickness_m": thickness,
+                    "velocity_m_s": "steady",
+                    "perturbation": {
+                        "amplitude": 1e-4,
+                        "wavelength_m": wavelength,
+                        "velocity_amplitude_m_s": abs(ratio) * 1e-4 * thickness,
+                        "velocity_phase_deg": math.degrees(np.angle(ratio)),
+                    },
+                },
+                "end_time_s": end,
+                "output_interval_s": end / 5,
+            }
+        )
         mode = np.abs(np.fft.rfft(ds["h"].values, axis=1)[:, 1])
         measured = float(np.polyfit(ds["time"].values, np.log(mode), 1)[0])
-        rows.append({"cells": cells, "seconds": seconds, "theory_per_s": theory, "measured_per_s": measured,
-                     "relative_error": abs(measured / theory - 1.0),
-                     "mass_relative_change": summary(ds)["mass_relative_change"]})
+        rows.append(
+            {
+                "cells": cells,
+                "seconds": seconds,
+                "theory_per_s": theory,
+                "measured_per_s": measured,
+                "relative_error": abs(measured / theory - 1.0),
+                "mass_relative_change": summary(ds)["mass_relative_change"],
+            }
+        )
     for row, order in zip(rows, orders([row["relative_error"] for row in rows])):
         row["order"] = order
     return rows
@@ -145,22 +187,38 @@ def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
     steady = solve_depth_averaged(eps, 26.0, Wall.no_slip() if zeta_w is None else Wall.coulomb(zeta_w))
     rows = []
     for cells in grids:
-        ds, seconds = timed({
-            "slope_deg": 26.0, "viscous": True,
-            "domain": {"length_m": 20 * h0, "width_m": h0 / eps, "cells_x": 4, "cells_y": cells,
-                       "x_boundary": "periodic",
-                       "walls": "no-slip" if zeta_w is None else zeta_w},
-            "initial": {"kind": "uniform", "thickness_m": h0, "velocity_m_s": "steady"},
-            "end_time_s": end, "output_interval_s": 0.1, "cfl": 0.45,
-        })
+        ds, seconds = timed(
+            {
+                "slope_deg": 26.0,
+                "viscous": True,
+                "domain": {
+                    "length_m": 20 * h0,
+                    "width_m": h0 / eps,
+                    "cells_x": 4,
+                    "cells_y": cells,
+                    "x_boundary": "periodic",
+                    "walls": "no-slip" if zeta_w is None else zeta_w,
+                },
+                "initial": {"kind": "uniform", "thickness_m": h0, "velocity_m_s": "steady"},
+                "end_time_s": end,
+                "output_interval_s": 0.1,
+                "cfl": 0.45,
+            }
+        )
         u_hat = ds["u"].values[:, :, 0] / u0
-        rows.append({
-            "cells_y": cells, "seconds": seconds, "steps": int(ds.attrs["steps"]),
-            "max_error": float(np.abs(u_hat[-1] - steady.depth_averaged_velocity(ds["y"].values * eps / h0)).max()),
-            "last_frame_change": float(np.abs(u_hat[-1] - u_hat[-2]).max()),
-            "u_f": float(u_hat[-1].mean()), "u_f_4_17": steady.u_f, "wall_condition_4_17": steady.wall_condition,
-            "mass_relative_change": summary(ds)["mass_relative_change"],
-        })
+        rows.append(
+            {
+                "cells_y": cells,
+                "seconds": seconds,
+                "steps": int(ds.attrs["steps"]),
+                "max_error": float(np.abs(u_hat[-1] - steady.depth_averaged_velocity(ds["y"].values * eps / h0)).max()),
+                "last_frame_change": float(np.abs(u_hat[-1] - u_hat[-2]).max()),
+                "u_f": float(u_hat[-1].mean()),
+                "u_f_4_17": steady.u_f,
+                "wall_condition_4_17": steady.wall_condition,
+                "mass_relative_change": summary(ds)["mass_relative_change"],
+            }
+        )
     for row, order in zip(rows, orders([row["max_error"] for row in rows])):
         row["order"] = order
     return rows
@@ -192,8 +250,12 @@ def main() -> None:
             print(f"  {rows}")
             continue
         for row in rows:
-            print("  " + "  ".join(f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}"
-                                   for key, value in row.items()))
+            print(
+                "  "
+                + "  ".join(
+                    f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}" for key, value in row.items()
+                )
+            )
     print(f"\nwritten {OUT}")
 
 

@@ -36,9 +36,11 @@ COLD_RUN_TIMEOUT_S = 900
 def pytest_configure(config):
     """The controlling process (or a run without workers) makes the shared folder, and compiles the
     time-dependent solver's numba kernels into their on-disk cache once, before the workers and the
-    cold run start (each would compile them again, at once, on a fresh clone)."""
+    cold run start (each would compile them again, at once, on a fresh clone).
+    """
     if not hasattr(config, "workerinput"):
         import chuteflow.unsteady.kernels  # noqa: F401, PLC0415
+
         shared = Path(tempfile.mkdtemp(prefix="chuteflow-tests-"))
         os.environ[SHARED] = str(shared)
         config.stash[_SHARED_KEY] = shared
@@ -77,7 +79,9 @@ def pytest_collection_modifyitems(config, items):
             log = open(shared / "cold_run.log", "w")
             process = subprocess.Popen(
                 [sys.executable, str(Path(__file__).with_name("workflow_runs.py")), str(shared)],
-                stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
             )
             (shared / "cold_run.pid").write_text(str(process.pid))
     items.sort(key=_uses_the_cold_run)  # stable: the others keep their order

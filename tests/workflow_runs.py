@@ -42,24 +42,59 @@ def small_config() -> dict:
     config["fig10"]["y_points"] = config["fig11"]["y_points"] = 11
     config["x1"].update(
         channels=[{"name": "w100", "W_mm": 100.0, "h0_mm": 4.55, "slope_deg": 26.0, "cells_y": 24, "end_time_s": 2.0}],
-        profile_times_s=[0.0, 0.5], fit_above_final_factor=3.0, output_interval_s=0.02,
+        profile_times_s=[0.0, 0.5],
+        fit_above_final_factor=3.0,
+        output_interval_s=0.02,
     )
-    config["x2"].update(series=[{"name": "w100", "W_mm": 100.0, "M_kg_s": [0.14], "length_m": 0.5, "cells_x": 16,
-                                 "cells_y": 8, "end_time_s": 3.0}], stations_m=[0.1])
-    config["x3"].update(wavelengths_m=[0.03, 0.2], cells_per_wavelength=32, end_time_s=0.2, output_interval_s=0.05,
-                        dispersion_points=20,
-                        roll_waves={"length_m": 0.5, "cells_x": 50, "amplitude": 0.02, "period_s": 0.5,
-                                    "end_time_s": 1.0, "output_interval_s": 0.25})
+    config["x2"].update(
+        series=[
+            {
+                "name": "w100",
+                "W_mm": 100.0,
+                "M_kg_s": [0.14],
+                "length_m": 0.5,
+                "cells_x": 16,
+                "cells_y": 8,
+                "end_time_s": 3.0,
+            }
+        ],
+        stations_m=[0.1],
+    )
+    config["x3"].update(
+        wavelengths_m=[0.03, 0.2],
+        cells_per_wavelength=32,
+        end_time_s=0.2,
+        output_interval_s=0.05,
+        dispersion_points=20,
+        roll_waves={
+            "length_m": 0.5,
+            "cells_x": 50,
+            "amplitude": 0.02,
+            "period_s": 0.5,
+            "end_time_s": 1.0,
+            "output_interval_s": 0.25,
+        },
+    )
     config["x4"].update(length_m=0.5, cells_x=20, cells_y=8, end_time_s=0.4, output_interval_s=0.1)
     config["experiment_fit"].update(theories=["depth-averaged", "full"], resolution=2)
     config["x5"].update(
-        fits=[{"walls": "common", "model": "constant"}, {"walls": "common", "model": "constant", "min_static_deg": 3.3},
-              {"walls": "depth-averaged", "model": "constant"}],
-        constant_sweep={"min_deg": 0.0, "max_deg": 10.0, "points": 2}, levels=[1, 2], y_points=5,
+        fits=[
+            {"walls": "common", "model": "constant"},
+            {"walls": "common", "model": "constant", "min_static_deg": 3.3},
+            {"walls": "depth-averaged", "model": "constant"},
+        ],
+        constant_sweep={"min_deg": 0.0, "max_deg": 10.0, "points": 2},
+        levels=[1, 2],
+        y_points=5,
     )
     config["validity_map"].update(
-        walls=["no-slip"], slope_deg=[26.0, 28.0], eps_min=0.1, eps_max=1.0, eps_per_decade=1,
-        levels=[1, 2, 4], y_points=11,
+        walls=["no-slip"],
+        slope_deg=[26.0, 28.0],
+        eps_min=0.1,
+        eps_max=1.0,
+        eps_per_decade=1,
+        levels=[1, 2, 4],
+        y_points=11,
     )
     return config
 
@@ -88,14 +123,13 @@ class Run:
 
 def snakemake_process(workdir, *arguments, cores: int = 2) -> subprocess.CompletedProcess:
     """``snakemake --cores N arguments`` as its own process in ``workdir``, output captured."""
-    return subprocess.run(
-        [*SNAKEMAKE, "--cores", str(cores), *arguments], cwd=workdir, capture_output=True, text=True
-    )
+    return subprocess.run([*SNAKEMAKE, "--cores", str(cores), *arguments], cwd=workdir, capture_output=True, text=True)
 
 
 def snakemake(workdir, *arguments, cores: int = 2) -> Run:
     """``snakemake --cores N arguments`` in ``workdir`` through Snakemake's command-line entry
-    point, in this process (a new interpreter costs a second); its jobs run as processes."""
+    point, in this process (a new interpreter costs a second); its jobs run as processes.
+    """
     console = io.StringIO()
     search_path = list(sys.path)  # the Snakefile puts the workdir's src/ first; take it off again
     status = 0
@@ -123,7 +157,7 @@ def job_counts(console: str) -> dict[str, int]:
     lines = console.splitlines()
     start = next(k for k, line in enumerate(lines) if line.split() == ["job", "count"])
     counts = {}
-    for line in lines[start + 2:]:
+    for line in lines[start + 2 :]:
         fields = line.split()
         if len(fields) != 2 or fields[0] == "total":
             break
@@ -143,8 +177,10 @@ def parsed_workflow(workdir: Path, configfile: Path | None = None, targets: list
     try:
         with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
             workflow_api = api.workflow(
-                resource_settings=ResourceSettings(cores=1), config_settings=settings,
-                snakefile=Path(workdir) / "workflow" / "Snakefile", workdir=Path(workdir),
+                resource_settings=ResourceSettings(cores=1),
+                config_settings=settings,
+                snakefile=Path(workdir) / "workflow" / "Snakefile",
+                workdir=Path(workdir),
             )
             workflow_api.dag(DAGSettings(targets=set(targets or ())))
             return workflow_api._workflow
@@ -173,12 +209,16 @@ def planned(dag) -> dict[str, int]:
 
 def cold_run(shared: Path) -> None:
     """Build ``shared/completed`` from clean with the small config and write ``cold_run.json``
-    (exit status, seconds, the end of the console output) when done."""
+    (exit status, seconds, the end of the console output) when done.
+    """
     workdir = make_workdir(shared / "completed", small_config())
     start = time.perf_counter()
     run = snakemake_process(workdir)
-    result = {"returncode": run.returncode, "seconds": time.perf_counter() - start,
-              "console": (run.stdout + run.stderr)[-3000:]}
+    result = {
+        "returncode": run.returncode,
+        "seconds": time.perf_counter() - start,
+        "console": (run.stdout + run.stderr)[-3000:],
+    }
     partial = shared / "cold_run.json.partial"
     partial.write_text(json.dumps(result))
     partial.replace(shared / "cold_run.json")
@@ -189,8 +229,15 @@ if __name__ == "__main__":  # started in the background by tests/conftest.py
 
 
 SLURM_PROFILE = "workflow/profiles/slurm"
-LOCAL_SLURM = ("--workflow-profile", "none", "--default-resources", "slurm_account=none", "slurm_partition=debug",
-               "--slurm-init-seconds-before-status-checks", "3")
+LOCAL_SLURM = (
+    "--workflow-profile",
+    "none",
+    "--default-resources",
+    "slurm_account=none",
+    "slurm_partition=debug",
+    "--slurm-init-seconds-before-status-checks",
+    "3",
+)
 """What a run on the local one-node SLURM adds to the profile, as the README's "Running on a
 cluster" does: no workflow profile (workflow/profiles/default is for local runs), the local
 account and partition, and a first status check after 3 s instead of 20 s."""
@@ -201,8 +248,9 @@ def slurm_absent() -> str | None:
     if shutil.which("sinfo") is None or shutil.which("sbatch") is None:
         return "SLURM is absent: no sinfo/sbatch on PATH (.ci/run starts a local one)"
     try:
-        probe = subprocess.run(["sinfo", "--noheader", "--responding", "--format=%a %t"],
-                               capture_output=True, text=True, timeout=20)
+        probe = subprocess.run(
+            ["sinfo", "--noheader", "--responding", "--format=%a %t"], capture_output=True, text=True, timeout=20
+        )
     except subprocess.TimeoutExpired:
         return "SLURM is absent: sinfo did not answer within 20 s"
     if probe.returncode != 0:
@@ -216,8 +264,14 @@ def slurm_snakemake(workdir, *arguments, timeout_s: float = 900, env: dict | Non
     """``snakemake --profile workflow/profiles/slurm`` on the local SLURM in ``workdir``, as its own
     process. On timeout it gets SIGINT (SIGTERM only makes Snakemake wait for its jobs).
     """
-    process = subprocess.Popen([*SNAKEMAKE, "--profile", SLURM_PROFILE, *LOCAL_SLURM, *arguments], cwd=workdir,
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    process = subprocess.Popen(
+        [*SNAKEMAKE, "--profile", SLURM_PROFILE, *LOCAL_SLURM, *arguments],
+        cwd=workdir,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        env=env,
+    )
     try:
         console, _ = process.communicate(timeout=timeout_s)
     except subprocess.TimeoutExpired:
@@ -258,7 +312,18 @@ def slurm_states(job_ids) -> dict[int, str]:
     """SLURM job id → state (``COMPLETED``, ``FAILED``, ...) as ``squeue --states=all`` lists it
     (finished jobs stay listed for MinJobAge seconds).
     """
-    listing = subprocess.run(["squeue", "--noheader", "--states=all", "--format=%i %T", "--sort=i",
-                              "--jobs=" + ",".join(str(j) for j in job_ids)],
-                             capture_output=True, text=True, timeout=30, check=True)
+    listing = subprocess.run(
+        [
+            "squeue",
+            "--noheader",
+            "--states=all",
+            "--format=%i %T",
+            "--sort=i",
+            "--jobs=" + ",".join(str(j) for j in job_ids),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=30,
+        check=True,
+    )
     return {int(i): state for i, state in (line.split() for line in listing.stdout.splitlines())}

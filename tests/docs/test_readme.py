@@ -22,7 +22,6 @@ import pytest
 from snakemake.cli import main as snakemake_main
 
 from chuteflow.cli import main as chuteflow_main
-
 from workflow_runs import REPOSITORY, make_workdir
 
 pytestmark = pytest.mark.pipeline
@@ -38,7 +37,9 @@ def code_blocks(language: str) -> list[str]:
 def shell_commands() -> list[str]:
     """Each non-empty, non-comment line of the README's bash blocks."""
     return [
-        line.strip() for block in code_blocks("bash") for line in block.splitlines()
+        line.strip()
+        for block in code_blocks("bash")
+        for line in block.splitlines()
         if line.strip() and not line.strip().startswith("#")
     ]
 
@@ -61,8 +62,9 @@ def fast_variant(command: str) -> str | None:
         return command + " --collect-only -q -n 0 tests/docs/test_readme.py"
     if command.startswith(".venv/bin/snakemake") and "--report" not in command:
         return command + " --dry-run"
-    if command.startswith((".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow",
-                           ".venv/bin/python -c")):
+    if command.startswith(
+        (".venv/bin/chuteflow", ".venv/bin/snakemake --report", ".venv/bin/python -m chuteflow", ".venv/bin/python -c")
+    ):
         return command
     return None
 
@@ -87,7 +89,8 @@ def run_in_process(command: list[str], workdir: Path) -> int:
 @pytest.fixture(scope="module")
 def readme_workdir(tmp_path_factory):
     """A fresh copy of the repository's workflow, tests and metadata (as after a clone), with the
-    reference tables as its results so that ``chuteflow check`` has something to check."""
+    reference tables as its results so that ``chuteflow check`` has something to check.
+    """
     workdir = make_workdir(tmp_path_factory.mktemp("readme") / "repo")
     for name in ("tests", "constraints.txt", "pyproject.toml", "README.md"):
         source = REPOSITORY / name
@@ -115,8 +118,11 @@ def check_command(command: str, workdir: Path, capfd) -> None:
         assert status == 0, f"{variant}\n{output.out[-2000:]}\n{output.err[-2000:]}"
         return
     run = subprocess.run(
-        ["bash", "-c", variant.replace(".venv/bin/", f"{BIN}/")], cwd=workdir,
-        capture_output=True, text=True, timeout=300,
+        ["bash", "-c", variant.replace(".venv/bin/", f"{BIN}/")],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
     assert run.returncode == 0, f"{variant}\n{run.stdout[-2000:]}\n{run.stderr[-2000:]}"
 

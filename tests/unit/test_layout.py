@@ -46,7 +46,9 @@ def violations(package: Path, rank: dict[str, int]) -> list[str]:
             if other not in rank:
                 problems.append(f"{path.relative_to(package)} imports chuteflow.{other}, not in the layout")
             elif rank[other] >= rank[own]:
-                problems.append(f"{path.relative_to(package)} (layer {rank[own]}) imports {other}/ (layer {rank[other]})")
+                problems.append(
+                    f"{path.relative_to(package)} (layer {rank[own]}) imports {other}/ (layer {rank[other]})"
+                )
     return problems
 
 
@@ -67,9 +69,11 @@ def test_imports_run_down_the_layers():
 
 
 def test_a_wrong_way_or_sideways_import_is_reported(tmp_path):
-    for name, source in {"physics": "from chuteflow.figures import captions\n",
-                         "steady": "import chuteflow.unsteady.flux\n",
-                         "figures": "from chuteflow.physics import walls\n"}.items():
+    for name, source in {
+        "physics": "from chuteflow.figures import captions\n",
+        "steady": "import chuteflow.unsteady.flux\n",
+        "figures": "from chuteflow.physics import walls\n",
+    }.items():
         (tmp_path / name).mkdir()
         (tmp_path / name / "module.py").write_text(source)
     assert violations(tmp_path, layers()) == [

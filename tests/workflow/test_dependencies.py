@@ -17,9 +17,9 @@ from pathlib import Path
 
 import pytest
 
-from chuteflow.reproducibility.import_graph import module_path
 from chuteflow.figures import figure
 from chuteflow.pipeline import builder_module
+from chuteflow.reproducibility.import_graph import module_path
 from workflow_runs import FIGURES, REPOSITORY, parsed_workflow, planned, planned_jobs, workflow_dag
 
 pytestmark = pytest.mark.pipeline
@@ -86,7 +86,8 @@ def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
 def edited_run(completed, tmp_path_factory):
     """One copy of the completed run for the edits (per test worker), its workflow parsed once
     and its job graph: (workdir, workflow, dag).  Each test undoes its edit; at the end nothing
-    may be planned."""
+    may be planned.
+    """
     workdir = tmp_path_factory.mktemp("edits") / "completed"
     shutil.copytree(completed[0], workdir, symlinks=True)
     with contextlib.chdir(workdir):

@@ -58,8 +58,10 @@ def test_a_cold_run_builds_every_figure_table_and_the_manifest(completed):
         np.testing.assert_array_equal(line.get_xydata(), group[["y_hat", "u_hat"]].to_numpy())
     checks = pd.read_csv(workdir / "results" / "tables" / "uf_checks.csv")
     assert sorted(zip(checks["case"], checks["theory"])) == [
-        ("narrow_no_slip", "depth-averaged"), ("narrow_no_slip", "full"),
-        ("wide_slip", "depth-averaged"), ("wide_slip", "full"),
+        ("narrow_no_slip", "depth-averaged"),
+        ("narrow_no_slip", "full"),
+        ("wide_slip", "depth-averaged"),
+        ("wide_slip", "full"),
     ]
     assert checks["rounds_to_paper"].dtype == bool
     # The depth-averaged values do not depend on the small config's coarse meshes: 0.982474
@@ -84,17 +86,31 @@ def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(comp
     workdir, _ = completed
     tables = workdir / "results" / "tables"
     fed = pd.read_csv(tables / "x2_fed_chute.csv")
-    assert {"W_mm", "slope_deg", "zeta_w_deg", "M_kg_s", "h_inf_mm", "h_inf_error_mm", "development_length_m",
-            "h0_theory_mm", "difference_mm"} <= set(fed.columns)
+    assert {
+        "W_mm",
+        "slope_deg",
+        "zeta_w_deg",
+        "M_kg_s",
+        "h_inf_mm",
+        "h_inf_error_mm",
+        "development_length_m",
+        "h0_theory_mm",
+        "difference_mm",
+    } <= set(fed.columns)
     assert (fed["h_inf_error_mm"] > 0).all() and fed["agrees_within_error"].dtype == bool
     growth = pd.read_csv(tables / "x3_growth_rates.csv")
-    assert {"slope_deg", "h0_mm", "wavelength_m", "viscous", "sigma_measured_s", "sigma_theory_s"} <= set(growth.columns)
+    assert {"slope_deg", "h0_mm", "wavelength_m", "viscous", "sigma_measured_s", "sigma_theory_s"} <= set(
+        growth.columns
+    )
     assert sorted(growth["viscous"].unique()) == [False, True]
     relaxation = pd.read_csv(tables / "x1_relaxation.csv")
     assert sorted(relaxation["case"]) == ["w100_coulomb", "w100_no_slip"]
     assert (relaxation["efolding_time_s"] > 0).all()
     assert sorted(pd.read_csv(tables / "x4_front_speeds.csv")["case"]) == [
-        "inviscid_coulomb", "viscous_coulomb", "viscous_no_slip"]
+        "inviscid_coulomb",
+        "viscous_coulomb",
+        "viscous_no_slip",
+    ]
     animation = workdir / "results" / "figures" / "x4.gif"
     assert animation.read_bytes()[:6] == b"GIF89a"
     manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
@@ -106,7 +122,8 @@ def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(comp
 
 def test_a_cold_run_builds_the_x5_tables_one_row_per_pair_and_fit(completed):
     """Figure X5: a row per configured pair and fit, the discrepancy with its error estimate,
-    its profiles on both channels and the constant sweep."""
+    its profiles on both channels and the constant sweep.
+    """
     workdir, _ = completed
     tables = workdir / "results" / "tables"
     settings = small_config()["x5"]
@@ -128,9 +145,6 @@ def test_a_no_op_run_does_nothing_in_seconds(completed_copy):
     assert run.returncode == 0
     assert "Nothing to be done" in run.stdout + run.stderr
     assert time.perf_counter() - start < 20
-
-
-
 
 
 def test_two_cold_runs_give_identical_tables_and_figures(completed, tmp_path):
@@ -157,7 +171,9 @@ def test_two_cold_runs_give_identical_tables_and_figures(completed, tmp_path):
 def test_one_figure_target_builds_only_what_it_needs(workdir):
     assert planned_jobs(workdir, "results/figures/fig03.pdf") == {"fig03_profiles": 1, "figure": 1}
     assert planned(workflow_dag(workdir, ["results/figures/fig07.pdf"])) == {
-        "full_rheology_case": 2, "fig07_depth_averaged": 1, "figure": 1
+        "full_rheology_case": 2,
+        "fig07_depth_averaged": 1,
+        "figure": 1,
     }
 
 
@@ -168,8 +184,13 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
     config["full_rheology"].update(levels=[4, 8, 16])
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     target = "results/cases/narrow_no_slip/summary.csv"
-    process = subprocess.Popen([*SNAKEMAKE, "--cores", "1", target], cwd=workdir, start_new_session=True,
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    process = subprocess.Popen(
+        [*SNAKEMAKE, "--cores", "1", target],
+        cwd=workdir,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     log = workdir / "logs" / "cases" / "narrow_no_slip.log"
     deadline = time.monotonic() + 60
     while not log.exists() and time.monotonic() < deadline:
@@ -196,12 +217,21 @@ def test_a_killed_solve_leaves_nothing_a_rerun_accepts(workdir):
         pytest.param(lambda c: c["fig03"].update(eps="wide"), "wide", id="wrong-type"),
         pytest.param(lambda c: c["fig03"].update(zeta_w_deg=[95.0]), "95.0", id="angle-out-of-range"),
         pytest.param(lambda c: c["material"].update(bta=0.1), "bta", id="misspelled-material"),
-        pytest.param(lambda c: c["fig03"].update(slope_deg=30.0), "config key fig03.slope_deg: slope_deg = 30",
-                     id="ill-posed-slope"),
-        pytest.param(lambda c: c["fig09"]["series"][0].update(slope_deg=18.0), "fig09.series[0].slope_deg",
-                     id="ill-posed-series-slope"),
-        pytest.param(lambda c: c["material"].update(solid_fraction=1.5), "config key material: solid_fraction",
-                     id="material-out-of-range"),
+        pytest.param(
+            lambda c: c["fig03"].update(slope_deg=30.0),
+            "config key fig03.slope_deg: slope_deg = 30",
+            id="ill-posed-slope",
+        ),
+        pytest.param(
+            lambda c: c["fig09"]["series"][0].update(slope_deg=18.0),
+            "fig09.series[0].slope_deg",
+            id="ill-posed-series-slope",
+        ),
+        pytest.param(
+            lambda c: c["material"].update(solid_fraction=1.5),
+            "config key material: solid_fraction",
+            id="material-out-of-range",
+        ),
     ],
 )
 def test_invalid_config_fails_when_the_workflow_is_parsed_naming_the_key(workdir, change, named):
@@ -233,12 +263,18 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
     empty_fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
     assert empty_fit.empty and "ci_low" in empty_fit.columns
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(MASS_FLUX_ROWS)
-    run = snakemake(workdir, "results/tables/experiment_misfit.csv", "results/tables/fig09_mass_flux.csv",
-                    "results/tables/experiment_fit.csv")
+    run = snakemake(
+        workdir,
+        "results/tables/experiment_misfit.csv",
+        "results/tables/fig09_mass_flux.csv",
+        "results/tables/experiment_fit.csv",
+    )
     assert run.returncode == 0, run.stdout[-3000:]
     fit = pd.read_csv(workdir / "results" / "tables" / "experiment_fit.csv")
     assert fit[["theory", "model", "parameter", "points"]].values.tolist() == [
-        ["depth-averaged", "constant", "zeta_w_deg", 2], ["full", "constant", "zeta_w_deg", 2]]
+        ["depth-averaged", "constant", "zeta_w_deg", 2],
+        ["full", "constant", "zeta_w_deg", 2],
+    ]
     assert fit["resolution"].isna().tolist() == [True, False] and fit["resolution"].iloc[1] == 2
     assert np.isnan(fit["mesh_error"].iloc[0])  # the depth-averaged theory has no mesh
     misfit = pd.read_csv(workdir / "results" / "tables" / "experiment_misfit.csv")
@@ -250,7 +286,8 @@ def test_a_measured_file_adds_points_theory_and_misfit(completed_copy):
 
 def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(completed_copy):
     """Checked when the workflow is parsed: every run fails, the console lists every bad cell,
-    no job runs, and the tables of the last good run stay; a fixed file runs again."""
+    no job runs, and the tables of the last good run stay; a fixed file runs again.
+    """
     workdir = completed_copy
     bad = MASS_FLUX_ROWS.replace("5.0,0.07", "-5.0,0.07").replace("50,27,3.0", "50,35,3.0")
     (workdir / "data" / "experiments" / "mass_flux.csv").write_text(bad)
@@ -270,7 +307,9 @@ def test_a_failing_jobs_log_reaches_the_console(workdir):
     """The default profile sets show-failed-logs: the traceback is printed, not only the log's path."""
     builders = workdir / "src" / "chuteflow" / "pipeline" / "depth_averaged.py"
     header = "def fig02_profiles(settings, material, inputs):\n"
-    builders.write_text(builders.read_text().replace(header, header + "    raise RuntimeError('a deliberate failure')\n"))
+    builders.write_text(
+        builders.read_text().replace(header, header + "    raise RuntimeError('a deliberate failure')\n")
+    )
     run = snakemake(workdir, "results/tables/fig02_profiles.csv")
     assert run.returncode != 0
     assert "RuntimeError: a deliberate failure" in run.stdout + run.stderr
@@ -291,15 +330,19 @@ def test_workflow_is_lint_clean_and_formatted():
     assert lint.returncode == 0, lint.stdout
     formatted = subprocess.run(
         [sys.executable, "-m", "snakefmt", "--check", "workflow"],
-        cwd=REPOSITORY, capture_output=True, text=True,
+        cwd=REPOSITORY,
+        capture_output=True,
+        text=True,
     )
     assert formatted.returncode == 0, formatted.stderr
 
 
 def test_nested_command_line_overrides_are_read_as_values(workdir):
     """``--config`` hands nested values over as text; they validate like the same values in the file."""
-    override = 'fig03={"slope_deg": 28.0, "eps": 0.2, "zeta_w_deg": [0, 3, 6], "y_points": 21, ' \
+    override = (
+        'fig03={"slope_deg": 28.0, "eps": 0.2, "zeta_w_deg": [0, 3, 6], "y_points": 21, '
         '"inset_zeta_w_max_deg": 20, "inset_points": 9}'
+    )
     assert planned_jobs(workdir, "results/tables/fig03_profiles.csv", "--config", override) == {"fig03_profiles": 1}
     bad = snakemake(workdir, "--dry-run", "--config", override.replace("28.0", "31.0"))
     assert bad.returncode != 0 and "config key fig03.slope_deg: slope_deg = 31" in bad.stdout + bad.stderr

@@ -6,8 +6,8 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
-from chuteflow.reproducibility.artefacts import write_artefact  # noqa: E402
 from chuteflow.pipeline import build_tables  # noqa: E402
+from chuteflow.reproducibility.artefacts import write_artefact  # noqa: E402
 
 tables = build_tables(
     snakemake.rule, snakemake.params.settings, snakemake.params.material, dict(snakemake.input.items())

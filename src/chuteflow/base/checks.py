@@ -40,9 +40,7 @@ def require_within(name: str, values, low: float, high: float) -> np.ndarray:
     array = np.asarray(values, dtype=float)
     bad = ~np.isfinite(array) | (array < low) | (array > high)
     if np.any(bad):
-        raise ValueError(
-            f"{name} = {array[bad].ravel()[0]:g} is outside the valid range [{low:g}, {high:g}]"
-        )
+        raise ValueError(f"{name} = {array[bad].ravel()[0]:g} is outside the valid range [{low:g}, {high:g}]")
     return array
 
 
@@ -68,9 +66,7 @@ def require_in_range(
         left = "(" if low_open else "["
         right = ")" if high_open else "]"
         reason = f": {why}" if why else ""
-        raise ValueError(
-            f"{name} = {number:g} is outside the valid range {left}{low:g}, {high:g}{right}{reason}"
-        )
+        raise ValueError(f"{name} = {number:g} is outside the valid range {left}{low:g}, {high:g}{right}{reason}")
     return number
 
 

@@ -8,6 +8,7 @@ import math
 
 from chuteflow.base.checks import require_in_range
 
+
 def aspect_ratios(eps_min: float, eps_max: float, per_decade: int) -> list[float]:
     """ε = 10^(k/``per_decade``) for every integer k with ``eps_min`` ≤ ε ≤ ``eps_max``.
 

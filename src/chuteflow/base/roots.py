@@ -21,8 +21,15 @@ def _ratio(numerator: float, denominator: float) -> float:
     return numerator / denominator
 
 
-def brentq(f: Callable[[float], float], a: float, b: float, *, xtol: float = 2e-12,
-           rtol: float = 8.881784197001252e-16, maxiter: int = 100) -> float:
+def brentq(
+    f: Callable[[float], float],
+    a: float,
+    b: float,
+    *,
+    xtol: float = 2e-12,
+    rtol: float = 8.881784197001252e-16,
+    maxiter: int = 100,
+) -> float:
     """A root of ``f`` in [``a``, ``b``], where ``f(a)`` and ``f(b)`` differ in sign.
 
     Converged when the bracket is narrower than ``xtol + rtol·|x|``.  Raises ``ValueError`` if

@@ -21,7 +21,6 @@ DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
 
 
-
 class _Parser(argparse.ArgumentParser):
     """An argument parser whose errors are a single line on stderr and exit status 2."""
 
@@ -64,7 +63,11 @@ def _wall(text: str):
 
 def _add_material_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--material", type=_material_override, action="append", default=[], metavar="KEY=VALUE",
+        "--material",
+        type=_material_override,
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
         help="override a Table 1 value (repeatable), e.g. --material beta=0.136; "
         "keys are the fields of chuteflow.physics.material.Material",
     )
@@ -73,15 +76,14 @@ def _add_material_argument(parser: argparse.ArgumentParser) -> None:
 def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     channel = parser.add_mutually_exclusive_group(required=True)
     channel.add_argument("--eps", type=float, help="aspect ratio ε = h₀/W (> 0)")
-    channel.add_argument(
-        "--width-mm", type=float, help="channel width W in mm (with --thickness-mm, instead of --eps)"
-    )
+    channel.add_argument("--width-mm", type=float, help="channel width W in mm (with --thickness-mm, instead of --eps)")
     parser.add_argument("--thickness-mm", type=float, help="flow thickness h₀ in mm (with --width-mm)")
+    parser.add_argument("--slope", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)")
     parser.add_argument(
-        "--slope", type=float, required=True, help="slope angle ζ in degrees, in (ζ₁, ζ₂)"
-    )
-    parser.add_argument(
-        "--wall", type=_wall, required=True, metavar="WALL",
+        "--wall",
+        type=_wall,
+        required=True,
+        metavar="WALL",
         help="the sidewalls: no-slip (4.19), frictionless, a Coulomb angle ζ_w in degrees in [0, 90) "
         "(4.20)-(4.21), or the rate-strengthening law static=DEG,dynamic=DEG,scale=S, "
         "μ_w(û) = tan ζ_w1 + (tan ζ_w2 − tan ζ_w1) |û|/(S + |û|), S in units of ū₀",
@@ -89,7 +91,9 @@ def _add_case_arguments(parser: argparse.ArgumentParser) -> None:
     )
     _add_material_argument(parser)
     parser.add_argument(
-        "--profile", type=Path, metavar="FILE.csv",
+        "--profile",
+        type=Path,
+        metavar="FILE.csv",
         help=f"write û(ŷ) at {DEFAULT_PROFILE_POINTS} equally spaced ŷ in [0, 1] "
         "(and û_s(ŷ), the surface velocity); in m/s too with --width-mm",
     )
@@ -165,8 +169,12 @@ def _depth_averaged(args: argparse.Namespace) -> dict:
     solution = channel.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
-        _write_profile(args.profile, channel, y_hat, {"u_hat": solution.depth_averaged_velocity(y_hat),
-                                                      "us_hat": solution.surface_velocity(y_hat)})
+        _write_profile(
+            args.profile,
+            channel,
+            y_hat,
+            {"u_hat": solution.depth_averaged_velocity(y_hat), "us_hat": solution.surface_velocity(y_hat)},
+        )
     return {
         "theory": DEPTH_AVERAGED,
         "eps": solution.eps,
@@ -187,12 +195,16 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
 
     _add_case_arguments(parser)
     parser.add_argument(
-        "--resolution", type=int, default=DEFAULT_RESOLUTION,
+        "--resolution",
+        type=int,
+        default=DEFAULT_RESOLUTION,
         help="finest mesh level, a multiple of 4; levels /4 and /2 give the error estimate "
         f"(default {DEFAULT_RESOLUTION})",
     )
     parser.add_argument(
-        "--regularisation", type=float, default=DEFAULT_REGULARISATION,
+        "--regularisation",
+        type=float,
+        default=DEFAULT_REGULARISATION,
         help="strain-rate regularisation r; the solution is continued to r/10 for its error "
         f"(default {DEFAULT_REGULARISATION:g})",
     )
@@ -201,14 +213,18 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
 def _full(args: argparse.Namespace) -> dict:
     import numpy as np
 
-    from chuteflow.steady import full_rheology
     from chuteflow.cli.progress import Progress
+    from chuteflow.steady import full_rheology
 
     channel = _channel(args)
     reporter = Progress("chuteflow full")
     estimate = full_rheology.solve_with_error_estimate(
-        channel.eps, channel.slope_deg, channel.wall, material=channel.material,
-        resolution=args.resolution, regularisation=args.regularisation,
+        channel.eps,
+        channel.slope_deg,
+        channel.wall,
+        material=channel.material,
+        resolution=args.resolution,
+        regularisation=args.regularisation,
         progress=lambda level, iteration, residual: reporter.report(
             f"mesh level {level}, Newton iteration {iteration}, residual {residual:.2e}"
         ),
@@ -216,8 +232,12 @@ def _full(args: argparse.Namespace) -> dict:
     solution = estimate.solution
     if args.profile:
         y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
-        _write_profile(args.profile, channel, y_hat, {"u_hat": solution.depth_averaged_velocity(y_hat),
-                                                      "us_hat": solution.surface_velocity(y_hat)})
+        _write_profile(
+            args.profile,
+            channel,
+            y_hat,
+            {"u_hat": solution.depth_averaged_velocity(y_hat), "us_hat": solution.surface_velocity(y_hat)},
+        )
     return {**estimate.summary(), **_si_quantities(channel, solution.u_f, solution.u_surface_centre)}
 
 
@@ -235,21 +255,37 @@ def _simulate(args: argparse.Namespace) -> dict:
 
 def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
     from chuteflow.measured.fitting import MODELS
-    from chuteflow.steady.theory import THEORIES
     from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION
+    from chuteflow.steady.theory import THEORIES
 
-    parser.add_argument("--surface-velocity", type=Path, metavar="FILE.csv",
-                        help="surface velocities u_s(y) (schema: data/experiments/README.md)")
-    parser.add_argument("--mass-flux", type=Path, metavar="FILE.csv",
-                        help="mass fluxes M(h₀) (schema: data/experiments/README.md)")
-    parser.add_argument("--model", choices=MODELS, default=MODELS[0],
-                        help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)")
-    parser.add_argument("--theory", choices=THEORIES, default=THEORIES[0],
-                        help="the theory fitted: depth-averaged (4.17)-(4.21) or the full μ(I) "
-                        f"cross-section (6.24)-(6.30) (default {THEORIES[0]})")
-    parser.add_argument("--resolution", type=int,
-                        help="mesh level of --theory full; the estimates' mesh error is their change "
-                        f"at twice the level (default {DEFAULT_RESOLUTION})")
+    parser.add_argument(
+        "--surface-velocity",
+        type=Path,
+        metavar="FILE.csv",
+        help="surface velocities u_s(y) (schema: data/experiments/README.md)",
+    )
+    parser.add_argument(
+        "--mass-flux", type=Path, metavar="FILE.csv", help="mass fluxes M(h₀) (schema: data/experiments/README.md)"
+    )
+    parser.add_argument(
+        "--model",
+        choices=MODELS,
+        default=MODELS[0],
+        help="fit a constant ζ_w, or the wall law's static, dynamic and scale (default constant)",
+    )
+    parser.add_argument(
+        "--theory",
+        choices=THEORIES,
+        default=THEORIES[0],
+        help="the theory fitted: depth-averaged (4.17)-(4.21) or the full μ(I) "
+        f"cross-section (6.24)-(6.30) (default {THEORIES[0]})",
+    )
+    parser.add_argument(
+        "--resolution",
+        type=int,
+        help="mesh level of --theory full; the estimates' mesh error is their change "
+        f"at twice the level (default {DEFAULT_RESOLUTION})",
+    )
     _add_material_argument(parser)
     parser.add_argument("--plot", type=Path, metavar="FILE.png", help="draw the data and the fit")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -257,8 +293,8 @@ def _add_fit_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _fit(args: argparse.Namespace) -> dict:
     from chuteflow.measured import fitting
-    from chuteflow.measured.observations import observations
     from chuteflow.measured.misfit import load_measurements
+    from chuteflow.measured.observations import observations
     from chuteflow.measured.schemas import MASS_FLUX, SURFACE_VELOCITY
 
     if args.surface_velocity is None and args.mass_flux is None:
@@ -267,8 +303,10 @@ def _fit(args: argparse.Namespace) -> dict:
         raise UsageError(f"--resolution is the mesh level of --theory full, not of --theory {args.theory}")
     material = _material(args.material)
     tables = {}
-    for option, schema, path in (("--surface-velocity", SURFACE_VELOCITY, args.surface_velocity),
-                                 ("--mass-flux", MASS_FLUX, args.mass_flux)):
+    for option, schema, path in (
+        ("--surface-velocity", SURFACE_VELOCITY, args.surface_velocity),
+        ("--mass-flux", MASS_FLUX, args.mass_flux),
+    ):
         if path is None:
             continue
         try:
@@ -293,16 +331,22 @@ def _print_fit(result: dict) -> int:
     print(f"model         {result['model']} wall friction")
     for name, estimate in result["parameters"].items():
         if estimate["identifiable"]:
-            mesh = (f", mesh error {estimate['mesh_error']:.2g} (change at level "
-                    f"{result['mesh_check_resolution']})") if full else ""
-            print(f"{name:<13} {estimate['value']:.6g}   95 % interval "
-                  f"[{estimate['ci_low']:.6g}, {estimate['ci_high']:.6g}]{mesh}")
+            mesh = (
+                (f", mesh error {estimate['mesh_error']:.2g} (change at level {result['mesh_check_resolution']})")
+                if full
+                else ""
+            )
+            print(
+                f"{name:<13} {estimate['value']:.6g}   95 % interval "
+                f"[{estimate['ci_low']:.6g}, {estimate['ci_high']:.6g}]{mesh}"
+            )
         else:
             print(f"{name:<13} not identifiable: {estimate['note']}")
-    print(f"residual_rms  {result['residual_rms']:.6g}"
-          f" ({'in units of the measured uncertainties' if result['weighted'] else 'scaled with u0 or M0'})"
-          + (f"; {result['residual_rms_refined']:.6g} at mesh level {result['mesh_check_resolution']}"
-             if full else ""))
+    print(
+        f"residual_rms  {result['residual_rms']:.6g}"
+        f" ({'in units of the measured uncertainties' if result['weighted'] else 'scaled with u0 or M0'})"
+        + (f"; {result['residual_rms_refined']:.6g} at mesh level {result['mesh_check_resolution']}" if full else "")
+    )
     print(f"points        {result['points']}")
     if "plot" in result:
         print(f"plot          {result['plot']}")
@@ -313,8 +357,12 @@ def _add_check_arguments(parser: argparse.ArgumentParser) -> None:
     from chuteflow.reproducibility.reference import RESULTS_DIR
 
     parser.add_argument("--results", type=Path, default=RESULTS_DIR, help="new tables")
-    parser.add_argument("--reference", type=Path, required=True,
-                        help="the folder of reference tables (this repository's: tests/reference/tables)")
+    parser.add_argument(
+        "--reference",
+        type=Path,
+        required=True,
+        help="the folder of reference tables (this repository's: tests/reference/tables)",
+    )
     parser.add_argument("--update", action="store_true", help="replace the references by the new tables")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
 
@@ -324,15 +372,19 @@ def _check(args: argparse.Namespace) -> dict:
 
     if args.update:
         names = reference.update(args.results, args.reference)
-        return {"updated": names, "reference": str(args.reference),
-                "message": f"updated {len(names)} reference tables in {args.reference}"}
+        return {
+            "updated": names,
+            "reference": str(args.reference),
+            "message": f"updated {len(names)} reference tables in {args.reference}",
+        }
     problems = reference.check(args.results, args.reference)
     return {
         "ok": not problems,
         "results": str(args.results),
         "reference": str(args.reference),
         "problems": problems,
-        "message": f"{len(problems)} difference(s) from the reference tables" if problems
+        "message": f"{len(problems)} difference(s) from the reference tables"
+        if problems
         else f"all tables in {args.results} match {args.reference}",
     }
 
@@ -363,19 +415,27 @@ COMMANDS: dict[str, Command] = {
     ),
     "full": Command(
         "solve the full mu(I) cross-section (6.24)-(6.30) for one case, with an error estimate",
-        _add_full_arguments, _full,
+        _add_full_arguments,
+        _full,
     ),
     "simulate": Command(
         "run a time-dependent scenario of (3.7)-(3.9) and write its fields as netCDF",
-        _add_simulate_arguments, _simulate,
+        _add_simulate_arguments,
+        _simulate,
     ),
     "fit": Command(
         "fit the wall friction of either theory to measured surface velocities and/or "
-        "mass fluxes, with 95 percent intervals", _add_fit_arguments, _fit, _print_fit,
+        "mass fluxes, with 95 percent intervals",
+        _add_fit_arguments,
+        _fit,
+        _print_fit,
     ),
     "check": Command(
         "compare results/tables with the reference tables (per-column tolerances)",
-        _add_check_arguments, _check, _print_check, lambda result: not result.get("ok", True),
+        _add_check_arguments,
+        _check,
+        _print_check,
+        lambda result: not result.get("ok", True),
     ),
 }
 

@@ -6,7 +6,8 @@ import time
 
 class Progress:
     """Prints ``prefix: message`` on stderr once a run has lasted ``delay`` seconds, then at most
-    every ``every`` seconds; quick runs print nothing."""
+    every ``every`` seconds; quick runs print nothing.
+    """
 
     def __init__(self, prefix: str, *, delay: float = 2.0, every: float = 1.0) -> None:
         self.prefix = prefix

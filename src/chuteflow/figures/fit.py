@@ -13,20 +13,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from chuteflow.steady.channel import MM  # noqa: E402
 from chuteflow.measured.fitting import FitResult, predict, solution_for  # noqa: E402
 from chuteflow.measured.observations import Observations  # noqa: E402
+from chuteflow.steady.channel import MM  # noqa: E402
 
 
 def _label(channel) -> str:
-    return (f"W = {channel.width_m / MM:g} mm, h₀ = {channel.thickness_m / MM:g} mm, "
-            f"ζ = {channel.slope_deg:g}°")
+    return f"W = {channel.width_m / MM:g} mm, h₀ = {channel.thickness_m / MM:g} mm, ζ = {channel.slope_deg:g}°"
 
 
 def draw_fit(data: Observations, result: FitResult, path) -> None:
     """Write the figure of ``data`` and the fit ``result`` to ``path`` (PNG or PDF)."""
-    panels = [kind for kind, present in (("surface", (~data.is_flux).any()), ("flux", data.is_flux.any()))
-              if present]
+    panels = [kind for kind, present in (("surface", (~data.is_flux).any()), ("flux", data.is_flux.any())) if present]
     figure, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 3.6), squeeze=False)
     fitted = predict(data, result.law, result.theory)
     for axis, kind in zip(axes[0], panels):
@@ -36,13 +34,16 @@ def draw_fit(data: Observations, result: FitResult, path) -> None:
             _draw_flux(axis, data, fitted)
         axis.legend(fontsize=7, frameon=False)
     text = ", ".join(
-        f"{name} = {e.value:.4g} [{e.ci_low:.4g}, {e.ci_high:.4g}]" if e.identifiable
+        f"{name} = {e.value:.4g} [{e.ci_low:.4g}, {e.ci_high:.4g}]"
+        if e.identifiable
         else f"{name}: {e.note.split(':')[0]}"
         for name, e in result.parameters.items()
     )
-    figure.suptitle(f"{result.theory.name} theory, {result.model} wall friction fit: {text}; "
-                    f"RMS residual {result.residual_rms:.3g}",
-                    fontsize=8)
+    figure.suptitle(
+        f"{result.theory.name} theory, {result.model} wall friction fit: {text}; "
+        f"RMS residual {result.residual_rms:.3g}",
+        fontsize=8,
+    )
     figure.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(figure)
 
@@ -54,12 +55,22 @@ def _draw_surface(axis, data: Observations, result: FitResult) -> None:
         if not mine.any():
             continue
         colour = f"C{k % 10}"
-        axis.errorbar(data.y_hat[mine], data.value[mine], yerr=data.sigma[mine] if data.weighted else None,
-                      fmt="x", color=colour, label=_label(channel))
+        axis.errorbar(
+            data.y_hat[mine],
+            data.value[mine],
+            yerr=data.sigma[mine] if data.weighted else None,
+            fmt="x",
+            color=colour,
+            label=_label(channel),
+        )
         solution = solution_for(channel.eps, channel.slope_deg, channel.material, result.law, result.theory)
         axis.plot(y, solution.surface_velocity(y), color=colour)
-    axis.set(xlabel="$\\hat y = y/W$", ylabel="$\\hat u_s = u_s/\\bar u_0$", xlim=(0, 1),
-             title="surface velocity: data (x), fit (line)")
+    axis.set(
+        xlabel="$\\hat y = y/W$",
+        ylabel="$\\hat u_s = u_s/\\bar u_0$",
+        xlim=(0, 1),
+        title="surface velocity: data (x), fit (line)",
+    )
 
 
 def _draw_flux(axis, data: Observations, fitted: np.ndarray) -> None:

@@ -96,12 +96,12 @@ import numpy as np
 
 from chuteflow.base.checks import require_in_range
 from chuteflow.base.roots import brentq
+from chuteflow.measured.observations import Observations
+from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
 from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
 from chuteflow.steady.full_rheology import DEFAULT_RESOLUTION, FullRheologySolution, solve_full_rheology
 from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, check_theory
-from chuteflow.physics.material import Material
-from chuteflow.measured.observations import Observations
-from chuteflow.physics.walls import Wall
 
 MODELS = ("constant", "law")
 """The wall models :func:`fit_wall_friction` fits."""
@@ -149,8 +149,7 @@ class Theory:
 
     def __post_init__(self) -> None:
         check_theory(self.name)
-        level = require_in_range("resolution", self.resolution, 1, MAX_RESOLUTION, low_open=False,
-                                 high_open=False)
+        level = require_in_range("resolution", self.resolution, 1, MAX_RESOLUTION, low_open=False, high_open=False)
         if level != int(level):
             raise ValueError(f"resolution = {self.resolution!r} must be an integer mesh level")
         object.__setattr__(self, "resolution", int(level))
@@ -180,18 +179,21 @@ DEFAULT_THEORY = Theory()
 
 
 @lru_cache(maxsize=512)
-def solution_for(eps: float, slope_deg: float, material: Material, law: Wall,
-                 theory: Theory = DEFAULT_THEORY):
+def solution_for(eps: float, slope_deg: float, material: Material, law: Wall, theory: Theory = DEFAULT_THEORY):
     """The solution of ``theory`` with ``law``, kept: the profile search, the plot and fits
-    that start from the same guess solve the same channel at the same law again."""
+    that start from the same guess solve the same channel at the same law again.
+    """
     if theory.is_full:
-        return solve_full_rheology(eps, slope_deg, law, material=material,
-                                   resolution=theory.resolution)
+        return solve_full_rheology(eps, slope_deg, law, material=material, resolution=theory.resolution)
     return solve_depth_averaged(eps, slope_deg, law, material=material)
 
 
-def predict(data: Observations, law: Wall, theory: Theory = DEFAULT_THEORY,
-            starts: dict[int, FullRheologySolution] | None = None) -> np.ndarray:
+def predict(
+    data: Observations,
+    law: Wall,
+    theory: Theory = DEFAULT_THEORY,
+    starts: dict[int, FullRheologySolution] | None = None,
+) -> np.ndarray:
     """The theory at every point: û_s (:func:`surface_velocity`) or û_f = M/M₀ (5.5)–(5.7).
 
     ``starts`` (full theory only) maps a channel's index to the solution its solve starts from
@@ -203,8 +205,13 @@ def predict(data: Observations, law: Wall, theory: Theory = DEFAULT_THEORY,
             solution = solution_for(channel.eps, channel.slope_deg, channel.material, law, theory)
         else:
             solution = starts[k] = solve_full_rheology(
-                channel.eps, channel.slope_deg, law, material=channel.material,
-                resolution=theory.resolution, start=starts.get(k))
+                channel.eps,
+                channel.slope_deg,
+                law,
+                material=channel.material,
+                resolution=theory.resolution,
+                start=starts.get(k),
+            )
         mine = data.channel == k
         flux = mine & data.is_flux
         surface = mine & ~data.is_flux
@@ -234,8 +241,7 @@ class Estimate:
 
     def as_dict(self) -> dict:
         """The JSON form of the issue: value, ci_low, ci_high, identifiable (and a note)."""
-        out = {"value": self.value, "ci_low": self.ci_low, "ci_high": self.ci_high,
-               "identifiable": self.identifiable}
+        out = {"value": self.value, "ci_low": self.ci_low, "ci_high": self.ci_high, "identifiable": self.identifiable}
         return out | ({"note": self.note} if self.note else {})
 
 
@@ -278,15 +284,23 @@ class FitResult:
         return {
             "theory": self.theory.name,
             "model": self.model,
-            "parameters": {name: estimate.as_dict() | ({"mesh_error": estimate.mesh_error} if full else {})
-                           for name, estimate in self.parameters.items()},
+            "parameters": {
+                name: estimate.as_dict() | ({"mesh_error": estimate.mesh_error} if full else {})
+                for name, estimate in self.parameters.items()
+            },
             "residual_rms": self.residual_rms,
             "points": self.points,
             "weighted": self.weighted,
-            **({"zeta_w_sticking_deg": self.critical_deg, "resolution": self.theory.resolution,
-                "mesh_check_resolution": self.theory.refined().resolution,
-                "residual_rms_refined": self.residual_rms_refined}
-               if full else {"zeta_w_star_max_deg": self.critical_deg}),
+            **(
+                {
+                    "zeta_w_sticking_deg": self.critical_deg,
+                    "resolution": self.theory.resolution,
+                    "mesh_check_resolution": self.theory.refined().resolution,
+                    "residual_rms_refined": self.residual_rms_refined,
+                }
+                if full
+                else {"zeta_w_star_max_deg": self.critical_deg}
+            ),
         }
 
 
@@ -303,8 +317,7 @@ class _Problem:
     least-squares iterates and finite-difference steps are nearby parameters), ``starts``.
     """
 
-    def __init__(self, data: Observations, law_of: Callable[[np.ndarray], Wall],
-                 theory: Theory) -> None:
+    def __init__(self, data: Observations, law_of: Callable[[np.ndarray], Wall], theory: Theory) -> None:
         self.data = data
         self.law_of = law_of
         self.theory = theory
@@ -335,7 +348,8 @@ def _check_points(data: Observations, parameters: int) -> None:
 
 def _least_squares(problem: _Problem, x0, lower, upper, free: np.ndarray | None = None):
     """``least_squares`` over the parameters ``free`` (default all), the others held at ``x0``;
-    the result's ``x`` is the whole vector, its ``jac`` that of the free parameters."""
+    the result's ``x`` is the whole vector, its ``jac`` that of the free parameters.
+    """
     from scipy.optimize import least_squares
 
     x0 = np.asarray(x0, dtype=float)
@@ -346,10 +360,17 @@ def _least_squares(problem: _Problem, x0, lower, upper, free: np.ndarray | None 
         x[free] = z
         return x
 
-    result = least_squares(lambda z: problem.residuals(whole(z)), x0[free],
-                           bounds=(np.asarray(lower)[free], np.asarray(upper)[free]),
-                           diff_step=DIFF_STEP, x_scale="jac", xtol=1e-8, ftol=1e-8, gtol=1e-8,
-                           max_nfev=MAX_EVALUATIONS * int(free.sum()))
+    result = least_squares(
+        lambda z: problem.residuals(whole(z)),
+        x0[free],
+        bounds=(np.asarray(lower)[free], np.asarray(upper)[free]),
+        diff_step=DIFF_STEP,
+        x_scale="jac",
+        xtol=1e-8,
+        ftol=1e-8,
+        gtol=1e-8,
+        max_nfev=MAX_EVALUATIONS * int(free.sum()),
+    )
     result.x = whole(result.x)
     if result.status <= 0:
         shown = ", ".join(f"{value:.6g}" for value in problem.history[-10:])
@@ -395,7 +416,9 @@ def _with_angle(x: np.ndarray, angle: float) -> np.ndarray:
 
 def _lowest_angle(optimum: _Optimum) -> float:
     """Lowest angle (other parameters at the optimum) whose RSS is within the threshold: found
-    below the slipping optimum when that is within it, else ζ_stick (only sticking walls are)."""
+    below the slipping optimum when that is within it, else ζ_stick (only sticking walls are).
+    """
+
     def excess(angle: float) -> float:
         return optimum.problem.rss(_with_angle(optimum.x, angle)) - optimum.threshold
 
@@ -407,8 +430,9 @@ def _lowest_angle(optimum: _Optimum) -> float:
     return brentq(excess, 0.0, inside, xtol=1e-6)
 
 
-def fit_wall_friction(data: Observations, model: str = "constant", theory: str = "depth-averaged",
-                      resolution: int = DEFAULT_RESOLUTION) -> FitResult:
+def fit_wall_friction(
+    data: Observations, model: str = "constant", theory: str = "depth-averaged", resolution: int = DEFAULT_RESOLUTION
+) -> FitResult:
     """Fit the wall friction of ``theory`` to ``data`` (module docstring).
 
     ``resolution`` is the mesh level of the full theory (ignored by the depth-averaged one).
@@ -421,12 +445,16 @@ def fit_wall_friction(data: Observations, model: str = "constant", theory: str =
     critical = fitted.sticking_deg(data.channels)
     search = fitted.search_bound_deg(critical)
     if model == "constant":
+
         def law_of(x):
             return Wall.coulomb(min(x[0], critical))
+
         x0, lower, upper = [0.5 * search], [0.0], [search]
     else:
+
         def law_of(x):
             return Wall.from_fit_parameters(min(x[0], critical), x[1], x[2])
+
         x0 = [0.5 * search, 5.0, 0.0]
         lower = [0.0, 0.0, math.log(SCALE_BOUNDS[0])]
         upper = [search, MAX_STRENGTHENING_DEG, math.log(SCALE_BOUNDS[1])]
@@ -439,12 +467,18 @@ def fit_wall_friction(data: Observations, model: str = "constant", theory: str =
     t = _t_quantile(dof)
     threshold = rss * (1.0 + t**2 / dof)
     optimum = _Optimum(
-        problem=problem, x=x, jacobian=solution.jac, rss=rss, dof=dof, t=t, threshold=threshold,
-        sticking_deg=critical, at_sticking=rss_sticking < problem.rss(x),
+        problem=problem,
+        x=x,
+        jacobian=solution.jac,
+        rss=rss,
+        dof=dof,
+        t=t,
+        threshold=threshold,
+        sticking_deg=critical,
+        at_sticking=rss_sticking < problem.rss(x),
         unbounded=min(problem.rss(_with_angle(x, search)), rss_sticking) <= threshold,
     )
-    estimates = (_constant_estimates(optimum) if model == "constant"
-                 else _law_estimates(optimum, (lower, upper)))
+    estimates = _constant_estimates(optimum) if model == "constant" else _law_estimates(optimum, (lower, upper))
     refined_rms = None
     if fitted.is_full:
         estimates, refined_rms = _mesh_check(optimum, estimates, model, (lower, upper))
@@ -471,14 +505,16 @@ def _reported(model: str, x: np.ndarray) -> dict[str, float]:
 
 def _with_values(model: str, estimates: dict[str, Estimate]) -> np.ndarray:
     """Which entries of the parameter vector (ζ_w; or ζ_w1, Δ, ln û_r) belong to an estimate
-    with a value (Δ to ζ_w2 = ζ_w1 + Δ)."""
+    with a value (Δ to ζ_w2 = ζ_w1 + Δ).
+    """
     names = ("zeta_w_deg",) if model == "constant" else ("static_deg", "dynamic_deg", "scale")
     return np.array([estimates[name].value is not None for name in names])
 
 
 def _mesh_check(optimum: _Optimum, estimates: dict[str, Estimate], model: str, bounds):
     """The estimates with their mesh errors, and the RMS residual at twice the mesh level: the
-    fit repeated at twice the level from the optimum (module docstring)."""
+    fit repeated at twice the level from the optimum (module docstring).
+    """
     coarse = optimum.problem
     fine = _Problem(coarse.data, coarse.law_of, coarse.theory.refined())
     free = _with_values(model, estimates)
@@ -486,9 +522,10 @@ def _mesh_check(optimum: _Optimum, estimates: dict[str, Estimate], model: str, b
         return estimates, math.sqrt(fine.rss(optimum.x_best) / coarse.data.points)
     refit = _least_squares(fine, optimum.x, *bounds, free=free).x
     before, after = _reported(model, optimum.x), _reported(model, refit)
-    checked = {name: replace(estimate, mesh_error=abs(after[name] - before[name]))
-               if estimate.value is not None else estimate
-               for name, estimate in estimates.items()}
+    checked = {
+        name: replace(estimate, mesh_error=abs(after[name] - before[name])) if estimate.value is not None else estimate
+        for name, estimate in estimates.items()
+    }
     return checked, math.sqrt(fine.rss(refit) / coarse.data.points)
 
 
@@ -506,12 +543,16 @@ def _sticking_estimate(optimum: _Optimum, name: str) -> Estimate:
     if not optimum.problem.theory.is_full:
         why = "every larger angle gives sticking walls and the same no-slip profile"
     elif bound >= optimum.sticking_deg:
-        why = (f"only sticking walls ({name} >= zeta_2 = {optimum.sticking_deg:g} deg) fit within the "
-               "95 % profile threshold")
+        why = (
+            f"only sticking walls ({name} >= zeta_2 = {optimum.sticking_deg:g} deg) fit within the "
+            "95 % profile threshold"
+        )
     else:
-        why = (f"the sum of squares at the largest angle searched "
-               f"({optimum.sticking_deg - STICKING_MARGIN_DEG:g} deg) or with sticking walls "
-               f"(zeta_2 = {optimum.sticking_deg:g} deg) is within the 95 % profile threshold")
+        why = (
+            f"the sum of squares at the largest angle searched "
+            f"({optimum.sticking_deg - STICKING_MARGIN_DEG:g} deg) or with sticking walls "
+            f"(zeta_2 = {optimum.sticking_deg:g} deg) is within the 95 % profile threshold"
+        )
     return Estimate(None, bound, None, False, f"the data only bound {name} >= {bound:.4g} deg: {why}")
 
 
@@ -530,15 +571,18 @@ def _law_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
     """Interval or bound of each law parameter (module docstring).  With the static angle not
     bounded above, ζ_w2 ≥ ζ_w1 is not either; the scale says nothing when the walls stick
     (depth-averaged theory, or sticking walls the best full-theory fit), else it is judged
-    from the Jacobian."""
+    from the Jacobian.
+    """
     if not optimum.unbounded:
         return _jacobian_estimates(optimum, bounds)
     static = _sticking_estimate(optimum, "zeta_w1")
     if optimum.at_sticking or not optimum.problem.theory.is_full:
         silent = "the walls stick, so the data carry no information on it"
-        return {"static_deg": static,
-                "dynamic_deg": _unbounded(static.ci_low, silent + " (zeta_w2 >= zeta_w1)"),
-                "scale": _unbounded(None, silent)}
+        return {
+            "static_deg": static,
+            "dynamic_deg": _unbounded(static.ci_low, silent + " (zeta_w2 >= zeta_w1)"),
+            "scale": _unbounded(None, silent),
+        }
     return _jacobian_estimates(optimum, bounds) | {
         "static_deg": static,
         "dynamic_deg": _unbounded(static.ci_low, "zeta_w2 >= zeta_w1, which the data do not bound from above"),
@@ -559,8 +603,11 @@ def _jacobian_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
     undetermined |= norms == 0.0
     cov = _covariance(jacobian, optimum.rss, optimum.dof)
     names = ("static_deg", "dynamic_deg", "scale")
-    gradient = {"static_deg": np.array([1.0, 0.0, 0.0]), "dynamic_deg": np.array([1.0, 1.0, 0.0]),
-                "scale": np.array([0.0, 0.0, 1.0])}
+    gradient = {
+        "static_deg": np.array([1.0, 0.0, 0.0]),
+        "dynamic_deg": np.array([1.0, 1.0, 0.0]),
+        "scale": np.array([0.0, 0.0, 1.0]),
+    }
     values = {"static_deg": static, "dynamic_deg": static + strengthening, "scale": log_scale}
     lower, upper = bounds
     search = {
@@ -573,19 +620,26 @@ def _jacobian_estimates(optimum: _Optimum, bounds) -> dict[str, Estimate]:
         involved = bool(np.any(undetermined[gradient[name] != 0.0]))
         if involved:
             low, high = search[name]
-            estimates[name] = Estimate(None, low, high, False,
-                                       f"not determined by these data within its search range "
-                                       f"[{low:g}, {high:g}] (Jacobian rank deficient)")
+            estimates[name] = Estimate(
+                None,
+                low,
+                high,
+                False,
+                f"not determined by these data within its search range [{low:g}, {high:g}] (Jacobian rank deficient)",
+            )
             continue
         estimate = _interval(values[name], float(gradient[name] @ cov @ gradient[name]), t)
         low, high = search[name] if name != "scale" else np.log(SCALE_BOUNDS)
         if estimate.ci_low <= low and estimate.ci_high >= high:
-            estimates[name] = Estimate(None, search[name][0], search[name][1], False,
-                                       f"the 95 % interval covers its whole search range "
-                                       f"[{search[name][0]:g}, {search[name][1]:g}]")
+            estimates[name] = Estimate(
+                None,
+                search[name][0],
+                search[name][1],
+                False,
+                f"the 95 % interval covers its whole search range [{search[name][0]:g}, {search[name][1]:g}]",
+            )
             continue
         if name == "scale":
-            estimate = Estimate(math.exp(estimate.value), math.exp(estimate.ci_low),
-                                math.exp(estimate.ci_high), True)
+            estimate = Estimate(math.exp(estimate.value), math.exp(estimate.ci_low), math.exp(estimate.ci_high), True)
         estimates[name] = estimate
     return estimates

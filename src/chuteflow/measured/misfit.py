@@ -12,9 +12,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from chuteflow.steady.channel import MM, Channel
-from chuteflow.physics.material import Material
-from chuteflow.physics.walls import Wall
 from chuteflow.measured.schemas import (
     MASS_FLUX,
     MASS_FLUX_SCHEMA,
@@ -27,10 +24,15 @@ from chuteflow.measured.schemas import (
     read_measurements,
     schema_named,
 )
+from chuteflow.physics.material import Material
+from chuteflow.physics.walls import Wall
+from chuteflow.steady.channel import MM, Channel
 
 
 def load_measurements(path: str | Path, schema: Schema | str, material: Material | None = None) -> pd.DataFrame:
-    """The validated measurement file at ``path`` as a table (see :func:`~chuteflow.measured.schemas.read_measurements`).
+    """The validated measurement file at ``path`` as a table.
+
+    See :func:`~chuteflow.measured.schemas.read_measurements`.
 
     One row per data row; ``attrs["source"]`` is the path.
     """
@@ -62,9 +64,7 @@ def load_surface_velocity(path: str | Path, material: Material | None = None) ->
     return load_measurements(path, SURFACE_VELOCITY_SCHEMA, material)
 
 
-def _channel_for_row(
-    source: str, position: int, row: pd.Series, material: Material, wall: Wall
-) -> Channel:
+def _channel_for_row(source: str, position: int, row: pd.Series, material: Material, wall: Wall) -> Channel:
     """The :class:`Channel` of one measured row; a bad ζ (or ζ_w) is reported with its row."""
     try:
         return Channel.from_mm(row["W_mm"], row["h0_mm"], row["slope_deg"], wall, material)
@@ -88,16 +88,12 @@ def _with_theory(
         if key not in cache:
             cache[key] = _channel_for_row(source, position, row, material, wall)
         extra.append(columns(cache[key], row))
-    result = pd.concat(
-        [measured.reset_index(drop=True), pd.DataFrame(extra)], axis=1
-    )
+    result = pd.concat([measured.reset_index(drop=True), pd.DataFrame(extra)], axis=1)
     result.attrs = dict(measured.attrs)
     return result
 
 
-def mass_flux_theory(
-    measured: pd.DataFrame, material: Material, wall: Wall
-) -> pd.DataFrame:
+def mass_flux_theory(measured: pd.DataFrame, material: Material, wall: Wall) -> pd.DataFrame:
     """The measured mass fluxes with the theory at each measured (W, ζ, h₀) added.
 
     Added columns: ``eps``, ``zeta_w_deg``, ``M_viscous_kg_s`` (M of (5.6)–(5.7), the
@@ -118,9 +114,7 @@ def mass_flux_theory(
     return _with_theory(measured, material, wall, columns)
 
 
-def surface_velocity_theory(
-    measured: pd.DataFrame, material: Material, wall: Wall
-) -> pd.DataFrame:
+def surface_velocity_theory(measured: pd.DataFrame, material: Material, wall: Wall) -> pd.DataFrame:
     """The measured surface velocities with the theory at each measured (W, ζ, h₀, y) added.
 
     Added columns: ``eps``, ``zeta_w_deg``, ``y_hat`` (= y/W), ``us_viscous_m_s`` (u_s of
@@ -180,20 +174,18 @@ def _misfit_table(
                 "zeta_w_deg": wall.zeta_w_deg,
                 "points": len(used),
                 "points_excluded": len(group) - len(used),
-                "rms_rel_misfit_viscous": rms_relative_misfit(
-                    used[viscous_column], used[measured_column]
-                ) if len(used) else math.nan,
-                "rms_rel_misfit_inviscid": rms_relative_misfit(
-                    used[inviscid_column], used[measured_column]
-                ) if len(used) else math.nan,
+                "rms_rel_misfit_viscous": rms_relative_misfit(used[viscous_column], used[measured_column])
+                if len(used)
+                else math.nan,
+                "rms_rel_misfit_inviscid": rms_relative_misfit(used[inviscid_column], used[measured_column])
+                if len(used)
+                else math.nan,
             }
         )
     return pd.DataFrame(rows)
 
 
-def mass_flux_misfit(
-    measured: pd.DataFrame, material: Material, wall: Wall
-) -> pd.DataFrame:
+def mass_flux_misfit(measured: pd.DataFrame, material: Material, wall: Wall) -> pd.DataFrame:
     """RMS relative misfit of the viscous (5.7) and inviscid (5.8) mass flux per series (W, ζ).
 
     One row per series with the columns ``quantity`` (``"mass_flux"``), ``W_mm``,
@@ -203,14 +195,17 @@ def mass_flux_misfit(
     """
     table = mass_flux_theory(measured, material, wall)
     return _misfit_table(
-        table, MASS_FLUX, MASS_FLUX_SCHEMA.series,
-        "M_kg_s", "M_viscous_kg_s", "M_inviscid_kg_s", wall,
+        table,
+        MASS_FLUX,
+        MASS_FLUX_SCHEMA.series,
+        "M_kg_s",
+        "M_viscous_kg_s",
+        "M_inviscid_kg_s",
+        wall,
     )
 
 
-def surface_velocity_misfit(
-    measured: pd.DataFrame, material: Material, wall: Wall
-) -> pd.DataFrame:
+def surface_velocity_misfit(measured: pd.DataFrame, material: Material, wall: Wall) -> pd.DataFrame:
     """RMS relative misfit of the viscous and inviscid surface velocity (5.9) per series (W, ζ, h₀).
 
     Columns as :func:`mass_flux_misfit`, with ``quantity`` = ``"surface_velocity"`` and
@@ -219,6 +214,11 @@ def surface_velocity_misfit(
     """
     table = surface_velocity_theory(measured, material, wall)
     return _misfit_table(
-        table, SURFACE_VELOCITY, SURFACE_VELOCITY_SCHEMA.series,
-        "us_m_s", "us_viscous_m_s", "us_inviscid_m_s", wall,
+        table,
+        SURFACE_VELOCITY,
+        SURFACE_VELOCITY_SCHEMA.series,
+        "us_m_s",
+        "us_viscous_m_s",
+        "us_inviscid_m_s",
+        wall,
     )

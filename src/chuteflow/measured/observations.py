@@ -1,5 +1,6 @@
 """Measured points scaled for a fit: each surface velocity as u_s/ū₀ at ŷ = y/W, each mass flux
-as M/M₀, with the channel (W, h₀, ζ) it was measured in (§7, (4.8), (5.8))."""
+as M/M₀, with the channel (W, h₀, ζ) it was measured in (§7, (4.8), (5.8)).
+"""
 
 import math
 from dataclasses import dataclass
@@ -71,17 +72,26 @@ def observations(
             channel = made[channels[key]]
             if is_flux:
                 scale = channel.inviscid_mass_flux_kg_s
-                rows.append((channels[key], math.nan, row["M_kg_s"] / scale,
-                             row.get("M_err_kg_s", math.nan) / scale))
+                rows.append((channels[key], math.nan, row["M_kg_s"] / scale, row.get("M_err_kg_s", math.nan) / scale))
             else:
                 scale = channel.uniform_velocity_m_s
-                rows.append((channels[key], row["y_mm"] / row["W_mm"], row["us_m_s"] / scale,
-                             row.get("us_err_m_s", math.nan) / scale))
+                rows.append(
+                    (
+                        channels[key],
+                        row["y_mm"] / row["W_mm"],
+                        row["us_m_s"] / scale,
+                        row.get("us_err_m_s", math.nan) / scale,
+                    )
+                )
     if not rows:
         raise ValueError("no measurements: give a surface-velocity and/or a mass-flux file")
     index, y_hat, value, sigma = (np.array(column) for column in zip(*rows))
     weighted = bool(np.all(sigma > 0.0))  # NaN compares False
     return Observations(
-        channels=tuple(made), channel=index.astype(int), y_hat=y_hat, value=value,
-        sigma=sigma if weighted else np.ones_like(value), weighted=weighted,
+        channels=tuple(made),
+        channel=index.astype(int),
+        y_hat=y_hat,
+        value=value,
+        sigma=sigma if weighted else np.ones_like(value),
+        weighted=weighted,
     )

@@ -141,8 +141,7 @@ SURFACE_VELOCITY_SCHEMA = Schema(
         Column("W_mm", "W [mm]: channel width", **_POSITIVE),
         Column("h0_mm", "h₀ [mm]: measured flow thickness", **_POSITIVE),
         Column("slope_deg", "ζ [deg]: chute inclination"),
-        Column("y_mm", "y [mm]: cross-slope position from one sidewall, in [0, W]",
-               **_NON_NEGATIVE),
+        Column("y_mm", "y [mm]: cross-slope position from one sidewall, in [0, W]", **_NON_NEGATIVE),
         Column("us_m_s", "u_s [m s⁻¹]: measured surface velocity", **_NON_NEGATIVE),
         Column("us_err_m_s", "uncertainty of u_s [m s⁻¹]", required=False, **_NON_NEGATIVE),
     ),
@@ -188,17 +187,21 @@ def _header_problems(path: Path, header: list[str], schema: Schema) -> list[Prob
         problems.append(Problem(str(path), f"header: duplicate column(s) {duplicates}"))
     unknown = [name for name in header if name not in schema.allowed]
     if unknown:
-        problems.append(Problem(
-            str(path),
-            f"header: unknown column(s) {unknown}; the {schema.name} schema allows {list(schema.allowed)}",
-        ))
+        problems.append(
+            Problem(
+                str(path),
+                f"header: unknown column(s) {unknown}; the {schema.name} schema allows {list(schema.allowed)}",
+            )
+        )
     missing = [name for name in schema.required if name not in header]
     if missing:
-        problems.append(Problem(
-            str(path),
-            f"header: missing required column(s) {missing}; "
-            f"the {schema.name} schema requires {list(schema.required)}",
-        ))
+        problems.append(
+            Problem(
+                str(path),
+                f"header: missing required column(s) {missing}; "
+                f"the {schema.name} schema requires {list(schema.required)}",
+            )
+        )
     return problems
 
 
@@ -224,8 +227,9 @@ def _row_problems(record: dict, material: Material | None, where: dict) -> list[
     problems = []
     y, width = record.get("y_mm", math.nan), record.get("W_mm", math.nan)
     if y > width:
-        problems.append(Problem(**where, column="y_mm", value=f"{y:g}",
-                                message=f"lies outside the channel [0, W_mm = {width:g}]"))
+        problems.append(
+            Problem(**where, column="y_mm", value=f"{y:g}", message=f"lies outside the channel [0, W_mm = {width:g}]")
+        )
     zeta = record.get("slope_deg", math.nan)
     if material is not None and math.isfinite(zeta):
         try:

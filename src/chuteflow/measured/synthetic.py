@@ -36,6 +36,8 @@ def surface_velocity(
         y = np.linspace(0.0, width, points_per_channel)
         us = channel.uniform_velocity_m_s * solution.surface_velocity(y / width)
         noisy = np.maximum(us + noise_m_s * rng.standard_normal(len(y)), 0.0)
-        rows += [{"W_mm": width, "h0_mm": thickness, "slope_deg": zeta, "y_mm": yk, "us_m_s": uk,
-                  "us_err_m_s": noise_m_s} for yk, uk in zip(y, noisy)]
+        rows += [
+            {"W_mm": width, "h0_mm": thickness, "slope_deg": zeta, "y_mm": yk, "us_m_s": uk, "us_err_m_s": noise_m_s}
+            for yk, uk in zip(y, noisy)
+        ]
     return pd.DataFrame(rows)

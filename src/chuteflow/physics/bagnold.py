@@ -1,6 +1,7 @@
 """The Bagnold profile f(ẑ) that reconstructs the cross-section velocity û(ŷ)f(ẑ) from the
 depth-averaged one (§5, (5.1)–(5.3)); the solutions use it for their surface (5.9) and width
-averages (5.4).  Velocities are scaled with ū₀ (4.8), ẑ = z/h₀ (4.16)."""
+averages (5.4).  Velocities are scaled with ū₀ (4.8), ẑ = z/h₀ (4.16).
+"""
 
 import numpy as np
 

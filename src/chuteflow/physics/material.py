@@ -38,9 +38,7 @@ class Material:
         for field in dataclasses.fields(self):
             require_finite(field.name, getattr(self, field.name))
         require_in_range("zeta1_deg", self.zeta1_deg, 0.0, 90.0)
-        require_in_range(
-            "zeta2_deg", self.zeta2_deg, self.zeta1_deg, 90.0, why="ζ₂ must exceed ζ₁"
-        )
+        require_in_range("zeta2_deg", self.zeta2_deg, self.zeta1_deg, 90.0, why="ζ₂ must exceed ζ₁")
         for name in (
             "beta",
             "length_scale_m",
@@ -68,12 +66,7 @@ class Material:
     @property
     def I0(self) -> float:
         """I₀ = 5βd / (2𝓛√Φ), the inertial-number scale of μ(I) (2.14)."""
-        return (
-            5.0
-            * self.beta
-            * self.grain_diameter_m
-            / (2.0 * self.length_scale_m * math.sqrt(self.solid_fraction))
-        )
+        return 5.0 * self.beta * self.grain_diameter_m / (2.0 * self.length_scale_m * math.sqrt(self.solid_fraction))
 
     @property
     def bulk_density_kg_m3(self) -> float:
@@ -81,7 +74,7 @@ class Material:
         return self.grain_density_kg_m3 * self.solid_fraction
 
     def g_normal(self, slope_deg: float) -> float:
-        """g cos ζ [m s⁻²], the component of gravity normal to a slope ζ (§2), on any slope."""
+        """G cos ζ [m s⁻²], the component of gravity normal to a slope ζ (§2), on any slope."""
         return self.gravity_m_s2 * math.cos(math.radians(slope_deg))
 
     def check_slope(self, slope_deg: float) -> float:

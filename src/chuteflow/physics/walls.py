@@ -128,21 +128,29 @@ class Wall:
                 raise ValueError(f"dynamic_deg = {self.dynamic_deg!r} needs a static_deg (a no-slip wall has neither)")
             return
         object.__setattr__(
-            self, "static_deg",
+            self,
+            "static_deg",
             require_in_range("static_deg", self.static_deg, 0.0, 90.0, low_open=False),
         )
         dynamic = self.static_deg if self.dynamic_deg is None else self.dynamic_deg
         object.__setattr__(
-            self, "dynamic_deg",
+            self,
+            "dynamic_deg",
             require_in_range(
-                "dynamic_deg", dynamic, self.static_deg, 90.0, low_open=False,
+                "dynamic_deg",
+                dynamic,
+                self.static_deg,
+                90.0,
+                low_open=False,
                 why="the law must be rate-strengthening, ζ_w2 ≥ ζ_w1 (the static angle)",
             ),
         )
         object.__setattr__(
-            self, "scale",
-            require_in_range("scale", self.scale, 0.0, math.inf,
-                             why="the velocity scale û_r is a positive multiple of ū₀"),
+            self,
+            "scale",
+            require_in_range(
+                "scale", self.scale, 0.0, math.inf, why="the velocity scale û_r is a positive multiple of ū₀"
+            ),
         )
 
     @classmethod
@@ -163,7 +171,8 @@ class Wall:
     @classmethod
     def from_fit_parameters(cls, static_deg: float, strengthening_deg: float, log_scale: float) -> "Wall":
         """The law of a least-squares parameter vector: ζ_w1, ζ_w2 − ζ_w1 ≥ 0 and ln û_r (so the
-        fit's bounds keep ζ_w2 ≥ ζ_w1 and û_r > 0); ζ_w2 is capped below 90°."""
+        fit's bounds keep ζ_w2 ≥ ζ_w1 and û_r > 0); ζ_w2 is capped below 90°.
+        """
         return cls(static_deg, min(static_deg + strengthening_deg, 89.0), math.exp(log_scale))
 
     @classmethod
@@ -184,7 +193,9 @@ class Wall:
                 return cls.frictionless()
             if isinstance(value, dict):
                 if set(value) != set(LAW_FIELDS):
-                    raise ValueError(f"a law has exactly the keys {', '.join(LAW_FIELDS)}, not {', '.join(map(str, value))}")
+                    raise ValueError(
+                        f"a law has exactly the keys {', '.join(LAW_FIELDS)}, not {', '.join(map(str, value))}"
+                    )
                 return cls(*(require_finite(name, value[name]) for name in LAW_FIELDS))
             if isinstance(value, str) and "=" in value:
                 return cls.parse(value)
@@ -242,7 +253,8 @@ class Wall:
     @property
     def name(self) -> str:
         """The wall in words, as in tables, job paths and config: ``"no-slip"``, the Coulomb angle
-        (``"5.0"``), or ``"static=…,dynamic=…,scale=…"`` for a law (read back by :meth:`of`)."""
+        (``"5.0"``), or ``"static=…,dynamic=…,scale=…"`` for a law (read back by :meth:`of`).
+        """
         if self.is_no_slip:
             return NO_SLIP_NAME
         if self.is_constant:
@@ -252,7 +264,8 @@ class Wall:
     @property
     def words(self) -> str:
         """The wall in words for captions: ``no-slip walls``, ``Coulomb walls at ζ_w = 5°`` or
-        ``wall law ζ_w1 = 2°, ζ_w2 = 9°, û_r = 0.2``."""
+        ``wall law ζ_w1 = 2°, ζ_w2 = 9°, û_r = 0.2``.
+        """
         if self.is_no_slip:
             return "no-slip walls"
         if self.is_constant:
@@ -285,18 +298,21 @@ class Wall:
     def slope(self, speed):
         """μ_w'(s) = (μ_w2 − μ_w1) û_r/(û_r + s)² ≥ 0 = Φ''(s): the convexity of the wall energy."""
         self._friction()
-        return saturating_slope(require_within("speed", speed, 0.0, math.inf), self.mu_static, self.mu_dynamic,
-                                self.scale)
+        return saturating_slope(
+            require_within("speed", speed, 0.0, math.inf), self.mu_static, self.mu_dynamic, self.scale
+        )
 
     def energy(self, speed):
         """Φ(s) = ∫₀^s μ_w = μ_w2 s − (μ_w2 − μ_w1) û_r ln(1 + s/û_r), the wall energy density."""
         self._friction()
-        return saturating_energy(require_within("speed", speed, 0.0, math.inf), self.mu_static, self.mu_dynamic,
-                                 self.scale)
+        return saturating_energy(
+            require_within("speed", speed, 0.0, math.inf), self.mu_static, self.mu_dynamic, self.scale
+        )
 
     def as_dict(self) -> dict[str, float]:
         """``{"static_deg", "dynamic_deg", "scale"}``: the wall as plain numbers (JSON, tables;
-        NaN angles for no slip)."""
+        NaN angles for no slip).
+        """
         if self.is_no_slip:
             return {"static_deg": math.nan, "dynamic_deg": math.nan, "scale": math.nan}
         return {"static_deg": self.static_deg, "dynamic_deg": self.dynamic_deg, "scale": self.scale}

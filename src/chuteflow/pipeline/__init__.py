@@ -18,15 +18,22 @@ from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 
-from chuteflow.physics.material import Material
 from chuteflow.base.grids import aspect_ratios
+from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
 
 CASE_TABLES = ("convergence", "summary", "fields", "profiles", "depth_averaged", "width_averaged", "surface")
 """The tables :func:`chuteflow.studies.comparison.full_rheology_case` writes for each channel."""
 
-BUILDER_MODULES = ("depth_averaged", "full_rheology", "comparison", "experiments", "unification", "validity",
-                   "unsteady")
+BUILDER_MODULES = (
+    "depth_averaged",
+    "full_rheology",
+    "comparison",
+    "experiments",
+    "unification",
+    "validity",
+    "unsteady",
+)
 """The modules of this subpackage that hold table builders, one function per table rule."""
 
 
@@ -37,7 +44,8 @@ def material_from_config(overrides: Mapping[str, float]) -> Material:
 
 def cross_section_cases(sections: Mapping) -> list[dict]:
     """The channels of Figures 5–8 (config ``cross_sections``), each with its slope; walls as
-    written in the config (the studies read them with :meth:`~chuteflow.physics.walls.Wall.of`)."""
+    written in the config (the studies read them with :meth:`~chuteflow.physics.walls.Wall.of`).
+    """
     return [{**case, "slope_deg": sections["slope_deg"]} for case in sections["cases"]]
 
 
@@ -57,13 +65,15 @@ def full_rheology_cases(config: Mapping) -> dict[str, dict]:
 
 def experimental_channels(config: Mapping) -> dict[str, dict]:
     """The measured channels of Figures 10 and 11 by figure: their ``W_mm``, ``h0_mm``, ``slope_deg``."""
-    return {figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "slope_deg")}
-            for figure in ("fig10", "fig11")}
+    return {
+        figure: {key: config[figure][key] for key in ("W_mm", "h0_mm", "slope_deg")} for figure in ("fig10", "fig11")
+    }
 
 
 def x5_settings(config: Mapping) -> dict:
     """The settings of Figure X5: config ``x5`` with the :func:`experimental_channels`.
-    Raises ``ValueError`` naming the key of a bad value the schema cannot see."""
+    Raises ``ValueError`` naming the key of a bad value the schema cannot see.
+    """
     settings = {**config["x5"], "channels": experimental_channels(config)}
     coarse, fine = settings["levels"]
     if coarse >= fine:
@@ -98,8 +108,10 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
     }
     fed = {
         f"{series['name']}_m{number}": {
-            **{key: value for key, value in series.items() if key != "M_kg_s"}, "M_kg_s": flux,
-            "slope_deg": x2["slope_deg"], "wall": x2["wall"],
+            **{key: value for key, value in series.items() if key != "M_kg_s"},
+            "M_kg_s": flux,
+            "slope_deg": x2["slope_deg"],
+            "wall": x2["wall"],
             "output_interval_s": x2["output_interval_s"],
         }
         for series in x2["series"]
@@ -142,12 +154,17 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
         for value in on_grid:
             del column[value]
         column[case["eps"]] = {
-            "eps": case["eps"], "levels": list(config["full_rheology"]["levels"]), "case": case["name"]
+            "eps": case["eps"],
+            "levels": list(config["full_rheology"]["levels"]),
+            "case": case["name"],
         }
     return {
         (wall, str(slope)): {
-            "wall": wall, "slope_deg": slope, "points": sorted(column.values(), key=lambda p: p["eps"]),
-            "regularisation": config["full_rheology"]["regularisation"], "y_points": grid["y_points"],
+            "wall": wall,
+            "slope_deg": slope,
+            "points": sorted(column.values(), key=lambda p: p["eps"]),
+            "regularisation": config["full_rheology"]["regularisation"],
+            "y_points": grid["y_points"],
         }
         for (wall, slope), column in points.items()
     }
@@ -156,7 +173,8 @@ def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:
 def _public_functions(module: str) -> set[str]:
     source = Path(__file__).with_name(f"{module}.py").read_text(encoding="utf-8")
     return {
-        node.name for node in ast.parse(source).body
+        node.name
+        for node in ast.parse(source).body
         if isinstance(node, ast.FunctionDef) and not node.name.startswith("_")
     }
 

@@ -5,11 +5,10 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow.studies import comparison
-from chuteflow.studies import sweeps
-from chuteflow.reproducibility.artefacts import read_tables
 from chuteflow.physics.walls import Wall
 from chuteflow.pipeline import cross_section_cases
+from chuteflow.reproducibility.artefacts import read_tables
+from chuteflow.studies import comparison, sweeps
 
 
 def uf_checks(settings, material, inputs):
@@ -37,13 +36,19 @@ def fig08_width_averaged(settings, material, inputs):
 
 def surface_velocity(settings, material, inputs):
     depth_averaged = sweeps.surface_velocity_table(
-        settings["W_mm"], settings["h0_mm"], settings["slope_deg"],
+        settings["W_mm"],
+        settings["h0_mm"],
+        settings["slope_deg"],
         [Wall.of(wall, f"walls[{i}]") for i, wall in enumerate(settings["walls"])],
-        settings["y_points"], material,
+        settings["y_points"],
+        material,
     )
     return {
         "surface": comparison.surface_velocity_comparison(
-            depth_averaged, pd.read_csv(inputs["full"]), Wall.of(settings["full_wall"], "full_wall"),
-            pd.read_csv(inputs["measured"]), material,
+            depth_averaged,
+            pd.read_csv(inputs["full"]),
+            Wall.of(settings["full_wall"], "full_wall"),
+            pd.read_csv(inputs["measured"]),
+            material,
         )
     }

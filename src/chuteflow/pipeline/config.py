@@ -49,9 +49,7 @@ def measured_data_problems(config: Mapping) -> list[str]:
     """
     material = material_from_config(config["material"])
     problems = [
-        str(problem)
-        for name in SCHEMAS
-        for problem in file_problems(config["experiments"][name], name, material)
+        str(problem) for name in SCHEMAS for problem in file_problems(config["experiments"][name], name, material)
     ]
     if not problems:
         return []
@@ -67,18 +65,18 @@ def configured_slopes(config: Mapping) -> dict[str, float]:
     slopes = {
         f"{section}.{key}": config[section][key]
         for section, keys in {
-            "fig02": ["slope_deg"], "fig03": ["slope_deg"], "fig04a": ["slope_deg"],
-            "fig04b": ["slope_min_deg", "slope_max_deg"], "cross_sections": ["slope_deg"],
-            "fig10": ["slope_deg"], "fig11": ["slope_deg"],
+            "fig02": ["slope_deg"],
+            "fig03": ["slope_deg"],
+            "fig04a": ["slope_deg"],
+            "fig04b": ["slope_min_deg", "slope_max_deg"],
+            "cross_sections": ["slope_deg"],
+            "fig10": ["slope_deg"],
+            "fig11": ["slope_deg"],
         }.items()
         for key in keys
     }
-    slopes.update(
-        {f"fig09.series[{i}].slope_deg": s["slope_deg"] for i, s in enumerate(config["fig09"]["series"])}
-    )
-    slopes.update(
-        {f"x1.channels[{i}].slope_deg": c["slope_deg"] for i, c in enumerate(config["x1"]["channels"])}
-    )
+    slopes.update({f"fig09.series[{i}].slope_deg": s["slope_deg"] for i, s in enumerate(config["fig09"]["series"])})
+    slopes.update({f"x1.channels[{i}].slope_deg": c["slope_deg"] for i, c in enumerate(config["x1"]["channels"])})
     slopes.update({f"{section}.slope_deg": config[section]["slope_deg"] for section in ("x2", "x3", "x4")})
     slopes.update(
         {f"validity_map.slope_deg[{i}]": slope for i, slope in enumerate(config["validity_map"]["slope_deg"])}

@@ -5,19 +5,42 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow.measured import misfit as experiments
 from chuteflow.measured import fitting
+from chuteflow.measured import misfit as experiments
 from chuteflow.measured.observations import observations
-from chuteflow.studies import sweeps
 from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
 from chuteflow.physics.walls import Wall
+from chuteflow.studies import sweeps
 
-MISFIT_COLUMNS = ["quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
-                  "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid"]
+MISFIT_COLUMNS = [
+    "quantity",
+    "W_mm",
+    "slope_deg",
+    "h0_mm",
+    "zeta_w_deg",
+    "points",
+    "points_excluded",
+    "rms_rel_misfit_viscous",
+    "rms_rel_misfit_inviscid",
+]
 """The columns of the misfit table, also when it has no rows."""
 
-FIT_COLUMNS = ["theory", "model", "parameter", "value", "ci_low", "ci_high", "identifiable", "mesh_error", "note",
-               "residual_rms", "points", "weighted", "sticking_deg", "resolution"]
+FIT_COLUMNS = [
+    "theory",
+    "model",
+    "parameter",
+    "value",
+    "ci_low",
+    "ci_high",
+    "identifiable",
+    "mesh_error",
+    "note",
+    "residual_rms",
+    "points",
+    "weighted",
+    "sticking_deg",
+    "resolution",
+]
 """The columns of the wall-friction fit table: one row per fitted parameter of each theory and
 model; ``sticking_deg`` is the angle from which every measured channel's walls stick (ζ_w*_max
 of the depth-averaged theory, ζ₂ of the full one), ``mesh_error`` and ``resolution`` are the
@@ -38,7 +61,8 @@ def fig09_mass_flux(settings, material, inputs):
     measured = pd.read_csv(inputs["measured"])
     series = [(s["W_mm"], s["slope_deg"]) for s in settings["series"]]
     series += [
-        pair for pair in measured[["W_mm", "slope_deg"]].drop_duplicates().itertuples(index=False, name=None)
+        pair
+        for pair in measured[["W_mm", "slope_deg"]].drop_duplicates().itertuples(index=False, name=None)
         if pair not in series
     ]
     h0_mm = sweeps.evenly_spaced(settings["h0_min_mm"], settings["h0_max_mm"], settings["points"])
@@ -60,7 +84,8 @@ def experiment_misfit(settings, material, inputs):
 def experiment_fit(settings, material, inputs):
     """The wall friction fitted to the measured files (:func:`chuteflow.measured.fitting.fit_wall_friction`)
     for each theory of ``settings["theories"]`` and model of ``settings["models"]``; no rows
-    when no file is supplied."""
+    when no file is supplied.
+    """
     tables = {}
     for name in (MASS_FLUX, SURFACE_VELOCITY):
         table = pd.read_csv(inputs[name])
@@ -75,9 +100,19 @@ def experiment_fit(settings, material, inputs):
         for model in settings["models"]:
             result = fitting.fit_wall_friction(data, model, theory, settings["resolution"])
             for name, estimate in result.parameters.items():
-                rows.append({"theory": theory, "model": model, "parameter": name, **estimate.as_dict(),
-                             "mesh_error": estimate.mesh_error, "note": estimate.note,
-                             "residual_rms": result.residual_rms, "points": result.points,
-                             "weighted": result.weighted, "sticking_deg": result.critical_deg,
-                             "resolution": settings["resolution"] if full else None})
+                rows.append(
+                    {
+                        "theory": theory,
+                        "model": model,
+                        "parameter": name,
+                        **estimate.as_dict(),
+                        "mesh_error": estimate.mesh_error,
+                        "note": estimate.note,
+                        "residual_rms": result.residual_rms,
+                        "points": result.points,
+                        "weighted": result.weighted,
+                        "sticking_deg": result.critical_deg,
+                        "resolution": settings["resolution"] if full else None,
+                    }
+                )
     return {"fit": pd.DataFrame(rows, columns=FIT_COLUMNS)}

@@ -3,8 +3,8 @@
 One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`).
 """
 
-from chuteflow.studies import comparison
 from chuteflow.reproducibility.artefacts import read_tables
+from chuteflow.studies import comparison
 
 
 def full_rheology_case(settings, material, inputs):

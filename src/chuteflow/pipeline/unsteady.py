@@ -15,11 +15,11 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from chuteflow.studies import claims
-from chuteflow.steady.channel import MM, Channel
-from chuteflow.reproducibility.artefacts import read_dataset
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
+from chuteflow.reproducibility.artefacts import read_dataset
+from chuteflow.steady.channel import MM, Channel
+from chuteflow.studies import claims
 from chuteflow.unsteady import simulate
 from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_rate, long_wave_growth_coefficient
 
@@ -46,17 +46,25 @@ def _walls(case: Mapping) -> dict:
 
 
 def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
-    return Channel.from_mm(settings["W_mm"], settings["h0_mm"], settings["slope_deg"], Wall.of(settings["wall"]),
-                           material)
+    return Channel.from_mm(
+        settings["W_mm"], settings["h0_mm"], settings["slope_deg"], Wall.of(settings["wall"]), material
+    )
 
 
 def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X1: one channel and wall condition relaxing from plug flow, at two resolutions."""
     channel = _relaxation_channel(settings, material)
     return {
-        name: simulate(claims.relaxation_scenario(
-            channel, settings["cells_y"] // divisor, settings["cells_x"], settings["length_m"],
-            settings["end_time_s"], settings["output_interval_s"]))
+        name: simulate(
+            claims.relaxation_scenario(
+                channel,
+                settings["cells_y"] // divisor,
+                settings["cells_x"],
+                settings["length_m"],
+                settings["end_time_s"],
+                settings["output_interval_s"],
+            )
+        )
         for name, divisor in RESOLUTIONS
     }
 
@@ -70,58 +78,91 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
         time = fine["time"].values
         errors = {level: claims.profile_error(ds, channel) for level, ds in runs.items()}
         fits = {
-            level: claims.efolding_time(time, error, settings["fit_above_final_factor"],
-                                        settings["fit_below_initial_fraction"])
+            level: claims.efolding_time(
+                time, error, settings["fit_above_final_factor"], settings["fit_below_initial_fraction"]
+            )
             for level, error in errors.items()
         }
         final, final_coarse = errors["fine"][-1], errors["coarse"][-1]
         u_hat = fine["u"].isel(time=-1).values / channel.uniform_velocity_m_s
-        rows.append({
-            "case": name, "W_mm": case["W_mm"], "h0_mm": case["h0_mm"], "slope_deg": case["slope_deg"],
-            **_walls(case),
-            "wall_condition": channel.solution.wall_condition, "cells_y": case["cells_y"],
-            "end_time_s": float(time[-1]),
-            "efolding_time_s": fits["fine"]["efolding_time_s"],
-            "efolding_time_coarse_s": fits["coarse"]["efolding_time_s"],
-            "efolding_time_error_s": _grid_error(fits["fine"]["efolding_time_s"], fits["coarse"]["efolding_time_s"]),
-            "fit_start_s": fits["fine"]["fit_start_s"], "fit_end_s": fits["fine"]["fit_end_s"],
-            "fit_rms_log_residual": fits["fine"]["fit_rms_log_residual"],
-            "initial_error": errors["fine"][0], "final_error": final, "final_error_coarse": final_coarse,
-            "observed_order": math.log2(final_coarse / final),
-            "u_f_simulated": float(u_hat.mean()), "u_f_theory": channel.solution.u_f,
-            "mass_relative_change": float(fine["mass"].values[-1] / fine["mass"].values[0] - 1.0),
-        })
-        history.append(pd.DataFrame({"case": name, "time_s": time, "error": errors["fine"],
-                                     "error_coarse": errors["coarse"]}))
+        rows.append(
+            {
+                "case": name,
+                "W_mm": case["W_mm"],
+                "h0_mm": case["h0_mm"],
+                "slope_deg": case["slope_deg"],
+                **_walls(case),
+                "wall_condition": channel.solution.wall_condition,
+                "cells_y": case["cells_y"],
+                "end_time_s": float(time[-1]),
+                "efolding_time_s": fits["fine"]["efolding_time_s"],
+                "efolding_time_coarse_s": fits["coarse"]["efolding_time_s"],
+                "efolding_time_error_s": _grid_error(
+                    fits["fine"]["efolding_time_s"], fits["coarse"]["efolding_time_s"]
+                ),
+                "fit_start_s": fits["fine"]["fit_start_s"],
+                "fit_end_s": fits["fine"]["fit_end_s"],
+                "fit_rms_log_residual": fits["fine"]["fit_rms_log_residual"],
+                "initial_error": errors["fine"][0],
+                "final_error": final,
+                "final_error_coarse": final_coarse,
+                "observed_order": math.log2(final_coarse / final),
+                "u_f_simulated": float(u_hat.mean()),
+                "u_f_theory": channel.solution.u_f,
+                "mass_relative_change": float(fine["mass"].values[-1] / fine["mass"].values[0] - 1.0),
+            }
+        )
+        history.append(
+            pd.DataFrame({"case": name, "time_s": time, "error": errors["fine"], "error_coarse": errors["coarse"]})
+        )
         y_hat = fine["y"].values / channel.width_m
         theory = channel.solution.depth_averaged_velocity(y_hat)
         for t in [*settings["profile_times_s"], float(time[-1])]:
             frame = int(np.argmin(np.abs(time - t)))
-            profiles.append(pd.DataFrame({
-                "case": name, "time_s": float(time[frame]), "y_hat": y_hat,
-                "u_hat": fine["u"].isel(time=frame).values[:, 0] / channel.uniform_velocity_m_s,
-                "u_hat_theory": theory,
-            }))
-    return {"relaxation": pd.DataFrame(rows), "history": pd.concat(history, ignore_index=True),
-            "profiles": pd.concat(profiles, ignore_index=True)}
+            profiles.append(
+                pd.DataFrame(
+                    {
+                        "case": name,
+                        "time_s": float(time[frame]),
+                        "y_hat": y_hat,
+                        "u_hat": fine["u"].isel(time=frame).values[:, 0] / channel.uniform_velocity_m_s,
+                        "u_hat_theory": theory,
+                    }
+                )
+            )
+    return {
+        "relaxation": pd.DataFrame(rows),
+        "history": pd.concat(history, ignore_index=True),
+        "profiles": pd.concat(profiles, ignore_index=True),
+    }
 
 
 def x2_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X2: one width and mass flux fed at the top of the chute, at two resolutions."""
     return {
-        name: simulate(claims.fed_chute_scenario(
-            settings["W_mm"] * MM, settings["M_kg_s"], settings["slope_deg"], Wall.of(settings["wall"]),
-            settings["length_m"], settings["cells_x"] // divisor, settings["cells_y"] // divisor,
-            settings["end_time_s"], settings["output_interval_s"], material))
+        name: simulate(
+            claims.fed_chute_scenario(
+                settings["W_mm"] * MM,
+                settings["M_kg_s"],
+                settings["slope_deg"],
+                Wall.of(settings["wall"]),
+                settings["length_m"],
+                settings["cells_x"] // divisor,
+                settings["cells_y"] // divisor,
+                settings["end_time_s"],
+                settings["output_interval_s"],
+                material,
+            )
+        )
         for name, divisor in RESOLUTIONS
     }
 
 
 def _centreline(dataset: xr.Dataset, frame: int = -1) -> np.ndarray:
-    """h along the centreline y = W/2 (the mean of the two middle rows for an even count)."""
+    """H along the centreline y = W/2 (the mean of the two middle rows for an even count)."""
     h = dataset["h"].isel(time=frame).values
     rows = h.shape[0]
-    return h[(rows - 1) // 2: rows // 2 + 1].mean(axis=0)
+    return h[(rows - 1) // 2 : rows // 2 + 1].mean(axis=0)
 
 
 def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -143,35 +184,66 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
         flux = claims.mass_flux_profile(fine, density)
         far = fine["x"].values >= claims.FAR_FIELD[0] * case["length_m"]
         channel = Channel(width, theory, case["slope_deg"], wall, material)
-        rows.append({
-            "case": name, "W_mm": case["W_mm"], "slope_deg": case["slope_deg"], "zeta_w_deg": wall.zeta_w_deg,
-            "M_kg_s": case["M_kg_s"], "length_m": case["length_m"], "cells_x": case["cells_x"],
-            "cells_y": case["cells_y"],
-            "h_inf_mm": h_inf["fine"] / MM, "h_inf_coarse_mm": h_inf["coarse"] / MM, "h_inf_error_mm": error / MM,
-            "h0_theory_mm": theory / MM, "difference_mm": (h_inf["fine"] - theory) / MM,
-            "agrees_within_error": bool(abs(h_inf["fine"] - theory) <= error),
-            "development_length_m": development["fine"],
-            "development_length_coarse_m": development["coarse"],
-            "development_length_error_m": _grid_error(development["fine"], development["coarse"]),
-            "inflow_thickness_mm": claims.inviscid_thickness(case["M_kg_s"], width, case["slope_deg"], material) / MM,
-            "froude": channel.uniform_velocity_m_s / math.sqrt(material.g_normal(case["slope_deg"]) * theory),
-            "far_flux_relative_error": float(np.abs(flux[far] / case["M_kg_s"] - 1.0).max()),
-            "h_inf_last_interval_change_mm": (h_inf["fine"] - claims.far_field_thickness(fine, -2)) / MM,
-            "wall_condition": channel.solution.wall_condition,
-        })
+        rows.append(
+            {
+                "case": name,
+                "W_mm": case["W_mm"],
+                "slope_deg": case["slope_deg"],
+                "zeta_w_deg": wall.zeta_w_deg,
+                "M_kg_s": case["M_kg_s"],
+                "length_m": case["length_m"],
+                "cells_x": case["cells_x"],
+                "cells_y": case["cells_y"],
+                "h_inf_mm": h_inf["fine"] / MM,
+                "h_inf_coarse_mm": h_inf["coarse"] / MM,
+                "h_inf_error_mm": error / MM,
+                "h0_theory_mm": theory / MM,
+                "difference_mm": (h_inf["fine"] - theory) / MM,
+                "agrees_within_error": bool(abs(h_inf["fine"] - theory) <= error),
+                "development_length_m": development["fine"],
+                "development_length_coarse_m": development["coarse"],
+                "development_length_error_m": _grid_error(development["fine"], development["coarse"]),
+                "inflow_thickness_mm": claims.inviscid_thickness(case["M_kg_s"], width, case["slope_deg"], material)
+                / MM,
+                "froude": channel.uniform_velocity_m_s / math.sqrt(material.g_normal(case["slope_deg"]) * theory),
+                "far_flux_relative_error": float(np.abs(flux[far] / case["M_kg_s"] - 1.0).max()),
+                "h_inf_last_interval_change_mm": (h_inf["fine"] - claims.far_field_thickness(fine, -2)) / MM,
+                "wall_condition": channel.solution.wall_condition,
+            }
+        )
         x = fine["x"].values
-        centrelines.append(pd.DataFrame({"case": name, "W_mm": case["W_mm"], "M_kg_s": case["M_kg_s"],
-                                         "x_m": x, "h_mm": centreline["fine"] / MM}))
+        centrelines.append(
+            pd.DataFrame(
+                {
+                    "case": name,
+                    "W_mm": case["W_mm"],
+                    "M_kg_s": case["M_kg_s"],
+                    "x_m": x,
+                    "h_mm": centreline["fine"] / MM,
+                }
+            )
+        )
         y_hat = fine["y"].values / width
         for station in settings["stations_m"]:
             column = int(np.argmin(np.abs(x - station)))
-            stations.append(pd.DataFrame({
-                "case": name, "W_mm": case["W_mm"], "M_kg_s": case["M_kg_s"], "x_m": float(x[column]),
-                "y_hat": y_hat, "u_m_s": fine["u"].isel(time=-1).values[:, column],
-                "u_theory_m_s": channel.depth_averaged_velocity_m_s(y_hat * width),
-            }))
-    return {"fed_chute": pd.DataFrame(rows), "centreline": pd.concat(centrelines, ignore_index=True),
-            "stations": pd.concat(stations, ignore_index=True)}
+            stations.append(
+                pd.DataFrame(
+                    {
+                        "case": name,
+                        "W_mm": case["W_mm"],
+                        "M_kg_s": case["M_kg_s"],
+                        "x_m": float(x[column]),
+                        "y_hat": y_hat,
+                        "u_m_s": fine["u"].isel(time=-1).values[:, column],
+                        "u_theory_m_s": channel.depth_averaged_velocity_m_s(y_hat * width),
+                    }
+                )
+            )
+    return {
+        "fed_chute": pd.DataFrame(rows),
+        "centreline": pd.concat(centrelines, ignore_index=True),
+        "stations": pd.concat(stations, ignore_index=True),
+    }
 
 
 def _uniform_flow(settings: Mapping, viscous: bool, material: Material) -> UniformFlow:
@@ -185,46 +257,77 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
         flow = _uniform_flow(settings, viscous, material)
         for wavelength in settings["wavelengths_m"]:
             measured = {
-                level: claims.growth_rate_fit(simulate(claims.growth_scenario(
-                    flow, wavelength, settings["cells_per_wavelength"] // divisor, settings["amplitude"],
-                    settings["end_time_s"], settings["output_interval_s"])), wavelength)
+                level: claims.growth_rate_fit(
+                    simulate(
+                        claims.growth_scenario(
+                            flow,
+                            wavelength,
+                            settings["cells_per_wavelength"] // divisor,
+                            settings["amplitude"],
+                            settings["end_time_s"],
+                            settings["output_interval_s"],
+                        )
+                    ),
+                    wavelength,
+                )
                 for level, divisor in RESOLUTIONS
             }
             theory = float(growth_rate(flow, 2.0 * math.pi / wavelength).real)
-            rows.append({
-                "slope_deg": flow.slope_deg, "h0_mm": settings["h0_mm"], "froude": flow.froude,
-                "wavelength_m": wavelength, "wavenumber_per_m": 2.0 * math.pi / wavelength, "viscous": viscous,
-                "cells_per_wavelength": settings["cells_per_wavelength"],
-                "sigma_measured_s": measured["fine"], "sigma_coarse_s": measured["coarse"],
-                "sigma_error_s": _grid_error(measured["fine"], measured["coarse"]),
-                "sigma_theory_s": theory, "relative_difference": measured["fine"] / theory - 1.0,
-            })
+            rows.append(
+                {
+                    "slope_deg": flow.slope_deg,
+                    "h0_mm": settings["h0_mm"],
+                    "froude": flow.froude,
+                    "wavelength_m": wavelength,
+                    "wavenumber_per_m": 2.0 * math.pi / wavelength,
+                    "viscous": viscous,
+                    "cells_per_wavelength": settings["cells_per_wavelength"],
+                    "sigma_measured_s": measured["fine"],
+                    "sigma_coarse_s": measured["coarse"],
+                    "sigma_error_s": _grid_error(measured["fine"], measured["coarse"]),
+                    "sigma_theory_s": theory,
+                    "relative_difference": measured["fine"] / theory - 1.0,
+                }
+            )
     growth = pd.DataFrame(rows)
     growth["difference_s"] = growth["sigma_measured_s"] - growth["sigma_theory_s"]
     peaks = growth.groupby("viscous")["sigma_theory_s"].transform("max")
     growth["difference_relative_to_peak"] = growth["difference_s"] / peaks
-    wavenumbers = np.geomspace(2.0 * math.pi / (4.0 * max(settings["wavelengths_m"])),
-                               2.0 * math.pi / (0.5 * min(settings["wavelengths_m"])), settings["dispersion_points"])
+    wavenumbers = np.geomspace(
+        2.0 * math.pi / (4.0 * max(settings["wavelengths_m"])),
+        2.0 * math.pi / (0.5 * min(settings["wavelengths_m"])),
+        settings["dispersion_points"],
+    )
     viscous_flow, inviscid_flow = (_uniform_flow(settings, viscous, material) for viscous in (True, False))
-    dispersion = pd.DataFrame({
-        "wavenumber_per_m": wavenumbers,
-        "sigma_viscous_s": growth_rate(viscous_flow, wavenumbers).real,
-        "sigma_inviscid_s": growth_rate(inviscid_flow, wavenumbers).real,
-    })
+    dispersion = pd.DataFrame(
+        {
+            "wavenumber_per_m": wavenumbers,
+            "sigma_viscous_s": growth_rate(viscous_flow, wavenumbers).real,
+            "sigma_inviscid_s": growth_rate(inviscid_flow, wavenumbers).real,
+        }
+    )
     cutoff = cutoff_wavenumber(viscous_flow)
     measured_viscous = growth[growth["viscous"]]
-    cut = pd.DataFrame([{
-        "slope_deg": viscous_flow.slope_deg, "h0_mm": settings["h0_mm"], "froude": viscous_flow.froude,
-        "long_wave_coefficient_m2_s": long_wave_growth_coefficient(viscous_flow),
-        "cutoff_wavenumber_per_m": cutoff, "cutoff_wavelength_m": 2.0 * math.pi / cutoff,
-        "inviscid_sigma_at_cutoff_s": float(growth_rate(inviscid_flow, cutoff).real),
-        "inviscid_sigma_large_k_s": float(growth_rate(inviscid_flow, 1e3 * cutoff).real),
-        "measured_viscous_decay_beyond_cutoff": bool(
-            (measured_viscous[measured_viscous["wavenumber_per_m"] > cutoff]["sigma_measured_s"] < 0).all()),
-        "measured_inviscid_growth_all": bool((growth[~growth["viscous"]]["sigma_measured_s"] > 0).all()),
-        "max_relative_difference": float(growth["relative_difference"].abs().max()),
-        "max_difference_relative_to_peak": float(growth["difference_relative_to_peak"].abs().max()),
-    }])
+    cut = pd.DataFrame(
+        [
+            {
+                "slope_deg": viscous_flow.slope_deg,
+                "h0_mm": settings["h0_mm"],
+                "froude": viscous_flow.froude,
+                "long_wave_coefficient_m2_s": long_wave_growth_coefficient(viscous_flow),
+                "cutoff_wavenumber_per_m": cutoff,
+                "cutoff_wavelength_m": 2.0 * math.pi / cutoff,
+                "inviscid_sigma_at_cutoff_s": float(growth_rate(inviscid_flow, cutoff).real),
+                "inviscid_sigma_large_k_s": float(growth_rate(inviscid_flow, 1e3 * cutoff).real),
+                "measured_viscous_decay_beyond_cutoff": bool(
+                    (measured_viscous[measured_viscous["wavenumber_per_m"] > cutoff]["sigma_measured_s"] < 0).all()
+                ),
+                "measured_inviscid_growth_all": bool((growth[~growth["viscous"]]["sigma_measured_s"] > 0).all()),
+                "max_relative_difference": float(growth["relative_difference"].abs().max()),
+                "max_difference_relative_to_peak": float(growth["difference_relative_to_peak"].abs().max()),
+            }
+        ]
+    )
     return {"growth": growth, "dispersion": dispersion, "cutoff": cut}
 
 
@@ -232,28 +335,54 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
     """X3(b): the roll-wave train from a periodically forced inflow (viscous), and its wave heights."""
     waves = settings["roll_waves"]
     flow = _uniform_flow(settings, True, material)
-    train = simulate(claims.roll_wave_scenario(flow, waves["length_m"], waves["cells_x"], waves["amplitude"],
-                                               waves["period_s"], waves["end_time_s"], waves["output_interval_s"]))
+    train = simulate(
+        claims.roll_wave_scenario(
+            flow,
+            waves["length_m"],
+            waves["cells_x"],
+            waves["amplitude"],
+            waves["period_s"],
+            waves["end_time_s"],
+            waves["output_interval_s"],
+        )
+    )
     x = train["x"].values
     late = train["time"].values >= waves["end_time_s"] - 2.0 * waves["period_s"]
     h = train["h"].values[late]
     edges = np.linspace(0.0, waves["length_m"], 9)
-    heights = pd.DataFrame([
-        {"x_start_m": start, "x_end_m": end, "h_min_mm": h[:, (x >= start) & (x < end)].min() / MM,
-         "h_max_mm": h[:, (x >= start) & (x < end)].max() / MM}
-        for start, end in zip(edges[:-1], edges[1:])
-    ])
+    heights = pd.DataFrame(
+        [
+            {
+                "x_start_m": start,
+                "x_end_m": end,
+                "h_min_mm": h[:, (x >= start) & (x < end)].min() / MM,
+                "h_max_mm": h[:, (x >= start) & (x < end)].max() / MM,
+            }
+            for start, end in zip(edges[:-1], edges[1:])
+        ]
+    )
     return {"train": train, "heights": heights}
 
 
 def x4_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X4: one box release (viscous or not, wall condition), at two resolutions."""
     return {
-        name: simulate(claims.box_scenario(
-            settings["W_mm"] * MM, settings["slope_deg"], settings["viscous"], Wall.of(settings["wall"]),
-            settings["thickness_mm"] * MM, settings["box_length_m"], settings["length_m"],
-            settings["cells_x"] // divisor, settings["cells_y"] // divisor, settings["end_time_s"],
-            settings["output_interval_s"], material))
+        name: simulate(
+            claims.box_scenario(
+                settings["W_mm"] * MM,
+                settings["slope_deg"],
+                settings["viscous"],
+                Wall.of(settings["wall"]),
+                settings["thickness_mm"] * MM,
+                settings["box_length_m"],
+                settings["length_m"],
+                settings["cells_x"] // divisor,
+                settings["cells_y"] // divisor,
+                settings["end_time_s"],
+                settings["output_interval_s"],
+                material,
+            )
+        )
         for name, divisor in RESOLUTIONS
     }
 
@@ -266,19 +395,25 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
         fine = runs["fine"]
         time = fine["time"].values
         front = {level: claims.front_positions(ds, threshold) for level, ds in runs.items()}
-        fronts.append(pd.DataFrame({"case": name, "time_s": time, "front_m": front["fine"],
-                                    "front_coarse_m": front["coarse"]}))
+        fronts.append(
+            pd.DataFrame({"case": name, "time_s": time, "front_m": front["fine"], "front_coarse_m": front["coarse"]})
+        )
         late = time >= 0.5 * time[-1]
         speed = {level: float(np.polyfit(time[late], values[late], 1)[0]) for level, values in front.items()}
         mass = fine["mass"].values
-        speeds.append({
-            "case": name, "viscous": case["viscous"],
-            **_walls(case),
-            "front_final_m": front["fine"][-1], "front_final_coarse_m": front["coarse"][-1],
-            "front_final_error_m": _grid_error(front["fine"][-1], front["coarse"][-1]),
-            "front_speed_m_s": speed["fine"], "front_speed_coarse_m_s": speed["coarse"],
-            "front_speed_error_m_s": _grid_error(speed["fine"], speed["coarse"]),
-            "speed_fit_start_s": float(time[late][0]),
-            "mass_relative_change": float(mass[-1] / mass[0] - 1.0),
-        })
+        speeds.append(
+            {
+                "case": name,
+                "viscous": case["viscous"],
+                **_walls(case),
+                "front_final_m": front["fine"][-1],
+                "front_final_coarse_m": front["coarse"][-1],
+                "front_final_error_m": _grid_error(front["fine"][-1], front["coarse"][-1]),
+                "front_speed_m_s": speed["fine"],
+                "front_speed_coarse_m_s": speed["coarse"],
+                "front_speed_error_m_s": _grid_error(speed["fine"], speed["coarse"]),
+                "speed_fit_start_s": float(time[late][0]),
+                "mass_relative_change": float(mass[-1] / mass[0] - 1.0),
+            }
+        )
     return {"fronts": pd.concat(fronts, ignore_index=True), "speeds": pd.DataFrame(speeds)}

@@ -13,9 +13,7 @@ def validity_column(settings, material, inputs):
 
 
 def x6_validity_map(settings, material, inputs):
-    table = validity.map_table(
-        [pd.read_csv(path, dtype={"wall": str, "case": str}) for path in inputs["columns"]]
-    )
+    table = validity.map_table([pd.read_csv(path, dtype={"wall": str, "case": str}) for path in inputs["columns"]])
     validity.check_quoted_cases(table, pd.read_csv(inputs["uf_checks"]))
     channels = pd.DataFrame(settings["channels"])
     return {"validity_map": table, "channels": channels.assign(eps=channels["h0_mm"] / channels["W_mm"])}

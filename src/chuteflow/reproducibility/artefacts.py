@@ -78,8 +78,13 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
         metadata = {"Software": None, "Comment": f"chuteflow code {code_version}"}
         options = {"dpi": 200}
     elif path.suffix == ".pdf":
-        metadata = {"CreationDate": None, "ModDate": None, "Producer": None,
-                    "Creator": None, "Subject": f"chuteflow code {code_version}"}
+        metadata = {
+            "CreationDate": None,
+            "ModDate": None,
+            "Producer": None,
+            "Creator": None,
+            "Subject": f"chuteflow code {code_version}",
+        }
         options = {}
     else:
         raise ValueError(f"figure path = {str(path)!r} must end in .pdf or .png")

@@ -33,7 +33,10 @@ def git_commit(directory: str | Path = ".") -> str:
         ).stdout.strip()
         status = subprocess.run(
             ["git", "status", "--porcelain", "--untracked-files=no"],
-            cwd=directory, capture_output=True, text=True, check=True,
+            cwd=directory,
+            capture_output=True,
+            text=True,
+            check=True,
         ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
@@ -90,8 +93,11 @@ def manifest(jobs: list[dict], directory: str | Path = ".") -> dict:
         combined, files = code_hash(job["code"])
         for output in job["outputs"]:
             artefacts[output] = {
-                "rule": job["rule"], "config": job["settings"], "wall_seconds": seconds,
-                "code_sha256": combined, "code_files": files,
+                "rule": job["rule"],
+                "config": job["settings"],
+                "wall_seconds": seconds,
+                "code_sha256": combined,
+                "code_files": files,
             }
     return {
         "git_commit": git_commit(directory),

@@ -34,6 +34,7 @@ class Tolerance:
     factor: float | None = None
 
     def describe(self) -> str:
+        """The tolerance in words, for the drift report."""
         if self.factor is not None:
             return f"within a factor {self.factor:g}"
         return "not compared" if self.absolute is None else f"atol={self.absolute:g}, rtol={self.relative:g}"
@@ -72,8 +73,22 @@ TOLERANCES: tuple[tuple[str, Tolerance], ...] = (
 
 
 KEY_COLUMNS = (
-    "case", "theory", "model", "quantity", "wall", "eps", "slope_deg", "zeta_w_deg",
-    "W_mm", "h0_mm", "y_hat", "z_hat", "y_mm", "panels", "level", "regularisation",
+    "case",
+    "theory",
+    "model",
+    "quantity",
+    "wall",
+    "eps",
+    "slope_deg",
+    "zeta_w_deg",
+    "W_mm",
+    "h0_mm",
+    "y_hat",
+    "z_hat",
+    "y_mm",
+    "panels",
+    "level",
+    "regularisation",
 )
 """Columns that identify a row in a drift report."""
 
@@ -140,8 +155,14 @@ def compare_tables(name: str, reference: pd.DataFrame, new: pd.DataFrame, limit:
             description = "must be equal"
         for index in bad[:limit]:
             drifts.append(
-                Drift(name, column, _row_key(reference, index), _plain(ref.iloc[index]),
-                      _plain(got.iloc[index]), description)
+                Drift(
+                    name,
+                    column,
+                    _row_key(reference, index),
+                    _plain(ref.iloc[index]),
+                    _plain(got.iloc[index]),
+                    description,
+                )
             )
     return drifts
 
@@ -153,7 +174,9 @@ def check(results: Path, reference: Path) -> list[str]:
     if not reference_names:
         return [f"{reference}: holds no reference tables (run chuteflow check --update)"]
     problems = [f"{name}: missing from {results} (it has a reference)" for name in sorted(reference_names - new_names)]
-    problems += [f"{name}: extra in {results} (no reference; run with --update)" for name in sorted(new_names - reference_names)]
+    problems += [
+        f"{name}: extra in {results} (no reference; run with --update)" for name in sorted(new_names - reference_names)
+    ]
     for name in sorted(new_names & reference_names):
         drifts = compare_tables(name, pd.read_csv(Path(reference) / name), pd.read_csv(Path(results) / name))
         problems += [str(d) for d in drifts]

@@ -65,7 +65,9 @@ class Channel:
             object.__setattr__(self, "aspect_ratio", self.thickness_m / self.width_m)
         object.__setattr__(self, "slope_deg", self.material.check_slope(self.slope_deg))
         if not isinstance(self.wall, Wall):
-            raise ValueError(f"wall = {self.wall!r} is not a chuteflow.physics.walls.Wall (Wall.of reads the usual forms)")
+            raise ValueError(
+                f"wall = {self.wall!r} is not a chuteflow.physics.walls.Wall (Wall.of reads the usual forms)"
+            )
 
     @classmethod
     def from_mm(
@@ -83,8 +85,9 @@ class Channel:
         return cls(width * MM, thickness * MM, slope_deg, wall, material, name)
 
     @classmethod
-    def scaled(cls, eps: float, slope_deg: float, wall: Wall = NO_SLIP, material: Material = TABLE1,
-               name: str = "") -> "Channel":
+    def scaled(
+        cls, eps: float, slope_deg: float, wall: Wall = NO_SLIP, material: Material = TABLE1, name: str = ""
+    ) -> "Channel":
         """The channel of aspect ratio ε = h₀/W alone (no dimensional quantities)."""
         return cls(None, None, slope_deg, wall, material, name, aspect_ratio=eps)
 
@@ -95,8 +98,15 @@ class Channel:
 
     def with_wall(self, wall: Wall) -> "Channel":
         """The same channel between other walls."""
-        return Channel(self.width_m, self.thickness_m, self.slope_deg, wall, self.material, self.name,
-                       aspect_ratio=self.aspect_ratio)
+        return Channel(
+            self.width_m,
+            self.thickness_m,
+            self.slope_deg,
+            wall,
+            self.material,
+            self.name,
+            aspect_ratio=self.aspect_ratio,
+        )
 
     def _dimensional(self) -> None:
         if not self.is_dimensional:
@@ -123,9 +133,7 @@ class Channel:
         y = np.asarray(y_m, dtype=float)
         if not np.all(np.isfinite(y)) or np.any((y < 0.0) | (y > self.width_m)):
             bad = y[~(np.isfinite(y) & (y >= 0.0) & (y <= self.width_m))].ravel()[0]
-            raise ValueError(
-                f"y_m = {bad:g} is outside the channel [0, W = {self.width_m:g} m]"
-            )
+            raise ValueError(f"y_m = {bad:g} is outside the channel [0, W = {self.width_m:g} m]")
         return y / self.width_m
 
     def depth_averaged_velocity_m_s(self, y_m) -> np.ndarray:

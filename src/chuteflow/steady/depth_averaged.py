@@ -61,8 +61,8 @@ import numpy as np
 
 from chuteflow.base.checks import check_aspect_ratio, require_in_range, require_within
 from chuteflow.base.roots import brentq
-from chuteflow.physics.material import TABLE1, Material
 from chuteflow.physics.bagnold import SURFACE_FACTOR, bagnold_shape
+from chuteflow.physics.material import TABLE1, Material
 from chuteflow.physics.walls import NO_SLIP, Wall
 
 GAUSS_POINTS = 8
@@ -130,7 +130,8 @@ def _log1p_minus_x_over_x2(x: np.ndarray) -> np.ndarray:
 
 def _log1p_minus_x_over_x2_scalar(x: float) -> float:
     """:func:`_log1p_minus_x_over_x2` of one number, with the same operations in plain floats
-    (the wall condition's root finder calls it thousands of times per solve)."""
+    (the wall condition's root finder calls it thousands of times per solve).
+    """
     if x < 0.05:
         series = 0.0
         for k in range(14, 0, -1):
@@ -231,6 +232,7 @@ def _wall_position(slope: _Slope, log_delta: float, shear: _WallShear | None) ->
     if shear is None:
         log_b_wall = 0.0
     else:
+
         def excess(log_b: float) -> float:
             return 2.0 * slope.potential_drop(log_b, log_delta) - shear.at(log_b) ** 2
 
@@ -241,9 +243,7 @@ def _wall_position(slope: _Slope, log_delta: float, shear: _WallShear | None) ->
     return log_b_wall, _acosh_of_exp(0.5 * (log_b_wall - log_delta))
 
 
-def _solve_log_delta(
-    slope: _Slope, eps: float, shear: _WallShear | None, panels: int, upper: float
-) -> float:
+def _solve_log_delta(slope: _Slope, eps: float, shear: _WallShear | None, panels: int, upper: float) -> float:
     """The λ = ln δ for which the half channel is 1/2 wide: ε ∫₀^{σ_w} g dσ = 1/2."""
 
     def misfit(log_delta: float) -> float:
@@ -262,9 +262,7 @@ def _solve_log_delta(
     if 0.0 < upper_misfit <= ROUNDOFF_FLOOR:  # the root is at the bracket end, up to round-off
         return upper
     if upper_misfit > 0.0:
-        raise DepthAveragedConvergenceError(
-            f"half-width bracket failed for eps = {eps:g} at ln(1 - u_c) = {upper:g}"
-        )
+        raise DepthAveragedConvergenceError(f"half-width bracket failed for eps = {eps:g} at ln(1 - u_c) = {upper:g}")
     return brentq(misfit, lower, upper, xtol=1e-13, rtol=1e-15, maxiter=200)
 
 
@@ -378,7 +376,7 @@ class DepthAveragedSolution:
             elif target >= cumulative[k + 1]:
                 sigma[i] = hi
             else:
-                sigma[i] = brentq(lambda s: integral(lo, s) - gap, lo, hi, xtol=1e-14)
+                sigma[i] = brentq(lambda s, lo=lo, gap=gap: integral(lo, s) - gap, lo, hi, xtol=1e-14)
         deficit = np.exp(self._log_delta + 2.0 * _log_cosh(sigma))
         # û ≥ 0 exactly; at a sticking wall 1 − deficit may round to −4e-16
         return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
@@ -386,7 +384,8 @@ class DepthAveragedSolution:
 
 def _case(eps, slope_deg, wall: Wall, material: Material):
     """Checked (ε, ζ, wall), the coefficients of (4.17) and the wall shear S(û_w) (``None`` for
-    no-slip walls)."""
+    no-slip walls).
+    """
     eps = check_aspect_ratio(eps)
     slope_deg = material.check_slope(slope_deg)
     if not isinstance(wall, Wall):

@@ -23,9 +23,9 @@ import numpy as np
 import xarray as xr
 
 from chuteflow.base.roots import brentq
-from chuteflow.steady.channel import Channel
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
+from chuteflow.steady.channel import Channel
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity
 
@@ -49,20 +49,30 @@ def _material(material: Material) -> dict:
     return asdict(material)
 
 
-def relaxation_scenario(channel: Channel, cells_y: int, cells_x: int, length_m: float,
-                        end_time_s: float, output_interval_s: float) -> dict:
+def relaxation_scenario(
+    channel: Channel, cells_y: int, cells_x: int, length_m: float, end_time_s: float, output_interval_s: float
+) -> dict:
     """X1: the steady uniform thickness h₀ at the plug velocity ū₀ (4.8), periodic in x."""
     return {
-        "slope_deg": channel.slope_deg, "material": _material(channel.material), "viscous": True,
-        "domain": {"length_m": length_m, "width_m": channel.width_m, "cells_x": cells_x,
-                   "cells_y": cells_y, "x_boundary": "periodic", "walls": _walls(channel.wall)},
+        "slope_deg": channel.slope_deg,
+        "material": _material(channel.material),
+        "viscous": True,
+        "domain": {
+            "length_m": length_m,
+            "width_m": channel.width_m,
+            "cells_x": cells_x,
+            "cells_y": cells_y,
+            "x_boundary": "periodic",
+            "walls": _walls(channel.wall),
+        },
         "initial": {"kind": "uniform", "thickness_m": channel.thickness_m, "velocity_m_s": "steady"},
-        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+        "end_time_s": end_time_s,
+        "output_interval_s": output_interval_s,
     }
 
 
 def profile_error(dataset: xr.Dataset, channel: Channel) -> np.ndarray:
-    """max over the cells of |û − û_(4.17)| at each output time, û = ū/ū₀ (4.16)."""
+    """Max over the cells of |û − û_(4.17)| at each output time, û = ū/ū₀ (4.16)."""
     u_hat = dataset["u"].values / channel.uniform_velocity_m_s
     theory = channel.solution.depth_averaged_velocity(dataset["y"].values / channel.width_m)
     return np.abs(u_hat - theory[None, :, None]).max(axis=(1, 2))
@@ -91,22 +101,26 @@ def efolding_time(time_s, error, above_final_factor: float, below_initial_fracti
     if slope >= 0.0:
         raise ValueError(f"error: does not decay in the fit window (slope {slope:.3g} s⁻¹)")
     residual = np.log(e[start:end]) - (intercept + slope * t[start:end])
-    return {"efolding_time_s": -1.0 / slope, "fit_start_s": float(t[start]),
-            "fit_end_s": float(t[end - 1]), "fit_rms_log_residual": float(np.sqrt(np.mean(residual**2)))}
+    return {
+        "efolding_time_s": -1.0 / slope,
+        "fit_start_s": float(t[start]),
+        "fit_end_s": float(t[end - 1]),
+        "fit_rms_log_residual": float(np.sqrt(np.mean(residual**2))),
+    }
 
 
 def inviscid_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, material: Material) -> float:
-    """h with M₀(h) = M: the thickness of plug flow carrying M (5.8), in closed form."""
+    """H with M₀(h) = M: the thickness of plug flow carrying M (5.8), in closed form."""
     speed = material.uniform_velocity_m_s(slope_deg, 1.0)  # ū₀ (4.8) per h^{3/2}
     return (mass_flux_kg_s / (material.bulk_density_kg_m3 * width_m * speed)) ** 0.4
 
 
-def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, wall: Wall,
-                     material: Material) -> float:
+def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, wall: Wall, material: Material) -> float:
     """h₀ with M(h₀) = M of the depth-averaged theory (5.6)–(5.7), to 1e-12 m (Brent's method).
 
     M(h₀) ≤ M₀(h₀) and both increase with h₀, so the root lies above the plug thickness.
     """
+
     def excess(h):
         return Channel(width_m, h, slope_deg, wall, material).mass_flux_kg_s - mass_flux_kg_s
 
@@ -117,9 +131,18 @@ def steady_thickness(mass_flux_kg_s: float, width_m: float, slope_deg: float, wa
     return brentq(excess, low, high, xtol=1e-12)
 
 
-def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, slope_deg: float, wall: Wall,
-                       length_m: float, cells_x: int, cells_y: int, end_time_s: float,
-                       output_interval_s: float, material: Material) -> dict:
+def fed_chute_scenario(
+    width_m: float,
+    mass_flux_kg_s: float,
+    slope_deg: float,
+    wall: Wall,
+    length_m: float,
+    cells_x: int,
+    cells_y: int,
+    end_time_s: float,
+    output_interval_s: float,
+    material: Material,
+) -> dict:
     """X2: inflow of M at x = 0 as plug flow at its inviscid thickness (5.8), free outflow.
 
     The chute starts covered with that plug flow, so the run need not wait for a front to
@@ -128,12 +151,20 @@ def fed_chute_scenario(width_m: float, mass_flux_kg_s: float, slope_deg: float, 
     """
     plug = inviscid_thickness(mass_flux_kg_s, width_m, slope_deg, material)
     return {
-        "slope_deg": slope_deg, "material": _material(material), "viscous": True,
-        "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
-                   "x_boundary": {"inflow": {"mass_flux_kg_s": mass_flux_kg_s, "thickness_m": plug}},
-                   "walls": _walls(wall)},
+        "slope_deg": slope_deg,
+        "material": _material(material),
+        "viscous": True,
+        "domain": {
+            "length_m": length_m,
+            "width_m": width_m,
+            "cells_x": cells_x,
+            "cells_y": cells_y,
+            "x_boundary": {"inflow": {"mass_flux_kg_s": mass_flux_kg_s, "thickness_m": plug}},
+            "walls": _walls(wall),
+        },
         "initial": {"kind": "uniform", "thickness_m": plug, "velocity_m_s": "steady"},
-        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+        "end_time_s": end_time_s,
+        "output_interval_s": output_interval_s,
     }
 
 
@@ -168,8 +199,9 @@ def mass_flux_profile(dataset: xr.Dataset, density_kg_m3: float, frame: int = -1
     return density_kg_m3 * (h * u).sum(axis=0) * dy
 
 
-def growth_scenario(flow: UniformFlow, wavelength_m: float, cells: int, amplitude: float,
-                    end_time_s: float, output_interval_s: float) -> dict:
+def growth_scenario(
+    flow: UniformFlow, wavelength_m: float, cells: int, amplitude: float, end_time_s: float, output_interval_s: float
+) -> dict:
     """X3(a): one wavelength of the growing linear eigenmode on steady uniform flow, periodic.
 
     h = h₀(1 + a sin kx) with the velocity of the eigenmode (:func:`eigenmode_velocity`),
@@ -177,13 +209,23 @@ def growth_scenario(flow: UniformFlow, wavelength_m: float, cells: int, amplitud
     """
     ratio = eigenmode_velocity(flow, 2.0 * math.pi / wavelength_m)
     return {
-        "slope_deg": flow.slope_deg, "material": _material(flow.material), "viscous": flow.viscous,
+        "slope_deg": flow.slope_deg,
+        "material": _material(flow.material),
+        "viscous": flow.viscous,
         "domain": {"length_m": wavelength_m, "cells_x": cells, "x_boundary": "periodic"},
-        "initial": {"kind": "uniform", "thickness_m": flow.thickness_m, "velocity_m_s": "steady",
-                    "perturbation": {"amplitude": amplitude, "wavelength_m": wavelength_m,
-                                     "velocity_amplitude_m_s": amplitude * flow.thickness_m * abs(ratio),
-                                     "velocity_phase_deg": math.degrees(cmath.phase(ratio))}},
-        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+        "initial": {
+            "kind": "uniform",
+            "thickness_m": flow.thickness_m,
+            "velocity_m_s": "steady",
+            "perturbation": {
+                "amplitude": amplitude,
+                "wavelength_m": wavelength_m,
+                "velocity_amplitude_m_s": amplitude * flow.thickness_m * abs(ratio),
+                "velocity_phase_deg": math.degrees(cmath.phase(ratio)),
+            },
+        },
+        "end_time_s": end_time_s,
+        "output_interval_s": output_interval_s,
     }
 
 
@@ -195,34 +237,71 @@ def growth_rate_fit(dataset: xr.Dataset, wavelength_m: float) -> float:
     return float(np.polyfit(dataset["time"].values, np.log(amplitude), 1)[0])
 
 
-def roll_wave_scenario(flow: UniformFlow, length_m: float, cells: int, amplitude: float, period_s: float,
-                       end_time_s: float, output_interval_s: float) -> dict:
+def roll_wave_scenario(
+    flow: UniformFlow,
+    length_m: float,
+    cells: int,
+    amplitude: float,
+    period_s: float,
+    end_time_s: float,
+    output_interval_s: float,
+) -> dict:
     """X3(b): steady uniform flow fed at x = 0 with the flux M(1 + a sin 2πt/T), free outflow."""
     flux = flow.material.bulk_density_kg_m3 * flow.thickness_m * flow.velocity
     return {
-        "slope_deg": flow.slope_deg, "material": _material(flow.material), "viscous": flow.viscous,
-        "domain": {"length_m": length_m, "cells_x": cells,
-                   "x_boundary": {"inflow": {"mass_flux_kg_s": flux, "thickness_m": flow.thickness_m,
-                                             "perturbation": {"amplitude": amplitude, "period_s": period_s}}}},
+        "slope_deg": flow.slope_deg,
+        "material": _material(flow.material),
+        "viscous": flow.viscous,
+        "domain": {
+            "length_m": length_m,
+            "cells_x": cells,
+            "x_boundary": {
+                "inflow": {
+                    "mass_flux_kg_s": flux,
+                    "thickness_m": flow.thickness_m,
+                    "perturbation": {"amplitude": amplitude, "period_s": period_s},
+                }
+            },
+        },
         "initial": {"kind": "uniform", "thickness_m": flow.thickness_m, "velocity_m_s": "steady"},
-        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+        "end_time_s": end_time_s,
+        "output_interval_s": output_interval_s,
     }
 
 
-def box_scenario(width_m: float, slope_deg: float, viscous: bool, wall: Wall, thickness_m: float,
-                 box_length_m: float, length_m: float, cells_x: int, cells_y: int, end_time_s: float,
-                 output_interval_s: float, material: Material) -> dict:
+def box_scenario(
+    width_m: float,
+    slope_deg: float,
+    viscous: bool,
+    wall: Wall,
+    thickness_m: float,
+    box_length_m: float,
+    length_m: float,
+    cells_x: int,
+    cells_y: int,
+    end_time_s: float,
+    output_interval_s: float,
+    material: Material,
+) -> dict:
     """X4: a box of grains over the whole width at the top of a dry, closed chute, released at rest."""
     return {
-        "slope_deg": slope_deg, "material": _material(material), "viscous": viscous,
-        "domain": {"length_m": length_m, "width_m": width_m, "cells_x": cells_x, "cells_y": cells_y,
-                   "x_boundary": "closed", "walls": _walls(wall)},
+        "slope_deg": slope_deg,
+        "material": _material(material),
+        "viscous": viscous,
+        "domain": {
+            "length_m": length_m,
+            "width_m": width_m,
+            "cells_x": cells_x,
+            "cells_y": cells_y,
+            "x_boundary": "closed",
+            "walls": _walls(wall),
+        },
         "initial": {"kind": "box", "thickness_m": thickness_m, "x0_m": 0.0, "x1_m": box_length_m},
-        "end_time_s": end_time_s, "output_interval_s": output_interval_s,
+        "end_time_s": end_time_s,
+        "output_interval_s": output_interval_s,
     }
 
 
 def front_positions(dataset: xr.Dataset, threshold_m: float) -> np.ndarray:
     """The front (largest x with h > ``threshold_m`` anywhere across) at each output time [m]."""
     return np.array([front_position(dataset, frame, threshold_m) for frame in range(dataset.sizes["time"])])
-

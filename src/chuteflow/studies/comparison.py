@@ -6,19 +6,18 @@ side by side with the depth-averaged theory (§4, §5).
 """
 
 import dataclasses
-from decimal import ROUND_HALF_EVEN, Decimal
 from collections.abc import Mapping, Sequence
+from decimal import ROUND_HALF_EVEN, Decimal
 
 import numpy as np
 import pandas as pd
 
-from chuteflow.steady.depth_averaged import solve_depth_averaged
-from chuteflow.steady.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
 from chuteflow.physics.material import TABLE1, Material
 from chuteflow.physics.walls import Wall
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.steady.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
 from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, check_theory
 from chuteflow.studies.sweeps import case_summary, grid_table, uniform_grid
-
 
 
 def full_rheology_case(
@@ -38,13 +37,13 @@ def full_rheology_case(
     The solution on the finest of ``levels`` is tabulated. ``convergence`` holds û_f at each
     mesh level and, at the level ``regularisation_study_level``, for each regularisation r of
     ``regularisation_study``, with the Newton iterations and seconds of that solve alone (each
-    (level, r) is solved once, starting from the nearest one solved before). The error estimate of û_f is the Richardson estimate of the mesh
-    study plus the change of û_f from r = ``regularisation`` to the next smaller r studied.
+    (level, r) is solved once, starting from the nearest one solved before). The error estimate
+    of û_f is the Richardson estimate of the mesh study plus the change of û_f from
+    r = ``regularisation`` to the next smaller r studied.
     """
     name, eps, slope, wall = case["name"], case["eps"], case["slope_deg"], Wall.of(case["wall"])
     solver = CaseSolver(eps, slope, wall, material=material)
-    study = convergence_study(eps, slope, wall, levels=tuple(levels), regularisation=regularisation,
-                              solver=solver)
+    study = convergence_study(eps, slope, wall, levels=tuple(levels), regularisation=regularisation, solver=solver)
     mesh_rows = pd.DataFrame([dataclasses.asdict(row) for row in study.rows]).rename(columns={"resolution": "level"})
     mesh_rows.insert(0, "study", "mesh")
     mesh_rows["observed_order"] = study.observed_order
@@ -87,18 +86,20 @@ def full_rheology_case(
         "width_averaged": pd.DataFrame(
             {"case": name, "theory": FULL, "z_hat": z, "u_hat": solution.width_averaged_velocity(z)}
         ),
-        "surface": pd.DataFrame(
-            {"case": name, "y_hat": y, "us_hat": solution.surface_velocity(y)}
-        ),
+        "surface": pd.DataFrame({"case": name, "y_hat": y, "us_hat": solution.surface_velocity(y)}),
     }
 
 
 def depth_averaged_comparison(
-    cases: Sequence[Mapping], full: Sequence[pd.DataFrame], column: str, points: int,
+    cases: Sequence[Mapping],
+    full: Sequence[pd.DataFrame],
+    column: str,
+    points: int,
     material: Material = TABLE1,
 ) -> pd.DataFrame:
     """Depth-averaged û(ŷ) (``column="y_hat"``, Figure 7) or width-averaged û_w(ẑ) (5.4)
-    (``column="z_hat"``, Figure 8) of both theories, one block per case and theory."""
+    (``column="z_hat"``, Figure 8) of both theories, one block per case and theory.
+    """
     x = uniform_grid(points)
     frames = []
     for case in cases:
@@ -112,7 +113,10 @@ MEASURED = "measured"
 
 
 def surface_velocity_comparison(
-    depth_averaged: pd.DataFrame, full: pd.DataFrame, full_wall: Wall, measured: pd.DataFrame,
+    depth_averaged: pd.DataFrame,
+    full: pd.DataFrame,
+    full_wall: Wall,
+    measured: pd.DataFrame,
     material: Material = TABLE1,
 ) -> pd.DataFrame:
     """Surface velocity û_s(ŷ) of the depth-averaged theory (5.9), the full rheology û(ŷ, 1)
@@ -126,7 +130,8 @@ def surface_velocity_comparison(
     channel = depth_averaged.iloc[0]
     width, thickness, zeta = channel["W_mm"], channel["h0_mm"], channel["slope_deg"]
     same = (
-        np.isclose(measured["W_mm"], width) & np.isclose(measured["h0_mm"], thickness)
+        np.isclose(measured["W_mm"], width)
+        & np.isclose(measured["h0_mm"], thickness)
         & np.isclose(measured["slope_deg"], zeta)
     )
     points = measured[same]
@@ -173,7 +178,8 @@ def uf_checks(quoted: pd.DataFrame, full_summary: pd.DataFrame, material: Materi
     """Reproduce each quoted û_f, with ``rounds_to_paper`` and ``status`` from :func:`quoted_agreement`.
 
     ``quoted`` has the columns ``case``, ``theory`` (``depth-averaged`` or ``full``), ``eps``,
-    ``slope_deg``, ``wall`` (as :meth:`Wall.of <chuteflow.physics.walls.Wall.of>` reads it) and ``paper`` (``data/paper/quoted_uf.csv``, with
+    ``slope_deg``, ``wall`` (as :meth:`Wall.of <chuteflow.physics.walls.Wall.of>` reads it) and
+    ``paper`` (``data/paper/quoted_uf.csv``, with
     ``paper`` read as text so that its printed digits are kept).  Depth-averaged values are
     solved here; full-rheology values are looked up by case in ``full_summary`` (the pipeline's
     per-case solves), whose parameters must match.
@@ -206,7 +212,8 @@ def _full_value(summary: pd.DataFrame, row, wall: Wall) -> tuple[float, float]:
         raise ValueError(f"case = {row.case!r} has no full-rheology solve (cases: {list(summary['case'])})")
     solved = match.iloc[0]
     same = (
-        np.isclose(solved["eps"], row.eps) and np.isclose(solved["slope_deg"], row.slope_deg)
+        np.isclose(solved["eps"], row.eps)
+        and np.isclose(solved["slope_deg"], row.slope_deg)
         and Wall.of(solved["wall"]) == wall
     )
     if not same:

@@ -4,24 +4,23 @@ Each function returns a :class:`pandas.DataFrame` in long format; the pipeline w
 to ``results/tables/`` and the figure code only reads it.
 """
 
-from collections.abc import Sequence
-
 import math
+from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
 
 from chuteflow.base.checks import require_in_range
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.channel import Channel
-from chuteflow.steady.theory import DEPTH_AVERAGED
 from chuteflow.steady.depth_averaged import (
     DepthAveragedSolution,
     critical_wall_friction_deg,
     quadrature_refinement,
     solve_depth_averaged,
 )
-from chuteflow.physics.material import TABLE1, Material
-from chuteflow.physics.walls import NO_SLIP, Wall
+from chuteflow.steady.theory import DEPTH_AVERAGED
 
 
 def uniform_grid(points: int) -> np.ndarray:
@@ -65,8 +64,10 @@ def profiles_by_wall_friction(
     """û(ŷ) with Coulomb walls for each ζ_w (Figure 3, main panel)."""
     y = uniform_grid(points)
     return pd.concat(
-        [_profile_table(solve_depth_averaged(eps, slope_deg, Wall.coulomb(w), material=material), y)
-         for w in zeta_w_deg],
+        [
+            _profile_table(solve_depth_averaged(eps, slope_deg, Wall.coulomb(w), material=material), y)
+            for w in zeta_w_deg
+        ],
         ignore_index=True,
     )
 
@@ -207,9 +208,9 @@ def mass_flux_table(
     """M (5.6)–(5.7) and M₀ (5.8) against h₀ for each channel in ``series`` (Figure 9).
 
     ``series`` holds (W [mm], ζ [deg]) pairs and ``h0_mm`` the thicknesses [mm] at which
-    each is evaluated; ``wall`` is the sidewall (Coulomb at 10° in Figure 9).  Columns: ``W_mm``, ``slope_deg``, ``zeta_w_deg`` (NaN for
-    no slip), ``h0_mm``, ``eps``, ``u_f`` (= M/M₀), ``u_f_error`` (quadrature error
-    estimate of û_f), ``wall_condition``, ``M_kg_s`` and ``M0_kg_s``.
+    each is evaluated; ``wall`` is the sidewall (Coulomb at 10° in Figure 9).  Columns:
+    ``W_mm``, ``slope_deg``, ``zeta_w_deg`` (NaN for no slip), ``h0_mm``, ``eps``, ``u_f`` (= M/M₀),
+    ``u_f_error`` (quadrature error estimate of û_f), ``wall_condition``, ``M_kg_s`` and ``M0_kg_s``.
     """
     rows = []
     for width_mm, slope_deg in series:

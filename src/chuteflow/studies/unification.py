@@ -50,12 +50,12 @@ from functools import cached_property, lru_cache
 import numpy as np
 import pandas as pd
 
-from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.measured.fitting import MAX_STRENGTHENING_DEG, MODELS, FitNotConverged
-from chuteflow.steady.full_rheology import solve_full_rheology
 from chuteflow.physics.material import TABLE1, Material
 from chuteflow.physics.walls import Wall
 from chuteflow.steady.channel import Channel
+from chuteflow.steady.depth_averaged import solve_depth_averaged
+from chuteflow.steady.full_rheology import solve_full_rheology
 
 SCALE_BOUNDS = (1e-2, 1e2)
 """Search range of the law's velocity scale û_r (units of ū₀).  Below 10⁻² the law is sticking
@@ -75,12 +75,14 @@ channel starts from it (a warm start; fits solve many nearby walls)."""
 
 
 @lru_cache(maxsize=4096)
-def _surface_velocity(eps: float, slope_deg: float, wall: Wall, full: bool, resolution: int,
-                      material: Material, y_hat: tuple[float, ...]) -> np.ndarray:
+def _surface_velocity(
+    eps: float, slope_deg: float, wall: Wall, full: bool, resolution: int, material: Material, y_hat: tuple[float, ...]
+) -> np.ndarray:
     if full:
         channel = (eps, slope_deg, resolution, material)
-        solution = solve_full_rheology(eps, slope_deg, wall, material=material, resolution=resolution,
-                                       start=_LAST_FULL.get(channel))
+        solution = solve_full_rheology(
+            eps, slope_deg, wall, material=material, resolution=resolution, start=_LAST_FULL.get(channel)
+        )
         _LAST_FULL[channel] = solution
     else:
         solution = solve_depth_averaged(eps, slope_deg, wall, material=material)
@@ -98,16 +100,17 @@ class Comparison:
 
     def surface_velocity(self, wall: Wall, channel: Channel, *, full: bool) -> np.ndarray:
         """û_s on ``y_hat``: (5/3) û (5.9), or with ``full`` û(ŷ, 1) of (6.24); solves are kept."""
-        return _surface_velocity(channel.eps, channel.slope_deg, wall, full, self.resolution,
-                                 self.material, self.y_hat)
+        return _surface_velocity(channel.eps, channel.slope_deg, wall, full, self.resolution, self.material, self.y_hat)
 
     def differences(self, depth_averaged: Wall, full: Wall) -> np.ndarray:
         """û_s,DA − û_s,full of each channel (rows) on ``y_hat`` (columns)."""
-        return np.array([
-            self.surface_velocity(depth_averaged, channel, full=False)
-            - self.surface_velocity(full, channel, full=True)
-            for channel in self.channels
-        ])
+        return np.array(
+            [
+                self.surface_velocity(depth_averaged, channel, full=False)
+                - self.surface_velocity(full, channel, full=True)
+                for channel in self.channels
+            ]
+        )
 
     @cached_property
     def _residual_scale(self) -> np.ndarray:
@@ -121,8 +124,9 @@ class Comparison:
         """The discrepancy D of two walls over all channels (module docstring)."""
         return discrepancy_of(self.differences(depth_averaged, full), self.y_hat)
 
-    def fit(self, model: str, *, full: Wall | str = "common", min_static_deg: float = 0.0,
-            start: Wall | None = None) -> "WallFit":
+    def fit(
+        self, model: str, *, full: Wall | str = "common", min_static_deg: float = 0.0, start: Wall | None = None
+    ) -> "WallFit":
         """The wall of ``model`` (``"constant"`` or ``"law"``) that minimises the discrepancy.
 
         ``full="common"`` fits one wall used by both theories; a :class:`Wall` keeps that wall in
@@ -149,12 +153,15 @@ class Comparison:
         if failed:
             raise FitNotConverged(
                 f"least_squares did not converge ({failed[0].message}) after {len(history)} evaluations; "
-                f"last discrepancies: {', '.join(f'{value:.6g}' for value in history[-10:])}")
+                f"last discrepancies: {', '.join(f'{value:.6g}' for value in history[-10:])}"
+            )
         best = min(results, key=lambda result: result.cost)
-        at_bounds = tuple(name for name, value, low, high in zip(names, best.x, *bounds)
-                          if np.isclose(value, low, rtol=0.0, atol=1e-6) or np.isclose(value, high, rtol=0.0, atol=1e-6))
-        return WallFit(law_of(best.x), float(np.sqrt(2.0 * best.cost)), sum(int(r.nfev) for r in results),
-                       at_bounds)
+        at_bounds = tuple(
+            name
+            for name, value, low, high in zip(names, best.x, *bounds)
+            if np.isclose(value, low, rtol=0.0, atol=1e-6) or np.isclose(value, high, rtol=0.0, atol=1e-6)
+        )
+        return WallFit(law_of(best.x), float(np.sqrt(2.0 * best.cost)), sum(int(r.nfev) for r in results), at_bounds)
 
 
 @dataclass(frozen=True)
@@ -173,14 +180,15 @@ def _parametrisation(model: str, min_static_deg: float, start: Wall | None):
     """The wall of a parameter vector, the initial vectors, the bounds and the parameters' names."""
     first = min_static_deg + 3.0 if start is None else start.static_deg
     if model == "constant":
-        return ((lambda x: Wall.coulomb(float(x[0]))), [[first]], ([min_static_deg], [60.0]),
-                ("zeta_w",))
+        return ((lambda x: Wall.coulomb(float(x[0]))), [[first]], ([min_static_deg], [60.0]), ("zeta_w",))
     laws = LAW_STARTS if start is None else ((start.dynamic_deg - start.static_deg, start.scale),)
     log_bounds = [math.log(value) for value in SCALE_BOUNDS]
-    return ((lambda x: Wall.from_fit_parameters(*x)),
-            [[first, strengthening, float(np.clip(math.log(scale), *log_bounds))] for strengthening, scale in laws],
-            ([min_static_deg, 0.0, log_bounds[0]], [60.0, MAX_STRENGTHENING_DEG, log_bounds[1]]),
-            ("zeta_w1", "zeta_w2 - zeta_w1", "scale"))
+    return (
+        (lambda x: Wall.from_fit_parameters(*x)),
+        [[first, strengthening, float(np.clip(math.log(scale), *log_bounds))] for strengthening, scale in laws],
+        ([min_static_deg, 0.0, log_bounds[0]], [60.0, MAX_STRENGTHENING_DEG, log_bounds[1]]),
+        ("zeta_w1", "zeta_w2 - zeta_w1", "scale"),
+    )
 
 
 def wall_grid(points: int) -> tuple[float, ...]:
@@ -209,7 +217,8 @@ def discrepancy_of(differences: np.ndarray, y_hat) -> float:
 
 def wall_columns(prefix: str, wall: Wall) -> dict[str, float]:
     """``{prefix}_static_deg``, ``_dynamic_deg``, ``_scale`` of a wall: NaN for no-slip, and
-    a NaN scale for a constant wall (where it plays no part)."""
+    a NaN scale for a constant wall (where it plays no part).
+    """
     if wall.is_no_slip:
         values = (math.nan, math.nan, math.nan)
     else:
@@ -221,9 +230,16 @@ FIT_WALLS = ("common", "depth-averaged")
 """What a fit of :func:`wall_law_tables` fits: one wall for both theories, or the depth-averaged one."""
 
 
-def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits: Sequence[Mapping],
-                    full_wall: Wall, constant_sweep_deg: Sequence[float], levels: Sequence[int],
-                    y_points: int, material: Material = TABLE1) -> dict[str, pd.DataFrame]:
+def wall_law_tables(
+    channels: Sequence[Channel],
+    pairs: Sequence[Mapping],
+    fits: Sequence[Mapping],
+    full_wall: Wall,
+    constant_sweep_deg: Sequence[float],
+    levels: Sequence[int],
+    y_points: int,
+    material: Material = TABLE1,
+) -> dict[str, pd.DataFrame]:
     """The tables of Figure X5 (module docstring).
 
     ``pairs`` are named pairs of walls to compare (``{"name", "depth_averaged", "full"}``);
@@ -247,14 +263,24 @@ def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits:
         each = channel_discrepancies(differences, y_hat)
         value = discrepancy_of(differences, y_hat)
         half = discrepancy_of(differences[:, ::2], y_hat[::2])
-        return {"discrepancy": value,
-                "discrepancy_error": abs(value - coarse.discrepancy(*on_coarse)) + abs(value - half),
-                **{f"discrepancy_{channel.name}": float(d) for channel, d in zip(channels, each)}}
+        return {
+            "discrepancy": value,
+            "discrepancy_error": abs(value - coarse.discrepancy(*on_coarse)) + abs(value - half),
+            **{f"discrepancy_{channel.name}": float(d) for channel, d in zip(channels, each)},
+        }
 
     def add(name: str, depth_averaged: Wall, full: Wall, on_coarse: tuple[Wall, Wall], row: dict) -> None:
-        cases.append({"case": name, "fitted": row.pop("fitted"), **wall_columns("depth_averaged", depth_averaged),
-                      **wall_columns("full", full), **discrepancies(depth_averaged, full, on_coarse),
-                      **row, "level": fine.resolution})
+        cases.append(
+            {
+                "case": name,
+                "fitted": row.pop("fitted"),
+                **wall_columns("depth_averaged", depth_averaged),
+                **wall_columns("full", full),
+                **discrepancies(depth_averaged, full, on_coarse),
+                **row,
+                "level": fine.resolution,
+            }
+        )
         walls.append((name, depth_averaged, full))
 
     for pair in pairs:
@@ -271,36 +297,58 @@ def wall_law_tables(channels: Sequence[Channel], pairs: Sequence[Mapping], fits:
         second = fine.fit(model, full=target, min_static_deg=bound, start=first.law)
         law, before = second.law, first.law
         name = (f"common {model}" if common else f"depth-averaged {model} fitted, full {describe(full_wall)}") + (
-            f", zeta_w1 >= {bound:g} deg" if bound > 0.0 else "")
-        add(name, law, law if common else full_wall, (before, before if common else full_wall), {
-            "fitted": settings["walls"], "model": model, "min_static_deg": bound,
-            **_parameter_errors(law, before, moved=second.evaluations > 1),
-            "at_bounds": "; ".join(second.at_bounds),
-            "evaluations": first.evaluations + second.evaluations,
-        })
+            f", zeta_w1 >= {bound:g} deg" if bound > 0.0 else ""
+        )
+        add(
+            name,
+            law,
+            law if common else full_wall,
+            (before, before if common else full_wall),
+            {
+                "fitted": settings["walls"],
+                "model": model,
+                "min_static_deg": bound,
+                **_parameter_errors(law, before, moved=second.evaluations > 1),
+                "at_bounds": "; ".join(second.at_bounds),
+                "evaluations": first.evaluations + second.evaluations,
+            },
+        )
 
-    profiles = pd.concat([
-        pd.DataFrame({"case": name, "channel": channel.name, "y_hat": y_hat,
-                      "us_depth_averaged": fine.surface_velocity(depth_averaged, channel, full=False),
-                      "us_full": fine.surface_velocity(full, channel, full=True)})
-        for name, depth_averaged, full in walls for channel in channels
-    ], ignore_index=True)
+    profiles = pd.concat(
+        [
+            pd.DataFrame(
+                {
+                    "case": name,
+                    "channel": channel.name,
+                    "y_hat": y_hat,
+                    "us_depth_averaged": fine.surface_velocity(depth_averaged, channel, full=False),
+                    "us_full": fine.surface_velocity(full, channel, full=True),
+                }
+            )
+            for name, depth_averaged, full in walls
+            for channel in channels
+        ],
+        ignore_index=True,
+    )
     constants = [Wall.coulomb(angle) for angle in constant_sweep_deg]
-    sweep = pd.DataFrame([
-        {"zeta_w_deg": wall.static_deg, **discrepancies(wall, wall, (wall, wall))} for wall in constants
-    ])
+    sweep = pd.DataFrame(
+        [{"zeta_w_deg": wall.static_deg, **discrepancies(wall, wall, (wall, wall))} for wall in constants]
+    )
     return {"cases": pd.DataFrame(cases), "profiles": profiles, "sweep": sweep}
 
 
 def _parameter_errors(law: Wall, before: Wall, *, moved: bool) -> dict[str, float]:
     """The change of each parameter from the coarse fit ``before`` to the fine fit ``law``: its
     error estimate.  NaN when the fine fit did not move (its tolerances held at the start, as in
-    a flat valley), where the change says nothing; the scale is NaN for a constant wall."""
+    a flat valley), where the change says nothing; the scale is NaN for a constant wall.
+    """
     if not moved:
         return {"static_error_deg": math.nan, "dynamic_error_deg": math.nan, "scale_error": math.nan}
-    return {"static_error_deg": abs(law.static_deg - before.static_deg),
-            "dynamic_error_deg": abs(law.dynamic_deg - before.dynamic_deg),
-            "scale_error": math.nan if law.is_constant else abs(law.scale - before.scale)}
+    return {
+        "static_error_deg": abs(law.static_deg - before.static_deg),
+        "dynamic_error_deg": abs(law.dynamic_deg - before.dynamic_deg),
+        "scale_error": math.nan if law.is_constant else abs(law.scale - before.scale),
+    }
 
 
 def describe(wall: Wall) -> str:
@@ -324,17 +372,22 @@ def _wall_label(row: pd.Series, theory: str) -> str:
 
 def x5_answer(cases: pd.DataFrame) -> str:
     """The answer of Figure X5 in words, from its table: whether each fitted common wall makes
-    the two theories agree within the error estimate, and the discrepancy of each given pair."""
+    the two theories agree within the error estimate, and the discrepancy of each given pair.
+    """
+
     def verdict(row: pd.Series) -> str:
         agree = row["discrepancy"] <= row["discrepancy_error"]
         frictionless = row["depth_averaged_dynamic_deg"] < 0.5
-        return (f"({_wall_label(row, 'depth_averaged')}) D = {row['discrepancy']:.3g} ± "
-                f"{row['discrepancy_error']:.1g}: "
-                + ("agreement within the error" if agree else "the theories differ")
-                + (", frictionless walls (both give 5/3)" if agree and frictionless else ""))
+        return (
+            f"({_wall_label(row, 'depth_averaged')}) D = {row['discrepancy']:.3g} ± "
+            f"{row['discrepancy_error']:.1g}: "
+            + ("agreement within the error" if agree else "the theories differ")
+            + (", frictionless walls (both give 5/3)" if agree and frictionless else "")
+        )
 
     common = cases[cases["fitted"] == "common"]
     fits = "\n".join(f"Best {row['case']} {verdict(row)}." for _, row in common.iterrows())
-    pairs = "; ".join(f"{row.case}: D = {row.discrepancy:.3f}"
-                      for row in cases[cases["fitted"] == "none"].itertuples(index=False))
+    pairs = "; ".join(
+        f"{row.case}: D = {row.discrepancy:.3f}" for row in cases[cases["fitted"] == "none"].itertuples(index=False)
+    )
     return f"{fits or 'No common wall fitted (config x5.fits).'}\nGiven pairs: {pairs}."

@@ -29,14 +29,15 @@ import numpy as np
 import pandas as pd
 
 from chuteflow.base.checks import require_in_range
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.steady.full_rheology import convergence_study, regularisation_error, solve_full_rheology
-from chuteflow.physics.material import TABLE1, Material
 from chuteflow.studies.sweeps import uniform_grid
-from chuteflow.physics.walls import NO_SLIP, Wall
 
 REGULARISATION_STEP = 0.1
 """The factor on r of the extra solve that estimates the regularisation error."""
+
 
 def _max_abs(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs(a - b)))
@@ -63,11 +64,15 @@ def compare_point(
     levels = tuple(int(level) for level in levels)
     y = uniform_grid(int(require_in_range("y_points", y_points, 2, math.inf, low_open=False)))
     depth_averaged = solve_depth_averaged(eps, slope_deg, wall, material=material)
-    study = convergence_study(eps, slope_deg, wall, levels=levels, material=material,
-                              regularisation=regularisation)
-    smoothed = solve_full_rheology(eps, slope_deg, wall, material=material,
-                                   resolution=levels[-2],
-                                   regularisation=regularisation * REGULARISATION_STEP)
+    study = convergence_study(eps, slope_deg, wall, levels=levels, material=material, regularisation=regularisation)
+    smoothed = solve_full_rheology(
+        eps,
+        slope_deg,
+        wall,
+        material=material,
+        resolution=levels[-2],
+        regularisation=regularisation * REGULARISATION_STEP,
+    )
     full = study.finest
     depth_averaged_error = depth_averaged.error_estimate
 
@@ -136,9 +141,18 @@ def column_table(
     """
     wall = Wall.of(wall)
     rows = [
-        {"case": point["case"],
-         **compare_point(point["eps"], slope_deg, wall, levels=point["levels"],
-                         regularisation=regularisation, y_points=y_points, material=material)}
+        {
+            "case": point["case"],
+            **compare_point(
+                point["eps"],
+                slope_deg,
+                wall,
+                levels=point["levels"],
+                regularisation=regularisation,
+                y_points=y_points,
+                material=material,
+            ),
+        }
         for point in sorted(points, key=lambda point: point["eps"])
     ]
     return pd.DataFrame(rows)
@@ -148,8 +162,12 @@ def map_table(columns: Sequence[pd.DataFrame]) -> pd.DataFrame:
     """The whole map: the column tables stacked, sorted by wall type, ζ and ε."""
     table = pd.concat(columns, ignore_index=True)
     order = table["wall"].map(lambda name: -1.0 if Wall.of(name).is_no_slip else Wall.of(name).mu_static)
-    return (table.assign(_order=order).sort_values(["_order", "slope_deg", "eps"])
-            .drop(columns="_order").reset_index(drop=True))
+    return (
+        table.assign(_order=order)
+        .sort_values(["_order", "slope_deg", "eps"])
+        .drop(columns="_order")
+        .reset_index(drop=True)
+    )
 
 
 QUOTED_AGREEMENT = 1e-11

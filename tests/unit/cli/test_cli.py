@@ -59,15 +59,23 @@ def test_plain_output_is_a_readable_table(capsys):
     [
         pytest.param(["--eps", "0.1", "--slope", "30", "--wall", "no-slip"], "slope_deg", id="slope-out-of-range"),
         pytest.param(["--eps", "-1", "--slope", "26", "--wall", "no-slip"], "eps", id="negative-eps"),
-        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "95"], "--wall: '95' is not a wall (zeta_w_deg = 95",
-                     id="wall-angle"),
-        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "steep"], "--wall: 'steep' is not a wall",
-                     id="wall-text"),
+        pytest.param(
+            ["--eps", "0.1", "--slope", "26", "--wall", "95"],
+            "--wall: '95' is not a wall (zeta_w_deg = 95",
+            id="wall-angle",
+        ),
+        pytest.param(
+            ["--eps", "0.1", "--slope", "26", "--wall", "steep"], "--wall: 'steep' is not a wall", id="wall-text"
+        ),
         pytest.param(["--eps", "0.1", "--slope", "26"], "--wall", id="no-wall-condition"),
-        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "static=9,dynamic=2,scale=1"], "--wall: ",
-                     id="rate-weakening-law"),
-        pytest.param(["--eps", "0.1", "--slope", "26", "--wall", "static=2,dynamic=9,speed=1"], "--wall: ",
-                     id="unknown-law-key"),
+        pytest.param(
+            ["--eps", "0.1", "--slope", "26", "--wall", "static=9,dynamic=2,scale=1"],
+            "--wall: ",
+            id="rate-weakening-law",
+        ),
+        pytest.param(
+            ["--eps", "0.1", "--slope", "26", "--wall", "static=2,dynamic=9,speed=1"], "--wall: ", id="unknown-law-key"
+        ),
         pytest.param(["--eps", "wide", "--slope", "26", "--wall", "no-slip"], "--eps", id="not-a-number"),
     ],
 )
@@ -91,12 +99,14 @@ INSTALLED = str(Path(sys.executable).with_name("chuteflow"))  # the script pip p
 
 def test_installed_entry_point_exit_codes():
     ok = subprocess.run(
-        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip"], capture_output=True,
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip"],
+        capture_output=True,
         text=True,
     )
     assert ok.returncode == 0, ok.stderr
     bad = subprocess.run(
-        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "40", "--wall", "no-slip"], capture_output=True,
+        [INSTALLED, "depth-averaged", "--eps", "0.1", "--slope", "40", "--wall", "no-slip"],
+        capture_output=True,
         text=True,
     )
     assert bad.returncode == 2 and "--slope: slope_deg = 40" in bad.stderr
@@ -108,8 +118,20 @@ def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
     """--width-mm/--thickness-mm is --eps = h0/W, and adds u0, the mean velocity, M and u_s in SI units."""
     from chuteflow.steady.channel import Channel
 
-    argv = ["depth-averaged", "--width-mm", "100", "--thickness-mm", "4.55", "--slope", "26", "--wall", "3.3",
-            "--json", "--profile", str(tmp_path / "profile.csv")]
+    argv = [
+        "depth-averaged",
+        "--width-mm",
+        "100",
+        "--thickness-mm",
+        "4.55",
+        "--slope",
+        "26",
+        "--wall",
+        "3.3",
+        "--json",
+        "--profile",
+        str(tmp_path / "profile.csv"),
+    ]
     assert main(argv) == 0
     result = json.loads(capsys.readouterr().out)
     channel = Channel.from_mm(100.0, 4.55, 26.0, Wall.coulomb(3.3))
@@ -129,15 +151,37 @@ def test_dimensional_input_reports_si_quantities(capsys, tmp_path):
 def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys):
     from chuteflow.physics.material import Material
 
-    assert main(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip", "--json",
-                 "--material", "zeta1_deg=20", "--material", "zeta2_deg=30"]) == 0
+    assert (
+        main(
+            [
+                "depth-averaged",
+                "--eps",
+                "0.1",
+                "--slope",
+                "26",
+                "--wall",
+                "no-slip",
+                "--json",
+                "--material",
+                "zeta1_deg=20",
+                "--material",
+                "zeta2_deg=30",
+            ]
+        )
+        == 0
+    )
     result = json.loads(capsys.readouterr().out)
     expected = solve_depth_averaged(0.1, 26.0, NO_SLIP, material=Material(zeta1_deg=20.0, zeta2_deg=30.0))
     assert result["u_f"] == expected.u_f != solve_depth_averaged(0.1, 26.0, NO_SLIP).u_f
-    for bad, named in [("bta=0.1", "unknown key(s) ['bta']"), ("beta=-1", "--material: beta = -1"),
-                       ("beta", "is not KEY=VALUE")]:
-        assert exit_status(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip",
-                            "--material", bad]) == 2
+    for bad, named in [
+        ("bta=0.1", "unknown key(s) ['bta']"),
+        ("beta=-1", "--material: beta = -1"),
+        ("beta", "is not KEY=VALUE"),
+    ]:
+        assert (
+            exit_status(["depth-averaged", "--eps", "0.1", "--slope", "26", "--wall", "no-slip", "--material", bad])
+            == 2
+        )
         error = capsys.readouterr().err
         assert named in error and error.count("\n") == 1
 
@@ -146,7 +190,9 @@ def test_material_overrides_change_the_solution_and_bad_ones_name_the_key(capsys
     ("arguments", "named"),
     [
         pytest.param(["--width-mm", "100"], "--width-mm needs --thickness-mm", id="width-alone"),
-        pytest.param(["--eps", "0.1", "--thickness-mm", "3"], "--thickness-mm needs --width-mm", id="thickness-with-eps"),
+        pytest.param(
+            ["--eps", "0.1", "--thickness-mm", "3"], "--thickness-mm needs --width-mm", id="thickness-with-eps"
+        ),
         pytest.param(["--eps", "0.1", "--width-mm", "100", "--thickness-mm", "3"], "not allowed with", id="both"),
         pytest.param(["--width-mm", "-1", "--thickness-mm", "3"], "--width-mm: width_mm = -1", id="negative-width"),
     ],
@@ -164,8 +210,10 @@ def test_version_and_module_entry_point():
 
 
 def test_the_help_does_not_import_the_solvers():
-    probe = "import sys; from chuteflow.cli import build_parser; build_parser(None); " \
+    probe = (
+        "import sys; from chuteflow.cli import build_parser; build_parser(None); "
         "print(sorted(m for m in ('numpy', 'scipy', 'pandas', 'skfem') if m in sys.modules))"
+    )
     run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
     assert run.stdout.strip() == "[]", run.stderr
 

@@ -13,9 +13,8 @@ import xarray as xr
 
 from chuteflow.cli import main
 from chuteflow.cli import simulate as simulate_command
-from chuteflow.unsteady import SolverFailure, scenario_from_mapping
+from chuteflow.unsteady import SolverFailure, scenario_from_mapping, solver
 from chuteflow.unsteady.grid import initial_state
-from chuteflow.unsteady import solver
 from chuteflow.unsteady.solver import Model
 
 SCENARIO = """\

@@ -7,8 +7,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.measured import fitting
-from chuteflow.measured import synthetic
+from chuteflow.measured import fitting, synthetic
 from chuteflow.measured.observations import observations
 from chuteflow.measured.schemas import ROW_COLUMN, MeasurementFileError
 from chuteflow.physics.material import TABLE1
@@ -25,16 +24,17 @@ FULL_LEVEL = 2
 
 def generated(zeta_w_deg, seed, points=10, noise=0.01, channels=(NARROW,), **theory):
     rng = np.random.default_rng(seed)
-    return synthetic.surface_velocity(Wall.coulomb(zeta_w_deg), list(channels), points, noise, rng,
-                                              **theory)
+    return synthetic.surface_velocity(Wall.coulomb(zeta_w_deg), list(channels), points, noise, rng, **theory)
 
 
 def test_constant_fit_covers_the_true_angle_over_20_seeds():
     """95 % intervals: the true ζ_w = 3.3° lies inside for at least 16 of 20 noisy data sets
-    (binomial(20, 0.95) gives fewer than 16 with probability 0.3 %), and the estimates are unbiased."""
+    (binomial(20, 0.95) gives fewer than 16 with probability 0.3 %), and the estimates are unbiased.
+    """
     true = 3.3
-    estimates = [fitting.fit_wall_friction(observations(generated(true, seed))).parameters["zeta_w_deg"]
-                 for seed in range(20)]
+    estimates = [
+        fitting.fit_wall_friction(observations(generated(true, seed))).parameters["zeta_w_deg"] for seed in range(20)
+    ]
     assert all(e.identifiable for e in estimates)
     inside = sum(e.ci_low <= true <= e.ci_high for e in estimates)
     assert inside >= 16, f"coverage {inside}/20"
@@ -50,8 +50,14 @@ def test_surface_velocity_and_mass_flux_together():
     rows = []
     for h0 in np.linspace(2.0, 6.0, 3):
         channel = Channel.from_mm(15.0, h0, 28.0, Wall.coulomb(true))
-        rows.append({"W_mm": 15.0, "slope_deg": 28.0, "h0_mm": h0,
-                     "M_kg_s": channel.mass_flux_kg_s * (1 + 0.005 * rng.standard_normal())})
+        rows.append(
+            {
+                "W_mm": 15.0,
+                "slope_deg": 28.0,
+                "h0_mm": h0,
+                "M_kg_s": channel.mass_flux_kg_s * (1 + 0.005 * rng.standard_normal()),
+            }
+        )
     flux = pd.DataFrame(rows).assign(**{ROW_COLUMN: range(1, 4)})
     data = observations(surface, flux)
     assert (data.points, data.weighted, len(data.channels)) == (18, False, 4)
@@ -70,7 +76,8 @@ def test_sticking_walls_only_bound_the_angle_from_below():
 
 def test_law_from_one_channel_is_not_identifiable():
     """One channel has one slip velocity: μ_w is sampled at one point, so the three law
-    parameters cannot all be determined."""
+    parameters cannot all be determined.
+    """
     rng = np.random.default_rng(2)
     table = synthetic.surface_velocity(Wall(2.0, 9.0, 0.3), [NARROW], 10, 0.005, rng)
     result = fitting.fit_wall_friction(observations(table), "law")
@@ -80,10 +87,10 @@ def test_law_from_one_channel_is_not_identifiable():
 
 def test_law_with_sticking_walls_determines_nothing():
     """No-slip data: ζ_w1 is not bounded above, and a strong law with a small static angle
-    nearly sticks too, so no parameter is determined."""
+    nearly sticks too, so no parameter is determined.
+    """
     result = fitting.fit_wall_friction(
-        observations(synthetic.surface_velocity(
-            Wall(20.0, 30.0, 1.0), [NARROW], 12, 0.01, np.random.default_rng(0))),
+        observations(synthetic.surface_velocity(Wall(20.0, 30.0, 1.0), [NARROW], 12, 0.01, np.random.default_rng(0))),
         "law",
     )
     assert not any(e.identifiable for e in result.parameters.values())
@@ -94,7 +101,8 @@ def test_law_with_sticking_walls_determines_nothing():
 
 def test_full_theory_recovers_the_angle_with_its_mesh_error():
     """Data made by the full rheology (level 2) with ζ_w = 12°: the fit on the same mesh covers
-    it, and the mesh check at level 4 moves the estimate by less than the interval's half-width."""
+    it, and the mesh check at level 4 moves the estimate by less than the interval's half-width.
+    """
     true = 12.0
     table = generated(true, 4, points=12, theory="full", resolution=FULL_LEVEL)
     result = fitting.fit_wall_friction(observations(table), theory="full", resolution=FULL_LEVEL)
@@ -107,7 +115,8 @@ def test_full_theory_recovers_the_angle_with_its_mesh_error():
 
 def test_full_theory_sticking_walls_only_bound_the_angle_from_below():
     """ζ_w = 40° ≥ ζ₂: sticking walls; the slipping branch just below ζ₂ differs from them (the
-    walls slip near the surface), so only sticking walls fit and the bound is ζ₂."""
+    walls slip near the surface), so only sticking walls fit and the bound is ζ₂.
+    """
     table = generated(40.0, 0, points=12, theory="full", resolution=FULL_LEVEL)
     result = fitting.fit_wall_friction(observations(table), theory="full", resolution=FULL_LEVEL)
     estimate = result.parameters["zeta_w_deg"]
@@ -119,8 +128,11 @@ def test_full_theory_sticking_walls_only_bound_the_angle_from_below():
 
 @pytest.mark.parametrize(
     ("options", "message"),
-    [({"theory": "ful"}, "theory = 'ful' is not one of"), ({"theory": "full", "resolution": 0}, "resolution = 0"),
-     ({"theory": "full", "resolution": 2.5}, "resolution = 2.5 must be an integer")],
+    [
+        ({"theory": "ful"}, "theory = 'ful' is not one of"),
+        ({"theory": "full", "resolution": 0}, "resolution = 0"),
+        ({"theory": "full", "resolution": 2.5}, "resolution = 2.5 must be an integer"),
+    ],
     ids=["theory", "resolution-zero", "resolution-fraction"],
 )
 def test_bad_theory_or_resolution_is_a_named_error(options, message):
@@ -159,8 +171,23 @@ def test_cli_json_is_one_object_with_the_issue_keys(tmp_path, capsys):
 
 def test_cli_full_theory_json_and_plot(tmp_path, capsys):
     path = _write(generated(8.0, 1, points=8, theory="full", resolution=FULL_LEVEL), tmp_path / "surface.csv")
-    assert main(["fit", "--surface-velocity", path, "--theory", "full", "--resolution", str(FULL_LEVEL),
-                 "--json", "--plot", str(tmp_path / "fit.png")]) == 0
+    assert (
+        main(
+            [
+                "fit",
+                "--surface-velocity",
+                path,
+                "--theory",
+                "full",
+                "--resolution",
+                str(FULL_LEVEL),
+                "--json",
+                "--plot",
+                str(tmp_path / "fit.png"),
+            ]
+        )
+        == 0
+    )
     result = json.loads(capsys.readouterr().out)
     assert (result["theory"], result["resolution"], result["mesh_check_resolution"]) == ("full", FULL_LEVEL, 4)
     estimate = result["parameters"]["zeta_w_deg"]
@@ -171,9 +198,11 @@ def test_cli_full_theory_json_and_plot(tmp_path, capsys):
 
 @pytest.mark.parametrize(
     ("options", "message"),
-    [(["--theory", "ful"], "argument --theory: invalid choice: 'ful'"),
-     (["--theory", "full", "--resolution", "0"], "--resolution: resolution = 0 is outside the valid range"),
-     (["--resolution", "4"], "--resolution is the mesh level of --theory full")],
+    [
+        (["--theory", "ful"], "argument --theory: invalid choice: 'ful'"),
+        (["--theory", "full", "--resolution", "0"], "--resolution: resolution = 0 is outside the valid range"),
+        (["--resolution", "4"], "--resolution is the mesh level of --theory full"),
+    ],
     ids=["theory", "resolution-zero", "resolution-without-full"],
 )
 def test_cli_bad_theory_or_resolution_exits_2_with_a_named_error(tmp_path, capsys, options, message):

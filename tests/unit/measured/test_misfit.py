@@ -53,7 +53,14 @@ def test_valid_mass_flux_file_loads(tmp_path):
     )
     table = load_mass_flux(path)
     assert list(table.columns) == [
-        "W_mm", "slope_deg", "h0_mm", "M_kg_s", "M_err_kg_s", "h0_err_mm", "note", "data_row",
+        "W_mm",
+        "slope_deg",
+        "h0_mm",
+        "M_kg_s",
+        "M_err_kg_s",
+        "h0_err_mm",
+        "note",
+        "data_row",
     ]
     assert table["data_row"].tolist() == [1, 2]
     assert table["M_kg_s"].tolist() == [0.007, 0.19]
@@ -73,63 +80,151 @@ def test_valid_surface_velocity_file_loads(tmp_path):
 @pytest.mark.parametrize(
     ("schema", "text", "message"),
     [
-        pytest.param(MASS_FLUX_SCHEMA, "W_mm,slope_deg,h0_mm\n15,26,3\n",
-                     r"header: missing required column\(s\) \['M_kg_s'\]", id="missing-flux-column"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, "W_mm,h0_mm,slope_deg,us_m_s\n15,3,28,0.5\n",
-                     r"header: missing required column\(s\) \['y_mm'\]", id="missing-position-column"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},M_error_kg_s\n15,26,3,0.01,0.001\n",
-                     r"header: unknown column\(s\) \['M_error_kg_s'\]", id="misspelt-column"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},h0_mm\n15,26,3,0.01,3\n",
-                     r"header: duplicate column\(s\) \['h0_mm'\]", id="duplicate-column"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,0.01\n15,26,3 mm,0.02\n",
-                     r"data row 2 \(line 3\), column 'h0_mm': value '3 mm': is not a number",
-                     id="non-numeric-thickness"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,heavy\n",
-                     r"data row 1 \(line 2\), column 'M_kg_s': value 'heavy': is not a number",
-                     id="non-numeric-flux"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,twenty-six,3,0.01\n",
-                     r"data row 1 \(line 2\), column 'slope_deg': value 'twenty-six': is not a number",
-                     id="non-numeric-slope"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,0,0.01\n",
-                     r"data row 1 \(line 2\), column 'h0_mm': value '0': .* must be > 0",
-                     id="zero-thickness"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,0.01\n15,26,-2,0.01\n",
-                     r"data row 2 \(line 3\), column 'h0_mm': value '-2': ",
-                     id="negative-thickness"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n0,26,3,0.01\n",
-                     r"data row 1 \(line 2\), column 'W_mm': value '0': ", id="zero-width"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n-15,3,28,0,0.5\n",
-                     r"data row 1 \(line 2\), column 'W_mm': value '-15': ", id="negative-width"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,0,28,0,0.5\n",
-                     r"data row 1 \(line 2\), column 'h0_mm': value '0': ",
-                     id="zero-thickness-surface"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,0\n",
-                     r"data row 1 \(line 2\), column 'M_kg_s': value '0': ", id="zero-flux"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,3,-0.01\n",
-                     r"data row 1 \(line 2\), column 'M_kg_s': value '-0.01': ", id="negative-flux"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},M_err_kg_s\n15,26,3,0.01,-0.001\n",
-                     r"column 'M_err_kg_s': value '-0.001': .* must be >= 0",
-                     id="negative-flux-error"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER},h0_err_mm\n15,26,3,0.01,-1\n",
-                     r"column 'h0_err_mm': value '-1': ", id="negative-thickness-error"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,3,28,7,-0.1\n",
-                     r"column 'us_m_s': value '-0.1': ", id="negative-surface-velocity"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER},us_err_m_s\n15,3,28,7,0.5,-0.1\n",
-                     r"column 'us_err_m_s': value '-0.1': ", id="negative-velocity-error"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,3,28,15.5,0.5\n",
-                     r"data row 1 \(line 2\), column 'y_mm': value '15.5': lies outside the channel "
-                     r"\[0, W_mm = 15\]", id="position-beyond-wall"),
-        pytest.param(SURFACE_VELOCITY_SCHEMA, f"{SURFACE_HEADER}\n15,3,28,-1,0.5\n",
-                     r"column 'y_mm': value '-1': ", id="negative-position"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,,0.01\n",
-                     r"data row 1 \(line 2\), column 'h0_mm': value '': empty value in a required column",
-                     id="empty-required-value"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,inf,0.01\n",
-                     r"column 'h0_mm': value 'inf': is not finite", id="infinite-thickness"),
-        pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n15,26,nan,0.01\n",
-                     r"column 'h0_mm': value 'nan': is not finite", id="nan-thickness"),
-        pytest.param(MASS_FLUX_SCHEMA, f"# comment\n{MASS_HEADER}\n\n15,26,3,0.01\n15,26,3\n",
-                     r"data row 2 \(line 5\): 3 fields, the header has 4", id="short-row"),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            "W_mm,slope_deg,h0_mm\n15,26,3\n",
+            r"header: missing required column\(s\) \['M_kg_s'\]",
+            id="missing-flux-column",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            "W_mm,h0_mm,slope_deg,us_m_s\n15,3,28,0.5\n",
+            r"header: missing required column\(s\) \['y_mm'\]",
+            id="missing-position-column",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER},M_error_kg_s\n15,26,3,0.01,0.001\n",
+            r"header: unknown column\(s\) \['M_error_kg_s'\]",
+            id="misspelt-column",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER},h0_mm\n15,26,3,0.01,3\n",
+            r"header: duplicate column\(s\) \['h0_mm'\]",
+            id="duplicate-column",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,3,0.01\n15,26,3 mm,0.02\n",
+            r"data row 2 \(line 3\), column 'h0_mm': value '3 mm': is not a number",
+            id="non-numeric-thickness",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,3,heavy\n",
+            r"data row 1 \(line 2\), column 'M_kg_s': value 'heavy': is not a number",
+            id="non-numeric-flux",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,twenty-six,3,0.01\n",
+            r"data row 1 \(line 2\), column 'slope_deg': value 'twenty-six': is not a number",
+            id="non-numeric-slope",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,0,0.01\n",
+            r"data row 1 \(line 2\), column 'h0_mm': value '0': .* must be > 0",
+            id="zero-thickness",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,3,0.01\n15,26,-2,0.01\n",
+            r"data row 2 \(line 3\), column 'h0_mm': value '-2': ",
+            id="negative-thickness",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n0,26,3,0.01\n",
+            r"data row 1 \(line 2\), column 'W_mm': value '0': ",
+            id="zero-width",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            f"{SURFACE_HEADER}\n-15,3,28,0,0.5\n",
+            r"data row 1 \(line 2\), column 'W_mm': value '-15': ",
+            id="negative-width",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            f"{SURFACE_HEADER}\n15,0,28,0,0.5\n",
+            r"data row 1 \(line 2\), column 'h0_mm': value '0': ",
+            id="zero-thickness-surface",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,3,0\n",
+            r"data row 1 \(line 2\), column 'M_kg_s': value '0': ",
+            id="zero-flux",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,3,-0.01\n",
+            r"data row 1 \(line 2\), column 'M_kg_s': value '-0.01': ",
+            id="negative-flux",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER},M_err_kg_s\n15,26,3,0.01,-0.001\n",
+            r"column 'M_err_kg_s': value '-0.001': .* must be >= 0",
+            id="negative-flux-error",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER},h0_err_mm\n15,26,3,0.01,-1\n",
+            r"column 'h0_err_mm': value '-1': ",
+            id="negative-thickness-error",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            f"{SURFACE_HEADER}\n15,3,28,7,-0.1\n",
+            r"column 'us_m_s': value '-0.1': ",
+            id="negative-surface-velocity",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            f"{SURFACE_HEADER},us_err_m_s\n15,3,28,7,0.5,-0.1\n",
+            r"column 'us_err_m_s': value '-0.1': ",
+            id="negative-velocity-error",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            f"{SURFACE_HEADER}\n15,3,28,15.5,0.5\n",
+            r"data row 1 \(line 2\), column 'y_mm': value '15.5': lies outside the channel "
+            r"\[0, W_mm = 15\]",
+            id="position-beyond-wall",
+        ),
+        pytest.param(
+            SURFACE_VELOCITY_SCHEMA,
+            f"{SURFACE_HEADER}\n15,3,28,-1,0.5\n",
+            r"column 'y_mm': value '-1': ",
+            id="negative-position",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,,0.01\n",
+            r"data row 1 \(line 2\), column 'h0_mm': value '': empty value in a required column",
+            id="empty-required-value",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,inf,0.01\n",
+            r"column 'h0_mm': value 'inf': is not finite",
+            id="infinite-thickness",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"{MASS_HEADER}\n15,26,nan,0.01\n",
+            r"column 'h0_mm': value 'nan': is not finite",
+            id="nan-thickness",
+        ),
+        pytest.param(
+            MASS_FLUX_SCHEMA,
+            f"# comment\n{MASS_HEADER}\n\n15,26,3,0.01\n15,26,3\n",
+            r"data row 2 \(line 5\): 3 fields, the header has 4",
+            id="short-row",
+        ),
         pytest.param(MASS_FLUX_SCHEMA, f"{MASS_HEADER}\n", "header but no data rows", id="header-only"),
         pytest.param(MASS_FLUX_SCHEMA, "# only a comment\n\n", "no header row", id="empty-file"),
     ],
@@ -169,10 +264,13 @@ def test_unknown_schema_name():
 @pytest.mark.parametrize(
     ("loader", "theory", "text"),
     [
-        pytest.param(load_mass_flux, mass_flux_theory,
-                     f"{MASS_HEADER}\n15,26,3,0.01\n15,30,3,0.01\n", id="mass-flux"),
-        pytest.param(load_surface_velocity, surface_velocity_theory,
-                     f"{SURFACE_HEADER}\n15,3,28,7,0.5\n15,3,18,7,0.5\n", id="surface-velocity"),
+        pytest.param(load_mass_flux, mass_flux_theory, f"{MASS_HEADER}\n15,26,3,0.01\n15,30,3,0.01\n", id="mass-flux"),
+        pytest.param(
+            load_surface_velocity,
+            surface_velocity_theory,
+            f"{SURFACE_HEADER}\n15,3,28,7,0.5\n15,3,18,7,0.5\n",
+            id="surface-velocity",
+        ),
     ],
 )
 def test_slope_outside_theory_range_names_row(tmp_path, loader, theory, text):
@@ -227,8 +325,15 @@ def test_mass_flux_misfit(tmp_path, factor, expected, wall):
     measured = load_mass_flux(theory_mass_flux_file(tmp_path, factor, wall))
     misfit = mass_flux_misfit(measured, TABLE1, wall)
     assert list(misfit.columns) == [
-        "quantity", "W_mm", "slope_deg", "h0_mm", "zeta_w_deg", "points", "points_excluded",
-        "rms_rel_misfit_viscous", "rms_rel_misfit_inviscid",
+        "quantity",
+        "W_mm",
+        "slope_deg",
+        "h0_mm",
+        "zeta_w_deg",
+        "points",
+        "points_excluded",
+        "rms_rel_misfit_viscous",
+        "rms_rel_misfit_inviscid",
     ]
     assert misfit[["W_mm", "slope_deg", "points"]].values.tolist() == [[15.0, 26.0, 3], [100.0, 28.0, 2]]
     assert (misfit["quantity"] == "mass_flux").all()
@@ -274,7 +379,8 @@ def test_surface_velocity_misfit(tmp_path, factor, expected, wall):
     measured = load_surface_velocity(theory_surface_file(tmp_path, factor, wall, y_hat))
     misfit = surface_velocity_misfit(measured, TABLE1, wall)
     assert misfit[["W_mm", "slope_deg", "h0_mm", "points"]].values.tolist() == [
-        [15.0, 28.0, 3.01, 6], [100.0, 26.0, 4.55, 6],
+        [15.0, 28.0, 3.01, 6],
+        [100.0, 26.0, 4.55, 6],
     ]
     assert (misfit["quantity"] == "surface_velocity").all()
     np.testing.assert_allclose(misfit["rms_rel_misfit_viscous"], expected, atol=1e-12)
@@ -296,9 +402,7 @@ def test_surface_velocity_theory_columns(tmp_path):
     table = surface_velocity_theory(measured, TABLE1, Wall.coulomb(3.3))
     for column in ("eps", "zeta_w_deg", "y_hat", "us_viscous_m_s", "us_inviscid_m_s", "u_f_error"):
         assert column in table.columns
-    u0 = np.array(
-        [TABLE1.uniform_velocity_m_s(z, h * 1e-3) for z, h in zip(table["slope_deg"], table["h0_mm"])]
-    )
+    u0 = np.array([TABLE1.uniform_velocity_m_s(z, h * 1e-3) for z, h in zip(table["slope_deg"], table["h0_mm"])])
     np.testing.assert_allclose(table["us_inviscid_m_s"], 5.0 / 3.0 * u0, rtol=1e-14)
     assert (table["us_viscous_m_s"] < table["us_inviscid_m_s"]).all()
     np.testing.assert_allclose(table["y_hat"], [0.1, 0.5, 0.1, 0.5], rtol=1e-14)
@@ -308,7 +412,8 @@ def test_a_slope_outside_the_theory_is_reported_with_file_row_and_column(tmp_pat
     path = tmp_path / "mass_flux.csv"
     path.write_text("W_mm,slope_deg,h0_mm,M_kg_s\n15,26,2.0,0.01\n15,35,3.0,0.02\n")
     with pytest.raises(
-        MeasurementFileError, match=r"mass_flux.csv: data row 2 \(line 3\), column 'slope_deg': value '35': slope_deg = 35"
+        MeasurementFileError,
+        match=r"mass_flux.csv: data row 2 \(line 3\), column 'slope_deg': value '35': slope_deg = 35",
     ):
         load_mass_flux(path, TABLE1)
 

@@ -22,7 +22,9 @@ def test_uniform_velocity_is_depth_averaged_bagnold(slope_deg):
     mean, _ = quad(lambda z: TABLE1.bagnold_velocity_m_s(slope_deg, h0, z), 0.0, h0, epsabs=0, epsrel=1e-12)
     assert mean / h0 == pytest.approx(TABLE1.uniform_velocity_m_s(slope_deg, h0), rel=1e-10)
     closed_form = (
-        2 * TABLE1.inertial_number(slope_deg) / (5 * TABLE1.grain_diameter_m)
+        2
+        * TABLE1.inertial_number(slope_deg)
+        / (5 * TABLE1.grain_diameter_m)
         * math.sqrt(TABLE1.solid_fraction * TABLE1.gravity_m_s2 * math.cos(math.radians(slope_deg)))
         * h0**1.5
     )  # (2.19)
@@ -55,9 +57,12 @@ def test_viscosity_coefficient_matches_its_definition():
     zeta = 26.0
     angle = math.radians(zeta)
     from_derivation = (
-        5 * TABLE1.grain_diameter_m
+        5
+        * TABLE1.grain_diameter_m
         / (3 * TABLE1.inertial_number(zeta) * math.sqrt(TABLE1.solid_fraction * TABLE1.gravity_m_s2 * math.cos(angle)))
-        * TABLE1.gravity_m_s2 * math.sin(angle) / 3
+        * TABLE1.gravity_m_s2
+        * math.sin(angle)
+        / 3
     )
     assert TABLE1.viscosity_coefficient(zeta) == pytest.approx(from_derivation, rel=1e-12)
 

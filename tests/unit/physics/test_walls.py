@@ -9,12 +9,11 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_bvp
 
-from workflow_runs import REPOSITORY
-
 from chuteflow.physics.friction import scaled_basal_friction
 from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.channel import Channel
 from chuteflow.steady.depth_averaged import critical_wall_friction_deg, solve_depth_averaged
+from workflow_runs import REPOSITORY
 
 QUOTED = REPOSITORY / "data" / "paper" / "quoted_uf.csv"
 
@@ -23,8 +22,7 @@ def quoted_cases(theory):
     with QUOTED.open() as handle:
         rows = [row for row in csv.DictReader(handle) if row["theory"] == theory]
     return [
-        pytest.param(float(row["eps"]), float(row["slope_deg"]), Wall.of(row["wall"]), id=row["case"])
-        for row in rows
+        pytest.param(float(row["eps"]), float(row["slope_deg"]), Wall.of(row["wall"]), id=row["case"]) for row in rows
     ]
 
 
@@ -71,10 +69,12 @@ def test_energy_is_the_integral_of_the_law_and_convex():
     # Φ' = μ_w and Φ'' = μ_w' by centred differences
     h = 1e-5
     inner = s[1:-1]
-    np.testing.assert_allclose((law.energy(inner + h) - law.energy(inner - h)) / (2 * h),
-                               law.coefficient(inner), rtol=1e-8)
-    np.testing.assert_allclose((law.coefficient(inner + h) - law.coefficient(inner - h)) / (2 * h),
-                               law.slope(inner), rtol=1e-6)
+    np.testing.assert_allclose(
+        (law.energy(inner + h) - law.energy(inner - h)) / (2 * h), law.coefficient(inner), rtol=1e-8
+    )
+    np.testing.assert_allclose(
+        (law.coefficient(inner + h) - law.coefficient(inner - h)) / (2 * h), law.slope(inner), rtol=1e-6
+    )
     assert law.energy(0.0) == 0.0 and np.all(law.slope(s) > 0.0)
     assert law.coefficient(0.0) == pytest.approx(law.mu_static)
     assert law.coefficient(1e12) == pytest.approx(law.mu_dynamic)
@@ -89,7 +89,8 @@ def test_energy_is_the_integral_of_the_law_and_convex():
 @pytest.mark.parametrize(("eps", "slope_deg", "wall"), quoted_cases("depth-averaged"))
 def test_equal_angles_reduce_to_the_constant_wall(eps, slope_deg, wall):
     """μ_w1 = μ_w2: the same ū_f as the constant law, for any velocity scale (no-slip: a wall
-    angle above ζ_w*, which sticks)."""
+    angle above ζ_w*, which sticks).
+    """
     constant = solve_depth_averaged(eps, slope_deg, wall)
     angle = constant.zeta_w_star_deg + 5.0 if wall.is_no_slip else wall.zeta_w_deg
     for scale in (0.01, 0.3, 10.0):
@@ -134,8 +135,7 @@ def test_agrees_with_solve_bvp_and_the_nonlinear_robin_condition():
         return np.array([eps * wall[1] - shear, centre[1]])
 
     y = np.linspace(0.0, 0.5, 401)
-    reference = solve_bvp(rhs, bc, y, np.vstack([np.full_like(y, 0.9), np.zeros_like(y)]),
-                          tol=1e-9, max_nodes=200_000)
+    reference = solve_bvp(rhs, bc, y, np.vstack([np.full_like(y, 0.9), np.zeros_like(y)]), tol=1e-9, max_nodes=200_000)
     assert reference.success, reference.message
     solution = solve_depth_averaged(eps, zeta, law)
     assert solution.wall_condition == "slip"
@@ -147,8 +147,12 @@ def test_agrees_with_solve_bvp_and_the_nonlinear_robin_condition():
 
 @pytest.mark.parametrize(
     "wall",
-    [pytest.param(5.0, id="angle"), pytest.param(None, id="none"), pytest.param("no-slip", id="name"),
-     pytest.param({"static_deg": 1.0, "dynamic_deg": 2.0, "scale": 1.0}, id="mapping")],
+    [
+        pytest.param(5.0, id="angle"),
+        pytest.param(None, id="none"),
+        pytest.param("no-slip", id="name"),
+        pytest.param({"static_deg": 1.0, "dynamic_deg": 2.0, "scale": 1.0}, id="mapping"),
+    ],
 )
 def test_a_wall_that_is_not_a_wall_is_refused(wall):
     """The solvers take a Wall, not the forms Wall.of reads, and say so naming the argument."""
@@ -183,12 +187,21 @@ def test_cli_wall_law_is_the_solver_law(capsys):
 @pytest.mark.parametrize(
     ("arguments", "message"),
     [
-        pytest.param(["--wall", "static=9,dynamic=2,scale=1"],
-                     "argument --wall: 'static=9,dynamic=2,scale=1' is not a wall (dynamic_deg = 2", id="weakening"),
-        pytest.param(["--wall", "static=1,dynamic=2"], "argument --wall: 'static=1,dynamic=2' is not a wall "
-                     "(missing scale", id="no-scale"),
-        pytest.param(["--wall", "static=1,dynamic=2,speed=1"], "argument --wall: 'static=1,dynamic=2,speed=1' is not "
-                     "a wall ('speed=1' is not one of", id="unknown-key"),
+        pytest.param(
+            ["--wall", "static=9,dynamic=2,scale=1"],
+            "argument --wall: 'static=9,dynamic=2,scale=1' is not a wall (dynamic_deg = 2",
+            id="weakening",
+        ),
+        pytest.param(
+            ["--wall", "static=1,dynamic=2"],
+            "argument --wall: 'static=1,dynamic=2' is not a wall (missing scale",
+            id="no-scale",
+        ),
+        pytest.param(
+            ["--wall", "static=1,dynamic=2,speed=1"],
+            "argument --wall: 'static=1,dynamic=2,speed=1' is not a wall ('speed=1' is not one of",
+            id="unknown-key",
+        ),
         pytest.param(["--wall", "sticky"], "argument --wall: 'sticky' is not a wall", id="unknown-name"),
     ],
 )
@@ -225,7 +238,8 @@ def _law_model(law, level=1):
 
 def test_full_rheology_wall_energy_is_convex_with_a_consistent_hessian():
     """Along random lines through random fields E(u + t d) has non-negative second differences,
-    the gradient is the derivative of E, and the Hessian (positive semi-definite) that of the gradient."""
+    the gradient is the derivative of E, and the Hessian (positive semi-definite) that of the gradient.
+    """
     model = _law_model(Wall(2.0, 20.0, 0.1))
     assert model.section.mu_w_dynamic is not None and model.walls == [0]
     rng = np.random.default_rng(4)
@@ -242,15 +256,17 @@ def test_full_rheology_wall_energy_is_convex_with_a_consistent_hessian():
         g_plus, _ = model.gradient_and_hessian(u + h * d, r, r_w)
         g_minus, _ = model.gradient_and_hessian(u - h * d, r, r_w)
         dense = hessian.dense()
-        np.testing.assert_allclose(dense @ d.ravel(), ((g_plus - g_minus) / (2 * h)).ravel(),
-                                   rtol=1e-5, atol=1e-6 * np.abs(dense).max())
+        np.testing.assert_allclose(
+            dense @ d.ravel(), ((g_plus - g_minus) / (2 * h)).ravel(), rtol=1e-5, atol=1e-6 * np.abs(dense).max()
+        )
         assert d.ravel() @ dense @ d.ravel() > 0.0
 
 
 @pytest.mark.parametrize(("eps", "slope_deg", "wall"), quoted_cases("full"))
 def test_full_rheology_equal_angles_reduce_to_the_constant_wall(eps, slope_deg, wall):
     """μ_w1 = μ_w2: the same ū_f as the constant wall in the quoted channels, for any velocity
-    scale (the no-slip channel has no Coulomb equivalent: its ε with the other channel's 7°)."""
+    scale (the no-slip channel has no Coulomb equivalent: its ε with the other channel's 7°).
+    """
     from chuteflow.steady.full_rheology import solve_full_rheology
 
     angle = 7.0 if wall.is_no_slip else wall.zeta_w_deg
@@ -268,20 +284,23 @@ def test_full_rheology_law_lies_between_its_limits():
     assert strong < u_f[0] < u_f[1] < weak
 
 
-@pytest.mark.parametrize("value, wall", [
-    pytest.param("no-slip", NO_SLIP, id="no-slip"),
-    pytest.param("frictionless", Wall.frictionless(), id="frictionless"),
-    pytest.param(10, Wall.coulomb(10.0), id="int-angle"),
-    pytest.param(3.3, Wall.coulomb(3.3), id="float-angle"),
-    pytest.param(np.float64(3.3), Wall.coulomb(3.3), id="numpy-angle"),
-    pytest.param("7", Wall.coulomb(7.0), id="text-angle"),
-    pytest.param("5e-1", Wall.coulomb(0.5), id="text-exponent"),
-    pytest.param("7.0", Wall.coulomb(7.0), id="text-name-of-angle"),
-    pytest.param({"static_deg": 2, "dynamic_deg": 9, "scale": 0.2}, Wall(2.0, 9.0, 0.2), id="law-mapping"),
-    pytest.param("static=2,dynamic=9,scale=0.2", Wall(2.0, 9.0, 0.2), id="law-text"),
-    pytest.param(" static=2, scale=0.2,dynamic=9", Wall(2.0, 9.0, 0.2), id="law-text-any-order"),
-    pytest.param(Wall(2.0, 9.0, 0.2), Wall(2.0, 9.0, 0.2), id="wall"),
-])
+@pytest.mark.parametrize(
+    "value, wall",
+    [
+        pytest.param("no-slip", NO_SLIP, id="no-slip"),
+        pytest.param("frictionless", Wall.frictionless(), id="frictionless"),
+        pytest.param(10, Wall.coulomb(10.0), id="int-angle"),
+        pytest.param(3.3, Wall.coulomb(3.3), id="float-angle"),
+        pytest.param(np.float64(3.3), Wall.coulomb(3.3), id="numpy-angle"),
+        pytest.param("7", Wall.coulomb(7.0), id="text-angle"),
+        pytest.param("5e-1", Wall.coulomb(0.5), id="text-exponent"),
+        pytest.param("7.0", Wall.coulomb(7.0), id="text-name-of-angle"),
+        pytest.param({"static_deg": 2, "dynamic_deg": 9, "scale": 0.2}, Wall(2.0, 9.0, 0.2), id="law-mapping"),
+        pytest.param("static=2,dynamic=9,scale=0.2", Wall(2.0, 9.0, 0.2), id="law-text"),
+        pytest.param(" static=2, scale=0.2,dynamic=9", Wall(2.0, 9.0, 0.2), id="law-text-any-order"),
+        pytest.param(Wall(2.0, 9.0, 0.2), Wall(2.0, 9.0, 0.2), id="wall"),
+    ],
+)
 def test_a_config_wall_is_no_slip_an_angle_or_a_law(value, wall):
     assert Wall.of(value) == wall
 
@@ -302,26 +321,40 @@ def test_the_forms_are_the_walls_they_name():
     assert law.mu_static == pytest.approx(math.tan(math.radians(2.0)))
 
 
-@pytest.mark.parametrize("value, message", [
-    pytest.param("sticky", "wall = 'sticky' is not a wall (zeta_w_deg = 'sticky' is not a number)", id="unknown-name"),
-    pytest.param("No-Slip", "wall = 'No-Slip' is not a wall", id="case-matters"),
-    pytest.param(True, "wall = True is not a wall", id="bool"),
-    pytest.param(None, "wall = None is not a wall", id="none"),
-    pytest.param(-1.0, "wall = -1.0 is not a wall (zeta_w_deg = -1 is outside the valid range [0, 90)", id="negative"),
-    pytest.param(90, "wall = 90 is not a wall (zeta_w_deg = 90 is outside the valid range [0, 90)", id="vertical"),
-    pytest.param("nan", "wall = 'nan' is not a wall (zeta_w_deg = nan is not finite)", id="nan-text"),
-    pytest.param(math.inf, "wall = inf is not a wall (zeta_w_deg = inf is not finite)", id="infinite"),
-    pytest.param({"static_deg": 2, "dynamic_deg": 9}, "is not a wall (a law has exactly the keys", id="law-no-scale"),
-    pytest.param({"static_deg": 2, "dynamic_deg": 9, "scale": 0.2, "x": 1}, "a law has exactly the keys",
-                 id="law-extra-key"),
-    pytest.param({"static_deg": 9, "dynamic_deg": 2, "scale": 0.2}, "dynamic_deg = 2 is outside", id="weakening"),
-    pytest.param({"static_deg": "a", "dynamic_deg": 2, "scale": 0.2}, "static_deg = 'a' is not a number",
-                 id="law-not-a-number"),
-    pytest.param("static=2,dynamic=9", "(missing scale", id="law-text-no-scale"),
-    pytest.param("static=2,dynamic=9,scale=0", "scale = 0 is outside the valid range (0, inf)",
-                 id="law-text-zero-scale"),
-    pytest.param([7.0], "wall = [7.0] is not a wall", id="list"),
-])
+@pytest.mark.parametrize(
+    "value, message",
+    [
+        pytest.param(
+            "sticky", "wall = 'sticky' is not a wall (zeta_w_deg = 'sticky' is not a number)", id="unknown-name"
+        ),
+        pytest.param("No-Slip", "wall = 'No-Slip' is not a wall", id="case-matters"),
+        pytest.param(True, "wall = True is not a wall", id="bool"),
+        pytest.param(None, "wall = None is not a wall", id="none"),
+        pytest.param(
+            -1.0, "wall = -1.0 is not a wall (zeta_w_deg = -1 is outside the valid range [0, 90)", id="negative"
+        ),
+        pytest.param(90, "wall = 90 is not a wall (zeta_w_deg = 90 is outside the valid range [0, 90)", id="vertical"),
+        pytest.param("nan", "wall = 'nan' is not a wall (zeta_w_deg = nan is not finite)", id="nan-text"),
+        pytest.param(math.inf, "wall = inf is not a wall (zeta_w_deg = inf is not finite)", id="infinite"),
+        pytest.param(
+            {"static_deg": 2, "dynamic_deg": 9}, "is not a wall (a law has exactly the keys", id="law-no-scale"
+        ),
+        pytest.param(
+            {"static_deg": 2, "dynamic_deg": 9, "scale": 0.2, "x": 1}, "a law has exactly the keys", id="law-extra-key"
+        ),
+        pytest.param({"static_deg": 9, "dynamic_deg": 2, "scale": 0.2}, "dynamic_deg = 2 is outside", id="weakening"),
+        pytest.param(
+            {"static_deg": "a", "dynamic_deg": 2, "scale": 0.2},
+            "static_deg = 'a' is not a number",
+            id="law-not-a-number",
+        ),
+        pytest.param("static=2,dynamic=9", "(missing scale", id="law-text-no-scale"),
+        pytest.param(
+            "static=2,dynamic=9,scale=0", "scale = 0 is outside the valid range (0, inf)", id="law-text-zero-scale"
+        ),
+        pytest.param([7.0], "wall = [7.0] is not a wall", id="list"),
+    ],
+)
 def test_a_bad_config_wall_is_named(value, message):
     with pytest.raises(ValueError, match=re.escape(message)):
         Wall.of(value)
@@ -336,16 +369,19 @@ def test_a_bad_wall_names_the_key_it_was_read_from(key):
     assert message.count("\n") == 0
 
 
-@pytest.mark.parametrize("wall", [
-    pytest.param(NO_SLIP, id="no-slip"),
-    pytest.param(Wall.frictionless(), id="frictionless"),
-    pytest.param(Wall.coulomb(7.0), id="coulomb-7"),
-    pytest.param(Wall.coulomb(0.5), id="coulomb-0.5"),
-    pytest.param(Wall.coulomb(3.3), id="coulomb-3.3"),
-    pytest.param(Wall(2.0, 9.0, 0.2), id="law"),
-    pytest.param(Wall(2.5, 12.25, 0.125), id="law-fractions"),
-    pytest.param(Wall(4.0, 4.0, 0.5), id="law-equal-angles"),
-])
+@pytest.mark.parametrize(
+    "wall",
+    [
+        pytest.param(NO_SLIP, id="no-slip"),
+        pytest.param(Wall.frictionless(), id="frictionless"),
+        pytest.param(Wall.coulomb(7.0), id="coulomb-7"),
+        pytest.param(Wall.coulomb(0.5), id="coulomb-0.5"),
+        pytest.param(Wall.coulomb(3.3), id="coulomb-3.3"),
+        pytest.param(Wall(2.0, 9.0, 0.2), id="law"),
+        pytest.param(Wall(2.5, 12.25, 0.125), id="law-fractions"),
+        pytest.param(Wall(4.0, 4.0, 0.5), id="law-equal-angles"),
+    ],
+)
 def test_the_name_reads_back_as_the_same_wall(wall):
     assert Wall.of(wall.name) == Wall.of(wall.name, "cases[0].wall")
     read = Wall.of(wall.name)
@@ -364,10 +400,15 @@ def test_names_are_the_ones_in_tables_and_config():
     assert Wall(2.0, 9.0, 0.2).name == "static=2,dynamic=9,scale=0.2"
 
 
-@pytest.mark.parametrize("wall", [
-    pytest.param(7.0, id="angle"), pytest.param(None, id="none"), pytest.param("no-slip", id="name"),
-    pytest.param("static=2,dynamic=9,scale=0.2", id="law-text"),
-])
+@pytest.mark.parametrize(
+    "wall",
+    [
+        pytest.param(7.0, id="angle"),
+        pytest.param(None, id="none"),
+        pytest.param("no-slip", id="name"),
+        pytest.param("static=2,dynamic=9,scale=0.2", id="law-text"),
+    ],
+)
 def test_a_channel_takes_only_a_wall(wall):
     message = rf"^wall = {re.escape(repr(wall))} is not a chuteflow\.physics\.walls\.Wall"
     with pytest.raises(ValueError, match=message):

@@ -7,8 +7,13 @@ from chuteflow.cli import main
 from chuteflow.reproducibility.reference import Tolerance, check, compare_tables, tolerance_for, update
 
 TABLE = pd.DataFrame(
-    {"case": ["a", "a", "b"], "y_hat": [0.0, 0.5, 0.0], "u_hat": [0.1, 0.9, 0.2],
-     "seconds": [1.0, 2.0, 3.0], "error_estimate": [1e-12, 2e-12, 3e-12]}
+    {
+        "case": ["a", "a", "b"],
+        "y_hat": [0.0, 0.5, 0.0],
+        "u_hat": [0.1, 0.9, 0.2],
+        "seconds": [1.0, 2.0, 3.0],
+        "error_estimate": [1e-12, 2e-12, 3e-12],
+    }
 )
 
 

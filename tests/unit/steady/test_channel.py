@@ -23,9 +23,7 @@ def relative_flux_deficit(channel: Channel) -> float:
 def test_mass_flux_tends_to_inviscid_in_wide_channels(wall):
     """At fixed h₀ = 3 mm, M → M₀ (5.8) as W → ∞: the wall layers carry a vanishing share."""
     widths = [0.015, 0.1, 1.0, 10.0]
-    deficits = [
-        relative_flux_deficit(Channel(width, 3.0e-3, 26.0, wall)) for width in widths
-    ]
+    deficits = [relative_flux_deficit(Channel(width, 3.0e-3, 26.0, wall)) for width in widths]
     assert all(d > 0.0 for d in deficits), deficits
     assert all(np.diff(deficits) < 0.0), f"1 - M/M0 does not decrease with W: {deficits}"
     assert deficits[-1] < 1e-3, f"1 - M/M0 = {deficits[-1]:g} at W = 10 m"
@@ -41,9 +39,7 @@ def test_mass_flux_tends_to_inviscid_in_wide_channels(wall):
 )
 def test_flux_ratio_falls_as_aspect_ratio_grows(slope_deg, wall):
     """M/M₀ = û_f decreases as ε = h₀/W grows, whether h₀ grows or W shrinks."""
-    by_thickness = [
-        Channel(0.015, h0, slope_deg, wall) for h0 in (1e-3, 2e-3, 4e-3, 8e-3)
-    ]
+    by_thickness = [Channel(0.015, h0, slope_deg, wall) for h0 in (1e-3, 2e-3, 4e-3, 8e-3)]
     by_width = [Channel(w, 3e-3, slope_deg, wall) for w in (0.6, 0.1, 0.03, 0.015)]
     for channels in (by_thickness, by_width):
         eps = [c.eps for c in channels]
@@ -80,9 +76,7 @@ def test_surface_velocity_is_five_thirds_of_depth_average(width_m, h0_m, slope_d
         rtol=1e-14,
         atol=1e-15,
     )
-    assert channel.inviscid_surface_velocity_m_s == pytest.approx(
-        5.0 / 3.0 * channel.uniform_velocity_m_s, rel=1e-15
-    )
+    assert channel.inviscid_surface_velocity_m_s == pytest.approx(5.0 / 3.0 * channel.uniform_velocity_m_s, rel=1e-15)
 
 
 @pytest.mark.parametrize("slope_deg", [pytest.param(z, id=f"{z:g}deg") for z in (20.0, 26.0, 28.0)])
@@ -149,14 +143,13 @@ def test_solution_is_cached():
         pytest.param({"width_m": math.inf}, "width_m = inf is not finite", id="infinite-width"),
         pytest.param({"thickness_m": 0.0}, "thickness_m = 0 is outside", id="zero-thickness"),
         pytest.param({"thickness_m": math.nan}, "thickness_m = nan is not finite", id="nan-thickness"),
-        pytest.param({"slope_deg": 18.9}, r"slope_deg = 18.9 is outside the valid range \(18.9, 29\)",
-                     id="slope-at-zeta1"),
+        pytest.param(
+            {"slope_deg": 18.9}, r"slope_deg = 18.9 is outside the valid range \(18.9, 29\)", id="slope-at-zeta1"
+        ),
         pytest.param({"slope_deg": 30.0}, "slope_deg = 30 is outside", id="slope-too-steep"),
-        pytest.param({"wall": 10.0}, r"wall = 10.0 is not a chuteflow\.physics\.walls\.Wall",
-                     id="wall-friction-angle"),
+        pytest.param({"wall": 10.0}, r"wall = 10.0 is not a chuteflow\.physics\.walls\.Wall", id="wall-friction-angle"),
         pytest.param({"wall": None}, r"wall = None is not a chuteflow\.physics\.walls\.Wall", id="no-wall"),
-        pytest.param({"wall": "no-slip"}, r"wall = 'no-slip' is not a chuteflow\.physics\.walls\.Wall",
-                     id="wall-name"),
+        pytest.param({"wall": "no-slip"}, r"wall = 'no-slip' is not a chuteflow\.physics\.walls\.Wall", id="wall-name"),
     ],
 )
 def test_channel_rejects_invalid_input(kwargs, message):
@@ -168,8 +161,12 @@ def test_channel_rejects_invalid_input(kwargs, message):
 
 
 @pytest.mark.parametrize(
-    "y_m", [pytest.param(-1e-4, id="left-of-wall"), pytest.param(0.1001, id="right-of-wall"),
-            pytest.param(math.nan, id="nan")]
+    "y_m",
+    [
+        pytest.param(-1e-4, id="left-of-wall"),
+        pytest.param(0.1001, id="right-of-wall"),
+        pytest.param(math.nan, id="nan"),
+    ],
 )
 def test_positions_outside_channel_are_rejected(y_m):
     channel = Channel(0.1, 3e-3, 26.0, Wall.coulomb(10.0))
@@ -181,8 +178,16 @@ def test_mass_flux_table_columns_and_values():
     """Figure 9 table: one row per (W, ζ) and h₀; M/M₀ = û_f; ε = h₀/W."""
     table = mass_flux_table([(15.0, 26.0), (100.0, 28.0)], [2.0, 4.0, 6.0], Wall.coulomb(10.0))
     assert list(table.columns) == [
-        "W_mm", "slope_deg", "zeta_w_deg", "h0_mm", "eps", "u_f", "u_f_error",
-        "wall_condition", "M_kg_s", "M0_kg_s",
+        "W_mm",
+        "slope_deg",
+        "zeta_w_deg",
+        "h0_mm",
+        "eps",
+        "u_f",
+        "u_f_error",
+        "wall_condition",
+        "M_kg_s",
+        "M0_kg_s",
     ]
     assert len(table) == 6
     np.testing.assert_allclose(table["eps"], table["h0_mm"] / table["W_mm"], rtol=1e-15)
@@ -206,8 +211,18 @@ def test_surface_velocity_table(width_mm, h0_mm, slope_deg):
     """Figures 10–11 table: û_s = u_s/ū₀, symmetric in ŷ, larger with less wall friction."""
     table = surface_velocity_table(width_mm, h0_mm, slope_deg, [Wall.coulomb(10.0), Wall.coulomb(3.3)], 21, TABLE1)
     assert list(table.columns) == [
-        "W_mm", "h0_mm", "slope_deg", "eps", "model", "zeta_w_deg", "wall_condition",
-        "y_hat", "y_mm", "us_hat", "us_m_s", "u_f_error",
+        "W_mm",
+        "h0_mm",
+        "slope_deg",
+        "eps",
+        "model",
+        "zeta_w_deg",
+        "wall_condition",
+        "y_hat",
+        "y_mm",
+        "us_hat",
+        "us_m_s",
+        "u_f_error",
     ]
     assert (table["model"] == "depth-averaged").all()
     assert table["eps"].iloc[0] == pytest.approx(h0_mm / width_mm, rel=1e-15)

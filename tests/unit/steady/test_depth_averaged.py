@@ -29,6 +29,7 @@ def collocation_reference(eps, slope_deg, wall):
         return np.vstack([state[1], 9.0 / tan_zeta * (friction - tan_zeta) / eps**2])
 
     if wall.is_no_slip:
+
         def bc(wall, centre):
             return np.array([wall[0], centre[1]])
     else:
@@ -69,9 +70,7 @@ def test_frictionless_walls_give_the_inviscid_solution():
     assert (solution.u_f, solution.u_wall, solution.wall_condition) == (1.0, 1.0, "slip")
 
 
-@pytest.mark.parametrize(
-    "wall", [NO_SLIP, Wall.coulomb(3.0), Wall.coulomb(7.0)], ids=lambda wall: wall.name
-)
+@pytest.mark.parametrize("wall", [NO_SLIP, Wall.coulomb(3.0), Wall.coulomb(7.0)], ids=lambda wall: wall.name)
 @pytest.mark.parametrize("eps", [0.003, 0.1, 2.0])
 def test_profile_is_symmetric_and_concave(eps, wall):
     u = solve_depth_averaged(eps, 26.0, wall).depth_averaged_velocity(Y)
@@ -132,7 +131,7 @@ def test_slip_velocity_falls_monotonically_to_zero():
 
 
 def test_critical_friction_is_the_wall_shear_of_the_no_slip_solution():
-    """tan ζ_w* = (2 tan ζ / 9) ε û'(0) for the no-slip profile, by finite differences."""
+    """Tan ζ_w* = (2 tan ζ / 9) ε û'(0) for the no-slip profile, by finite differences."""
     eps, zeta = 0.1, 26.0
     solution = solve_depth_averaged(eps, zeta, NO_SLIP)
     u = solution.depth_averaged_velocity

@@ -53,9 +53,7 @@ def test_half_channel_matches_full_width_solve(no_slip):
     np.testing.assert_allclose(full.width_averaged_velocity(Z), no_slip.width_averaged_velocity(Z), atol=1e-8)
 
 
-@pytest.mark.parametrize(
-    "wall", [pytest.param(NO_SLIP, id="no-slip"), pytest.param(Wall.coulomb(7.0), id="slip-7deg")]
-)
+@pytest.mark.parametrize("wall", [pytest.param(NO_SLIP, id="no-slip"), pytest.param(Wall.coulomb(7.0), id="slip-7deg")])
 def test_dimensional_problem_is_scale_invariant(wall):
     """(6.13)–(6.22) in metres at two sizes with ε = 0.1 reproduce the scaled û (6.23)."""
     scaled = solve_full_rheology(0.1, 26.0, wall, resolution=3)
@@ -84,14 +82,16 @@ def test_mesh_convergence_is_monotone_with_positive_order():
 
 
 def test_regularisation_converges_as_r_goes_to_zero():
-    values = [solve_full_rheology(0.1, 26.0, Wall.coulomb(7.0), resolution=3, regularisation=r).u_f
-              for r in (1e-2, 1e-3, 1e-4, 1e-5)]
+    values = [
+        solve_full_rheology(0.1, 26.0, Wall.coulomb(7.0), resolution=3, regularisation=r).u_f
+        for r in (1e-2, 1e-3, 1e-4, 1e-5)
+    ]
     changes = np.abs(np.diff(values))
     assert np.all(changes[1:] < 0.3 * changes[:-1]), values
 
 
 def test_large_wall_friction_sticks(no_slip):
-    """tan ζ_w ≥ μ₂: the wall shear μ(I)p < μ₂p cannot reach μ_w p, so the walls stick exactly."""
+    """Tan ζ_w ≥ μ₂: the wall shear μ(I)p < μ₂p cannot reach μ_w p, so the walls stick exactly."""
     sticking = solve_full_rheology(0.1, 26.0, Wall.coulomb(60.0), resolution=4)
     assert sticking.u_wall_surface == 0.0
     assert sticking.u_f == no_slip.u_f
@@ -99,7 +99,8 @@ def test_large_wall_friction_sticks(no_slip):
 
 def test_coulomb_term_alone_makes_a_high_friction_wall_stick_up_to_the_regularisation():
     """Without the μ_w ≥ μ₂ shortcut the wall-friction term still sticks the wall: the
-    remaining slip is a regularisation artefact that falls in proportion to r."""
+    remaining slip is a regularisation artefact that falls in proportion to r.
+    """
     section = dataclasses.replace(scaled_section(0.1, 26.0, NO_SLIP, TABLE1), mu_w=math.tan(math.radians(60.0)))
     slips = []
     for r in (1e-3, 1e-4):
@@ -128,9 +129,7 @@ def test_bad_input_names_the_parameter(kwargs, name):
         solve_full_rheology(**arguments)
 
 
-@pytest.mark.parametrize(
-    "zeta_w_deg", [pytest.param(-1.0, id="zeta_w-negative"), pytest.param(90.0, id="zeta_w-90")]
-)
+@pytest.mark.parametrize("zeta_w_deg", [pytest.param(-1.0, id="zeta_w-negative"), pytest.param(90.0, id="zeta_w-90")])
 def test_bad_wall_friction_names_the_parameter(zeta_w_deg):
     with pytest.raises(ValueError, match="zeta_w_deg"):
         Wall.coulomb(zeta_w_deg)
@@ -174,7 +173,8 @@ def test_error_estimate_bounds_the_error_against_a_much_finer_solve():
     """No-slip walls, whose observed order drifts down under refinement: the estimate at level 4
     (levels 1, 2, 4 and r/10) covers the distance to the extrapolation of levels 4, 8, 16 at
     r = 10⁻⁵, whose own estimate is ten times smaller (benchmarks/bench_freefem.py checks the
-    default level against levels 8, 16, 32)."""
+    default level against levels 8, 16, 32).
+    """
     case = (0.1, 26.0, NO_SLIP)
     coarse = solve_with_error_estimate(*case, resolution=4)
     fine = convergence_study(*case, levels=(4, 8, 16), regularisation=1e-5)
@@ -188,13 +188,11 @@ def test_each_level_and_regularisation_is_solved_once_and_reports_its_own_work()
     study = convergence_study(0.1, 26.0, NO_SLIP, levels=(1, 2, 4), solver=solver)
     again = [solver.solve(4, r) for r in (1e-3, 1e-4, 1e-5, 1e-3)]
     solved = solver.solved
-    assert [(s.resolution, s.regularisation) for s in solved] == [
-        (1, 1e-4), (2, 1e-4), (4, 1e-4), (4, 1e-3), (4, 1e-5)]
+    assert [(s.resolution, s.regularisation) for s in solved] == [(1, 1e-4), (2, 1e-4), (4, 1e-4), (4, 1e-3), (4, 1e-5)]
     assert again[1] is study.finest and again[3] is again[0]
     # every Newton iterate is reported once, by the solve that made it
     assert len(calls) == sum(len(s.residual_history) for s in solved)
-    assert [level for level, _, _ in calls] == [
-        s.resolution for s in solved for _ in s.residual_history]
+    assert [level for level, _, _ in calls] == [s.resolution for s in solved for _ in s.residual_history]
     assert [residual for _, _, residual in calls] == [h for s in solved for h in s.residual_history]
     assert all(s.newton_iterations < len(s.residual_history) for s in solved)
     assert [row.newton_iterations for row in study.rows] == [s.newton_iterations for s in solved[:3]]

@@ -58,7 +58,9 @@ def test_the_growth_rate_fit_recovers_a_travelling_exponential_mode():
     wavelength, sigma, omega = 0.1, -0.7, 9.0
     x = (np.arange(64) + 0.5) * wavelength / 64
     t = np.linspace(0.0, 0.5, 21)
-    h = 5e-3 * (1.0 + 1e-3 * np.exp(sigma * t[:, None]) * np.sin(2 * math.pi * x[None, :] / wavelength - omega * t[:, None]))
+    h = 5e-3 * (
+        1.0 + 1e-3 * np.exp(sigma * t[:, None]) * np.sin(2 * math.pi * x[None, :] / wavelength - omega * t[:, None])
+    )
     assert claims.growth_rate_fit(_field(h, x, time=t), wavelength) == pytest.approx(sigma, rel=1e-9)
 
 
@@ -77,7 +79,9 @@ def test_the_front_is_the_furthest_wet_cell_at_each_time():
     h[0, 1, :3] = 1e-2
     h[1, 0, :7] = 1e-2
     assert claims.front_positions(_field(h, x, np.arange(3) * 0.01, time=(0.0, 1.0)), 1e-4).tolist() == [
-        pytest.approx(0.25), pytest.approx(0.65)]
+        pytest.approx(0.25),
+        pytest.approx(0.65),
+    ]
 
 
 def test_the_case_plan_has_one_job_per_channel_wall_flux_and_release():

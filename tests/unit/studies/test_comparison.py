@@ -21,8 +21,17 @@ def quoted(theory, paper, case="narrow_no_slip"):
 
 
 FULL_SUMMARY = pd.DataFrame(
-    [{"case": "narrow_no_slip", "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip", "zeta_w_deg": np.nan,
-      "u_f": 0.7578, "error_estimate": 1e-5}]
+    [
+        {
+            "case": "narrow_no_slip",
+            "eps": 0.1,
+            "slope_deg": 26.0,
+            "wall": "no-slip",
+            "zeta_w_deg": np.nan,
+            "u_f": 0.7578,
+            "error_estimate": 1e-5,
+        }
+    ]
 )
 
 
@@ -36,7 +45,6 @@ FULL_SUMMARY = pd.DataFrame(
         pytest.param(0.757781, "0.755", False, "differs", id="three-units-off"),
         pytest.param(0.8106, "0.810", False, "last digit", id="trailing-zero-is-a-digit"),
         pytest.param(0.8106, "0.81", True, "agree", id="same-value-two-digits"),
-        
     ],
 )
 def test_status_follows_the_digits_the_paper_quotes(value, quoted_text, rounds, status):
@@ -64,13 +72,26 @@ def test_full_rows_come_from_the_solved_case_and_must_match_its_parameters():
 
 def test_surface_comparison_scales_only_the_matching_measurements():
     depth_averaged = pd.DataFrame(
-        {"y_hat": [0.0, 0.5], "model": "depth-averaged", "zeta_w_deg": 10.0, "us_hat": [0.0, 1.6],
-         "W_mm": 100.0, "h0_mm": 4.55, "slope_deg": 26.0}
+        {
+            "y_hat": [0.0, 0.5],
+            "model": "depth-averaged",
+            "zeta_w_deg": 10.0,
+            "us_hat": [0.0, 1.6],
+            "W_mm": 100.0,
+            "h0_mm": 4.55,
+            "slope_deg": 26.0,
+        }
     )
     full = pd.DataFrame({"case": "fig10", "y_hat": [0.0, 0.5], "us_hat": [0.3, 1.6]})
     measured = pd.DataFrame(
-        {"W_mm": [100.0, 15.0], "h0_mm": [4.55, 3.01], "slope_deg": [26.0, 28.0], "y_mm": [50.0, 7.5],
-         "us_m_s": [0.4, 0.2], "us_err_m_s": [0.02, 0.01]}
+        {
+            "W_mm": [100.0, 15.0],
+            "h0_mm": [4.55, 3.01],
+            "slope_deg": [26.0, 28.0],
+            "y_mm": [50.0, 7.5],
+            "us_m_s": [0.4, 0.2],
+            "us_err_m_s": [0.02, 0.01],
+        }
     )
     table = surface_velocity_comparison(depth_averaged, full, Wall.coulomb(10.0), measured, TABLE1)
     points = table[table["model"] == "measured"]
@@ -87,7 +108,8 @@ def test_cli_full_reports_a_converged_value_with_its_error_estimate(capsys):
     assert result["u_wall_surface"] == 0.0
     assert 0 < result["error_estimate"] < 1e-2
     assert SAFETY_FACTOR * abs(result["u_f"] - result["u_f_extrapolated"]) == pytest.approx(
-        result["mesh_error_estimate"])
+        result["mesh_error_estimate"]
+    )
     assert result["error_estimate"] == pytest.approx(
         result["mesh_error_estimate"] + result["regularisation_error_estimate"]
     )

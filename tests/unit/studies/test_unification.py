@@ -1,16 +1,14 @@
 """Figure X5's comparison of the two theories' surface velocities (chuteflow.studies.unification)."""
 
-
 import numpy as np
 import pytest
-
-from workflow_runs import REPOSITORY
 
 from chuteflow.measured.fitting import FitNotConverged
 from chuteflow.physics.walls import Wall
 from chuteflow.pipeline import x5_settings
 from chuteflow.steady.channel import Channel
 from chuteflow.studies import unification
+from workflow_runs import REPOSITORY
 
 CHANNELS = (Channel.scaled(4.55 / 100.0, 26.0, name="fig10"), Channel.scaled(3.01 / 15.0, 28.0, name="fig11"))
 
@@ -68,19 +66,34 @@ def test_the_fit_names_a_bad_model():
         comparison(1).fit("quadratic")
 
 
-@pytest.mark.parametrize("edit, message", [
-    ({"levels": [8, 4]}, "x5.levels = \\[8, 4\\]"),
-    ({"constant_sweep": {"min_deg": 5.0, "max_deg": 5.0, "points": 3}}, "min_deg = 5.0 must be below"),
-    ({"full_wall": {"static_deg": 9.0, "dynamic_deg": 2.0, "scale": 0.2}},
-     "x5.full_wall = .* is not a wall \\(dynamic_deg = 2"),
-    ({"pairs": [{"name": "a", "depth_averaged": "sticky", "full": 10.0}]},
-     "x5.pairs\\[0\\].depth_averaged = 'sticky' is not a wall"),
-])
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        ({"levels": [8, 4]}, "x5.levels = \\[8, 4\\]"),
+        ({"constant_sweep": {"min_deg": 5.0, "max_deg": 5.0, "points": 3}}, "min_deg = 5.0 must be below"),
+        (
+            {"full_wall": {"static_deg": 9.0, "dynamic_deg": 2.0, "scale": 0.2}},
+            "x5.full_wall = .* is not a wall \\(dynamic_deg = 2",
+        ),
+        (
+            {"pairs": [{"name": "a", "depth_averaged": "sticky", "full": 10.0}]},
+            "x5.pairs\\[0\\].depth_averaged = 'sticky' is not a wall",
+        ),
+    ],
+)
 def test_bad_x5_settings_name_their_key(edit, message):
-    config = {"x5": {"pairs": [], "full_wall": 10.0, "min_static_deg": 3.3,
-                     "constant_sweep": {"min_deg": 0.0, "max_deg": 12.0, "points": 3}, "levels": [1, 2],
-                     "y_points": 11} | edit,
-              **{figure: {"W_mm": 15.0, "h0_mm": 3.0, "slope_deg": 28.0} for figure in ("fig10", "fig11")}}
+    config = {
+        "x5": {
+            "pairs": [],
+            "full_wall": 10.0,
+            "min_static_deg": 3.3,
+            "constant_sweep": {"min_deg": 0.0, "max_deg": 12.0, "points": 3},
+            "levels": [1, 2],
+            "y_points": 11,
+        }
+        | edit,
+        **{figure: {"W_mm": 15.0, "h0_mm": 3.0, "slope_deg": 28.0} for figure in ("fig10", "fig11")},
+    }
     with pytest.raises(ValueError, match=message):
         x5_settings(config)
 
@@ -89,7 +102,8 @@ def test_the_caption_states_the_answer_of_the_reference_table():
     """The X5 caption states the answer for the shipped config; its reference table (a cold run
     of that config, which `chuteflow check` holds every new run to) must give that answer: the
     unbounded common fit agrees within its error and is frictionless, every common fit with
-    wall friction differs by far more than its error."""
+    wall friction differs by far more than its error.
+    """
     import pandas as pd
     import yaml
 

@@ -6,13 +6,12 @@ import pandas as pd
 import pytest
 import yaml
 
-from workflow_runs import REPOSITORY
-
 from chuteflow import pipeline
 from chuteflow.base import grids as validity_grid
 from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.pipeline.config import check_config
 from chuteflow.studies import comparison, validity
+from workflow_runs import REPOSITORY
 
 COARSE = (1, 2, 4)
 """Mesh levels of these tests: each point solves in well under a second."""
@@ -39,12 +38,16 @@ def test_the_mean_velocity_difference_vanishes_as_the_channel_widens(narrow_no_s
 
 def test_frictionless_walls_leave_no_resolved_difference():
     """With ζ_w = 0 both theories are the uniform Bagnold flow, û_f = 1 (exactly so in the
-    depth-averaged theory), so every difference is discretisation error and is marked."""
+    depth-averaged theory), so every difference is discretisation error and is marked.
+    """
     row = validity.compare_point(1.0, 26.0, Wall.frictionless(), levels=COARSE, **NUMERICS)
     assert row["u_f_depth_averaged"] == 1.0
     assert row["u_f_full"] == pytest.approx(1.0, abs=1e-5)
-    for measure, flag in (("rel_diff_u_f", "resolved_u_f"), ("max_diff_profile", "resolved_profile"),
-                          ("max_diff_surface", "resolved_surface")):
+    for measure, flag in (
+        ("rel_diff_u_f", "resolved_u_f"),
+        ("max_diff_profile", "resolved_profile"),
+        ("max_diff_surface", "resolved_surface"),
+    ):
         assert abs(row[measure]) < row[f"{measure}_error"]
         assert not row[flag]
     assert not row["resolved"]
@@ -53,14 +56,28 @@ def test_frictionless_walls_leave_no_resolved_difference():
 def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narrow_no_slip):
     case = {"name": "narrow_no_slip", "eps": 0.1, "slope_deg": 26.0, "wall": "no-slip"}
     full = comparison.full_rheology_case(
-        case, levels=COARSE, regularisation=NUMERICS["regularisation"],
-        regularisation_study=[1e-4, 1e-5], regularisation_study_level=2, y_points=3, z_points=3,
+        case,
+        levels=COARSE,
+        regularisation=NUMERICS["regularisation"],
+        regularisation_study=[1e-4, 1e-5],
+        regularisation_study_level=2,
+        y_points=3,
+        z_points=3,
         profile_y_hat=[0.5],
     )["summary"]
     quoted = pd.DataFrame(
-        [{"case": "narrow_no_slip", "theory": theory, "eps": 0.1, "slope_deg": 26, "wall": "no-slip",
-          "paper": paper, "source": "test"}
-         for theory, paper in (("depth-averaged", 0.811), ("full", 0.755))]
+        [
+            {
+                "case": "narrow_no_slip",
+                "theory": theory,
+                "eps": 0.1,
+                "slope_deg": 26,
+                "wall": "no-slip",
+                "paper": paper,
+                "source": "test",
+            }
+            for theory, paper in (("depth-averaged", 0.811), ("full", 0.755))
+        ]
     )
     checks = comparison.uf_checks(quoted, full).set_index("theory")["reproduced"]
     row = narrow_no_slip.iloc[0]
@@ -69,16 +86,23 @@ def test_a_quoted_channel_on_the_map_has_the_differences_of_the_u_f_checks(narro
 
 
 def test_a_quoted_channel_solved_differently_stops_the_map(narrow_no_slip):
-    checks = pd.DataFrame({"case": "narrow_no_slip", "theory": ["depth-averaged", "full"],
-                           "reproduced": [narrow_no_slip["u_f_depth_averaged"].iloc[0], 0.757781453584]})
+    checks = pd.DataFrame(
+        {
+            "case": "narrow_no_slip",
+            "theory": ["depth-averaged", "full"],
+            "reproduced": [narrow_no_slip["u_f_depth_averaged"].iloc[0], 0.757781453584],
+        }
+    )
     with pytest.raises(ValueError, match="case = 'narrow_no_slip': u_f_full = "):
         validity.check_quoted_cases(narrow_no_slip, checks)
 
 
 @pytest.mark.parametrize(
     ("per_decade", "expected"),
-    [pytest.param(1, [0.01, 0.1, 1.0], id="decades"),
-     pytest.param(4, [10 ** (k / 4) for k in range(-9, 1)], id="four-per-decade")],
+    [
+        pytest.param(1, [0.01, 0.1, 1.0], id="decades"),
+        pytest.param(4, [10 ** (k / 4) for k in range(-9, 1)], id="four-per-decade"),
+    ],
 )
 def test_the_aspect_ratio_grid_holds_the_quoted_channels_exactly(per_decade, expected):
     eps = validity_grid.aspect_ratios(0.005, 1.0, per_decade)
@@ -88,10 +112,15 @@ def test_the_aspect_ratio_grid_holds_the_quoted_channels_exactly(per_decade, exp
 
 @pytest.mark.parametrize(
     ("call", "message"),
-    [pytest.param(lambda: validity_grid.aspect_ratios(0.2, 0.3, 1), r"no 10\^\(k/1\) lies in", id="empty-grid"),
-     pytest.param(lambda: validity_grid.aspect_ratios(0.3, 0.2, 1), "eps_max = 0.2 is outside", id="reversed"),
-     pytest.param(lambda: validity.column_table("slippery", 26.0, [], **NUMERICS), "wall = 'slippery' is not a wall",
-                  id="wall")],
+    [
+        pytest.param(lambda: validity_grid.aspect_ratios(0.2, 0.3, 1), r"no 10\^\(k/1\) lies in", id="empty-grid"),
+        pytest.param(lambda: validity_grid.aspect_ratios(0.3, 0.2, 1), "eps_max = 0.2 is outside", id="reversed"),
+        pytest.param(
+            lambda: validity.column_table("slippery", 26.0, [], **NUMERICS),
+            "wall = 'slippery' is not a wall",
+            id="wall",
+        ),
+    ],
 )
 def test_bad_map_settings_name_the_parameter(call, message):
     with pytest.raises(ValueError, match=message):
@@ -115,21 +144,25 @@ def test_the_shipped_map_has_one_column_per_wall_and_slope_and_the_quoted_channe
     assert walls == ["no-slip", "5.0"]
     assert set(columns) == {(wall, str(slope)) for wall in walls for slope in grid["slope_deg"]} | {("7.0", "26.0")}
     narrow = columns[("no-slip", "26.0")]["points"]
-    assert [p["eps"] for p in narrow] == validity_grid.aspect_ratios(grid["eps_min"], grid["eps_max"],
-                                                                 grid["eps_per_decade"])
+    assert [p["eps"] for p in narrow] == validity_grid.aspect_ratios(
+        grid["eps_min"], grid["eps_max"], grid["eps_per_decade"]
+    )
     quoted = [(p["eps"], p["levels"], p["case"]) for p in narrow if p["case"]]
     assert quoted == [(0.1, config["full_rheology"]["levels"], "narrow_no_slip")]
     assert columns[("7.0", "26.0")]["points"] == [
-        {"eps": 0.01, "levels": config["full_rheology"]["levels"], "case": "wide_slip"}]
+        {"eps": 0.01, "levels": config["full_rheology"]["levels"], "case": "wide_slip"}
+    ]
     assert all(p["levels"] == grid["levels"] for p in columns[("5.0", str(grid["slope_deg"][0]))]["points"])
 
 
 @pytest.mark.parametrize(
     ("change", "message"),
-    [pytest.param({"slope_deg": [26.0, 29.5]}, "config key validity_map.slope_deg[1]: slope_deg = 29.5",
-                  id="ill-posed-slope"),
-     pytest.param({"eps_min": 0.2, "eps_max": 0.3}, "config key validity_map: no 10^(k/4) lies in",
-                  id="empty-grid")],
+    [
+        pytest.param(
+            {"slope_deg": [26.0, 29.5]}, "config key validity_map.slope_deg[1]: slope_deg = 29.5", id="ill-posed-slope"
+        ),
+        pytest.param({"eps_min": 0.2, "eps_max": 0.3}, "config key validity_map: no 10^(k/4) lies in", id="empty-grid"),
+    ],
 )
 def test_a_bad_map_config_is_refused_naming_the_key(change, message):
     config = shipped_config()

@@ -4,12 +4,11 @@ import copy
 
 import pytest
 
-from workflow_runs import REPOSITORY
-
+from chuteflow.base.checks import number_as_written
 from chuteflow.physics.walls import Wall
 from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
-from chuteflow.base.checks import number_as_written
 from chuteflow.unsteady.scenario import Scenario
+from workflow_runs import REPOSITORY
 
 GOOD = {
     "slope_deg": 26.0,
@@ -145,7 +144,11 @@ output_interval_s: 5e-3
     scenario = load_scenario(path)
     assert scenario.initial.thickness_m == 5e-3 and scenario.domain.cells_x == 10
     assert scenario.coulomb_deg == 20.0 and scenario.end_time_s == 1e-2
-    assert number_as_written("1e9") == 1e9 and number_as_written("steady") == "steady" and number_as_written("nan") == "nan"
+    assert (
+        number_as_written("1e9") == 1e9
+        and number_as_written("steady") == "steady"
+        and number_as_written("nan") == "nan"
+    )
     with pytest.raises(ValueError, match="scenario key initial.thickness_m: 'five' is not a number"):
         scenario_from_mapping({**GOOD, "initial": {**GOOD["initial"], "thickness_m": "five"}})
 

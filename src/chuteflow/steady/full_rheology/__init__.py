@@ -1,14 +1,14 @@
-"""Steady uniform channel flow under the full μ(I)-rheology (§6, eqs 6.24–6.30, figures 6–8).
+r"""Steady uniform channel flow under the full μ(I)-rheology (§6, eqs 6.24–6.30, figures 6–8).
 
 The scaled problem on the cross-section 0 < ŷ < 1, 0 < ẑ < 1 is
 
 .. math::
 
-    \\varepsilon^2 \\partial_{\\hat y}(\\hat\\eta\\, \\partial_{\\hat y}\\hat u)
-    + \\partial_{\\hat z}(\\hat\\eta\\, \\partial_{\\hat z}\\hat u) = -\\tan\\zeta, \\qquad
-    \\hat\\eta = \\frac{\\mu(I)(1 - \\hat z)}{q}, \\quad
-    q = (\\varepsilon^2 \\hat u_{\\hat y}^2 + \\hat u_{\\hat z}^2)^{1/2}, \\quad
-    I = \\frac{2 I_0 q}{5\\gamma\\sqrt{1 - \\hat z}},
+    \varepsilon^2 \partial_{\hat y}(\hat\eta\, \partial_{\hat y}\hat u)
+    + \partial_{\hat z}(\hat\eta\, \partial_{\hat z}\hat u) = -\tan\zeta, \qquad
+    \hat\eta = \frac{\mu(I)(1 - \hat z)}{q}, \quad
+    q = (\varepsilon^2 \hat u_{\hat y}^2 + \hat u_{\hat z}^2)^{1/2}, \quad
+    I = \frac{2 I_0 q}{5\gamma\sqrt{1 - \hat z}},
 
 with û = 0 at the base (6.27), a traction-free surface, and either no-slip (6.28) or Coulomb
 slip (6.29)–(6.30) walls. I₀ cancels: μ = μ₁ + (μ₂ − μ₁) q/(a + q), a(ẑ) = (5γ/2)√(1 − ẑ).
@@ -52,6 +52,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from chuteflow.base.checks import check_aspect_ratio, require_in_range, require_within
+from chuteflow.physics.material import TABLE1, Material
+from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.full_rheology.fem import (
     CrossSection,
     InitialGuess,
@@ -61,8 +63,6 @@ from chuteflow.steady.full_rheology.fem import (
     SectionSolver,
     TensorField,
 )
-from chuteflow.physics.material import TABLE1, Material
-from chuteflow.physics.walls import NO_SLIP, Wall
 
 DEFAULT_RESOLUTION = 8
 """Mesh level of :func:`solve_full_rheology`: 16 cells in depth."""
@@ -186,10 +186,17 @@ def scaled_section(eps, slope_deg, wall: Wall, material: Material, *, full_width
     if mu_w is not None and not wall.is_constant:
         law = {"mu_w_dynamic": wall.mu_dynamic, "wall_velocity_scale": wall.scale}
     return CrossSection(
-        width=(1.0 if full_width else 0.5) / eps, depth=1.0,
-        tan_zeta=math.tan(math.radians(slope_deg)), mu1=material.mu1, mu2=material.mu2,
-        a_coeff=2.5 * material.gamma(slope_deg), gamma=material.gamma(slope_deg), mu_w=mu_w,
-        symmetric=not full_width, **law)
+        width=(1.0 if full_width else 0.5) / eps,
+        depth=1.0,
+        tan_zeta=math.tan(math.radians(slope_deg)),
+        mu1=material.mu1,
+        mu2=material.mu2,
+        a_coeff=2.5 * material.gamma(slope_deg),
+        gamma=material.gamma(slope_deg),
+        mu_w=mu_w,
+        symmetric=not full_width,
+        **law,
+    )
 
 
 class CaseSolver:
@@ -203,25 +210,37 @@ class CaseSolver:
     nearby cases; the result agrees with a cold solve to the Newton tolerance).
     """
 
-    def __init__(self, eps, slope_deg, wall: Wall = NO_SLIP, *, material: Material = TABLE1,
-                 full_width: bool = False, max_newton_iterations: int = 100,
-                 progress: ProgressCallback | None = None,
-                 start: "FullRheologySolution | None" = None):
+    def __init__(
+        self,
+        eps,
+        slope_deg,
+        wall: Wall = NO_SLIP,
+        *,
+        material: Material = TABLE1,
+        full_width: bool = False,
+        max_newton_iterations: int = 100,
+        progress: ProgressCallback | None = None,
+        start: "FullRheologySolution | None" = None,
+    ):
         self.eps, self.slope_deg, self.wall = _check_inputs(eps, slope_deg, wall, material)
         self.full_width = full_width
         self.section = scaled_section(self.eps, self.slope_deg, self.wall, material, full_width=full_width)
         initial = None
         if start is not None:
             if start.eps != self.eps or start.full_width != full_width:
-                raise ValueError(f"start = solution at eps = {start.eps:g} (full_width = {start.full_width}) "
-                                 f"is not on this domain, eps = {self.eps:g} (full_width = {full_width})")
+                raise ValueError(
+                    f"start = solution at eps = {start.eps:g} (full_width = {start.full_width}) "
+                    f"is not on this domain, eps = {self.eps:g} (full_width = {full_width})"
+                )
             initial = InitialGuess(start._field, start.regularisation)
-        self._solver = SectionSolver(self.section, max_newton_iterations=max_newton_iterations,
-                                     progress=progress, initial=initial)
+        self._solver = SectionSolver(
+            self.section, max_newton_iterations=max_newton_iterations, progress=progress, initial=initial
+        )
         self._solutions: dict[tuple[int, float], FullRheologySolution] = {}
 
-    def solve(self, resolution: int = DEFAULT_RESOLUTION,
-              regularisation: float = DEFAULT_REGULARISATION) -> FullRheologySolution:
+    def solve(
+        self, resolution: int = DEFAULT_RESOLUTION, regularisation: float = DEFAULT_REGULARISATION
+    ) -> FullRheologySolution:
         """The solution at mesh level ``resolution`` and final regularisation ``regularisation``."""
         level, r = _check_numerics(resolution, regularisation)
         self._solver.solve(level, r)
@@ -237,24 +256,40 @@ class CaseSolver:
         if key not in self._solutions:
             width, grid, report = self.section.width, solve.field, solve.report
             self._solutions[key] = FullRheologySolution(
-                eps=self.eps, slope_deg=self.slope_deg, wall=self.wall,
-                u_f=grid.integral() / width, u_surface_centre=float(grid(0.5 / self.eps, 1.0)),
-                u_wall_surface=float(grid(0.0, 1.0)), dofs=int(solve.u.size),
+                eps=self.eps,
+                slope_deg=self.slope_deg,
+                wall=self.wall,
+                u_f=grid.integral() / width,
+                u_surface_centre=float(grid(0.5 / self.eps, 1.0)),
+                u_wall_surface=float(grid(0.0, 1.0)),
+                dofs=int(solve.u.size),
                 elements=(grid.y_nodes.size - 1) * (grid.z_nodes.size - 1),
-                newton_iterations=report.iterations, seconds=solve.seconds,
-                regularisation=solve.regularisation, residual_history=report.residual_history,
-                resolution=solve.level, assembly_seconds=report.assembly_seconds,
+                newton_iterations=report.iterations,
+                seconds=solve.seconds,
+                regularisation=solve.regularisation,
+                residual_history=report.residual_history,
+                resolution=solve.level,
+                assembly_seconds=report.assembly_seconds,
                 linear_solve_seconds=report.solve_seconds,
-                line_search_seconds=report.energy_seconds, full_width=self.full_width,
-                _field=grid)
+                line_search_seconds=report.energy_seconds,
+                full_width=self.full_width,
+                _field=grid,
+            )
         return self._solutions[key]
 
 
-def solve_full_rheology(eps, slope_deg, wall: Wall = NO_SLIP, *, material: Material = TABLE1,
-                        resolution: int = DEFAULT_RESOLUTION,
-                        regularisation: float = DEFAULT_REGULARISATION,
-                        full_width: bool = False, max_newton_iterations: int = 100,
-                        start: FullRheologySolution | None = None) -> FullRheologySolution:
+def solve_full_rheology(
+    eps,
+    slope_deg,
+    wall: Wall = NO_SLIP,
+    *,
+    material: Material = TABLE1,
+    resolution: int = DEFAULT_RESOLUTION,
+    regularisation: float = DEFAULT_REGULARISATION,
+    full_width: bool = False,
+    max_newton_iterations: int = 100,
+    start: FullRheologySolution | None = None,
+) -> FullRheologySolution:
     """Solve (6.24)–(6.30) for aspect ratio ``eps``, slope ``slope_deg`` and the sidewall ``wall``.
 
     A no-slip wall gives (6.28), a Coulomb wall slip (6.29)–(6.30), a law the rate-strengthening
@@ -268,8 +303,15 @@ def solve_full_rheology(eps, slope_deg, wall: Wall = NO_SLIP, *, material: Mater
     ``ValueError`` for bad input and :class:`NewtonConvergenceError` (a ``RuntimeError``) with
     the residual history if a Newton stage needs more than ``max_newton_iterations`` iterations.
     """
-    solver = CaseSolver(eps, slope_deg, wall, material=material, full_width=full_width,
-                        max_newton_iterations=max_newton_iterations, start=start)
+    solver = CaseSolver(
+        eps,
+        slope_deg,
+        wall,
+        material=material,
+        full_width=full_width,
+        max_newton_iterations=max_newton_iterations,
+        start=start,
+    )
     return solver.solve(resolution, regularisation)
 
 
@@ -282,14 +324,21 @@ class DimensionalSolution:
     _field: TensorField = field(repr=False, compare=False)
 
     def velocity(self, y_m, z_m) -> np.ndarray:
-        """u [m s⁻¹] at (y, z) [m], using the symmetry about y = W/2."""
+        """U [m s⁻¹] at (y, z) [m], using the symmetry about y = W/2."""
         y = np.asarray(y_m, dtype=float)
         return self._field(np.minimum(y, self.width_m - y), np.asarray(z_m, dtype=float))
 
 
-def solve_dimensional(width_m, h0_m, slope_deg, wall: Wall = NO_SLIP, *, material: Material = TABLE1,
-                      resolution: int = DEFAULT_RESOLUTION,
-                      regularisation: float = DEFAULT_REGULARISATION) -> DimensionalSolution:
+def solve_dimensional(
+    width_m,
+    h0_m,
+    slope_deg,
+    wall: Wall = NO_SLIP,
+    *,
+    material: Material = TABLE1,
+    resolution: int = DEFAULT_RESOLUTION,
+    regularisation: float = DEFAULT_REGULARISATION,
+) -> DimensionalSolution:
     """Solve the unscaled problem (6.13)–(6.22) in metres and seconds.
 
     η' = μ(I)(h₀ − z)/|∇u| (6.14) with I = d|∇u|/√(Φ g cos ζ (h₀ − z)) (6.15), so in the core
@@ -304,9 +353,16 @@ def solve_dimensional(width_m, h0_m, slope_deg, wall: Wall = NO_SLIP, *, materia
     zeta = math.radians(slope_deg)
     pressure_scale = math.sqrt(material.solid_fraction * material.gravity_m_s2 * math.cos(zeta))
     section = CrossSection(
-        width=0.5 * width, depth=h0, tan_zeta=math.tan(zeta), mu1=material.mu1, mu2=material.mu2,
-        a_coeff=material.I0 * pressure_scale / material.grain_diameter_m, gamma=material.gamma(slope_deg),
-        mu_w=wall_friction(wall, material), symmetric=True)
+        width=0.5 * width,
+        depth=h0,
+        tan_zeta=math.tan(zeta),
+        mu1=material.mu1,
+        mu2=material.mu2,
+        a_coeff=material.I0 * pressure_scale / material.grain_diameter_m,
+        gamma=material.gamma(slope_deg),
+        mu_w=wall_friction(wall, material),
+        symmetric=True,
+    )
     strain_scale = material.uniform_velocity_m_s(slope_deg, h0) / h0
     solve = SectionSolver(section, strain_scale=strain_scale).solve(level, r)
     return DimensionalSolution(width_m=width, h0_m=h0, _field=solve.field)
@@ -343,8 +399,15 @@ class ConvergenceLevel:
     @classmethod
     def of(cls, solution: FullRheologySolution) -> "ConvergenceLevel":
         """The row of one solve."""
-        return cls(solution.resolution, solution.elements, solution.dofs, solution.regularisation,
-                   solution.u_f, solution.newton_iterations, solution.seconds)
+        return cls(
+            solution.resolution,
+            solution.elements,
+            solution.dofs,
+            solution.regularisation,
+            solution.u_f,
+            solution.newton_iterations,
+            solution.seconds,
+        )
 
 
 @dataclass(frozen=True)
@@ -378,10 +441,16 @@ asymptotic value (the no-slip channels), the bare correction |u_f − u_f_extrap
 short of the true error."""
 
 
-def convergence_study(eps, slope_deg, wall: Wall = NO_SLIP, *, levels=(4, 8, 16),
-                      material: Material = TABLE1,
-                      regularisation: float = DEFAULT_REGULARISATION,
-                      solver: CaseSolver | None = None) -> ConvergenceStudy:
+def convergence_study(
+    eps,
+    slope_deg,
+    wall: Wall = NO_SLIP,
+    *,
+    levels=(4, 8, 16),
+    material: Material = TABLE1,
+    regularisation: float = DEFAULT_REGULARISATION,
+    solver: CaseSolver | None = None,
+) -> ConvergenceStudy:
     """Solve at each mesh level (the last three must have a common ratio) and extrapolate.
 
     Each level starts from the one before (nested iteration); ``solver`` (a :class:`CaseSolver`
@@ -404,8 +473,7 @@ def convergence_study(eps, slope_deg, wall: Wall = NO_SLIP, *, levels=(4, 8, 16)
         error = SAFETY_FACTOR * abs(extrapolated - u3)
     else:
         order, extrapolated, error = math.nan, u3, abs(d2)
-    return ConvergenceStudy(solver.eps, solver.slope_deg, solver.wall, rows, extrapolated,
-                            order, error, solutions[-1])
+    return ConvergenceStudy(solver.eps, solver.slope_deg, solver.wall, rows, extrapolated, order, error, solutions[-1])
 
 
 @dataclass(frozen=True)
@@ -455,11 +523,16 @@ class EstimatedSolution:
         }
 
 
-def solve_with_error_estimate(eps, slope_deg, wall: Wall = NO_SLIP, *,
-                              resolution: int = DEFAULT_RESOLUTION,
-                              regularisation: float = DEFAULT_REGULARISATION,
-                              material: Material = TABLE1,
-                              progress: ProgressCallback | None = None) -> EstimatedSolution:
+def solve_with_error_estimate(
+    eps,
+    slope_deg,
+    wall: Wall = NO_SLIP,
+    *,
+    resolution: int = DEFAULT_RESOLUTION,
+    regularisation: float = DEFAULT_REGULARISATION,
+    material: Material = TABLE1,
+    progress: ProgressCallback | None = None,
+) -> EstimatedSolution:
     """Solve one case at mesh level ``resolution`` with an error estimate of its û_f.
 
     Levels resolution/4 and /2 give the Richardson (mesh) estimate, and a continuation of the
@@ -470,10 +543,14 @@ def solve_with_error_estimate(eps, slope_deg, wall: Wall = NO_SLIP, *,
         raise ValueError(f"resolution = {resolution} must be a positive multiple of 4")
     resolution = int(resolution)
     solver = CaseSolver(eps, slope_deg, wall, material=material, progress=progress)
-    study = convergence_study(solver.eps, solver.slope_deg, solver.wall,
-                              levels=(resolution // 4, resolution // 2, resolution),
-                              regularisation=regularisation, solver=solver)
+    study = convergence_study(
+        solver.eps,
+        solver.slope_deg,
+        solver.wall,
+        levels=(resolution // 4, resolution // 2, resolution),
+        regularisation=regularisation,
+        solver=solver,
+    )
     finer = solver.solve(resolution, regularisation / 10.0)
-    error = regularisation_error({regularisation: study.finest.u_f, finer.regularisation: finer.u_f},
-                                 regularisation)
+    error = regularisation_error({regularisation: study.finest.u_f, finer.regularisation: finer.u_f}, regularisation)
     return EstimatedSolution(study, error, tuple(ConvergenceLevel.of(s) for s in solver.solved))

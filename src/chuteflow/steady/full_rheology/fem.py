@@ -1,14 +1,14 @@
-"""Finite-element core for the steady cross-channel μ(I) problem (§6): mesh, forms, Newton.
+r"""Finite-element core for the steady cross-channel μ(I) problem (§6): mesh, forms, Newton.
 
 The core is unit-agnostic. On the rectangle 0 < y < ``width``, 0 < z < H it minimises
 
 .. math::
 
-    E(u) = \\int \\Psi_r(z, |\\nabla u|) - \\tan\\zeta\\, u \\, dy\\, dz
-         + \\int_{\\text{walls}} \\mu_w (H - z) \\sqrt{u^2 + r_w^2}\\, dz,
+    E(u) = \int \Psi_r(z, |\nabla u|) - \tan\zeta\, u \, dy\, dz
+         + \int_{\text{walls}} \mu_w (H - z) \sqrt{u^2 + r_w^2}\, dz,
 
-    \\Psi(z, q) = (H - z)\\,[\\mu_2 q - (\\mu_2 - \\mu_1)\\, a \\ln(1 + q/a)], \\quad
-    a(z) = a_c \\sqrt{H - z}, \\quad \\Psi_r(z, q) = \\Psi(z, \\sqrt{q^2 + r^2}),
+    \Psi(z, q) = (H - z)\,[\mu_2 q - (\mu_2 - \mu_1)\, a \ln(1 + q/a)], \quad
+    a(z) = a_c \sqrt{H - z}, \quad \Psi_r(z, q) = \Psi(z, \sqrt{q^2 + r^2}),
 
 whose Euler–Lagrange equation is div(η∇u) = −tan ζ with η = (H − z) μ(I)/q, i.e. (6.13)–(6.14)
 in physical units or (6.24)–(6.25) after the stretch Y = ŷ/ε. ∂Ψ/∂q = (H − z) μ(q) with
@@ -166,7 +166,7 @@ class _Model:
         friction = () if section.mu_w is None else walls
         sticking = walls if section.mu_w is None else ()
         self.fe = Discretisation(*mesh_nodes(section, level), walls=friction, sticking=sticking)
-        self.walls = [] if section.mu_w is None else [0, self.fe.grid_shape[0] - 1][:len(walls)]
+        self.walls = [] if section.mu_w is None else [0, self.fe.grid_shape[0] - 1][: len(walls)]
         """Friction walls by node line (0: y = 0; the last line: y = ``width``)."""
         self.pressure = np.clip(section.depth - self.fe.z_points, 0.0, None)
         self.a = section.a_coeff * np.sqrt(self.pressure)
@@ -203,7 +203,8 @@ class _Model:
         cells, wall = self.fe.cell_matrices(c_yy, c_yz, c_zz), None
         if self.walls:
             traction, stiffness = forms.wall_traction_and_stiffness(
-                self.section, self.wall_pressure, self.fe.wall_values(u), r_w, theta)
+                self.section, self.wall_pressure, self.fe.wall_values(u), r_w, theta
+            )
             gradient += self.fe.wall_vector(traction)
             wall = self.fe.wall_matrices(stiffness)
         gradient[~self.free] = 0.0
@@ -225,8 +226,17 @@ class NewtonReport:
     residual_history: tuple[float, ...] = ()
 
 
-def minimise(model: _Model, u0, schedule, *, tol: float, stage_tol: float, max_iterations: int,
-             report: NewtonReport, progress: ProgressCallback | None = None):
+def minimise(
+    model: _Model,
+    u0,
+    schedule,
+    *,
+    tol: float,
+    stage_tol: float,
+    max_iterations: int,
+    report: NewtonReport,
+    progress: ProgressCallback | None = None,
+):
     """Newton–Armijo on E for each (r, r_w) of ``schedule``; the last stage to ``tol``.
 
     The residual measure is ‖∂E/∂u‖₂ over free DOFs divided by ‖∫ tan ζ φ_i‖₂ (the load).
@@ -252,7 +262,9 @@ def minimise(model: _Model, u0, schedule, *, tol: float, stage_tol: float, max_i
                 raise NewtonConvergenceError(
                     f"Newton did not converge in {max_iterations} iterations at regularisation "
                     f"r = {r:g} (stage {stage + 1} of {len(schedule)}); residual ‖∂E/∂u‖/‖load‖ "
-                    f"history: {', '.join(f'{h:.3e}' for h in history)}", tuple(history))
+                    f"history: {', '.join(f'{h:.3e}' for h in history)}",
+                    tuple(history),
+                )
             t0 = time.perf_counter()
             step = model.newton_step(res, jac)
             report.solve_seconds += time.perf_counter() - t0
@@ -337,9 +349,16 @@ class SectionSolver:
     on the walls. ``progress(level, iteration, residual)`` is called at every Newton iterate.
     """
 
-    def __init__(self, section: CrossSection, *, strain_scale: float = 1.0,
-                 max_newton_iterations: int = 100, tol: float = 1e-9,
-                 progress: ProgressCallback | None = None, initial: InitialGuess | None = None):
+    def __init__(
+        self,
+        section: CrossSection,
+        *,
+        strain_scale: float = 1.0,
+        max_newton_iterations: int = 100,
+        tol: float = 1e-9,
+        progress: ProgressCallback | None = None,
+        initial: InitialGuess | None = None,
+    ):
         self.section = section
         self.initial = initial
         self.strain_scale = strain_scale
@@ -366,12 +385,12 @@ class SectionSolver:
         if not coarser:
             return self.initial
         finest = max(solve.level for solve in coarser)
-        return min((solve for solve in coarser if solve.level == finest),
-                   key=lambda solve: (abs(math.log(solve.regularisation / regularisation)),
-                                      solve.regularisation))
+        return min(
+            (solve for solve in coarser if solve.level == finest),
+            key=lambda solve: (abs(math.log(solve.regularisation / regularisation)), solve.regularisation),
+        )
 
-    def _solve(self, level: int, regularisation: float,
-               start: SectionSolve | InitialGuess | None) -> SectionSolve:
+    def _solve(self, level: int, regularisation: float, start: SectionSolve | InitialGuess | None) -> SectionSolve:
         t0 = time.perf_counter()
         if level not in self._models:
             self._models[level] = _Model(self.section, level)
@@ -381,8 +400,14 @@ class SectionSolver:
         rs = regularisation_schedule(regularisation, None if start is None else start.regularisation)
         schedule = [(r * self.strain_scale, r * self.strain_scale * self.section.depth) for r in rs]
         report = NewtonReport()
-        u = minimise(model, u0, schedule, tol=self.tol, stage_tol=1e-4,
-                     max_iterations=self.max_newton_iterations, report=report,
-                     progress=self.progress)
-        return SectionSolve(level, regularisation, model, u, report, time.perf_counter() - t0,
-                            model.fe.field(u))
+        u = minimise(
+            model,
+            u0,
+            schedule,
+            tol=self.tol,
+            stage_tol=1e-4,
+            max_iterations=self.max_newton_iterations,
+            report=report,
+            progress=self.progress,
+        )
+        return SectionSolve(level, regularisation, model, u, report, time.perf_counter() - t0, model.fe.field(u))
