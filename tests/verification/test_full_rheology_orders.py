@@ -46,8 +46,12 @@ def test_q2_discretisation_converges_at_third_order_in_l2():
 
 
 def test_no_slip_mean_velocity_converges_at_second_order():
-    """û_f of the no-slip channel (ε = 0.1, ζ = 26°) over levels 2, 4, 8: the Richardson order is
-    the expected 2 (issue 16), not merely positive (the bound of test_full_rheology.py).
+    """û_f of the no-slip channel (ε = 0.1, ζ = 26°) over levels 2, 4, 8: the changes shrink, the
+    Richardson order is the expected 2 (it was only required to exceed 0.5 before), and the error
+    estimate of the finest level is below its last change.
     """
     study = convergence_study(0.1, 26.0, NO_SLIP, levels=(2, 4, 8))
+    d1, d2 = study.differences
+    assert abs(d2) < abs(d1)
     assert abs(study.observed_order - 2.0) <= 0.3, study
+    assert study.error_estimate < abs(d2)

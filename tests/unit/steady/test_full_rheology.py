@@ -73,14 +73,6 @@ def test_no_slip_solution_lies_below_frictionless_one(no_slip):
     assert no_slip.u_f < 0.8
 
 
-def test_mesh_convergence_is_monotone_with_positive_order():
-    study = convergence_study(0.1, 26.0, NO_SLIP, levels=(2, 4, 8))
-    d1, d2 = study.differences
-    assert abs(d2) < abs(d1)
-    assert study.observed_order > 0.5, study
-    assert study.error_estimate < abs(d2)
-
-
 def test_regularisation_converges_as_r_goes_to_zero():
     values = [
         solve_full_rheology(0.1, 26.0, Wall.coulomb(7.0), resolution=3, regularisation=r).u_f
