@@ -2,7 +2,10 @@
 # (one per wall type and slope, plus the column of the paper's zeta_w = 7 deg channel), each
 # solving 40 points on mesh levels 4, 8, 16 (a few minutes per job). Overrides the
 # validity_map section of config/config.yaml only:
-#   snakemake --profile workflow/profiles/slurm --configfile config/validity_fine.yaml results/figures/x6.pdf
+#   snakemake results/figures/x6.pdf --workflow-profile none --profile workflow/profiles/slurm \
+#       --configfile config/validity_fine.yaml --default-resources slurm_account=A slurm_partition=P
+# (targets before --configfile, which takes several files; see docs/tutorials/cluster.md). The
+# zeta = 19 deg no-slip column stalls in one level-16 Newton solve at r = 1e-5 (measured: README).
 validity_map:
   walls: [no-slip, 5.0]
   slope_deg: [19.0, 19.5, 20.0, 20.5, 21.0, 21.5, 22.0, 22.5, 23.0, 23.5,

@@ -1,7 +1,8 @@
 # An override file for a cluster run of Figures X1-X4 on grids twice as fine in each direction
 # (about 4x the cells and 2-8x the steps of the shipped config, so about 10-30x its CPU time per
-# run: minutes per job). `snakemake --profile workflow/profiles/slurm --configfile
-# config/examples/beyond_fine.yaml` runs every case as its own cluster job. The coarse grid of
+# run: minutes per job). `snakemake --workflow-profile none --profile workflow/profiles/slurm
+# --configfile config/examples/beyond_fine.yaml --default-resources slurm_account=A slurm_partition=P`
+# runs every case as its own cluster job (docs/tutorials/cluster.md). The coarse grid of
 # each case is then the shipped fine grid, so the error estimates shrink with the grid.
 x1:
   channels:
