@@ -145,13 +145,18 @@ def _si_quantities(channel, u_f: float, u_surface_centre: float) -> dict:
     }
 
 
-def _write_profile(path: Path, channel, y_hat, columns: dict) -> None:
-    """The profile table: ŷ, the scaled columns, and the same in SI units when W and h₀ are known."""
+def _write_profile(path: Path, channel, solution) -> None:
+    """The profile table of either theory's ``solution``: û(ŷ) and û_s(ŷ) at the profile points, and
+    the same in SI units when W and h₀ are known.
+    """
+    import numpy as np
     import pandas as pd
 
     from chuteflow.reproducibility.artefacts import write_table
     from chuteflow.steady.channel import MM
 
+    y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
+    columns = {"u_hat": solution.depth_averaged_velocity(y_hat), "us_hat": solution.surface_velocity(y_hat)}
     table = {"y_hat": y_hat, **columns}
     if channel.is_dimensional:
         u0 = channel.uniform_velocity_m_s
@@ -161,20 +166,12 @@ def _write_profile(path: Path, channel, y_hat, columns: dict) -> None:
 
 
 def _depth_averaged(args: argparse.Namespace) -> dict:
-    import numpy as np
-
     from chuteflow.steady.theory import DEPTH_AVERAGED
 
     channel = _channel(args)
     solution = channel.solution
     if args.profile:
-        y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
-        _write_profile(
-            args.profile,
-            channel,
-            y_hat,
-            {"u_hat": solution.depth_averaged_velocity(y_hat), "us_hat": solution.surface_velocity(y_hat)},
-        )
+        _write_profile(args.profile, channel, solution)
     return {
         "theory": DEPTH_AVERAGED,
         "eps": solution.eps,
@@ -211,8 +208,6 @@ def _add_full_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _full(args: argparse.Namespace) -> dict:
-    import numpy as np
-
     from chuteflow.cli.progress import Progress
     from chuteflow.steady import full_rheology
 
@@ -231,13 +226,7 @@ def _full(args: argparse.Namespace) -> dict:
     )
     solution = estimate.solution
     if args.profile:
-        y_hat = np.linspace(0.0, 1.0, DEFAULT_PROFILE_POINTS)
-        _write_profile(
-            args.profile,
-            channel,
-            y_hat,
-            {"u_hat": solution.depth_averaged_velocity(y_hat), "us_hat": solution.surface_velocity(y_hat)},
-        )
+        _write_profile(args.profile, channel, solution)
     return {**estimate.summary(), **_si_quantities(channel, solution.u_f, solution.u_surface_centre)}
 
 
