@@ -1,0 +1,217 @@
+"""The central-upwind flux divergence of chuteflow.unsteady.flux: the properties its module docstring states.
+
+The transport part of (3.7)–(3.9), F = (hū, hū² + ½g'h², hūv̄), is checked on small ghost-padded
+states built with :func:`chuteflow.unsteady.boundaries.pad`.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from chuteflow.unsteady.boundaries import Boundaries, pad
+from chuteflow.unsteady.flux import flux_divergence
+
+G_NORMAL = 9.81 * math.cos(math.radians(26.0))
+EPS = np.finfo(float).eps
+
+
+def state(h, u, v=None):
+    """Q = (h, hū, hv̄) of shape (3, ny, nx) from the primitive fields."""
+    h = np.atleast_2d(np.asarray(h, dtype=float))
+    u = np.broadcast_to(np.asarray(u, dtype=float), h.shape)
+    v = np.zeros_like(h) if v is None else np.broadcast_to(np.asarray(v, dtype=float), h.shape)
+    return np.stack([h, h * u, h * v])
+
+
+def divergence(q, dx, dy, two_dimensional, x_boundary="periodic", **inflow):
+    """Flux_divergence of the padded q: (rate, speed_x, speed_y, (mass in at x = 0, mass out at x = L))."""
+    bounds = Boundaries(x_boundary, two_dimensional, G_NORMAL, **inflow)
+    h, u, v = pad(q, bounds)
+    return flux_divergence(h, u, v, dx, dy, two_dimensional, G_NORMAL, inflow=x_boundary == "inflow")
+
+
+def random_state(rng, ny, nx, two_dimensional, dry_fraction=0.0):
+    h = rng.uniform(0.002, 0.01, (ny, nx)) * (rng.uniform(size=(ny, nx)) >= dry_fraction)
+    h[0, 0] = 0.006  # never all dry
+    u = rng.normal(0.0, 0.5, (ny, nx))
+    v = rng.normal(0.0, 0.5, (ny, nx)) if two_dimensional else None
+    return state(h, u, v)
+
+
+@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
+@pytest.mark.parametrize("x_boundary", ["periodic", "closed-at-rest"])
+def test_uniform_state_has_zero_rate_exactly(two_dimensional, x_boundary):
+    """Module docstring, Reconstruction: the incline is flat, so a uniform state has identical fluxes on
+    every face and stays uniform to the last bit (the steady uniform flows of test (b)); also at
+    rest between closed ends and sidewalls, where the hydrostatic pressure ½g'h² is balanced exactly.
+    """
+    ny, nx = (5, 7) if two_dimensional else (1, 7)
+    speed = 0.0 if x_boundary == "closed-at-rest" else 0.37
+    q = state(np.full((ny, nx), 0.0046), speed)
+    rate, *_ = divergence(q, 0.01, 0.008, two_dimensional, x_boundary.removesuffix("-at-rest"))
+    assert rate.shape == (3, ny, nx)
+    assert np.all(rate == 0.0)
+
+
+@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
+def test_periodic_run_conserves_mass_and_downslope_momentum(two_dimensional):
+    """Solver docstring: with periodic x-boundaries mass changes only through the boundary fluxes, so is
+    conserved to round-off; the sidewalls carry no mass and no ū-momentum (mirrored ghosts, contact
+    upwinding), so Σ rate of h and of hū vanish up to the summation's round-off.
+    """
+    rng = np.random.default_rng(7)
+    ny, nx = (6, 9) if two_dimensional else (1, 9)
+    q = random_state(rng, ny, nx, two_dimensional, dry_fraction=0.3)
+    rate, *_ = divergence(q, 0.01, 0.008, two_dimensional)
+    for component in (0, 1):
+        terms = rate[component]
+        assert np.abs(terms).sum() > 0.0
+        assert abs(terms.sum()) <= 8 * EPS * np.abs(terms).sum()
+
+
+def test_reflected_state_gives_reflected_rate_exactly():
+    """The scheme is symmetric under x → −x: reflecting h, ū → −ū (the Koren limiter and the
+    one-sided speeds a± of the module docstring exchange sides) reflects the mass rate and
+    reverses the momentum rate, bit for bit.
+    """
+    rng = np.random.default_rng(3)
+    q = random_state(rng, 1, 12, False, dry_fraction=0.25)
+    mirrored = q[:, :, ::-1].copy()
+    mirrored[1] *= -1.0
+    rate, speed, *_ = divergence(q, 0.01, 1.0, False)
+    rate_mirrored, speed_mirrored, *_ = divergence(mirrored, 0.01, 1.0, False)
+    np.testing.assert_array_equal(rate_mirrored[0], rate[0, :, ::-1])
+    np.testing.assert_array_equal(rate_mirrored[1], -rate[1, :, ::-1])
+    assert speed_mirrored == speed
+
+
+def test_transposed_state_gives_transposed_rate():
+    """G is F with the roles of ū and v̄ exchanged (module docstring): on a square grid with closed
+    ends and sidewalls (both mirrors reversing the normal momentum) the transposed state, ū ↔ v̄, has
+    the transposed rate with the momentum components exchanged, to round-off (the x and y sweeps
+    add to the rate in the other order).
+    """
+    rng = np.random.default_rng(11)
+    q = random_state(rng, 7, 7, True, dry_fraction=0.2)
+    transposed = np.stack([q[0].T, q[2].T, q[1].T])
+    rate, speed_x, speed_y, _ = divergence(q, 0.01, 0.01, True, "closed")
+    rate_t, speed_x_t, speed_y_t, _ = divergence(transposed, 0.01, 0.01, True, "closed")
+    scale = np.abs(rate).max()
+    np.testing.assert_allclose(rate_t[0], rate[0].T, rtol=0, atol=4 * EPS * scale)
+    np.testing.assert_allclose(rate_t[1], rate[2].T, rtol=0, atol=4 * EPS * scale)
+    np.testing.assert_allclose(rate_t[2], rate[1].T, rtol=0, atol=4 * EPS * scale)
+    assert (speed_x_t, speed_y_t) == (speed_y, speed_x)
+
+
+def test_shear_flow_has_no_flux_across_y_faces():
+    """Module docstring, Flux: with contact upwinding a flow ū(y), v̄ = 0, h = h₀ has zero flux across
+    every y-face, exactly (the plain central-upwind flux would diffuse ū with a viscosity ≈ cΔy).
+    Uniform in x, its rate is then exactly zero.
+    """
+    ny, nx = 8, 4
+    y = (np.arange(ny) + 0.5) / ny
+    u = 0.4 * np.sin(math.pi * y) + 0.1 * np.cos(5.0 * y)  # not monotone: the limiter acts too
+    q = state(np.full((ny, nx), 0.005), u[:, None] * np.ones((ny, nx)))
+    rate, _, speed_y, _ = divergence(q, 0.01, 0.006, True)
+    assert np.all(rate == 0.0)
+    assert speed_y == pytest.approx(math.sqrt(G_NORMAL * 0.005), rel=EPS)
+
+
+@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
+def test_forward_euler_at_courant_half_keeps_thickness_nonnegative(two_dimensional):
+    """Module docstring, Flux: with face values h ≥ 0, a forward-Euler stage keeps h ≥ 0 under
+    Δt (max a_x/Δx + max a_y/Δy) ≤ 1/2 (Kurganov & Petrova 2007, Theorem 2.1), a_x, a_y the
+    returned face speeds; here for states with dry cells next to fast wet ones.
+    """
+    rng = np.random.default_rng(5)
+    ny, nx = (6, 8) if two_dimensional else (1, 8)
+    dx, dy = 0.01, 0.007
+    for _ in range(40):
+        q = random_state(rng, ny, nx, two_dimensional, dry_fraction=0.5)
+        q[1:] *= 6.0  # Froude numbers of several: the outflow of a cell is what empties it
+        rate, speed_x, speed_y, _ = divergence(q, dx, dy, two_dimensional)
+        dt = 0.5 / (speed_x / dx + speed_y / dy)
+        thickness = q[0] + dt * rate[0]
+        assert thickness.min() >= -4 * EPS * q[0].max()
+
+
+def test_speed_is_the_largest_characteristic_speed():
+    """The returned speed is max over the faces of max(a⁺, −a⁻), a± = max/min(ū ± c) with c = √(g'h)
+    (module docstring): it is |ū| + c where that is largest over a plateau of cells, and, the face
+    values lying between the two cells' values, it never exceeds max(|ū_i|, |ū_{i+1}|) + √(g' max(h_i, h_{i+1}))
+    over the faces.
+    """
+    h = np.array([0.004, 0.002, 0.003, 0.006, 0.006, 0.006, 0.006, 0.001, 0.005, 0.002])
+    u = np.array([0.3, -0.5, 0.1, -0.8, -0.8, -0.8, -0.8, 0.2, 0.6, 0.0])
+    _, speed, speed_y, _ = divergence(state(h, u), 0.01, 1.0, False, "closed")
+    assert speed == pytest.approx(0.8 + math.sqrt(G_NORMAL * 0.006), rel=2 * EPS)
+    assert speed_y == 0.0
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        q = random_state(rng, 1, 10, False, dry_fraction=0.3)
+        _, speed, _, _ = divergence(q, 0.01, 1.0, False)
+        h = q[0, 0]
+        u = np.divide(q[1, 0], h, out=np.zeros_like(h), where=h > 0)
+        faces = np.maximum(np.abs(u), np.abs(np.roll(u, -1))) + np.sqrt(G_NORMAL * np.maximum(h, np.roll(h, -1)))
+        assert speed <= faces.max() * (1 + 2 * EPS)
+
+
+@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
+@pytest.mark.parametrize("inflow_thickness", [0.001, 0.02], ids=["supercritical", "subcritical"])
+def test_inflow_face_carries_the_imposed_flux(two_dimensional, inflow_thickness):
+    """flux_divergence docstring: with ``inflow`` the x = 0 face carries the physical flux of the
+    boundary state, so its mass flux is the imposed q whatever the interior (here slower and thicker
+    than the inflow, which the central-upwind blend would let through less of); a transmissive
+    outflow of a uniform interior lets out its flux hū.
+    """
+    flux = 0.002
+    ny, nx = (4, 6) if two_dimensional else (1, 6)
+    q = state(np.full((ny, nx), 0.008), 0.05)
+    bounds = Boundaries("inflow", two_dimensional, G_NORMAL, flux, inflow_thickness)
+    assert bounds.inflow_supercritical == (inflow_thickness == 0.001)
+    rate, _, _, (left, right) = divergence(
+        q, 0.01, 0.01, two_dimensional, "inflow", inflow_flux=flux, inflow_thickness=inflow_thickness
+    )
+    assert left.shape == right.shape == (ny,)
+    np.testing.assert_allclose(left, flux, rtol=EPS, atol=0)
+    np.testing.assert_allclose(right, 0.008 * 0.05, rtol=4 * EPS, atol=0)
+    np.testing.assert_allclose(rate[0, :, -1], 0.0, atol=4 * EPS * np.abs(rate[0]).max())
+
+
+def _cell_averages(f, n):
+    nodes, weights = np.polynomial.legendre.leggauss(8)
+    points = (np.arange(n)[:, None] + 0.5 * (nodes[None, :] + 1.0)) / n
+    return 0.5 * (f(points) * weights).sum(axis=1)
+
+
+def test_divergence_of_a_smooth_periodic_flow_converges_at_second_order():
+    """Module docstring, Reconstruction: the κ = 1/3 reconstruction is third order where smooth and
+    first order at extrema, where the limiter takes the cell value; so −∂F/∂x of a smooth periodic
+    flow converges at second order in the mean (L¹) against the exact cell average
+    (F(x_{i−1/2}) − F(x_{i+1/2}))/Δx, for the mass and the momentum flux.
+    """
+
+    def thickness(x):
+        return 0.01 * (1.0 + 0.2 * np.sin(2.0 * math.pi * x))
+
+    def velocity(x):
+        return 0.5 + 0.1 * np.cos(2.0 * math.pi * x)
+
+    def mass_flux(x):
+        return thickness(x) * velocity(x)
+
+    def momentum_flux(x):
+        return thickness(x) * velocity(x) ** 2 + 0.5 * G_NORMAL * thickness(x) ** 2
+
+    errors = []
+    for n in (32, 64, 128):
+        q = np.zeros((3, 1, n))
+        q[0, 0] = _cell_averages(thickness, n)
+        q[1, 0] = _cell_averages(mass_flux, n)
+        rate, *_ = divergence(q, 1.0 / n, 1.0, False)
+        faces = np.arange(n + 1) / n
+        exact = [(f(faces[:-1]) - f(faces[1:])) * n for f in (mass_flux, momentum_flux)]
+        errors.append([np.abs(rate[c, 0] - exact[c]).mean() for c in (0, 1)])
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert orders.min() >= 1.95, orders
