@@ -66,12 +66,12 @@ def read_tables(paths) -> pd.DataFrame:
     return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)
 
 
-def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown") -> None:
+def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown", bbox_inches=None) -> None:
     """Save ``figure`` to ``path`` (.pdf or .png) with fixed metadata, atomically.
 
     The creation date and software version are left out, so the same data give the same bytes;
     ``code_version`` (the hash of the code that drew it, see :mod:`chuteflow.reproducibility.provenance`) is
-    recorded in the file's metadata.
+    recorded in the file's metadata.  ``bbox_inches`` is matplotlib's (default: ``savefig.bbox``).
     """
     path = Path(path)
     if path.suffix == ".png":
@@ -90,17 +90,22 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
         raise ValueError(f"figure path = {str(path)!r} must end in .pdf or .png")
     _atomic_replace(
         path,
-        lambda tmp: figure.savefig(tmp, format=path.suffix[1:], metadata=metadata, **options),
+        lambda tmp: figure.savefig(tmp, format=path.suffix[1:], metadata=metadata, bbox_inches=bbox_inches, **options),
     )
 
 
 def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
-    """Save ``figure`` to each of ``paths`` (see :func:`save_figure`), laying it out only once.
+    """Save ``figure`` to each of ``paths`` (see :func:`save_figure`), laying it out and finding
+    its tight bounding box only once.
 
-    The layout engine (constrained layout) would otherwise run again for every file, and it
-    is most of the time of saving; its result does not depend on the file format.
+    The layout engine (constrained layout) would otherwise run again for every file, and with
+    ``savefig.bbox: tight`` every file would be drawn twice, once to measure it; together they
+    were most of the time of saving.  Neither result depends on the file format.
     """
+    from matplotlib import rcParams  # here: the table jobs that import this module draw nothing
+
     figure.draw_without_rendering()
-    figure.set_layout_engine("none")
+    figure.set_layout_engine(None)  # not "none", whose placeholder engine still draws once per file
+    bbox = figure.get_tightbbox().padded(rcParams["savefig.pad_inches"])
     for path in paths:
-        save_figure(figure, path, code_version=code_version)
+        save_figure(figure, path, code_version=code_version, bbox_inches=bbox)

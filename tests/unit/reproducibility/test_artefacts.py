@@ -3,7 +3,6 @@
 import matplotlib.pyplot as plt
 import pandas as pd
 import pytest
-from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
 from chuteflow.reproducibility.artefacts import save_figure, save_figures, write_table
 from chuteflow.reproducibility.provenance import code_hash, git_commit, package_versions
@@ -80,8 +79,11 @@ def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path
 
     for name in ("a", "b"):
         figure = drawn()
+        draws = []
+        figure.canvas.mpl_connect("draw_event", draws.append)
         save_figures(figure, [tmp_path / f"{name}.pdf", tmp_path / f"{name}.png"], code_version="abc123")
-        assert isinstance(figure.get_layout_engine(), PlaceHolderLayoutEngine)  # frozen after the one layout
+        assert figure.get_layout_engine() is None  # frozen after the one layout
+        assert len(draws) == 3  # the layout, then each file once: no second, measuring draw per file
         plt.close(figure)
     for suffix in (".pdf", ".png"):
         assert (tmp_path / f"a{suffix}").read_bytes() == (tmp_path / f"b{suffix}").read_bytes()
