@@ -113,7 +113,7 @@ slope_deg: 26.0
 viscous: true
 domain: {length_m: 0.5, cells_x: 1000, x_boundary: periodic}
 initial: {kind: uniform, thickness_m: 5e-3, velocity_m_s: steady, perturbation: {amplitude: 1e-2, wavelength_m: 0.1}}
-end_time_s: 2.0
+end_time_s: 1.0
 output_interval_s: 0.05
 """
 
@@ -151,7 +151,7 @@ def test_a_stopped_run_keeps_its_frames_and_says_when_it_stopped(tmp_path, numbe
     assert code == status, stderr
     assert stderr.count("\n") == 1 and f"stopped by {signal.Signals(number).name} at t = " in stderr
     with xr.open_dataset(out, engine="scipy") as ds:
-        assert 3 <= ds.sizes["time"] < 41 and np.all(np.diff(ds["time"].values) > 0)
+        assert 3 <= ds.sizes["time"] < 21 and np.all(np.diff(ds["time"].values) > 0)
         assert np.isfinite(ds["h"].values).all()
 
 
@@ -162,7 +162,7 @@ def test_a_resumed_run_gives_the_frames_of_an_uninterrupted_one(tmp_path):
     whole = tmp_path / "whole.nc"
     assert main(["simulate", str(scenario), "--out", str(whole)]) == 0
     with xr.open_dataset(out, engine="scipy") as resumed, xr.open_dataset(whole, engine="scipy") as reference:
-        assert resumed.sizes["time"] == reference.sizes["time"] == 41
+        assert resumed.sizes["time"] == reference.sizes["time"] == 21
         for name in ("h", "u", "mass", "mass_in", "time", "steps"):
             assert np.allclose(resumed[name].values, reference[name].values, rtol=1e-12, atol=0.0), name
 
