@@ -39,7 +39,8 @@ def pytest_configure(config):
     cold run start (each would compile them again, at once, on a fresh clone).
     """
     if not hasattr(config, "workerinput"):
-        import chuteflow.unsteady.kernels  # noqa: F401, PLC0415
+        if not config.option.collectonly:
+            import chuteflow.unsteady.kernels  # noqa: F401, PLC0415
 
         shared = Path(tempfile.mkdtemp(prefix="chuteflow-tests-"))
         os.environ[SHARED] = str(shared)
@@ -68,8 +69,10 @@ def _uses_the_cold_run(item) -> bool:
 
 
 def pytest_collection_modifyitems(config, items):
-    """Start the cold run if a collected test needs it, and run those tests last."""
-    if any(_uses_the_cold_run(item) for item in items):
+    """Start the cold run if a collected test needs it (and the tests are to run, not only be
+    listed), and run those tests last.
+    """
+    if not config.option.collectonly and any(_uses_the_cold_run(item) for item in items):
         shared = Path(os.environ[SHARED])
         try:
             os.close(os.open(shared / "cold_run.lock", os.O_CREAT | os.O_EXCL))

@@ -100,12 +100,18 @@ def small_config() -> dict:
 
 
 def make_workdir(path: Path, config: dict | None = None) -> Path:
-    """A copy of the workflow, package sources, config and data, outside the repository."""
+    """A copy of the workflow, package sources, config and data, outside the repository.
+
+    The numba kernels' on-disk cache (``__pycache__/*.nbi``, ``*.nbc``) is copied with the
+    sources, their dates kept: numba takes a cache entry whose source file has the date and size
+    it was compiled from, so the copy's jobs load the kernels instead of compiling them again
+    (about 13 s of CPU in each of the first jobs that run them). Bytecode is not copied.
+    """
     path.mkdir(parents=True, exist_ok=True)
     for name in WORKFLOW_FILES:
         source = REPOSITORY / name
         (shutil.copytree if source.is_dir() else shutil.copy)(
-            source, path / name, **({"ignore": shutil.ignore_patterns("__pycache__")} if source.is_dir() else {})
+            source, path / name, **({"ignore": shutil.ignore_patterns("*.pyc")} if source.is_dir() else {})
         )
     if config is not None:
         (path / "config" / "config.yaml").write_text(yaml.safe_dump(config))
