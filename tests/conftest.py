@@ -1,9 +1,17 @@
 """Shared fixtures: one cold run of the workflow on a small config, used by every end-to-end test.
 
-The run is made once per test session, also with several xdist workers. It starts in the
-background as soon as the tests are collected, in a folder shared by the workers; the tests
-that need it are run last, so the workers run the others meanwhile. Tests read it
-(``completed``) or work on a copy of it (``completed_copy``), never change it.
+The tests come in two tiers. ``python -m pytest`` runs the developer suite: every unit,
+verification and docs test and the workflow tests that need no complete run (dry runs, parse
+checks, single failing jobs). ``python -m pytest -m end_to_end`` runs the other tier: the tests
+that read the results of a complete cold run of the workflow, and those that need a live SLURM.
+They are marked ``end_to_end`` here (the cold-run users) or in their module (SLURM); CI runs
+both tiers.
+
+The cold run is made once per test session, also with several xdist workers, and only if a
+selected test needs it. It starts in the background as soon as the tests are collected, in a
+folder shared by the workers; the tests that need it are run last, so the workers run the
+others meanwhile. Tests read it (``completed``) or work on a copy of it (``completed_copy``),
+never change it.
 """
 
 import json
@@ -68,11 +76,18 @@ def _uses_the_cold_run(item) -> bool:
     return bool({"completed", "completed_copy"} & set(item.fixturenames))
 
 
+@pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
-    """Start the cold run if a collected test needs it (and the tests are to run, not only be
-    listed), and run those tests last.
-    """
-    if not config.option.collectonly and any(_uses_the_cold_run(item) for item in items):
+    """Mark the tests that use the cold run ``end_to_end`` (before ``-m`` selects), and run them last."""
+    for item in items:
+        if _uses_the_cold_run(item):
+            item.add_marker(pytest.mark.end_to_end)
+    items.sort(key=_uses_the_cold_run)  # stable: the others keep their order
+
+
+def pytest_collection_finish(session):
+    """Start the cold run if a selected test needs it (and the tests are to run, not only be listed)."""
+    if not session.config.option.collectonly and any(_uses_the_cold_run(item) for item in session.items):
         shared = Path(os.environ[SHARED])
         try:
             os.close(os.open(shared / "cold_run.lock", os.O_CREAT | os.O_EXCL))
@@ -87,7 +102,6 @@ def pytest_collection_modifyitems(config, items):
                 start_new_session=True,
             )
             (shared / "cold_run.pid").write_text(str(process.pid))
-    items.sort(key=_uses_the_cold_run)  # stable: the others keep their order
 
 
 @pytest.fixture(scope="session")

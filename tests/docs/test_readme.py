@@ -24,8 +24,6 @@ from snakemake.cli import main as snakemake_main
 from chuteflow.cli import main as chuteflow_main
 from workflow_runs import REPOSITORY, make_workdir
 
-pytestmark = pytest.mark.pipeline
-
 README = (REPOSITORY / "README.md").read_text()
 BIN = Path(sys.executable).parent
 

@@ -10,12 +10,9 @@ from the table, records it in the manifest and captions it from its config secti
 import json
 import textwrap
 
-import pytest
 import yaml
 
 from workflow_runs import job_counts, snakemake_process
-
-pytestmark = pytest.mark.pipeline
 
 MODULE = textwrap.dedent('''
     """Figure X10 (added by a test): û(ŷ) of the widest channel of Figure 2."""

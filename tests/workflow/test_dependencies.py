@@ -22,8 +22,6 @@ from chuteflow.pipeline import builder_module
 from chuteflow.reproducibility.import_graph import module_path
 from workflow_runs import FIGURES, REPOSITORY, parsed_workflow, planned, planned_jobs, workflow_dag
 
-pytestmark = pytest.mark.pipeline
-
 
 class PackageFinder(ModuleFinder):
     """``modulefinder`` restricted to the chuteflow package (numpy and the rest are not followed)."""

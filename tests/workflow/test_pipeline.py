@@ -29,8 +29,6 @@ from workflow_runs import (
     workflow_dag,
 )
 
-pytestmark = pytest.mark.pipeline
-
 
 def tables_of(manifest: dict, figure: str) -> dict[str, str]:
     """The tables figure ``figure`` was drawn from, as the manifest records them."""

@@ -35,8 +35,6 @@ from workflow_runs import (
     workflow_dag,
 )
 
-pytestmark = pytest.mark.pipeline
-
 SLICE = [
     *(f"results/figures/{figure}.{extension}" for figure in ("fig02", "fig10", "x1") for extension in ("pdf", "png")),
     "results/validity/wall~no-slip/slope~26.0.csv",
@@ -48,7 +46,11 @@ two more full solves: left out to keep the test short)."""
 
 PROFILE = yaml.safe_load((REPOSITORY / SLURM_PROFILE / "config.yaml").read_text())
 ABSENT = slurm_absent()
-needs_slurm = pytest.mark.skipif(ABSENT is not None, reason=str(ABSENT))
+
+
+def needs_slurm(test):
+    """A test of the end-to-end tier (``-m end_to_end``) that runs jobs on the live SLURM, skipped without one."""
+    return pytest.mark.end_to_end(pytest.mark.skipif(ABSENT is not None, reason=str(ABSENT))(test))
 
 
 def dag_outputs(workdir: Path, targets: list[str]) -> dict[str, str]:
