@@ -363,8 +363,11 @@ def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall, ou
 def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
     """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell) from the padded primitive fields.
 
-    a_x bounds the one-sided speeds of every x-face by the larger |ū| + √(g' h) of its two
-    cells (:meth:`.solver.Model.time_step`); the second number is the viscous bound of
+    a_x bounds the one-sided speeds |ū| + √(g' h) of the reconstructed states on every x-face
+    by max(|ū_i|, |ū_{i+1}|) + √(g' max(h_i, h_{i+1})) of its two cells, since each
+    reconstructed value lies between the two cell values (:mod:`.flux`); the larger of the two
+    cells' |ū| + √(g' h) is not a bound, as a face state can pair one cell's ū with the other's
+    h.  a_y likewise.  The second number is the viscous bound of
     :func:`.viscous.viscous_time_step` (0 if ν = 0).
     """
     g = GHOSTS
@@ -373,11 +376,9 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
     speed_x = 0.0
     worst = 0.0
     for row in rows:
-        previous = abs(u[row, g - 1]) + math.sqrt(g_normal * h[row, g - 1])
         for i in range(g, nxp - g + 1):
-            speed = abs(u[row, i]) + math.sqrt(g_normal * h[row, i])
-            speed_x = max(speed_x, previous, speed)
-            previous = speed
+            speed = max(abs(u[row, i - 1]), abs(u[row, i])) + math.sqrt(g_normal * max(h[row, i - 1], h[row, i]))
+            speed_x = max(speed_x, speed)
             if nu > 0.0 and i < nxp - g and h[row, i] > 0.0:
                 total = (_face_power(h[row, i - 1], h[row, i]) + _face_power(h[row, i], h[row, i + 1])) / dx**2
                 if two_dimensional:
@@ -388,9 +389,8 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
         speed_y = 0.0
         for i in range(g, nxp - g):
             for row in range(g, nyp - g + 1):
-                speed = max(
-                    abs(v[row - 1, i]) + math.sqrt(g_normal * h[row - 1, i]),
-                    abs(v[row, i]) + math.sqrt(g_normal * h[row, i]),
+                speed = max(abs(v[row - 1, i]), abs(v[row, i])) + math.sqrt(
+                    g_normal * max(h[row - 1, i], h[row, i])
                 )
                 speed_y = max(speed_y, speed)
         rate += speed_y / dy

@@ -28,8 +28,9 @@ through the boundary fluxes (none in periodic and closed runs: there it is conse
 round-off).
 
 Time step
-    Δt = cfl / (a_x/Δx + a_y/Δy), a_x, a_y bounds of the one-sided speeds |ū| + √(g'h) over
-    the two cells of each face (:meth:`Model.time_step`), reduced where needed so that
+    Δt = cfl / (a_x/Δx + a_y/Δy), a_x, a_y bounds of the one-sided speeds of the reconstructed
+    face states, max(|ū_i|, |ū_{i+1}|) + √(g' max(h_i, h_{i+1})) over the faces
+    (:func:`.kernels.time_step_rates`), reduced where needed so that
     the Courant number plus Δt/Δt_ν (the viscous limit of
     :mod:`chuteflow.unsteady.viscous`) is at most 1, and capped by the next output time.
     If a stage produces h < 0, a non-finite value, or speeds for which Δt breaks the

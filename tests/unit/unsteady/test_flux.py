@@ -9,6 +9,7 @@ import math
 import numpy as np
 import pytest
 
+from chuteflow.unsteady import kernels
 from chuteflow.unsteady.boundaries import Boundaries, pad
 from chuteflow.unsteady.flux import flux_divergence
 
@@ -215,3 +216,26 @@ def test_divergence_of_a_smooth_periodic_flow_converges_at_second_order():
         errors.append([np.abs(rate[c, 0] - exact[c]).mean() for c in (0, 1)])
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert orders.min() >= 1.95, orders
+
+
+@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
+def test_the_time_step_bounds_the_face_speeds_of_the_flux(two_dimensional):
+    """The time step's rate a_x/Δx + a_y/Δy (:func:`.kernels.time_step_rates`, solver docstring) is at
+    least that of the speeds the flux finds on its faces, so a step at Courant number 1/2 keeps
+    the positivity of the test above.  The first state pairs a fast thin cell with a slow thick
+    one, where the larger of the two cells' |ū| + √(g'h) fell 27 % short of the face speed.
+    """
+    rng = np.random.default_rng(11)
+    ny, nx = (5, 6) if two_dimensional else (1, 6)
+    dx, dy = 1.0, 0.7
+    h = np.array([0.1, 0.0058, 0.89, 0.079, 0.0032, 0.044])
+    u = np.array([0.46, 2.9, 0.49, -2.07, 0.05, -0.05])
+    states = [state(np.tile(h, (ny, 1)), u, np.tile(u[::-1], (ny, 1)) if two_dimensional else None)]
+    states += [random_state(rng, ny, nx, two_dimensional, dry_fraction=0.3) * [[[1.0]], [[6.0]], [[6.0]]]]
+    states += [random_state(rng, ny, nx, two_dimensional, dry_fraction=0.3) for _ in range(200)]
+    bounds = Boundaries("periodic", two_dimensional, G_NORMAL)
+    for q in states:
+        padded = pad(q, bounds)
+        _, speed_x, speed_y, _ = flux_divergence(*padded, dx, dy, two_dimensional, G_NORMAL)
+        rate, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0)
+        assert speed_x / dx + speed_y / dy <= rate * (1 + 4 * EPS)
