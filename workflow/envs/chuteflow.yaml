@@ -1,6 +1,6 @@
 # The software of every rule, for `snakemake --software-deployment-method conda`.
 # Conda-forge builds of the runtime dependencies in pyproject.toml, pinned to the versions of
-# constraints.txt (tests/test_environment.py checks that the pins agree). The package itself is
+# constraints.txt (tests/workflow/test_environment.py checks that the pins agree). The package itself is
 # not installed here: each script adapter imports chuteflow from the repository's src/, the
 # very files the rules list as their code inputs.
 channels:

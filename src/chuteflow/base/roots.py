@@ -2,7 +2,7 @@
 
 A line-by-line port of ``brentq`` in scipy (``scipy/optimize/Zeros/brentq.c``, after Brent
 1973, *Algorithms for Minimization without Derivatives*, ch. 4): the same iterates, hence the
-same roots to the last bit (tests/test_roots.py checks this against scipy).  Importing
+same roots to the last bit (tests/unit/base/test_roots.py checks this against scipy).  Importing
 ``scipy.optimize`` costs about 0.3 s, most of a ``chuteflow depth-averaged`` run.
 """
 

@@ -15,7 +15,23 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from chuteflow.reproducibility.provenance import chuteflow_version
+
+class _Version(argparse.Action):
+    """``--version``: the installed version, looked up only when asked (``importlib.metadata`` scans
+    the environment's packages, about 50 ms that every other command would pay).
+    """
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(
+            option_strings, argparse.SUPPRESS, nargs=0, default=argparse.SUPPRESS, help="print the version and exit"
+        )
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from chuteflow.reproducibility.provenance import chuteflow_version  # noqa: PLC0415
+
+        print(f"chuteflow {chuteflow_version()}")  # on stdout, as argparse's own version action
+        parser.exit()
+
 
 DEFAULT_PROFILE_POINTS = 101
 """Points of the ``--profile`` grid: equally spaced ŷ on [0, 1]."""
@@ -439,7 +455,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         prog="chuteflow",
         description="Steady granular chute flow between walls (Baker, Barker & Gray 2016).",
     )
-    parser.add_argument("--version", action="version", version=f"chuteflow {chuteflow_version()}")
+    parser.add_argument("--version", action=_Version)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name, entry in COMMANDS.items():
         subparser = commands.add_parser(name, help=entry.help, description=entry.help)

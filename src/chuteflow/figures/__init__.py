@@ -13,7 +13,7 @@ named output of the rule that makes it (:func:`~chuteflow.figures.declaration.ta
 section ``x7`` to ``config/config.yaml`` and to ``workflow/schemas/config.schema.yaml``, and, if it
 brings tables of its own, their rules and reference tables.  ``snakemake -j2
 results/figures/x7.pdf`` then draws it, and ``snakemake -j2`` includes it in the report and the
-manifest (``tests/test_add_a_figure.py`` does exactly this).
+manifest (``tests/workflow/test_add_a_figure.py`` does exactly this).
 
 Nothing here solves an equation, and nothing here imports matplotlib until a figure is drawn.
 """

@@ -389,9 +389,7 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
         speed_y = 0.0
         for i in range(g, nxp - g):
             for row in range(g, nyp - g + 1):
-                speed = max(abs(v[row - 1, i]), abs(v[row, i])) + math.sqrt(
-                    g_normal * max(h[row - 1, i], h[row, i])
-                )
+                speed = max(abs(v[row - 1, i]), abs(v[row, i])) + math.sqrt(g_normal * max(h[row - 1, i], h[row, i]))
                 speed_y = max(speed_y, speed)
         rate += speed_y / dy
     return rate, nu * worst
