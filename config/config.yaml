@@ -139,7 +139,7 @@ x3:
   end_time_s: 0.5
   output_interval_s: 0.025
   dispersion_points: 200
-  roll_waves: {length_m: 4.0, cells_x: 1000, amplitude: 0.02, period_s: 0.5, end_time_s: 14.0, output_interval_s: 0.1}
+  roll_waves: {length_m: 4.0, cells_x: 1000, amplitude: 0.02, period_s: 0.5, end_time_s: 14.0, output_interval_s: 0.1, stretches: 8}
 
 # X4: a box of grains (full width, box_length_m long) released at rest at the top of a dry chute.
 x4:

@@ -73,6 +73,7 @@ def small_config() -> dict:
             "period_s": 0.5,
             "end_time_s": 1.0,
             "output_interval_s": 0.25,
+            "stretches": 8,
         },
     )
     config["x4"].update(length_m=0.5, cells_x=20, cells_y=8, end_time_s=0.4, output_interval_s=0.1)

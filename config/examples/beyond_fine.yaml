@@ -14,7 +14,7 @@ x2:
     - {name: w100, W_mm: 100.0, M_kg_s: [0.07, 0.14, 0.25, 0.4, 0.7], length_m: 2.0, cells_x: 200, cells_y: 32, end_time_s: 10.0}
 x3:
   cells_per_wavelength: 256
-  roll_waves: {length_m: 4.0, cells_x: 2000, amplitude: 0.02, period_s: 0.5, end_time_s: 14.0, output_interval_s: 0.1}
+  roll_waves: {length_m: 4.0, cells_x: 2000, amplitude: 0.02, period_s: 0.5, end_time_s: 14.0, output_interval_s: 0.1, stretches: 8}
 x4:
   cells_x: 480
   cells_y: 32

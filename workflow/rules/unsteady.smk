@@ -98,6 +98,7 @@ rule x3_roll_waves:
     output:
         train=f"{UNSTEADY}/x3_roll_waves.nc",
         heights=f"{TABLES}/x3_roll_wave_heights.csv",
+        speed=f"{TABLES}/x3_roll_wave_speed.csv",
     log:
         "logs/tables/x3_roll_waves.log",
     benchmark:

@@ -283,14 +283,15 @@ properties:
         type: object
         description: the roll-wave train fed from x = 0 with a periodically forced flux
         additionalProperties: false
-        required: [length_m, cells_x, amplitude, period_s, end_time_s, output_interval_s]
+        required: [length_m, cells_x, amplitude, period_s, end_time_s, output_interval_s, stretches]
         properties:
           length_m: {type: number, exclusiveMinimum: 0, description: chute length in m}
-          cells_x: {type: integer, minimum: 8, description: cells along the chute}
+          cells_x: {type: integer, minimum: 8, description: cells along the chute of the fine run (the coarse one has half)}
           amplitude: {type: number, minimum: 0, exclusiveMaximum: 1, description: relative amplitude a of the forcing M(1 + a sin 2 pi t/T)}
           period_s: {type: number, exclusiveMinimum: 0, description: period T of the forcing in s}
           end_time_s: {type: number, exclusiveMinimum: 0, description: simulated time in s}
           output_interval_s: {type: number, exclusiveMinimum: 0, description: time between output frames in s}
+          stretches: {type: integer, minimum: 1, description: equal stretches of the chute in which the wave heights are tabulated}
   x4:
     type: object
     description: Figure X4 (beyond the paper), a box of grains released between walls onto the dry bed

@@ -332,36 +332,56 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
 
 
 def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dict:
-    """X3(b): the roll-wave train from a periodically forced inflow (viscous), and its wave heights."""
+    """X3(b): the roll-wave train from a periodically forced inflow (viscous), at two resolutions; its
+    wave heights along the chute and its speed over the last two forcing periods, with grid errors.
+    """
     waves = settings["roll_waves"]
     flow = _uniform_flow(settings, True, material)
-    train = simulate(
-        claims.roll_wave_scenario(
-            flow,
-            waves["length_m"],
-            waves["cells_x"],
-            waves["amplitude"],
-            waves["period_s"],
-            waves["end_time_s"],
-            waves["output_interval_s"],
+    trains = {
+        name: simulate(
+            claims.roll_wave_scenario(
+                flow,
+                waves["length_m"],
+                waves["cells_x"] // divisor,
+                waves["amplitude"],
+                waves["period_s"],
+                waves["end_time_s"],
+                waves["output_interval_s"],
+            )
         )
-    )
-    x = train["x"].values
-    late = train["time"].values >= waves["end_time_s"] - 2.0 * waves["period_s"]
-    h = train["h"].values[late]
-    edges = np.linspace(0.0, waves["length_m"], 9)
-    heights = pd.DataFrame(
+        for name, divisor in RESOLUTIONS
+    }
+    window = 2.0 * waves["period_s"]
+    heights = {
+        level: claims.wave_heights(train, window, waves["stretches"], waves["length_m"])
+        for level, train in trains.items()
+    }
+    rows = []
+    for fine, coarse in zip(heights["fine"], heights["coarse"], strict=True):
+        row = {"x_start_m": fine["x_start_m"], "x_end_m": fine["x_end_m"]}
+        for key in ("h_min", "h_max"):
+            row |= {
+                f"{key}_mm": fine[f"{key}_m"] / MM,
+                f"{key}_coarse_mm": coarse[f"{key}_m"] / MM,
+                f"{key}_error_mm": _grid_error(fine[f"{key}_m"], coarse[f"{key}_m"]) / MM,
+            }
+        rows.append(row)
+    g_normal = material.g_normal(settings["slope_deg"])
+    speed = {level: claims.wave_speed(train, window, g_normal) for level, train in trains.items()}
+    train = pd.DataFrame(
         [
             {
-                "x_start_m": start,
-                "x_end_m": end,
-                "h_min_mm": h[:, (x >= start) & (x < end)].min() / MM,
-                "h_max_mm": h[:, (x >= start) & (x < end)].max() / MM,
+                "period_s": waves["period_s"],
+                "speed_m_s": speed["fine"],
+                "speed_coarse_m_s": speed["coarse"],
+                "speed_error_m_s": _grid_error(speed["fine"], speed["coarse"]),
+                "wavelength_m": speed["fine"] * waves["period_s"],
+                "uniform_velocity_m_s": flow.velocity,
+                "characteristic_speed_m_s": flow.velocity + math.sqrt(g_normal * flow.thickness_m),
             }
-            for start, end in zip(edges[:-1], edges[1:])
         ]
     )
-    return {"train": train, "heights": heights}
+    return {"train": trains["fine"], "heights": pd.DataFrame(rows), "speed": train}
 
 
 def x4_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:

@@ -11,7 +11,8 @@ of their output; the pipeline (:mod:`chuteflow.pipeline.unsteady`) runs them and
   and the distance over which h settles (:func:`development_length`).
 * X3, roll waves (§2.2): the growth rate of a linear eigenmode (:func:`growth_rate_fit`)
   against the dispersion relation of :mod:`chuteflow.unsteady.stability`, and a nonlinear
-  roll-wave train from a periodically forced inflow.
+  roll-wave train from a periodically forced inflow (:func:`roll_wave_scenario`): its wave
+  heights along the chute (:func:`wave_heights`) and its speed (:func:`wave_speed`).
 * X4, a released box (§8): :func:`front_positions`.
 """
 
@@ -267,6 +268,65 @@ def roll_wave_scenario(
         "end_time_s": end_time_s,
         "output_interval_s": output_interval_s,
     }
+
+
+def _late(dataset: xr.Dataset, window_s: float) -> np.ndarray:
+    """Which frames of a run lie in its last ``window_s``."""
+    time = dataset["time"].values
+    return time >= time[-1] - window_s * (1.0 + 1e-12)
+
+
+def wave_heights(dataset: xr.Dataset, window_s: float, stretches: int, length_m: float) -> list[dict]:
+    """The trough and crest heights h_min, h_max [m] of a one-dimensional wave train over the frames
+    of its last ``window_s``, in each of ``stretches`` equal stretches (x_start_m, x_end_m) of a
+    chute ``length_m`` long.
+    """
+    x = dataset["x"].values
+    h = dataset["h"].values[_late(dataset, window_s)]
+    edges = np.linspace(0.0, length_m, stretches + 1)
+    rows = []
+    for start, end in zip(edges[:-1], edges[1:], strict=True):
+        inside = h[:, (x >= start) & (x < end)]
+        rows.append({"x_start_m": start, "x_end_m": end, "h_min_m": inside.min(), "h_max_m": inside.max()})
+    return rows
+
+
+def wave_speed(dataset: xr.Dataset, window_s: float, g_normal: float, from_fraction: float = 0.5) -> float:
+    """The speed [m s⁻¹] of a one-dimensional wave train downstream of ``from_fraction`` of the chute,
+    over the frames of its last ``window_s``: for each pair of consecutive frames, the shift s that
+    maximises the correlation coefficient of the deviations of h(x, t) and h(x + s, t + Δt) (a
+    parabola through the best whole-cell shift and its neighbours), divided by Δt; the mean over
+    the pairs.  The coefficient, not the plain product, so that waves growing downstream do not
+    favour the longer shifts.
+
+    The shifts searched are those up to max(|ū| + √(g'h)) Δt (g' = ``g_normal``): no wave outruns
+    the fastest characteristic, so the motion is not mistaken for a shift by a wavelength.
+    """
+    x = dataset["x"].values
+    dx = float(x[1] - x[0])
+    late = _late(dataset, window_s)
+    h, u = dataset["h"].values[late], dataset["u"].values[late]
+    dt = float(np.diff(dataset["time"].values[late]).mean())
+    reach = int(math.ceil(float(np.max(np.abs(u) + np.sqrt(g_normal * h))) * dt / dx)) + 1
+    start = int(np.searchsorted(x, from_fraction * x[-1]))
+    span = x.size - start - reach
+    if span < 4:
+        raise ValueError(
+            f"the chute downstream of {from_fraction:g} of its length ({x.size - start} cells) is too short for "
+            f"waves that may travel {reach} cells between frames"
+        )
+    speeds = []
+    for before, after in zip(h[:-1], h[1:], strict=True):
+        window = before[start : start + span] - before[start : start + span].mean()
+        shifted = np.array([after[start + k : start + k + span] for k in range(reach + 1)])
+        shifted -= shifted.mean(axis=1, keepdims=True)
+        correlation = shifted @ window / np.linalg.norm(shifted, axis=1)
+        best = int(np.clip(np.argmax(correlation), 1, reach - 1))
+        left, centre, right = correlation[best - 1 : best + 2]
+        curvature = left - 2.0 * centre + right
+        offset = 0.5 * (left - right) / curvature if curvature < 0.0 else 0.0
+        speeds.append((best + offset) * dx / dt)
+    return float(np.mean(speeds))
 
 
 def box_scenario(

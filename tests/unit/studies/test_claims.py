@@ -94,3 +94,42 @@ def test_the_case_plan_has_one_job_per_channel_wall_flux_and_release():
     assert len(cases["x2_run"]) == sum(len(series["M_kg_s"]) for series in config["x2"]["series"])
     assert cases["x2_run"]["w100_m2"]["M_kg_s"] == config["x2"]["series"][1]["M_kg_s"][1]
     assert not any(Wall.of(case["wall"]).is_no_slip and not case["viscous"] for case in cases["x4_run"].values())
+
+
+def travelling_train(speed_m_s: float, wavelength_m: float, interval_s: float = 0.1) -> xr.Dataset:
+    """A wave train h = h₀ + a sin k(x − ct), crests growing along the chute, ū = 0.3 m/s, 4 m in 1000 cells."""
+    x = (np.arange(1000) + 0.5) * 4e-3
+    t = np.arange(0.0, 2.0 + 1e-9, interval_s)
+    amplitude = 1e-3 * (0.2 + 0.8 * x / 4.0)
+    h = 5e-3 + amplitude * np.sin(2.0 * math.pi / wavelength_m * (x - speed_m_s * t[:, None]))
+    return xr.Dataset({"h": (("time", "x"), h), "u": (("time", "x"), np.full_like(h, 0.3))}, coords={"time": t, "x": x})
+
+
+@pytest.mark.parametrize("speed", [0.3, 0.417, 0.52])
+def test_the_wave_speed_is_the_speed_of_a_travelling_train(speed):
+    """A shift of a fraction of a cell per frame is resolved (0.417 m/s moves 10.4 cells), and a speed
+    close to the fastest characteristic (0.3 + √(g'h) = 0.51 m/s) is not taken for one a wavelength off.
+    """
+    g_normal = 9.81 * math.cos(math.radians(26.0))
+    measured = claims.wave_speed(travelling_train(speed, 0.2), 1.0, g_normal)
+    assert measured == pytest.approx(speed, abs=0.01 * 4e-3 / 0.1)  # a hundredth of a cell per frame
+
+
+def test_the_wave_speed_needs_room_downstream():
+    with pytest.raises(ValueError, match="too short"):
+        claims.wave_speed(travelling_train(0.4, 0.2).isel(x=slice(None, 30)), 1.0, 9.0)
+
+
+def test_the_wave_heights_are_the_troughs_and_crests_of_each_stretch():
+    """Crests and troughs reach h₀ ± the amplitude at the end of each stretch, up to the sampling: the
+    crest nearest the end may lie one frame's travel (8 mm) or half a cell before it and be
+    sampled off its peak by half a cell, together under 4e-6 m here.
+    """
+    train = travelling_train(0.4, 0.2, interval_s=0.02)
+    rows = claims.wave_heights(train, 1.0, 4, 4.0)
+    assert [(row["x_start_m"], row["x_end_m"]) for row in rows] == [(0.0, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 4.0)]
+    for row in rows:
+        top = 1e-3 * (0.2 + 0.8 * row["x_end_m"] / 4.0)  # the largest amplitude of the stretch, at its end
+        assert row["h_max_m"] == pytest.approx(5e-3 + top, abs=4e-6)
+        assert row["h_min_m"] == pytest.approx(5e-3 - top, abs=4e-6)
+        assert row["h_max_m"] <= 5e-3 + top and row["h_min_m"] >= 5e-3 - top
