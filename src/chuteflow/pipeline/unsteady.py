@@ -13,7 +13,6 @@ from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
-import xarray as xr
 
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
@@ -158,13 +157,6 @@ def x2_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     }
 
 
-def _centreline(dataset: xr.Dataset, frame: int = -1) -> np.ndarray:
-    """H along the centreline y = W/2 (the mean of the two middle rows for an even count)."""
-    h = dataset["h"].isel(time=frame).values
-    rows = h.shape[0]
-    return h[(rows - 1) // 2 : rows // 2 + 1].mean(axis=0)
-
-
 def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X2 tables: h∞ against the steady theory's h₀ of (5.6), development length; h(x); û(y) at stations."""
     rows, centrelines, stations = [], [], []
@@ -173,7 +165,7 @@ def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict
         fine = runs["fine"]
         width = case["W_mm"] * MM
         h_inf = {level: claims.far_field_thickness(ds) for level, ds in runs.items()}
-        centreline = {level: _centreline(ds) for level, ds in runs.items()}
+        centreline = {level: claims.centreline(ds) for level, ds in runs.items()}
         development = {
             level: claims.development_length(ds["x"].values, centreline[level], h_inf[level])
             for level, ds in runs.items()
@@ -418,8 +410,8 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
         fronts.append(
             pd.DataFrame({"case": name, "time_s": time, "front_m": front["fine"], "front_coarse_m": front["coarse"]})
         )
-        late = time >= 0.5 * time[-1]
-        speed = {level: float(np.polyfit(time[late], values[late], 1)[0]) for level, values in front.items()}
+        fits = {level: claims.front_speed(time, values) for level, values in front.items()}
+        speed = {level: fit[0] for level, fit in fits.items()}
         mass = fine["mass"].values
         speeds.append(
             {
@@ -432,7 +424,7 @@ def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
                 "front_speed_m_s": speed["fine"],
                 "front_speed_coarse_m_s": speed["coarse"],
                 "front_speed_error_m_s": _grid_error(speed["fine"], speed["coarse"]),
-                "speed_fit_start_s": float(time[late][0]),
+                "speed_fit_start_s": fits["fine"][1],
                 "mass_relative_change": float(mass[-1] / mass[0] - 1.0),
             }
         )

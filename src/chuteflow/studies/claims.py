@@ -8,12 +8,13 @@ of their output; the pipeline (:mod:`chuteflow.pipeline.unsteady`) runs them and
 * X2, the fed chute (Figure 1's "a steady uniform thickness flow rapidly develops", Figure 9):
   inflow of mass flux M at x = 0 (:func:`fed_chute_scenario`); the far-downstream thickness
   (:func:`far_field_thickness`) against the h₀ of M(h₀) (5.6)–(5.7) (:func:`steady_thickness`),
-  and the distance over which h settles (:func:`development_length`).
+  and the distance over which h settles (:func:`development_length`) along the
+  :func:`centreline`.
 * X3, roll waves (§2.2): the growth rate of a linear eigenmode (:func:`growth_rate_fit`)
   against the dispersion relation of :mod:`chuteflow.unsteady.stability`, and a nonlinear
   roll-wave train from a periodically forced inflow (:func:`roll_wave_scenario`): its wave
   heights along the chute (:func:`wave_heights`) and its speed (:func:`wave_speed`).
-* X4, a released box (§8): :func:`front_positions`.
+* X4, a released box (§8): :func:`front_positions` and the late :func:`front_speed`.
 """
 
 import cmath
@@ -192,6 +193,13 @@ def development_length(x_m, h_m, h_inf_m: float, tolerance: float = DEVELOPMENT_
     return float(x[last + 1])
 
 
+def centreline(dataset: xr.Dataset, frame: int = -1) -> np.ndarray:
+    """H along the centreline y = W/2 of a frame (the mean of the two middle rows for an even count) [m]."""
+    h = dataset["h"].isel(time=frame).values
+    rows = h.shape[0]
+    return h[(rows - 1) // 2 : rows // 2 + 1].mean(axis=0)
+
+
 def mass_flux_profile(dataset: xr.Dataset, density_kg_m3: float, frame: int = -1) -> np.ndarray:
     """ρ ∫ h ū dy [kg s⁻¹] through each cross-section x of a two-dimensional frame."""
     h = dataset["h"].isel(time=frame).values
@@ -365,3 +373,15 @@ def box_scenario(
 def front_positions(dataset: xr.Dataset, threshold_m: float) -> np.ndarray:
     """The front (largest x with h > ``threshold_m`` anywhere across) at each output time [m]."""
     return np.array([front_position(dataset, frame, threshold_m) for frame in range(dataset.sizes["time"])])
+
+
+FRONT_SPEED_FROM = 0.5
+"""The front speed is fitted over the frames after this fraction of the run (the initial collapse left out)."""
+
+
+def front_speed(time_s: np.ndarray, front_m: np.ndarray) -> tuple[float, float]:
+    """(speed [m s⁻¹], first time of the fit [s]): the least-squares slope of the front position over
+    the frames after :data:`FRONT_SPEED_FROM` of the run.
+    """
+    late = time_s >= FRONT_SPEED_FROM * time_s[-1]
+    return float(np.polyfit(time_s[late], front_m[late], 1)[0]), float(time_s[late][0])

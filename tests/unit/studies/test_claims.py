@@ -133,3 +133,19 @@ def test_the_wave_heights_are_the_troughs_and_crests_of_each_stretch():
         assert row["h_max_m"] == pytest.approx(5e-3 + top, abs=4e-6)
         assert row["h_min_m"] == pytest.approx(5e-3 - top, abs=4e-6)
         assert row["h_max_m"] <= 5e-3 + top and row["h_min_m"] >= 5e-3 - top
+
+
+def test_the_front_speed_is_fitted_after_the_initial_collapse():
+    t = np.linspace(0.0, 2.0, 41)
+    front = np.where(t < 0.6, 0.1 + 2.0 * t**2, 0.1 + 0.72 + 2.4 * (t - 0.6))  # accelerating, then 2.4 m/s
+    speed, start = claims.front_speed(t, front)
+    assert start == pytest.approx(claims.FRONT_SPEED_FROM * 2.0)
+    assert speed == pytest.approx(2.4, rel=1e-12)
+
+
+def test_the_centreline_is_the_middle_row_or_the_mean_of_the_two():
+    h = np.arange(12.0).reshape(1, 4, 3)
+    odd = xr.Dataset({"h": (("time", "y", "x"), h[:, :3])})
+    even = xr.Dataset({"h": (("time", "y", "x"), h)})
+    assert claims.centreline(odd).tolist() == [3.0, 4.0, 5.0]
+    assert claims.centreline(even).tolist() == [4.5, 5.5, 6.5]
