@@ -88,13 +88,6 @@ nitpicky = True
 # not part of the API pages.
 nitpick_ignore_regex = [
     (r"py:.*", r"(.*\.)?_[A-Za-z].*"),
-    # Stale in chuteflow.measured.fitting.predict: the solutions' surface_velocity method is meant.
-    (r"py:func", r"surface_velocity"),
-    # Ambiguous in the class docstring of chuteflow.steady.full_rheology.discretisation.Discretisation.
-    (r"py:attr", r"size"),
-    # chuteflow.unsteady.kernels and solver name numba-compiled loops (``advance``) and methods that
-    # autodoc does not document (numba dispatchers are not functions to it); to fix in the source.
-    (r"py:.*", r"(advance|solver\.Model\.time_step|Model\.time_step|viscous\.viscous_rate)"),
     # Python's builtins (no intersphinx offline).
     (r"py:.*", r"(str|int|float|bool|bytes|dict|list|tuple|set|object|type)(\..*)?"),
     (

@@ -194,7 +194,7 @@ def predict(
     theory: Theory = DEFAULT_THEORY,
     starts: dict[int, FullRheologySolution] | None = None,
 ) -> np.ndarray:
-    """The theory at every point: û_s (:func:`surface_velocity`) or û_f = M/M₀ (5.5)–(5.7).
+    """The theory at every point: û_s (the solutions' ``surface_velocity``) or û_f = M/M₀ (5.5)–(5.7).
 
     ``starts`` (full theory only) maps a channel's index to the solution its solve starts from
     (warm start), and receives the new solutions; without it, solutions are :func:`solution_for`'s.

@@ -151,7 +151,7 @@ def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
 
 @njit(cache=True, error_model="numpy")
 def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate):
-    """Add the x-face part of the viscous rates (:func:`.viscous.viscous_rate`) to ``rate[1:]``.
+    """Add the x-face part of the viscous rates (:func:`.viscous.add_viscous_rate`) to ``rate[1:]``.
 
     ``wall_sign`` is −1 for no-slip walls (the ghost velocity of a wall at rest, used by the
     tangential derivatives), else +1.
@@ -407,7 +407,7 @@ SSP_RK3 = np.array(
 (1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
 
 STEP_OK, STEP_COURANT, STEP_BAD = 0, 1, 2
-"""Outcomes of :func:`advance`."""
+"""Outcomes of a step of :func:`integrate`."""
 
 NEGATIVE_ROUNDOFF = 1e-14
 """h above −NEGATIVE_ROUNDOFF·max h is round-off and set to 0 (:mod:`.solver`)."""
@@ -450,7 +450,7 @@ def inflow_flux(params, t):
 
 @njit(cache=True, error_model="numpy")
 def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v):
-    """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (:meth:`.solver.Model.time_step`)."""
+    """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (the time step of :mod:`.solver`)."""
     pad_primitive(
         q,
         kind,

@@ -32,7 +32,7 @@ class Discretisation:
 
     ``walls`` names the boundaries that carry wall friction (``"wall"``, ``"far_wall"``) and
     ``sticking`` those that are no-slip; the base is always no-slip. A field is a vector over
-    the scikit-fem DOFs (:attr:`size`); :attr:`grid_order` maps it to the grid of cell ends and
+    the scikit-fem DOFs (``size`` of them); ``grid_order`` maps it to the grid of cell ends and
     midpoints, ``(2 n_y + 1) × (2 n_z + 1)``, that :meth:`field` evaluates.
     """
 
