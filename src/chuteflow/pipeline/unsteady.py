@@ -9,10 +9,11 @@ range).
 """
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 import numpy as np
 import pandas as pd
+import xarray as xr
 
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
@@ -24,6 +25,11 @@ from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_
 
 RESOLUTIONS = (("fine", 1), ("coarse", 2))
 """(name, divisor of the cell counts) of the two runs of every case."""
+
+
+def _at_both_resolutions(scenario: Callable[[int], dict]) -> dict[str, xr.Dataset]:
+    """{resolution name: the run of ``scenario(divisor)``} for the :data:`RESOLUTIONS`."""
+    return {name: simulate(scenario(divisor)) for name, divisor in RESOLUTIONS}
 
 
 def _runs(inputs: Mapping, cases: Mapping):
@@ -53,19 +59,16 @@ def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
 def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X1: one channel and wall condition relaxing from plug flow, at two resolutions."""
     channel = _relaxation_channel(settings, material)
-    return {
-        name: simulate(
-            claims.relaxation_scenario(
-                channel,
-                settings["cells_y"] // divisor,
-                settings["cells_x"],
-                settings["length_m"],
-                settings["end_time_s"],
-                settings["output_interval_s"],
-            )
+    return _at_both_resolutions(
+        lambda divisor: claims.relaxation_scenario(
+            channel,
+            settings["cells_y"] // divisor,
+            settings["cells_x"],
+            settings["length_m"],
+            settings["end_time_s"],
+            settings["output_interval_s"],
         )
-        for name, divisor in RESOLUTIONS
-    }
+    )
 
 
 def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -138,23 +141,20 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
 
 def x2_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X2: one width and mass flux fed at the top of the chute, at two resolutions."""
-    return {
-        name: simulate(
-            claims.fed_chute_scenario(
-                settings["W_mm"] * MM,
-                settings["M_kg_s"],
-                settings["slope_deg"],
-                Wall.of(settings["wall"]),
-                settings["length_m"],
-                settings["cells_x"] // divisor,
-                settings["cells_y"] // divisor,
-                settings["end_time_s"],
-                settings["output_interval_s"],
-                material,
-            )
+    return _at_both_resolutions(
+        lambda divisor: claims.fed_chute_scenario(
+            settings["W_mm"] * MM,
+            settings["M_kg_s"],
+            settings["slope_deg"],
+            Wall.of(settings["wall"]),
+            settings["length_m"],
+            settings["cells_x"] // divisor,
+            settings["cells_y"] // divisor,
+            settings["end_time_s"],
+            settings["output_interval_s"],
+            material,
         )
-        for name, divisor in RESOLUTIONS
-    }
+    )
 
 
 def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -329,20 +329,17 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
     """
     waves = settings["roll_waves"]
     flow = _uniform_flow(settings, True, material)
-    trains = {
-        name: simulate(
-            claims.roll_wave_scenario(
-                flow,
-                waves["length_m"],
-                waves["cells_x"] // divisor,
-                waves["amplitude"],
-                waves["period_s"],
-                waves["end_time_s"],
-                waves["output_interval_s"],
-            )
+    trains = _at_both_resolutions(
+        lambda divisor: claims.roll_wave_scenario(
+            flow,
+            waves["length_m"],
+            waves["cells_x"] // divisor,
+            waves["amplitude"],
+            waves["period_s"],
+            waves["end_time_s"],
+            waves["output_interval_s"],
         )
-        for name, divisor in RESOLUTIONS
-    }
+    )
     window = 2.0 * waves["period_s"]
     heights = {
         level: claims.wave_heights(train, window, waves["stretches"], waves["length_m"])
@@ -378,25 +375,22 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
 
 def x4_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X4: one box release (viscous or not, wall condition), at two resolutions."""
-    return {
-        name: simulate(
-            claims.box_scenario(
-                settings["W_mm"] * MM,
-                settings["slope_deg"],
-                settings["viscous"],
-                Wall.of(settings["wall"]),
-                settings["thickness_mm"] * MM,
-                settings["box_length_m"],
-                settings["length_m"],
-                settings["cells_x"] // divisor,
-                settings["cells_y"] // divisor,
-                settings["end_time_s"],
-                settings["output_interval_s"],
-                material,
-            )
+    return _at_both_resolutions(
+        lambda divisor: claims.box_scenario(
+            settings["W_mm"] * MM,
+            settings["slope_deg"],
+            settings["viscous"],
+            Wall.of(settings["wall"]),
+            settings["thickness_mm"] * MM,
+            settings["box_length_m"],
+            settings["length_m"],
+            settings["cells_x"] // divisor,
+            settings["cells_y"] // divisor,
+            settings["end_time_s"],
+            settings["output_interval_s"],
+            material,
         )
-        for name, divisor in RESOLUTIONS
-    }
+    )
 
 
 def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:
