@@ -18,6 +18,11 @@ x-boundaries
     The outflow copies the last cell (transmissive): when it is supercritical all
     characteristics leave and nothing is imposed; when subcritical this sets the one
     incoming invariant equal to the interior one, a non-reflecting condition.
+    The x = 0 face of the inflow carries the physical flux F of the boundary state
+    (h_b, ū_b = q/h_b, v̄ = 0) in place of the central-upwind flux (:func:`inflow_face`): its
+    mass flux is the imposed q exactly, whatever the interior state.  (The central-upwind flux
+    there would blend the boundary state with the interior one and, once the walls have slowed
+    and thickened the flow, let through less than q.)
 
 Sidewalls (y = 0, W)
     Mirrored with hv̄ reversed: no mass or momentum crosses a wall and the pressure
@@ -91,3 +96,13 @@ def pad(q: np.ndarray, bounds: Boundaries, t: float = 0.0) -> tuple[np.ndarray, 
         v,
     )
     return h, u, v
+
+
+def inflow_face(h, u, v, dx: float, rate: np.ndarray, boundary_mass: np.ndarray, bounds: Boundaries) -> None:
+    """Give the x = 0 face of an inflow boundary its physical flux (module docstring): corrects, in
+    place, the ``rate`` (3, ny, nx) and the x = 0 row of ``boundary_mass`` (2, ny) that
+    :func:`.flux.flux_divergence` computed from the same ghost-padded h, ū, v̄ (the compiled
+    :func:`.kernels.inflow_face`).
+    """
+    row0 = GHOSTS if bounds.two_dimensional else 0
+    kernels.inflow_face(h, u, v, row0, GHOSTS, bounds.g_normal, dx, rate, boundary_mass)

@@ -64,19 +64,14 @@ def flux_divergence(
     dy: float,
     two_dimensional: bool,
     g_normal: float,
-    inflow: bool = False,
 ):
-    """−∂F/∂x − ∂G/∂y on the interior cells, from the ghost-padded h, ū, v̄.
-
-    With ``inflow`` the x = 0 face carries the physical flux F of the boundary state held
-    in the first ghost cell (h_b, ū_b = q/h_b, v̄ = 0): its mass flux is the imposed q
-    exactly, whatever the interior state.  (The central-upwind flux there would blend the
-    boundary state with the interior one and, once the walls have slowed and thickened the
-    flow, let through less than q.)  The loops are the compiled sweeps of
-    :mod:`chuteflow.unsteady.kernels`.
+    """−∂F/∂x − ∂G/∂y on the interior cells, from the ghost-padded h, ū, v̄ (the compiled sweeps of
+    :mod:`chuteflow.unsteady.kernels`).  Every face, the boundary faces included, carries the
+    central-upwind flux of its two reconstructed states; an inflow boundary then replaces that
+    of its face (:func:`.boundaries.inflow_face`).
 
     Returns (rate of q, max speed on x-faces, max speed on y-faces, volume flux per unit
-    width through the x = 0 and x = L faces per row).
+    width through the x = 0 and x = L faces per row, shape (2, ny)).
     """
     g = GHOSTS
     ny = h.shape[0] - 2 * g if two_dimensional else h.shape[0]
@@ -84,11 +79,11 @@ def flux_divergence(
     rate = np.zeros((3, ny, nx))
     speeds = np.empty(ny)
     boundary_mass = np.empty((2, ny))
-    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, inflow, rate, speeds, boundary_mass)
+    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, rate, speeds, boundary_mass)
     speed_x = float(speeds.max())
     speed_y = 0.0
     if two_dimensional:
         speeds = np.empty(nx)
         kernels.y_sweep(h, u, v, g, g_normal, dy, rate, speeds)
         speed_y = float(speeds.max())
-    return rate, speed_x, speed_y, (boundary_mass[0], boundary_mass[1])
+    return rate, speed_x, speed_y, boundary_mass

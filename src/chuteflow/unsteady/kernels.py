@@ -66,12 +66,11 @@ def _face(h, n, t, i0, i1, i2, i3, g):
 
 
 @njit(cache=True, error_model="numpy")
-def x_sweep(h, u, v, row0, ghosts, g, dx, inflow, rate, speeds, boundary_mass):
+def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass):
     """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields; per row, the largest x-face speed
     into ``speeds`` and the mass flux through x = 0 and x = L into ``boundary_mass`` (2, ny).
 
-    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  With ``inflow``
-    the x = 0 face carries the physical flux of the first ghost cell's state (:func:`.flux.flux_divergence`).
+    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.
     """
     ny, nx = rate.shape[1], rate.shape[2]
     for j in range(ny):
@@ -81,10 +80,6 @@ def x_sweep(h, u, v, row0, ghosts, g, dx, inflow, rate, speeds, boundary_mass):
         for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
             i = ghosts - 1 + k
             mass, normal, tangential, speed = _face(hr, ur, vr, i - 1, i, i + 1, i + 2, g)
-            if inflow and k == 0:
-                mass = hr[i] * ur[i]
-                normal = mass * ur[i] + 0.5 * g * hr[i] * hr[i]
-                tangential = 0.0
             largest = max(largest, speed)
             if k > 0:
                 rate[0, j, k - 1] -= mass / dx
@@ -341,13 +336,35 @@ def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, su
 
 
 @njit(cache=True, error_model="numpy")
-def rate(h, u, v, two_dimensional, g_normal, dx, dy, inflow, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y):
-    """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps plus, if
-    ν > 0, the viscous stress; returns the largest x- and y-face speeds.
+def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
+    """Give the x = 0 face of an inflow boundary the physical flux F of the boundary state in the
+    first ghost cell (h_b, ū_b = q/h_b, v̄ = 0; :mod:`.boundaries`) in place of the central-upwind
+    flux :func:`x_sweep` put there: its mass flux is then the imposed q exactly, whatever the
+    interior state.  Corrects ``rate`` of the first column and ``boundary_mass[0]``.
+    """
+    ny = rate.shape[1]
+    i = ghosts - 1
+    for j in range(ny):
+        hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
+        mass, normal, tangential, _ = _face(hr, ur, vr, i - 1, i, i + 1, i + 2, g)
+        boundary = hr[i] * ur[i]
+        rate[0, j, 0] += (boundary - mass) / dx
+        rate[1, j, 0] += (boundary * ur[i] + 0.5 * g * hr[i] * hr[i] - normal) / dx
+        rate[2, j, 0] -= tangential / dx
+        boundary_mass[0, j] = boundary
+
+
+@njit(cache=True, error_model="numpy")
+def rate(h, u, v, two_dimensional, g_normal, dx, dy, kind, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y):
+    """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps, with the
+    inflow face of an ``INFLOW`` x-boundary (:func:`inflow_face`), plus, if ν > 0, the viscous
+    stress; returns the largest x- and y-face speeds.
     """
     out[:] = 0.0
     row0 = GHOSTS if two_dimensional else 0
-    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, inflow, out, speeds_x, boundary_mass)
+    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, out, speeds_x, boundary_mass)
+    if kind == INFLOW:
+        inflow_face(h, u, v, row0, GHOSTS, g_normal, dx, out, boundary_mass)
     speed_y = 0.0
     if two_dimensional:
         y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y)
@@ -515,7 +532,7 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
             g_normal,
             dx,
             dy,
-            kind == INFLOW,
+            kind,
             params[NU],
             walls,
             params[WALL:],

@@ -47,7 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from chuteflow.unsteady import kernels, viscous
-from chuteflow.unsteady.boundaries import Boundaries, pad
+from chuteflow.unsteady.boundaries import Boundaries, inflow_face, pad
 from chuteflow.unsteady.flux import flux_divergence
 from chuteflow.unsteady.grid import Grid, initial_state
 from chuteflow.unsteady.scenario import Scenario
@@ -134,16 +134,12 @@ class Model:
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
         grid = self.grid
         h, u, v = pad(q, self.boundaries, t)
-        dq, speed_x, speed_y, (left, right) = flux_divergence(
-            h,
-            u,
-            v,
-            grid.dx,
-            grid.dy,
-            grid.two_dimensional,
-            self.boundaries.g_normal,
-            inflow=self.boundaries.x_boundary == "inflow",
+        dq, speed_x, speed_y, boundary_mass = flux_divergence(
+            h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal
         )
+        if self.boundaries.x_boundary == "inflow":
+            inflow_face(h, u, v, grid.dx, dq, boundary_mass, self.boundaries)
+        left, right = boundary_mass
         if self.nu:
             viscous.add_viscous_rate(
                 dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_law

@@ -7,10 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from chuteflow.unsteady.boundaries import GHOSTS, Boundaries, pad
+from chuteflow.unsteady.boundaries import GHOSTS, Boundaries, inflow_face, pad
+from chuteflow.unsteady.flux import flux_divergence
 
 G_NORMAL = 9.81 * math.cos(math.radians(26.0))
 G = GHOSTS
+EPS = np.finfo(float).eps
 
 
 def random_state(ny, nx, seed=0):
@@ -139,3 +141,30 @@ def test_inflow_flux_follows_the_periodic_forcing():
     assert Boundaries("inflow", False, G_NORMAL, 0.002, 0.0005).inflow_flux_at(3.1) == 0.002
     h, u, _ = pad(random_state(1, 4), forced, t=0.6)
     np.testing.assert_allclose(h[0, :G] * u[0, :G], 0.002 * 0.7, rtol=1e-14)
+
+
+@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
+@pytest.mark.parametrize("inflow_thickness", [0.001, 0.02], ids=["supercritical", "subcritical"])
+def test_the_inflow_face_carries_the_imposed_flux(two_dimensional, inflow_thickness):
+    """Module docstring: the x = 0 face of the inflow carries the physical flux of the boundary state, so
+    its mass flux is the imposed q whatever the interior (here slower and thicker than the inflow,
+    where the central-upwind flux, the uncorrected rate, lets through another flux); a
+    transmissive outflow of a uniform interior lets out its flux hū, and only the first column changes.
+    """
+    flux, dx = 0.002, 0.01
+    ny, nx = (4, 6) if two_dimensional else (1, 6)
+    h0, u0 = 0.008, 0.05
+    q = np.stack([np.full((ny, nx), h0), np.full((ny, nx), h0 * u0), np.zeros((ny, nx))])
+    bounds = Boundaries("inflow", two_dimensional, G_NORMAL, flux, inflow_thickness)
+    assert bounds.inflow_supercritical == (inflow_thickness == 0.001)
+    h, u, v = pad(q, bounds)
+    rate, _, _, mass = flux_divergence(h, u, v, dx, dx, two_dimensional, G_NORMAL)
+    central = rate.copy()
+    assert np.all(np.abs(mass[0] - flux) > 0.01 * flux)  # the central-upwind blend at x = 0
+    inflow_face(h, u, v, dx, rate, mass, bounds)
+    assert mass.shape == (2, ny)
+    np.testing.assert_allclose(mass[0], flux, rtol=EPS, atol=0)
+    np.testing.assert_allclose(mass[1], h0 * u0, rtol=4 * EPS, atol=0)
+    np.testing.assert_allclose(rate[0, :, 0], (flux - h0 * u0) / dx, rtol=1e-12)
+    np.testing.assert_allclose(rate[0, :, -1], 0.0, atol=4 * EPS * np.abs(rate[0]).max())
+    np.testing.assert_array_equal(rate[:, :, 1:], central[:, :, 1:])

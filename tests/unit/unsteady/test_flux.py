@@ -25,11 +25,10 @@ def state(h, u, v=None):
     return np.stack([h, h * u, h * v])
 
 
-def divergence(q, dx, dy, two_dimensional, x_boundary="periodic", **inflow):
-    """Flux_divergence of the padded q: (rate, speed_x, speed_y, (mass in at x = 0, mass out at x = L))."""
-    bounds = Boundaries(x_boundary, two_dimensional, G_NORMAL, **inflow)
-    h, u, v = pad(q, bounds)
-    return flux_divergence(h, u, v, dx, dy, two_dimensional, G_NORMAL, inflow=x_boundary == "inflow")
+def divergence(q, dx, dy, two_dimensional, x_boundary="periodic"):
+    """Flux_divergence of the padded q: (rate, speed_x, speed_y, mass flux at x = 0 and x = L (2, ny))."""
+    h, u, v = pad(q, Boundaries(x_boundary, two_dimensional, G_NORMAL))
+    return flux_divergence(h, u, v, dx, dy, two_dimensional, G_NORMAL)
 
 
 def random_state(rng, ny, nx, two_dimensional, dry_fraction=0.0):
@@ -156,28 +155,6 @@ def test_speed_is_the_largest_characteristic_speed():
         u = np.divide(q[1, 0], h, out=np.zeros_like(h), where=h > 0)
         faces = np.maximum(np.abs(u), np.abs(np.roll(u, -1))) + np.sqrt(G_NORMAL * np.maximum(h, np.roll(h, -1)))
         assert speed <= faces.max() * (1 + 2 * EPS)
-
-
-@pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
-@pytest.mark.parametrize("inflow_thickness", [0.001, 0.02], ids=["supercritical", "subcritical"])
-def test_inflow_face_carries_the_imposed_flux(two_dimensional, inflow_thickness):
-    """flux_divergence docstring: with ``inflow`` the x = 0 face carries the physical flux of the
-    boundary state, so its mass flux is the imposed q whatever the interior (here slower and thicker
-    than the inflow, which the central-upwind blend would let through less of); a transmissive
-    outflow of a uniform interior lets out its flux hū.
-    """
-    flux = 0.002
-    ny, nx = (4, 6) if two_dimensional else (1, 6)
-    q = state(np.full((ny, nx), 0.008), 0.05)
-    bounds = Boundaries("inflow", two_dimensional, G_NORMAL, flux, inflow_thickness)
-    assert bounds.inflow_supercritical == (inflow_thickness == 0.001)
-    rate, _, _, (left, right) = divergence(
-        q, 0.01, 0.01, two_dimensional, "inflow", inflow_flux=flux, inflow_thickness=inflow_thickness
-    )
-    assert left.shape == right.shape == (ny,)
-    np.testing.assert_allclose(left, flux, rtol=EPS, atol=0)
-    np.testing.assert_allclose(right, 0.008 * 0.05, rtol=4 * EPS, atol=0)
-    np.testing.assert_allclose(rate[0, :, -1], 0.0, atol=4 * EPS * np.abs(rate[0]).max())
 
 
 def _cell_averages(f, n):
