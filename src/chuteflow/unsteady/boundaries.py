@@ -27,8 +27,7 @@ x-boundaries
 Sidewalls (y = 0, W)
     Mirrored with hv̄ reversed: no mass or momentum crosses a wall and the pressure
     ½ g h² cos ζ acts on it.  The tangential wall stress is not a ghost-cell matter: it is
-    the wall traction of :mod:`chuteflow.unsteady.viscous` (no-slip, Coulomb (4.11)) or
-    :mod:`chuteflow.unsteady.sources` (Coulomb without the viscous term).
+    the wall traction of :mod:`chuteflow.unsteady.wall_traction`.
 """
 
 import math

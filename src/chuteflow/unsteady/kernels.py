@@ -127,7 +127,7 @@ def _face_power(a, b):
 
 @njit(cache=True, error_model="numpy")
 def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
-    """σ_xy at a wall, outward sign (:mod:`.viscous`): the no-slip stress, capped for friction walls at
+    """σ_xy at a wall, outward sign (:mod:`.wall_traction`): the no-slip stress, capped for friction walls at
     ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] − wall[0]) û/(wall[2] + û) with
     û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has wall[0] = wall[1] = tan ζ_w g cos ζ).
     """

@@ -52,6 +52,7 @@ from chuteflow.unsteady.flux import flux_divergence
 from chuteflow.unsteady.grid import Grid, initial_state
 from chuteflow.unsteady.scenario import Scenario
 from chuteflow.unsteady.sources import Sources
+from chuteflow.unsteady.wall_traction import WallTraction
 
 MAX_RETRIES = kernels.MAX_RETRIES
 """Δt halvings before a step is given up."""
@@ -72,10 +73,8 @@ class Model:
     boundaries: Boundaries
     sources: Sources
     nu: float
-    walls: int
-    """The wall kind of :mod:`.kernels` (frictionless also in one dimension)."""
-    wall_law: np.ndarray
-    """The wall numbers of :func:`.kernels._wall_stress`: μ_w1 g cos ζ, μ_w2 g cos ζ, û_r, ū₀/h^{3/2}."""
+    walls: WallTraction
+    """The sidewall traction (frictionless also in one dimension)."""
     cfl: float
 
     @classmethod
@@ -99,21 +98,7 @@ class Model:
             domain.inflow_amplitude,
             domain.inflow_period_s or math.inf,
         )
-        wall = domain.walls
-        walls, wall_law = kernels.WALL_FRICTIONLESS, np.array([0.0, 0.0, 1.0, 1.0])
-        if wall is not None and wall.is_no_slip:
-            walls = kernels.WALL_NO_SLIP
-        elif wall is not None and wall.dynamic_deg > 0.0:
-            walls = kernels.WALL_FRICTION
-            u0_coefficient = 1.0 if wall.is_constant else material.uniform_velocity_m_s(scenario.slope_deg, 1.0)
-            wall_law = np.array(
-                [
-                    math.tan(math.radians(wall.static_deg)) * g_normal,
-                    math.tan(math.radians(wall.dynamic_deg)) * g_normal,
-                    wall.scale,
-                    u0_coefficient,
-                ]
-            )
+        walls = WallTraction.of(domain.walls, material, scenario.slope_deg, grid.dy, scenario.viscous)
         if scenario.coulomb_deg is None:
             mu1, mu2 = material.mu1, material.mu2
             speed_scale = material.beta * math.sqrt(g_normal) / material.length_scale_m
@@ -126,9 +111,9 @@ class Model:
             mu1=mu1,
             mu2=mu2,
             speed_scale=speed_scale,
-            wall_mu_g_over_2dy=wall_law[0] / (2.0 * grid.dy) if not scenario.viscous else 0.0,
+            wall_mu_g_over_2dy=walls.inviscid,
         )
-        return cls(grid, boundaries, sources, scenario.viscosity, walls, wall_law, scenario.cfl)
+        return cls(grid, boundaries, sources, scenario.viscosity, walls, scenario.cfl)
 
     def rate(self, q: np.ndarray, t: float) -> "Rate":
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
@@ -142,7 +127,7 @@ class Model:
         left, right = boundary_mass
         if self.nu:
             viscous.add_viscous_rate(
-                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls, self.wall_law
+                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls.kind, self.walls.law
             )
         return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 
@@ -166,7 +151,7 @@ class Model:
                 bounds.inflow_amplitude,
                 bounds.inflow_period,
                 bounds.inflow_thickness,
-                *self.wall_law,
+                *self.walls.law,
             ]
         )
 
@@ -185,7 +170,7 @@ class Model:
             target,
             max_steps,
             bounds.kind,
-            self.walls,
+            self.walls.kind,
             self.grid.two_dimensional,
             bool(bounds.inflow_supercritical),
             self.params,

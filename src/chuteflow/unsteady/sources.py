@@ -37,10 +37,8 @@ half-step one (friction that stops the flow within Δt), the cell takes the back
 update over the whole Δt instead, which stops it exactly or shortens its velocity.  The
 steady uniform flow is a fixed point of S_{Δt/2}, so also of the midpoint step.
 
-Coulomb sidewalls without the viscous term apply the wall traction (4.11),
-½ tan ζ_w g cos ζ h², as the same kind of stopping update on ū of the cells next to a
-wall: ū ← sgn(ū) max(|ū| − Δt tan ζ_w g cos ζ h/(2Δy), 0).  With the viscous term the
-wall traction is part of :mod:`chuteflow.unsteady.viscous`.
+Coulomb sidewalls without the viscous term apply their traction (:mod:`.wall_traction`) in the
+same step, as the same kind of stopping update on ū of the cells next to a wall.
 """
 
 from dataclasses import dataclass
@@ -65,7 +63,7 @@ class Sources:
     speed_scale: float
     """β √(g cos ζ)/𝓛 [m^{-1/2} s⁻¹]: a = speed_scale h^{3/2}; 0 for Coulomb friction."""
     wall_mu_g_over_2dy: float = 0.0
-    """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (two dimensions), else 0."""
+    """tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls (:attr:`.wall_traction.WallTraction.inviscid`), else 0."""
 
     def step(self, q: np.ndarray, dt: float) -> np.ndarray:
         """Δt of gravity and friction at second order: the implicit midpoint step of the docstring

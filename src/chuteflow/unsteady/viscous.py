@@ -21,17 +21,8 @@ Discretisation
     bounded as h → 0 and the term degenerates at the front as the paper says (§2.2).
 
 Sidewall traction (the tangential stress on y = 0, W)
-    The stress on a wall is hτ̄_w = ∓σ_xy (4.12)–(4.13).  The no-slip (4.19) stress
-    takes ∂ū/∂y at the wall from the parabola through ū = 0 on the wall and the first two
-    cell values, ∂ū/∂y = (9ū₁ − ū₂)/(3Δy) (second order; the two-point (ū₁ − 0)/(Δy/2)
-    would make the whole profile first order): σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy),
-    with the outward sign.  Coulomb walls
-    (4.11) carry at most ½ tan ζ_w g h₁² cos ζ: the wall stress is
-    sgn(ū₁) min(|σ_ns|, ½ tan ζ_w g cos ζ h₁²).  Where the Coulomb bound exceeds σ_ns the
-    wall holds the flow (it sticks, û_w = 0, as in the steady theory for ζ_w ≥ ζ_w*);
-    otherwise it slips with the full Coulomb traction, the discrete form of (4.14)–(4.15)
-    and of its scaled form (4.20)–(4.21).  A steady ū(y), v̄ = 0, h = h₀ of the discrete
-    scheme therefore solves a second-order finite-volume form of (4.17)–(4.21).
+    The stress on the wall faces is the wall traction of :mod:`.wall_traction` (no-slip (4.19),
+    Coulomb (4.11) or the rate-dependent law), added to σ_xy there.
 
 Stability (explicit: the measured time-step limits show it is the cheaper choice)
     For uniform h the discrete operator acting on (ū, v̄) at the Fourier mode (θ_x, θ_y)
@@ -81,7 +72,7 @@ def add_viscous_rate(
     """Add the viscous rates of (hū, hv̄) on the interior cells, from the ghost-padded h, ū, v̄, to ``rate[1:]``.
 
     ``rate`` is the (3, ny, nx) rate of the flux (:func:`.flux.flux_divergence`), which this
-    completes; ``walls`` and ``wall_law`` are the wall kind and numbers of :class:`.solver.Model`.
+    completes; ``walls`` and ``wall_law`` are the ``kind`` and ``law`` of a :class:`.wall_traction.WallTraction`.
     The loops are the compiled
     :func:`.kernels.viscous_x` and :func:`.kernels.viscous_y` (the no-slip wall stress,
     σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy), capped at ½ tan ζ_w g cos ζ h₁² for Coulomb walls).
