@@ -43,6 +43,28 @@ def full_rheology_words(config: Mapping) -> dict:
     return {"full_rheology": {**config["full_rheology"], "levels": listing(config["full_rheology"]["levels"])}}
 
 
+def surface_velocity_words(name: str, config: Mapping) -> dict:
+    """Section ``name`` of a surface-velocity figure (Figures 10 and 11) with the walls of its curves in words."""
+    section = config[name]
+    return {
+        name: {
+            **section,
+            "walls": ", ".join(map(wall_words, section["walls"])),
+            "full_wall": wall_words(section["full_wall"]),
+        }
+    }
+
+
+def surface_velocity_caption(name: str, number: int) -> str:
+    """The caption template of the paper's surface-velocity figure ``name`` (Figure ``number``: 10 or 11)."""
+    return (
+        f"Paper Figure {number}. Surface velocity û_s(ŷ) for W = {{{name}[W_mm]}} mm, h₀ = {{{name}[h0_mm]}} mm, "
+        f"ζ = {{{name}[slope_deg]}}°: depth-averaged theory (5.9) with {{{name}[walls]}} (solid, dash-dot) "
+        f"and full μ(I) û(ŷ, 1) with {{{name}[full_wall]}} (dashed). Measured points from "
+        "{experiments[surface_velocity]} when that file exists."
+    )
+
+
 def caption(name: str, config: Mapping) -> str:
     """The caption of figure ``name`` (:data:`chuteflow.figures.FIGURES`) with the parameters of ``config``."""
     from chuteflow.figures import figure
