@@ -486,6 +486,22 @@ def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, 
 
 
 @njit(cache=True, error_model="numpy")
+def _half_sources(q, dt, params, out):
+    """S_{Δt/2} of the Strang splitting (:func:`sources` over half the step) with the step's numbers."""
+    sources(
+        q,
+        0.5 * dt,
+        params[G_NORMAL],
+        params[G_ALONG],
+        params[MU1],
+        params[MU2],
+        params[SPEED_SCALE],
+        params[WALL_INVISCID],
+        out,
+    )
+
+
+@njit(cache=True, error_model="numpy")
 def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, out):
     """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
     through the x-boundaries during the step, per metre of width in one dimension).
@@ -497,17 +513,7 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
     speeds_x = np.empty(ny)
     speeds_y = np.empty(nx)
     start = np.empty_like(q)
-    sources(
-        q,
-        0.5 * dt,
-        g_normal,
-        params[G_ALONG],
-        params[MU1],
-        params[MU2],
-        params[SPEED_SCALE],
-        params[WALL_INVISCID],
-        start,
-    )
+    _half_sources(q, dt, params, start)
     stage = start.copy()
     inflow = 0.0
     for k in range(tableau.shape[0]):
@@ -551,17 +557,7 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
             for j in range(ny):
                 for i in range(nx):
                     stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
-    sources(
-        stage,
-        0.5 * dt,
-        g_normal,
-        params[G_ALONG],
-        params[MU1],
-        params[MU2],
-        params[SPEED_SCALE],
-        params[WALL_INVISCID],
-        out,
-    )
+    _half_sources(stage, dt, params, out)
     largest = 0.0
     for j in range(ny):
         for i in range(nx):
