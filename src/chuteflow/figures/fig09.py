@@ -47,8 +47,8 @@ def draw(flux: str, measured: str):
     logarithmic.set(xscale="log", yscale="log", xlabel="$h_0$ (mm)", ylabel="$M$ (kg s$^{-1}$)", title="(b) log–log")
     logarithmic.legend(loc="upper left", frameon=False, fontsize=7)
     if data.empty:
-        for axis in (linear, logarithmic):
-            no_data_note(axis)
+        no_data_note(linear, upper_left=True)  # the linear plot's curves crowd its lower edge
+        no_data_note(logarithmic)
     return figure
 
 

@@ -37,15 +37,17 @@ def profile_axes(axis, title: str) -> None:
 NO_DATA_NOTE = "no measured data supplied"
 
 
-def no_data_note(axis) -> None:
-    """Note on ``axis`` that no measured data were supplied (Figures 9–11 without measured files)."""
+def no_data_note(axis, upper_left: bool = False) -> None:
+    """Note on ``axis`` that no measured data were supplied (Figures 9–11 without measured files), in its
+    lower right corner, or its upper left one where curves rising to the right would run under it.
+    """
     axis.text(
-        0.98,
-        0.02,
+        0.02 if upper_left else 0.98,
+        0.98 if upper_left else 0.02,
         NO_DATA_NOTE,
         transform=axis.transAxes,
-        ha="right",
-        va="bottom",
+        ha="left" if upper_left else "right",
+        va="top" if upper_left else "bottom",
         fontsize=7,
         color="0.4",
         style="italic",
