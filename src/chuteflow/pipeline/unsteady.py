@@ -355,8 +355,7 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
                 f"{key}_error_mm": _grid_error(fine[f"{key}_m"], coarse[f"{key}_m"]) / MM,
             }
         rows.append(row)
-    g_normal = material.g_normal(settings["slope_deg"])
-    speed = {level: claims.wave_speed(train, window, g_normal) for level, train in trains.items()}
+    speed = {level: claims.wave_speed(train, window, flow.g_normal) for level, train in trains.items()}
     train = pd.DataFrame(
         [
             {
@@ -366,7 +365,7 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
                 "speed_error_m_s": _grid_error(speed["fine"], speed["coarse"]),
                 "wavelength_m": speed["fine"] * waves["period_s"],
                 "uniform_velocity_m_s": flow.velocity,
-                "characteristic_speed_m_s": flow.velocity + math.sqrt(g_normal * flow.thickness_m),
+                "characteristic_speed_m_s": flow.velocity + math.sqrt(flow.g_normal * flow.thickness_m),
             }
         ]
     )
