@@ -35,6 +35,17 @@ def _offsets(a, b, c):
 
 
 @njit(cache=True, error_model="numpy")
+def _reconstruct(h0, h1, h2, n0, n1, n2, t0, t1, t2):
+    """The reconstructed (h, normal, tangential velocity) of the middle cell of three on its lower
+    face (q_{i−1/2}^+) and on its upper face (q_{i+1/2}^−): six numbers, computed once per cell.
+    """
+    rh, lh = _offsets(h0, h1, h2)
+    rn, ln = _offsets(n0, n1, n2)
+    rt, lt = _offsets(t0, t1, t2)
+    return h1 - lh, n1 - ln, t1 - lt, h1 + rh, n1 + rn, t1 + rt
+
+
+@njit(cache=True, error_model="numpy")
 def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     """Mass, normal- and tangential-momentum flux and the largest |speed| at one face (:mod:`.flux`)."""
     c_l = math.sqrt(g * h_l)
@@ -56,13 +67,9 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
 @njit(cache=True, error_model="numpy")
 def _face(h, n, t, i0, i1, i2, i3, g):
     """The flux between cells i1 and i2 of one line (i0, i3 their outer neighbours), from the reconstruction."""
-    rh, _ = _offsets(h[i0], h[i1], h[i2])
-    rn, _ = _offsets(n[i0], n[i1], n[i2])
-    rt, _ = _offsets(t[i0], t[i1], t[i2])
-    _, lh = _offsets(h[i1], h[i2], h[i3])
-    _, ln = _offsets(n[i1], n[i2], n[i3])
-    _, lt = _offsets(t[i1], t[i2], t[i3])
-    return _central_upwind(h[i1] + rh, n[i1] + rn, t[i1] + rt, h[i2] - lh, n[i2] - ln, t[i2] - lt, g)
+    upper = _reconstruct(h[i0], h[i1], h[i2], n[i0], n[i1], n[i2], t[i0], t[i1], t[i2])
+    lower = _reconstruct(h[i1], h[i2], h[i3], n[i1], n[i2], n[i3], t[i1], t[i2], t[i3])
+    return _central_upwind(upper[3], upper[4], upper[5], lower[0], lower[1], lower[2], g)
 
 
 @njit(cache=True, error_model="numpy")
@@ -70,59 +77,94 @@ def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass):
     """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields; per row, the largest x-face speed
     into ``speeds`` and the mass flux through x = 0 and x = L into ``boundary_mass`` (2, ny).
 
-    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.
+    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  Each cell is
+    reconstructed once, and each cell's rate is its two faces' flux difference over Δx.
     """
     ny, nx = rate.shape[1], rate.shape[2]
+    inverse_dx = 1.0 / dx
     for j in range(ny):
-        row = row0 + j
-        hr, ur, vr = h[row], u[row], v[row]
+        hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
+        i = ghosts - 1
+        _, _, _, h_l, n_l, t_l = _reconstruct(
+            hr[i - 1], hr[i], hr[i + 1], ur[i - 1], ur[i], ur[i + 1], vr[i - 1], vr[i], vr[i + 1]
+        )
         largest = 0.0
+        mass_l = normal_l = tangential_l = 0.0
         for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
-            i = ghosts - 1 + k
-            mass, normal, tangential, speed = _face(hr, ur, vr, i - 1, i, i + 1, i + 2, g)
+            i = ghosts + k
+            h_r, n_r, t_r, h_next, n_next, t_next = _reconstruct(
+                hr[i - 1], hr[i], hr[i + 1], ur[i - 1], ur[i], ur[i + 1], vr[i - 1], vr[i], vr[i + 1]
+            )
+            mass, normal, tangential, speed = _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g)
             largest = max(largest, speed)
             if k > 0:
-                rate[0, j, k - 1] -= mass / dx
-                rate[1, j, k - 1] -= normal / dx
-                rate[2, j, k - 1] -= tangential / dx
+                rate[0, j, k - 1] += (mass_l - mass) * inverse_dx
+                rate[1, j, k - 1] += (normal_l - normal) * inverse_dx
+                rate[2, j, k - 1] += (tangential_l - tangential) * inverse_dx
             else:
                 boundary_mass[0, j] = mass
-            if k < nx:
-                rate[0, j, k] += mass / dx
-                rate[1, j, k] += normal / dx
-                rate[2, j, k] += tangential / dx
-            else:
-                boundary_mass[1, j] = mass
+            mass_l, normal_l, tangential_l = mass, normal, tangential
+            h_l, n_l, t_l = h_next, n_next, t_next
+        boundary_mass[1, j] = mass_l
         speeds[j] = largest
 
 
 @njit(cache=True, error_model="numpy")
 def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
-    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields; per column, the largest y-face speed."""
+    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields; per column, the largest y-face speed.
+
+    Row by row, so that the inner loop runs along the contiguous x; ``below`` holds the
+    reconstructed states under the faces of the current row, ``flux`` the fluxes through the
+    faces beneath.
+    """
     ny, nx = rate.shape[1], rate.shape[2]
+    inverse_dy = 1.0 / dy
+    below = np.empty((3, nx))
+    flux = np.empty((3, nx))
     for i in range(nx):
-        col = ghosts + i
-        hc, vc, uc = h[:, col], v[:, col], u[:, col]
-        largest = 0.0
-        for m in range(ny + 1):  # the face between padded rows ghosts − 1 + m and ghosts + m
-            r = ghosts - 1 + m
-            mass, normal, tangential, speed = _face(hc, vc, uc, r - 1, r, r + 1, r + 2, g)
-            largest = max(largest, speed)
+        col, r = ghosts + i, ghosts - 1
+        _, _, _, below[0, i], below[1, i], below[2, i] = _reconstruct(
+            h[r - 1, col],
+            h[r, col],
+            h[r + 1, col],
+            v[r - 1, col],
+            v[r, col],
+            v[r + 1, col],
+            u[r - 1, col],
+            u[r, col],
+            u[r + 1, col],
+        )
+        speeds[i] = 0.0
+    for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
+        r = ghosts + m
+        for i in range(nx):
+            col = ghosts + i
+            h_r, n_r, t_r, h_up, n_up, t_up = _reconstruct(
+                h[r - 1, col],
+                h[r, col],
+                h[r + 1, col],
+                v[r - 1, col],
+                v[r, col],
+                v[r + 1, col],
+                u[r - 1, col],
+                u[r, col],
+                u[r + 1, col],
+            )
+            mass, normal, tangential, speed = _central_upwind(below[0, i], below[1, i], below[2, i], h_r, n_r, t_r, g)
+            speeds[i] = max(speeds[i], speed)
             if m > 0:
-                rate[0, m - 1, i] -= mass / dy
-                rate[2, m - 1, i] -= normal / dy
-                rate[1, m - 1, i] -= tangential / dy
-            if m < ny:
-                rate[0, m, i] += mass / dy
-                rate[2, m, i] += normal / dy
-                rate[1, m, i] += tangential / dy
-        speeds[i] = largest
+                rate[0, m - 1, i] += (flux[0, i] - mass) * inverse_dy
+                rate[2, m - 1, i] += (flux[1, i] - normal) * inverse_dy
+                rate[1, m - 1, i] += (flux[2, i] - tangential) * inverse_dy
+            flux[0, i], flux[1, i], flux[2, i] = mass, normal, tangential
+            below[0, i], below[1, i], below[2, i] = h_up, n_up, t_up
 
 
 @njit(cache=True, error_model="numpy")
 def _face_power(a, b):
     """h̄^{3/2} of the harmonic mean of two cells' thicknesses."""
-    return (2.0 * a * b / max(a + b, _TINY)) ** 1.5
+    mean = 2.0 * a * b / max(a + b, _TINY)
+    return mean * math.sqrt(mean)
 
 
 @njit(cache=True, error_model="numpy")
@@ -133,7 +175,7 @@ def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
     """
     if walls == WALL_FRICTIONLESS:
         return 0.0
-    no_slip = nu * h1**1.5 * (9.0 * u1 - u2) / (6.0 * dy)
+    no_slip = nu * h1 * math.sqrt(h1) * (9.0 * u1 - u2) / (6.0 * dy)
     if walls == WALL_NO_SLIP:
         return no_slip
     mu_g = wall[0]
@@ -153,58 +195,59 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
     """
     ny, nx = rate.shape[1], rate.shape[2]
     nyp = h.shape[0]
+    inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
     for j in range(ny):
         row = row0 + j
+        up, down = row + 1, row - 1
+        s_up = wall_sign if up >= nyp - ghosts else 1.0
+        s_down = wall_sign if down < ghosts else 1.0
+        previous_xx = previous_xy = 0.0
         for k in range(nx + 1):
             i = ghosts - 1 + k
             coefficient = nu * _face_power(h[row, i], h[row, i + 1])
-            sigma_xx = coefficient * (u[row, i + 1] - u[row, i]) / dx
+            sigma_xx = coefficient * (u[row, i + 1] - u[row, i]) * inverse_dx
             sigma_xy = 0.0
             if two_dimensional:
-                up = row + 1
-                down = row - 1
-                s_up = wall_sign if up >= nyp - ghosts else 1.0
-                s_down = wall_sign if down < ghosts else 1.0
                 du_dy = (
                     0.25
                     * ((s_up * u[up, i] - s_down * u[down, i]) + (s_up * u[up, i + 1] - s_down * u[down, i + 1]))
-                    / dy
+                    * inverse_dy
                 )
-                sigma_xy = 0.5 * coefficient * (du_dy + (v[row, i + 1] - v[row, i]) / dx)
+                sigma_xy = 0.5 * coefficient * (du_dy + (v[row, i + 1] - v[row, i]) * inverse_dx)
             if k > 0:
-                rate[1, j, k - 1] += sigma_xx / dx
-                rate[2, j, k - 1] += sigma_xy / dx
-            if k < nx:
-                rate[1, j, k] -= sigma_xx / dx
-                rate[2, j, k] -= sigma_xy / dx
+                rate[1, j, k - 1] += (sigma_xx - previous_xx) * inverse_dx
+                rate[2, j, k - 1] += (sigma_xy - previous_xy) * inverse_dx
+            previous_xx, previous_xy = sigma_xx, sigma_xy
 
 
 @njit(cache=True, error_model="numpy")
 def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate):
-    """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to ``rate[1:]``."""
+    """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to ``rate[1:]``.
+
+    Row of faces by row of faces, the inner loop along the contiguous x; ``stress`` holds
+    (σ_yx, σ_yy) on the faces beneath the current row.
+    """
     ny, nx = rate.shape[1], rate.shape[2]
-    for i in range(nx):
-        col = ghosts + i
-        for m in range(ny + 1):
-            r = ghosts - 1 + m
+    inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
+    stress = np.empty((2, nx))
+    top = ghosts + ny - 1
+    for m in range(ny + 1):
+        r = ghosts - 1 + m
+        for i in range(nx):
+            col = ghosts + i
+            coefficient = nu * _face_power(h[r, col], h[r + 1, col])
+            sigma_yy = coefficient * (v[r + 1, col] - v[r, col]) * inverse_dy
             if m == 0:
                 sigma_yx = _wall_stress(h[ghosts, col], u[ghosts, col], u[ghosts + 1, col], nu, dy, walls, wall)
-                sigma_yy = nu * _face_power(h[r, col], h[r + 1, col]) * (v[r + 1, col] - v[r, col]) / dy
             elif m == ny:
-                top = ghosts + ny - 1
                 sigma_yx = -_wall_stress(h[top, col], u[top, col], u[top - 1, col], nu, dy, walls, wall)
-                sigma_yy = nu * _face_power(h[r, col], h[r + 1, col]) * (v[r + 1, col] - v[r, col]) / dy
             else:
-                coefficient = nu * _face_power(h[r, col], h[r + 1, col])
-                dv_dx = 0.25 * ((v[r, col + 1] - v[r, col - 1]) + (v[r + 1, col + 1] - v[r + 1, col - 1])) / dx
-                sigma_yx = 0.5 * coefficient * ((u[r + 1, col] - u[r, col]) / dy + dv_dx)
-                sigma_yy = coefficient * (v[r + 1, col] - v[r, col]) / dy
+                dv_dx = 0.25 * ((v[r, col + 1] - v[r, col - 1]) + (v[r + 1, col + 1] - v[r + 1, col - 1])) * inverse_dx
+                sigma_yx = 0.5 * coefficient * ((u[r + 1, col] - u[r, col]) * inverse_dy + dv_dx)
             if m > 0:
-                rate[1, m - 1, i] += sigma_yx / dy
-                rate[2, m - 1, i] += sigma_yy / dy
-            if m < ny:
-                rate[1, m, i] -= sigma_yx / dy
-                rate[2, m, i] -= sigma_yy / dy
+                rate[1, m - 1, i] += (sigma_yx - stress[0, i]) * inverse_dy
+                rate[2, m - 1, i] += (sigma_yy - stress[1, i]) * inverse_dy
+            stress[0, i], stress[1, i] = sigma_yx, sigma_yy
 
 
 @njit(cache=True, error_model="numpy")
@@ -224,7 +267,7 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
     elif speed_scale == 0.0:
         speed = drive - damping * mu1
     else:
-        a = speed_scale * h**1.5
+        a = speed_scale * h * math.sqrt(h)
         b = a + damping * mu2 - drive
         c = a * (damping * mu1 - drive)
         root = math.sqrt(max(b * b - 4.0 * c, 0.0))
@@ -393,14 +436,18 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
     speed_x = 0.0
     worst = 0.0
     for row in rows:
+        left = _face_power(h[row, g - 1], h[row, g]) if nu > 0.0 else 0.0
         for i in range(g, nxp - g + 1):
             speed = max(abs(u[row, i - 1]), abs(u[row, i])) + math.sqrt(g_normal * max(h[row, i - 1], h[row, i]))
             speed_x = max(speed_x, speed)
-            if nu > 0.0 and i < nxp - g and h[row, i] > 0.0:
-                total = (_face_power(h[row, i - 1], h[row, i]) + _face_power(h[row, i], h[row, i + 1])) / dx**2
-                if two_dimensional:
-                    total += (_face_power(h[row - 1, i], h[row, i]) + _face_power(h[row, i], h[row + 1, i])) / dy**2
-                worst = max(worst, total / h[row, i])
+            if nu > 0.0 and i < nxp - g:
+                right = _face_power(h[row, i], h[row, i + 1])
+                if h[row, i] > 0.0:
+                    total = (left + right) / dx**2
+                    if two_dimensional:
+                        total += (_face_power(h[row - 1, i], h[row, i]) + _face_power(h[row, i], h[row + 1, i])) / dy**2
+                    worst = max(worst, total / h[row, i])
+                left = right
     rate = speed_x / dx
     if two_dimensional:
         speed_y = 0.0
@@ -502,19 +549,26 @@ def _half_sources(q, dt, params, out):
 
 
 @njit(cache=True, error_model="numpy")
-def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, out):
+def _scratch(q):
+    """The work arrays of :func:`_step` for a state q (3, ny, nx): the stage's rate, the state after
+    the first half step of the sources, the stage, the boundary mass fluxes, the face speeds.
+    """
+    ny, nx = q.shape[1], q.shape[2]
+    return np.empty_like(q), np.empty_like(q), np.empty_like(q), np.empty((2, ny)), np.empty(ny), np.empty(nx)
+
+
+@njit(cache=True, error_model="numpy")
+def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, out):
     """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
     through the x-boundaries during the step, per metre of width in one dimension).
+
+    ``scratch`` is :func:`_scratch`'s arrays, reused from step to step.
     """
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
-    dq = np.empty_like(q)
-    boundary_mass = np.empty((2, ny))
-    speeds_x = np.empty(ny)
-    speeds_y = np.empty(nx)
-    start = np.empty_like(q)
+    dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
     _half_sources(q, dt, params, start)
-    stage = start.copy()
+    stage[...] = start
     inflow = 0.0
     for k in range(tableau.shape[0]):
         weight, final_weight = tableau[k, 0], tableau[k, 2]
@@ -588,6 +642,7 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
     h = np.empty((nyp, q.shape[2] + 2 * g))
     u = np.empty_like(h)
     v = np.empty_like(h)
+    scratch = _scratch(q)
     steps = 0
     inflow = 0.0
     dt = 0.0
@@ -597,7 +652,7 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
         volume = 0.0
         for _ in range(MAX_RETRIES + 1):
             outcome, volume = _step(
-                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, work
+                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, work
             )
             if outcome == STEP_OK:
                 break
