@@ -77,53 +77,50 @@ def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass):
     """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields; per row, the largest x-face speed
     into ``speeds`` and the mass flux through x = 0 and x = L into ``boundary_mass`` (2, ny).
 
-    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  Each cell is
-    reconstructed once, and each cell's rate is its two faces' flux difference over Δx.
+    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  Row by row in
+    three passes without a dependence from one cell to the next, so that the compiler can
+    vectorise each: the reconstruction of every cell (once per cell), the flux of every face,
+    and each cell's rate as its two faces' flux difference over Δx.
     """
     ny, nx = rate.shape[1], rate.shape[2]
     inverse_dx = 1.0 / dx
+    work = np.empty((10, nx + 2))
+    lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
     for j in range(ny):
         hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
-        i = ghosts - 1
-        _, _, _, h_l, n_l, t_l = _reconstruct(
-            hr[i - 1], hr[i], hr[i + 1], ur[i - 1], ur[i], ur[i + 1], vr[i - 1], vr[i], vr[i + 1]
-        )
-        largest = 0.0
-        mass_l = normal_l = tangential_l = 0.0
-        for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
-            i = ghosts + k
-            h_r, n_r, t_r, h_next, n_next, t_next = _reconstruct(
+        for c in range(nx + 2):  # the padded cells ghosts − 1 … ghosts + nx
+            i = ghosts - 1 + c
+            lower[0, c], lower[1, c], lower[2, c], upper[0, c], upper[1, c], upper[2, c] = _reconstruct(
                 hr[i - 1], hr[i], hr[i + 1], ur[i - 1], ur[i], ur[i + 1], vr[i - 1], vr[i], vr[i + 1]
             )
-            mass, normal, tangential, speed = _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g)
-            largest = max(largest, speed)
-            if k > 0:
-                rate[0, j, k - 1] += (mass_l - mass) * inverse_dx
-                rate[1, j, k - 1] += (normal_l - normal) * inverse_dx
-                rate[2, j, k - 1] += (tangential_l - tangential) * inverse_dx
-            else:
-                boundary_mass[0, j] = mass
-            mass_l, normal_l, tangential_l = mass, normal, tangential
-            h_l, n_l, t_l = h_next, n_next, t_next
-        boundary_mass[1, j] = mass_l
-        speeds[j] = largest
+        for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
+            flux[0, k], flux[1, k], flux[2, k], speed[k] = _central_upwind(
+                upper[0, k], upper[1, k], upper[2, k], lower[0, k + 1], lower[1, k + 1], lower[2, k + 1], g
+            )
+        for c in range(3):
+            for k in range(nx):
+                rate[c, j, k] += (flux[c, k] - flux[c, k + 1]) * inverse_dx
+        boundary_mass[0, j], boundary_mass[1, j] = flux[0, 0], flux[0, nx]
+        speeds[j] = speed[: nx + 1].max()
 
 
 @njit(cache=True, error_model="numpy")
 def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
     """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields; per column, the largest y-face speed.
 
-    Row by row, so that the inner loop runs along the contiguous x; ``below`` holds the
-    reconstructed states under the faces of the current row, ``flux`` the fluxes through the
-    faces beneath.
+    Row of faces by row of faces, each in the three passes of :func:`x_sweep` along the
+    contiguous x.  ``upper[p]`` holds the reconstructed states of a row on its upper faces and
+    ``flux[p]`` the fluxes through a row of faces, p alternating between the row below and the
+    current one; the normal velocity is v̄, the tangential ū.
     """
     ny, nx = rate.shape[1], rate.shape[2]
     inverse_dy = 1.0 / dy
-    below = np.empty((3, nx))
-    flux = np.empty((3, nx))
+    lower = np.empty((3, nx))
+    upper = np.empty((2, 3, nx))
+    flux = np.empty((2, 3, nx))
     for i in range(nx):
         col, r = ghosts + i, ghosts - 1
-        _, _, _, below[0, i], below[1, i], below[2, i] = _reconstruct(
+        _, _, _, upper[1, 0, i], upper[1, 1, i], upper[1, 2, i] = _reconstruct(
             h[r - 1, col],
             h[r, col],
             h[r + 1, col],
@@ -136,28 +133,31 @@ def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
         )
         speeds[i] = 0.0
     for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
-        r = ghosts + m
+        r, current, below = ghosts + m, m % 2, 1 - m % 2
         for i in range(nx):
             col = ghosts + i
-            h_r, n_r, t_r, h_up, n_up, t_up = _reconstruct(
-                h[r - 1, col],
-                h[r, col],
-                h[r + 1, col],
-                v[r - 1, col],
-                v[r, col],
-                v[r + 1, col],
-                u[r - 1, col],
-                u[r, col],
-                u[r + 1, col],
+            lower[0, i], lower[1, i], lower[2, i], upper[current, 0, i], upper[current, 1, i], upper[current, 2, i] = (
+                _reconstruct(
+                    h[r - 1, col],
+                    h[r, col],
+                    h[r + 1, col],
+                    v[r - 1, col],
+                    v[r, col],
+                    v[r + 1, col],
+                    u[r - 1, col],
+                    u[r, col],
+                    u[r + 1, col],
+                )
             )
-            mass, normal, tangential, speed = _central_upwind(below[0, i], below[1, i], below[2, i], h_r, n_r, t_r, g)
+        for i in range(nx):
+            flux[current, 0, i], flux[current, 1, i], flux[current, 2, i], speed = _central_upwind(
+                upper[below, 0, i], upper[below, 1, i], upper[below, 2, i], lower[0, i], lower[1, i], lower[2, i], g
+            )
             speeds[i] = max(speeds[i], speed)
-            if m > 0:
-                rate[0, m - 1, i] += (flux[0, i] - mass) * inverse_dy
-                rate[2, m - 1, i] += (flux[1, i] - normal) * inverse_dy
-                rate[1, m - 1, i] += (flux[2, i] - tangential) * inverse_dy
-            flux[0, i], flux[1, i], flux[2, i] = mass, normal, tangential
-            below[0, i], below[1, i], below[2, i] = h_up, n_up, t_up
+        if m > 0:
+            for c, component in ((0, 0), (1, 2), (2, 1)):
+                for i in range(nx):
+                    rate[component, m - 1, i] += (flux[below, c, i] - flux[current, c, i]) * inverse_dy
 
 
 @njit(cache=True, error_model="numpy")
