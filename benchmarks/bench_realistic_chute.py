@@ -1,6 +1,6 @@
 """The time-dependent solver at a realistic scale: a 3 m × 0.1 m chute on 1 mm cells, 5 s of viscous flow.
 
-    .venv/bin/python benchmarks/bench_realistic_chute.py [--end-time 5.0] [--cells-x 3000 --cells-y 100]
+    .venv/bin/python benchmarks/bench_realistic_chute.py [--end-time 5.0] [--cells-x 3000 --cells-y 100] [--threads 1]
 
 3000 × 100 cells, Pouliquen friction with the viscous stress (Table 1, ζ = 26°), Coulomb walls
 ζ_w = 3.3°, periodic in x, from the uniform flow h₀ = 5 mm at ū₀ (4.8) with a 1 % roll-wave
@@ -10,6 +10,8 @@ time, its peak resident memory, the steps and the cell-updates per CPU second, w
 ``machine_unit_s`` of ``../shared/bench/machine_unit.py`` from the same sitting; the JSON goes
 to ``results/benchmarks/realistic_chute.json``.  ``--end-time`` shortens the run (the report
 then also gives the CPU extrapolated to 5 s by the steps, which are uniform in time here).
+``--threads N`` is ``chuteflow simulate --threads N``: the report then gives the wall-time
+speed-up over the CPU (the same process's CPU is about the one-thread wall time).
 """
 
 import argparse
@@ -58,22 +60,24 @@ def main(argv=None) -> None:
     parser.add_argument("--end-time", type=float, default=FULL_TIME_S)
     parser.add_argument("--cells-x", type=int, default=3000)
     parser.add_argument("--cells-y", type=int, default=100)
+    parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args(argv)
     unit = subprocess.run([sys.executable, str(MACHINE_UNIT)], check=True, capture_output=True, text=True).stdout
     work = Path(tempfile.mkdtemp(prefix="realistic_chute_"))
     path = work / "chute.yaml"
     path.write_text(yaml.safe_dump(scenario(args.cells_x, args.cells_y, args.end_time)))
     cli = str(Path(sys.executable).with_name("chuteflow"))
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     wall = time.perf_counter()
     done = subprocess.run(
-        [cli, "simulate", str(path), "--out", str(work / "chute.nc"), "--json"],
+        [cli, "simulate", str(path), "--out", str(work / "chute.nc"), "--json", "--threads", str(args.threads)],
         check=True,
         capture_output=True,
         text=True,
     )
     wall = time.perf_counter() - wall
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)  # the machine-unit process ran first: its peak is smaller
-    cpu = usage.ru_utime + usage.ru_stime
+    cpu = usage.ru_utime + usage.ru_stime - before.ru_utime - before.ru_stime
     result = json.loads(done.stdout)
     report = {
         "cells": args.cells_x * args.cells_y,
@@ -81,6 +85,7 @@ def main(argv=None) -> None:
         "steps": result["steps"],
         "process_cpu_s": cpu,
         "process_wall_s": wall,
+        "threads": args.threads,
         "peak_rss_mb": usage.ru_maxrss / 1024.0,
         "cell_updates_per_cpu_s": args.cells_x * args.cells_y * result["steps"] / cpu,
         "cpu_s_extrapolated_to_5_s_upper_bound": cpu * FULL_TIME_S / args.end_time,  # start-up scaled too

@@ -1,4 +1,4 @@
-"""The ``chuteflow simulate SCENARIO.yaml --out RUN.nc [--json] [--resume]`` sub-command.
+"""The ``chuteflow simulate SCENARIO.yaml --out RUN.nc [--json] [--resume] [--threads N]`` sub-command.
 
 ``add_arguments(parser)`` sets up its options and ``run(args)`` runs the scenario, writing each
 frame to the netCDF file as it is computed (:class:`chuteflow.unsteady.output.FrameFile`), and
@@ -8,7 +8,9 @@ returns the summary dict that the command line prints.  A bad scenario raises ``
 compiled loop (at most :data:`~chuteflow.unsteady.solver.STEPS_PER_CALL` steps later): the file
 then holds every frame so far, one line on stderr names the time reached, and the exit status is
 130 or 143.  ``--resume`` continues such a run from the last frame of its file: the frames are
-those of an uninterrupted run (to round-off in the state rebuilt from h, ū, v̄).
+those of an uninterrupted run (to round-off in the state rebuilt from h, ū, v̄).  ``--threads N``
+shares each sweep of a two-dimensional run between N threads (default 1; the frames are the
+same to the bit).
 """
 
 import argparse
@@ -32,6 +34,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, required=True, help="netCDF file to write (frame by frame)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--resume", action="store_true", help="continue the stopped run in --out from its last frame")
+    parser.add_argument(
+        "--threads",
+        type=int,
+        default=1,
+        metavar="N",
+        help="threads of the compiled loop, 1 to numba's NUMBA_NUM_THREADS (default 1; same frames)",
+    )
 
 
 def run(args: argparse.Namespace) -> dict:
@@ -45,8 +54,12 @@ def run(args: argparse.Namespace) -> dict:
     from chuteflow.unsteady import load_scenario, summary
     from chuteflow.unsteady.grid import Grid
     from chuteflow.unsteady.output import FrameFile
-    from chuteflow.unsteady.solver import Stopped, frames
+    from chuteflow.unsteady.solver import Stopped, check_threads, frames
 
+    try:
+        check_threads(args.threads)
+    except ValueError as error:
+        raise ValueError(f"--{error}") from None
     scenario = load_scenario(args.scenario)
     reporter = Progress("chuteflow simulate", delay=PROGRESS_DELAY_S, every=2.0)
     received: list[int] = []
@@ -61,9 +74,9 @@ def run(args: argparse.Namespace) -> dict:
     try:
         if args.resume:
             out, start = FrameFile.resume(args.out, scenario)
-            computed = frames(scenario, progress, start=start, should_stop=lambda: bool(received))
+            computed = frames(scenario, progress, start=start, should_stop=lambda: bool(received), threads=args.threads)
         else:
-            computed = frames(scenario, progress, should_stop=lambda: bool(received))
+            computed = frames(scenario, progress, should_stop=lambda: bool(received), threads=args.threads)
             out = FrameFile.create(args.out, next(computed), Grid.of(scenario.domain), scenario)
         for frame in computed:
             out.append(frame)

@@ -31,10 +31,16 @@ __all__ = [
 ]
 
 
-def simulate(scenario: Scenario | Mapping | str | Path, progress: ProgressCallback | None = None) -> xr.Dataset:
-    """Run ``scenario`` and return its frames as an ``xarray.Dataset`` (see :mod:`.output`)."""
+def simulate(
+    scenario: Scenario | Mapping | str | Path, progress: ProgressCallback | None = None, threads: int = 1
+) -> xr.Dataset:
+    """Run ``scenario`` and return its frames as an ``xarray.Dataset`` (see :mod:`.output`).
+
+    ``threads`` share the rows and columns of each sweep of a two-dimensional run (1 to
+    numba's ``NUMBA_NUM_THREADS``); the frames do not depend on it.
+    """
     if isinstance(scenario, str | Path):
         scenario = load_scenario(scenario)
     elif not isinstance(scenario, Scenario):
         scenario = scenario_from_mapping(scenario)
-    return to_dataset(run(scenario, progress), scenario)
+    return to_dataset(run(scenario, progress, threads), scenario)

@@ -12,7 +12,7 @@ compiles (about 4 s of CPU here).
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 _TINY = np.finfo(np.float64).tiny
 DRY = 1e-10
@@ -73,20 +73,21 @@ def _face(h, n, t, i0, i1, i2, i3, g):
 
 
 @njit(cache=True, error_model="numpy")
-def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass):
-    """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields; per row, the largest x-face speed
-    into ``speeds`` and the mass flux through x = 0 and x = L into ``boundary_mass`` (2, ny).
+def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, last):
+    """Rows ``first … last − 1`` of :func:`x_sweep`: add −∂F/∂x to ``rate`` (3, ny, nx) from the
+    padded fields; per row, the largest x-face speed into ``speeds`` and the mass flux through
+    x = 0 and x = L into ``boundary_mass`` (2, ny).
 
     Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  Row by row in
     three passes without a dependence from one cell to the next, so that the compiler can
     vectorise each: the reconstruction of every cell (once per cell), the flux of every face,
     and each cell's rate as its two faces' flux difference over Δx.
     """
-    ny, nx = rate.shape[1], rate.shape[2]
+    nx = rate.shape[2]
     inverse_dx = 1.0 / dx
     work = np.empty((10, nx + 2))
     lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
-    for j in range(ny):
+    for j in range(first, last):
         hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
         for c in range(nx + 2):  # the padded cells ghosts − 1 … ghosts + nx
             i = ghosts - 1 + c
@@ -105,21 +106,22 @@ def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass):
 
 
 @njit(cache=True, error_model="numpy")
-def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
-    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields; per column, the largest y-face speed.
+def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
+    """Columns ``first … last − 1`` of :func:`y_sweep`: add −∂G/∂y to ``rate`` (3, ny, nx) from the
+    padded fields; per column, the largest y-face speed.
 
     Row of faces by row of faces, each in the three passes of :func:`x_sweep` along the
     contiguous x.  ``upper[p]`` holds the reconstructed states of a row on its upper faces and
     ``flux[p]`` the fluxes through a row of faces, p alternating between the row below and the
     current one; the normal velocity is v̄, the tangential ū.
     """
-    ny, nx = rate.shape[1], rate.shape[2]
+    ny, width = rate.shape[1], last - first
     inverse_dy = 1.0 / dy
-    lower = np.empty((3, nx))
-    upper = np.empty((2, 3, nx))
-    flux = np.empty((2, 3, nx))
-    for i in range(nx):
-        col, r = ghosts + i, ghosts - 1
+    lower = np.empty((3, width))
+    upper = np.empty((2, 3, width))
+    flux = np.empty((2, 3, width))
+    for i in range(width):
+        col, r = ghosts + first + i, ghosts - 1
         _, _, _, upper[1, 0, i], upper[1, 1, i], upper[1, 2, i] = _reconstruct(
             h[r - 1, col],
             h[r, col],
@@ -131,11 +133,11 @@ def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
             u[r, col],
             u[r + 1, col],
         )
-        speeds[i] = 0.0
+        speeds[first + i] = 0.0
     for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
         r, current, below = ghosts + m, m % 2, 1 - m % 2
-        for i in range(nx):
-            col = ghosts + i
+        for i in range(width):
+            col = ghosts + first + i
             lower[0, i], lower[1, i], lower[2, i], upper[current, 0, i], upper[current, 1, i], upper[current, 2, i] = (
                 _reconstruct(
                     h[r - 1, col],
@@ -149,15 +151,46 @@ def y_sweep(h, u, v, ghosts, g, dy, rate, speeds):
                     u[r + 1, col],
                 )
             )
-        for i in range(nx):
+        for i in range(width):
             flux[current, 0, i], flux[current, 1, i], flux[current, 2, i], speed = _central_upwind(
                 upper[below, 0, i], upper[below, 1, i], upper[below, 2, i], lower[0, i], lower[1, i], lower[2, i], g
             )
-            speeds[i] = max(speeds[i], speed)
+            speeds[first + i] = max(speeds[first + i], speed)
         if m > 0:
             for c, component in ((0, 0), (1, 2), (2, 1)):
-                for i in range(nx):
-                    rate[component, m - 1, i] += (flux[below, c, i] - flux[current, c, i]) * inverse_dy
+                for i in range(width):
+                    rate[component, m - 1, first + i] += (flux[below, c, i] - flux[current, c, i]) * inverse_dy
+
+
+@njit(cache=True, error_model="numpy")
+def _blocks(count, threads):
+    """Bounds of ``threads`` (at most ``count``) near-equal blocks of ``count`` rows or columns:
+    one block, and no thread started, when the run has one thread or one row.
+    """
+    blocks = max(min(threads, count), 1)
+    return np.array([count * b // blocks for b in range(blocks + 1)])
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, threads):
+    """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields (:func:`_x_rows`), blocks of rows in parallel."""
+    bounds = _blocks(rate.shape[1], threads)
+    if bounds.size == 2:
+        _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, 0, bounds[1])
+        return
+    for b in prange(bounds.size - 1):
+        _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, bounds[b], bounds[b + 1])
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def y_sweep(h, u, v, ghosts, g, dy, rate, speeds, threads):
+    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields (:func:`_y_columns`), blocks of columns in parallel."""
+    bounds = _blocks(rate.shape[2], threads)
+    if bounds.size == 2:
+        _y_columns(h, u, v, ghosts, g, dy, rate, speeds, 0, bounds[1])
+        return
+    for b in prange(bounds.size - 1):
+        _y_columns(h, u, v, ghosts, g, dy, rate, speeds, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy")
@@ -187,16 +220,12 @@ def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
 
 
 @njit(cache=True, error_model="numpy")
-def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate):
-    """Add the x-face part of the viscous rates (:func:`.viscous.add_viscous_rate`) to ``rate[1:]``.
-
-    ``wall_sign`` is −1 for no-slip walls (the ghost velocity of a wall at rest, used by the
-    tangential derivatives), else +1.
-    """
-    ny, nx = rate.shape[1], rate.shape[2]
+def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, first, last):
+    """Rows ``first … last − 1`` of :func:`viscous_x`."""
+    nx = rate.shape[2]
     nyp = h.shape[0]
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
-    for j in range(ny):
+    for j in range(first, last):
         row = row0 + j
         up, down = row + 1, row - 1
         s_up = wall_sign if up >= nyp - ghosts else 1.0
@@ -221,19 +250,19 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
 
 
 @njit(cache=True, error_model="numpy")
-def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate):
-    """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to ``rate[1:]``.
+def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, last):
+    """Columns ``first … last − 1`` of :func:`viscous_y`.
 
     Row of faces by row of faces, the inner loop along the contiguous x; ``stress`` holds
     (σ_yx, σ_yy) on the faces beneath the current row.
     """
-    ny, nx = rate.shape[1], rate.shape[2]
+    ny = rate.shape[1]
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
-    stress = np.empty((2, nx))
+    stress = np.empty((2, rate.shape[2]))
     top = ghosts + ny - 1
     for m in range(ny + 1):
         r = ghosts - 1 + m
-        for i in range(nx):
+        for i in range(first, last):
             col = ghosts + i
             coefficient = nu * _face_power(h[r, col], h[r + 1, col])
             sigma_yy = coefficient * (v[r + 1, col] - v[r, col]) * inverse_dy
@@ -248,6 +277,35 @@ def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate):
                 rate[1, m - 1, i] += (sigma_yx - stress[0, i]) * inverse_dy
                 rate[2, m - 1, i] += (sigma_yy - stress[1, i]) * inverse_dy
             stress[0, i], stress[1, i] = sigma_yx, sigma_yy
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, threads):
+    """Add the x-face part of the viscous rates (:func:`.viscous.add_viscous_rate`) to ``rate[1:]``
+    (:func:`_viscous_x_rows`), blocks of rows in parallel.
+
+    ``wall_sign`` is −1 for no-slip walls (the ghost velocity of a wall at rest, used by the
+    tangential derivatives), else +1.
+    """
+    bounds = _blocks(rate.shape[1], threads)
+    if bounds.size == 2:
+        _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, 0, bounds[1])
+        return
+    for b in prange(bounds.size - 1):
+        _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, bounds[b], bounds[b + 1])
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, threads):
+    """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to
+    ``rate[1:]`` (:func:`_viscous_y_columns`), blocks of columns in parallel.
+    """
+    bounds = _blocks(rate.shape[2], threads)
+    if bounds.size == 2:
+        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, 0, bounds[1])
+        return
+    for b in prange(bounds.size - 1):
+        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy")
@@ -281,14 +339,10 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
 
 
 @njit(cache=True, error_model="numpy")
-def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out):
-    """Gravity and friction over Δt into ``out``: the implicit-midpoint step of
-    :meth:`.sources.Sources.step` (backward Euler over Δt where the half step stops the cell
-    or turns its velocity); h is copied.  ``wall_coefficient`` is
-    tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls, applied to the first and last rows.
-    """
+def _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, first, last):
+    """Rows ``first … last − 1`` of :func:`sources`."""
     ny, nx = q.shape[1], q.shape[2]
-    for j in range(ny):
+    for j in range(first, last):
         wall = wall_coefficient if (j == 0 or j == ny - 1) else 0.0
         for i in range(nx):
             h, hu, hv = q[0, j, i], q[1, j, i], q[2, j, i]
@@ -302,6 +356,22 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
                 new_u, new_v = _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, dt * wall * h)
             out[1, j, i] = new_u
             out[2, j, i] = new_v
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, threads):
+    """Gravity and friction over Δt into ``out``: the implicit-midpoint step of
+    :meth:`.sources.Sources.step` (backward Euler over Δt where the half step stops the cell
+    or turns its velocity); h is copied.  ``wall_coefficient`` is
+    tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls, applied to the first and last rows.
+    Blocks of rows in parallel (:func:`_source_rows`).
+    """
+    bounds = _blocks(q.shape[1], threads)
+    if bounds.size == 2:
+        _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, 0, bounds[1])
+        return
+    for b in prange(bounds.size - 1):
+        _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, bounds[b], bounds[b + 1])
 
 
 PERIODIC, CLOSED, INFLOW = 0, 1, 2
@@ -398,29 +468,72 @@ def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
 
 
 @njit(cache=True, error_model="numpy")
-def rate(h, u, v, two_dimensional, g_normal, dx, dy, kind, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y):
+def rate(
+    h, u, v, two_dimensional, g_normal, dx, dy, kind, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y, threads
+):
     """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps, with the
     inflow face of an ``INFLOW`` x-boundary (:func:`inflow_face`), plus, if ν > 0, the viscous
     stress; returns the largest x- and y-face speeds.
     """
     out[:] = 0.0
     row0 = GHOSTS if two_dimensional else 0
-    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, out, speeds_x, boundary_mass)
+    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, out, speeds_x, boundary_mass, threads)
     if kind == INFLOW:
         inflow_face(h, u, v, row0, GHOSTS, g_normal, dx, out, boundary_mass)
     speed_y = 0.0
     if two_dimensional:
-        y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y)
+        y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y, threads)
         speed_y = speeds_y.max()
     if nu > 0.0:
-        viscous_x(h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out)
+        viscous_x(
+            h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out, threads
+        )
         if two_dimensional:
-            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, out)
+            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, out, threads)
     return speeds_x.max(), speed_y
 
 
 @njit(cache=True, error_model="numpy")
-def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
+def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last):
+    """(a_x, a_y, the worst Σ_faces H^{3/2}/(Δ² h)) over the interior rows ``first … last − 1`` of
+    :func:`time_step_rates`, the y-faces below them included, and the top wall face with the last row.
+    """
+    g = GHOSTS
+    nyp, nxp = h.shape
+    row0 = g if two_dimensional else 0
+    speed_x = speed_y = worst = 0.0
+    below = np.empty(nxp)  # H^{3/2} on the y-faces below the current row
+    if nu > 0.0 and two_dimensional:
+        for i in range(g, nxp - g):
+            below[i] = _face_power(h[row0 + first - 1, i], h[row0 + first, i])
+    for row in range(row0 + first, row0 + last):
+        left = _face_power(h[row, g - 1], h[row, g]) if nu > 0.0 else 0.0
+        for i in range(g, nxp - g + 1):
+            speed = max(abs(u[row, i - 1]), abs(u[row, i])) + math.sqrt(g_normal * max(h[row, i - 1], h[row, i]))
+            speed_x = max(speed_x, speed)
+            if nu > 0.0 and i < nxp - g:
+                right = _face_power(h[row, i], h[row, i + 1])
+                above = _face_power(h[row, i], h[row + 1, i]) if two_dimensional else 0.0
+                if h[row, i] > 0.0:
+                    total = (left + right) / dx**2
+                    if two_dimensional:
+                        total += (below[i] + above) / dy**2
+                    worst = max(worst, total / h[row, i])
+                left = right
+                below[i] = above
+        if two_dimensional:
+            faces = (row, row + 1) if row == nyp - g - 1 else (row, row)
+            for face in range(faces[0], faces[1] + 1):
+                for i in range(g, nxp - g):
+                    speed = max(abs(v[face - 1, i]), abs(v[face, i])) + math.sqrt(
+                        g_normal * max(h[face - 1, i], h[face, i])
+                    )
+                    speed_y = max(speed_y, speed)
+    return speed_x, speed_y, worst
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu, threads):
     """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell) from the padded primitive fields.
 
     a_x bounds the one-sided speeds |ū| + √(g' h) of the reconstructed states on every x-face
@@ -428,35 +541,23 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu):
     reconstructed value lies between the two cell values (:mod:`.flux`); the larger of the two
     cells' |ū| + √(g' h) is not a bound, as a face state can pair one cell's ū with the other's
     h.  a_y likewise.  The second number is the viscous bound of
-    :func:`.viscous.viscous_time_step` (0 if ν = 0).
+    :func:`.viscous.viscous_time_step` (0 if ν = 0).  Blocks of rows in parallel
+    (:func:`_time_step_rows`).
     """
-    g = GHOSTS
-    nyp, nxp = h.shape
-    rows = range(g, nyp - g) if two_dimensional else range(nyp)
-    speed_x = 0.0
-    worst = 0.0
-    for row in rows:
-        left = _face_power(h[row, g - 1], h[row, g]) if nu > 0.0 else 0.0
-        for i in range(g, nxp - g + 1):
-            speed = max(abs(u[row, i - 1]), abs(u[row, i])) + math.sqrt(g_normal * max(h[row, i - 1], h[row, i]))
-            speed_x = max(speed_x, speed)
-            if nu > 0.0 and i < nxp - g:
-                right = _face_power(h[row, i], h[row, i + 1])
-                if h[row, i] > 0.0:
-                    total = (left + right) / dx**2
-                    if two_dimensional:
-                        total += (_face_power(h[row - 1, i], h[row, i]) + _face_power(h[row, i], h[row + 1, i])) / dy**2
-                    worst = max(worst, total / h[row, i])
-                left = right
-    rate = speed_x / dx
+    ny = h.shape[0] - 2 * GHOSTS if two_dimensional else h.shape[0]
+    bounds = _blocks(ny, threads)
+    parts = np.empty((bounds.size - 1, 3))
+    if bounds.size == 2:
+        parts[0, 0], parts[0, 1], parts[0, 2] = _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, 0, ny)
+    else:
+        for b in prange(bounds.size - 1):
+            parts[b, 0], parts[b, 1], parts[b, 2] = _time_step_rows(
+                h, u, v, two_dimensional, g_normal, nu, dx, dy, bounds[b], bounds[b + 1]
+            )
+    rate = parts[:, 0].max() / dx
     if two_dimensional:
-        speed_y = 0.0
-        for i in range(g, nxp - g):
-            for row in range(g, nyp - g + 1):
-                speed = max(abs(v[row - 1, i]), abs(v[row, i])) + math.sqrt(g_normal * max(h[row - 1, i], h[row, i]))
-                speed_y = max(speed_y, speed)
-        rate += speed_y / dy
-    return rate, nu * worst
+        rate += parts[:, 1].max() / dy
+    return rate, nu * parts[:, 2].max()
 
 
 SSP_RK3 = np.array(
@@ -513,7 +614,7 @@ def inflow_flux(params, t):
 
 
 @njit(cache=True, error_model="numpy")
-def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v):
+def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v, threads):
     """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (the time step of :mod:`.solver`)."""
     pad_primitive(
         q,
@@ -527,13 +628,15 @@ def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, 
         u,
         v,
     )
-    rate, viscous = time_step_rates(h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU])
+    rate, viscous = time_step_rates(
+        h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU], threads
+    )
     combined = rate + viscous / VISCOUS_SAFETY
     return min(params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
 
 
 @njit(cache=True, error_model="numpy")
-def _half_sources(q, dt, params, out):
+def _half_sources(q, dt, params, out, threads):
     """S_{Δt/2} of the Strang splitting (:func:`sources` over half the step) with the step's numbers."""
     sources(
         q,
@@ -545,7 +648,30 @@ def _half_sources(q, dt, params, out):
         params[SPEED_SCALE],
         params[WALL_INVISCID],
         out,
+        threads,
     )
+
+
+@njit(cache=True, error_model="numpy")
+def _stage_rows(stage, start, dq, weight, dt, first, last):
+    """Rows ``first … last − 1`` of :func:`_stage`."""
+    for c in range(3):
+        for j in range(first, last):
+            for i in range(stage.shape[2]):
+                stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def _stage(stage, start, dq, weight, dt, threads):
+    """The next Runge–Kutta stage in place of ``stage``: q + c_k (q^{(k−1)} − q + Δt R) of :data:`SSP_RK3`
+    (q = ``start``, R = ``dq``), blocks of rows in parallel.
+    """
+    bounds = _blocks(stage.shape[1], threads)
+    if bounds.size == 2:
+        _stage_rows(stage, start, dq, weight, dt, 0, bounds[1])
+        return
+    for b in prange(bounds.size - 1):
+        _stage_rows(stage, start, dq, weight, dt, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy")
@@ -558,7 +684,7 @@ def _scratch(q):
 
 
 @njit(cache=True, error_model="numpy")
-def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, out):
+def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, out, threads):
     """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
     through the x-boundaries during the step, per metre of width in one dimension).
 
@@ -567,7 +693,7 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
     dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
-    _half_sources(q, dt, params, start)
+    _half_sources(q, dt, params, start, threads)
     stage[...] = start
     inflow = 0.0
     for k in range(tableau.shape[0]):
@@ -600,6 +726,7 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
             boundary_mass,
             speeds_x,
             speeds_y,
+            threads,
         )
         if dt * (speed_x / dx + speed_y / dy) >= 1.0:  # NaN speeds go on, to be named as such below
             return STEP_COURANT, 0.0
@@ -607,11 +734,8 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
         for j in range(ny):
             net += boundary_mass[0, j] - boundary_mass[1, j]
         inflow += final_weight * net * dy
-        for c in range(3):
-            for j in range(ny):
-                for i in range(nx):
-                    stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
-    _half_sources(stage, dt, params, out)
+        _stage(stage, start, dq, weight, dt, threads)
+    _half_sources(stage, dt, params, out, threads)
     largest = 0.0
     for j in range(ny):
         for i in range(nx):
@@ -630,12 +754,15 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
 
 
 @njit(cache=True, error_model="numpy")
-def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritical, params, tableau, work):
+def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritical, params, tableau, work, threads):
     """Advance q (in place) from t towards ``target`` by at most ``max_steps`` steps of the largest
     stable Δt (capped at the target), each retried with half Δt up to :data:`MAX_RETRIES` times.
 
     Returns (outcome, t reached, steps taken, inflow volume, last Δt).  On failure q is the
-    state before the failed step and ``work`` holds the last attempt's result.
+    state before the failed step and ``work`` holds the last attempt's result.  ``threads``
+    (at most numba's ``NUMBA_NUM_THREADS``) share the rows and columns of each sweep, of the
+    viscous stress and of the sources; with 1 no thread is started.  The result does not
+    depend on it, to the bit: each cell's arithmetic is the same whichever thread does it.
     """
     g = GHOSTS
     nyp = q.shape[1] + 2 * g if two_dimensional else 1
@@ -647,12 +774,14 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
     inflow = 0.0
     dt = 0.0
     while target - t > 1e-12 * target and steps < max_steps:
-        dt = min(stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v), target - t)
+        dt = min(
+            stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v, threads), target - t
+        )
         outcome = STEP_BAD
         volume = 0.0
         for _ in range(MAX_RETRIES + 1):
             outcome, volume = _step(
-                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, work
+                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, work, threads
             )
             if outcome == STEP_OK:
                 break
@@ -688,6 +817,7 @@ def _load() -> None:
             params,
             SSP_RK3,
             np.empty_like(state),
+            1,
         )
 
 

@@ -155,11 +155,14 @@ class Model:
             ]
         )
 
-    def integrate(self, q: np.ndarray, t: float, target: float, max_steps: int, step_number: int) -> "Advance":
+    def integrate(
+        self, q: np.ndarray, t: float, target: float, max_steps: int, step_number: int, threads: int = 1
+    ) -> "Advance":
         """Advance q in place from t towards ``target`` by at most ``max_steps`` steps (:func:`.kernels.integrate`).
 
         The time step is the Courant number ``cfl`` with Courant number + Δt/Δt_ν ≤ 1
-        (module docstring), capped at the target.  Raises :class:`SolverFailure` naming the
+        (module docstring), capped at the target.  ``threads`` (:func:`check_threads`) share
+        each sweep; the result is the same to the bit.  Raises :class:`SolverFailure` naming the
         step, time and cell if a step fails :data:`MAX_RETRIES` halvings.
         """
         bounds = self.boundaries
@@ -176,6 +179,7 @@ class Model:
             self.params,
             kernels.SSP_RK3,
             work,
+            threads,
         )
         if outcome != kernels.STEP_OK:
             problem = (
@@ -269,6 +273,23 @@ STEPS_PER_CALL = 200
 """Steps the compiled loop takes between two calls of the progress callback."""
 
 
+def check_threads(threads) -> None:
+    """Raise ``ValueError`` unless ``threads`` is an integer from 1 to numba's ``NUMBA_NUM_THREADS``
+    (the machine's cores unless that environment variable sets fewer or more).
+    """
+    from numba import config
+
+    if (
+        isinstance(threads, bool)
+        or not isinstance(threads, int | np.integer)
+        or not 1 <= threads <= config.NUMBA_NUM_THREADS
+    ):
+        raise ValueError(
+            f"threads: {threads!r} is not an integer from 1 to {config.NUMBA_NUM_THREADS} "
+            "(numba's NUMBA_NUM_THREADS, the cores of this machine unless set)"
+        )
+
+
 class Stopped(Exception):  # noqa: N818 (not an error: the run was asked to stop)
     """The run was asked to stop (``should_stop``) between two calls of the compiled loop."""
 
@@ -282,13 +303,16 @@ def frames(
     progress: ProgressCallback | None = None,
     start: Frame | None = None,
     should_stop: Callable[[], bool] | None = None,
+    threads: int = 1,
 ) -> Iterator[Frame]:
     """The frames of ``scenario`` as they are computed: t = 0 first, or, from ``start`` (a frame of
     an earlier run of the same scenario), the frames after it.
 
     ``progress(t, steps, dt)`` is called every :data:`STEPS_PER_CALL` steps and at each frame;
-    ``should_stop()`` is asked as often, and raises :class:`Stopped` when true.
+    ``should_stop()`` is asked as often, and raises :class:`Stopped` when true.  ``threads``
+    is the number of threads of the compiled loop (:func:`check_threads`).
     """
+    check_threads(threads)
     model = Model.of(scenario)
     grid = model.grid
     grid.check_memory()
@@ -303,7 +327,7 @@ def frames(
         q, t, steps, total_inflow = start.q.copy(), start.t, start.steps, start.net_inflow
     for target in times[times > t * (1.0 + 1e-12)]:
         while target - t > 1e-12 * target:
-            result = model.integrate(q, t, target, STEPS_PER_CALL, steps)
+            result = model.integrate(q, t, target, STEPS_PER_CALL, steps, threads)
             t, steps = result.t, steps + result.steps
             total_inflow += result.net_inflow
             if progress is not None:
@@ -313,10 +337,10 @@ def frames(
         yield Frame(t, q.copy(), steps, total_inflow)
 
 
-def run(scenario: Scenario, progress: ProgressCallback | None = None) -> Run:
+def run(scenario: Scenario, progress: ProgressCallback | None = None, threads: int = 1) -> Run:
     """Integrate ``scenario`` to its end time, keeping every frame (:func:`frames`)."""
     clock = time.perf_counter()
-    kept = list(frames(scenario, progress))
+    kept = list(frames(scenario, progress, threads=threads))
     return Run(
         np.array([f.t for f in kept]),
         np.array([f.q for f in kept]),

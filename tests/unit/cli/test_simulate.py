@@ -66,6 +66,45 @@ def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys):
     assert not (tmp_path / "x.nc").exists()
 
 
+THREADED = """\
+slope_deg: 26.0
+basal_friction: pouliquen
+viscous: true
+domain: {length_m: 0.2, width_m: 0.02, cells_x: 40, cells_y: 9, x_boundary: closed, walls: 3.3}
+initial: {kind: dam_break, thickness_m: 0.005, dam_position_m: 0.1}
+end_time_s: 0.04
+output_interval_s: 0.02
+"""
+
+
+def test_two_threads_give_the_frames_of_one_to_the_bit(tmp_path, capsys):
+    """--threads 2 splits the rows and columns of every sweep; each cell's arithmetic is unchanged."""
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(THREADED)
+    fields = []
+    for threads in ("1", "2"):
+        out = tmp_path / f"run_{threads}.nc"
+        assert main(["simulate", str(scenario), "--out", str(out), "--threads", threads]) == 0
+        with xr.open_dataset(out, engine="scipy") as ds:
+            assert ds.sizes["time"] == 3
+            fields.append(np.stack([ds[name].values for name in "huv"]))
+    assert np.array_equal(fields[0], fields[1])
+    assert np.any(fields[0][2] != 0.0)  # the flow has moved in y: the column blocks of the y sweep mattered
+
+
+@pytest.mark.parametrize("threads", ["0", "999", "-1"])
+def test_bad_thread_count_exits_2_naming_it_and_its_range(tmp_path, capsys, threads):
+    from numba import config
+
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc"), "--threads", threads]) == 2
+    error = capsys.readouterr().err
+    assert f"--threads: {threads} is not an integer from 1 to {config.NUMBA_NUM_THREADS}" in error
+    assert error.count("\n") == 1
+    assert not (tmp_path / "x.nc").exists()
+
+
 def test_solver_failure_names_where_and_when():
     scenario = scenario_from_mapping(
         {

@@ -214,5 +214,5 @@ def test_the_time_step_bounds_the_face_speeds_of_the_flux(two_dimensional):
     for q in states:
         padded = pad(q, bounds)
         _, speed_x, speed_y, _ = flux_divergence(*padded, dx, dy, two_dimensional, G_NORMAL)
-        rate, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0)
+        rate, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
         assert speed_x / dx + speed_y / dy <= rate * (1 + 4 * EPS)
