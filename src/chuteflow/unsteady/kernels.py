@@ -6,7 +6,17 @@ faces and the wall traction (4.11), (4.19)) and :mod:`.sources` (the implicit gr
 friction update of (2.4)–(2.6) and its midpoint step).  The arrays are the ghost-padded
 fields of :mod:`.boundaries`; the result arrays cover the interior cells.  ``cache=True``
 keeps the compiled code on disk beside this file, so only the first run after an install
-compiles (about 4 s of CPU here).
+compiles (about 30 s of CPU on the shared two-core machine; later imports load it in about
+0.4 s).
+
+Each loop over cells is written so that the compiler can vectorise it: a line is swept in
+passes (reconstruct every cell, then the flux of every face, then each cell's difference)
+with no dependence from one cell to the next.  The loops that dominate a step take a
+``threads`` argument and split their rows (the x sweeps, the sources) or columns (the y
+sweeps, whose rows carry from one to the next) into that many blocks under ``prange``; with
+one thread, or a one-dimensional run, they are the serial loop and start no thread.  The
+thread count is passed in, not read with ``numba.get_num_threads()``: a function that calls
+that cannot be cached on disk.
 """
 
 import math
