@@ -564,10 +564,13 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu, threads):
             parts[b, 0], parts[b, 1], parts[b, 2] = _time_step_rows(
                 h, u, v, two_dimensional, g_normal, nu, dx, dy, bounds[b], bounds[b + 1]
             )
-    rate = parts[:, 0].max() / dx
+    for b in range(1, bounds.size - 1):  # a loop, not parts.max(): in a parallel function that is a threaded reduction
+        for k in range(3):
+            parts[0, k] = max(parts[0, k], parts[b, k])
+    rate = parts[0, 0] / dx
     if two_dimensional:
-        rate += parts[:, 1].max() / dy
-    return rate, nu * parts[:, 2].max()
+        rate += parts[0, 1] / dy
+    return rate, nu * parts[0, 2]
 
 
 SSP_RK3 = np.array(
