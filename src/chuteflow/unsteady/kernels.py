@@ -178,7 +178,10 @@ def _blocks(count, threads):
     one block, and no thread started, when the run has one thread or one row.
     """
     blocks = max(min(threads, count), 1)
-    return np.array([count * b // blocks for b in range(blocks + 1)])
+    bounds = np.empty(blocks + 1, np.int64)
+    for b in range(blocks + 1):
+        bounds[b] = count * b // blocks
+    return bounds
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
