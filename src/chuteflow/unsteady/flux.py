@@ -79,11 +79,11 @@ def flux_divergence(
     rate = np.zeros((3, ny, nx))
     speeds = np.empty(ny)
     boundary_mass = np.empty((2, ny))
-    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, rate, speeds, boundary_mass, 1)
+    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, rate, speeds, boundary_mass, threads=1)
     speed_x = float(speeds.max())
     speed_y = 0.0
     if two_dimensional:
         speeds = np.empty(nx)
-        kernels.y_sweep(h, u, v, g, g_normal, dy, rate, speeds, 1)
+        kernels.y_sweep(h, u, v, g, g_normal, dy, rate, speeds, threads=1)
         speed_y = float(speeds.max())
     return rate, speed_x, speed_y, boundary_mass

@@ -9,14 +9,15 @@ keeps the compiled code on disk beside this file, so only the first run after an
 compiles (about 30 s of CPU on the shared two-core machine; later imports load it in about
 0.4 s).
 
-Each loop over cells is written so that the compiler can vectorise it: a line is swept in
-passes (reconstruct every cell, then the flux of every face, then each cell's difference)
-with no dependence from one cell to the next.  The loops that dominate a step take a
-``threads`` argument and split their rows (the x sweeps, the sources) or columns (the y
-sweeps, whose rows carry from one to the next) into that many blocks under ``prange``; with
-one thread, or a one-dimensional run, they are the serial loop and start no thread.  The
-thread count is passed in, not read with ``numba.get_num_threads()``: a function that calls
-that cannot be cached on disk.
+The flux sweeps are written so that the compiler can vectorise them: a line is swept in
+passes (reconstruct every cell, then the flux of every face, then each cell's difference),
+each with no dependence from one cell to the next.  The loops that dominate a step take a
+``threads`` argument and split their rows (the x sweeps and x viscous stress, the sources,
+the time-step bound, the stage update) or columns (the y sweeps and y viscous stress, whose
+rows carry from one to the next) into that many blocks under ``prange``; with one thread,
+or a one-dimensional run, they are the serial loop and start no thread.  The thread count is
+passed in, not read with ``numba.get_num_threads()``: a function that calls that cannot be
+cached on disk.
 """
 
 import math
@@ -53,6 +54,24 @@ def _reconstruct(h0, h1, h2, n0, n1, n2, t0, t1, t2):
     rn, ln = _offsets(n0, n1, n2)
     rt, lt = _offsets(t0, t1, t2)
     return h1 - lh, n1 - ln, t1 - lt, h1 + rh, n1 + rn, t1 + rt
+
+
+@njit(cache=True, error_model="numpy")
+def _reconstruct_column(h, n, t, r, col):
+    """:func:`_reconstruct` of the padded cell (r, col) between its neighbours across the channel
+    (``n`` the normal velocity field v̄, ``t`` the tangential ū).
+    """
+    return _reconstruct(
+        h[r - 1, col],
+        h[r, col],
+        h[r + 1, col],
+        n[r - 1, col],
+        n[r, col],
+        n[r + 1, col],
+        t[r - 1, col],
+        t[r, col],
+        t[r + 1, col],
+    )
 
 
 @njit(cache=True, error_model="numpy")
@@ -120,7 +139,7 @@ def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     """Columns ``first … last − 1`` of :func:`y_sweep`: add −∂G/∂y to ``rate`` (3, ny, nx) from the
     padded fields; per column, the largest y-face speed.
 
-    Row of faces by row of faces, each in the three passes of :func:`x_sweep` along the
+    Row of faces by row of faces, each in the three passes of :func:`_x_rows` along the
     contiguous x.  ``upper[p]`` holds the reconstructed states of a row on its upper faces and
     ``flux[p]`` the fluxes through a row of faces, p alternating between the row below and the
     current one; the normal velocity is v̄, the tangential ū.
@@ -132,34 +151,14 @@ def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     flux = np.empty((2, 3, width))
     for i in range(width):
         col, r = ghosts + first + i, ghosts - 1
-        _, _, _, upper[1, 0, i], upper[1, 1, i], upper[1, 2, i] = _reconstruct(
-            h[r - 1, col],
-            h[r, col],
-            h[r + 1, col],
-            v[r - 1, col],
-            v[r, col],
-            v[r + 1, col],
-            u[r - 1, col],
-            u[r, col],
-            u[r + 1, col],
-        )
+        _, _, _, upper[1, 0, i], upper[1, 1, i], upper[1, 2, i] = _reconstruct_column(h, v, u, r, col)
         speeds[first + i] = 0.0
     for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
         r, current, below = ghosts + m, m % 2, 1 - m % 2
         for i in range(width):
             col = ghosts + first + i
             lower[0, i], lower[1, i], lower[2, i], upper[current, 0, i], upper[current, 1, i], upper[current, 2, i] = (
-                _reconstruct(
-                    h[r - 1, col],
-                    h[r, col],
-                    h[r + 1, col],
-                    v[r - 1, col],
-                    v[r, col],
-                    v[r + 1, col],
-                    u[r - 1, col],
-                    u[r, col],
-                    u[r + 1, col],
-                )
+                _reconstruct_column(h, v, u, r, col)
             )
         for i in range(width):
             flux[current, 0, i], flux[current, 1, i], flux[current, 2, i], speed = _central_upwind(
@@ -271,7 +270,7 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
     """
     ny = rate.shape[1]
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
-    stress = np.empty((2, rate.shape[2]))
+    stress = np.empty((2, last - first))
     top = ghosts + ny - 1
     for m in range(ny + 1):
         r = ghosts - 1 + m
@@ -287,9 +286,9 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
                 dv_dx = 0.25 * ((v[r, col + 1] - v[r, col - 1]) + (v[r + 1, col + 1] - v[r + 1, col - 1])) * inverse_dx
                 sigma_yx = 0.5 * coefficient * ((u[r + 1, col] - u[r, col]) * inverse_dy + dv_dx)
             if m > 0:
-                rate[1, m - 1, i] += (sigma_yx - stress[0, i]) * inverse_dy
-                rate[2, m - 1, i] += (sigma_yy - stress[1, i]) * inverse_dy
-            stress[0, i], stress[1, i] = sigma_yx, sigma_yy
+                rate[1, m - 1, i] += (sigma_yx - stress[0, i - first]) * inverse_dy
+                rate[2, m - 1, i] += (sigma_yy - stress[1, i - first]) * inverse_dy
+            stress[0, i - first], stress[1, i - first] = sigma_yx, sigma_yy
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -535,8 +534,8 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
                 left = right
                 below[i] = above
         if two_dimensional:
-            faces = (row, row + 1) if row == nyp - g - 1 else (row, row)
-            for face in range(faces[0], faces[1] + 1):
+            last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row
+            for face in range(row, last_face + 1):
                 for i in range(g, nxp - g):
                     speed = max(abs(v[face - 1, i]), abs(v[face, i])) + math.sqrt(
                         g_normal * max(h[face - 1, i], h[face, i])

@@ -71,6 +71,15 @@ class Sources:
         """
         new = np.empty_like(q)
         kernels.sources(
-            q, dt, self.g_normal, self.g_along, self.mu1, self.mu2, self.speed_scale, self.wall_mu_g_over_2dy, new, 1
+            q,
+            dt,
+            self.g_normal,
+            self.g_along,
+            self.mu1,
+            self.mu2,
+            self.speed_scale,
+            self.wall_mu_g_over_2dy,
+            new,
+            threads=1,
         )
         return new

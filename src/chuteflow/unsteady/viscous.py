@@ -79,9 +79,9 @@ def add_viscous_rate(
     """
     g = GHOSTS
     wall_sign = -1.0 if walls == kernels.WALL_NO_SLIP else 1.0
-    kernels.viscous_x(h, u, v, g if two_dimensional else 0, g, nu, dx, dy, two_dimensional, wall_sign, rate, 1)
+    kernels.viscous_x(h, u, v, g if two_dimensional else 0, g, nu, dx, dy, two_dimensional, wall_sign, rate, threads=1)
     if two_dimensional:
-        kernels.viscous_y(h, u, v, g, nu, dx, dy, walls, wall_law, rate, 1)
+        kernels.viscous_y(h, u, v, g, nu, dx, dy, walls, wall_law, rate, threads=1)
 
 
 def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:

@@ -10,6 +10,7 @@ import time
 import numpy as np
 import pytest
 import xarray as xr
+from numba import config as numba_config
 
 from chuteflow.cli import main
 from chuteflow.cli import simulate as simulate_command
@@ -77,6 +78,7 @@ output_interval_s: 0.02
 """
 
 
+@pytest.mark.skipif(numba_config.NUMBA_NUM_THREADS < 2, reason="needs two of numba's threads")
 def test_two_threads_give_the_frames_of_one_to_the_bit(tmp_path, capsys):
     """--threads 2 splits the rows and columns of every sweep; each cell's arithmetic is unchanged."""
     scenario = tmp_path / "run.yaml"
@@ -94,13 +96,11 @@ def test_two_threads_give_the_frames_of_one_to_the_bit(tmp_path, capsys):
 
 @pytest.mark.parametrize("threads", ["0", "999", "-1"])
 def test_bad_thread_count_exits_2_naming_it_and_its_range(tmp_path, capsys, threads):
-    from numba import config
-
     scenario = tmp_path / "run.yaml"
     scenario.write_text(SCENARIO)
     assert main(["simulate", str(scenario), "--out", str(tmp_path / "x.nc"), "--threads", threads]) == 2
     error = capsys.readouterr().err
-    assert f"--threads: {threads} is not an integer from 1 to {config.NUMBA_NUM_THREADS}" in error
+    assert f"--threads: {threads} is not an integer from 1 to {numba_config.NUMBA_NUM_THREADS}" in error
     assert error.count("\n") == 1
     assert not (tmp_path / "x.nc").exists()
 
