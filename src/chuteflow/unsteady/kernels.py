@@ -330,7 +330,7 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
         return 0.0, 0.0
     u = hu / h + dt * g_along
     v = hv / h
-    drive = math.hypot(u, v)
+    drive = abs(u) if v == 0.0 else math.hypot(u, v)  # the same number; hypot is slow
     damping = dt * g_normal
     if drive <= damping * mu1:
         speed = 0.0
