@@ -10,8 +10,8 @@ time, its peak resident memory, the steps and the cell-updates per CPU second, w
 ``machine_unit_s`` of ``../shared/bench/machine_unit.py`` from the same sitting; the JSON goes
 to ``results/benchmarks/realistic_chute.json``.  ``--end-time`` shortens the run (the report
 then also gives the CPU extrapolated to 5 s by the steps, which are uniform in time here).
-``--threads N`` is ``chuteflow simulate --threads N``: the report then gives the wall-time
-speed-up over the CPU (the same process's CPU is about the one-thread wall time).
+``--threads N`` is ``chuteflow simulate --threads N`` and is recorded in the report; the
+speed-up is the wall time of a one-thread run over that of this one.
 """
 
 import argparse

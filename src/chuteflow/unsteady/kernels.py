@@ -57,6 +57,14 @@ def _reconstruct(h0, h1, h2, n0, n1, n2, t0, t1, t2):
 
 
 @njit(cache=True, error_model="numpy")
+def _reconstruct_row(h, n, t, i):
+    """:func:`_reconstruct` of cell i of one line between its neighbours along it (``h``, ``n``, ``t``
+    the line's thickness and normal and tangential velocities).
+    """
+    return _reconstruct(h[i - 1], h[i], h[i + 1], n[i - 1], n[i], n[i + 1], t[i - 1], t[i], t[i + 1])
+
+
+@njit(cache=True, error_model="numpy")
 def _reconstruct_column(h, n, t, r, col):
     """:func:`_reconstruct` of the padded cell (r, col) between its neighbours across the channel
     (``n`` the normal velocity field v̄, ``t`` the tangential ū).
@@ -94,10 +102,9 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
 
 
 @njit(cache=True, error_model="numpy")
-def _face(h, n, t, i0, i1, i2, i3, g):
-    """The flux between cells i1 and i2 of one line (i0, i3 their outer neighbours), from the reconstruction."""
-    upper = _reconstruct(h[i0], h[i1], h[i2], n[i0], n[i1], n[i2], t[i0], t[i1], t[i2])
-    lower = _reconstruct(h[i1], h[i2], h[i3], n[i1], n[i2], n[i3], t[i1], t[i2], t[i3])
+def _face(h, n, t, i, g):
+    """The flux between cells i and i + 1 of one line, from the reconstruction."""
+    upper, lower = _reconstruct_row(h, n, t, i), _reconstruct_row(h, n, t, i + 1)
     return _central_upwind(upper[3], upper[4], upper[5], lower[0], lower[1], lower[2], g)
 
 
@@ -120,8 +127,8 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, la
         hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
         for c in range(nx + 2):  # the padded cells ghosts − 1 … ghosts + nx
             i = ghosts - 1 + c
-            lower[0, c], lower[1, c], lower[2, c], upper[0, c], upper[1, c], upper[2, c] = _reconstruct(
-                hr[i - 1], hr[i], hr[i + 1], ur[i - 1], ur[i], ur[i + 1], vr[i - 1], vr[i], vr[i + 1]
+            lower[0, c], lower[1, c], lower[2, c], upper[0, c], upper[1, c], upper[2, c] = _reconstruct_row(
+                hr, ur, vr, i
             )
         for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
             flux[0, k], flux[1, k], flux[2, k], speed[k] = _central_upwind(
@@ -175,6 +182,10 @@ def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
 def _blocks(count, threads):
     """Bounds of ``threads`` (at most ``count``) near-equal blocks of ``count`` rows or columns:
     one block, and no thread started, when the run has one thread or one row.
+
+    Each parallel driver spells out the same few lines around it (the serial call for one block,
+    else one ``prange`` iteration per block) instead of one driver taking the serial loop as an
+    argument: numba cannot cache a function that takes another compiled function.
     """
     blocks = max(min(threads, count), 1)
     bounds = np.empty(blocks + 1, np.int64)
@@ -206,10 +217,15 @@ def y_sweep(h, u, v, ghosts, g, dy, rate, speeds, threads):
 
 
 @njit(cache=True, error_model="numpy")
+def _three_halves(h):
+    """h^{3/2}, as h√h: a power costs several times a square root."""
+    return h * math.sqrt(h)
+
+
+@njit(cache=True, error_model="numpy")
 def _face_power(a, b):
     """h̄^{3/2} of the harmonic mean of two cells' thicknesses."""
-    mean = 2.0 * a * b / max(a + b, _TINY)
-    return mean * math.sqrt(mean)
+    return _three_halves(2.0 * a * b / max(a + b, _TINY))
 
 
 @njit(cache=True, error_model="numpy")
@@ -220,12 +236,12 @@ def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
     """
     if walls == WALL_FRICTIONLESS:
         return 0.0
-    no_slip = nu * h1 * math.sqrt(h1) * (9.0 * u1 - u2) / (6.0 * dy)
+    no_slip = nu * _three_halves(h1) * (9.0 * u1 - u2) / (6.0 * dy)
     if walls == WALL_NO_SLIP:
         return no_slip
     mu_g = wall[0]
     if wall[1] != wall[0] and h1 > DRY:
-        speed = abs(u1) / (wall[3] * h1 * math.sqrt(h1))
+        speed = abs(u1) / (wall[3] * _three_halves(h1))
         mu_g += (wall[1] - wall[0]) * speed / (wall[2] + speed)
     bound = 0.5 * mu_g * h1 * h1
     return min(max(no_slip, -bound), bound)
@@ -337,7 +353,7 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
     elif speed_scale == 0.0:
         speed = drive - damping * mu1
     else:
-        a = speed_scale * h * math.sqrt(h)
+        a = speed_scale * _three_halves(h)
         b = a + damping * mu2 - drive
         c = a * (damping * mu1 - drive)
         root = math.sqrt(max(b * b - 4.0 * c, 0.0))
@@ -471,7 +487,7 @@ def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
     i = ghosts - 1
     for j in range(ny):
         hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
-        mass, normal, tangential, _ = _face(hr, ur, vr, i - 1, i, i + 1, i + 2, g)
+        mass, normal, tangential, _ = _face(hr, ur, vr, i, g)
         boundary = hr[i] * ur[i]
         rate[0, j, 0] += (boundary - mass) / dx
         rate[1, j, 0] += (boundary * ur[i] + 0.5 * g * hr[i] * hr[i] - normal) / dx
@@ -775,8 +791,8 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
 
     Returns (outcome, t reached, steps taken, inflow volume, last Δt).  On failure q is the
     state before the failed step and ``work`` holds the last attempt's result.  ``threads``
-    (at most numba's ``NUMBA_NUM_THREADS``) share the rows and columns of each sweep, of the
-    viscous stress and of the sources; with 1 no thread is started.  The result does not
+    (at most numba's ``NUMBA_NUM_THREADS``) share the rows or columns of each parallel kernel
+    (module docstring); with 1 no thread is started.  The result does not
     depend on it, to the bit: each cell's arithmetic is the same whichever thread does it.
     """
     g = GHOSTS
