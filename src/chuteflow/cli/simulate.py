@@ -46,12 +46,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> dict:
     """Run the scenario of ``args`` into ``args.out``; return the summary.
 
-    The solver (numba, xarray) is imported here, not with the parser, so ``chuteflow --help``
-    and the other sub-commands do not pay for it.
+    The solver (numba) is imported here, not with the parser, so ``chuteflow --help`` and the
+    other sub-commands do not pay for it; the frames are written and summarised without xarray.
     """
-    import xarray as xr
-
-    from chuteflow.unsteady import load_scenario, summary
+    from chuteflow.unsteady import load_scenario
     from chuteflow.unsteady.grid import Grid
     from chuteflow.unsteady.output import FrameFile
     from chuteflow.unsteady.solver import Stopped, check_threads, frames
@@ -84,23 +82,11 @@ def run(args: argparse.Namespace) -> dict:
         number = received[0]
         print(
             f"chuteflow simulate: stopped by {signal.Signals(number).name} at t = {stop.t:.6g} s; "
-            f"{args.out} holds the frames up to t = {_last_time(args.out):.6g} s (continue with --resume)",
+            f"{args.out} holds the frames up to t = {out.last_time():.6g} s (continue with --resume)",
             file=sys.stderr,
         )
         raise SystemExit(128 + number) from None
     finally:
         for number, handler in previous.items():
             signal.signal(number, handler)
-    with xr.open_dataset(args.out, engine="scipy") as dataset:
-        return {
-            "scenario": str(args.scenario),
-            "out": str(args.out),
-            **summary(dataset, seconds=time.perf_counter() - clock),
-        }
-
-
-def _last_time(path: Path) -> float:
-    import xarray as xr
-
-    with xr.open_dataset(path, engine="scipy") as dataset:
-        return float(dataset["time"].values[-1])
+    return {"scenario": str(args.scenario), "out": str(args.out), **out.summary(time.perf_counter() - clock)}

@@ -1,10 +1,18 @@
-"""Reading and writing tables, and writing figures: atomically, and byte-for-byte reproducibly."""
+"""Reading and writing tables, and writing figures: atomically, and byte-for-byte reproducibly.
+
+pandas and xarray are imported by the functions that use them: the solver's command line
+writes its netCDF through this module's neighbours and needs neither.
+"""
+
+from __future__ import annotations
 
 import os
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import pandas as pd
+if TYPE_CHECKING:
+    import pandas as pd
 
 _UMASK = os.umask(0o022)
 os.umask(_UMASK)
@@ -63,6 +71,8 @@ def write_artefact(artefact, path: str | os.PathLike) -> None:
 
 def read_tables(paths) -> pd.DataFrame:
     """The CSV tables at ``paths``, one after the other."""
+    import pandas as pd
+
     return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)
 
 

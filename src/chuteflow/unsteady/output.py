@@ -1,45 +1,63 @@
-"""A finished run as an ``xarray.Dataset``, its netCDF file and its summary.
+"""A run's frames as netCDF, as an ``xarray.Dataset``, and its summary.
 
 Variables: ``h`` [m], ``u``, ``v`` [m s⁻¹] on (time, y, x), or (time, x) in one
 dimension, at cell centres; ``mass`` [kg, or kg m⁻¹ per metre of width in one dimension]
 and ``mass_in`` (cumulative mass in through the x-boundaries) on (time).  Attributes: the
 scenario (JSON), the package version, the step count and the wall time.
+
+:class:`FrameFile` writes and reads the file with scipy's netCDF 3 module alone, so that
+``chuteflow simulate`` does not import xarray and pandas (together about half of its start-up);
+xarray is imported by the functions that return or take a Dataset.
 """
 
+from __future__ import annotations
+
 import os
+from collections.abc import Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 from scipy.io import netcdf_file
 
 from chuteflow.reproducibility.artefacts import write_dataset
 from chuteflow.reproducibility.provenance import chuteflow_version
 from chuteflow.unsteady.grid import Grid, velocities
 from chuteflow.unsteady.scenario import Scenario
-from chuteflow.unsteady.solver import Frame, Run
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from chuteflow.unsteady.solver import Frame, Run
 
 FRONT_THICKNESS_M = 1e-6
 """The front is the largest x with h above this thickness."""
 
+NETCDF_VERSION = 2
+"""scipy's netCDF 3 variant: 2 is the 64-bit-offset format, as xarray's scipy engine writes it."""
+
 
 def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
     """The fields of ``run`` with coordinates, units and provenance attributes."""
-    dataset = _frames_dataset(run.times, run.frames, run.net_inflow, None, run.grid, scenario)
+    import xarray as xr
+
+    coords, data, attrs = _frame_variables(run.times, run.frames, run.net_inflow, None, run.grid, scenario)
+    dataset = xr.Dataset(data, coords=coords, attrs=attrs)
     dataset.attrs.update(steps=run.steps, wall_seconds=run.seconds)
     return dataset
 
 
-def _frames_dataset(times, frames, net_inflow, steps, grid: Grid, scenario: Scenario) -> xr.Dataset:
-    """h, ū, v̄, mass and mass_in of the states ``frames`` (frames, 3, ny, nx) at ``times``, and the
-    cumulative ``steps`` at each (left out if ``None``).
+def _frame_variables(times, frames, net_inflow, steps, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:
+    """(coordinates, data variables, global attributes) of the states ``frames`` (frames, 3, ny,
+    nx) at ``times``, each variable as xarray takes it, (dims, values, attributes): h, ū, v̄,
+    mass, mass_in, and the cumulative ``steps`` at each time (left out if ``None``).
     """
     u, v = velocities(frames.transpose(1, 0, 2, 3))
     h = frames[:, 0]
     density = scenario.material.bulk_density_kg_m3
     mass_unit = "kg" if grid.two_dimensional else "kg m-1"
     coords = {
-        "time": ("time", times, {"units": "s", "long_name": "time"}),
+        "time": ("time", np.asarray(times, dtype=float), {"units": "s", "long_name": "time"}),
         "x": ("x", grid.x, {"units": "m", "long_name": "downslope cell-centre position"}),
     }
     if grid.two_dimensional:
@@ -65,7 +83,7 @@ def _frames_dataset(times, frames, net_inflow, steps, grid: Grid, scenario: Scen
     )
     data["mass_in"] = (
         "time",
-        density * np.asarray(net_inflow),
+        density * np.asarray(net_inflow, dtype=float),
         {"units": mass_unit, "long_name": "cumulative mass in through the x-boundaries"},
     )
     if steps is not None:
@@ -75,14 +93,15 @@ def _frames_dataset(times, frames, net_inflow, steps, grid: Grid, scenario: Scen
         "chuteflow_version": chuteflow_version(),
         "scenario": scenario.mapping_json,
     }
-    return xr.Dataset(data, coords=coords, attrs=attrs)
+    return coords, data, attrs
 
 
 class FrameFile:
     """A netCDF 3 file the frames of a run go to as they are computed (memory does not grow with them).
 
-    The file is created by xarray's scipy engine with the first frame and an unlimited time
-    dimension; every later frame is appended as one record (the classic format keeps the
+    The file is created with the first frame and an unlimited time dimension, with the
+    variables, attributes and format that xarray's scipy engine gives :func:`to_dataset`'s
+    Dataset; every later frame is appended as one record (the classic format keeps the
     records of all time-dependent variables one after another at the end of the file), then the
     record count in the header is updated, each followed by ``fsync``.  At every moment the file
     is therefore a valid netCDF file of all completed frames, also after a SIGKILL.
@@ -90,7 +109,7 @@ class FrameFile:
 
     def __init__(self, path: Path, grid: Grid, scenario: Scenario):
         self.path, self.grid, self.scenario = Path(path), grid, scenario
-        with netcdf_file(self.path, "r", mmap=False) as reader:
+        with netcdf_file(self.path, "r", mmap=True) as reader:  # mapped: only the header is read
             self.layout = [
                 (name, var.data.dtype.newbyteorder(">"), var.data.shape[1:])
                 for name, var in reader.variables.items()
@@ -99,39 +118,54 @@ class FrameFile:
             self.records = reader._recs  # noqa: SLF001 (the record count of the header)
 
     @classmethod
-    def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> "FrameFile":
+    def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> FrameFile:
         """A new file at ``path`` (replacing any; its folder made if missing) holding ``frame``."""
-        dataset = _frames_dataset(np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], grid, scenario)
+        coords, data, attrs = _one_frame(frame, grid, scenario)
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-        dataset.to_netcdf(path, engine="scipy", unlimited_dims=["time"])
+        with netcdf_file(path, "w", version=NETCDF_VERSION) as writer:
+            writer._attributes.update(attrs)  # noqa: SLF001 (scipy's global attributes)
+            writer.createDimension("time", None)
+            for name in ("x", "y"):
+                if name in coords:
+                    writer.createDimension(name, coords[name][1].size)
+            for name, (dims, values, variable_attrs) in {**data, **coords}.items():
+                dims = (dims,) if isinstance(dims, str) else dims
+                values = np.asarray(values)
+                variable = writer.createVariable(name, values.dtype, dims)
+                if values.dtype.kind == "f":
+                    variable._FillValue = np.nan  # noqa: SLF001 (what xarray writes for floats)
+                for key, value in variable_attrs.items():
+                    setattr(variable, key, value)
+                variable[:] = values
         return cls(Path(path), grid, scenario)
 
     @classmethod
-    def resume(cls, path: str | Path, scenario: Scenario) -> tuple["FrameFile", Frame]:
+    def resume(cls, path: str | Path, scenario: Scenario) -> tuple[FrameFile, Frame]:
         """The file of an earlier, stopped run of ``scenario`` and its last frame (the state to go on from)."""
+        from chuteflow.unsteady.solver import Frame
+
         grid = Grid.of(scenario.domain)
-        with xr.open_dataset(path, engine="scipy") as dataset:
-            if dataset.attrs.get("scenario") != scenario.mapping_json:
+        with netcdf_file(path, "r", mmap=True) as reader:  # mapped: only the last frame is read
+            if _text(reader._attributes.get("scenario")) != scenario.mapping_json:  # noqa: SLF001
                 raise ValueError(f"--resume: {path} holds a run of another scenario")
-            last = dataset.isel(time=-1)
-            h, u, v = (np.asarray(last[name].values, dtype=float).reshape(grid.ny, grid.nx) for name in "huv")
-            frame = Frame(
-                float(last["time"]),
-                np.stack([h, h * u, h * v]),
-                int(last["steps"]),
-                float(last["mass_in"]) / scenario.material.bulk_density_kg_m3,
-            )
+            last = {name: reader.variables[name][-1].copy() for name in ("time", "h", "u", "v", "steps", "mass_in")}
+        h, u, v = (np.asarray(last[name], dtype=float).reshape(grid.ny, grid.nx) for name in "huv")
+        frame = Frame(
+            float(last["time"]),
+            np.stack([h, h * u, h * v]),
+            int(last["steps"]),
+            float(last["mass_in"]) / scenario.material.bulk_density_kg_m3,
+        )
         return cls(Path(path), grid, scenario), frame
 
     def append(self, frame: Frame) -> None:
         """Add ``frame`` as the next record: data first, then the record count, each made durable."""
-        values = _frames_dataset(
-            np.array([frame.t]), frame.q[None], [frame.net_inflow], [frame.steps], self.grid, self.scenario
-        )
+        coords, data, _ = _one_frame(frame, self.grid, self.scenario)
+        variables = {**coords, **data}
         padded = len(self.layout) > 1
         record = bytearray()
         for name, dtype, shape in self.layout:
-            chunk = np.asarray(values[name].values, dtype=dtype).reshape(shape).tobytes()
+            chunk = np.asarray(variables[name][1], dtype=dtype).reshape(shape).tobytes()
             record += chunk + (b"\0" * (-len(chunk) % 4) if padded else b"")
         with open(self.path, "r+b") as stream:
             stream.seek(0, os.SEEK_END)
@@ -144,6 +178,42 @@ class FrameFile:
             stream.flush()
             os.fsync(stream.fileno())
 
+    def last_time(self) -> float:
+        """The time of the last frame in the file."""
+        with netcdf_file(self.path, "r", mmap=True) as reader:
+            return float(reader.variables["time"][-1])
+
+    def summary(self, seconds: float) -> dict:
+        """:func:`summary` of the frames in the file, read one at a time, with ``seconds`` as the run time."""
+        with netcdf_file(self.path, "r", mmap=True) as reader:
+            return _file_summary(reader.variables, seconds)
+
+
+def _file_summary(variables: dict, seconds: float) -> dict:
+    """:func:`_summary` of the netCDF ``variables`` of a memory-mapped :class:`FrameFile` (its own
+    function, so that no array into the map is left when the file is closed).
+    """
+    h = variables["h"]
+    return _summary(
+        variables["time"][-1],
+        int(variables["steps"][-1]),
+        variables["mass"][:],
+        variables["mass_in"][:],
+        (h[k] for k in range(h.shape[0])),
+        variables["x"][:],
+        seconds,
+    )
+
+
+def _one_frame(frame: Frame, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:
+    """:func:`_frame_variables` of the single ``frame``."""
+    return _frame_variables([frame.t], frame.q[None], [frame.net_inflow], [frame.steps], grid, scenario)
+
+
+def _text(attribute) -> str | None:
+    """A text attribute as scipy reads it (bytes) as ``str``."""
+    return attribute.decode() if isinstance(attribute, bytes) else attribute
+
 
 def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
     """Write ``dataset`` with xarray's scipy engine (netCDF 3, no netCDF4 library needed), atomically."""
@@ -153,11 +223,15 @@ def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
 
 def front_position(dataset: xr.Dataset, frame: int = -1, threshold_m: float = FRONT_THICKNESS_M) -> float | None:
     """The largest cell-centre x with h > ``threshold_m`` in ``frame``, or ``None``."""
-    h = dataset["h"].isel(time=frame)
-    wet = (h > threshold_m).values
+    return _front(dataset["h"].isel(time=frame).values, dataset["x"].values, threshold_m)
+
+
+def _front(h: np.ndarray, x: np.ndarray, threshold_m: float = FRONT_THICKNESS_M) -> float | None:
+    """The largest of the cell centres ``x`` with ``h`` (on ([y,] x)) above ``threshold_m``, or ``None``."""
+    wet = h > threshold_m
     if wet.ndim == 2:
         wet = wet.any(axis=0)
-    return float(dataset["x"].values[wet].max()) if wet.any() else None
+    return float(x[wet].max()) if wet.any() else None
 
 
 def summary(dataset: xr.Dataset, seconds: float | None = None) -> dict:
@@ -167,19 +241,28 @@ def summary(dataset: xr.Dataset, seconds: float | None = None) -> dict:
     the steps come from the ``steps`` attribute or the last ``steps`` record, the time from the
     ``wall_seconds`` attribute unless ``seconds`` is given.
     """
-    mass = dataset["mass"].values
-    mass_in = dataset["mass_in"].values
+    h = dataset["h"]
+    return _summary(
+        dataset["time"].values[-1],
+        int(dataset.attrs["steps"]) if "steps" in dataset.attrs else int(dataset["steps"].values[-1]),
+        dataset["mass"].values,
+        dataset["mass_in"].values,
+        (h.isel(time=k).values for k in range(dataset.sizes["time"])),
+        dataset["x"].values,
+        float(dataset.attrs["wall_seconds"]) if seconds is None else seconds,
+    )
+
+
+def _summary(end_time, steps: int, mass, mass_in, frames: Iterable[np.ndarray], x, seconds: float) -> dict:
+    """:func:`summary` of the masses and cumulative inflow on (time) and the h of each frame, in order."""
     change = float((mass[-1] - mass[0]) / mass[0]) if mass[0] > 0.0 else None
     balance_scale = max(mass[0], abs(mass_in[-1]), np.finfo(float).tiny)
     low, high = np.inf, -np.inf
-    for k in range(dataset.sizes["time"]):
-        frame = dataset["h"].isel(time=k).values
+    for frame in frames:
         low, high = min(low, float(frame.min())), max(high, float(frame.max()))
     cells = frame.size
-    steps = int(dataset.attrs["steps"]) if "steps" in dataset.attrs else int(dataset["steps"].values[-1])
-    seconds = float(dataset.attrs["wall_seconds"]) if seconds is None else seconds
     return {
-        "end_time_s": float(dataset["time"].values[-1]),
+        "end_time_s": float(end_time),
         "steps": steps,
         "cells": cells,
         "mass_kg_initial": float(mass[0]),
@@ -189,7 +272,7 @@ def summary(dataset: xr.Dataset, seconds: float | None = None) -> dict:
         "mass_balance_relative_error": float((mass[-1] - mass[0] - mass_in[-1]) / balance_scale),
         "min_h_m": low,
         "max_h_m": high,
-        "front_x_m": front_position(dataset),
+        "front_x_m": _front(np.asarray(frame), x),
         "seconds": seconds,
         "cell_updates_per_s": cells * steps / max(seconds, 1e-9),
     }

@@ -14,7 +14,7 @@ from numba import config as numba_config
 
 from chuteflow.cli import main
 from chuteflow.cli import simulate as simulate_command
-from chuteflow.unsteady import SolverFailure, scenario_from_mapping, solver
+from chuteflow.unsteady import SolverFailure, scenario_from_mapping, simulate, solver, summary
 from chuteflow.unsteady.grid import initial_state
 from chuteflow.unsteady.solver import Model
 
@@ -56,6 +56,39 @@ def test_simulate_writes_netcdf_and_one_json_object(tmp_path, capsys):
         assert json.loads(ds.attrs["scenario"])["initial"]["kind"] == "dam_break"
         assert ds.attrs["chuteflow_version"]
         assert ds["time"].values.tolist() == [0.0, 0.025, 0.05]
+
+
+def test_the_file_holds_the_dataset_simulate_returns(tmp_path, capsys):
+    """The file, written without xarray, reads back as the Dataset of the Python API, with each
+    frame's step count as a variable instead of the total as an attribute; the summaries agree.
+    """
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    out = tmp_path / "run.nc"
+    assert main(["simulate", str(scenario), "--out", str(out), "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    expected = simulate(scenario)
+    with xr.open_dataset(out, engine="scipy") as written:
+        assert int(written["steps"][-1]) == expected.attrs["steps"] > 0
+        bare = expected.copy()
+        del bare.attrs["steps"], bare.attrs["wall_seconds"]
+        xr.testing.assert_identical(written.drop_vars("steps").load(), bare)
+    for key, value in summary(expected).items():
+        if key not in ("seconds", "cell_updates_per_s"):
+            assert printed[key] == value, key
+
+
+def test_simulate_imports_neither_xarray_nor_pandas(tmp_path):
+    """About half of the start-up of the command was importing them (chuteflow.unsteady.output)."""
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    code = (
+        "import sys; from chuteflow.cli import main; "
+        f"main(['simulate', {str(scenario)!r}, '--out', {str(tmp_path / 'run.nc')!r}]); "
+        "print(sorted(name for name in ('numba', 'pandas', 'xarray') if name in sys.modules))"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.splitlines()[-1] == "['numba']"
 
 
 def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys):
