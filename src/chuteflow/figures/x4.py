@@ -100,10 +100,13 @@ def _x4_runs(viscous: str, inviscid: str):
 def animate(viscous: str, inviscid: str, path: str, fps: int) -> None:
     """X4(c): every frame of h(x, y, t), viscous above inviscid, written as a GIF with fixed bytes.
 
-    The frames are the output times of the runs, in order; Pillow's GIF writer records no
-    date or software version, so the same fields give the same file.
+    The frames are the output times of the runs, in order.  The axes, colour bar and labels are
+    drawn once; each frame then redraws only the two strips, the axes' edges over them and the
+    time (blitting, as matplotlib's animations do), which was a fifth of the time of a full draw
+    per frame.  Pillow's GIF writer records no date or software version, so the same fields give
+    the same file.
     """
-    from matplotlib.animation import PillowWriter
+    from PIL import Image
 
     from chuteflow.figures.style import plt
 
@@ -117,17 +120,31 @@ def animate(viscous: str, inviscid: str, path: str, fps: int) -> None:
     axes[-1].set_xlabel("x (m)")
     figure.colorbar(meshes[0], ax=list(axes), label="h (mm)")
     label = figure.suptitle(f"t = {time[0]:.2f} s")
-    figure.draw_without_rendering()  # lay out once: constrained layout on every frame is most of the time
+    figure.draw_without_rendering()  # lay out once, then keep the layout for every frame
     figure.set_layout_engine("none")
 
-    writer = PillowWriter(fps=fps)
-    with writer.saving(figure, path, dpi=100):  # one draw per frame (FuncAnimation makes three)
-        for frame in range(len(time)):
-            for mesh, run in zip(meshes, runs.values()):
-                mesh.set_data(run["h"].isel(time=frame).values * 1e3)
-            label.set_text(f"t = {time[frame]:.2f} s")
-            writer.grab_frame()
+    canvas = figure.canvas
+    changing = [*meshes, label]
+    for artist in changing:
+        artist.set_visible(False)
+    canvas.draw()
+    background = canvas.copy_from_bbox(figure.bbox)
+    for artist in changing:
+        artist.set_visible(True)
+    frames = []
+    for frame in range(len(time)):
+        canvas.restore_region(background)
+        for axis, mesh, run in zip(axes, meshes, runs.values()):
+            mesh.set_data(run["h"].isel(time=frame).values * 1e3)
+            axis.draw_artist(mesh)
+            for spine in axis.spines.values():
+                axis.draw_artist(spine)
+        label.set_text(f"t = {time[frame]:.2f} s")
+        figure.draw_artist(label)
+        rgba = Image.frombuffer("RGBA", canvas.get_width_height(), bytes(canvas.buffer_rgba()))
+        frames.append(rgba.convert("RGB"))  # opaque: RGB quantises to GIF's palette better (as PillowWriter)
     plt.close(figure)
+    frames[0].save(path, save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0)
 
 
 def _words(config) -> dict:
