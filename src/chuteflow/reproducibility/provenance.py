@@ -18,6 +18,7 @@ import csv
 import hashlib
 import json
 import subprocess
+from functools import cache
 from importlib import metadata
 from pathlib import Path
 
@@ -43,8 +44,11 @@ def git_commit(directory: str | Path = ".") -> str:
     return commit + ("+dirty" if status else "")
 
 
+@cache
 def chuteflow_version() -> str:
-    """The installed version of chuteflow, or a note that it is not installed."""
+    """The installed version of chuteflow, or a note that it is not installed (looked up once:
+    reading the package metadata was half the time of turning a small run into a Dataset).
+    """
     try:
         return metadata.version("chuteflow")
     except metadata.PackageNotFoundError:
