@@ -20,7 +20,6 @@ from chuteflow.physics.walls import Wall
 from chuteflow.reproducibility.artefacts import read_dataset
 from chuteflow.steady.channel import MM, Channel
 from chuteflow.studies import claims
-from chuteflow.unsteady import simulate
 from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_rate, long_wave_growth_coefficient
 
 RESOLUTIONS = (("fine", 1), ("coarse", 2))
@@ -29,6 +28,7 @@ RESOLUTIONS = (("fine", 1), ("coarse", 2))
 
 def _at_both_resolutions(scenario: Callable[[int], dict]) -> dict[str, xr.Dataset]:
     """{resolution name: the run of ``scenario(divisor)``} for the :data:`RESOLUTIONS`."""
+    from chuteflow.unsteady import simulate  # the compiled solver: loaded by the jobs that run cases only
     return {name: simulate(scenario(divisor)) for name, divisor in RESOLUTIONS}
 
 

@@ -41,8 +41,10 @@ Time step
 
 import math
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -50,9 +52,12 @@ from chuteflow.unsteady import kernels, viscous
 from chuteflow.unsteady.boundaries import Boundaries, inflow_face, pad
 from chuteflow.unsteady.flux import flux_divergence
 from chuteflow.unsteady.grid import Grid, initial_state
-from chuteflow.unsteady.scenario import Scenario
+from chuteflow.unsteady.scenario import Scenario, load_scenario, scenario_from_mapping
 from chuteflow.unsteady.sources import Sources
 from chuteflow.unsteady.wall_traction import WallTraction
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 MAX_RETRIES = kernels.MAX_RETRIES
 """Δt halvings before a step is given up."""
@@ -335,6 +340,24 @@ def frames(
             if should_stop is not None and should_stop():
                 raise Stopped(t)
         yield Frame(t, q.copy(), steps, total_inflow)
+
+
+def simulate(
+    scenario: Scenario | Mapping | str | Path, progress: ProgressCallback | None = None, threads: int = 1
+) -> "xr.Dataset":
+    """Run ``scenario`` (a :class:`Scenario`, a mapping in its schema or the path of a YAML file)
+    and return its frames as an ``xarray.Dataset`` (:func:`.output.to_dataset`).
+
+    ``threads`` share the rows and columns of each sweep of a two-dimensional run (1 to
+    numba's ``NUMBA_NUM_THREADS``); the frames do not depend on it.
+    """
+    from chuteflow.unsteady.output import to_dataset
+
+    if isinstance(scenario, str | Path):
+        scenario = load_scenario(scenario)
+    elif not isinstance(scenario, Scenario):
+        scenario = scenario_from_mapping(scenario)
+    return to_dataset(run(scenario, progress, threads), scenario)
 
 
 def run(scenario: Scenario, progress: ProgressCallback | None = None, threads: int = 1) -> Run:
