@@ -29,6 +29,7 @@ RESOLUTIONS = (("fine", 1), ("coarse", 2))
 def _at_both_resolutions(scenario: Callable[[int], dict]) -> dict[str, xr.Dataset]:
     """{resolution name: the run of ``scenario(divisor)``} for the :data:`RESOLUTIONS`."""
     from chuteflow.unsteady import simulate  # the compiled solver: loaded by the jobs that run cases only
+
     return {name: simulate(scenario(divisor)) for name, divisor in RESOLUTIONS}
 
 
@@ -244,6 +245,8 @@ def _uniform_flow(settings: Mapping, viscous: bool, material: Material) -> Unifo
 
 def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X3(a): measured growth rates of linear eigenmodes against the dispersion relation; its curve; k_c."""
+    from chuteflow.unsteady import simulate  # as in _at_both_resolutions
+
     rows = []
     for viscous in (True, False):
         flow = _uniform_flow(settings, viscous, material)
