@@ -2,10 +2,11 @@
 
 Each table rule ``R`` is built by the function ``R(settings, material, inputs)`` of one module of
 this subpackage, grouped by the theory it runs: :mod:`.depth_averaged`, :mod:`.full_rheology`,
-:mod:`.comparison`, :mod:`.experiments`, :mod:`.unsteady` (Figures X1–X4), :mod:`.unification`
-(X5) and :mod:`.validity` (X6); figures are drawn by :mod:`.figures`.  The module of a rule is
-found from the sources (:func:`builder_module`), so the workflow can list as each job's code
-exactly the modules that job imports (:mod:`chuteflow.reproducibility.import_graph`).
+:mod:`.comparison`, :mod:`.experiments`, :mod:`.unsteady_runs` and :mod:`.unsteady` (the runs
+and the tables of Figures X1–X4), :mod:`.unification` (X5) and :mod:`.validity` (X6); figures
+are drawn by :mod:`.figures`.  The module of a rule is found from the sources
+(:func:`builder_module`), so the workflow can list as each job's code exactly the modules that
+job imports (:mod:`chuteflow.reproducibility.import_graph`).
 
 This module and :mod:`.config` are light (no pandas, scipy or matplotlib): the workflow
 imports them when it is parsed, to check the config and the measured data and to plan the jobs.
@@ -32,9 +33,11 @@ BUILDER_MODULES = (
     "experiments",
     "unification",
     "validity",
+    "unsteady_runs",
     "unsteady",
 )
-"""The modules of this subpackage that hold table builders, one function per table rule."""
+"""The modules of this subpackage that hold table builders, one public function per table rule
+(helpers shared between them are private to the subpackage)."""
 
 
 def material_from_config(overrides: Mapping[str, float]) -> Material:

@@ -1,36 +1,26 @@
-"""Builders of the time-dependent runs and tables of Figures X1–X4 (beyond the paper).
+"""Builders of the time-dependent tables of Figures X1–X4 (beyond the paper).
 
-The ``*_run`` builders make one case each (its scenario at two resolutions, as netCDF); the
-others read those runs and tabulate.  The analyses are in :mod:`chuteflow.studies.claims`.  Each run
-is made at two resolutions, the coarse one with half the cells in each direction, and every
+They read the runs of :mod:`.unsteady_runs` (one case each, at two resolutions, as netCDF) and
+tabulate; X3's builders run their own cases.  The analyses are in :mod:`chuteflow.studies.claims`.
+Each run is made at two resolutions, the coarse one with half the cells in each direction, and every
 measured number is given with the fine value, the coarse one and their difference as its
 grid error estimate (which bounds the fine grid's error for any order ≥ 1 in the asymptotic
 range).
 """
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
-import xarray as xr
 
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
+from chuteflow.pipeline.unsteady_runs import RESOLUTIONS, _relaxation_channel, _runs_at_both_resolutions
 from chuteflow.reproducibility.artefacts import read_dataset
 from chuteflow.steady.channel import MM, Channel
 from chuteflow.studies import claims
 from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_rate, long_wave_growth_coefficient
-
-RESOLUTIONS = (("fine", 1), ("coarse", 2))
-"""(name, divisor of the cell counts) of the two runs of every case."""
-
-
-def _at_both_resolutions(scenario: Callable[[int], dict]) -> dict[str, xr.Dataset]:
-    """{resolution name: the run of ``scenario(divisor)``} for the :data:`RESOLUTIONS`."""
-    from chuteflow.unsteady import simulate  # the compiled solver: loaded by the jobs that run cases only
-
-    return {name: simulate(scenario(divisor)) for name, divisor in RESOLUTIONS}
 
 
 def _runs(inputs: Mapping, cases: Mapping):
@@ -49,27 +39,6 @@ def _walls(case: Mapping) -> dict:
     """The wall columns of a case: its name, and ζ_w of a Coulomb wall (NaN otherwise)."""
     wall = Wall.of(case["wall"])
     return {"wall": wall.name, "zeta_w_deg": wall.zeta_w_deg}
-
-
-def _relaxation_channel(settings: Mapping, material: Material) -> Channel:
-    return Channel.from_mm(
-        settings["W_mm"], settings["h0_mm"], settings["slope_deg"], Wall.of(settings["wall"]), material
-    )
-
-
-def x1_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
-    """X1: one channel and wall condition relaxing from plug flow, at two resolutions."""
-    channel = _relaxation_channel(settings, material)
-    return _at_both_resolutions(
-        lambda divisor: claims.relaxation_scenario(
-            channel,
-            settings["cells_y"] // divisor,
-            settings["cells_x"],
-            settings["length_m"],
-            settings["end_time_s"],
-            settings["output_interval_s"],
-        )
-    )
 
 
 def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -138,24 +107,6 @@ def x1_relaxation(settings: Mapping, material: Material, inputs: Mapping) -> dic
         "history": pd.concat(history, ignore_index=True),
         "profiles": pd.concat(profiles, ignore_index=True),
     }
-
-
-def x2_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
-    """X2: one width and mass flux fed at the top of the chute, at two resolutions."""
-    return _at_both_resolutions(
-        lambda divisor: claims.fed_chute_scenario(
-            settings["W_mm"] * MM,
-            settings["M_kg_s"],
-            settings["slope_deg"],
-            Wall.of(settings["wall"]),
-            settings["length_m"],
-            settings["cells_x"] // divisor,
-            settings["cells_y"] // divisor,
-            settings["end_time_s"],
-            settings["output_interval_s"],
-            material,
-        )
-    )
 
 
 def x2_fed_chute(settings: Mapping, material: Material, inputs: Mapping) -> dict:
@@ -245,7 +196,7 @@ def _uniform_flow(settings: Mapping, viscous: bool, material: Material) -> Unifo
 
 def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> dict:
     """X3(a): measured growth rates of linear eigenmodes against the dispersion relation; its curve; k_c."""
-    from chuteflow.unsteady import simulate  # as in _at_both_resolutions
+    from chuteflow.unsteady import simulate  # the compiled solver, as in _runs_at_both_resolutions
 
     rows = []
     for viscous in (True, False):
@@ -332,7 +283,7 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
     """
     waves = settings["roll_waves"]
     flow = _uniform_flow(settings, True, material)
-    trains = _at_both_resolutions(
+    runs = _runs_at_both_resolutions(
         lambda divisor: claims.roll_wave_scenario(
             flow,
             waves["length_m"],
@@ -343,6 +294,7 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
             waves["output_interval_s"],
         )
     )
+    trains = {level: frames.dataset() for level, frames in runs.items()}
     window = 2.0 * waves["period_s"]
     heights = {
         level: claims.wave_heights(train, window, waves["stretches"], waves["length_m"])
@@ -372,27 +324,7 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
             }
         ]
     )
-    return {"train": trains["fine"], "heights": pd.DataFrame(rows), "speed": train}
-
-
-def x4_run(settings: Mapping, material: Material, inputs: Mapping) -> dict:
-    """X4: one box release (viscous or not, wall condition), at two resolutions."""
-    return _at_both_resolutions(
-        lambda divisor: claims.box_scenario(
-            settings["W_mm"] * MM,
-            settings["slope_deg"],
-            settings["viscous"],
-            Wall.of(settings["wall"]),
-            settings["thickness_mm"] * MM,
-            settings["box_length_m"],
-            settings["length_m"],
-            settings["cells_x"] // divisor,
-            settings["cells_y"] // divisor,
-            settings["end_time_s"],
-            settings["output_interval_s"],
-            material,
-        )
-    )
+    return {"train": runs["fine"], "heights": pd.DataFrame(rows), "speed": train}
 
 
 def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:

@@ -50,7 +50,9 @@ NETCDF_ENGINE = "scipy"
 
 
 def write_dataset(dataset, path: str | os.PathLike) -> None:
-    """Write the ``xarray.Dataset`` ``dataset`` as netCDF 3 (:data:`NETCDF_ENGINE`), atomically."""
+    """Write ``dataset`` as netCDF 3 (:data:`NETCDF_ENGINE`), atomically: an ``xarray.Dataset``, or
+    any object with its ``to_netcdf(path, engine=...)`` (a run's frames, written without xarray).
+    """
     _atomic_replace(Path(path), lambda tmp: dataset.to_netcdf(tmp, engine=NETCDF_ENGINE))
 
 

@@ -1,7 +1,8 @@
 """The paper's claims tested with the time-dependent solver (Figures X1–X4, beyond the paper).
 
 The scenarios of :mod:`chuteflow.unsteady` that put the claims to the test, and the analyses
-of their output; the pipeline (:mod:`chuteflow.pipeline.unsteady`) runs them and tabulates.
+of their output; the pipeline runs them (:mod:`chuteflow.pipeline.unsteady_runs`) and tabulates
+(:mod:`chuteflow.pipeline.unsteady`).
 
 * X1, relaxation (§3 ↔ §4): plug flow in a channel periodic in x relaxes towards the steady
   cross-channel profile û(ŷ) of (4.17); :func:`profile_error` and :func:`efolding_time`.
@@ -17,12 +18,14 @@ of their output; the pipeline (:mod:`chuteflow.pipeline.unsteady`) runs them and
 * X4, a released box (§8): :func:`front_positions` and the late :func:`front_speed`.
 """
 
+from __future__ import annotations
+
 import cmath
 import math
 from dataclasses import asdict
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from chuteflow.base.roots import brentq
 from chuteflow.physics.material import Material
@@ -30,6 +33,9 @@ from chuteflow.physics.walls import Wall
 from chuteflow.steady.channel import Channel
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import UniformFlow, eigenmode_velocity
+
+if TYPE_CHECKING:
+    import xarray as xr  # the runs' Datasets: the run jobs, which only build scenarios, need no xarray
 
 DEVELOPMENT_TOLERANCE = 0.01
 """The development length is where h stays within this fraction of its far-downstream value."""

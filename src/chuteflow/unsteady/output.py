@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -43,8 +44,40 @@ def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
 
     coords, data, attrs = _frame_variables(run.times, run.frames, run.net_inflow, None, run.grid, scenario)
     dataset = xr.Dataset(data, coords=coords, attrs=attrs)
-    dataset.attrs.update(steps=run.steps, wall_seconds=run.seconds)
+    dataset.attrs.update(steps=int(run.steps[-1]), wall_seconds=run.seconds)
     return dataset
+
+
+@dataclass(frozen=True)
+class RunFrames:
+    """A finished run of ``scenario`` as the file :class:`FrameFile` writes, all frames at once.
+
+    ``to_netcdf(path)`` is the method of an ``xarray.Dataset`` that
+    :func:`~chuteflow.reproducibility.artefacts.write_dataset` calls, so the pipeline writes a
+    run's file as it writes any Dataset (atomically) without importing xarray: the file of a
+    pipeline run is the file of ``chuteflow simulate`` (each frame's step count, no wall time,
+    so the same run gives the same bytes).
+    """
+
+    run: Run
+    scenario: Scenario
+
+    def to_netcdf(self, path: str | Path, engine: str = "scipy") -> None:
+        """Write the file (netCDF 3; ``engine`` is xarray's name for it, and the only one)."""
+        if engine != "scipy":
+            raise ValueError(f"engine = {engine!r}: a run's file is written by scipy's netCDF 3 module only")
+        _write_file(path, *self._variables())
+
+    def dataset(self) -> xr.Dataset:
+        """The Dataset the file holds (what reading it gives)."""
+        import xarray as xr
+
+        coords, data, attrs = self._variables()
+        return xr.Dataset(data, coords=coords, attrs=attrs)
+
+    def _variables(self) -> tuple[dict, dict, dict]:
+        run = self.run
+        return _frame_variables(run.times, run.frames, run.net_inflow, run.steps, run.grid, self.scenario)
 
 
 def _frame_variables(times, frames, net_inflow, steps, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:
@@ -120,23 +153,8 @@ class FrameFile:
     @classmethod
     def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> FrameFile:
         """A new file at ``path`` (replacing any; its folder made if missing) holding ``frame``."""
-        coords, data, attrs = _one_frame(frame, grid, scenario)
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-        with netcdf_file(path, "w", version=NETCDF_VERSION) as writer:
-            writer._attributes.update(attrs)  # noqa: SLF001 (scipy's global attributes)
-            writer.createDimension("time", None)
-            for name in ("x", "y"):
-                if name in coords:
-                    writer.createDimension(name, coords[name][1].size)
-            for name, (dims, values, variable_attrs) in {**data, **coords}.items():
-                dims = (dims,) if isinstance(dims, str) else dims
-                values = np.asarray(values)
-                variable = writer.createVariable(name, values.dtype, dims)
-                if values.dtype.kind == "f":
-                    variable._FillValue = np.nan  # noqa: SLF001 (what xarray writes for floats)
-                for key, value in variable_attrs.items():
-                    setattr(variable, key, value)
-                variable[:] = values
+        _write_file(path, *_one_frame(frame, grid, scenario))
         return cls(Path(path), grid, scenario)
 
     @classmethod
@@ -203,6 +221,27 @@ def _file_summary(variables: dict, seconds: float) -> dict:
         variables["x"][:],
         seconds,
     )
+
+
+def _write_file(path: str | Path, coords: dict, data: dict, attrs: dict) -> None:
+    """The netCDF file of :func:`_frame_variables`' variables at ``path``, with an unlimited time
+    dimension, in the format, attributes and fill values xarray's scipy engine gives their Dataset.
+    """
+    with netcdf_file(path, "w", version=NETCDF_VERSION) as writer:
+        writer._attributes.update(attrs)  # noqa: SLF001 (scipy's global attributes)
+        writer.createDimension("time", None)
+        for name in ("x", "y"):
+            if name in coords:
+                writer.createDimension(name, coords[name][1].size)
+        for name, (dims, values, variable_attrs) in {**data, **coords}.items():
+            dims = (dims,) if isinstance(dims, str) else dims
+            values = np.asarray(values)
+            variable = writer.createVariable(name, values.dtype, dims)
+            if values.dtype.kind == "f":
+                variable._FillValue = np.nan  # noqa: SLF001 (what xarray writes for floats)
+            for key, value in variable_attrs.items():
+                setattr(variable, key, value)
+            variable[:] = values
 
 
 def _one_frame(frame: Frame, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:

@@ -257,7 +257,8 @@ class Run:
     """q at each output time, shape (frames, 3, ny, nx)."""
     net_inflow: np.ndarray
     """Cumulative volume in through the x-boundaries at each output time."""
-    steps: int
+    steps: np.ndarray
+    """Steps taken since t = 0 at each output time."""
     seconds: float
     grid: Grid
 
@@ -368,7 +369,7 @@ def run(scenario: Scenario, progress: ProgressCallback | None = None, threads: i
         np.array([f.t for f in kept]),
         np.array([f.q for f in kept]),
         np.array([f.net_inflow for f in kept]),
-        kept[-1].steps,
+        np.array([f.steps for f in kept]),
         time.perf_counter() - clock,
         Grid.of(scenario.domain),
     )

@@ -1,7 +1,16 @@
-"""``chuteflow.unsteady.output`` and the package's imports: reading runs needs no compiler."""
+"""``chuteflow.unsteady.output``: one file for a run, and the imports (reading runs needs no compiler)."""
 
 import subprocess
 import sys
+
+import pytest
+import xarray as xr
+import yaml
+
+from chuteflow.cli import main
+from chuteflow.unsteady import scenario_from_mapping
+from chuteflow.unsteady.output import RunFrames
+from chuteflow.unsteady.solver import run
 
 
 def test_reading_and_analysing_runs_does_not_load_the_compiled_kernels():
@@ -21,3 +30,39 @@ def test_importing_simulate_loads_the_compiled_time_loop():
     code = "import sys; from chuteflow.unsteady import simulate; print('numba' in sys.modules, callable(simulate))"
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert result.stdout.split() == ["True", "True"]
+
+
+SCENARIO = {
+    "slope_deg": 26.0,
+    "basal_friction": "pouliquen",
+    "viscous": True,
+    "domain": {
+        "length_m": 0.1,
+        "width_m": 0.02,
+        "cells_x": 10,
+        "cells_y": 4,
+        "x_boundary": "closed",
+        "walls": "no-slip",
+    },
+    "initial": {"kind": "dam_break", "thickness_m": 0.005, "dam_position_m": 0.05},
+    "end_time_s": 0.05,
+    "output_interval_s": 0.025,
+}
+
+
+def test_a_run_written_at_once_is_the_file_chuteflow_simulate_writes_frame_by_frame(tmp_path):
+    """The pipeline's run files (RunFrames) and the command's (FrameFile): the same bytes, no
+    wall time in them, so a rerun gives the same file; the Dataset is what reading it gives.
+    """
+    path = tmp_path / "run.yaml"
+    path.write_text(yaml.safe_dump(SCENARIO))
+    scenario = scenario_from_mapping(SCENARIO)
+    frames = RunFrames(run(scenario), scenario)
+    frames.to_netcdf(tmp_path / "at_once.nc")
+    RunFrames(run(scenario), scenario).to_netcdf(tmp_path / "again.nc")
+    assert main(["simulate", str(path), "--out", str(tmp_path / "command.nc")]) == 0
+    written = (tmp_path / "at_once.nc").read_bytes()
+    assert written == (tmp_path / "again.nc").read_bytes() == (tmp_path / "command.nc").read_bytes()
+    xr.testing.assert_identical(xr.load_dataset(tmp_path / "at_once.nc", engine="scipy"), frames.dataset())
+    with pytest.raises(ValueError, match="engine = 'netcdf4'"):
+        frames.to_netcdf(tmp_path / "other.nc", engine="netcdf4")
