@@ -6,8 +6,9 @@ faces and the wall traction (4.11), (4.19)) and :mod:`.sources` (the implicit gr
 friction update of (2.4)–(2.6) and its midpoint step).  The arrays are the ghost-padded
 fields of :mod:`.boundaries`; the result arrays cover the interior cells.  ``cache=True``
 keeps the compiled code on disk beside this file, so only the first run after an install
-compiles (about 30 s of CPU on the shared two-core machine; later imports load it in about
-0.4 s).
+compiles (about 30 s of CPU on the shared two-core machine); later imports load it, and
+numba's import with the type registries it loads then is most of a run's start-up (0.8–1.0 s
+of CPU there).
 
 The flux sweeps are written so that the compiler can vectorise them: a line is swept in
 passes (reconstruct every cell, then the flux of every face, then each cell's difference),
