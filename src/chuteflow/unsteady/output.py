@@ -5,9 +5,10 @@ dimension, at cell centres; ``mass`` [kg, or kg m⁻¹ per metre of width in one
 and ``mass_in`` (cumulative mass in through the x-boundaries) on (time).  Attributes: the
 scenario (JSON), the package version, the step count and the wall time.
 
-:class:`FrameFile` writes and reads the file with scipy's netCDF 3 module alone, so that
-``chuteflow simulate`` does not import xarray and pandas (together about half of its start-up);
-xarray is imported by the functions that return or take a Dataset.
+A run has one file: :class:`FrameFile` writes it frame by frame as ``chuteflow simulate``
+computes them, :class:`RunFrames` all at once for the pipeline, both with scipy's netCDF 3
+module alone (so neither imports xarray and pandas, once about half of the command's start-up),
+and the bytes are the same.  xarray is imported by the functions that return or take a Dataset.
 """
 
 from __future__ import annotations
