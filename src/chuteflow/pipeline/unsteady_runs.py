@@ -2,9 +2,10 @@
 
 Each builder runs its case's scenario at the two :data:`RESOLUTIONS` and returns the runs as
 :class:`~chuteflow.unsteady.output.RunFrames`, written as the netCDF files of
-``chuteflow simulate``.  The tables that read them are built by :mod:`.unsteady`; kept apart,
-a run job imports neither pandas nor xarray, and editing a table's code does not rerun the
-runs (a job's code is the modules it imports).  The scenarios are :mod:`chuteflow.studies.claims`'.
+``chuteflow simulate``.  The tables that read them are built by
+:mod:`chuteflow.pipeline.unsteady`; kept apart, a run job imports neither pandas nor xarray,
+and editing a table's code does not rerun the runs (a job's code is the modules it imports).
+The scenarios come from :mod:`chuteflow.studies.claims`.
 """
 
 from collections.abc import Callable, Mapping
