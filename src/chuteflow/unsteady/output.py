@@ -3,16 +3,20 @@
 Variables: ``h`` [m], ``u``, ``v`` [m s⁻¹] on (time, y, x), or (time, x) in one
 dimension, at cell centres; ``mass`` [kg, or kg m⁻¹ per metre of width in one dimension]
 and ``mass_in`` (cumulative mass in through the x-boundaries) on (time).  Attributes: the
-scenario (JSON), the package version, the step count and the wall time.
+scenario (JSON) and the package version.
 
-A run has one file: :class:`FrameFile` writes it frame by frame as ``chuteflow simulate``
-computes them, :class:`RunFrames` all at once for the pipeline, both with scipy's netCDF 3
-module alone (so neither imports xarray and pandas, once about half of the command's start-up),
-and the bytes are the same.  xarray is imported by the functions that return or take a Dataset.
+A run has one file, which also holds ``steps`` (the steps taken since t = 0) on (time):
+:class:`FrameFile` writes it frame by frame as ``chuteflow simulate`` computes them,
+:class:`RunFrames` all at once for the pipeline, both with scipy's netCDF 3 module alone (so
+neither imports xarray and pandas, once about half of the command's start-up), and the bytes
+are those xarray writes for the same Dataset.  The Dataset :func:`simulate
+<chuteflow.unsteady.solver.simulate>` returns has the total step count and the wall time as
+attributes instead.  xarray is imported by the functions that return or take a Dataset.
 """
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -133,12 +137,15 @@ def _frame_variables(times, frames, net_inflow, steps, grid: Grid, scenario: Sce
 class FrameFile:
     """A netCDF 3 file the frames of a run go to as they are computed (memory does not grow with them).
 
-    The file is created with the first frame and an unlimited time dimension, with the
-    variables, attributes and format that xarray's scipy engine gives :func:`to_dataset`'s
-    Dataset; every later frame is appended as one record (the classic format keeps the
-    records of all time-dependent variables one after another at the end of the file), then the
-    record count in the header is updated, each followed by ``fsync``.  At every moment the file
-    is therefore a valid netCDF file of all completed frames, also after a SIGKILL.
+    The file is created with the first frame and an unlimited time dimension, byte for byte
+    the file xarray's scipy engine writes for the Dataset of those variables (the Dataset
+    :meth:`RunFrames.dataset` gives: each frame's step count as a variable, no wall time).
+    Every later frame is written as one record after the records the header counts (the classic
+    format keeps the records of all time-dependent variables one after another at the end of
+    the file), any bytes beyond it are cut, and then the record count in the header is updated,
+    each followed by ``fsync``.  At every moment the file is therefore a valid netCDF file of all
+    completed frames, also after a SIGKILL, and a record written but not yet counted when the
+    run was killed is overwritten by the next one after ``--resume``.
     """
 
     def __init__(self, path: Path, grid: Grid, scenario: Scenario):
@@ -150,6 +157,10 @@ class FrameFile:
                 if var.isrec
             ]
             self.records = reader._recs  # noqa: SLF001 (the record count of the header)
+            self.record_size = reader._recsize  # noqa: SLF001 (bytes per record)
+            self.records_start = _records_start(reader)
+        if sum(dtype.itemsize * math.prod(shape) for _, dtype, shape in self.layout) != self.record_size:
+            raise ValueError(f"{self.path}: its records are padded; a run's file has 8- and 4-byte values only")
 
     @classmethod
     def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> FrameFile:
@@ -181,14 +192,13 @@ class FrameFile:
         """Add ``frame`` as the next record: data first, then the record count, each made durable."""
         coords, data, _ = _one_frame(frame, self.grid, self.scenario)
         variables = {**coords, **data}
-        padded = len(self.layout) > 1
-        record = bytearray()
-        for name, dtype, shape in self.layout:
-            chunk = np.asarray(variables[name][1], dtype=dtype).reshape(shape).tobytes()
-            record += chunk + (b"\0" * (-len(chunk) % 4) if padded else b"")
+        record = b"".join(
+            np.asarray(variables[name][1], dtype=dtype).reshape(shape).tobytes() for name, dtype, shape in self.layout
+        )
         with open(self.path, "r+b") as stream:
-            stream.seek(0, os.SEEK_END)
+            stream.seek(self.records_start + self.records * self.record_size)
             stream.write(record)
+            stream.truncate()
             stream.flush()
             os.fsync(stream.fileno())
             self.records += 1
@@ -226,23 +236,35 @@ def _file_summary(variables: dict, seconds: float) -> dict:
 
 def _write_file(path: str | Path, coords: dict, data: dict, attrs: dict) -> None:
     """The netCDF file of :func:`_frame_variables`' variables at ``path``, with an unlimited time
-    dimension, in the format, attributes and fill values xarray's scipy engine gives their Dataset.
+    dimension: the bytes xarray's scipy engine writes for their Dataset (dimensions in the order
+    the variables use them, each float variable's ``_FillValue`` NaN of its own type after its
+    other attributes).
     """
+    variables = {**data, **coords}
+    dimensions = {}
+    for dims, values, _ in variables.values():
+        for axis, dim in enumerate((dims,) if isinstance(dims, str) else dims):
+            dimensions.setdefault(dim, None if dim == "time" else np.shape(values)[axis])
     with netcdf_file(path, "w", version=NETCDF_VERSION) as writer:
         writer._attributes.update(attrs)  # noqa: SLF001 (scipy's global attributes)
-        writer.createDimension("time", None)
-        for name in ("x", "y"):
-            if name in coords:
-                writer.createDimension(name, coords[name][1].size)
-        for name, (dims, values, variable_attrs) in {**data, **coords}.items():
-            dims = (dims,) if isinstance(dims, str) else dims
+        for dim, size in dimensions.items():
+            writer.createDimension(dim, size)
+        for name, (dims, values, variable_attrs) in variables.items():
             values = np.asarray(values)
-            variable = writer.createVariable(name, values.dtype, dims)
-            if values.dtype.kind == "f":
-                variable._FillValue = np.nan  # noqa: SLF001 (what xarray writes for floats)
+            variable = writer.createVariable(name, values.dtype, (dims,) if isinstance(dims, str) else dims)
             for key, value in variable_attrs.items():
                 setattr(variable, key, value)
+            if values.dtype.kind == "f":
+                variable._FillValue = values.dtype.type(np.nan)  # noqa: SLF001 (as xarray writes floats)
             variable[:] = values
+
+
+def _records_start(reader: netcdf_file) -> int:
+    """Offset of the first record in the file of a memory-mapped ``reader`` (the records of its
+    record variables are views into the map; the first variable's begins there).
+    """
+    start = reader._mm_buf.__array_interface__["data"][0]  # noqa: SLF001 (the map as an array)
+    return min(var.data.__array_interface__["data"][0] - start for var in reader.variables.values() if var.isrec)
 
 
 def _one_frame(frame: Frame, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:

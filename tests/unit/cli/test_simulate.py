@@ -14,8 +14,9 @@ from numba import config as numba_config
 
 from chuteflow.cli import main
 from chuteflow.cli import simulate as simulate_command
-from chuteflow.unsteady import SolverFailure, scenario_from_mapping, simulate, solver, summary
-from chuteflow.unsteady.grid import initial_state
+from chuteflow.unsteady import SolverFailure, load_scenario, scenario_from_mapping, simulate, solver, summary
+from chuteflow.unsteady.grid import Grid, initial_state
+from chuteflow.unsteady.output import FrameFile
 from chuteflow.unsteady.solver import Model
 
 SCENARIO = """\
@@ -245,3 +246,33 @@ def test_after_sigkill_the_file_is_readable_up_to_the_last_completed_frame(tmp_p
     with xr.open_dataset(out, engine="scipy") as ds:
         assert ds.sizes["time"] >= 2 and np.isfinite(ds["h"].values).all()
         assert np.allclose(ds["time"].values, 0.05 * np.arange(ds.sizes["time"]))
+
+
+@pytest.mark.parametrize("orphan", ["the next record", "half of it", "100 other bytes"])
+def test_resume_overwrites_what_a_kill_left_after_the_counted_records(tmp_path, orphan):
+    """A SIGKILL between writing a record and counting it (or in the middle of the record) leaves
+    bytes after the records the header counts; --resume writes the next frame over them.
+    """
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    whole, cut = tmp_path / "whole.nc", tmp_path / "cut.nc"
+    assert main(["simulate", str(scenario), "--out", str(whole)]) == 0
+    layout = FrameFile(whole, Grid.of(load_scenario(scenario).domain), load_scenario(scenario))
+    assert layout.records == 3
+    counted = layout.records_start + 2 * layout.record_size
+    data = bytearray(whole.read_bytes())
+    data[4:8] = (2).to_bytes(4, "big")
+    tail = {
+        "the next record": data[counted:],
+        "half of it": data[counted : counted + layout.record_size // 2],
+        "100 other bytes": bytes(range(100)),
+    }[orphan]
+    cut.write_bytes(bytes(data[:counted]) + bytes(tail))
+    with xr.open_dataset(cut, engine="scipy") as ds:
+        assert ds["time"].values.tolist() == [0.0, 0.025]
+    assert main(["simulate", str(scenario), "--out", str(cut), "--resume"]) == 0
+    assert cut.stat().st_size == whole.stat().st_size
+    with xr.open_dataset(cut, engine="scipy") as resumed, xr.open_dataset(whole, engine="scipy") as reference:
+        assert resumed["time"].values.tolist() == [0.0, 0.025, 0.05]
+        for name in ("h", "u", "v", "mass", "mass_in", "steps"):
+            assert np.allclose(resumed[name].values, reference[name].values, rtol=1e-12, atol=0.0), name

@@ -51,8 +51,8 @@ SCENARIO = {
 
 
 def test_a_run_written_at_once_is_the_file_chuteflow_simulate_writes_frame_by_frame(tmp_path):
-    """The pipeline's run files (RunFrames) and the command's (FrameFile): the same bytes, no
-    wall time in them, so a rerun gives the same file; the Dataset is what reading it gives.
+    """The pipeline's run files (RunFrames) and the command's (FrameFile): the same bytes, those
+    xarray writes for the Dataset, and no wall time in them, so a rerun gives the same file.
     """
     path = tmp_path / "run.yaml"
     path.write_text(yaml.safe_dump(SCENARIO))
@@ -61,8 +61,10 @@ def test_a_run_written_at_once_is_the_file_chuteflow_simulate_writes_frame_by_fr
     frames.to_netcdf(tmp_path / "at_once.nc")
     RunFrames(run(scenario), scenario).to_netcdf(tmp_path / "again.nc")
     assert main(["simulate", str(path), "--out", str(tmp_path / "command.nc")]) == 0
+    frames.dataset().to_netcdf(tmp_path / "xarray.nc", engine="scipy", unlimited_dims=["time"])
     written = (tmp_path / "at_once.nc").read_bytes()
     assert written == (tmp_path / "again.nc").read_bytes() == (tmp_path / "command.nc").read_bytes()
+    assert written == (tmp_path / "xarray.nc").read_bytes()  # what xarray's scipy engine writes
     xr.testing.assert_identical(xr.load_dataset(tmp_path / "at_once.nc", engine="scipy"), frames.dataset())
     with pytest.raises(ValueError, match="engine = 'netcdf4'"):
         frames.to_netcdf(tmp_path / "other.nc", engine="netcdf4")
