@@ -1,18 +1,18 @@
 """Time-dependent two-dimensional depth-averaged μ(I) flow: equations (3.7)–(3.9) with walls.
 
-``simulate(scenario)`` runs a scenario (a :class:`Scenario`, a mapping in the schema of
-:mod:`chuteflow.unsteady.scenario`, or the path of a YAML file) and returns an
-``xarray.Dataset``.  The modules, one job each: ``scenario`` (YAML → validated frozen
-dataclass), ``grid`` (cells and state), ``boundaries`` (ghost cells), ``flux``
-(central-upwind transport), ``viscous`` (the stress (3.1) and the wall traction (4.11)),
-``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the time
+``simulate(scenario)`` (:func:`chuteflow.unsteady.solver.simulate`) runs a scenario (a
+:class:`Scenario`, a mapping in the schema of :mod:`chuteflow.unsteady.scenario`, or the path of
+a YAML file) and returns an ``xarray.Dataset``.  The modules, one job each: ``scenario`` (YAML
+→ validated frozen dataclass), ``grid`` (cells and state), ``boundaries`` (ghost cells),
+``flux`` (central-upwind transport), ``viscous`` (the stress (3.1) and the wall traction
+(4.11)), ``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the time
 loop: Strang splitting of the sources around SSP-RK3), ``output`` (netCDF, Dataset, summary),
 ``stability`` (the linear dispersion relation) and ``kernels`` (their compiled loops); the
 ``chuteflow simulate`` command is :mod:`chuteflow.cli.simulate`.
 
 Importing the package loads neither the compiled kernels (numba) nor xarray, so that code
 which only reads or analyses runs (the table and figure jobs) does not pay for the compiler.
-The solver's names, :func:`simulate` among them, are imported from :mod:`.solver` when they are
+The solver's names, ``simulate`` among them, are imported from :mod:`.solver` when they are
 first used: ``from chuteflow.unsteady import simulate`` loads the compiled time loop, as
 importing a Fortran extension loads it, and xarray, whose Dataset it returns, so that the
 first run costs what the others do.
@@ -35,6 +35,11 @@ __all__ = [
 
 _SOLVER_NAMES = ("simulate", "SolverFailure", "ProgressCallback")
 """Names of :mod:`.solver` this package gives on first use (module docstring)."""
+
+
+def __dir__() -> list[str]:
+    """The module's names with the solver's it gives on first use (for ``dir`` and completion)."""
+    return sorted({*globals(), *_SOLVER_NAMES})
 
 
 def __getattr__(name: str):

@@ -68,3 +68,12 @@ def test_a_run_written_at_once_is_the_file_chuteflow_simulate_writes_frame_by_fr
     xr.testing.assert_identical(xr.load_dataset(tmp_path / "at_once.nc", engine="scipy"), frames.dataset())
     with pytest.raises(ValueError, match="engine = 'netcdf4'"):
         frames.to_netcdf(tmp_path / "other.nc", engine="netcdf4")
+
+
+def test_the_solver_names_are_listed_before_they_are_loaded():
+    code = (
+        "import sys, chuteflow.unsteady as u; "
+        "print({'simulate', 'SolverFailure'} <= set(dir(u)), 'numba' in sys.modules)"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.split() == ["True", "False"]
