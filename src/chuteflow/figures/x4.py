@@ -124,7 +124,8 @@ def animate(viscous: str, inviscid: str, path: str, fps: int) -> None:
     figure.set_layout_engine("none")
 
     canvas = figure.canvas
-    changing = [*meshes, label]
+    spines = [spine for axis in axes for spine in axis.spines.values()]
+    changing = [*meshes, *spines, label]  # left out of the background, drawn over the strips each frame
     for artist in changing:
         artist.set_visible(False)
     canvas.draw()
