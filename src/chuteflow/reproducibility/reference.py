@@ -25,13 +25,16 @@ class Tolerance:
     """|new − reference| ≤ absolute + relative·|reference| passes; ``None`` skips the column.
 
     With ``factor``, the values are compared by ratio instead: new and reference must have the
-    same sign and differ by at most that factor (zero matches only zero).  That is how error
-    estimates are compared: their size matters, however small, not their last digits.
+    same sign and differ by at most that factor (zero matches only zero), unless both are within
+    ``round_off`` of zero.  That is how error estimates are compared: their size matters, however
+    small, not their last digits; below ``round_off`` they are the last bits of a difference of
+    equal numbers (0 on one machine, 1.1e-16 on another), not an estimate.
     """
 
     absolute: float | None
     relative: float = 0.0
     factor: float | None = None
+    round_off: float = 0.0
 
     def describe(self) -> str:
         """The tolerance in words, for the drift report."""
@@ -48,19 +51,23 @@ class Tolerance:
             with np.errstate(divide="ignore", invalid="ignore"):
                 ratio = new / reference
             close = ((ratio > 0) & (ratio <= self.factor) & (ratio >= 1.0 / self.factor)) | (
-                (new == 0) & (reference == 0)
+                (np.abs(new) <= self.round_off) & (np.abs(reference) <= self.round_off)
             )
         return close | both_nan
 
+
+ROUND_OFF = 4 * float(np.finfo(np.float64).eps)
+"""Error estimates at most this far from zero are round-off (8.9e-16)."""
 
 TOLERANCES: tuple[tuple[str, Tolerance], ...] = (
     # Wall times differ from run to run and machine to machine.
     ("seconds*", Tolerance(None)),
     ("*_seconds", Tolerance(None)),
-    # Error estimates: their size is compared, however small, within a factor of 2. Observed
-    # orders computed from differences near round-off are noise.
-    ("error*", Tolerance(0.0, factor=2.0)),
-    ("*_error*", Tolerance(0.0, factor=2.0)),
+    # Error estimates: their size is compared, however small, within a factor of 2, down to a few
+    # units of double-precision round-off of O(1) numbers. Observed orders computed from
+    # differences near round-off are noise.
+    ("error*", Tolerance(0.0, factor=2.0, round_off=ROUND_OFF)),
+    ("*_error*", Tolerance(0.0, factor=2.0, round_off=ROUND_OFF)),
     ("observed_order", Tolerance(None)),
     ("abs_diff", Tolerance(1e-7)),
     # Iteration counts may change by one with the last bits of a residual.

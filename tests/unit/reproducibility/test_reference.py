@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from chuteflow.cli import main
-from chuteflow.reproducibility.reference import Tolerance, check, compare_tables, tolerance_for, update
+from chuteflow.reproducibility.reference import ROUND_OFF, Tolerance, check, compare_tables, tolerance_for, update
 
 TABLE = pd.DataFrame(
     {
@@ -77,7 +77,20 @@ def test_the_relative_tolerance_admits_small_proportional_changes(tables):
     TABLE.assign(u_hat=TABLE["u_hat"] * (1 + 5e-7)).to_csv(results / "profiles.csv", index=False)
     assert len(check(results, reference)) == 3
     assert tolerance_for("abs_diff") == Tolerance(1e-7)
-    assert tolerance_for("error_estimate") == Tolerance(0.0, factor=2.0)
+    assert tolerance_for("error_estimate") == Tolerance(0.0, factor=2.0, round_off=ROUND_OFF)
+
+
+def test_error_estimates_at_round_off_compare_equal(tables):
+    """An estimate of 0 on one machine is 1.1e-16 (half an ulp of 1) on another: both are round-off,
+    and 1e-12 against 0 (test above) is not.
+    """
+    results, reference = tables
+    TABLE.assign(error_estimate=[1e-12, 2e-12, 0.0]).to_csv(reference / "profiles.csv", index=False)
+    TABLE.assign(error_estimate=[1e-12, 2e-12, 1.1e-16]).to_csv(results / "profiles.csv", index=False)
+    assert check(results, reference) == []
+    TABLE.assign(error_estimate=[1e-12, 2e-12, 2 * ROUND_OFF]).to_csv(results / "profiles.csv", index=False)
+    (problem,) = check(results, reference)
+    assert "column 'error_estimate', row #3" in problem
 
 
 def test_missing_extra_and_reshaped_tables_fail(tables):
