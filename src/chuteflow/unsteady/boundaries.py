@@ -1,7 +1,8 @@
 """Ghost cells: the x-boundaries (periodic, closed, inflow/outflow) and the sidewalls.
 
 The state is padded with :data:`GHOSTS` cells on each side in x and, in two dimensions,
-in y, enough for the second-order reconstruction of :mod:`chuteflow.unsteady.flux`.
+in y: the boundary face's outer cell is reconstructed from five cells by the MP5 of
+:mod:`chuteflow.unsteady.flux`, which reach three cells beyond the domain.
 
 x-boundaries
     *periodic*: wrapped.  *closed*: mirrored with hū reversed (an impermeable end).
@@ -38,7 +39,7 @@ import numpy as np
 from chuteflow.unsteady import kernels
 
 GHOSTS = kernels.GHOSTS
-"""Ghost cells on each side: the reconstruction needs the neighbours' neighbours."""
+"""Ghost cells on each side: the outer cell of a boundary face and its two MP5 neighbours beyond it."""
 
 
 @dataclass(frozen=True)

@@ -11,20 +11,31 @@ The transport terms are, with g' = g cos ζ and χ = 1,
 and G the same with the roles of ū and v̄ exchanged.
 
 Reconstruction
-    Piecewise quadratic-upwind (κ = 1/3) in the primitive variables (h, ū, v̄), limited
-    with Koren's limiter (Koren 1993): with the one-sided differences Δ₋ = q_i − q_{i−1},
-    Δ₊ = q_{i+1} − q_i, the face values are
+    MP5 (Suresh & Huynh 1997) in the primitive variables (h, ū, v̄), cell by cell and
+    direction by direction: the fifth-order upwind-biased interpolant of five cells,
+
+    .. math:: q_{i+1/2}^{L} = (2q_{i-2} - 13q_{i-1} + 47q_i + 27q_{i+1} - 3q_{i+2})/60,
+
+    brought back into Suresh & Huynh's monotonicity-preserving interval (α = 4, the
+    curvatures limited by minmod of four) where it leaves it, and q_{i−1/2}^+ the mirror
+    image.  Unlike a TVD limiter it keeps smooth extrema: at 50 cells per wavelength of the
+    roll-wave benchmark of ``benchmarks/bench_peers.py`` its error against PyClaw's 4000-cell
+    reference was 1.0e-3, against 0.023 with the Koren-limited κ = 1/3 reconstruction used
+    before and 0.011 for PyClaw's own MC-limited scheme.  Next to a dry bed MP5 is not positivity preserving, so a cell with a dry cell
+    among itself and its two neighbours, or whose MP5 thickness would be negative on a face,
+    takes the Koren-limited κ = 1/3 reconstruction instead: with Δ₋ = q_i − q_{i−1},
+    Δ₊ = q_{i+1} − q_i,
 
     .. math:: q_{i+1/2}^- = q_i + \operatorname{minmod}(Δ_+,\ Δ_-,\ (Δ_- + 2Δ_+)/6),\quad
-              q_{i-1/2}^+ = q_i - \operatorname{minmod}(Δ_-,\ Δ_+,\ (Δ_+ + 2Δ_-)/6).
+              q_{i-1/2}^+ = q_i - \operatorname{minmod}(Δ_-,\ Δ_+,\ (Δ_+ + 2Δ_-)/6),
 
-    Where the fields are smooth the third term is taken, the unlimited κ = 1/3 scheme: third
-    order in space, whose leading error is dissipative, so the phase of a wave train is
-    much better kept than with a centred-slope (second-order) reconstruction; on the
-    roll-wave benchmark of ``benchmarks/bench_peers.py`` this cut the error at 50 cells per
-    wavelength from 0.10 to 0.023.  At extrema and fronts the value is the cell value
-    (first order).  A face value lies between the two neighbouring cell values, so it is
-    never negative.  The incline is flat (the slope enters only as the source g h sin ζ),
+    whose face values lie between the two neighbouring cell values, so h ≥ 0 on every face.
+    An MP5 face value may pass the two cell values by half a second difference (an
+    accepted extremum), which the time-step bound allows for (:func:`.kernels.time_step_rates`).
+    MP5 is fifth order for cell averages, but ū is (hū)/h of averages, which differs from the
+    average of ū by O(Δx²), so the flux divergence of a smooth flow, and a smooth run, are
+    second order, with an error constant far below the limited κ = 1/3 scheme's.
+    The incline is flat (the slope enters only as the source g h sin ζ),
     so the hydrostatic reconstruction of Kurganov & Petrova (2007) and Basilisk's
     ``saint-venant.h`` reduces to this one and there is no bed-slope term to balance: a
     uniform state has identical fluxes on every face and stays uniform to the last bit

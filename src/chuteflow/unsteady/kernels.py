@@ -1,14 +1,14 @@
 r"""Compiled (numba) loops of the time step: the x and y flux sweeps, the viscous stress, the sources.
 
-Each kernel is the per-cell form of the scheme its caller documents: :mod:`.flux`
-(Koren κ = 1/3 reconstruction and central-upwind flux), :mod:`.viscous` (the stress (3.1) on
-faces and the wall traction (4.11), (4.19)) and :mod:`.sources` (the implicit gravity and
-friction update of (2.4)–(2.6) and its midpoint step).  The arrays are the ghost-padded
-fields of :mod:`.boundaries`; the result arrays cover the interior cells.  ``cache=True``
-keeps the compiled code on disk beside this file, so only the first run after an install
-compiles (about 30 s of CPU on the shared two-core machine); later imports load it, and
-numba's import with the type registries it loads then is most of a run's start-up (0.8–1.0 s
-of CPU there).
+Each kernel is the per-cell form of the scheme its caller documents: :mod:`.flux` (MP5
+reconstruction, Koren's κ = 1/3 next to a dry bed, and the central-upwind flux),
+:mod:`.viscous` (the stress (3.1) on faces and the wall traction (4.11), (4.19)) and
+:mod:`.sources` (the implicit gravity and friction update of (2.4)–(2.6) and its midpoint
+step). The arrays are the ghost-padded fields of :mod:`.boundaries`; the result arrays cover
+the interior cells. ``cache=True`` keeps the compiled code on disk beside this file, so only
+the first run after an install compiles (about 30 s of CPU on the shared two-core machine);
+later imports load it, and numba's import with the type registries it loads then is most of a
+run's start-up (0.8–1.0 s of CPU there).
 
 The flux sweeps are written so that the compiler can vectorise them: a line is swept in
 passes (reconstruct every cell, then the flux of every face, then each cell's difference),
@@ -57,30 +57,86 @@ def _reconstruct(h0, h1, h2, n0, n1, n2, t0, t1, t2):
     return h1 - lh, n1 - ln, t1 - lt, h1 + rh, n1 + rn, t1 + rt
 
 
-@njit(cache=True, error_model="numpy")
-def _reconstruct_row(h, n, t, i):
-    """:func:`_reconstruct` of cell i of one line between its neighbours along it (``h``, ``n``, ``t``
-    the line's thickness and normal and tangential velocities).
-    """
-    return _reconstruct(h[i - 1], h[i], h[i + 1], n[i - 1], n[i], n[i + 1], t[i - 1], t[i], t[i + 1])
+@njit(cache=True, error_model="numpy", inline="always")
+def _minmod(a, b):
+    """minmod(a, b): the smaller in magnitude if a and b have one sign, else 0 (branch-free)."""
+    return 0.5 * (math.copysign(1.0, a) + math.copysign(1.0, b)) * min(abs(a), abs(b))
 
 
-@njit(cache=True, error_model="numpy")
-def _reconstruct_column(h, n, t, r, col):
-    """:func:`_reconstruct` of the padded cell (r, col) between its neighbours across the channel
-    (``n`` the normal velocity field v̄, ``t`` the tangential ū).
+@njit(cache=True, error_model="numpy", inline="always")
+def _mp5(a, b, c, d, e):
+    """The MP5 value on the face between c and d of the five cells a b c d e (:mod:`.flux`): the
+    fifth-order upwind-biased interpolant, kept by Suresh & Huynh's (1997) bounds with α = 4.
     """
-    return _reconstruct(
-        h[r - 1, col],
-        h[r, col],
-        h[r + 1, col],
-        n[r - 1, col],
-        n[r, col],
-        n[r + 1, col],
-        t[r - 1, col],
-        t[r, col],
-        t[r + 1, col],
+    linear = (2.0 * a - 13.0 * b + 47.0 * c + 27.0 * d - 3.0 * e) * (1.0 / 60.0)
+    curvature_minus, curvature, curvature_plus = a - 2.0 * b + c, b - 2.0 * c + d, c - 2.0 * d + e
+    plus = _minmod(
+        _minmod(4.0 * curvature - curvature_plus, 4.0 * curvature_plus - curvature), _minmod(curvature, curvature_plus)
     )
+    minus = _minmod(
+        _minmod(4.0 * curvature - curvature_minus, 4.0 * curvature_minus - curvature),
+        _minmod(curvature, curvature_minus),
+    )
+    upper_limit = c + 4.0 * (c - b)
+    median = 0.5 * (c + d) - 0.5 * plus
+    large_curvature = c + 0.5 * (c - b) + (4.0 / 3.0) * minus
+    low = max(min(min(c, d), median), min(min(c, upper_limit), large_curvature))
+    high = min(max(max(c, d), median), max(max(c, upper_limit), large_curvature))
+    return linear + _minmod(low - linear, high - linear)
+
+
+@njit(cache=True, error_model="numpy")
+def _mp5_faces(a, b, c, d, e, lower, upper):
+    """MP5 (:func:`_mp5`) on the lower and upper faces of each cell c[k] of a line, between its
+    neighbours a[k], b[k] before it and d[k], e[k] after it.
+    """
+    for k in range(lower.size):
+        lower[k] = _mp5(e[k], d[k], c[k], b[k], a[k])
+        upper[k] = _mp5(a[k], b[k], c[k], d[k], e[k])
+
+
+@njit(cache=True, error_model="numpy")
+def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
+    """The reconstructed (h, normal, tangential velocity) of the padded cells (r, c … c + m − 1),
+    m = ``lower.shape[1]``, on their lower faces (``lower[:, k]``, q_{i−1/2}^+) and upper faces
+    (``upper[:, k]``, q_{i+1/2}^−) along x (stencils along the row) or, ``across``, along y
+    (stencils along the column): MP5 (:func:`_mp5`), and Koren's κ = 1/3 (:func:`_reconstruct`)
+    for a cell whose MP5 thickness would be negative on a face or which has a dry cell among
+    itself and its neighbours (:mod:`.flux`).
+
+    The cells run along a row in both directions, so each pass is a loop over contiguous memory
+    (:func:`_mp5_faces`) with no dependence from one cell to the next, which the compiler vectorises.
+    """
+    w = lower.shape[1]
+    for p, q in ((0, h), (1, n), (2, t)):
+        if across:
+            _mp5_faces(
+                q[r - 2, c : c + w],
+                q[r - 1, c : c + w],
+                q[r, c : c + w],
+                q[r + 1, c : c + w],
+                q[r + 2, c : c + w],
+                lower[p],
+                upper[p],
+            )
+        else:
+            _mp5_faces(
+                q[r, c - 2 : c - 2 + w],
+                q[r, c - 1 : c - 1 + w],
+                q[r, c : c + w],
+                q[r, c + 1 : c + 1 + w],
+                q[r, c + 2 : c + 2 + w],
+                lower[p],
+                upper[p],
+            )
+    dr, dc = (1, 0) if across else (0, 1)
+    for k in range(lower.shape[1]):
+        j = c + k
+        before, after = (r - dr, j - dc), (r + dr, j + dc)
+        if min(lower[0, k], upper[0, k]) < 0.0 or min(h[before], h[r, j], h[after]) <= DRY:
+            lower[0, k], lower[1, k], lower[2, k], upper[0, k], upper[1, k], upper[2, k] = _reconstruct(
+                h[before], h[r, j], h[after], n[before], n[r, j], n[after], t[before], t[r, j], t[after]
+            )
 
 
 @njit(cache=True, error_model="numpy")
@@ -103,13 +159,6 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
 
 
 @njit(cache=True, error_model="numpy")
-def _face(h, n, t, i, g):
-    """The flux between cells i and i + 1 of one line, from the reconstruction."""
-    upper, lower = _reconstruct_row(h, n, t, i), _reconstruct_row(h, n, t, i + 1)
-    return _central_upwind(upper[3], upper[4], upper[5], lower[0], lower[1], lower[2], g)
-
-
-@njit(cache=True, error_model="numpy")
 def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, last):
     """Rows ``first … last − 1`` of :func:`x_sweep`: add −∂F/∂x to ``rate`` (3, ny, nx) from the
     padded fields; per row, the largest x-face speed into ``speeds`` and the mass flux through
@@ -125,12 +174,7 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, la
     work = np.empty((10, nx + 2))
     lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
     for j in range(first, last):
-        hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
-        for c in range(nx + 2):  # the padded cells ghosts − 1 … ghosts + nx
-            i = ghosts - 1 + c
-            lower[0, c], lower[1, c], lower[2, c], upper[0, c], upper[1, c], upper[2, c] = _reconstruct_row(
-                hr, ur, vr, i
-            )
+        _reconstruct_cells(h, u, v, row0 + j, ghosts - 1, False, lower, upper)  # padded cells ghosts − 1 … ghosts + nx
         for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
             flux[0, k], flux[1, k], flux[2, k], speed[k] = _central_upwind(
                 upper[0, k], upper[1, k], upper[2, k], lower[0, k + 1], lower[1, k + 1], lower[2, k + 1], g
@@ -157,17 +201,11 @@ def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     lower = np.empty((3, width))
     upper = np.empty((2, 3, width))
     flux = np.empty((2, 3, width))
-    for i in range(width):
-        col, r = ghosts + first + i, ghosts - 1
-        _, _, _, upper[1, 0, i], upper[1, 1, i], upper[1, 2, i] = _reconstruct_column(h, v, u, r, col)
-        speeds[first + i] = 0.0
+    _reconstruct_cells(h, v, u, ghosts - 1, ghosts + first, True, lower, upper[1])
+    speeds[first:last] = 0.0
     for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
-        r, current, below = ghosts + m, m % 2, 1 - m % 2
-        for i in range(width):
-            col = ghosts + first + i
-            lower[0, i], lower[1, i], lower[2, i], upper[current, 0, i], upper[current, 1, i], upper[current, 2, i] = (
-                _reconstruct_column(h, v, u, r, col)
-            )
+        current, below = m % 2, 1 - m % 2
+        _reconstruct_cells(h, v, u, ghosts + m, ghosts + first, True, lower, upper[current])
         for i in range(width):
             flux[current, 0, i], flux[current, 1, i], flux[current, 2, i], speed = _central_upwind(
                 upper[below, 0, i], upper[below, 1, i], upper[below, 2, i], lower[0, i], lower[1, i], lower[2, i], g
@@ -406,7 +444,7 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
 PERIODIC, CLOSED, INFLOW = 0, 1, 2
 """x-boundary kinds as :func:`pad_primitive` takes them."""
 
-GHOSTS = 2
+GHOSTS = 3
 """GHOSTS of :mod:`.boundaries`, as a compile-time constant."""
 
 NEWTON_ITERATIONS = 40
@@ -486,9 +524,13 @@ def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
     """
     ny = rate.shape[1]
     i = ghosts - 1
+    lower, upper = np.empty((3, 2)), np.empty((3, 2))
     for j in range(ny):
-        hr, ur, vr = h[row0 + j], u[row0 + j], v[row0 + j]
-        mass, normal, tangential, _ = _face(hr, ur, vr, i, g)
+        hr, ur = h[row0 + j], u[row0 + j]
+        _reconstruct_cells(h, u, v, row0 + j, i, False, lower, upper)
+        mass, normal, tangential, _ = _central_upwind(
+            upper[0, 0], upper[1, 0], upper[2, 0], lower[0, 1], lower[1, 1], lower[2, 1], g
+        )
         boundary = hr[i] * ur[i]
         rate[0, j, 0] += (boundary - mass) / dx
         rate[1, j, 0] += (boundary * ur[i] + 0.5 * g * hr[i] * hr[i] - normal) / dx
@@ -522,6 +564,36 @@ def rate(
     return speeds_x.max(), speed_y
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _face_speed(h0, h1, h2, h3, n0, n1, n2, n3, g_normal):
+    """A bound of the one-sided speeds |normal velocity| + √(g' h) of both reconstructed states on
+    the face between cells 1 and 2 of the line 0 1 2 3 (thicknesses h, normal velocities n).
+
+    A Koren value lies between the face's two cells.  An MP5 value (:func:`_mp5`) lies between
+    its two Suresh–Huynh bounds, and both lie between those two cells and the median
+    ½(c + d) − ½ d^{M4}, |d^{M4}| at most the second difference of its own cell: so it passes
+    the two cells' values by at most half that second difference.  A state of a cell with a dry
+    cell among itself and its neighbours is Koren's (:func:`_reconstruct_cells`).
+    """
+    velocity, thickness = max(abs(n1), abs(n2)), max(h1, h2)
+    speed = velocity + math.sqrt(g_normal * thickness)
+    if min(h0, h1, h2) > DRY:  # cell 1's upper face may be MP5's
+        speed = max(
+            speed,
+            velocity
+            + 0.5 * abs(n0 - 2.0 * n1 + n2)
+            + math.sqrt(g_normal * (thickness + 0.5 * abs(h0 - 2.0 * h1 + h2))),
+        )
+    if min(h1, h2, h3) > DRY:  # cell 2's lower face may be MP5's
+        speed = max(
+            speed,
+            velocity
+            + 0.5 * abs(n1 - 2.0 * n2 + n3)
+            + math.sqrt(g_normal * (thickness + 0.5 * abs(h1 - 2.0 * h2 + h3))),
+        )
+    return speed
+
+
 @njit(cache=True, error_model="numpy")
 def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last):
     """(a_x, a_y, the worst Σ_faces H^{3/2}/(Δ² h)) over the interior rows ``first … last − 1`` of
@@ -538,7 +610,11 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
     for row in range(row0 + first, row0 + last):
         left = _face_power(h[row, g - 1], h[row, g]) if nu > 0.0 else 0.0
         for i in range(g, nxp - g + 1):
-            speed = max(abs(u[row, i - 1]), abs(u[row, i])) + math.sqrt(g_normal * max(h[row, i - 1], h[row, i]))
+            speed = _face_speed(
+                h[row, i - 2], h[row, i - 1], h[row, i], h[row, i + 1],
+                u[row, i - 2], u[row, i - 1], u[row, i], u[row, i + 1],
+                g_normal,
+            )  # fmt: skip
             speed_x = max(speed_x, speed)
             if nu > 0.0 and i < nxp - g:
                 right = _face_power(h[row, i], h[row, i + 1])
@@ -554,9 +630,11 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
             last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row
             for face in range(row, last_face + 1):
                 for i in range(g, nxp - g):
-                    speed = max(abs(v[face - 1, i]), abs(v[face, i])) + math.sqrt(
-                        g_normal * max(h[face - 1, i], h[face, i])
-                    )
+                    speed = _face_speed(
+                        h[face - 2, i], h[face - 1, i], h[face, i], h[face + 1, i],
+                        v[face - 2, i], v[face - 1, i], v[face, i], v[face + 1, i],
+                        g_normal,
+                    )  # fmt: skip
                     speed_y = max(speed_y, speed)
     return speed_x, speed_y, worst
 
@@ -566,10 +644,10 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu, threads):
     """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell) from the padded primitive fields.
 
     a_x bounds the one-sided speeds |ū| + √(g' h) of the reconstructed states on every x-face
-    by max(|ū_i|, |ū_{i+1}|) + √(g' max(h_i, h_{i+1})) of its two cells, since each
-    reconstructed value lies between the two cell values (:mod:`.flux`); the larger of the two
-    cells' |ū| + √(g' h) is not a bound, as a face state can pair one cell's ū with the other's
-    h.  a_y likewise.  The second number is the viscous bound of
+    by :func:`_face_speed` of the face's two cells and their outer neighbours (an MP5 value
+    may pass the two cell values by half a second difference, :mod:`.flux`); the larger of the
+    two cells' |ū| + √(g' h) is not a bound, as a face state can pair one cell's ū with the
+    other's h.  a_y likewise.  The second number is the viscous bound of
     :func:`.viscous.viscous_time_step` (0 if ν = 0).  Blocks of rows in parallel
     (:func:`_time_step_rows`).
     """

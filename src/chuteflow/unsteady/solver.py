@@ -29,8 +29,7 @@ round-off).
 
 Time step
     Δt = cfl / (a_x/Δx + a_y/Δy), a_x, a_y bounds of the one-sided speeds of the reconstructed
-    face states, max(|ū_i|, |ū_{i+1}|) + √(g' max(h_i, h_{i+1})) over the faces
-    (:func:`.kernels.time_step_rates`), reduced where needed so that
+    face states from the cells around each face (:func:`.kernels.time_step_rates`), reduced where needed so that
     the Courant number plus Δt/Δt_ν (the viscous limit of
     :mod:`chuteflow.unsteady.viscous`) is at most 1, and capped by the next output time.
     If a stage produces h < 0, a non-finite value, or speeds for which Δt breaks the

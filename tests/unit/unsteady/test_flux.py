@@ -71,7 +71,7 @@ def test_periodic_run_conserves_mass_and_downslope_momentum(two_dimensional):
 
 
 def test_reflected_state_gives_reflected_rate_exactly():
-    """The scheme is symmetric under x → −x: reflecting h, ū → −ū (the Koren limiter and the
+    """The scheme is symmetric under x → −x: reflecting h, ū → −ū (the MP5 and Koren stencils and the
     one-sided speeds a± of the module docstring exchange sides) reflects the mass rate and
     reverses the momentum rate, bit for bit.
     """
@@ -136,11 +136,17 @@ def test_forward_euler_at_courant_half_keeps_thickness_nonnegative(two_dimension
         assert thickness.min() >= -4 * EPS * q[0].max()
 
 
+def face_bound(q):
+    """B(q) on the faces i + 1/2 of a periodic line (the docstring below)."""
+    second = np.abs(np.roll(q, 1) - 2 * q + np.roll(q, -1))
+    return np.maximum(np.abs(q), np.abs(np.roll(q, -1))) + 0.5 * np.maximum(second, np.roll(second, -1))
+
+
 def test_speed_is_the_largest_characteristic_speed():
     """The returned speed is max over the faces of max(a⁺, −a⁻), a± = max/min(ū ± c) with c = √(g'h)
-    (module docstring): it is |ū| + c where that is largest over a plateau of cells, and, the face
-    values lying between the two cells' values, it never exceeds max(|ū_i|, |ū_{i+1}|) + √(g' max(h_i, h_{i+1}))
-    over the faces.
+    (module docstring): it is |ū| + c where that is largest over a plateau of cells, and, a face
+    value passing the two cells' values by at most half a second difference, it never exceeds
+    B(ū) + √(g' B(h)) over the faces, B(q) = max(|q_i|, |q_{i+1}|) + ½ max(|δ²q_i|, |δ²q_{i+1}|).
     """
     h = np.array([0.004, 0.002, 0.003, 0.006, 0.006, 0.006, 0.006, 0.001, 0.005, 0.002])
     u = np.array([0.3, -0.5, 0.1, -0.8, -0.8, -0.8, -0.8, 0.2, 0.6, 0.0])
@@ -153,7 +159,7 @@ def test_speed_is_the_largest_characteristic_speed():
         _, speed, _, _ = divergence(q, 0.01, 1.0, False)
         h = q[0, 0]
         u = np.divide(q[1, 0], h, out=np.zeros_like(h), where=h > 0)
-        faces = np.maximum(np.abs(u), np.abs(np.roll(u, -1))) + np.sqrt(G_NORMAL * np.maximum(h, np.roll(h, -1)))
+        faces = face_bound(u) + np.sqrt(G_NORMAL * face_bound(h))
         assert speed <= faces.max() * (1 + 2 * EPS)
 
 
@@ -164,8 +170,8 @@ def _cell_averages(f, n):
 
 
 def test_divergence_of_a_smooth_periodic_flow_converges_at_second_order():
-    """Module docstring, Reconstruction: the κ = 1/3 reconstruction is third order where smooth and
-    first order at extrema, where the limiter takes the cell value; so −∂F/∂x of a smooth periodic
+    """Module docstring, Reconstruction: MP5 keeps its fifth order at smooth extrema, but ū is
+    (hū)/h of cell averages, O(Δx²) from the average of ū; so −∂F/∂x of a smooth periodic
     flow converges at second order in the mean (L¹) against the exact cell average
     (F(x_{i−1/2}) − F(x_{i+1/2}))/Δx, for the mass and the momentum flux.
     """

@@ -179,7 +179,8 @@ def test_face_powers_are_bounded_by_the_thinner_cell():
     h_row = np.array([[0.01, 0.0, 1e-6, 0.01, 0.02, 1e-9, 0.005, 0.0, 0.0, 0.003]])
     h, _, _ = padded(h_row, np.zeros_like(h_row), np.zeros_like(h_row), False)
     x_faces, _ = face_powers(h, False)
-    left, right = h[0, 1:-2], h[0, 2:-1]
+    g = kernels.GHOSTS
+    left, right = h[0, g - 1 : -g], h[0, g : -g + 1]
     np.testing.assert_allclose(x_faces[0], (2 * left * right / np.maximum(left + right, 1e-300)) ** 1.5, rtol=4 * EPS)
     assert np.all(x_faces[0] <= 2**1.5 * np.minimum(left, right) ** 1.5 * (1 + 4 * EPS))
     assert np.all(x_faces[0][np.minimum(left, right) == 0.0] == 0.0)
