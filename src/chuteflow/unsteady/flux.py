@@ -11,8 +11,8 @@ The transport terms are, with g' = g cos ζ and χ = 1,
 and G the same with the roles of ū and v̄ exchanged.
 
 Reconstruction
-    MP5 (Suresh & Huynh 1997) in the primitive variables (h, ū, v̄), cell by cell and
-    direction by direction: the fifth-order upwind-biased interpolant of five cells,
+    MP5 (Suresh & Huynh 1997) in the primitive variables (h, ū, v̄), cell by cell and direction
+    by direction: the fifth-order upwind-biased interpolant of five cells,
 
     .. math:: q_{i+1/2}^{L} = (2q_{i-2} - 13q_{i-1} + 47q_i + 27q_{i+1} - 3q_{i+2})/60,
 
@@ -21,10 +21,10 @@ Reconstruction
     image.  Unlike a TVD limiter it keeps smooth extrema: at 50 cells per wavelength of the
     roll-wave benchmark of ``benchmarks/bench_peers.py`` its error against PyClaw's 4000-cell
     reference was 1.0e-3, against 0.023 with the Koren-limited κ = 1/3 reconstruction used
-    before and 0.011 for PyClaw's own MC-limited scheme.  Next to a dry bed MP5 is not positivity preserving, so a cell with a dry cell
-    among itself and its two neighbours, or whose MP5 thickness would be negative on a face,
-    takes the Koren-limited κ = 1/3 reconstruction instead: with Δ₋ = q_i − q_{i−1},
-    Δ₊ = q_{i+1} − q_i,
+    before and 0.011 for PyClaw's own MC-limited scheme.  Next to a dry bed MP5 is not
+    positivity preserving, so a cell with a dry cell among itself and its two neighbours, or
+    whose MP5 thickness would be negative on a face, takes the Koren-limited κ = 1/3
+    reconstruction instead: with Δ₋ = q_i − q_{i−1}, Δ₊ = q_{i+1} − q_i,
 
     .. math:: q_{i+1/2}^- = q_i + \operatorname{minmod}(Δ_+,\ Δ_-,\ (Δ_- + 2Δ_+)/6),\quad
               q_{i-1/2}^+ = q_i - \operatorname{minmod}(Δ_-,\ Δ_+,\ (Δ_+ + 2Δ_-)/6),
