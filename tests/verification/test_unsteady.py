@@ -109,6 +109,39 @@ def test_dam_break_keeps_h_non_negative_and_conserves_mass(dam_breaks):
 # (b) steady uniform flow stays steady -----------------------------------------------------
 
 
+@pytest.mark.parametrize("phase_deg", [-90.0, 90.0])
+def test_a_film_almost_dry_in_its_troughs_keeps_h_non_negative_at_cfl_one_half(phase_deg):
+    """A wet layer whose troughs are 1e-9 m thin, its flow converging on them or leaving them: MP5
+    alone gave faces 10⁴ times thicker than such a cell, and the 90° run failed after ten halvings
+    of its step; with the positivity budget of the reconstruction (:mod:`.flux`) both run through.
+    """
+    film = simulate(
+        {
+            "slope_deg": 26.0,
+            "viscous": False,
+            "basal_friction": {"coulomb_deg": 20.0},
+            "cfl": 0.5,
+            "domain": {"length_m": 0.1, "cells_x": 200, "x_boundary": "periodic"},
+            "initial": {
+                "kind": "uniform",
+                "thickness_m": 1e-3,
+                "velocity_m_s": 0.0,
+                "perturbation": {
+                    "amplitude": 0.999999,
+                    "wavelength_m": 0.05,
+                    "velocity_amplitude_m_s": 1.0,
+                    "velocity_phase_deg": phase_deg,
+                },
+            },
+            "end_time_s": 0.2,
+            "output_interval_s": 0.1,
+        }
+    )
+    h = film["h"].values
+    assert np.isfinite(h).all() and h.min() >= 0.0
+    assert abs(film["mass"].values[-1] / film["mass"].values[0] - 1.0) < 1e-13
+
+
 def test_steady_uniform_flow_stays_uniform_in_one_dimension():
     ds = periodic_uniform(0.005, 32, 0.5)
     u0 = TABLE1.uniform_velocity_m_s(26.0, 0.005)

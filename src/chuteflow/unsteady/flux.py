@@ -21,15 +21,21 @@ Reconstruction
     image.  Unlike a TVD limiter it keeps smooth extrema: at 50 cells per wavelength of the
     roll-wave benchmark of ``benchmarks/bench_peers.py`` its error against PyClaw's 4000-cell
     reference was 1.0e-3, against 0.023 with the Koren-limited κ = 1/3 reconstruction used
-    before and 0.011 for PyClaw's own MC-limited scheme.  Next to a dry bed MP5 is not
-    positivity preserving, so a cell with a dry cell among itself and its two neighbours, or
-    whose MP5 thickness would be negative on a face, takes the Koren-limited κ = 1/3
-    reconstruction instead: with Δ₋ = q_i − q_{i−1}, Δ₊ = q_{i+1} − q_i,
+    before and 0.011 for PyClaw's own MC-limited scheme.  MP5 alone does not keep h ≥ 0 (see
+    Flux), so a cell with a dry cell among itself and its two neighbours, or whose MP5
+    thickness would be negative on a face, takes the Koren-limited κ = 1/3 reconstruction
+    instead, and where MP5's two face thicknesses sum to more than 2.5 h̄_i they are moved
+    towards Koren's just far enough to sum to 2.5 h̄_i (the velocities keep MP5's).  Koren's,
+    with Δ₋ = q_i − q_{i−1}, Δ₊ = q_{i+1} − q_i, are
 
     .. math:: q_{i+1/2}^- = q_i + \operatorname{minmod}(Δ_+,\ Δ_-,\ (Δ_- + 2Δ_+)/6),\quad
               q_{i-1/2}^+ = q_i - \operatorname{minmod}(Δ_-,\ Δ_+,\ (Δ_+ + 2Δ_-)/6),
 
-    whose face values lie between the two neighbouring cell values, so h ≥ 0 on every face.
+    which lie between the two neighbouring cell values, so h ≥ 0 on every face, and whose two
+    face thicknesses sum to at most 2.5 h̄_i (the two limited offsets differ by at most half the
+    smaller one-sided difference, which is at most h̄_i).  On the 1-D dam break this budget
+    costs MP5 some of its gain in the thin tip (L1 1.77e-4 at 1600 cells, against 1.51e-4
+    without it and Koren's 3.41e-4) and gives the guarantee below.
     An MP5 face value may pass the two cell values by half a second difference (an
     accepted extremum), which the time-step bound allows for (:func:`.kernels.time_step_rates`).
     MP5 is fifth order for cell averages, but ū is (hū)/h of averages, which differs from the
@@ -48,11 +54,16 @@ Flux
 
     .. math:: F = \frac{a^+ F(q^-) - a^- F(q^+) + a^+ a^-(q^+ - q^-)}{a^+ - a^-}.
 
-    With face values h ≥ 0 a forward-Euler stage keeps h ≥ 0 under the Courant condition
-    Δt (max a_x/Δx + max a_y/Δy) ≤ 1/2: the argument of Kurganov & Petrova (2007,
-    Theorem 2.1), with the cell average split between the x and y updates in proportion
-    to their Courant numbers.  It holds for ``cfl`` ≤ 0.5; for larger values the time loop
-    retries a step with half the Δt if h < 0.
+    A forward-Euler stage keeps h ≥ 0 under the Courant condition
+    σ = Δt (max a_x/Δx + max a_y/Δy) ≤ 0.4: in the new h̄_i the coefficients of the
+    neighbours' face values are ≥ 0 and those of the cell's own two, h_{i−1/2}^+ and
+    h_{i+1/2}^−, at least −Δt a/Δx each (the argument of Kurganov & Petrova 2007, Theorem
+    2.1), so h̄_i^{n+1} ≥ h̄_i − σ(h_{i−1/2}^+ + h_{i+1/2}^−) ≥ 0 when the face thicknesses are
+    ≥ 0 and sum to at most 2.5 h̄_i, as the reconstruction above ensures (in two dimensions the
+    cell average is split between the x and y updates in proportion to their Courant
+    numbers).  A linear reconstruction has the sum 2 h̄_i, hence the 1/2 of the paper; MP5's
+    can be far larger next to a nearly dry cell.  It holds for ``cfl`` ≤ 0.4; for larger
+    values the time loop retries a step with half the Δt if h < 0.
     The tangential momentum is carried by the mass flux and upwinded by its sign, the
     contact (shear) wave of the HLLC solver.  The plain central-upwind flux would
     instead diffuse the tangential velocity with a numerical viscosity ≈ c Δy, which

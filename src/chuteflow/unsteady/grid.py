@@ -47,9 +47,11 @@ class Grid:
     @property
     def working_bytes(self) -> int:
         """The memory a time step needs: :data:`WORKING_ARRAYS` float64 arrays of the padded grid."""
-        ghosts = 4
-        rows = self.ny + ghosts if self.two_dimensional else 1
-        return WORKING_ARRAYS * 8 * rows * (self.nx + ghosts)
+        from chuteflow.unsteady.kernels import GHOSTS  # the solver's caller has loaded it; a grid alone does not
+
+        padding = 2 * GHOSTS
+        rows = self.ny + padding if self.two_dimensional else 1
+        return WORKING_ARRAYS * 8 * rows * (self.nx + padding)
 
     def check_memory(self) -> None:
         """Refuse, before anything is allocated, a grid whose arrays would not fit in the available memory."""

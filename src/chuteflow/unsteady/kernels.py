@@ -85,6 +85,12 @@ def _mp5(a, b, c, d, e):
     return linear + _minmod(low - linear, high - linear)
 
 
+POSITIVITY_BUDGET = 2.5
+"""The most the two face thicknesses of a cell may sum to, in units of its own, for a
+forward-Euler stage to keep it h ≥ 0 at Courant number 1/2.5 = 0.4 (:mod:`.flux`); Koren's
+κ = 1/3 faces never sum to more."""
+
+
 @njit(cache=True, error_model="numpy")
 def _mp5_faces(a, b, c, d, e, lower, upper):
     """MP5 (:func:`_mp5`) on the lower and upper faces of each cell c[k] of a line, between its
@@ -102,7 +108,9 @@ def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
     (``upper[:, k]``, q_{i+1/2}^−) along x (stencils along the row) or, ``across``, along y
     (stencils along the column): MP5 (:func:`_mp5`), and Koren's κ = 1/3 (:func:`_reconstruct`)
     for a cell whose MP5 thickness would be negative on a face or which has a dry cell among
-    itself and its neighbours (:mod:`.flux`).
+    itself and its neighbours.  Where MP5's two face thicknesses sum to more than
+    :data:`POSITIVITY_BUDGET` times the cell's, they are moved towards Koren's (whose sum is
+    within it) just far enough to meet it; the velocities keep MP5's (:mod:`.flux`).
 
     The cells run along a row in both directions, so each pass is a loop over contiguous memory
     (:func:`_mp5_faces`) with no dependence from one cell to the next, which the compiler vectorises.
@@ -133,10 +141,16 @@ def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
     for k in range(lower.shape[1]):
         j = c + k
         before, after = (r - dr, j - dc), (r + dr, j + dc)
-        if min(lower[0, k], upper[0, k]) < 0.0 or min(h[before], h[r, j], h[after]) <= DRY:
-            lower[0, k], lower[1, k], lower[2, k], upper[0, k], upper[1, k], upper[2, k] = _reconstruct(
-                h[before], h[r, j], h[after], n[before], n[r, j], n[after], t[before], t[r, j], t[after]
-            )
+        low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h[r, j]
+        usable = min(low, high) >= 0.0 and min(h[before], h[r, j], h[after]) > DRY
+        if usable and low + high <= budget:
+            continue
+        koren = _reconstruct(h[before], h[r, j], h[after], n[before], n[r, j], n[after], t[before], t[r, j], t[after])
+        if usable:  # over budget, which Koren's sum is not: move h towards Koren's
+            share = (budget - koren[0] - koren[3]) / (low + high - koren[0] - koren[3])
+            lower[0, k], upper[0, k] = koren[0] + share * (low - koren[0]), koren[3] + share * (high - koren[3])
+        else:
+            lower[0, k], lower[1, k], lower[2, k], upper[0, k], upper[1, k], upper[2, k] = koren
 
 
 @njit(cache=True, error_model="numpy")

@@ -39,7 +39,7 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
       [y1_m]: 0.1              #   (default: the whole width)
     end_time_s: 5.0            # > 0
     output_interval_s: 0.05    # in (0, end_time_s]
-    [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.5 guarantees h ≥ 0
+    [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.4 guarantees h ≥ 0
 
 Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
 :func:`~chuteflow.base.checks.number_as_written`).  A grid whose arrays would not fit in the available memory is refused

@@ -118,21 +118,42 @@ def test_shear_flow_has_no_flux_across_y_faces():
     assert speed_y == pytest.approx(math.sqrt(G_NORMAL * 0.005), rel=EPS)
 
 
+def thin_and_thick_states(rng, ny, nx, two_dimensional, count):
+    """Wet states where MP5's face thicknesses can sum to far more than twice a cell's: thicknesses
+    log-uniform over 1e-9–1e-2 m side by side, and a smooth valley almost dry at its bottom under
+    a diverging flow, both at Froude numbers of several.
+    """
+    x = np.arange(nx) - (nx - 1) / 2
+    for k in range(count):
+        if k % 2:
+            h = 10.0 ** rng.uniform(-9.0, -2.0, (ny, nx))
+            u = rng.normal(0.0, 3.0, (ny, nx))
+        else:
+            bottom = 10.0 ** rng.uniform(-9.0, -4.0)
+            h = np.tile(bottom + rng.uniform(1e-4, 1e-2) * (x - rng.uniform(-0.5, 0.5)) ** 2, (ny, 1))
+            u = np.tile(rng.uniform(0.1, 5.0) * np.tanh(x / rng.uniform(0.5, 3.0)), (ny, 1))
+        yield state(h, u, rng.normal(0.0, 3.0, (ny, nx)) if two_dimensional else None)
+
+
 @pytest.mark.parametrize("two_dimensional", [False, True], ids=["1d", "2d"])
-def test_forward_euler_at_courant_half_keeps_thickness_nonnegative(two_dimensional):
-    """Module docstring, Flux: with face values h ≥ 0, a forward-Euler stage keeps h ≥ 0 under
-    Δt (max a_x/Δx + max a_y/Δy) ≤ 1/2 (Kurganov & Petrova 2007, Theorem 2.1), a_x, a_y the
-    returned face speeds; here for states with dry cells next to fast wet ones.
+def test_forward_euler_at_courant_0_4_keeps_thickness_nonnegative(two_dimensional):
+    """Module docstring, Flux: a forward-Euler stage at σ = Δt (a_x/Δx + a_y/Δy) = 0.4, a_x, a_y the
+    solver's bounds of the face speeds (:func:`.kernels.time_step_rates`), keeps h ≥ 0: for states
+    with dry cells next to fast wet ones (Koren's faces), and for wet thin and thick cells side by
+    side, where MP5 alone left h < 0 in one state of seven (its faces next to a cell of 2e-10 m
+    were 10⁴ times thicker than the cell) until cells past the 2.5 h̄ budget took Koren's faces.
     """
     rng = np.random.default_rng(5)
-    ny, nx = (6, 8) if two_dimensional else (1, 8)
+    ny, nx = (6, 10) if two_dimensional else (1, 10)
     dx, dy = 0.01, 0.007
-    for _ in range(40):
-        q = random_state(rng, ny, nx, two_dimensional, dry_fraction=0.5)
-        q[1:] *= 6.0  # Froude numbers of several: the outflow of a cell is what empties it
-        rate, speed_x, speed_y, _ = divergence(q, dx, dy, two_dimensional)
-        dt = 0.5 / (speed_x / dx + speed_y / dy)
-        thickness = q[0] + dt * rate[0]
+    bounds = Boundaries("periodic", two_dimensional, G_NORMAL)
+    faster = [[[1.0]], [[6.0]], [[6.0]]]  # Froude numbers of several: the outflow of a cell is what empties it
+    dry = [random_state(rng, ny, nx, two_dimensional, dry_fraction=0.5) * faster for _ in range(40)]
+    for q in [*dry, *thin_and_thick_states(rng, ny, nx, two_dimensional, 400)]:
+        padded = pad(q, bounds)
+        rate, *_ = flux_divergence(*padded, dx, dy, two_dimensional, G_NORMAL)
+        speeds, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
+        thickness = q[0] + 0.4 / speeds * rate[0]
         assert thickness.min() >= -4 * EPS * q[0].max()
 
 
