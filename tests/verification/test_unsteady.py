@@ -93,8 +93,11 @@ def test_dam_break_converges_to_the_exact_solution(dam_breaks):
     mass_in_window = DAM.thickness(x, DAM_TIME)[window].sum() * (1.2 / DAM_GRIDS[-1])
     assert errors[-1] / mass_in_window < 2e-3, errors
     assert np.all(orders > 0.8), f"observed L1 orders {orders}"
-    assert front_errors[0] > max(front_errors[1:]), front_errors  # below two cells, where the finer
-    # grids' fronts are, the front's snap to a cell centre decides which of them is nearer
+    # The finer grids' fronts lie within two of their cells of the exact one (0.3 and 2.6 mm with
+    # 3 and 1.5 mm cells), where a front measured as the last cell centre above the threshold is
+    # not resolved well enough to order them: each must beat the coarsest, the finest be within
+    # two cells of the 400-cell grid.
+    assert front_errors[0] > max(front_errors[1:]), front_errors
     assert front_errors[-1] < 2 * 1.2 / 400, front_errors
 
 
