@@ -579,6 +579,14 @@ def rate(
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _mp5_speed(velocity, thickness, h0, h1, h2, n0, n1, n2, g_normal):
+    """:func:`_face_speed`'s bound for an MP5 state of the middle cell of 0 1 2, the face's
+    largest |normal velocity| and thickness passed by half that cell's second differences.
+    """
+    return velocity + 0.5 * abs(n0 - 2.0 * n1 + n2) + math.sqrt(g_normal * (thickness + 0.5 * abs(h0 - 2.0 * h1 + h2)))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _face_speed(h0, h1, h2, h3, n0, n1, n2, n3, g_normal):
     """A bound of the one-sided speeds |normal velocity| + √(g' h) of both reconstructed states on
     the face between cells 1 and 2 of the line 0 1 2 3 (thicknesses h, normal velocities n).
@@ -592,19 +600,9 @@ def _face_speed(h0, h1, h2, h3, n0, n1, n2, n3, g_normal):
     velocity, thickness = max(abs(n1), abs(n2)), max(h1, h2)
     speed = velocity + math.sqrt(g_normal * thickness)
     if min(h0, h1, h2) > DRY:  # cell 1's upper face may be MP5's
-        speed = max(
-            speed,
-            velocity
-            + 0.5 * abs(n0 - 2.0 * n1 + n2)
-            + math.sqrt(g_normal * (thickness + 0.5 * abs(h0 - 2.0 * h1 + h2))),
-        )
+        speed = max(speed, _mp5_speed(velocity, thickness, h0, h1, h2, n0, n1, n2, g_normal))
     if min(h1, h2, h3) > DRY:  # cell 2's lower face may be MP5's
-        speed = max(
-            speed,
-            velocity
-            + 0.5 * abs(n1 - 2.0 * n2 + n3)
-            + math.sqrt(g_normal * (thickness + 0.5 * abs(h1 - 2.0 * h2 + h3))),
-        )
+        speed = max(speed, _mp5_speed(velocity, thickness, h1, h2, h3, n1, n2, n3, g_normal))
     return speed
 
 
