@@ -64,25 +64,42 @@ def _minmod(a, b):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _mp5(a, b, c, d, e):
-    """The MP5 value on the face between c and d of the five cells a b c d e (:mod:`.flux`): the
-    fifth-order upwind-biased interpolant, kept by Suresh & Huynh's (1997) bounds with α = 4.
+def _curvature_bound(curvature, neighbour):
+    """d^{M4} of Suresh & Huynh (1997) between a cell's second difference and a neighbour's."""
+    return _minmod(_minmod(4.0 * curvature - neighbour, 4.0 * neighbour - curvature), _minmod(curvature, neighbour))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _mp5_limited(linear, c, d, previous, own_bound, other_bound):
+    """The MP5 value on the face between c and d, ``previous`` the cell before c, from the
+    unlimited interpolant ``linear`` and the d^{M4} of the face (``own_bound``) and of c's other
+    face (``other_bound``): ``linear`` moved into Suresh & Huynh's bounds (α = 4).
     """
-    linear = (2.0 * a - 13.0 * b + 47.0 * c + 27.0 * d - 3.0 * e) * (1.0 / 60.0)
-    curvature_minus, curvature, curvature_plus = a - 2.0 * b + c, b - 2.0 * c + d, c - 2.0 * d + e
-    plus = _minmod(
-        _minmod(4.0 * curvature - curvature_plus, 4.0 * curvature_plus - curvature), _minmod(curvature, curvature_plus)
-    )
-    minus = _minmod(
-        _minmod(4.0 * curvature - curvature_minus, 4.0 * curvature_minus - curvature),
-        _minmod(curvature, curvature_minus),
-    )
-    upper_limit = c + 4.0 * (c - b)
-    median = 0.5 * (c + d) - 0.5 * plus
-    large_curvature = c + 0.5 * (c - b) + (4.0 / 3.0) * minus
+    upper_limit = c + 4.0 * (c - previous)
+    median = 0.5 * (c + d) - 0.5 * own_bound
+    large_curvature = c + 0.5 * (c - previous) + (4.0 / 3.0) * other_bound
     low = max(min(min(c, d), median), min(min(c, upper_limit), large_curvature))
     high = min(max(max(c, d), median), max(max(c, upper_limit), large_curvature))
     return linear + _minmod(low - linear, high - linear)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _mp5(a, b, c, d, e):
+    """The MP5 values (lower face, upper face) of the middle cell c of the five cells a b c d e
+    (:mod:`.flux`): on each face the fifth-order upwind-biased interpolant, kept by Suresh &
+    Huynh's (1997) bounds with α = 4.  The two faces share c's three second differences and
+    their two d^{M4}, so these are computed once.
+    """
+    curvature_minus, curvature, curvature_plus = a - 2.0 * b + c, b - 2.0 * c + d, c - 2.0 * d + e
+    bound_minus = _curvature_bound(curvature, curvature_minus)
+    bound_plus = _curvature_bound(curvature, curvature_plus)
+    lower = _mp5_limited(
+        (2.0 * e - 13.0 * d + 47.0 * c + 27.0 * b - 3.0 * a) * (1.0 / 60.0), c, b, d, bound_minus, bound_plus
+    )
+    upper = _mp5_limited(
+        (2.0 * a - 13.0 * b + 47.0 * c + 27.0 * d - 3.0 * e) * (1.0 / 60.0), c, d, b, bound_plus, bound_minus
+    )
+    return lower, upper
 
 
 POSITIVITY_BUDGET = 2.5
@@ -97,8 +114,7 @@ def _mp5_faces(a, b, c, d, e, lower, upper):
     neighbours a[k], b[k] before it and d[k], e[k] after it.
     """
     for k in range(lower.size):
-        lower[k] = _mp5(e[k], d[k], c[k], b[k], a[k])
-        upper[k] = _mp5(a[k], b[k], c[k], d[k], e[k])
+        lower[k], upper[k] = _mp5(a[k], b[k], c[k], d[k], e[k])
 
 
 @njit(cache=True, error_model="numpy")
