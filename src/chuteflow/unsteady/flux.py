@@ -34,8 +34,8 @@ Reconstruction
     which lie between the two neighbouring cell values, so h ≥ 0 on every face, and whose two
     face thicknesses sum to at most 2.5 h̄_i (the two limited offsets differ by at most half the
     smaller one-sided difference, which is at most h̄_i).  On the 1-D dam break this budget
-    costs MP5 some of its gain in the thin tip (L1 1.77e-4 at 1600 cells, against 1.51e-4
-    without it and Koren's 3.41e-4) and gives the guarantee below.
+    costs MP5 some of its gain in the thin tip (with the HLL flux, L1 1.77e-4 at 1600 cells,
+    against 1.51e-4 without it and Koren's 3.41e-4) and gives the guarantee below.
     An MP5 face value may pass the two cell values by half a second difference (an
     accepted extremum), which the time-step bound allows for (:func:`.kernels.time_step_rates`).
     MP5 is fifth order for cell averages, but ū is (hū)/h of averages, which differs from the
@@ -50,15 +50,29 @@ Reconstruction
 Flux
     The central-upwind flux of Kurganov, Noelle & Petrova (2001) / Kurganov & Petrova
     (2007) for h and the normal momentum, with the one-sided local speeds
-    a⁺ = max(u⁻ + c⁻, u⁺ + c⁺, 0), a⁻ = min(u⁻ − c⁻, u⁺ − c⁺, 0), c = √(g'h),
+    a⁺ = max(u⁻ + c⁻, u⁺ + c⁺, 0), a⁻ = min(u⁻ − c⁻, u⁺ − c⁺, 0), c = √(g'h), and the
+    anti-diffusion term of Kurganov & Lin (2007):
 
-    .. math:: F = \frac{a^+ F(q^-) - a^- F(q^+) + a^+ a^-(q^+ - q^-)}{a^+ - a^-}.
+    .. math:: F = \frac{a^+ F(q^-) - a^- F(q^+) + a^+ a^-(q^+ - q^- - \delta q)}{a^+ - a^-},\quad
+              \delta q = \operatorname{minmod}(q^+ - q^*,\ q^* - q^-),\quad
+              q^* = \frac{a^+ q^+ - a^- q^- - (F(q^+) - F(q^-))}{a^+ - a^-},
 
+    q* the mean state of the Riemann fan.  Without δq the flux is HLL's; δq is the jump across
+    the fan of a minmod-limited linear profile of its state, so HLL's numerical diffusion is
+    reduced by at most half and never reversed.  On the 1-D dam break of
+    ``benchmarks/bench_peers.py`` it cuts the L1 error on every grid by 1.45–1.52 (5.75e-5
+    against 8.73e-5 at 3200 cells), as Roe's solver beats HLLE by 2 in PyClaw there; on the
+    roll waves it changes the error by less than 0.1 %.
     A forward-Euler stage keeps h ≥ 0 under the Courant condition
-    σ = Δt (max a_x/Δx + max a_y/Δy) ≤ 0.4: in the new h̄_i the coefficients of the
-    neighbours' face values are ≥ 0 and those of the cell's own two, h_{i−1/2}^+ and
-    h_{i+1/2}^−, at least −Δt a/Δx each (the argument of Kurganov & Petrova 2007, Theorem
-    2.1), so h̄_i^{n+1} ≥ h̄_i − σ(h_{i−1/2}^+ + h_{i+1/2}^−) ≥ 0 when the face thicknesses are
+    σ = Δt (max a_x/Δx + max a_y/Δy) ≤ 0.4.  For the mass flux H, with w = h* the fan's mean
+    thickness, H_HLL = q⁻ + a⁻(w − h⁻) = q⁺ + a⁺(w − h⁺), and a⁻ h⁺ ≤ H_HLL ≤ a⁺ h⁻ since
+    a⁻ ≤ ū ≤ a⁺ on both sides.  δh > 0 needs h⁻ < w < h⁺ and is at most w − h⁻, so it only
+    raises H, to at most q⁻ − (a⁻)²(w − h⁻)/(a⁺ − a⁻) ≤ a⁺ h⁻; δh < 0 needs h⁺ < w < h⁻, and
+    lowers H to no less than q⁺ + (a⁺)²(w − h⁺)/(a⁺ − a⁻) ≥ a⁻ h⁺.  So a⁻ h⁺ ≤ H ≤ a⁺ h⁻ on
+    every face with the anti-diffusion term too, and in the new h̄_i the cell's own
+    two face values, h_{i−1/2}^+ and h_{i+1/2}^−, lose at most Δt a/Δx times themselves while
+    the neighbours' can only add (the argument of Kurganov & Petrova 2007, Theorem 2.1):
+    h̄_i^{n+1} ≥ h̄_i − σ(h_{i−1/2}^+ + h_{i+1/2}^−) ≥ 0 when the face thicknesses are
     ≥ 0 and sum to at most 2.5 h̄_i, as the reconstruction above ensures (in two dimensions the
     cell average is split between the x and y updates in proportion to their Courant
     numbers).  A linear reconstruction has the sum 2 h̄_i, hence the 1/2 of the paper; MP5's

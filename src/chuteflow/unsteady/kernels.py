@@ -169,7 +169,16 @@ def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
             lower[0, k], lower[1, k], lower[2, k], upper[0, k], upper[1, k], upper[2, k] = koren
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
+def _anti_diffusion(a_plus, a_minus, jump, flux_jump):
+    """(a⁺ − a⁻) times Kurganov & Lin's (2007) correction of one component at a face,
+    minmod(q⁺ − q*, q* − q⁻), q* = (a⁺q⁺ − a⁻q⁻ − (F(q⁺) − F(q⁻)))/(a⁺ − a⁻) the intermediate
+    state of the Riemann fan; ``jump`` is q⁺ − q⁻ and ``flux_jump`` F(q⁺) − F(q⁻).
+    """
+    return _minmod(flux_jump - a_minus * jump, a_plus * jump - flux_jump)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     """Mass, normal- and tangential-momentum flux and the largest |speed| at one face (:mod:`.flux`)."""
     c_l = math.sqrt(g * h_l)
@@ -179,11 +188,13 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     inverse_span = 1.0 / max(a_plus - a_minus, _TINY)
     q_l = h_l * n_l
     q_r = h_r * n_r
+    f_l = q_l * n_l + 0.5 * g * h_l * h_l
+    f_r = q_r * n_r + 0.5 * g * h_r * h_r
     product = a_plus * a_minus
-    mass = (a_plus * q_l - a_minus * q_r + product * (h_r - h_l)) * inverse_span
-    normal = (
-        a_plus * (q_l * n_l + 0.5 * g * h_l * h_l) - a_minus * (q_r * n_r + 0.5 * g * h_r * h_r) + product * (q_r - q_l)
-    ) * inverse_span
+    jump_h = (h_r - h_l) - _anti_diffusion(a_plus, a_minus, h_r - h_l, q_r - q_l) * inverse_span
+    jump_q = (q_r - q_l) - _anti_diffusion(a_plus, a_minus, q_r - q_l, f_r - f_l) * inverse_span
+    mass = (a_plus * q_l - a_minus * q_r + product * jump_h) * inverse_span
+    normal = (a_plus * f_l - a_minus * f_r + product * jump_q) * inverse_span
     tangential = max(mass, 0.0) * t_l + min(mass, 0.0) * t_r
     return mass, normal, tangential, max(a_plus, -a_minus)
 

@@ -157,6 +157,61 @@ def test_forward_euler_at_courant_0_4_keeps_thickness_nonnegative(two_dimensiona
         assert thickness.min() >= -4 * EPS * q[0].max()
 
 
+def face_states(rng, count):
+    """Random (h⁻, ū⁻, v̄⁻, h⁺, ū⁺, v̄⁺) of ``count`` faces, a third of the sides dry."""
+    h = rng.uniform(0.0, 0.01, (2, count)) * (rng.uniform(size=(2, count)) > 1 / 3)
+    u = rng.normal(0.0, 0.5, (2, count)) * (h > 0)
+    t = rng.normal(0.0, 0.5, (2, count)) * (h > 0)
+    return h[0], u[0], t[0], h[1], u[1], t[1]
+
+
+def test_face_flux_is_central_upwind_with_kurganov_lins_anti_diffusion():
+    """Module docstring, Flux: (a⁺F(q⁻) − a⁻F(q⁺) + a⁺a⁻(q⁺ − q⁻ − δq))/(a⁺ − a⁻), δq = minmod(q⁺ − q*,
+    q* − q⁻) with q* the fan's mean state, written out here as the docstring has it; and the
+    tangential momentum carried by the upwinded mass flux.
+    """
+    rng = np.random.default_rng(11)
+    for h_l, n_l, t_l, h_r, n_r, t_r in zip(*face_states(rng, 300), strict=True):
+        if h_l == h_r == 0.0:
+            continue
+        c_l, c_r = math.sqrt(G_NORMAL * h_l), math.sqrt(G_NORMAL * h_r)
+        a_plus, a_minus = max(n_l + c_l, n_r + c_r, 0.0), min(n_l - c_l, n_r - c_r, 0.0)
+        left, right = np.array([h_l, h_l * n_l]), np.array([h_r, h_r * n_r])
+        flux_l = np.array([h_l * n_l, h_l * n_l**2 + 0.5 * G_NORMAL * h_l**2])
+        flux_r = np.array([h_r * n_r, h_r * n_r**2 + 0.5 * G_NORMAL * h_r**2])
+        middle = (a_plus * right - a_minus * left - (flux_r - flux_l)) / (a_plus - a_minus)
+        up, down = right - middle, middle - left
+        delta = np.where(up * down > 0, np.sign(up) * np.minimum(abs(up), abs(down)), 0.0)
+        expected = (a_plus * flux_l - a_minus * flux_r + a_plus * a_minus * (right - left - delta)) / (a_plus - a_minus)
+        mass, normal, tangential, speed = kernels._central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, G_NORMAL)
+        scale = (a_plus - a_minus) * max(h_l, h_r)
+        assert mass == pytest.approx(expected[0], abs=1e-13 * scale)
+        assert normal == pytest.approx(expected[1], abs=1e-13 * scale * (a_plus - a_minus))
+        assert tangential == (mass * t_l if mass > 0 else mass * t_r)
+        assert speed == max(a_plus, -a_minus)
+
+
+def test_face_mass_flux_lies_between_its_one_sided_bounds():
+    """Module docstring, Flux: a⁻h⁺ ≤ H ≤ a⁺h⁻ on every face, the anti-diffusion term included, the
+    bound the positivity of a forward-Euler stage rests on; HLL's flux (δh = 0) comes nearer
+    them only where δh pushes it there.
+    """
+    rng = np.random.default_rng(12)
+    h_l, n_l, t_l, h_r, n_r, t_r = face_states(rng, 20000)
+    near_either = 0
+    for face in zip(h_l, n_l, t_l, h_r, n_r, t_r, strict=True):
+        mass, *_ = kernels._central_upwind(*face, G_NORMAL)
+        c_l, c_r = math.sqrt(G_NORMAL * face[0]), math.sqrt(G_NORMAL * face[3])
+        a_plus = max(face[1] + c_l, face[4] + c_r, 0.0)
+        a_minus = min(face[1] - c_l, face[4] - c_r, 0.0)
+        slack = 4 * EPS * (a_plus - a_minus) * max(face[0], face[3])
+        assert a_minus * face[3] - slack <= mass <= a_plus * face[0] + slack
+        near_either += min(mass - a_minus * face[3], a_plus * face[0] - mass) < 0.05 * (a_plus - a_minus) * max(
+            face[0], face[3], 1e-300
+        )
+    assert near_either > 100  # the bounds are approached, so the check is not vacuous
+
+
 def face_bound(q):
     """B(q) on the faces i + 1/2 of a periodic line (the docstring below)."""
     second = np.abs(np.roll(q, 1) - 2 * q + np.roll(q, -1))
