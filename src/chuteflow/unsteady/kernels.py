@@ -111,8 +111,16 @@ forward-Euler stage to keep it h ≥ 0 at Courant number 1/2.5 = 0.4 (:mod:`.flu
 @njit(cache=True, error_model="numpy")
 def _mp5_faces(a, b, c, d, e, lower, upper):
     """MP5 (:func:`_mp5`) on the lower and upper faces of each cell c[k] of a line, between its
-    neighbours a[k], b[k] before it and d[k], e[k] after it.
+    neighbours a[k], b[k] before it and d[k], e[k] after it.  A line of zeros (v̄ in one dimension,
+    or in a flow along x) has zero faces, which are set without the arithmetic.
     """
+    for k in range(lower.size):
+        if a[k] != 0.0 or b[k] != 0.0 or c[k] != 0.0 or d[k] != 0.0 or e[k] != 0.0:
+            break
+    else:
+        lower[:] = 0.0
+        upper[:] = 0.0
+        return
     for k in range(lower.size):
         lower[k], upper[k] = _mp5(a[k], b[k], c[k], d[k], e[k])
 
@@ -160,6 +168,9 @@ def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
         low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h[r, j]
         usable = min(low, high) >= 0.0 and min(h[before], h[r, j], h[after]) > DRY
         if usable and low + high <= budget:
+            continue
+        if h[before] == 0.0 and h[r, j] == 0.0 and h[after] == 0.0:  # a dry bed, where Koren's faces are zero
+            lower[0, k] = lower[1, k] = lower[2, k] = upper[0, k] = upper[1, k] = upper[2, k] = 0.0
             continue
         koren = _reconstruct(h[before], h[r, j], h[after], n[before], n[r, j], n[after], t[before], t[r, j], t[after])
         if usable:  # over budget, which Koren's sum is not: move h towards Koren's
