@@ -415,3 +415,40 @@ def test_a_rate_dependent_wall_law_slows_the_wall_between_its_static_and_dynamic
         wall_speed(8.0),
     )
     assert slip > law > grip, (slip, law, grip)
+
+
+# (f) order in time ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("time_stepping", "order"), [("ssp_rk3", 3.0), ("ssp_rk2", 2.0)])
+def test_each_time_stepping_has_its_order_in_time(time_stepping, order):
+    """Solver module docstring: on a fixed grid, a smooth wave with no net source (Coulomb friction
+    at the slope's angle cancels gravity while ū > 0) converges as cfl is halved at the order of
+    its Runge–Kutta step: third for SSP-RK3, second for SSP-RK2 (the splitting adds nothing here).
+    """
+
+    def final_thickness(cfl):
+        ds = simulate(
+            {
+                "slope_deg": 26.0,
+                "basal_friction": {"coulomb_deg": 26.0},
+                "viscous": False,
+                "domain": {"length_m": 0.1, "cells_x": 64, "x_boundary": "periodic"},
+                "initial": {
+                    "kind": "uniform",
+                    "thickness_m": 0.005,
+                    "velocity_m_s": 0.5,
+                    "perturbation": {"amplitude": 0.01, "wavelength_m": 0.1},
+                },
+                "end_time_s": 0.05,
+                "output_interval_s": 0.05,
+                "cfl": cfl,
+                "time_stepping": time_stepping,
+            }
+        )
+        return ds["h"].values[-1]
+
+    reference = final_thickness(0.0125)
+    errors = [np.abs(final_thickness(cfl) - reference).max() for cfl in (0.4, 0.2, 0.1)]
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(np.abs(orders - order) < 0.1), (errors, orders)

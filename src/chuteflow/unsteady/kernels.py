@@ -731,6 +731,10 @@ SSP_RK3 = np.array(
 """Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
 (1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
 
+SSP_RK2 = np.array([[1.0, 0.0, 0.5], [0.5, 1.0, 0.5]])
+"""SSP-RK2 (Heun's method) in the form of :data:`SSP_RK3`: q^{(1)} = q + Δt R(q),
+q^{n+1} = ½ q + ½ (q^{(1)} + Δt R(q^{(1)}))."""
+
 STEP_OK, STEP_COURANT, STEP_BAD = 0, 1, 2
 """Outcomes of a step of :func:`integrate`."""
 
@@ -823,7 +827,7 @@ def _stage_rows(stage, start, dq, weight, dt, first, last):
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def _stage(stage, start, dq, weight, dt, threads):
-    """The next Runge–Kutta stage in place of ``stage``: q + c_k (q^{(k−1)} − q + Δt R) of :data:`SSP_RK3`
+    """The next Runge–Kutta stage in place of ``stage``: q + c_k (q^{(k−1)} − q + Δt R) of a tableau (:data:`SSP_RK3`)
     (q = ``start``, R = ``dq``), blocks of rows in parallel.
     """
     bounds = _blocks(stage.shape[1], threads)

@@ -40,6 +40,8 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
     end_time_s: 5.0            # > 0
     output_interval_s: 0.05    # in (0, end_time_s]
     [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.4 guarantees h ≥ 0
+    [time_stepping]: ssp_rk3   # ssp_rk3 | ssp_rk2: the Runge–Kutta step of the flux and viscous
+                               # stress (chuteflow.unsteady.solver); ssp_rk2 costs 2/3 of a step
 
 Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
 :func:`~chuteflow.base.checks.number_as_written`).  A grid whose arrays would not fit in the available memory is refused
@@ -64,6 +66,7 @@ from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
 
 INITIAL_KINDS = ("uniform", "dam_break", "box")
+TIME_STEPPING = ("ssp_rk3", "ssp_rk2")
 MIN_CELLS = 4
 
 
@@ -141,6 +144,8 @@ class Scenario:
     end_time_s: float
     output_interval_s: float
     cfl: float
+    time_stepping: str
+    """The Runge–Kutta step of :mod:`.solver`, one of :data:`TIME_STEPPING`."""
     mapping_json: str
     """The scenario as given (JSON), recorded in the output."""
 
@@ -336,7 +341,7 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         mapping,
         "",
         {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
-        {"material", "basal_friction", "viscous", "cfl"},
+        {"material", "basal_friction", "viscous", "cfl", "time_stepping"},
     )
     material = _material(mapping.get("material", {}) or {})
     slope = _number("slope_deg", mapping["slope_deg"], 0.0, 90.0)
@@ -375,6 +380,7 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
     end_time = _number("end_time_s", mapping["end_time_s"], 0.0, math.inf)
     interval = _number("output_interval_s", mapping["output_interval_s"], 0.0, end_time, high_open=False)
     cfl = _number("cfl", mapping.get("cfl", 0.4), 0.0, 1.0)
+    time_stepping = _choice("time_stepping", mapping.get("time_stepping", "ssp_rk3"), TIME_STEPPING)
     return Scenario(
         slope_deg=slope,
         material=material,
@@ -385,6 +391,7 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         end_time_s=end_time,
         output_interval_s=interval,
         cfl=cfl,
+        time_stepping=time_stepping,
         mapping_json=json.dumps(mapping, sort_keys=True),
     )
 

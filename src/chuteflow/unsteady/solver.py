@@ -1,13 +1,13 @@
-r"""The time loop: a Strang splitting of the sources around an SSP-RK3 step of flux and viscous stress.
+r"""The time loop: a Strang splitting of the sources around an SSP Runge–Kutta step of flux and viscous stress.
 
 One step of size Δt is
 
 .. math:: q^{n+1} = S_{\Delta t/2}\,H_{\Delta t}\,S_{\Delta t/2}\,q^n,
 
 S_τ the second-order (implicit-midpoint) gravity-and-friction step of
-:mod:`chuteflow.unsteady.sources`, and H_Δt the three-stage, third-order
-strong-stability-preserving Runge–Kutta method of Shu & Osher (1988) for
-∂_t q = R(q), R the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate
+:mod:`chuteflow.unsteady.sources`, and H_Δt, by default (``time_stepping: ssp_rk3``), the
+three-stage, third-order strong-stability-preserving Runge–Kutta method of Shu & Osher (1988)
+for ∂_t q = R(q), R the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate
 of :mod:`chuteflow.unsteady.viscous`:
 
 .. math::
@@ -15,6 +15,14 @@ of :mod:`chuteflow.unsteady.viscous`:
     q^{(1)} = q + \Delta t R(q),\quad
     q^{(2)} = \tfrac34 q + \tfrac14\big(q^{(1)} + \Delta t R(q^{(1)})\big),\quad
     H_{\Delta t} q = \tfrac13 q + \tfrac23\big(q^{(2)} + \Delta t R(q^{(2)})\big).
+
+``time_stepping: ssp_rk2`` takes Heun's two-stage, second-order SSP method instead,
+q^{n+1} = ½ q + ½(q^{(1)} + Δt R(q^{(1)})), q^{(1)} = q + Δt R(q), with the same Courant limit
+and 2/3 of the cost of a step.  Which pays depends on the flow.  Where fronts and shocks set
+the error, it is the better one: on the 1-D dam break of ``benchmarks/bench_peers.py`` its L1
+error is 0.85–0.96 times SSP-RK3's on 200–3200 cells for 0.68–0.76 times the CPU.  In smooth
+flow its time error shows: on the roll waves its distance from a 4000-cell SSP-RK3 run is
+4.1e-4 on 250 cells, against 1.0e-5 for SSP-RK3, so the figures of the pipeline keep SSP-RK3.
 
 Strang splitting is second order in time when each part is (Strang 1968), so the sources
 (friction, gravity) are now coupled to the flux at second order; the earlier scheme closed
@@ -65,6 +73,10 @@ NEGATIVE_ROUNDOFF = kernels.NEGATIVE_ROUNDOFF
 """h above −NEGATIVE_ROUNDOFF·max h is taken as round-off and set to 0."""
 
 
+TABLEAUX = {"ssp_rk3": kernels.SSP_RK3, "ssp_rk2": kernels.SSP_RK2}
+"""The Runge–Kutta steps of ``time_stepping`` (:data:`.scenario.TIME_STEPPING`)."""
+
+
 class SolverFailure(RuntimeError):
     """The solver produced NaN or negative thickness it could not recover from."""
 
@@ -80,6 +92,8 @@ class Model:
     walls: WallTraction
     """The sidewall traction (frictionless also in one dimension)."""
     cfl: float
+    tableau: np.ndarray
+    """The Runge–Kutta step of H_Δt (:data:`TABLEAUX`)."""
 
     @classmethod
     def of(cls, scenario: Scenario) -> "Model":
@@ -117,7 +131,7 @@ class Model:
             speed_scale=speed_scale,
             wall_mu_g_over_2dy=walls.inviscid,
         )
-        return cls(grid, boundaries, sources, scenario.viscosity, walls, scenario.cfl)
+        return cls(grid, boundaries, sources, scenario.viscosity, walls, scenario.cfl, TABLEAUX[scenario.time_stepping])
 
     def rate(self, q: np.ndarray, t: float) -> "Rate":
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
@@ -181,7 +195,7 @@ class Model:
             self.grid.two_dimensional,
             bool(bounds.inflow_supercritical),
             self.params,
-            kernels.SSP_RK3,
+            self.tableau,
             work,
             threads,
         )
