@@ -11,14 +11,21 @@ each code's 4000-cell reference).  Their tables are printed and written, with
 ``results/benchmarks/peers.md``.  For the roll waves this script adds the ratio compare.py gives
 for the dam breaks: chuteflow's CPU over PyClaw's CPU at the same error, on PyClaw's
 error-against-CPU curve (log-log interpolation; both errors against PyClaw's reference), and the
-observed orders.  ``--quick`` drops the finest grids.
+observed orders.  The problem ``steps`` runs the 1-D dam break once more for each
+``time_stepping`` of chuteflow (the peer's scenario as it is, and a copy in a temporary
+directory with ``time_stepping: ssp_rk2`` added), interleaved with PyClaw's classic Roe script,
+and gives both ratios of CPU at the same error.  ``--quick`` drops the finest grids.
 """
 
 import argparse
 import math
+import statistics
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
+
+import yaml
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 PEERS = REPOSITORY / ".." / "shared" / "peers" / "clawpack"
@@ -84,12 +91,63 @@ def roll_wave_summary(rows) -> str:
     return "\n".join(lines)
 
 
+def result(command: list[str]) -> dict[str, str]:
+    """The fields of the RESULT line a peer script or ``chuteflow_run.py`` prints."""
+    line = [text for text in run(command).splitlines() if text.startswith("RESULT ")][-1]
+    return dict(field.split("=", 1) for field in line.split()[1:])
+
+
+def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> str:
+    """The 1-D dam break with each ``time_stepping``, interleaved with PyClaw's classic Roe run
+    (module docstring): CPU of the time loop (median), L1 error, and the ratio of CPU at the same
+    error on PyClaw's curve.
+    """
+    scenario = PEERS / "scenarios" / "dam_break_1d.yaml"
+    mapping = yaml.safe_load(scenario.read_text())
+    with tempfile.TemporaryDirectory() as scratch:
+        heun = Path(scratch) / "dam_break_1d_ssp_rk2.yaml"
+        heun.write_text(yaml.safe_dump({**mapping, "time_stepping": "ssp_rk2"}))
+        commands = {
+            "pyclaw": [pyclaw_python, str(PEERS / "dam_break_1d.py"), "--cells"],
+            "ssp_rk3": [sys.executable, str(PEERS / "chuteflow_run.py"), str(scenario), "--cells-x"],
+            "ssp_rk2": [sys.executable, str(PEERS / "chuteflow_run.py"), str(heun), "--cells-x"],
+        }
+        runs: dict[tuple[str, int], list[dict[str, str]]] = {}
+        for cells in grids:
+            for _ in range(repeats):
+                for name, command in commands.items():
+                    runs.setdefault((name, cells), []).append(result([*command, str(cells)]))
+
+    def cpu(name, cells):
+        return statistics.median(float(fields["cpu_loop"]) for fields in runs[(name, cells)])
+
+    def error(name, cells):
+        return float(runs[(name, cells)][0]["l1_rel"])
+
+    curve = [(cpu("pyclaw", cells), error("pyclaw", cells)) for cells in grids]
+    lines = [
+        "\n1-D dam break with each time_stepping, against PyClaw classic Roe (CPU of the time loop, "
+        f"medians of {repeats}, interleaved):\n",
+        "| cells | PyClaw CPU s | PyClaw L1 | time_stepping | CPU s | L1 | steps | CPU ratio at its error |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for cells in grids:
+        for name in ("ssp_rk3", "ssp_rk2"):
+            ratio, extrapolated = cpu_at(curve, error(name, cells))
+            lines.append(
+                f"| {cells} | {cpu('pyclaw', cells):.4g} | {error('pyclaw', cells):.4g} | {name} | "
+                f"{cpu(name, cells):.4g} | {error(name, cells):.4g} | {runs[(name, cells)][0]['steps']} | "
+                f"{cpu(name, cells) / ratio:.2f}{' (extrapolated)' if extrapolated else ''} |"
+            )
+    return "\n".join(lines)
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--pyclaw-python", required=True, help="the Python of PyClaw's own environment")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="coarser grids only")
-    parser.add_argument("--problems", default="1d,2d,roll", help="any of 1d, 2d, roll")
+    parser.add_argument("--problems", default="1d,2d,roll,steps", help="any of 1d, 2d, roll, steps")
     args = parser.parse_args(argv)
     python = sys.executable
     chuteflow_cli = str(Path(python).with_name("chuteflow"))
@@ -131,6 +189,9 @@ def main(argv=None) -> None:
             ]
         )
         sections += [table, roll_wave_summary(roll_wave_rows(table))]
+    if "steps" in args.problems:
+        grids = [200, 400, 800] if args.quick else [200, 400, 800, 1600, 3200]
+        sections.append(time_stepping_table(args.pyclaw_python, args.repeats, grids))
     text = "\n\n".join(sections)
     OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(text + "\n")
