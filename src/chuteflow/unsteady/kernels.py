@@ -1,7 +1,8 @@
 r"""Compiled (numba) loops of the time step: the x and y flux sweeps, the viscous stress, the sources.
 
 Each kernel is the per-cell form of the scheme its caller documents: :mod:`.flux` (MP5
-reconstruction, Koren's κ = 1/3 next to a dry bed, and the central-upwind flux),
+reconstruction, Koren's κ = 1/3 next to a dry bed, and the central-upwind flux with Kurganov &
+Lin's anti-diffusion term),
 :mod:`.viscous` (the stress (3.1) on faces and the wall traction (4.11), (4.19)) and
 :mod:`.sources` (the implicit gravity and friction update of (2.4)–(2.6) and its midpoint
 step). The arrays are the ghost-padded fields of :mod:`.boundaries`; the result arrays cover
