@@ -20,9 +20,10 @@ of :mod:`chuteflow.unsteady.viscous`:
 q^{n+1} = ½ q + ½(q^{(1)} + Δt R(q^{(1)})), q^{(1)} = q + Δt R(q), with the same Courant limit
 and 2/3 of the cost of a step.  Which pays depends on the flow.  Where fronts and shocks set
 the error, it is the better one: on the 1-D dam break of ``benchmarks/bench_peers.py`` its L1
-error is 0.85–0.96 times SSP-RK3's on 200–3200 cells for 0.68–0.76 times the CPU.  In smooth
-flow its time error shows: on the roll waves its distance from a 4000-cell SSP-RK3 run is
-4.1e-4 on 250 cells, against 1.0e-5 for SSP-RK3, so the figures of the pipeline keep SSP-RK3.
+error is 0.85–0.96 times SSP-RK3's on 200–3200 cells, for 0.68 times the CPU on 3200 cells and
+0.89 on 200, where the costs outside the steps weigh more.  In smooth flow its time error
+shows: on the roll waves its distance from a 4000-cell SSP-RK3 run is 4.1e-4 on 250 cells,
+against 1.0e-5 for SSP-RK3, so the figures of the pipeline keep SSP-RK3.
 
 Strang splitting is second order in time when each part is (Strang 1968), so the sources
 (friction, gravity) are now coupled to the flux at second order; the earlier scheme closed
