@@ -67,6 +67,7 @@ from chuteflow.physics.walls import Wall
 
 INITIAL_KINDS = ("uniform", "dam_break", "box")
 TIME_STEPPING = ("ssp_rk3", "ssp_rk2")
+"""The values of ``time_stepping``: the Runge–Kutta step of :mod:`.solver` (SSP-RK3 or SSP-RK2)."""
 MIN_CELLS = 4
 
 
