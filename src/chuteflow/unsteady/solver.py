@@ -60,7 +60,7 @@ from chuteflow.unsteady import kernels, viscous
 from chuteflow.unsteady.boundaries import Boundaries, inflow_face, pad
 from chuteflow.unsteady.flux import flux_divergence
 from chuteflow.unsteady.grid import Grid, initial_state
-from chuteflow.unsteady.scenario import Scenario, load_scenario, scenario_from_mapping
+from chuteflow.unsteady.scenario import TIME_STEPPING, Scenario, load_scenario, scenario_from_mapping
 from chuteflow.unsteady.sources import Sources
 from chuteflow.unsteady.wall_traction import WallTraction
 
@@ -74,8 +74,9 @@ NEGATIVE_ROUNDOFF = kernels.NEGATIVE_ROUNDOFF
 """h above −NEGATIVE_ROUNDOFF·max h is taken as round-off and set to 0."""
 
 
-TABLEAUX = {"ssp_rk3": kernels.SSP_RK3, "ssp_rk2": kernels.SSP_RK2}
-"""The Runge–Kutta steps of ``time_stepping`` (:data:`.scenario.TIME_STEPPING`)."""
+TABLEAUX = {name: getattr(kernels, name.upper()) for name in TIME_STEPPING}
+"""The Runge–Kutta step of each ``time_stepping`` of :data:`.scenario.TIME_STEPPING`: the tableau
+of :mod:`.kernels` of that name (``ssp_rk3``: :data:`.kernels.SSP_RK3`), so the names have one home."""
 
 
 class SolverFailure(RuntimeError):
