@@ -133,11 +133,11 @@ def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> s
     ]
     for cells in grids:
         for name in ("ssp_rk3", "ssp_rk2"):
-            ratio, extrapolated = cpu_at(curve, error(name, cells))
+            peer_cpu, extrapolated = cpu_at(curve, error(name, cells))
             lines.append(
                 f"| {cells} | {cpu('pyclaw', cells):.4g} | {error('pyclaw', cells):.4g} | {name} | "
                 f"{cpu(name, cells):.4g} | {error(name, cells):.4g} | {runs[(name, cells)][0]['steps']} | "
-                f"{cpu(name, cells) / ratio:.2f}{' (extrapolated)' if extrapolated else ''} |"
+                f"{cpu(name, cells) / peer_cpu:.2f}{' (extrapolated)' if extrapolated else ''} |"
             )
     return "\n".join(lines)
 
