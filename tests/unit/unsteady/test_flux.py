@@ -157,6 +157,12 @@ def test_forward_euler_at_courant_0_4_keeps_thickness_nonnegative(two_dimensiona
         assert thickness.min() >= -4 * EPS * q[0].max()
 
 
+def one_sided_speeds(h_l, n_l, h_r, n_r):
+    """(a⁺, a⁻) of the module docstring's Flux for the two states of a face."""
+    c_l, c_r = math.sqrt(G_NORMAL * h_l), math.sqrt(G_NORMAL * h_r)
+    return max(n_l + c_l, n_r + c_r, 0.0), min(n_l - c_l, n_r - c_r, 0.0)
+
+
 def face_states(rng, count):
     """Random (h⁻, ū⁻, v̄⁻, h⁺, ū⁺, v̄⁺) of ``count`` faces, a third of the sides dry."""
     h = rng.uniform(0.0, 0.01, (2, count)) * (rng.uniform(size=(2, count)) > 1 / 3)
@@ -174,8 +180,7 @@ def test_face_flux_is_central_upwind_with_kurganov_lins_anti_diffusion():
     for h_l, n_l, t_l, h_r, n_r, t_r in zip(*face_states(rng, 300), strict=True):
         if h_l == h_r == 0.0:
             continue
-        c_l, c_r = math.sqrt(G_NORMAL * h_l), math.sqrt(G_NORMAL * h_r)
-        a_plus, a_minus = max(n_l + c_l, n_r + c_r, 0.0), min(n_l - c_l, n_r - c_r, 0.0)
+        a_plus, a_minus = one_sided_speeds(h_l, n_l, h_r, n_r)
         left, right = np.array([h_l, h_l * n_l]), np.array([h_r, h_r * n_r])
         flux_l = np.array([h_l * n_l, h_l * n_l**2 + 0.5 * G_NORMAL * h_l**2])
         flux_r = np.array([h_r * n_r, h_r * n_r**2 + 0.5 * G_NORMAL * h_r**2])
@@ -201,9 +206,7 @@ def test_face_mass_flux_lies_between_its_one_sided_bounds():
     near_either = 0
     for face in zip(h_l, n_l, t_l, h_r, n_r, t_r, strict=True):
         mass, *_ = kernels._central_upwind(*face, G_NORMAL)
-        c_l, c_r = math.sqrt(G_NORMAL * face[0]), math.sqrt(G_NORMAL * face[3])
-        a_plus = max(face[1] + c_l, face[4] + c_r, 0.0)
-        a_minus = min(face[1] - c_l, face[4] - c_r, 0.0)
+        a_plus, a_minus = one_sided_speeds(face[0], face[1], face[3], face[4])
         slack = 4 * EPS * (a_plus - a_minus) * max(face[0], face[3])
         assert a_minus * face[3] - slack <= mass <= a_plus * face[0] + slack
         near_either += min(mass - a_minus * face[3], a_plus * face[0] - mass) < 0.05 * (a_plus - a_minus) * max(
