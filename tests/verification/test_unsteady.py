@@ -420,11 +420,12 @@ def test_a_rate_dependent_wall_law_slows_the_wall_between_its_static_and_dynamic
 # (f) order in time ------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(("time_stepping", "order"), [("ssp_rk3", 3.0), ("ssp_rk2", 2.0)])
+@pytest.mark.parametrize(("time_stepping", "order"), [("ssp_rk43", 3.0), ("ssp_rk3", 3.0), ("ssp_rk2", 2.0)])
 def test_each_time_stepping_has_its_order_in_time(time_stepping, order):
     """Solver module docstring: on a fixed grid, a smooth wave with no net source (Coulomb friction
     at the slope's angle cancels gravity while ū > 0) converges as cfl is halved at the order of
-    its Runge–Kutta step: third for SSP-RK3, second for SSP-RK2 (the splitting adds nothing here).
+    its Runge–Kutta step: third for SSP-RK(4,3) and SSP-RK3, second for SSP-RK2 (the splitting
+    adds nothing here).
     """
 
     def final_thickness(cfl):

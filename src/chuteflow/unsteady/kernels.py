@@ -721,20 +721,51 @@ def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu, threads):
     return rate, nu * parts[0, 2]
 
 
-SSP_RK3 = np.array(
-    [
-        # c_k, the stage's time as a fraction of Δt, its weight b_k in q^{n+1} = q + Δt Σ b_k R_k
-        [1.0, 0.0, 1.0 / 6.0],
-        [0.25, 1.0, 1.0 / 6.0],
-        [2.0 / 3.0, 0.5, 2.0 / 3.0],
-    ]
-)
-"""Shu–Osher form of SSP-RK3: stage k is q + c_k (q^{(k−1)} − q + Δt R(q^{(k−1)})), which is
-(1 − c_k) q + c_k (q^{(k−1)} + Δt R(q^{(k−1)})) written so that R = 0 leaves q bit for bit."""
+SSP_RK43 = np.array([[1.0, 0.5], [1.0, 0.5], [1.0 / 3.0, 1.0 / 6.0], [1.0, 0.5]])
+"""SSP-RK(4,3) (Kraaijevanger 1991; Spiteri & Ruuth 2002, the default) as (c_k, d_k) rows
+(:func:`ssp_coefficient`): four forward-Euler steps of Δt/2, q^{(1)} = q + ½Δt R(q), q^{(2)} =
+q^{(1)} + ½Δt R(q^{(1)}), q^{(3)} = ⅔ q + ⅓ (q^{(2)} + ½Δt R(q^{(2)})), q^{n+1} = q^{(3)} +
+½Δt R(q^{(3)}): third order with SSP coefficient 2."""
 
-SSP_RK2 = np.array([[1.0, 0.0, 0.5], [0.5, 1.0, 0.5]])
-"""SSP-RK2 (Heun's method) in the form of :data:`SSP_RK3`: q^{(1)} = q + Δt R(q),
-q^{n+1} = ½ q + ½ (q^{(1)} + Δt R(q^{(1)}))."""
+SSP_RK3 = np.array([[1.0, 1.0], [0.25, 0.25], [2.0 / 3.0, 2.0 / 3.0]])
+"""SSP-RK3 of Shu & Osher (1988): q^{(1)} = q + Δt R(q), q^{(2)} = ¾ q + ¼ (q^{(1)} + Δt R(q^{(1)})),
+q^{n+1} = ⅓ q + ⅔ (q^{(2)} + Δt R(q^{(2)})): third order with SSP coefficient 1."""
+
+SSP_RK2 = np.array([[1.0, 1.0], [0.5, 0.5]])
+"""SSP-RK2 (Heun's method): q^{(1)} = q + Δt R(q), q^{n+1} = ½ q + ½ (q^{(1)} + Δt R(q^{(1)})):
+second order with SSP coefficient 1."""
+
+
+@njit(cache=True, error_model="numpy")
+def ssp_coefficient(tableau):
+    """min_k c_k/d_k of a Runge–Kutta step whose row k is (c_k, d_k): stage k + 1 is
+    q + c_k (q^{(k)} − q) + d_k Δt R(q^{(k)}) (q^{(0)} = q, so c_0 = 1), that is
+    (1 − c_k) q + c_k (q^{(k)} + (d_k/c_k) Δt R(q^{(k)})), a convex combination of q and a
+    forward-Euler step of (d_k/c_k) Δt, written so that R = 0 leaves q bit for bit.  A step of
+    Δt keeps h ≥ 0 wherever a forward-Euler step of Δt divided by this coefficient does
+    (Gottlieb, Shu & Tadmor 2001).
+    """
+    coefficient = np.inf
+    for k in range(tableau.shape[0]):
+        coefficient = min(coefficient, tableau[k, 0] / tableau[k, 1])
+    return coefficient
+
+
+@njit(cache=True, error_model="numpy")
+def stage_times_and_weights(tableau):
+    """(τ_k, b_k) of the (c_k, d_k) rows of :func:`ssp_coefficient`: stage k is
+    q + Δt Σ_j a_kj R(q^{(j)}), with a_{k+1} = c_k a_k + d_k e_k, its time is t + τ_k Δt with
+    τ_k = Σ_j a_kj, and the last stage is q + Δt Σ_k b_k R(q^{(k)}).
+    """
+    stages = tableau.shape[0]
+    a = np.zeros(stages)
+    times = np.zeros(stages)
+    for k in range(stages):
+        times[k] = a.sum()
+        a *= tableau[k, 0]
+        a[k] += tableau[k, 1]
+    return times, a
+
 
 STEP_OK, STEP_COURANT, STEP_BAD = 0, 1, 2
 """Outcomes of a step of :func:`integrate`."""
@@ -779,8 +810,11 @@ def inflow_flux(params, t):
 
 
 @njit(cache=True, error_model="numpy")
-def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v, threads):
-    """Δt of the Courant number and Courant number + Δt/Δt_ν ≤ 1 (the time step of :mod:`.solver`)."""
+def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, ssp, h, u, v, threads):
+    """The time step of :mod:`.solver` for a tableau with SSP coefficient ``ssp``
+    (:func:`ssp_coefficient`): each forward-Euler stage, of Δt/ssp, at the Courant number and with
+    its Courant number + Δt/Δt_ν ≤ 1.
+    """
     pad_primitive(
         q,
         kind,
@@ -796,8 +830,8 @@ def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, 
     rate, viscous = time_step_rates(
         h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU], threads
     )
-    combined = rate + viscous / VISCOUS_SAFETY
-    return min(params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
+    combined = rate / ssp + viscous / VISCOUS_SAFETY
+    return min(ssp * params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
 
 
 @njit(cache=True, error_model="numpy")
@@ -823,13 +857,14 @@ def _stage_rows(stage, start, dq, weight, dt, first, last):
     for c in range(3):
         for j in range(first, last):
             for i in range(stage.shape[2]):
-                stage[c, j, i] = start[c, j, i] + weight * (stage[c, j, i] - start[c, j, i] + dt * dq[c, j, i])
+                stage[c, j, i] = start[c, j, i] + (weight * (stage[c, j, i] - start[c, j, i]) + dt * dq[c, j, i])
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def _stage(stage, start, dq, weight, dt, threads):
-    """The next Runge–Kutta stage in place of ``stage``: q + c_k (q^{(k−1)} − q + Δt R) of a tableau (:data:`SSP_RK3`)
-    (q = ``start``, R = ``dq``), blocks of rows in parallel.
+    """The next Runge–Kutta stage in place of ``stage``: q + c_k (q^{(k−1)} − q) + d_k Δt R of a
+    tableau (:func:`ssp_coefficient`; q = ``start``, R = ``dq``, ``weight`` = c_k, ``dt`` = d_k Δt),
+    blocks of rows in parallel.
     """
     bounds = _blocks(stage.shape[1], threads)
     if bounds.size == 2:
@@ -858,17 +893,18 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
     dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
+    times, weights = stage_times_and_weights(tableau)
     _half_sources(q, dt, params, start, threads)
     stage[...] = start
     inflow = 0.0
     for k in range(tableau.shape[0]):
-        weight, final_weight = tableau[k, 0], tableau[k, 2]
+        weight, dt_stage = tableau[k, 0], tableau[k, 1] * dt
         pad_primitive(
             stage,
             kind,
             two_dimensional,
             g_normal,
-            inflow_flux(params, t + tableau[k, 1] * dt),
+            inflow_flux(params, t + times[k] * dt),
             params[INFLOW_THICKNESS],
             supercritical,
             h,
@@ -893,13 +929,14 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
             speeds_y,
             threads,
         )
-        if dt * (speed_x / dx + speed_y / dy) >= 1.0:  # NaN speeds go on, to be named as such below
+        # the stage's forward-Euler step past the Courant condition; NaN speeds go on, to be named below
+        if dt_stage / weight * (speed_x / dx + speed_y / dy) >= 1.0:
             return STEP_COURANT, 0.0
         net = 0.0
         for j in range(ny):
             net += boundary_mass[0, j] - boundary_mass[1, j]
-        inflow += final_weight * net * dy
-        _stage(stage, start, dq, weight, dt, threads)
+        inflow += weights[k] * net * dy
+        _stage(stage, start, dq, weight, dt_stage, threads)
     _half_sources(stage, dt, params, out, threads)
     largest = 0.0
     for j in range(ny):
@@ -935,12 +972,14 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
     u = np.empty_like(h)
     v = np.empty_like(h)
     scratch = _scratch(q)
+    ssp = ssp_coefficient(tableau)
     steps = 0
     inflow = 0.0
     dt = 0.0
     while target - t > 1e-12 * target and steps < max_steps:
         dt = min(
-            stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, h, u, v, threads), target - t
+            stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, ssp, h, u, v, threads),
+            target - t,
         )
         outcome = STEP_BAD
         volume = 0.0
@@ -980,7 +1019,7 @@ def _load() -> None:
             two_dimensional,
             False,
             params,
-            SSP_RK3,
+            SSP_RK43,
             np.empty_like(state),
             1,
         )

@@ -39,9 +39,10 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
       [y1_m]: 0.1              #   (default: the whole width)
     end_time_s: 5.0            # > 0
     output_interval_s: 0.05    # in (0, end_time_s]
-    [cfl]: 0.4                 # Courant number in (0, 1); ≤ 0.4 guarantees h ≥ 0
-    [time_stepping]: ssp_rk3   # ssp_rk3 | ssp_rk2: the Runge–Kutta step of the flux and viscous
-                               # stress (chuteflow.unsteady.solver); ssp_rk2 costs 2/3 of a step
+    [cfl]: 0.4                 # Courant number of each forward-Euler stage, in (0, 1);
+                               # ≤ 0.4 guarantees h ≥ 0
+    [time_stepping]: ssp_rk43  # ssp_rk43 | ssp_rk3 | ssp_rk2: the Runge–Kutta step of the flux
+                               # and viscous stress (chuteflow.unsteady.solver)
 
 Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
 :func:`~chuteflow.base.checks.number_as_written`).  A grid whose arrays would not fit in the available memory is refused
@@ -66,8 +67,9 @@ from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
 
 INITIAL_KINDS = ("uniform", "dam_break", "box")
-TIME_STEPPING = ("ssp_rk3", "ssp_rk2")
-"""The values of ``time_stepping``: the Runge–Kutta step of :mod:`.solver` (SSP-RK3 or SSP-RK2)."""
+TIME_STEPPING = ("ssp_rk43", "ssp_rk3", "ssp_rk2")
+"""The values of ``time_stepping``, the default first: the Runge–Kutta step of :mod:`.solver`
+(SSP-RK(4,3), SSP-RK3 or SSP-RK2)."""
 MIN_CELLS = 4
 
 
@@ -381,7 +383,7 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
     end_time = _number("end_time_s", mapping["end_time_s"], 0.0, math.inf)
     interval = _number("output_interval_s", mapping["output_interval_s"], 0.0, end_time, high_open=False)
     cfl = _number("cfl", mapping.get("cfl", 0.4), 0.0, 1.0)
-    time_stepping = _choice("time_stepping", mapping.get("time_stepping", "ssp_rk3"), TIME_STEPPING)
+    time_stepping = _choice("time_stepping", mapping.get("time_stepping", TIME_STEPPING[0]), TIME_STEPPING)
     return Scenario(
         slope_deg=slope,
         material=material,

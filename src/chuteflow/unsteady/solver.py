@@ -5,25 +5,31 @@ One step of size Δt is
 .. math:: q^{n+1} = S_{\Delta t/2}\,H_{\Delta t}\,S_{\Delta t/2}\,q^n,
 
 S_τ the second-order (implicit-midpoint) gravity-and-friction step of
-:mod:`chuteflow.unsteady.sources`, and H_Δt, by default (``time_stepping: ssp_rk3``), the
-three-stage, third-order strong-stability-preserving Runge–Kutta method of Shu & Osher (1988)
+:mod:`chuteflow.unsteady.sources`, and H_Δt a strong-stability-preserving Runge–Kutta step
 for ∂_t q = R(q), R the flux divergence of :mod:`chuteflow.unsteady.flux` plus the viscous rate
-of :mod:`chuteflow.unsteady.viscous`:
+of :mod:`chuteflow.unsteady.viscous`.  By default (``time_stepping: ssp_rk43``) it is the
+four-stage, third-order method of Kraaijevanger (1991) (:data:`.kernels.SSP_RK43`), four
+forward-Euler steps of Δt/2:
 
 .. math::
 
-    q^{(1)} = q + \Delta t R(q),\quad
-    q^{(2)} = \tfrac34 q + \tfrac14\big(q^{(1)} + \Delta t R(q^{(1)})\big),\quad
-    H_{\Delta t} q = \tfrac13 q + \tfrac23\big(q^{(2)} + \Delta t R(q^{(2)})\big).
+    q^{(1)} = q + \tfrac{\Delta t}{2} R(q),\quad
+    q^{(2)} = q^{(1)} + \tfrac{\Delta t}{2} R(q^{(1)}),\quad
+    q^{(3)} = \tfrac23 q + \tfrac13\big(q^{(2)} + \tfrac{\Delta t}{2} R(q^{(2)})\big),\quad
+    H_{\Delta t} q = q^{(3)} + \tfrac{\Delta t}{2} R(q^{(3)}).
 
-``time_stepping: ssp_rk2`` takes Heun's two-stage, second-order SSP method instead,
-q^{n+1} = ½ q + ½(q^{(1)} + Δt R(q^{(1)})), q^{(1)} = q + Δt R(q), with the same Courant limit
-and 2/3 of the cost of a step.  Which pays depends on the flow.  Where fronts and shocks set
-the error, it is the better one: on the 1-D dam break of ``benchmarks/bench_peers.py`` its L1
-error is 0.85–0.96 times SSP-RK3's on 200–3200 cells, for 0.68 times the CPU on 3200 cells and
-0.89 on 200, where the costs outside the steps weigh more.  In smooth flow its time error
-shows: on the roll waves its distance from a 4000-cell SSP-RK3 run is 4.1e-4 on 250 cells,
-against 1.0e-5 for SSP-RK3, so the figures of the pipeline keep SSP-RK3.
+Its SSP coefficient is 2 (:func:`.kernels.ssp_coefficient`): it takes twice the step of the
+three-stage SSP-RK3 of Shu & Osher (1988) (``ssp_rk3``) at the same Courant number of each
+stage, so 2/3 of its stages per unit time.  ``ssp_rk2`` is Heun's two-stage, second-order
+method, with SSP-RK3's step and 2/3 of its cost.  Measured on the peer problems of
+``benchmarks/bench_peers.py``: on the roll waves SSP-RK(4,3)'s distance from a 4000-cell
+SSP-RK3 run is 1.9×, 1.1×, 0.76× and 0.77× SSP-RK3's on 250, 500, 1000 and 2000 cells, for
+0.43–0.65 of its CPU; on the 1-D dam break its L1 error is 1.04–1.15 times SSP-RK3's on
+200–3200 cells, for 0.64 of the CPU on 3200 cells.  Heun's method is the most accurate of the
+three on the dam break (0.85–0.96 of SSP-RK3's error), but it amplifies smooth waves (its
+stability region misses the imaginary axis): on 250- and 2000-cell roll waves its distance
+from the reference is 41 and 48 times SSP-RK3's.  Larger SSP coefficients at second order (SSP-RK(3,2),
+SSP-RK(4,2)) lost more in dam-break error than they saved in steps.
 
 Strang splitting is second order in time when each part is (Strang 1968), so the sources
 (friction, gravity) are now coupled to the flux at second order; the earlier scheme closed
@@ -37,12 +43,19 @@ through the boundary fluxes (none in periodic and closed runs: there it is conse
 round-off).
 
 Time step
-    Δt = cfl / (a_x/Δx + a_y/Δy), a_x, a_y bounds of the one-sided speeds of the reconstructed
-    face states from the cells around each face (:func:`.kernels.time_step_rates`), reduced where needed so that
-    the Courant number plus Δt/Δt_ν (the viscous limit of
-    :mod:`chuteflow.unsteady.viscous`) is at most 1, and capped by the next output time.
-    If a stage produces h < 0, a non-finite value, or speeds for which Δt breaks the
-    Courant condition (cfl ≥ 1), the step is retried with half the Δt; after
+    Δt = min(C cfl/r, 1/(r/C + 1/Δt_ν)), r = a_x/Δx + a_y/Δy, a_x and a_y bounds of the
+    one-sided speeds of the reconstructed face states from the cells around each face
+    (:func:`.kernels.time_step_rates`), Δt_ν the viscous limit of
+    :mod:`chuteflow.unsteady.viscous` and C the SSP coefficient of the step (2 for
+    SSP-RK(4,3), 1 for the others).  So ``cfl`` is the Courant number of each forward-Euler
+    stage, of Δt/C, and its positivity bound 0.4 holds for every ``time_stepping``; each
+    stage's Courant number plus Δt/Δt_ν is at most 1; Δt is capped by the next output time.
+    The viscous limit is not stretched by C.  Where it binds (cells finer than about 0.3 mm),
+    a longer step moves the Strang-split steady state next to a no-slip wall away from (4.17):
+    on the 0.16 mm cells of the relaxation test, the wall cell's ū was 1.2e-3 ū₀ off with the
+    stretched limit, against 8.9e-4 without it and 7.6e-4 with SSP-RK3.
+    If a stage produces h < 0, a non-finite value, or speeds for which its forward-Euler step
+    breaks the Courant condition (Courant number ≥ 1), the step is retried with half the Δt; after
     :data:`MAX_RETRIES` halvings the run stops with :class:`SolverFailure`, naming the
     time, step and cell.
 """

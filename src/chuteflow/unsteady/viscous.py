@@ -29,7 +29,7 @@ Stability (explicit: the measured time-step limits show it is the cheaper choice
     is −νh^{1/2} times [[A + B/2, C], [C, A/2 + B]] with A = 4 sin²(θ_x/2)/Δx²,
     B = 4 sin²(θ_y/2)/Δy² and the cross term C² ≤ AB/4; its largest eigenvalue is at
     most νh^{1/2}(A + B) ≤ 4νh^{1/2}(1/Δx² + 1/Δy²).  Forward Euler, and so each stage of
-    SSP-RK3 (a convex combination of forward-Euler steps), is stable when
+    the SSP Runge–Kutta step (a convex combination of forward-Euler steps), is stable when
     2Δt νh^{1/2}(1/Δx² + 1/Δy²) ≤ 1.  For variable h the same bound is taken cell by
     cell, Δt Σ_faces ν H^{3/2}/(Δ² h) ≤ 1 over the four faces (Gershgorin), and
     :func:`viscous_time_step` returns Δt_ν, :data:`VISCOUS_SAFETY` times it.  The time

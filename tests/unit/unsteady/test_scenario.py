@@ -49,7 +49,7 @@ def test_the_good_scenario_is_accepted_and_frozen():
     assert scenario.domain.two_dimensional and scenario.initial.box_y_m == (0.0, 0.05)
     with pytest.raises(AttributeError):
         scenario.cfl = 0.9
-    assert scenario.time_stepping == "ssp_rk3"  # the default
+    assert scenario.time_stepping == "ssp_rk43"  # the default
     assert scenario_from_mapping(changed("time_stepping", "ssp_rk2")).time_stepping == "ssp_rk2"
 
 
@@ -78,7 +78,10 @@ def test_the_good_scenario_is_accepted_and_frozen():
         pytest.param("material", {"beta": -1.0}, "beta", id="bad-material"),
         pytest.param("domain.length_m", "long", "domain.length_m: 'long' is not a number", id="string-length"),
         pytest.param(
-            "time_stepping", "rk4", "time_stepping: 'rk4' is not one of ssp_rk3, ssp_rk2", id="unknown-time-stepping"
+            "time_stepping",
+            "rk4",
+            "time_stepping: 'rk4' is not one of ssp_rk43, ssp_rk3, ssp_rk2",
+            id="unknown-time-stepping",
         ),
     ],
 )
