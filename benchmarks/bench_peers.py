@@ -12,9 +12,9 @@ each code's 4000-cell reference).  Their tables are printed and written, with
 for the dam breaks: chuteflow's CPU over PyClaw's CPU at the same error, on PyClaw's
 error-against-CPU curve (log-log interpolation; both errors against PyClaw's reference), and the
 observed orders.  The problem ``steps`` runs the 1-D dam break once more for each
-``time_stepping`` of chuteflow (the peer's scenario as it is, and a copy in a temporary
-directory with ``time_stepping: ssp_rk2`` added), interleaved with PyClaw's classic Roe script,
-and gives both ratios of CPU at the same error.  ``--quick`` drops the finest grids.
+``time_stepping`` of chuteflow (copies of the peer's scenario in a temporary directory, each
+with its ``time_stepping``), interleaved with PyClaw's classic Roe script, and gives each
+ratio of CPU at the same error.  ``--quick`` drops the finest grids.
 """
 
 import argparse
@@ -26,6 +26,8 @@ import tempfile
 from pathlib import Path
 
 import yaml
+
+from chuteflow.unsteady.scenario import TIME_STEPPING
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 PEERS = REPOSITORY / ".." / "shared" / "peers" / "clawpack"
@@ -100,23 +102,24 @@ def result(command: list[str]) -> dict[str, str]:
 def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> str:
     """The 1-D dam break with each ``time_stepping``, interleaved with PyClaw's classic Roe run
     (module docstring): CPU of the time loop (median), L1 error, and the ratio of CPU at the same
-    error on PyClaw's curve.
+    error on PyClaw's curve.  PyClaw also runs on two grids finer than ``grids``, so that
+    chuteflow's finest errors lie on its measured curve rather than beyond it.
     """
     scenario = PEERS / "scenarios" / "dam_break_1d.yaml"
     mapping = yaml.safe_load(scenario.read_text())
+    peer_grids = [*grids, 2 * grids[-1], 4 * grids[-1]]
     with tempfile.TemporaryDirectory() as scratch:
-        heun = Path(scratch) / "dam_break_1d_ssp_rk2.yaml"
-        heun.write_text(yaml.safe_dump({**mapping, "time_stepping": "ssp_rk2"}))
-        commands = {
-            "pyclaw": [pyclaw_python, str(PEERS / "dam_break_1d.py"), "--cells"],
-            "ssp_rk3": [sys.executable, str(PEERS / "chuteflow_run.py"), str(scenario), "--cells-x"],
-            "ssp_rk2": [sys.executable, str(PEERS / "chuteflow_run.py"), str(heun), "--cells-x"],
-        }
+        commands = {"pyclaw": [pyclaw_python, str(PEERS / "dam_break_1d.py"), "--cells"]}
+        for name in TIME_STEPPING:
+            copy = Path(scratch) / f"dam_break_1d_{name}.yaml"
+            copy.write_text(yaml.safe_dump({**mapping, "time_stepping": name}))
+            commands[name] = [sys.executable, str(PEERS / "chuteflow_run.py"), str(copy), "--cells-x"]
         runs: dict[tuple[str, int], list[dict[str, str]]] = {}
-        for cells in grids:
+        for cells in peer_grids:
             for _ in range(repeats):
                 for name, command in commands.items():
-                    runs.setdefault((name, cells), []).append(result([*command, str(cells)]))
+                    if name == "pyclaw" or cells in grids:
+                        runs.setdefault((name, cells), []).append(result([*command, str(cells)]))
 
     def cpu(name, cells):
         return statistics.median(float(fields["cpu_loop"]) for fields in runs[(name, cells)])
@@ -124,15 +127,17 @@ def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> s
     def error(name, cells):
         return float(runs[(name, cells)][0]["l1_rel"])
 
-    curve = [(cpu("pyclaw", cells), error("pyclaw", cells)) for cells in grids]
+    curve = [(cpu("pyclaw", cells), error("pyclaw", cells)) for cells in peer_grids]
     lines = [
         "\n1-D dam break with each time_stepping, against PyClaw classic Roe (CPU of the time loop, "
-        f"medians of {repeats}, interleaved):\n",
+        f"medians of {repeats}, interleaved; PyClaw also on {peer_grids[-2]} and {peer_grids[-1]} cells: "
+        + ", ".join(f"CPU {cpu('pyclaw', cells):.4g} s, L1 {error('pyclaw', cells):.4g}" for cells in peer_grids[-2:])
+        + "):\n",
         "| cells | PyClaw CPU s | PyClaw L1 | time_stepping | CPU s | L1 | steps | CPU ratio at its error |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for cells in grids:
-        for name in ("ssp_rk3", "ssp_rk2"):
+        for name in TIME_STEPPING:
             peer_cpu, extrapolated = cpu_at(curve, error(name, cells))
             lines.append(
                 f"| {cells} | {cpu('pyclaw', cells):.4g} | {error('pyclaw', cells):.4g} | {name} | "

@@ -30,7 +30,7 @@ import numpy as np
 from chuteflow import TABLE1
 from chuteflow.physics.walls import Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
-from chuteflow.unsteady import simulate, summary
+from chuteflow.unsteady import kernels, simulate, summary
 from chuteflow.unsteady import viscous as viscous_stress
 from chuteflow.unsteady.boundaries import pad
 from chuteflow.unsteady.exact import CoulombDamBreak
@@ -96,7 +96,9 @@ def throughput(viscous: bool) -> dict:
         "cpu_seconds": seconds,
         "wall_seconds": wall,
         "cell_updates_per_cpu_s": cells * steps / seconds,
-        "advective_dt_s": model.cfl / (speed_x / model.grid.dx + speed_y / model.grid.dy),
+        "advective_dt_s": kernels.ssp_coefficient(model.tableau)
+        * model.cfl
+        / (speed_x / model.grid.dx + speed_y / model.grid.dy),
         "viscous_dt_s": viscous_dt,
     }
 
