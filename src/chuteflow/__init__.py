@@ -7,6 +7,9 @@ import os
 # Set before numpy is first imported; an explicit setting of the user wins.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
+__version__ = "0.1.0"
+"""The package's version (the distribution's too: ``pyproject.toml`` reads it from here)."""
+
 __all__ = ["TABLE1", "Material"]
 
 

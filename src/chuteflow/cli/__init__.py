@@ -17,9 +17,7 @@ from pathlib import Path
 
 
 class _Version(argparse.Action):
-    """``--version``: the installed version, looked up only when asked (``importlib.metadata`` scans
-    the environment's packages, about 50 ms that every other command would pay).
-    """
+    """``--version``: the package's version (:func:`~chuteflow.reproducibility.provenance.chuteflow_version`)."""
 
     def __init__(self, option_strings, dest, **kwargs):
         super().__init__(

@@ -18,7 +18,6 @@ import csv
 import hashlib
 import json
 import subprocess
-from functools import cache
 from importlib import metadata
 from pathlib import Path
 
@@ -44,15 +43,13 @@ def git_commit(directory: str | Path = ".") -> str:
     return commit + ("+dirty" if status else "")
 
 
-@cache
 def chuteflow_version() -> str:
-    """The installed version of chuteflow, or a note that it is not installed (looked up once:
-    reading the package metadata was half the time of turning a small run into a Dataset).
+    """The version of chuteflow, ``chuteflow.__version__`` (reading the installed package's
+    metadata instead cost 0.6 ms, a sixth of a 200-cell dam break's run).
     """
-    try:
-        return metadata.version("chuteflow")
-    except metadata.PackageNotFoundError:
-        return "unknown (not installed)"
+    import chuteflow
+
+    return chuteflow.__version__
 
 
 def package_versions() -> dict[str, str]:
