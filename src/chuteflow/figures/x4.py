@@ -37,18 +37,20 @@ def draw(speeds: str, fronts: str, viscous: str, inviscid: str):
         extend="max",
     )
     axis = axes["b"]
-    styles = {
-        "viscous_no_slip": ("tab:blue", "viscous, no-slip"),
-        "viscous_coulomb": ("tab:green", "viscous, Coulomb"),
-        "inviscid_coulomb": ("tab:red", "inviscid, Coulomb"),
+    styles = {  # (colour, label, line width): the two Coulomb fronts nearly coincide, so the
+        # viscous one is drawn wide beneath the inviscid one and shows as its border
+        "viscous_no_slip": ("tab:blue", "viscous, no-slip", 1.5),
+        "viscous_coulomb": ("tab:green", "viscous, Coulomb", 3.5),
+        "inviscid_coulomb": ("tab:red", "inviscid, Coulomb", 1.2),
     }
     for row in summary.itertuples():
-        colour, label = styles.get(row.case, ("k", row.case))
+        colour, label, width = styles.get(row.case, ("k", row.case, 1.5))
         group = positions[positions["case"] == row.case]
         axis.plot(
             group["time_s"],
             group["front_m"],
             color=colour,
+            linewidth=width,
             label=f"{label}: {row.front_speed_m_s:.3f} ± {row.front_speed_error_m_s:.3f} m/s",
         )
         axis.plot(group["time_s"], group["front_coarse_m"], color=colour, linestyle="--", linewidth=0.8)
