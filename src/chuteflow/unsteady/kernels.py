@@ -739,7 +739,8 @@ second order with SSP coefficient 1."""
 @njit(cache=True, error_model="numpy")
 def ssp_coefficient(tableau):
     """min_k c_k/d_k of a Runge–Kutta step whose row k is (c_k, d_k): stage k + 1 is
-    q + c_k (q^{(k)} − q) + d_k Δt R(q^{(k)}) (q^{(0)} = q, so c_0 = 1), that is
+    q + c_k (q^{(k)} − q) + d_k Δt R(q^{(k)}) (q^{(0)} = q, where c_0 multiplies zero and is
+    written as 1), that is
     (1 − c_k) q + c_k (q^{(k)} + (d_k/c_k) Δt R(q^{(k)})), a convex combination of q and a
     forward-Euler step of (d_k/c_k) Δt, written so that R = 0 leaves q bit for bit.  A step of
     Δt keeps h ≥ 0 wherever a forward-Euler step of Δt divided by this coefficient does
@@ -812,8 +813,9 @@ def inflow_flux(params, t):
 @njit(cache=True, error_model="numpy")
 def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, ssp, h, u, v, threads):
     """The time step of :mod:`.solver` for a tableau with SSP coefficient ``ssp``
-    (:func:`ssp_coefficient`): each forward-Euler stage, of Δt/ssp, at the Courant number and with
-    its Courant number + Δt/Δt_ν ≤ 1.
+    (:func:`ssp_coefficient`): min(ssp cfl/r, 1/(r/ssp + 1/Δt_ν)), r = a_x/Δx + a_y/Δy, so each
+    forward-Euler stage, of Δt/ssp, is at most at the Courant number ``cfl``, and its Courant
+    number plus Δt/Δt_ν, with the whole Δt (the viscous limit is not stretched), is at most 1.
     """
     pad_primitive(
         q,
@@ -852,26 +854,26 @@ def _half_sources(q, dt, params, out, threads):
 
 
 @njit(cache=True, error_model="numpy")
-def _stage_rows(stage, start, dq, weight, dt, first, last):
+def _stage_rows(stage, start, dq, c_k, dt_stage, first, last):
     """Rows ``first … last − 1`` of :func:`_stage`."""
     for c in range(3):
         for j in range(first, last):
             for i in range(stage.shape[2]):
-                stage[c, j, i] = start[c, j, i] + (weight * (stage[c, j, i] - start[c, j, i]) + dt * dq[c, j, i])
+                stage[c, j, i] = start[c, j, i] + (c_k * (stage[c, j, i] - start[c, j, i]) + dt_stage * dq[c, j, i])
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def _stage(stage, start, dq, weight, dt, threads):
+def _stage(stage, start, dq, c_k, dt_stage, threads):
     """The next Runge–Kutta stage in place of ``stage``: q + c_k (q^{(k−1)} − q) + d_k Δt R of a
-    tableau (:func:`ssp_coefficient`; q = ``start``, R = ``dq``, ``weight`` = c_k, ``dt`` = d_k Δt),
+    tableau (:func:`ssp_coefficient`; q = ``start``, R = ``dq``, ``dt_stage`` = d_k Δt),
     blocks of rows in parallel.
     """
     bounds = _blocks(stage.shape[1], threads)
     if bounds.size == 2:
-        _stage_rows(stage, start, dq, weight, dt, 0, bounds[1])
+        _stage_rows(stage, start, dq, c_k, dt_stage, 0, bounds[1])
         return
     for b in prange(bounds.size - 1):
-        _stage_rows(stage, start, dq, weight, dt, bounds[b], bounds[b + 1])
+        _stage_rows(stage, start, dq, c_k, dt_stage, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy")
@@ -893,12 +895,12 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
     dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
-    times, weights = stage_times_and_weights(tableau)
+    times, final_weights = stage_times_and_weights(tableau)
     _half_sources(q, dt, params, start, threads)
     stage[...] = start
     inflow = 0.0
     for k in range(tableau.shape[0]):
-        weight, dt_stage = tableau[k, 0], tableau[k, 1] * dt
+        c_k, dt_stage = tableau[k, 0], tableau[k, 1] * dt
         pad_primitive(
             stage,
             kind,
@@ -930,13 +932,13 @@ def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau
             threads,
         )
         # the stage's forward-Euler step past the Courant condition; NaN speeds go on, to be named below
-        if dt_stage / weight * (speed_x / dx + speed_y / dy) >= 1.0:
+        if dt_stage / c_k * (speed_x / dx + speed_y / dy) >= 1.0:
             return STEP_COURANT, 0.0
         net = 0.0
         for j in range(ny):
             net += boundary_mass[0, j] - boundary_mass[1, j]
-        inflow += weights[k] * net * dy
-        _stage(stage, start, dq, weight, dt_stage, threads)
+        inflow += final_weights[k] * net * dy
+        _stage(stage, start, dq, c_k, dt_stage, threads)
     _half_sources(stage, dt, params, out, threads)
     largest = 0.0
     for j in range(ny):
