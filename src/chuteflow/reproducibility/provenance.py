@@ -21,6 +21,8 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
+from chuteflow import __version__
+
 PACKAGES = ("chuteflow", "numpy", "scipy", "pandas", "matplotlib", "xarray", "snakemake")
 """Distributions whose versions are recorded."""
 
@@ -47,9 +49,7 @@ def chuteflow_version() -> str:
     """The version of chuteflow, ``chuteflow.__version__`` (reading the installed package's
     metadata instead cost 0.6 ms, a sixth of a 200-cell dam break's run).
     """
-    import chuteflow
-
-    return chuteflow.__version__
+    return __version__
 
 
 def package_versions() -> dict[str, str]:

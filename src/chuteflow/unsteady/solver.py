@@ -22,10 +22,11 @@ Its SSP coefficient is 2 (:func:`.kernels.ssp_coefficient`): it takes twice the 
 three-stage SSP-RK3 of Shu & Osher (1988) (``ssp_rk3``) at the same Courant number of each
 stage, so 2/3 of its stages per unit time.  ``ssp_rk2`` is Heun's two-stage, second-order
 method, with SSP-RK3's step and 2/3 of its cost.  Measured on the peer problems of
-``benchmarks/bench_peers.py``: on the roll waves SSP-RK(4,3)'s distance from a 4000-cell
-SSP-RK3 run is 1.9×, 1.1×, 0.76× and 0.77× SSP-RK3's on 250, 500, 1000 and 2000 cells, for
-0.43–0.65 of its CPU; on the 1-D dam break its L1 error is 1.04–1.15 times SSP-RK3's on
-200–3200 cells, for 0.64 of the CPU on 3200 cells.  Heun's method is the most accurate of the
+``benchmarks/bench_peers.py`` (2026-12-24): on the roll waves (single runs of the peers'
+``chuteflow_run.py``) SSP-RK(4,3)'s distance from a 4000-cell SSP-RK3 run is 1.9×, 1.1×,
+0.76× and 0.77× SSP-RK3's on 250, 500, 1000 and 2000 cells, for 0.43–0.65 of its CPU; on the
+1-D dam break (interleaved runs) its L1 error is 1.04–1.15 times SSP-RK3's on 200–3200 cells,
+for 0.60 of the CPU on 3200 cells.  Heun's method is the most accurate of the
 three on the dam break (0.85–0.96 of SSP-RK3's error), but it amplifies smooth waves (its
 stability region misses the imaginary axis): on 250- and 2000-cell roll waves its distance
 from the reference is 41 and 48 times SSP-RK3's.  Larger SSP coefficients at second order (SSP-RK(3,2),
@@ -50,7 +51,7 @@ Time step
     SSP-RK(4,3), 1 for the others).  So ``cfl`` is the Courant number of each forward-Euler
     stage, of Δt/C, and its positivity bound 0.4 holds for every ``time_stepping``; each
     stage's Courant number plus Δt/Δt_ν is at most 1; Δt is capped by the next output time.
-    The viscous limit is not stretched by C.  Where it binds (cells finer than about 0.3 mm),
+    The viscous limit is not stretched by C.  Where it binds (cells finer than about 0.7 mm),
     a longer step moves the Strang-split steady state next to a no-slip wall away from (4.17):
     on the 0.16 mm cells of the relaxation test, the wall cell's ū was 1.2e-3 ū₀ off with the
     stretched limit, against 8.9e-4 without it and 7.6e-4 with SSP-RK3.
@@ -193,10 +194,11 @@ class Model:
     ) -> "Advance":
         """Advance q in place from t towards ``target`` by at most ``max_steps`` steps (:func:`.kernels.integrate`).
 
-        The time step is the Courant number ``cfl`` with Courant number + Δt/Δt_ν ≤ 1
-        (module docstring), capped at the target.  ``threads`` (:func:`check_threads`) share
-        each sweep; the result is the same to the bit.  Raises :class:`SolverFailure` naming the
-        step, time and cell if a step fails :data:`MAX_RETRIES` halvings.
+        The time step is that of the module docstring (each forward-Euler stage at most at the
+        Courant number ``cfl``, with its Courant number + Δt/Δt_ν ≤ 1), capped at the target.
+        ``threads`` (:func:`check_threads`) share each sweep; the result is the same to the bit.
+        Raises :class:`SolverFailure` naming the step, time and cell if a step fails
+        :data:`MAX_RETRIES` halvings.
         """
         bounds = self.boundaries
         work = np.empty_like(q)

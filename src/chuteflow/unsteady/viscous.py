@@ -33,13 +33,14 @@ Stability (explicit: the measured time-step limits show it is the cheaper choice
     2Δt νh^{1/2}(1/Δx² + 1/Δy²) ≤ 1.  For variable h the same bound is taken cell by
     cell, Δt Σ_faces ν H^{3/2}/(Δ² h) ≤ 1 over the four faces (Gershgorin), and
     :func:`viscous_time_step` returns Δt_ν, :data:`VISCOUS_SAFETY` times it.  The time
-    loop then keeps the Courant number plus Δt/Δt_ν at most 1, because the numerical
+    loop then keeps each stage's Courant number plus Δt/Δt_ν at most 1, because the numerical
     diffusion of the flux adds to the physical one (with each limit alone, short viscous
     waves on 0.13 mm cells grew without bound).  For the Table 1 material
     ν h^{1/2} ≈ 7·10⁻⁵ m² s⁻¹ at h = 5 mm, ζ = 26°: on the 2.5 mm cells of the 2-D
-    benchmark Δt_ν = 19 ms against an advective limit of 1.3 ms (cfl 0.4).  Δt_ν scales
-    with Δ² and the advective limit with Δ, so the viscous term shortens the steps only on
-    cells finer than about 0.3 mm; there an implicit solve would pay, elsewhere it would
+    benchmark Δt_ν = 19 ms against an advective limit of 2.6 ms (SSP-RK(4,3) at cfl 0.4;
+    1.3 ms with SSP-RK3).  Δt_ν scales with Δ² and the advective limit with Δ, so the
+    viscous term shortens the steps only on cells finer than about 0.7 mm (0.3 mm with
+    SSP-RK3); there an implicit solve would pay, elsewhere it would
     cost a sparse system with h-dependent coefficients per stage for no longer step.
     ``benchmarks/bench_unsteady.py`` reports both limits.
 """
