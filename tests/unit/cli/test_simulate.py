@@ -14,7 +14,7 @@ from numba import config as numba_config
 
 from chuteflow.cli import main
 from chuteflow.cli import simulate as simulate_command
-from chuteflow.unsteady import SolverFailure, load_scenario, scenario_from_mapping, simulate, solver, summary
+from chuteflow.unsteady import SolverFailure, kernels, load_scenario, scenario_from_mapping, simulate, solver, summary
 from chuteflow.unsteady.grid import Grid, initial_state
 from chuteflow.unsteady.output import FrameFile
 from chuteflow.unsteady.solver import Model
@@ -143,7 +143,7 @@ def test_solver_failure_names_where_and_when():
     scenario = scenario_from_mapping(
         {
             "slope_deg": 26.0,
-            "domain": {"length_m": 0.1, "cells_x": 8},
+            "domain": {"length_m": 0.1, "cells_x": 64},
             "initial": {"kind": "uniform", "thickness_m": 0.005},
             "end_time_s": 1.0,
             "output_interval_s": 1.0,
@@ -151,11 +151,12 @@ def test_solver_failure_names_where_and_when():
     )
     model = Model.of(scenario)
     q = initial_state(model.grid, scenario.initial)
-    q[0, 0, 3] = np.nan
+    q[0, 0, 30] = np.nan
     with pytest.raises(SolverFailure, match=r"step 7 at t = 0\.25 s: non-finite value at x = ") as failure:
         model.integrate(q, 0.25, 1.25, 1, 7)
     x = float(str(failure.value).split("x = ")[1].split(" m")[0])
-    assert abs(x - model.grid.x[3]) <= 4 * model.grid.dx  # the NaN spreads two cells per stage, three stages
+    reach = kernels.GHOSTS * len(model.tableau)  # a stage moves the NaN at most GHOSTS cells
+    assert abs(x - model.grid.x[30]) <= reach * model.grid.dx
 
 
 def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):

@@ -1,11 +1,12 @@
-"""The Runge–Kutta steps of ``time_stepping`` (kernels.ssp_coefficient, kernels.stage_times_and_weights)."""
+"""The Runge–Kutta steps of ``time_stepping``: their tableaux, the time step they allow, a stage's Courant check."""
 
 import numpy as np
 import pytest
 
 from chuteflow.unsteady import kernels
-from chuteflow.unsteady.scenario import TIME_STEPPING
-from chuteflow.unsteady.solver import TABLEAUX
+from chuteflow.unsteady.grid import initial_state
+from chuteflow.unsteady.scenario import TIME_STEPPING, scenario_from_mapping
+from chuteflow.unsteady.solver import TABLEAUX, Model
 
 ORDER = {"ssp_rk43": 3, "ssp_rk3": 3, "ssp_rk2": 2}
 SSP_COEFFICIENT = {"ssp_rk43": 2.0, "ssp_rk3": 1.0, "ssp_rk2": 1.0}
@@ -48,3 +49,71 @@ def test_each_stage_is_a_convex_combination_with_a_forward_euler_step(name):
     c, d = tableau.T
     assert c[0] == 1.0 and np.all((c > 0.0) & (c <= 1.0)) and np.all(d > 0.0)
     assert kernels.ssp_coefficient(tableau) == pytest.approx(SSP_COEFFICIENT[name], rel=1e-15)
+
+
+def uniform_model(viscous: bool, cells_y: int):
+    """A model and its state: uniform flow in a periodic channel, friction at the slope's angle
+    (so no source changes the speeds), and the padded work arrays of ``kernels.integrate``.
+    """
+    scenario = scenario_from_mapping(
+        {
+            "slope_deg": 26.0,
+            "basal_friction": {"coulomb_deg": 26.0},
+            "viscous": viscous,
+            "domain": {
+                "length_m": 0.04,
+                "cells_x": 8,
+                "x_boundary": "periodic",
+                "width_m": 0.01,
+                "cells_y": cells_y,
+                "walls": "frictionless",
+            },
+            "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": 0.5},
+            "end_time_s": 0.1,
+            "output_interval_s": 0.1,
+        }
+    )
+    model = Model.of(scenario)
+    q = initial_state(model.grid, scenario.initial)
+    h = np.empty((q.shape[1] + 2 * kernels.GHOSTS, q.shape[2] + 2 * kernels.GHOSTS))
+    return model, q, h, np.empty_like(h), np.empty_like(h)
+
+
+def time_step(model, q, h, u, v, ssp):
+    """kernels.stable_time_step of the model's state with SSP coefficient ``ssp``."""
+    bounds = model.boundaries
+    return kernels.stable_time_step(q, 0.0, bounds.kind, model.walls.kind, True, False, model.params, ssp, h, u, v, 1)
+
+
+def test_the_courant_limit_is_stretched_by_the_ssp_coefficient_and_the_viscous_limit_is_not():
+    """Solver docstring: Δt = min(C cfl/r, 1/(r/C + 1/Δt_ν)).  Inviscid, Δt doubles with C = 2;
+    on cells fine enough for the viscous limit to bind, 1/Δt_ν from the C = 1 step predicts the
+    C = 2 step, which is then less than twice it.
+    """
+    model, q, h, u, v = uniform_model(viscous=False, cells_y=4)
+    assert time_step(model, q, h, u, v, 2.0) == 2.0 * time_step(model, q, h, u, v, 1.0)
+    model, q, h, u, v = uniform_model(viscous=True, cells_y=64)
+    rate = model.cfl / time_step(*uniform_model(viscous=False, cells_y=64), 1.0)
+    one, two = time_step(model, q, h, u, v, 1.0), time_step(model, q, h, u, v, 2.0)
+    assert one < model.cfl / rate  # the viscous limit binds here
+    assert two == pytest.approx(1.0 / (rate / 2.0 + (1.0 / one - rate)), rel=1e-12)
+    assert two < 1.5 * one
+
+
+@pytest.mark.parametrize("name", TIME_STEPPING)
+def test_a_step_is_refused_once_a_stage_breaks_the_courant_condition(name):
+    """kernels._step: each stage is a forward-Euler step of (d_k/c_k) Δt, so Δt may reach the SSP
+    coefficient over r before the Courant number of a stage reaches 1, and not beyond.
+    """
+    model, q, h, u, v = uniform_model(viscous=False, cells_y=4)
+    tableau = TABLEAUX[name]
+    rate = model.cfl / time_step(model, q, h, u, v, 1.0)
+    largest = kernels.ssp_coefficient(tableau) / rate
+    outcomes = []
+    for dt in (0.98 * largest, 1.02 * largest):
+        outcome, _ = kernels._step(
+            q, 0.0, dt, model.boundaries.kind, model.walls.kind, True, False, model.params, tableau,
+            h, u, v, kernels._scratch(q), np.empty_like(q), 1,
+        )  # fmt: skip
+        outcomes.append(outcome)
+    assert outcomes == [kernels.STEP_OK, kernels.STEP_COURANT]
