@@ -7,17 +7,19 @@ import os
 # Set before numpy is first imported; an explicit setting of the user wins.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-__version__ = "0.1.0"
-"""The package's version (the distribution's too: ``pyproject.toml`` reads it from here)."""
-
 __all__ = ["TABLE1", "Material"]
 
 
 def __getattr__(name: str):
-    """``chuteflow.TABLE1`` and ``chuteflow.Material``, imported on first use (PEP 562).
+    """``chuteflow.TABLE1``, ``chuteflow.Material`` and ``chuteflow.__version__``
+    (:data:`chuteflow.reproducibility.provenance.VERSION`), imported on first use (PEP 562).
 
     Importing a submodule (the command line, say) then does not import numpy.
     """
+    if name == "__version__":
+        from chuteflow.reproducibility.provenance import VERSION
+
+        return VERSION
     if name in __all__:
         from chuteflow.physics import material as materials
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 
 class _Version(argparse.Action):
-    """``--version``: the package's version (:func:`~chuteflow.reproducibility.provenance.chuteflow_version`)."""
+    """``--version``: the package's version (:data:`~chuteflow.reproducibility.provenance.VERSION`)."""
 
     def __init__(self, option_strings, dest, **kwargs):
         super().__init__(
@@ -25,9 +25,9 @@ class _Version(argparse.Action):
         )
 
     def __call__(self, parser, namespace, values, option_string=None):
-        from chuteflow.reproducibility.provenance import chuteflow_version  # noqa: PLC0415
+        from chuteflow.reproducibility.provenance import VERSION  # noqa: PLC0415
 
-        print(f"chuteflow {chuteflow_version()}")  # on stdout, as argparse's own version action
+        print(f"chuteflow {VERSION}")  # on stdout, as argparse's own version action
         parser.exit()
 
 

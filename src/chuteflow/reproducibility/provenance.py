@@ -21,7 +21,10 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
-from chuteflow import __version__
+VERSION = "0.1.0"
+"""The version of chuteflow, recorded in its runs' files and printed by ``chuteflow --version``;
+``pyproject.toml`` reads the distribution's from here (reading the installed package's metadata
+instead cost 0.6 ms, a sixth of a 200-cell dam break's run)."""
 
 PACKAGES = ("chuteflow", "numpy", "scipy", "pandas", "matplotlib", "xarray", "snakemake")
 """Distributions whose versions are recorded."""
@@ -43,13 +46,6 @@ def git_commit(directory: str | Path = ".") -> str:
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
     return commit + ("+dirty" if status else "")
-
-
-def chuteflow_version() -> str:
-    """The version of chuteflow, ``chuteflow.__version__`` (reading the installed package's
-    metadata instead cost 0.6 ms, a sixth of a 200-cell dam break's run).
-    """
-    return __version__
 
 
 def package_versions() -> dict[str, str]:

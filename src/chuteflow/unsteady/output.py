@@ -27,7 +27,7 @@ import numpy as np
 from scipy.io import netcdf_file
 
 from chuteflow.reproducibility.artefacts import write_dataset
-from chuteflow.reproducibility.provenance import chuteflow_version
+from chuteflow.reproducibility.provenance import VERSION
 from chuteflow.unsteady.grid import Grid, velocities
 from chuteflow.unsteady.scenario import Scenario
 
@@ -128,7 +128,7 @@ def _frame_variables(times, frames, net_inflow, steps, grid: Grid, scenario: Sce
         data["steps"] = ("time", np.asarray(steps, dtype=np.int32), {"long_name": "time steps taken since t = 0"})
     attrs = {
         "title": "chuteflow time-dependent depth-averaged mu(I) run, equations (3.7)-(3.9)",
-        "chuteflow_version": chuteflow_version(),
+        "chuteflow_version": VERSION,
         "scenario": scenario.mapping_json,
     }
     return coords, data, attrs
