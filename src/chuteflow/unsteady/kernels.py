@@ -23,6 +23,8 @@ cached on disk.
 """
 
 import math
+from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
 from numba import njit, prange
@@ -1001,30 +1003,62 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
     return STEP_OK, t, steps, inflow, dt
 
 
+CACHE_LOCK = Path(__file__).with_name("__pycache__") / "kernels.lock"
+"""The file locked while a process loads or compiles the time loop (:func:`_cache_locked`)."""
+
+
+@contextmanager
+def _cache_locked():
+    """Hold an exclusive lock on :data:`CACHE_LOCK` (``fcntl.flock``): one process at a time
+    reads or writes numba's on-disk cache of the time loop.  Two processes compiling into an
+    empty cache at once, as the two jobs of a fresh clone's ``snakemake -j2`` do, can otherwise
+    leave one loading the other's half-written entries, and it dies with a segmentation fault
+    (numba issues 4807 and 10128; it happened here to one job of a fresh clone's
+    ``snakemake -j2``).  Where the lock cannot
+    be taken (no ``fcntl``, a read-only install whose cache numba keeps per user), the loop is
+    loaded without it.
+    """
+    try:
+        import fcntl  # noqa: PLC0415 (POSIX only)
+
+        CACHE_LOCK.parent.mkdir(exist_ok=True)
+        handle = open(CACHE_LOCK, "a")  # noqa: SIM115 (held open while locked)
+    except (ImportError, OSError):
+        yield
+        return
+    with handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
 def _load() -> None:
     """Load (or, with an empty cache, compile) the time loop at import, as a Fortran extension is
     loaded at import: a run's first step then costs what the others do.  One step of a small
-    dry-bed state in each dimensionality.
+    dry-bed state in each dimensionality, under :func:`_cache_locked`.
     """
     params = np.zeros(WALL + 4)
     params[G_NORMAL], params[DX], params[DY], params[CFL], params[PERIOD] = 9.0, 1.0, 1.0, 0.4, np.inf
-    for rows, two_dimensional in ((1, False), (4, True)):
-        state = np.zeros((3, rows, 4))
-        state[0, :, 0] = 1.0
-        integrate(
-            state,
-            0.0,
-            1e-3,
-            1,
-            PERIODIC,
-            WALL_FRICTIONLESS,
-            two_dimensional,
-            False,
-            params,
-            SSP_RK43,
-            np.empty_like(state),
-            1,
-        )
+    with _cache_locked():
+        for rows, two_dimensional in ((1, False), (4, True)):
+            state = np.zeros((3, rows, 4))
+            state[0, :, 0] = 1.0
+            integrate(
+                state,
+                0.0,
+                1e-3,
+                1,
+                PERIODIC,
+                WALL_FRICTIONLESS,
+                two_dimensional,
+                False,
+                params,
+                SSP_RK43,
+                np.empty_like(state),
+                1,
+            )
 
 
 _load()
