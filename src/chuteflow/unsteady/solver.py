@@ -24,7 +24,8 @@ stage, so 2/3 of its stages per unit time.  ``ssp_rk2`` is Heun's two-stage, sec
 method, with SSP-RK3's step and 2/3 of its cost.  Measured on the peer problems of
 ``benchmarks/bench_peers.py`` (2026-12-24): on the roll waves (single runs of the peers'
 ``chuteflow_run.py``) SSP-RK(4,3)'s distance from a 4000-cell SSP-RK3 run is 1.9×, 1.1×,
-0.76× and 0.77× SSP-RK3's on 250, 500, 1000 and 2000 cells, for 0.43–0.65 of its CPU; on the
+0.76× and 0.93× SSP-RK3's on 250, 500, 1000 and 2000 cells, for 0.43–0.76 of its CPU (on 2000
+cells, 0.25 mm, the viscous limit binds); on the
 1-D dam break (interleaved runs) its L1 error is 1.04–1.15 times SSP-RK3's on 200–3200 cells,
 for 0.60 of the CPU on 3200 cells.  Heun's method is the most accurate of the
 three on the dam break (0.85–0.96 of SSP-RK3's error), but it amplifies smooth waves (its
