@@ -888,16 +888,19 @@ def _scratch(q):
 
 
 @njit(cache=True, error_model="numpy")
-def _step(q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, out, threads):
+def _step(
+    q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, stages, h, u, v, scratch, out, threads
+):
     """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
     through the x-boundaries during the step, per metre of width in one dimension).
 
-    ``scratch`` is :func:`_scratch`'s arrays, reused from step to step.
+    ``stages`` is :func:`stage_times_and_weights` of ``tableau`` and ``scratch`` is
+    :func:`_scratch`'s arrays, both reused from step to step.
     """
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
     dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
-    times, final_weights = stage_times_and_weights(tableau)
+    times, final_weights = stages
     _half_sources(q, dt, params, start, threads)
     stage[...] = start
     inflow = 0.0
@@ -977,6 +980,7 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
     v = np.empty_like(h)
     scratch = _scratch(q)
     ssp = ssp_coefficient(tableau)
+    stages = stage_times_and_weights(tableau)
     steps = 0
     inflow = 0.0
     dt = 0.0
@@ -989,7 +993,22 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
         volume = 0.0
         for _ in range(MAX_RETRIES + 1):
             outcome, volume = _step(
-                q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, h, u, v, scratch, work, threads
+                q,
+                t,
+                dt,
+                kind,
+                walls,
+                two_dimensional,
+                supercritical,
+                params,
+                tableau,
+                stages,
+                h,
+                u,
+                v,
+                scratch,
+                work,
+                threads,
             )
             if outcome == STEP_OK:
                 break
@@ -1014,9 +1033,8 @@ def _cache_locked():
     empty cache at once, as the two jobs of a fresh clone's ``snakemake -j2`` do, can otherwise
     leave one loading the other's half-written entries, and it dies with a segmentation fault
     (numba issues 4807 and 10128; it happened here to one job of a fresh clone's
-    ``snakemake -j2``).  Where the lock cannot
-    be taken (no ``fcntl``, a read-only install whose cache numba keeps per user), the loop is
-    loaded without it.
+    ``snakemake -j2``).  Where the lock cannot be taken (no ``fcntl``, a read-only install
+    whose cache numba keeps per user), the loop is loaded without it.
     """
     try:
         import fcntl  # noqa: PLC0415 (POSIX only)

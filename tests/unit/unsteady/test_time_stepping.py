@@ -113,7 +113,7 @@ def test_a_step_is_refused_once_a_stage_breaks_the_courant_condition(name):
     for dt in (0.98 * largest, 1.02 * largest):
         outcome, _ = kernels._step(
             q, 0.0, dt, model.boundaries.kind, model.walls.kind, True, False, model.params, tableau,
-            h, u, v, kernels._scratch(q), np.empty_like(q), 1,
+            kernels.stage_times_and_weights(tableau), h, u, v, kernels._scratch(q), np.empty_like(q), 1,
         )  # fmt: skip
         outcomes.append(outcome)
     assert outcomes == [kernels.STEP_OK, kernels.STEP_COURANT]
