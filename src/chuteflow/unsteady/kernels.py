@@ -13,7 +13,13 @@ run's start-up (0.8–1.0 s of CPU there).
 
 The flux sweeps are written so that the compiler can vectorise them: a line is swept in
 passes (reconstruct every cell, then the flux of every face, then each cell's difference),
-each with no dependence from one cell to the next.  The loops that dominate a step take a
+each with no dependence from one cell to the next.  Inside such a pass the arrays are read and
+written through views that begin at the pass's first cell, indexed from 0: an index offset by
+a number known only at run time (a thread's first column, or the ghost count passed into a
+threaded loop) keeps numba's negative-index wraparound in the loop, which stops it being
+vectorised.  (With the offsets written out, the threaded y sweep ran at about half the serial
+speed per column: the serial call, whose first column is the constant 0, was compiled without
+the wraparound.)  The loops that dominate a step take a
 ``threads`` argument and split their rows (the x sweeps and x viscous stress, the sources,
 the time-step bound, the stage update) or columns (the y sweeps and y viscous stress, whose
 rows carry from one to the next) into that many blocks under ``prange``; with one thread,
@@ -165,17 +171,20 @@ def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
                 upper[p],
             )
     dr, dc = (1, 0) if across else (0, 1)
-    for k in range(lower.shape[1]):
-        j = c + k
-        before, after = (r - dr, j - dc), (r + dr, j + dc)
-        low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h[r, j]
-        usable = min(low, high) >= 0.0 and min(h[before], h[r, j], h[after]) > DRY
+    h_before, h_cell, h_after = h[r - dr, c - dc : c - dc + w], h[r, c : c + w], h[r + dr, c + dc : c + dc + w]
+    for k in range(w):
+        low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h_cell[k]
+        usable = min(low, high) >= 0.0 and min(h_before[k], h_cell[k], h_after[k]) > DRY
         if usable and low + high <= budget:
             continue
-        if h[before] == 0.0 and h[r, j] == 0.0 and h[after] == 0.0:  # a dry bed, where Koren's faces are zero
+        if h_before[k] == 0.0 and h_cell[k] == 0.0 and h_after[k] == 0.0:  # a dry bed, where Koren's faces are zero
             lower[0, k] = lower[1, k] = lower[2, k] = upper[0, k] = upper[1, k] = upper[2, k] = 0.0
             continue
-        koren = _reconstruct(h[before], h[r, j], h[after], n[before], n[r, j], n[after], t[before], t[r, j], t[after])
+        j = c + k
+        before, after = (r - dr, j - dc), (r + dr, j + dc)
+        koren = _reconstruct(
+            h_before[k], h_cell[k], h_after[k], n[before], n[r, j], n[after], t[before], t[r, j], t[after]
+        )
         if usable:  # over budget, which Koren's sum is not: move h towards Koren's
             share = (budget - koren[0] - koren[3]) / (low + high - koren[0] - koren[3])
             lower[0, k], upper[0, k] = koren[0] + share * (low - koren[0]), koren[3] + share * (high - koren[3])
@@ -256,8 +265,9 @@ def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     lower = np.empty((3, width))
     upper = np.empty((2, 3, width))
     flux = np.empty((2, 3, width))
+    block_speeds = speeds[first:last]
     _reconstruct_cells(h, v, u, ghosts - 1, ghosts + first, True, lower, upper[1])
-    speeds[first:last] = 0.0
+    block_speeds[:] = 0.0
     for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
         current, below = m % 2, 1 - m % 2
         _reconstruct_cells(h, v, u, ghosts + m, ghosts + first, True, lower, upper[current])
@@ -265,11 +275,12 @@ def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
             flux[current, 0, i], flux[current, 1, i], flux[current, 2, i], speed = _central_upwind(
                 upper[below, 0, i], upper[below, 1, i], upper[below, 2, i], lower[0, i], lower[1, i], lower[2, i], g
             )
-            speeds[first + i] = max(speeds[first + i], speed)
+            block_speeds[i] = max(block_speeds[i], speed)
         if m > 0:
             for c, component in ((0, 0), (1, 2), (2, 1)):
+                row = rate[component, m - 1, first:last]
                 for i in range(width):
-                    rate[component, m - 1, first + i] += (flux[below, c, i] - flux[current, c, i]) * inverse_dy
+                    row[i] += (flux[below, c, i] - flux[current, c, i]) * inverse_dy
 
 
 @njit(cache=True, error_model="numpy")
@@ -347,24 +358,25 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
     nx = rate.shape[2]
     nyp = h.shape[0]
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
+    a, b = ghosts - 1, ghosts + nx + 1  # the padded columns of the row's faces' two cells
     for j in range(first, last):
         row = row0 + j
-        up, down = row + 1, row - 1
+        up, down = (row + 1, row - 1) if two_dimensional else (row, row)
         s_up = wall_sign if up >= nyp - ghosts else 1.0
         s_down = wall_sign if down < ghosts else 1.0
+        h_row, u_row, v_row, u_up, u_down = h[row, a:b], u[row, a:b], v[row, a:b], u[up, a:b], u[down, a:b]
         previous_xx = previous_xy = 0.0
-        for k in range(nx + 1):
-            i = ghosts - 1 + k
-            coefficient = nu * _face_power(h[row, i], h[row, i + 1])
-            sigma_xx = coefficient * (u[row, i + 1] - u[row, i]) * inverse_dx
+        for k in range(nx + 1):  # the face between the padded columns a + k and a + k + 1
+            coefficient = nu * _face_power(h_row[k], h_row[k + 1])
+            sigma_xx = coefficient * (u_row[k + 1] - u_row[k]) * inverse_dx
             sigma_xy = 0.0
             if two_dimensional:
                 du_dy = (
                     0.25
-                    * ((s_up * u[up, i] - s_down * u[down, i]) + (s_up * u[up, i + 1] - s_down * u[down, i + 1]))
+                    * ((s_up * u_up[k] - s_down * u_down[k]) + (s_up * u_up[k + 1] - s_down * u_down[k + 1]))
                     * inverse_dy
                 )
-                sigma_xy = 0.5 * coefficient * (du_dy + (v[row, i + 1] - v[row, i]) * inverse_dx)
+                sigma_xy = 0.5 * coefficient * (du_dy + (v_row[k + 1] - v_row[k]) * inverse_dx)
             if k > 0:
                 rate[1, j, k - 1] += (sigma_xx - previous_xx) * inverse_dx
                 rate[2, j, k - 1] += (sigma_xy - previous_xy) * inverse_dx
@@ -378,27 +390,31 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
     Row of faces by row of faces, the inner loop along the contiguous x; ``stress`` holds
     (σ_yx, σ_yy) on the faces beneath the current row.
     """
-    ny = rate.shape[1]
+    ny, width = rate.shape[1], last - first
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
-    stress = np.empty((2, last - first))
-    top = ghosts + ny - 1
+    stress = np.empty((2, width))
+    a, b = ghosts + first, ghosts + last  # the block's padded columns
     for m in range(ny + 1):
-        r = ghosts - 1 + m
-        for i in range(first, last):
-            col = ghosts + i
-            coefficient = nu * _face_power(h[r, col], h[r + 1, col])
-            sigma_yy = coefficient * (v[r + 1, col] - v[r, col]) * inverse_dy
-            if m == 0:
-                sigma_yx = _wall_stress(h[ghosts, col], u[ghosts, col], u[ghosts + 1, col], nu, dy, walls, wall)
-            elif m == ny:
-                sigma_yx = -_wall_stress(h[top, col], u[top, col], u[top - 1, col], nu, dy, walls, wall)
+        low, high = ghosts - 1 + m, ghosts + m  # the padded rows beneath and above the face
+        h_low, h_high, u_low, u_high = h[low, a:b], h[high, a:b], u[low, a:b], u[high, a:b]
+        v_low, v_high = v[low, a:b], v[high, a:b]
+        v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
+        v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
+        rate_u, rate_v = rate[1, max(m - 1, 0), first:last], rate[2, max(m - 1, 0), first:last]
+        for k in range(width):
+            coefficient = nu * _face_power(h_low[k], h_high[k])
+            sigma_yy = coefficient * (v_high[k] - v_low[k]) * inverse_dy
+            if m == 0:  # the wall y = 0 beneath the first row
+                sigma_yx = _wall_stress(h_high[k], u_high[k], u[high + 1, a + k], nu, dy, walls, wall)
+            elif m == ny:  # the wall y = W above the last row
+                sigma_yx = -_wall_stress(h_low[k], u_low[k], u[low - 1, a + k], nu, dy, walls, wall)
             else:
-                dv_dx = 0.25 * ((v[r, col + 1] - v[r, col - 1]) + (v[r + 1, col + 1] - v[r + 1, col - 1])) * inverse_dx
-                sigma_yx = 0.5 * coefficient * ((u[r + 1, col] - u[r, col]) * inverse_dy + dv_dx)
+                dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
+                sigma_yx = 0.5 * coefficient * ((u_high[k] - u_low[k]) * inverse_dy + dv_dx)
             if m > 0:
-                rate[1, m - 1, i] += (sigma_yx - stress[0, i - first]) * inverse_dy
-                rate[2, m - 1, i] += (sigma_yy - stress[1, i - first]) * inverse_dy
-            stress[0, i - first], stress[1, i - first] = sigma_yx, sigma_yy
+                rate_u[k] += (sigma_yx - stress[0, k]) * inverse_dy
+                rate_v[k] += (sigma_yy - stress[1, k]) * inverse_dy
+            stress[0, k], stress[1, k] = sigma_yx, sigma_yy
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
