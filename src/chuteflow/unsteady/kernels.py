@@ -387,34 +387,43 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
 def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, last):
     """Columns ``first … last − 1`` of :func:`viscous_y`.
 
-    Row of faces by row of faces, the inner loop along the contiguous x; ``stress`` holds
-    (σ_yx, σ_yy) on the faces beneath the current row.
+    Row of faces by row of faces, the inner loop along the contiguous x: ``beneath`` holds
+    (σ_yx, σ_yy) on the faces beneath the current row and ``faces`` on those above it.  The
+    interior rows of faces and the two wall rows, whose σ_yx is the wall traction, are separate
+    loops, and an interior row is two passes (ν H^{3/2} and σ_yy, then σ_yx), each reading few
+    enough arrays for the compiler to check them for overlap at run time and vectorise it.
     """
     ny, width = rate.shape[1], last - first
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
-    stress = np.empty((2, width))
+    beneath, faces, coefficients = np.empty((2, width)), np.empty((2, width)), np.empty(width)
     a, b = ghosts + first, ghosts + last  # the block's padded columns
     for m in range(ny + 1):
         low, high = ghosts - 1 + m, ghosts + m  # the padded rows beneath and above the face
         h_low, h_high, u_low, u_high = h[low, a:b], h[high, a:b], u[low, a:b], u[high, a:b]
         v_low, v_high = v[low, a:b], v[high, a:b]
-        v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
-        v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
-        rate_u, rate_v = rate[1, max(m - 1, 0), first:last], rate[2, max(m - 1, 0), first:last]
-        for k in range(width):
-            coefficient = nu * _face_power(h_low[k], h_high[k])
-            sigma_yy = coefficient * (v_high[k] - v_low[k]) * inverse_dy
-            if m == 0:  # the wall y = 0 beneath the first row
-                sigma_yx = _wall_stress(h_high[k], u_high[k], u[high + 1, a + k], nu, dy, walls, wall)
-            elif m == ny:  # the wall y = W above the last row
-                sigma_yx = -_wall_stress(h_low[k], u_low[k], u[low - 1, a + k], nu, dy, walls, wall)
-            else:
+        if m == 0 or m == ny:
+            for k in range(width):
+                faces[1, k] = nu * _face_power(h_low[k], h_high[k]) * (v_high[k] - v_low[k]) * inverse_dy
+                if m == 0:  # the wall y = 0 beneath the first row
+                    faces[0, k] = _wall_stress(h_high[k], u_high[k], u[high + 1, a + k], nu, dy, walls, wall)
+                else:  # the wall y = W above the last row
+                    faces[0, k] = -_wall_stress(h_low[k], u_low[k], u[low - 1, a + k], nu, dy, walls, wall)
+        else:
+            v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
+            v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
+            sigma_yx, sigma_yy = faces[0], faces[1]
+            for k in range(width):
+                coefficients[k] = nu * _face_power(h_low[k], h_high[k])
+                sigma_yy[k] = coefficients[k] * (v_high[k] - v_low[k]) * inverse_dy
+            for k in range(width):
                 dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
-                sigma_yx = 0.5 * coefficient * ((u_high[k] - u_low[k]) * inverse_dy + dv_dx)
-            if m > 0:
-                rate_u[k] += (sigma_yx - stress[0, k]) * inverse_dy
-                rate_v[k] += (sigma_yy - stress[1, k]) * inverse_dy
-            stress[0, k], stress[1, k] = sigma_yx, sigma_yy
+                sigma_yx[k] = 0.5 * coefficients[k] * ((u_high[k] - u_low[k]) * inverse_dy + dv_dx)
+        if m > 0:
+            rate_u, rate_v = rate[1, m - 1, first:last], rate[2, m - 1, first:last]
+            for k in range(width):
+                rate_u[k] += (faces[0, k] - beneath[0, k]) * inverse_dy
+                rate_v[k] += (faces[1, k] - beneath[1, k]) * inverse_dy
+        beneath, faces = faces, beneath
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -664,47 +673,74 @@ def _face_speed(h0, h1, h2, h3, n0, n1, n2, n3, g_normal):
 
 
 @njit(cache=True, error_model="numpy")
+def _face_speeds(h0, h1, h2, h3, n0, n1, n2, n3, g_normal, out):
+    """:func:`_face_speed` of each face k of a line of faces into ``out[k]``, from the views h0 … h3
+    (thicknesses) and n0 … n3 (normal velocities) of the face's four cells, indexed from 0.
+    """
+    for k in range(out.size):
+        out[k] = _face_speed(h0[k], h1[k], h2[k], h3[k], n0[k], n1[k], n2[k], n3[k], g_normal)
+
+
+@njit(cache=True, error_model="numpy")
+def _face_powers(a, b, out):
+    """:func:`_face_power` of the faces between the cells ``a[k]`` and ``b[k]`` into ``out[k]``."""
+    for k in range(out.size):
+        out[k] = _face_power(a[k], b[k])
+
+
+@njit(cache=True, error_model="numpy")
 def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last):
     """(a_x, a_y, the worst Σ_faces H^{3/2}/(Δ² h)) over the interior rows ``first … last − 1`` of
     :func:`time_step_rates`, the y-faces below them included, and the top wall face with the last row.
+
+    Each row in passes over views indexed from 0 (module docstring): its faces' speeds
+    (:func:`_face_speeds`) and H^{3/2} (:func:`_face_powers`) into work arrays, which the
+    compiler vectorises, then the maxima, taken in the order of the faces.
     """
     g = GHOSTS
     nyp, nxp = h.shape
+    nx = nxp - 2 * g
     row0 = g if two_dimensional else 0
     speed_x = speed_y = worst = 0.0
-    below = np.empty(nxp)  # H^{3/2} on the y-faces below the current row
+    speeds = np.empty(nx + 1)
+    sides = np.empty(nx + 1)  # H^{3/2} on the row's x-faces
+    below = np.zeros(nx)  # on the y-faces below the row (0 in one dimension)
+    above = np.zeros(nx)  # and above it
+    ratios = np.empty(nx)
     if nu > 0.0 and two_dimensional:
-        for i in range(g, nxp - g):
-            below[i] = _face_power(h[row0 + first - 1, i], h[row0 + first, i])
+        _face_powers(h[row0 + first - 1, g : g + nx], h[row0 + first, g : g + nx], below)
     for row in range(row0 + first, row0 + last):
-        left = _face_power(h[row, g - 1], h[row, g]) if nu > 0.0 else 0.0
-        for i in range(g, nxp - g + 1):
-            speed = _face_speed(
-                h[row, i - 2], h[row, i - 1], h[row, i], h[row, i + 1],
-                u[row, i - 2], u[row, i - 1], u[row, i], u[row, i + 1],
-                g_normal,
-            )  # fmt: skip
-            speed_x = max(speed_x, speed)
-            if nu > 0.0 and i < nxp - g:
-                right = _face_power(h[row, i], h[row, i + 1])
-                above = _face_power(h[row, i], h[row + 1, i]) if two_dimensional else 0.0
-                if h[row, i] > 0.0:
-                    total = (left + right) / dx**2
-                    if two_dimensional:
-                        total += (below[i] + above) / dy**2
-                    worst = max(worst, total / h[row, i])
-                left = right
-                below[i] = above
+        hr, ur = h[row], u[row]
+        _face_speeds(
+            hr[g - 2 : g - 1 + nx], hr[g - 1 : g + nx], hr[g : g + 1 + nx], hr[g + 1 : g + 2 + nx],
+            ur[g - 2 : g - 1 + nx], ur[g - 1 : g + nx], ur[g : g + 1 + nx], ur[g + 1 : g + 2 + nx],
+            g_normal, speeds,
+        )  # fmt: skip
+        for k in range(nx + 1):
+            speed_x = max(speed_x, speeds[k])
+        if nu > 0.0:
+            cells = hr[g : g + nx]
+            _face_powers(hr[g - 1 : g + nx], cells, sides)
+            if two_dimensional:
+                _face_powers(cells, h[row + 1, g : g + nx], above)
+            for k in range(nx):
+                total = (sides[k] + sides[k + 1]) / dx**2
+                if two_dimensional:
+                    total += (below[k] + above[k]) / dy**2
+                ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
+            for k in range(nx):
+                worst = max(worst, ratios[k])
+            below, above = above, below
         if two_dimensional:
             last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row
             for face in range(row, last_face + 1):
-                for i in range(g, nxp - g):
-                    speed = _face_speed(
-                        h[face - 2, i], h[face - 1, i], h[face, i], h[face + 1, i],
-                        v[face - 2, i], v[face - 1, i], v[face, i], v[face + 1, i],
-                        g_normal,
-                    )  # fmt: skip
-                    speed_y = max(speed_y, speed)
+                _face_speeds(
+                    h[face - 2, g : g + nx], h[face - 1, g : g + nx], h[face, g : g + nx], h[face + 1, g : g + nx],
+                    v[face - 2, g : g + nx], v[face - 1, g : g + nx], v[face, g : g + nx], v[face + 1, g : g + nx],
+                    g_normal, speeds[:nx],
+                )  # fmt: skip
+                for k in range(nx):
+                    speed_y = max(speed_y, speeds[k])
     return speed_x, speed_y, worst
 
 
