@@ -3,8 +3,9 @@
 The tests come in two tiers. ``python -m pytest`` runs the developer suite: every unit,
 verification and docs test and the workflow tests that need no complete run (dry runs, parse
 checks, single failing jobs). ``python -m pytest -m end_to_end`` runs the other tier: the tests
-that read the results of a complete cold run of the workflow, and those that need a live SLURM.
-They are marked ``end_to_end`` here (the cold-run users) or in their module (SLURM); CI runs
+that read the results of a complete cold run of the workflow, those that need a live SLURM,
+and the bounds-checked run of the compiled kernels (a fresh compile). They are marked
+``end_to_end`` here (the cold-run users) or in their module (SLURM, the kernels); CI runs
 both tiers.
 
 The cold run is made once per test session, also with several xdist workers, and only if a

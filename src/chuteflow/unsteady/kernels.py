@@ -19,13 +19,12 @@ a number known only at run time (a thread's first column, or the ghost count pas
 threaded loop) keeps numba's negative-index wraparound in the loop, which stops it being
 vectorised.  (With the offsets written out, the threaded y sweep ran at about half the serial
 speed per column: the serial call, whose first column is the constant 0, was compiled without
-the wraparound.)  The loops that dominate a step take a
-``threads`` argument and split their rows (the x sweeps and x viscous stress, the sources,
-the time-step bound, the stage update) or columns (the y sweeps and y viscous stress, whose
-rows carry from one to the next) into that many blocks under ``prange``; with one thread,
-or a one-dimensional run, they are the serial loop and start no thread.  The thread count is
-passed in, not read with ``numba.get_num_threads()``: a function that calls that cannot be
-cached on disk.
+the wraparound.)  The loops that dominate a step take a ``threads`` argument and split their
+rows (the x sweeps and x viscous stress, the sources, the time-step bound, the stage update)
+or columns (the y sweeps and y viscous stress, whose rows carry from one to the next) into
+that many blocks under ``prange``; with one thread, or a one-dimensional run, they are the
+serial loop and start no thread.  The thread count is passed in, not read with
+``numba.get_num_threads()``: a function that calls that cannot be cached on disk.
 """
 
 import math
@@ -361,7 +360,7 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
     a, b = ghosts - 1, ghosts + nx + 1  # the padded columns of the row's faces' two cells
     for j in range(first, last):
         row = row0 + j
-        up, down = (row + 1, row - 1) if two_dimensional else (row, row)
+        up, down = (row + 1, row - 1) if two_dimensional else (row, row)  # one row in 1-D, where they go unused
         s_up = wall_sign if up >= nyp - ghosts else 1.0
         s_down = wall_sign if down < ghosts else 1.0
         h_row, u_row, v_row, u_up, u_down = h[row, a:b], u[row, a:b], v[row, a:b], u[up, a:b], u[down, a:b]
@@ -387,11 +386,12 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
 def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, last):
     """Columns ``first … last − 1`` of :func:`viscous_y`.
 
-    Row of faces by row of faces, the inner loop along the contiguous x: ``beneath`` holds
-    (σ_yx, σ_yy) on the faces beneath the current row and ``faces`` on those above it.  The
-    interior rows of faces and the two wall rows, whose σ_yx is the wall traction, are separate
-    loops, and an interior row is two passes (ν H^{3/2} and σ_yy, then σ_yx), each reading few
-    enough arrays for the compiler to check them for overlap at run time and vectorise it.
+    Row of faces by row of faces, the inner loop along the contiguous x: ``faces`` holds
+    (σ_yx, σ_yy) on the current row of faces m and ``beneath`` on the row before it, so that
+    the row of cells m − 1 between them gets their difference.  The interior rows of faces and
+    the two wall rows, whose σ_yx is the wall traction, are separate loops, and an interior row
+    is two passes (ν H^{3/2} and σ_yy, then σ_yx), each reading few enough arrays for the
+    compiler to check them for overlap at run time and vectorise them.
     """
     ny, width = rate.shape[1], last - first
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
@@ -402,12 +402,13 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
         h_low, h_high, u_low, u_high = h[low, a:b], h[high, a:b], u[low, a:b], u[high, a:b]
         v_low, v_high = v[low, a:b], v[high, a:b]
         if m == 0 or m == ny:
+            u_next_above, u_next_below = u[high + 1, a:b], u[low - 1, a:b]  # the second row in from the wall
             for k in range(width):
                 faces[1, k] = nu * _face_power(h_low[k], h_high[k]) * (v_high[k] - v_low[k]) * inverse_dy
                 if m == 0:  # the wall y = 0 beneath the first row
-                    faces[0, k] = _wall_stress(h_high[k], u_high[k], u[high + 1, a + k], nu, dy, walls, wall)
+                    faces[0, k] = _wall_stress(h_high[k], u_high[k], u_next_above[k], nu, dy, walls, wall)
                 else:  # the wall y = W above the last row
-                    faces[0, k] = -_wall_stress(h_low[k], u_low[k], u[low - 1, a + k], nu, dy, walls, wall)
+                    faces[0, k] = -_wall_stress(h_low[k], u_low[k], u_next_below[k], nu, dy, walls, wall)
         else:
             v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
             v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
@@ -704,8 +705,8 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
     speed_x = speed_y = worst = 0.0
     speeds = np.empty(nx + 1)
     sides = np.empty(nx + 1)  # H^{3/2} on the row's x-faces
-    below = np.zeros(nx)  # on the y-faces below the row (0 in one dimension)
-    above = np.zeros(nx)  # and above it
+    below = np.empty(nx)  # on the y-faces below the row (unused in one dimension)
+    above = np.empty(nx)  # and above it
     ratios = np.empty(nx)
     if nu > 0.0 and two_dimensional:
         _face_powers(h[row0 + first - 1, g : g + nx], h[row0 + first, g : g + nx], below)
@@ -720,7 +721,7 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
             speed_x = max(speed_x, speeds[k])
         if nu > 0.0:
             cells = hr[g : g + nx]
-            _face_powers(hr[g - 1 : g + nx], cells, sides)
+            _face_powers(hr[g - 1 : g + nx], hr[g : g + nx + 1], sides)
             if two_dimensional:
                 _face_powers(cells, h[row + 1, g : g + nx], above)
             for k in range(nx):
