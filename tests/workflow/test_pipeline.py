@@ -113,7 +113,7 @@ def test_a_cold_run_builds_the_tables_fields_and_animation_beyond_the_paper(comp
     assert animation.read_bytes()[:6] == b"GIF89a"
     manifest = yaml.safe_load((workdir / "results" / "manifest.json").read_text())
     run = manifest["artefacts"]["results/unsteady/x2/w100_m1_fine.nc"]
-    assert run["config"]["settings"]["M_kg_s"] == 0.14
+    assert run["config"]["settings"]["w100_m1"]["M_kg_s"] == 0.14
     assert "src/chuteflow/unsteady/solver.py" in run["code_files"]
     assert "results/figures/x4.gif" in manifest["artefacts"]
 

@@ -94,7 +94,7 @@ def test_the_profile_sets_runtime_and_memory_for_every_submitted_rule():
         workflow = parsed_workflow(REPOSITORY)
     local = set(workflow._localrules)
     submitted = {rule.name for rule in workflow.rules} - local
-    assert submitted >= {"full_rheology_case", "validity_column", "figure", "x1_run"}
+    assert submitted >= {"full_rheology_case", "validity_column", "figure", "x1_runs"}
     resources = PROFILE["set-resources"]
     assert sorted(submitted - set(resources)) == [], "rules without limits in the profile"
     assert sorted(set(resources) - submitted) == [], "limits for rules the workflow does not have"

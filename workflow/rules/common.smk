@@ -14,6 +14,7 @@ from chuteflow.reproducibility.import_graph import module_files, script_imports
 from chuteflow.reproducibility.provenance import code_hash
 from chuteflow.pipeline import (
     CASE_TABLES,
+    RESOLUTIONS,
     builder_module,
     experimental_channels,
     full_rheology_cases,
@@ -42,6 +43,7 @@ SCRIPTS = "workflow/scripts"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
 UNSTEADY_CASES = unsteady_cases(config)
+RESOLUTION_NAMES = [name for name, _ in RESOLUTIONS]
 VALIDITY_COLUMNS = CHECKED_CONFIG.validity_columns
 X5_SETTINGS = CHECKED_CONFIG.x5_settings
 
@@ -75,17 +77,13 @@ def case_tables(table, cases=CROSS_SECTION_CASES):
 
 def unsteady_runs(rule_name):
     """The netCDF files of every case of the time-dependent run rule ``rule_name``, by resolution."""
-    run_rule = getattr(rules, rule_name)
+    outputs = getattr(rules, rule_name).output
     return {
-        level: expand(getattr(run_rule.output, level), case=UNSTEADY_CASES[rule_name])
-        for level in ("fine", "coarse")
+        level: [
+            getattr(outputs, f"{case}_{level}") for case in UNSTEADY_CASES[rule_name]
+        ]
+        for level in RESOLUTION_NAMES
     }
-
-
-def unsteady_case_settings(rule_name):
-    """The settings of case ``wildcards.case`` of the time-dependent runs of ``rule_name``, as a params function."""
-    cases = UNSTEADY_CASES[rule_name]
-    return lambda wildcards: cases[wildcards.case]
 
 
 def full_case_settings(wildcards):
@@ -183,7 +181,6 @@ WILDCARD_RULES = {
     "full_rheology_case",
     "surface_velocity",
     "validity_column",
-    *UNSTEADY_CASES,
 }
 NON_TABLE_RULES = {"all", "manifest", "x4_animation"}
 
@@ -236,17 +233,6 @@ def manifest_jobs():
             "benchmark": benchmark_of(rules.surface_velocity, figure=figure),
         }
         for figure in ("fig10", "fig11")
-    ]
-    jobs += [
-        {
-            "rule": rule_name,
-            "outputs": expand(list(getattr(rules, rule_name).output), case=case),
-            "settings": {"settings": settings, "material": config["material"]},
-            "code": table_code(rule_name),
-            "benchmark": benchmark_of(getattr(rules, rule_name), case=case),
-        }
-        for rule_name, cases in UNSTEADY_CASES.items()
-        for case, settings in cases.items()
     ]
     jobs.append(
         {

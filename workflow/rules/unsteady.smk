@@ -1,11 +1,11 @@
 # Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver.
-# Each run is one job (both resolutions) writing netCDF; the table rules only read them.
-# The run rules of X1, X2 and X4 differ only in their name and paths, so one loop defines
-# them, one rule per part of unsteady_cases.
+# The runs of a figure are one job (every case, both resolutions) writing netCDF: a case costs
+# less CPU than a job's start-up. The table rules only read them. The run rules of X1, X2 and
+# X4 differ only in their name, cases and paths, so one loop defines them.
 
 
-for run_rule in UNSTEADY_CASES:  # x1_run, x2_run, x4_run
-    part = run_rule.removesuffix("_run")
+for run_rule, cases in UNSTEADY_CASES.items():  # x1_runs, x2_runs, x4_runs
+    part = run_rule.removesuffix("_runs")
 
     rule:
         name:
@@ -13,18 +13,19 @@ for run_rule in UNSTEADY_CASES:  # x1_run, x2_run, x4_run
         input:
             code=table_code(run_rule),
         output:
-            fine=f"{UNSTEADY}/{part}/{{case}}_fine.nc",
-            coarse=f"{UNSTEADY}/{part}/{{case}}_coarse.nc",
+            **{
+                f"{case}_{level}": f"{UNSTEADY}/{part}/{case}_{level}.nc"
+                for case in cases
+                for level in RESOLUTION_NAMES
+            },
         log:
-            f"logs/unsteady/{part}_{{case}}.log",
+            f"logs/unsteady/{run_rule}.log",
         benchmark:
-            benchmark_file(f"{run_rule}_{{case}}")
-        wildcard_constraints:
-            case="|".join(UNSTEADY_CASES[run_rule]),
+            benchmark_file(run_rule)
         conda:
             "../envs/chuteflow.yaml"
         params:
-            settings=unsteady_case_settings(run_rule),
+            settings=cases,
             material=config["material"],
         script:
             "../scripts/make_tables.py"
@@ -32,7 +33,7 @@ for run_rule in UNSTEADY_CASES:  # x1_run, x2_run, x4_run
 
 rule x1_relaxation:
     input:
-        **unsteady_runs("x1_run"),
+        **unsteady_runs("x1_runs"),
         code=table_code("x1_relaxation"),
     output:
         relaxation=f"{TABLES}/x1_relaxation.csv",
@@ -45,7 +46,7 @@ rule x1_relaxation:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["x1"], "cases": UNSTEADY_CASES["x1_run"]},
+        settings={**config["x1"], "cases": UNSTEADY_CASES["x1_runs"]},
         material=config["material"],
     script:
         "../scripts/make_tables.py"
@@ -53,7 +54,7 @@ rule x1_relaxation:
 
 rule x2_fed_chute:
     input:
-        **unsteady_runs("x2_run"),
+        **unsteady_runs("x2_runs"),
         code=table_code("x2_fed_chute"),
     output:
         fed_chute=f"{TABLES}/x2_fed_chute.csv",
@@ -66,7 +67,7 @@ rule x2_fed_chute:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["x2"], "cases": UNSTEADY_CASES["x2_run"]},
+        settings={**config["x2"], "cases": UNSTEADY_CASES["x2_runs"]},
         material=config["material"],
     script:
         "../scripts/make_tables.py"
@@ -114,7 +115,7 @@ rule x3_roll_waves:
 
 rule x4_fronts:
     input:
-        **unsteady_runs("x4_run"),
+        **unsteady_runs("x4_runs"),
         code=table_code("x4_fronts"),
     output:
         fronts=f"{TABLES}/x4_fronts.csv",
@@ -126,7 +127,7 @@ rule x4_fronts:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["x4"], "cases": UNSTEADY_CASES["x4_run"]},
+        settings={**config["x4"], "cases": UNSTEADY_CASES["x4_runs"]},
         material=config["material"],
     script:
         "../scripts/make_tables.py"

@@ -159,8 +159,8 @@ FIGURE = Figure(
     name="x4",
     tables={
         **tables_of("x4_fronts", "speeds", "fronts"),
-        "viscous": table("x4_run", "fine", case="viscous_coulomb"),
-        "inviscid": table("x4_run", "fine", case="inviscid_coulomb"),
+        "viscous": table("x4_runs", "viscous_coulomb_fine"),
+        "inviscid": table("x4_runs", "inviscid_coulomb_fine"),
     },
     config=("x4",),
     caption=(

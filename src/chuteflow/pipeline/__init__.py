@@ -39,6 +39,9 @@ BUILDER_MODULES = (
 """The modules of this subpackage that hold table builders, one public function per table rule
 (helpers shared between them are private to the subpackage)."""
 
+RESOLUTIONS = (("fine", 1), ("coarse", 2))
+"""(name, divisor of the cell counts) of the two runs of every time-dependent case (Figures X1–X4)."""
+
 
 def material_from_config(overrides: Mapping[str, float]) -> Material:
     """Table 1 with the overrides of the config's ``material`` section."""
@@ -96,7 +99,8 @@ def x5_settings(config: Mapping) -> dict:
 
 
 def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
-    """Rule → case → settings of the time-dependent runs of Figures X1, X2 and X4, one job each.
+    """Rule → case → settings of the time-dependent runs of Figures X1, X2 and X4, a rule (and
+    one job) per figure, running all its cases.
 
     X1: each channel of ``x1.channels`` with no-slip and with Coulomb walls; X2: each mass flux
     of each series of ``x2.series``; X4: viscous and inviscid with Coulomb walls, and viscous
@@ -129,7 +133,7 @@ def unsteady_cases(config: Mapping) -> dict[str, dict[str, dict]]:
             ("inviscid_coulomb", False, x4["wall"]),
         )
     }
-    return {"x1_run": relaxation, "x2_run": fed, "x4_run": released}
+    return {"x1_runs": relaxation, "x2_runs": fed, "x4_runs": released}
 
 
 def validity_columns(config: Mapping) -> dict[tuple[str, str], dict]:

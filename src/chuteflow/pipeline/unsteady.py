@@ -16,7 +16,8 @@ import pandas as pd
 
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
-from chuteflow.pipeline.unsteady_runs import RESOLUTIONS, _relaxation_channel, _runs_at_both_resolutions
+from chuteflow.pipeline import RESOLUTIONS
+from chuteflow.pipeline.unsteady_runs import _relaxation_channel, _runs_at_both_resolutions
 from chuteflow.reproducibility.artefacts import read_dataset
 from chuteflow.steady.channel import MM, Channel
 from chuteflow.studies import claims

@@ -87,13 +87,13 @@ def test_the_front_is_the_furthest_wet_cell_at_each_time():
 def test_the_case_plan_has_one_job_per_channel_wall_flux_and_release():
     config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
     cases = unsteady_cases(config)
-    assert len(cases["x1_run"]) == 2 * len(config["x1"]["channels"])
-    assert Wall.of(cases["x1_run"]["w15_no_slip"]["wall"]) == NO_SLIP
-    coulomb = Wall.of(cases["x1_run"]["w15_coulomb"]["wall"])
+    assert len(cases["x1_runs"]) == 2 * len(config["x1"]["channels"])
+    assert Wall.of(cases["x1_runs"]["w15_no_slip"]["wall"]) == NO_SLIP
+    coulomb = Wall.of(cases["x1_runs"]["w15_coulomb"]["wall"])
     assert coulomb == Wall.of(config["x1"]["wall"]) and coulomb.is_constant
-    assert len(cases["x2_run"]) == sum(len(series["M_kg_s"]) for series in config["x2"]["series"])
-    assert cases["x2_run"]["w100_m2"]["M_kg_s"] == config["x2"]["series"][1]["M_kg_s"][1]
-    assert not any(Wall.of(case["wall"]).is_no_slip and not case["viscous"] for case in cases["x4_run"].values())
+    assert len(cases["x2_runs"]) == sum(len(series["M_kg_s"]) for series in config["x2"]["series"])
+    assert cases["x2_runs"]["w100_m2"]["M_kg_s"] == config["x2"]["series"][1]["M_kg_s"][1]
+    assert not any(Wall.of(case["wall"]).is_no_slip and not case["viscous"] for case in cases["x4_runs"].values())
 
 
 def travelling_train(speed_m_s: float, wavelength_m: float, interval_s: float = 0.1) -> xr.Dataset:

@@ -98,9 +98,9 @@ set-resources:
   figure: {runtime: 8, mem_mb: "1000 * attempt"}
   full_rheology_case: {runtime: 5, mem_mb: "1000 * attempt"}
   validity_column: {runtime: 30, mem_mb: "1000 * attempt"}
-  x1_run: {runtime: 60, mem_mb: 1000}
-  x2_run: {runtime: 60, mem_mb: 1000}
-  x4_run: {runtime: 60, mem_mb: 1000}
+  x1_runs: {runtime: 60, mem_mb: 1000}
+  x2_runs: {runtime: 60, mem_mb: 1000}
+  x4_runs: {runtime: 60, mem_mb: 1000}
   x3_growth_rates: {runtime: 60, mem_mb: 1000}
   x3_roll_waves: {runtime: 60, mem_mb: 1000}
   x5_wall_law: {runtime: 18, mem_mb: "1000 * attempt"}
