@@ -5,7 +5,6 @@ One function per table rule, named like the rule (see :mod:`chuteflow.pipeline`)
 
 import pandas as pd
 
-from chuteflow.measured import fitting
 from chuteflow.measured import misfit as experiments
 from chuteflow.measured.observations import observations
 from chuteflow.measured.schemas import MASS_FLUX, SCHEMAS, SURFACE_VELOCITY
@@ -93,6 +92,8 @@ def experiment_fit(settings, material, inputs):
         tables[name] = table if len(table) else None
     if all(table is None for table in tables.values()):
         return {"fit": pd.DataFrame(columns=FIT_COLUMNS)}
+    from chuteflow.measured import fitting  # the full-rheology solver: loaded by this job only, not by the others here
+
     data = observations(tables[SURFACE_VELOCITY], tables[MASS_FLUX], material)
     rows = []
     for theory in settings["theories"]:
