@@ -15,7 +15,6 @@ import pandas as pd
 from chuteflow.physics.material import TABLE1, Material
 from chuteflow.physics.walls import Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
-from chuteflow.steady.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
 from chuteflow.steady.theory import DEPTH_AVERAGED, FULL, check_theory
 from chuteflow.studies.sweeps import case_summary, grid_table, uniform_grid
 
@@ -41,6 +40,10 @@ def full_rheology_case(
     of û_f is the Richardson estimate of the mesh study plus the change of û_f from
     r = ``regularisation`` to the next smaller r studied.
     """
+    # The finite-element solver (scikit-fem, scipy.sparse): imported by the solving jobs only, not
+    # by the jobs that compare tables with this module's other functions.
+    from chuteflow.steady.full_rheology import CaseSolver, ConvergenceLevel, convergence_study, regularisation_error
+
     name, eps, slope, wall = case["name"], case["eps"], case["slope_deg"], Wall.of(case["wall"])
     solver = CaseSolver(eps, slope, wall, material=material)
     study = convergence_study(eps, slope, wall, levels=tuple(levels), regularisation=regularisation, solver=solver)
