@@ -1,7 +1,8 @@
 # Beyond the paper, Figures X1-X4: the paper's claims tested with the time-dependent solver.
 # The runs of a figure are one job (every case, both resolutions) writing netCDF: a case costs
-# less CPU than a job's start-up. The table rules only read them. The run rules of X1, X2 and
-# X4 differ only in their name, cases and paths, so one loop defines them.
+# less CPU than a job's start-up, so editing or adding one case reruns its figure's job. The
+# table rules only read them. The run rules of X1, X2 and X4 differ only in their name, cases
+# and paths, so one loop defines them.
 
 
 for run_rule, cases in UNSTEADY_CASES.items():  # x1_runs, x2_runs, x4_runs

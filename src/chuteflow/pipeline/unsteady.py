@@ -1,6 +1,6 @@
 """Builders of the time-dependent tables of Figures X1–X4 (beyond the paper).
 
-They read the runs of :mod:`.unsteady_runs` (one case each, at two resolutions, as netCDF) and
+They read the runs of :mod:`.unsteady_runs` (every case of a figure, at two resolutions, as netCDF) and
 tabulate; X3's builders run their own cases.  The analyses are in :mod:`chuteflow.studies.claims`.
 Each run is made at two resolutions, the coarse one with half the cells in each direction, and every
 measured number is given with the fine value, the coarse one and their difference as its

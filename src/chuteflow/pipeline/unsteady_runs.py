@@ -23,7 +23,9 @@ from chuteflow.unsteady.scenario import scenario_from_mapping
 
 
 def _runs_at_both_resolutions(scenario: Callable[[int], dict]) -> dict[str, RunFrames]:
-    """{resolution name: the run of the scenario mapping ``scenario(divisor)``} for the :data:`RESOLUTIONS`."""
+    """{resolution name: the run of the scenario mapping ``scenario(divisor)``} for the
+    :data:`~chuteflow.pipeline.RESOLUTIONS`.
+    """
     from chuteflow.unsteady.solver import run  # the compiled solver: loaded by the jobs that run cases only
 
     runs = {}

@@ -84,7 +84,7 @@ def test_the_front_is_the_furthest_wet_cell_at_each_time():
     ]
 
 
-def test_the_case_plan_has_one_job_per_channel_wall_flux_and_release():
+def test_the_case_plan_has_one_case_per_channel_wall_flux_and_release():
     config = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())
     cases = unsteady_cases(config)
     assert len(cases["x1_runs"]) == 2 * len(config["x1"]["channels"])

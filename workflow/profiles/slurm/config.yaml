@@ -67,7 +67,7 @@ group-components:
   - gather=2
 # Per-rule limits (runtime in minutes, mem_mb in MB, one CPU each: every step is single-threaded)
 # from the benchmark files of a cold `snakemake -j2` of config/config.yaml (logs/benchmarks/*.tsv,
-# on a loaded two-core machine; README, "Running on a cluster", has the measured values):
+# on a loaded two-core machine; docs/tutorials/cluster.md has the measured values):
 #   runtime = max(5, 10 x the largest measured wall time), the 5-minute floor covering the two
 #     Snakemake start-ups in every SLURM job; the time-dependent runs 60 (config/examples/
 #     beyond_fine.yaml makes them up to 16 times slower) and validity_column 30 (the columns of
