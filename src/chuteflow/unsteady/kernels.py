@@ -388,10 +388,9 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
 
     Row of faces by row of faces, the inner loop along the contiguous x: ``faces`` holds
     (σ_yx, σ_yy) on the current row of faces m and ``beneath`` on the row before it, so that
-    the row of cells m − 1 between them gets their difference.  The interior rows of faces and
-    the two wall rows, whose σ_yx is the wall traction, are separate loops, and an interior row
-    is two passes (ν H^{3/2} and σ_yy, then σ_yx), each reading few enough arrays for the
-    compiler to check them for overlap at run time and vectorise them.
+    the row of cells m − 1 between them gets their difference.  Each row is two passes the
+    compiler vectorises (each reads few enough arrays for its run-time overlap checks): ν H^{3/2}
+    with σ_yy, then σ_yx, which on the two wall rows is the wall traction.
     """
     ny, width = rate.shape[1], last - first
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
@@ -401,21 +400,21 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
         low, high = ghosts - 1 + m, ghosts + m  # the padded rows beneath and above the face
         h_low, h_high, u_low, u_high = h[low, a:b], h[high, a:b], u[low, a:b], u[high, a:b]
         v_low, v_high = v[low, a:b], v[high, a:b]
-        if m == 0 or m == ny:
-            u_next_above, u_next_below = u[high + 1, a:b], u[low - 1, a:b]  # the second row in from the wall
+        sigma_yx, sigma_yy = faces[0], faces[1]
+        for k in range(width):  # ν H^{3/2} and σ_yy in one pass, which measured faster than two
+            coefficients[k] = nu * _face_power(h_low[k], h_high[k])
+            sigma_yy[k] = coefficients[k] * (v_high[k] - v_low[k]) * inverse_dy
+        if m == 0:  # the wall y = 0 beneath the first row
+            u_next = u[high + 1, a:b]  # the second row in from the wall
             for k in range(width):
-                faces[1, k] = nu * _face_power(h_low[k], h_high[k]) * (v_high[k] - v_low[k]) * inverse_dy
-                if m == 0:  # the wall y = 0 beneath the first row
-                    faces[0, k] = _wall_stress(h_high[k], u_high[k], u_next_above[k], nu, dy, walls, wall)
-                else:  # the wall y = W above the last row
-                    faces[0, k] = -_wall_stress(h_low[k], u_low[k], u_next_below[k], nu, dy, walls, wall)
+                sigma_yx[k] = _wall_stress(h_high[k], u_high[k], u_next[k], nu, dy, walls, wall)
+        elif m == ny:  # the wall y = W above the last row
+            u_next = u[low - 1, a:b]
+            for k in range(width):
+                sigma_yx[k] = -_wall_stress(h_low[k], u_low[k], u_next[k], nu, dy, walls, wall)
         else:
             v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
             v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
-            sigma_yx, sigma_yy = faces[0], faces[1]
-            for k in range(width):
-                coefficients[k] = nu * _face_power(h_low[k], h_high[k])
-                sigma_yy[k] = coefficients[k] * (v_high[k] - v_low[k]) * inverse_dy
             for k in range(width):
                 dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
                 sigma_yx[k] = 0.5 * coefficients[k] * ((u_high[k] - u_low[k]) * inverse_dy + dv_dx)
