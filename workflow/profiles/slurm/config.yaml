@@ -7,6 +7,9 @@
 executor: slurm
 # At most this many SLURM jobs queued or running at once.
 jobs: 100
+# Jobs are submitted greedily, by priority, as in the default profile: SLURM places them, and
+# the ILP scheduler would only start its solver before every submission.
+scheduler: greedy
 # With `jobs`, `cores` does not limit how many submissions run at once; it only caps how many
 # CPUs a grouped submission (below) asks for: its jobs run one after another, so one.
 cores: 1
