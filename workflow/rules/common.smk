@@ -14,10 +14,11 @@ from chuteflow.reproducibility.import_graph import module_files, script_imports
 from chuteflow.reproducibility.provenance import code_hash
 from chuteflow.pipeline import (
     CASE_TABLES,
-    RESOLUTIONS,
+    RESOLUTION_NAMES,
     builder_module,
     experimental_channels,
     full_rheology_cases,
+    run_name,
     unsteady_cases,
 )
 from chuteflow.pipeline.config import (
@@ -43,7 +44,6 @@ SCRIPTS = "workflow/scripts"
 FULL_CASES = full_rheology_cases(config)
 CROSS_SECTION_CASES = [case["name"] for case in config["cross_sections"]["cases"]]
 UNSTEADY_CASES = unsteady_cases(config)
-RESOLUTION_NAMES = [name for name, _ in RESOLUTIONS]
 VALIDITY_COLUMNS = CHECKED_CONFIG.validity_columns
 X5_SETTINGS = CHECKED_CONFIG.x5_settings
 
@@ -80,7 +80,8 @@ def unsteady_runs(rule_name):
     outputs = getattr(rules, rule_name).output
     return {
         level: [
-            getattr(outputs, f"{case}_{level}") for case in UNSTEADY_CASES[rule_name]
+            getattr(outputs, run_name(case, level))
+            for case in UNSTEADY_CASES[rule_name]
         ]
         for level in RESOLUTION_NAMES
     }

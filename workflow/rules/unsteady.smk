@@ -15,7 +15,7 @@ for run_rule, cases in UNSTEADY_CASES.items():  # x1_runs, x2_runs, x4_runs
             code=table_code(run_rule),
         output:
             **{
-                f"{case}_{level}": f"{UNSTEADY}/{part}/{case}_{level}.nc"
+                run_name(case, level): f"{UNSTEADY}/{part}/{run_name(case, level)}.nc"
                 for case in cases
                 for level in RESOLUTION_NAMES
             },

@@ -42,6 +42,14 @@ BUILDER_MODULES = (
 RESOLUTIONS = (("fine", 1), ("coarse", 2))
 """(name, divisor of the cell counts) of the two runs of every time-dependent case (Figures X1–X4)."""
 
+RESOLUTION_NAMES = tuple(name for name, _ in RESOLUTIONS)
+"""The names of :data:`RESOLUTIONS`, fine first."""
+
+
+def run_name(case: str, resolution: str) -> str:
+    """The name of the run of ``case`` at ``resolution``: a run rule's output and its builder's key."""
+    return f"{case}_{resolution}"
+
 
 def material_from_config(overrides: Mapping[str, float]) -> Material:
     """Table 1 with the overrides of the config's ``material`` section."""

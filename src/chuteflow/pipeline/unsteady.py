@@ -16,7 +16,7 @@ import pandas as pd
 
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
-from chuteflow.pipeline import RESOLUTIONS
+from chuteflow.pipeline import RESOLUTION_NAMES, RESOLUTIONS
 from chuteflow.pipeline.unsteady_runs import _relaxation_channel, _runs_at_both_resolutions
 from chuteflow.reproducibility.artefacts import read_dataset
 from chuteflow.steady.channel import MM, Channel
@@ -26,10 +26,9 @@ from chuteflow.unsteady.stability import UniformFlow, cutoff_wavenumber, growth_
 
 def _runs(inputs: Mapping, cases: Mapping):
     """(case name, settings, {resolution name: Dataset}) for the inputs of an aggregate rule."""
-    levels = [level for level, _ in RESOLUTIONS]
-    paths = zip(*(inputs[level] for level in levels), strict=True)
+    paths = zip(*(inputs[level] for level in RESOLUTION_NAMES), strict=True)
     for (name, settings), files in zip(cases.items(), paths, strict=True):
-        yield name, settings, {level: read_dataset(path) for level, path in zip(levels, files)}
+        yield name, settings, {level: read_dataset(path) for level, path in zip(RESOLUTION_NAMES, files)}
 
 
 def _grid_error(fine: float, coarse: float) -> float:

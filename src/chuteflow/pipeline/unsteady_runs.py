@@ -15,7 +15,7 @@ from functools import partial
 
 from chuteflow.physics.material import Material
 from chuteflow.physics.walls import Wall
-from chuteflow.pipeline import RESOLUTIONS
+from chuteflow.pipeline import RESOLUTIONS, run_name
 from chuteflow.steady.channel import MM, Channel
 from chuteflow.studies import claims
 from chuteflow.unsteady.output import RunFrames
@@ -47,7 +47,7 @@ def _every_case(cases: Mapping[str, Mapping], scenario: Callable[[Mapping, int],
     mapping of a case at a resolution being ``scenario(settings, divisor)``.
     """
     return {
-        f"{case}_{level}": frames
+        run_name(case, level): frames
         for case, settings in cases.items()
         for level, frames in _runs_at_both_resolutions(partial(scenario, settings)).items()
     }
