@@ -13,7 +13,9 @@ Prints, and writes to ``results/benchmarks/unsteady.json``:
   (a) the Coulomb dam break (L1 error of h; front position as the h = 1 % h₀ contour, and
       the summary's h > 1e-6 m front against the exact tip),
   (c) growth rates against the dispersion relation (unstable, stable, short wave),
-  (d) relaxation of a channel flow to (4.17) with no-slip and Coulomb walls.
+  (d) relaxation of a channel flow to (4.17) with no-slip and Coulomb walls, with the two
+      Δt limits of its initial plug flow and ``steps_over_advective``, the steps taken over
+      those of the advective limit alone: how much the explicit viscous term costs there.
 
 ``--quick`` drops the finest grid of each study.
 """
@@ -79,14 +81,6 @@ def throughput(viscous: bool) -> dict:
     wall = time.perf_counter()
     ds, seconds = timed(mapping)
     wall = time.perf_counter() - wall
-    model = Model.of(scenario_from_mapping(mapping))
-    q = initial_state(model.grid, scenario_from_mapping(mapping).initial)
-    rate = model.rate(q, 0.0)
-    speed_x, speed_y = rate.speed_x, rate.speed_y
-    padded_h = pad(q, model.boundaries)[0]
-    viscous_dt = viscous_stress.viscous_time_step(
-        padded_h, viscous_stress.face_powers(padded_h, True), model.nu, model.grid.dx, model.grid.dy, True
-    )
     cells = 400 * 100
     steps = int(ds.attrs["steps"])
     return {
@@ -96,10 +90,28 @@ def throughput(viscous: bool) -> dict:
         "cpu_seconds": seconds,
         "wall_seconds": wall,
         "cell_updates_per_cpu_s": cells * steps / seconds,
+        **time_step_limits(mapping),
+    }
+
+
+def time_step_limits(mapping: dict) -> dict:
+    """The advective limit (each stage at the Courant number ``cfl``) and the viscous limit Δt_ν
+    of :mod:`chuteflow.unsteady.viscous` on the initial state of ``mapping``.
+    """
+    scenario = scenario_from_mapping(mapping)
+    model = Model.of(scenario)
+    grid = model.grid
+    q = initial_state(grid, scenario.initial)
+    rate = model.rate(q, 0.0)
+    padded_h = pad(q, model.boundaries)[0]
+    faces = viscous_stress.face_powers(padded_h, grid.two_dimensional)
+    return {
         "advective_dt_s": kernels.ssp_coefficient(model.tableau)
         * model.cfl
-        / (speed_x / model.grid.dx + speed_y / model.grid.dy),
-        "viscous_dt_s": viscous_dt,
+        / (rate.speed_x / grid.dx + rate.speed_y / grid.dy),
+        "viscous_dt_s": viscous_stress.viscous_time_step(
+            padded_h, faces, model.nu, grid.dx, grid.dy, grid.two_dimensional
+        ),
     }
 
 
@@ -189,30 +201,34 @@ def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
     steady = solve_depth_averaged(eps, 26.0, Wall.no_slip() if zeta_w is None else Wall.coulomb(zeta_w))
     rows = []
     for cells in grids:
-        ds, seconds = timed(
-            {
-                "slope_deg": 26.0,
-                "viscous": True,
-                "domain": {
-                    "length_m": 20 * h0,
-                    "width_m": h0 / eps,
-                    "cells_x": 4,
-                    "cells_y": cells,
-                    "x_boundary": "periodic",
-                    "walls": "no-slip" if zeta_w is None else zeta_w,
-                },
-                "initial": {"kind": "uniform", "thickness_m": h0, "velocity_m_s": "steady"},
-                "end_time_s": end,
-                "output_interval_s": 0.1,
-                "cfl": 0.45,
-            }
-        )
+        mapping = {
+            "slope_deg": 26.0,
+            "viscous": True,
+            "domain": {
+                "length_m": 20 * h0,
+                "width_m": h0 / eps,
+                "cells_x": 4,
+                "cells_y": cells,
+                "x_boundary": "periodic",
+                "walls": "no-slip" if zeta_w is None else zeta_w,
+            },
+            "initial": {"kind": "uniform", "thickness_m": h0, "velocity_m_s": "steady"},
+            "end_time_s": end,
+            "output_interval_s": 0.1,
+            "cfl": 0.45,
+        }
+        ds, seconds = timed(mapping)
         u_hat = ds["u"].values[:, :, 0] / u0
+        steps = int(ds.attrs["steps"])
+        limits = time_step_limits(mapping)
         rows.append(
             {
                 "cells_y": cells,
                 "seconds": seconds,
-                "steps": int(ds.attrs["steps"]),
+                "steps": steps,
+                **limits,
+                # the steps taken over those the advective limit of the initial plug flow would take
+                "steps_over_advective": steps * limits["advective_dt_s"] / end,
                 "max_error": float(np.abs(u_hat[-1] - steady.depth_averaged_velocity(ds["y"].values * eps / h0)).max()),
                 "last_frame_change": float(np.abs(u_hat[-1] - u_hat[-2]).max()),
                 "u_f": float(u_hat[-1].mean()),

@@ -42,7 +42,10 @@ Stability (explicit: the measured time-step limits show it is the cheaper choice
     viscous term shortens the steps only on cells finer than about 0.7 mm (0.3 mm with
     SSP-RK3); there an implicit solve would pay, elsewhere it would
     cost a sparse system with h-dependent coefficients per stage for no longer step.
-    ``benchmarks/bench_unsteady.py`` reports both limits.
+    ``benchmarks/bench_unsteady.py`` reports both limits.  The term binds hardest in thin
+    flows across narrow channels: in that benchmark's relaxation study (h₀ = 1 mm, W = 10 mm,
+    Δx = 5 mm) the runs take 2.4, 4.5 and 8.8 times the steps of the advective limit on
+    0.31, 0.16 and 0.078 mm cells (measured 2026-12-24).
 """
 
 import numpy as np
