@@ -33,7 +33,6 @@ from chuteflow import TABLE1
 from chuteflow.physics.walls import Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
 from chuteflow.unsteady import kernels, simulate, summary
-from chuteflow.unsteady import viscous as viscous_stress
 from chuteflow.unsteady.boundaries import pad
 from chuteflow.unsteady.exact import CoulombDamBreak
 from chuteflow.unsteady.grid import initial_state
@@ -95,23 +94,20 @@ def throughput(viscous: bool) -> dict:
 
 
 def time_step_limits(mapping: dict) -> dict:
-    """The advective limit (each stage at the Courant number ``cfl``) and the viscous limit Δt_ν
-    of :mod:`chuteflow.unsteady.viscous` on the initial state of ``mapping``.
+    """The advective limit and the viscous limit Δt_ν on the initial state of ``mapping``, as the
+    solver's time step takes them (:func:`.kernels.time_step_rates`): each forward-Euler stage at
+    the Courant number ``cfl``, and Δt_ν of :mod:`chuteflow.unsteady.viscous`.
     """
     scenario = scenario_from_mapping(mapping)
     model = Model.of(scenario)
     grid = model.grid
-    q = initial_state(grid, scenario.initial)
-    rate = model.rate(q, 0.0)
-    padded_h = pad(q, model.boundaries)[0]
-    faces = viscous_stress.face_powers(padded_h, grid.two_dimensional)
+    h, u, v = pad(initial_state(grid, scenario.initial), model.boundaries)
+    rate, viscous = kernels.time_step_rates(
+        h, u, v, grid.two_dimensional, model.boundaries.g_normal, grid.dx, grid.dy, model.nu, 1
+    )
     return {
-        "advective_dt_s": kernels.ssp_coefficient(model.tableau)
-        * model.cfl
-        / (rate.speed_x / grid.dx + rate.speed_y / grid.dy),
-        "viscous_dt_s": viscous_stress.viscous_time_step(
-            padded_h, faces, model.nu, grid.dx, grid.dy, grid.two_dimensional
-        ),
+        "advective_dt_s": kernels.ssp_coefficient(model.tableau) * model.cfl / rate,
+        "viscous_dt_s": kernels.VISCOUS_SAFETY / viscous if viscous > 0.0 else math.inf,
     }
 
 
