@@ -78,28 +78,35 @@ def read_tables(paths) -> pd.DataFrame:
     return pd.concat([pd.read_csv(path) for path in paths], ignore_index=True)
 
 
-def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown", bbox_inches=None) -> None:
-    """Save ``figure`` to ``path`` (.pdf or .png) with fixed metadata, atomically.
+PNG_DPI = 200
+"""Resolution of the PNG files [dots per inch]."""
 
-    The creation date and software version are left out, so the same data give the same bytes;
-    ``code_version`` (the hash of the code that drew it, see :mod:`chuteflow.reproducibility.provenance`) is
-    recorded in the file's metadata.  ``bbox_inches`` is matplotlib's (default: ``savefig.bbox``).
+
+def _figure_metadata(path: Path, code_version: str) -> dict:
+    """The metadata of the figure file ``path`` (.pdf or .png): ``code_version`` (the hash of the
+    code that drew it, see :mod:`chuteflow.reproducibility.provenance`), and no creation date or
+    software version, so the same data give the same bytes.
     """
-    path = Path(path)
     if path.suffix == ".png":
-        metadata = {"Software": None, "Comment": f"chuteflow code {code_version}"}
-        options = {"dpi": 200}
-    elif path.suffix == ".pdf":
-        metadata = {
+        return {"Software": None, "Comment": f"chuteflow code {code_version}"}
+    if path.suffix == ".pdf":
+        return {
             "CreationDate": None,
             "ModDate": None,
             "Producer": None,
             "Creator": None,
             "Subject": f"chuteflow code {code_version}",
         }
-        options = {}
-    else:
-        raise ValueError(f"figure path = {str(path)!r} must end in .pdf or .png")
+    raise ValueError(f"figure path = {str(path)!r} must end in .pdf or .png")
+
+
+def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown", bbox_inches=None) -> None:
+    """Save ``figure`` to ``path`` (.pdf, or .png at :data:`PNG_DPI`) with fixed metadata
+    (:func:`_figure_metadata`), atomically.  ``bbox_inches`` is matplotlib's (default: ``savefig.bbox``).
+    """
+    path = Path(path)
+    metadata = _figure_metadata(path, code_version)
+    options = {"dpi": PNG_DPI} if path.suffix == ".png" else {}
     _atomic_replace(
         path,
         lambda tmp: figure.savefig(tmp, format=path.suffix[1:], metadata=metadata, bbox_inches=bbox_inches, **options),
@@ -107,17 +114,56 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
 
 
 def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
-    """Save ``figure`` to each of ``paths`` (see :func:`save_figure`), laying it out and finding
-    its tight bounding box only once.
+    """Save ``figure`` to each of ``paths`` (.pdf or .png, see :func:`save_figure`), drawing it
+    once per file and laying it out once.
 
-    The layout engine (constrained layout) would otherwise run again for every file, and with
-    ``savefig.bbox: tight`` every file would be drawn twice, once to measure it; together they
-    were most of the time of saving.  Neither result depends on the file format.
+    The first draw is the PNG's, on an Agg canvas at :data:`PNG_DPI`: it runs the layout engine
+    (constrained layout), which is then frozen, and its pixels, cropped to the figure's tight
+    bounding box (``savefig.bbox: tight``) rounded out to whole pixels, are the PNG file.  The
+    PDF is drawn with the same box.  Where an artist reaches past the canvas, which the first
+    draw leaves out, the PNG is drawn again with the box instead.  Through ``savefig`` alone,
+    the layout would run again for every file and every file would be drawn twice, once to
+    measure its box; a separate layout draw before the files (as until 2026-12-24) cost 0.25 s
+    of CPU of Figure X1's 1.8 s of saving.
     """
+    import numpy as np
     from matplotlib import rcParams  # here: the table jobs that import this module draw nothing
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.image import imsave
 
-    figure.draw_without_rendering()
+    metadata = {Path(path): _figure_metadata(Path(path), code_version) for path in paths}  # before any drawing
+    dpi = figure.dpi
+    figure.set_dpi(PNG_DPI)
+    canvas = figure.canvas if isinstance(figure.canvas, FigureCanvasAgg) else FigureCanvasAgg(figure)
+    canvas.draw()
     figure.set_layout_engine(None)  # not "none", whose placeholder engine still draws once per file
-    bbox = figure.get_tightbbox().padded(rcParams["savefig.pad_inches"])
-    for path in paths:
-        save_figure(figure, path, code_version=code_version, bbox_inches=bbox)
+    content = figure.get_tightbbox(canvas.get_renderer())
+    box = content.padded(rcParams["savefig.pad_inches"])
+    pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
+    drawn = np.all(content.p0 >= 0.0) and np.all(content.p1 <= figure.get_size_inches())
+    image = _cropped(np.asarray(canvas.buffer_rgba()), pixels, figure.get_facecolor()) if drawn else None
+    figure.set_dpi(dpi)
+    box = type(box).from_extents(*(pixels / PNG_DPI))
+    for path, tags in metadata.items():
+        if path.suffix == ".png" and image is not None:
+            _atomic_replace(path, lambda tmp, tags=tags: imsave(tmp, image, format="png", dpi=PNG_DPI, metadata=tags))
+        else:
+            save_figure(figure, path, code_version=code_version, bbox_inches=box)
+
+
+def _cropped(image, pixels, facecolor):
+    """The part of an RGBA ``image`` (rows from the top) inside ``pixels`` = (x0, y0, x1, y1), whole
+    pixels from its lower left corner, in ``facecolor`` where the box extends past the image (the
+    tight box of a figure includes ``savefig.pad_inches`` beyond its outermost artists).
+    """
+    import numpy as np
+    from matplotlib.colors import to_rgba
+
+    height, width = image.shape[:2]
+    x0, y0, x1, y1 = pixels
+    top = height - y1  # the image row of the box's top edge
+    out = np.empty((y1 - y0, x1 - x0, 4), np.uint8)
+    out[...] = np.round(255 * np.asarray(to_rgba(facecolor)))
+    rows, columns = slice(max(top, 0), min(height - y0, height)), slice(max(x0, 0), min(x1, width))
+    out[rows.start - top : rows.stop - top, columns.start - x0 : columns.stop - x0] = image[rows, columns]
+    return out

@@ -1,6 +1,7 @@
 """Atomic, reproducible writing of tables and figures, and the provenance helpers."""
 
 import matplotlib.pyplot as plt
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -83,8 +84,44 @@ def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path
         figure.canvas.mpl_connect("draw_event", draws.append)
         save_figures(figure, [tmp_path / f"{name}.pdf", tmp_path / f"{name}.png"], code_version="abc123")
         assert figure.get_layout_engine() is None  # frozen after the one layout
-        assert len(draws) == 3  # the layout, then each file once: no second, measuring draw per file
+        assert len(draws) == 2  # the PNG's draw, which lays it out, then the PDF's: no measuring draw per file
         plt.close(figure)
     for suffix in (".pdf", ".png"):
         assert (tmp_path / f"a{suffix}").read_bytes() == (tmp_path / f"b{suffix}").read_bytes()
         assert b"abc123" in (tmp_path / f"a{suffix}").read_bytes()
+
+
+@pytest.mark.parametrize("outside", [False, True])
+def test_save_figures_gives_the_png_the_tight_box_with_its_padding(tmp_path, outside):
+    """The PNG has the tight box with ``savefig.pad_inches`` of face colour around the ink and the
+    PDF page's size, whether the ink is inside the canvas (the PNG is the first draw, cropped) or
+    reaches past it (the PNG is drawn again with the box, so nothing is cut off).
+    """
+    from matplotlib import rcParams
+    from matplotlib.image import imread
+
+    from chuteflow.reproducibility.artefacts import PNG_DPI
+
+    figure = plt.figure(figsize=(2.0, 1.0), facecolor="yellow")
+    corner = {"ha": "right", "va": "top"} if outside else {"ha": "left", "va": "bottom"}
+    figure.text(0.0, 0.0, "edge", **corner)  # below and left of the canvas, or just inside its corner
+    draws = []
+    figure.canvas.mpl_connect("draw_event", draws.append)
+    save_figures(figure, [tmp_path / "f.png", tmp_path / "f.pdf"])
+    assert len(draws) == (3 if outside else 2)
+    image = imread(tmp_path / "f.png")
+    ink = np.argwhere((image[..., :3] != image[0, 0, :3]).any(axis=-1))
+    pad = rcParams["savefig.pad_inches"] * PNG_DPI
+    assert np.allclose(image[0, 0], [1.0, 1.0, 0.0, 1.0])  # the face colour in the margin
+    assert np.all(np.abs(ink.min(axis=0) - pad) <= 2)  # the padding before the ink, to antialiasing
+    width_points, height_points = (float(n) for n in _pdf_media_box(tmp_path / "f.pdf")[2:])
+    assert abs(width_points / 72 * PNG_DPI - image.shape[1]) < 1.0
+    assert abs(height_points / 72 * PNG_DPI - image.shape[0]) < 1.0
+    plt.close(figure)
+
+
+def _pdf_media_box(path):
+    """The four numbers of the /MediaBox of a one-page PDF matplotlib wrote."""
+    import re
+
+    return re.search(rb"/MediaBox \[ ?([\d.]+) ([\d.]+) ([\d.]+) ([\d.]+) ?\]", path.read_bytes()).groups()
