@@ -67,15 +67,14 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     for width in widths:
         rows = summary[summary["W_mm"] == width]
         label = f"W = {width:g} mm"
+        points = {"color": colours[width], "markersize": 4, "capsize": 2}  # the error-bar style of (c)-(e)
         axes["c"].errorbar(
             rows["M_kg_s"],
             rows["development_length_m"],
             yerr=rows["development_length_error_m"],
             fmt="o-",
-            color=colours[width],
-            markersize=4,
-            capsize=2,
             label=label,
+            **points,
         )
         series = curve[(curve["W_mm"] == width) & (curve["slope_deg"] == rows["slope_deg"].iloc[0])]
         axes["d"].plot(series["h0_mm"], series["M_kg_s"], color=colours[width], label=f"{label}, (5.6) Figure 9")
@@ -84,21 +83,12 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
             rows["M_kg_s"],
             xerr=rows["h_inf_error_mm"],
             fmt="o",
-            color=colours[width],
-            markersize=4,
             fillstyle="none",
-            capsize=2,
             label=f"{label}, $h_\\infty$ computed",
+            **points,
         )
         axes["e"].errorbar(
-            rows["M_kg_s"],
-            rows["difference_mm"],
-            yerr=rows["h_inf_error_mm"],
-            fmt="o",
-            color=colours[width],
-            markersize=4,
-            capsize=2,
-            label=label,
+            rows["M_kg_s"], rows["difference_mm"], yerr=rows["h_inf_error_mm"], fmt="o", label=label, **points
         )
     axes["c"].set(
         xscale="log",
