@@ -125,3 +125,16 @@ def _pdf_media_box(path):
     import re
 
     return re.search(rb"/MediaBox \[ ?([\d.]+) ([\d.]+) ([\d.]+) ([\d.]+) ?\]", path.read_bytes()).groups()
+
+
+def test_save_figures_leaves_the_png_to_savefig_when_savefig_paints_differently(tmp_path):
+    """With ``savefig.transparent`` the PNG is not the canvas's opaque draw but savefig's."""
+    from matplotlib import rc_context
+    from matplotlib.image import imread
+
+    figure = plt.figure(figsize=(2.0, 1.0))
+    figure.text(0.5, 0.5, "middle")
+    with rc_context({"savefig.transparent": True}):
+        save_figures(figure, [tmp_path / "f.png"])
+    assert imread(tmp_path / "f.png")[0, 0, 3] == 0.0  # a transparent margin, as savefig paints it
+    plt.close(figure)
