@@ -13,8 +13,10 @@ for the dam breaks: chuteflow's CPU over PyClaw's CPU at the same error, on PyCl
 error-against-CPU curve (log-log interpolation; both errors against PyClaw's reference), and the
 observed orders.  The problem ``steps`` runs the 1-D dam break once more for each
 ``time_stepping`` of chuteflow (copies of the peer's scenario in a temporary directory, each
-with its ``time_stepping``), interleaved with PyClaw's classic Roe script, and gives each
-ratio of CPU at the same error.  ``--quick`` drops the finest grids.
+with its ``time_stepping``), and once timed as PyClaw times itself, its time loop alone
+(``time_loop_1d.py``: chuteflow_run.py's CPU also holds the set-up and the returned Dataset),
+interleaved with PyClaw's classic Roe script, and gives each ratio of CPU at the same error.
+``--quick`` drops the finest grids.
 """
 
 import argparse
@@ -99,11 +101,18 @@ def result(command: list[str]) -> dict[str, str]:
     return dict(field.split("=", 1) for field in line.split()[1:])
 
 
+TIME_LOOP_ALONE = "ssp_rk43, time loop alone"
+"""The row of ``benchmarks/time_loop_1d.py`` in :func:`time_stepping_table`: the default scheme
+timed as PyClaw times itself (``solver.evolve_to_time`` alone), without the set-up and the
+returned Dataset that the peers' ``chuteflow_run.py`` times with it."""
+
+
 def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> str:
-    """The 1-D dam break with each ``time_stepping``, interleaved with PyClaw's classic Roe run
-    (module docstring): CPU of the time loop (median), L1 error, and the ratio of CPU at the same
-    error on PyClaw's curve.  PyClaw also runs on two grids finer than ``grids``, so that
-    chuteflow's finest errors lie on its measured curve rather than beyond it.
+    """The 1-D dam break with each ``time_stepping``, and with the default one's time loop alone
+    (:data:`TIME_LOOP_ALONE`), interleaved with PyClaw's classic Roe run (module docstring): CPU
+    (median), L1 error, and the ratio of CPU at the same error on PyClaw's curve.  PyClaw also
+    runs on two grids finer than ``grids``, so that chuteflow's finest errors lie on its measured
+    curve rather than beyond it.
     """
     scenario = PEERS / "scenarios" / "dam_break_1d.yaml"
     mapping = yaml.safe_load(scenario.read_text())
@@ -114,6 +123,7 @@ def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> s
             copy = Path(scratch) / f"dam_break_1d_{name}.yaml"
             copy.write_text(yaml.safe_dump({**mapping, "time_stepping": name}))
             commands[name] = [sys.executable, str(PEERS / "chuteflow_run.py"), str(copy), "--cells-x"]
+        commands[TIME_LOOP_ALONE] = [sys.executable, str(REPOSITORY / "benchmarks" / "time_loop_1d.py"), "--cells"]
         runs: dict[tuple[str, int], list[dict[str, str]]] = {}
         for cells in peer_grids:
             for _ in range(repeats):
@@ -129,15 +139,15 @@ def time_stepping_table(pyclaw_python: str, repeats: int, grids: list[int]) -> s
 
     curve = [(cpu("pyclaw", cells), error("pyclaw", cells)) for cells in peer_grids]
     lines = [
-        "\n1-D dam break with each time_stepping, against PyClaw classic Roe (CPU of the time loop, "
+        "\n1-D dam break with each time_stepping and with the time loop alone, against PyClaw classic Roe (CPU, "
         f"medians of {repeats}, interleaved; PyClaw also on {peer_grids[-2]} and {peer_grids[-1]} cells: "
         + ", ".join(f"CPU {cpu('pyclaw', cells):.4g} s, L1 {error('pyclaw', cells):.4g}" for cells in peer_grids[-2:])
         + "):\n",
-        "| cells | PyClaw CPU s | PyClaw L1 | time_stepping | CPU s | L1 | steps | CPU ratio at its error |",
+        "| cells | PyClaw CPU s | PyClaw L1 | chuteflow run | CPU s | L1 | steps | CPU ratio at its error |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for cells in grids:
-        for name in TIME_STEPPING:
+        for name in [*TIME_STEPPING, TIME_LOOP_ALONE]:
             peer_cpu, extrapolated = cpu_at(curve, error(name, cells))
             lines.append(
                 f"| {cells} | {cpu('pyclaw', cells):.4g} | {error('pyclaw', cells):.4g} | {name} | "
