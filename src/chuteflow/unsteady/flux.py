@@ -119,7 +119,7 @@ def flux_divergence(
     speed_x = float(speeds.max())
     speed_y = 0.0
     if two_dimensional:
-        speeds = np.empty(nx)
+        speeds = np.empty(ny + 1)
         kernels.y_sweep(h, u, v, g, g_normal, dy, rate, speeds, threads=1)
         speed_y = float(speeds.max())
     return rate, speed_x, speed_y, boundary_mass

@@ -13,16 +13,19 @@ run's start-up (0.8–1.0 s of CPU there).
 
 The flux sweeps are written so that the compiler can vectorise them: a line is swept in
 passes (reconstruct every cell, then the flux of every face, then each cell's difference),
-each with no dependence from one cell to the next.  Inside such a pass the arrays are read and
+each with no dependence from one cell to the next.  The line is the padded fields in C order,
+so that a pass can run over several rows of a narrow channel at once (stencils one cell apart
+along x, one padded row apart along y), and the cells between two rows' ghost cells are
+swept too, their results unused.  Inside such a pass the arrays are read and
 written through views that begin at the pass's first cell, indexed from 0: an index offset by
 a number known only at run time (a thread's first column, or the ghost count passed into a
 threaded loop) keeps numba's negative-index wraparound in the loop, which stops it being
 vectorised.  (With the offsets written out, the threaded y sweep ran at about half the serial
 speed per column: the serial call, whose first column is the constant 0, was compiled without
 the wraparound.)  The loops that dominate a step take a ``threads`` argument and split their
-rows (the x sweeps and x viscous stress, the sources, the time-step bound, the stage update)
-or columns (the y sweeps and y viscous stress, whose rows carry from one to the next) into
-that many blocks under ``prange``; with one thread, or a one-dimensional run, they are the
+rows (the flux sweeps and the x viscous stress, the sources, the time-step bound, the stage
+update) or columns (the y viscous stress, whose rows carry from one to the next) into that
+many blocks under ``prange``; with one thread, or a one-dimensional run, they are the
 serial loop and start no thread.  The thread count is passed in, not read with
 ``numba.get_num_threads()``: a function that calls that cannot be cached on disk.
 """
@@ -134,43 +137,37 @@ def _mp5_faces(a, b, c, d, e, lower, upper):
 
 
 @njit(cache=True, error_model="numpy")
-def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
-    """The reconstructed (h, normal, tangential velocity) of the padded cells (r, c … c + m − 1),
-    m = ``lower.shape[1]``, on their lower faces (``lower[:, k]``, q_{i−1/2}^+) and upper faces
-    (``upper[:, k]``, q_{i+1/2}^−) along x (stencils along the row) or, ``across``, along y
-    (stencils along the column): MP5 (:func:`_mp5`), and Koren's κ = 1/3 (:func:`_reconstruct`)
-    for a cell whose MP5 thickness would be negative on a face or which has a dry cell among
-    itself and its neighbours.  Where MP5's two face thicknesses sum to more than
+def _reconstruct_cells(h, n, t, start, step, lower, upper):
+    """The reconstructed (h, normal, tangential velocity) of the cells ``start … start + m − 1``,
+    m = ``lower.shape[1]``, of the padded fields as one line (C order: ``h.reshape(-1)``), on
+    their lower faces (``lower[:, k]``, q_{i−1/2}^+) and upper faces (``upper[:, k]``,
+    q_{i+1/2}^−), with stencils ``step`` cells apart: 1 along x (the row), a padded row along y
+    (the column).  MP5 (:func:`_mp5`), and Koren's κ = 1/3 (:func:`_reconstruct`) for a cell
+    whose MP5 thickness would be negative on a face or which has a dry cell among itself and
+    its neighbours.  Where MP5's two face thicknesses sum to more than
     :data:`POSITIVITY_BUDGET` times the cell's, they are moved towards Koren's (whose sum is
     within it) just far enough to meet it; the velocities keep MP5's (:mod:`.flux`).
 
-    The cells run along a row in both directions, so each pass is a loop over contiguous memory
-    (:func:`_mp5_faces`) with no dependence from one cell to the next, which the compiler vectorises.
+    The cells run along the line in both directions, so each pass is a loop over contiguous
+    memory (:func:`_mp5_faces`) with no dependence from one cell to the next, which the compiler
+    vectorises.
     """
     w = lower.shape[1]
     for p, q in ((0, h), (1, n), (2, t)):
-        if across:
-            _mp5_faces(
-                q[r - 2, c : c + w],
-                q[r - 1, c : c + w],
-                q[r, c : c + w],
-                q[r + 1, c : c + w],
-                q[r + 2, c : c + w],
-                lower[p],
-                upper[p],
-            )
-        else:
-            _mp5_faces(
-                q[r, c - 2 : c - 2 + w],
-                q[r, c - 1 : c - 1 + w],
-                q[r, c : c + w],
-                q[r, c + 1 : c + 1 + w],
-                q[r, c + 2 : c + 2 + w],
-                lower[p],
-                upper[p],
-            )
-    dr, dc = (1, 0) if across else (0, 1)
-    h_before, h_cell, h_after = h[r - dr, c - dc : c - dc + w], h[r, c : c + w], h[r + dr, c + dc : c + dc + w]
+        _mp5_faces(
+            q[start - 2 * step : start - 2 * step + w],
+            q[start - step : start - step + w],
+            q[start : start + w],
+            q[start + step : start + step + w],
+            q[start + 2 * step : start + 2 * step + w],
+            lower[p],
+            upper[p],
+        )
+    h_before, h_cell, h_after = (
+        h[start - step : start - step + w],
+        h[start : start + w],
+        h[start + step : start + step + w],
+    )
     for k in range(w):
         low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h_cell[k]
         usable = min(low, high) >= 0.0 and min(h_before[k], h_cell[k], h_after[k]) > DRY
@@ -179,10 +176,9 @@ def _reconstruct_cells(h, n, t, r, c, across, lower, upper):
         if h_before[k] == 0.0 and h_cell[k] == 0.0 and h_after[k] == 0.0:  # a dry bed, where Koren's faces are zero
             lower[0, k] = lower[1, k] = lower[2, k] = upper[0, k] = upper[1, k] = upper[2, k] = 0.0
             continue
-        j = c + k
-        before, after = (r - dr, j - dc), (r + dr, j + dc)
+        j = start + k
         koren = _reconstruct(
-            h_before[k], h_cell[k], h_after[k], n[before], n[r, j], n[after], t[before], t[r, j], t[after]
+            h_before[k], h_cell[k], h_after[k], n[j - step], n[j], n[j + step], t[j - step], t[j], t[j + step]
         )
         if usable:  # over budget, which Koren's sum is not: move h towards Koren's
             share = (budget - koren[0] - koren[3]) / (low + high - koren[0] - koren[3])
@@ -221,65 +217,150 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
     return mass, normal, tangential, max(a_plus, -a_minus)
 
 
+LINE_CELLS = 2048
+"""Padded cells a flux sweep takes in one pass (:func:`_x_rows`, :func:`_y_rows`): rows of that
+many cells or more go one at a time, narrower rows several at once."""
+
+
 @njit(cache=True, error_model="numpy")
 def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, last):
     """Rows ``first … last − 1`` of :func:`x_sweep`: add −∂F/∂x to ``rate`` (3, ny, nx) from the
     padded fields; per row, the largest x-face speed into ``speeds`` and the mass flux through
     x = 0 and x = L into ``boundary_mass`` (2, ny).
 
-    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  Row by row in
-    three passes without a dependence from one cell to the next, so that the compiler can
-    vectorise each: the reconstruction of every cell (once per cell), the flux of every face,
-    and each cell's rate as its two faces' flux difference over Δx.
+    Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  In three passes
+    without a dependence from one cell to the next, so that the compiler can vectorise each:
+    the reconstruction of every cell (once per cell), the flux of every face, and each cell's
+    rate as its two faces' flux difference over Δx.  The passes run along the padded rows as
+    one line (the arrays are C-ordered), about :data:`LINE_CELLS` cells at a time: a row
+    narrower than that shares a pass with the next rows instead of paying its set-up alone
+    (half the CPU of the sweep on X1's rows of 4 cells).  The cells and faces between two
+    rows' ghost cells are computed and left unused.
     """
-    nx = rate.shape[2]
-    inverse_dx = 1.0 / dx
-    work = np.empty((10, nx + 2))
-    lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
-    for j in range(first, last):
-        _reconstruct_cells(h, u, v, row0 + j, ghosts - 1, False, lower, upper)  # padded cells ghosts − 1 … ghosts + nx
-        for k in range(nx + 1):  # the face between padded columns ghosts − 1 + k and ghosts + k
-            flux[0, k], flux[1, k], flux[2, k], speed[k] = _central_upwind(
-                upper[0, k], upper[1, k], upper[2, k], lower[0, k + 1], lower[1, k + 1], lower[2, k + 1], g
-            )
-        for c in range(3):
-            for k in range(nx):
-                rate[c, j, k] += (flux[c, k] - flux[c, k + 1]) * inverse_dx
-        boundary_mass[0, j], boundary_mass[1, j] = flux[0, 0], flux[0, nx]
-        speeds[j] = speed[: nx + 1].max()
+    nxp = h.shape[1]
+    rows = max(1, LINE_CELLS // nxp)
+    h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
+    work = np.empty((10, (min(rows, last - first) - 1) * nxp + rate.shape[2] + 2))
+    for j0 in range(first, last, rows):
+        j1 = min(j0 + rows, last)
+        if j1 - j0 < rows and j0 > first:  # a last, shorter pass
+            work = np.empty((10, (j1 - j0 - 1) * nxp + rate.shape[2] + 2))
+        start = (row0 + j0) * nxp + ghosts - 1
+        _x_pass(h_line, u_line, v_line, start, nxp, g, 1.0 / dx, rate, speeds, boundary_mass, j0, j1, work)
 
 
 @njit(cache=True, error_model="numpy")
-def _y_columns(h, u, v, ghosts, g, dy, rate, speeds, first, last):
-    """Columns ``first … last − 1`` of :func:`y_sweep`: add −∂G/∂y to ``rate`` (3, ny, nx) from the
-    padded fields; per column, the largest y-face speed.
-
-    Row of faces by row of faces, each in the three passes of :func:`_x_rows` along the
-    contiguous x.  ``upper[p]`` holds the reconstructed states of a row on its upper faces and
-    ``flux[p]`` the fluxes through a row of faces, p alternating between the row below and the
-    current one; the normal velocity is v̄, the tangential ū.
+def _x_pass(h, u, v, start, nxp, g, inverse_dx, rate, speeds, boundary_mass, j0, j1, work):
+    """Rows ``j0 … j1 − 1`` of :func:`_x_rows` in one pass along the padded fields as one line
+    (h, u, v, ``reshape(-1)``) from its cell ``start``, the first row's padded cell ghosts − 1,
+    to the last row's ghosts + nx: ``work[k]`` holds line cell ``start + k``, and row j's faces
+    are those of cells ``(j − j0) nxp`` to ``(j − j0) nxp + nx + 1``.
     """
-    ny, width = rate.shape[1], last - first
+    nx = rate.shape[2]
+    lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
+    _reconstruct_cells(h, u, v, start, 1, lower, upper)
+    for k in range(speed.size - 1):  # the face between line cells start + k and start + k + 1
+        flux[0, k], flux[1, k], flux[2, k], speed[k] = _central_upwind(
+            upper[0, k], upper[1, k], upper[2, k], lower[0, k + 1], lower[1, k + 1], lower[2, k + 1], g
+        )
+    for j in range(j0, j1):
+        row = (j - j0) * nxp
+        for c in range(3):
+            faces, cells = flux[c, row : row + nx + 1], rate[c, j]  # views from 0 (module docstring)
+            for k in range(nx):
+                cells[k] += (faces[k] - faces[k + 1]) * inverse_dx
+        boundary_mass[0, j], boundary_mass[1, j] = flux[0, row], flux[0, row + nx]
+        speeds[j] = speed[row : row + nx + 1].max()
+
+
+@njit(cache=True, error_model="numpy")
+def _y_rows(h, u, v, ghosts, g, dy, rate, speeds, first, last):
+    """Rows ``first … last − 1`` of :func:`y_sweep`: add −∂G/∂y to ``rate`` (3, ny, nx) from the
+    padded fields; the largest speed on each row of faces m = ``first … last − 1`` (the faces
+    below row m) into ``speeds[m]``, and on the top wall's, m = ny, with the last row.
+
+    Along the padded fields as one line (C order), as :func:`_x_rows`: the rows in passes of
+    about :data:`LINE_CELLS` cells (:func:`_y_pass`), so that the rows of a narrow channel share
+    a pass instead of paying its set-up each (a third less CPU for the sweep on X1's rows of 4
+    cells); the normal velocity is v̄, the tangential ū.  Two work arrays alternate, the last
+    pass's last row of upper faces and fluxes being read by the next, so each row is
+    reconstructed once; the row beneath ``first`` and the row above ``last − 1`` are
+    reconstructed for the block's outer faces.
+    """
+    nxp, nx = h.shape[1], rate.shape[2]
+    line = (h.reshape(-1), v.reshape(-1), u.reshape(-1))
     inverse_dy = 1.0 / dy
-    lower = np.empty((3, width))
-    upper = np.empty((2, 3, width))
-    flux = np.empty((2, 3, width))
-    block_speeds = speeds[first:last]
-    _reconstruct_cells(h, v, u, ghosts - 1, ghosts + first, True, lower, upper[1])
-    block_speeds[:] = 0.0
-    for m in range(ny + 1):  # the faces between padded rows ghosts − 1 + m and ghosts + m
-        current, below = m % 2, 1 - m % 2
-        _reconstruct_cells(h, v, u, ghosts + m, ghosts + first, True, lower, upper[current])
-        for i in range(width):
-            flux[current, 0, i], flux[current, 1, i], flux[current, 2, i], speed = _central_upwind(
-                upper[below, 0, i], upper[below, 1, i], upper[below, 2, i], lower[0, i], lower[1, i], lower[2, i], g
-            )
-            block_speeds[i] = max(block_speeds[i], speed)
-        if m > 0:
-            for c, component in ((0, 0), (1, 2), (2, 1)):
-                row = rate[component, m - 1, first:last]
-                for i in range(width):
-                    row[i] += (flux[below, c, i] - flux[current, c, i]) * inverse_dy
+    rows = min(max(1, LINE_CELLS // nxp), last - first)
+    buffers = (np.empty((10, (rows - 1) * nxp + nx)), np.empty((10, (rows - 1) * nxp + nx)))
+    previous = np.empty((10, nx))  # a pass's work (_y_pass), here for the row beneath the first
+    _reconstruct_cells(*line, (ghosts - 1 + first) * nxp + ghosts, nxp, previous[0:3], previous[3:6])
+    offset = 0  # where the last row of ``previous`` begins
+    for index, c0 in enumerate(range(first, last, rows)):
+        c1 = min(c0 + rows, last)
+        current = buffers[index % 2] if c1 - c0 == rows else np.empty((10, (c1 - c0 - 1) * nxp + nx))
+        _y_pass(
+            line, (ghosts + c0) * nxp + ghosts, nxp, g, inverse_dy, rate, speeds, c0, first, current, previous, offset
+        )
+        previous, offset = current, current.shape[1] - nx
+    top = np.empty((10, nx))  # the row above the last: its lower faces
+    _reconstruct_cells(*line, (ghosts + last) * nxp + ghosts, nxp, top[0:3], top[3:6])
+    _face_fluxes(previous[3:6], offset, top[0:3], 0, g, top[6:9], 0, top[9], 0, nx)
+    if last == rate.shape[1]:
+        speeds[last] = top[9].max()
+    _cell_row_rates(previous[6:9], offset, top[6:9], 0, inverse_dy, rate, last - 1)
+
+
+@njit(cache=True, error_model="numpy")
+def _y_pass(line, start, nxp, g, inverse_dy, rate, speeds, c0, first, work, previous, offset):
+    """The rows from ``c0`` of :func:`_y_rows` in one pass along ``line`` (the padded h, normal and
+    tangential velocity, ``reshape(-1)``) from its cell ``start``, the first row's first
+    interior cell, to the last row's last (the ghost cells between rows are swept too and left
+    unused): cell k of the pass has its lower and upper faces in ``work[0:3, k]`` and
+    ``work[3:6, k]``, and the flux and largest speed of its face below in ``work[6:9, k]`` and
+    ``work[9, k]``.  The row beneath the pass is that of ``previous`` (the last pass's work)
+    from its column ``offset``.
+    """
+    nx, width = rate.shape[2], work.shape[1]
+    lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
+    _reconstruct_cells(*line, start, nxp, lower, upper)
+    _face_fluxes(previous[3:6], offset, lower, 0, g, flux, 0, speed, 0, nx)
+    _face_fluxes(upper, 0, lower, nxp, g, flux, nxp, speed, nxp, width - nxp)
+    for r in range((width - nx) // nxp + 1):
+        m = c0 + r
+        speeds[m] = speed[r * nxp : r * nxp + nx].max()
+        if m > first and r == 0:
+            _cell_row_rates(previous[6:9], offset, flux, 0, inverse_dy, rate, m - 1)
+        elif m > first:
+            _cell_row_rates(flux, (r - 1) * nxp, flux, r * nxp, inverse_dy, rate, m - 1)
+
+
+@njit(cache=True, error_model="numpy")
+def _face_fluxes(below, b, above, a, g, flux, f, speed, s, count):
+    """The central-upwind flux and largest |speed| (:func:`_central_upwind`) of the faces
+    k = 0 … ``count`` − 1 between the reconstructed states ``below[:, b + k]`` beneath them and
+    ``above[:, a + k]`` above, into ``flux[:, f + k]`` and ``speed[s + k]`` (through views
+    indexed from 0, module docstring).
+    """
+    if count <= 0:
+        return
+    b0, b1, b2 = below[0, b : b + count], below[1, b : b + count], below[2, b : b + count]
+    a0, a1, a2 = above[0, a : a + count], above[1, a : a + count], above[2, a : a + count]
+    f0, f1, f2 = flux[0, f : f + count], flux[1, f : f + count], flux[2, f : f + count]
+    out = speed[s : s + count]
+    for k in range(count):
+        f0[k], f1[k], f2[k], out[k] = _central_upwind(b0[k], b1[k], b2[k], a0[k], a1[k], a2[k], g)
+
+
+@njit(cache=True, error_model="numpy")
+def _cell_row_rates(low, lo, high, hi, inverse_dy, rate, j):
+    """Add (G_{j−1/2} − G_{j+1/2})/Δy to row j of ``rate``: the fluxes of (h, hv̄, hū) on its faces
+    beneath, ``low[:, lo …]``, and above, ``high[:, hi …]``, to (h, hū, hv̄).
+    """
+    nx = rate.shape[2]
+    for c, component in ((0, 0), (1, 2), (2, 1)):
+        below, above, row = low[c, lo : lo + nx], high[c, hi : hi + nx], rate[component, j]
+        for i in range(nx):
+            row[i] += (below[i] - above[i]) * inverse_dy
 
 
 @njit(cache=True, error_model="numpy")
@@ -311,13 +392,15 @@ def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, threads):
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def y_sweep(h, u, v, ghosts, g, dy, rate, speeds, threads):
-    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields (:func:`_y_columns`), blocks of columns in parallel."""
-    bounds = _blocks(rate.shape[2], threads)
+    """Add −∂G/∂y to ``rate`` (3, ny, nx) from the padded fields (:func:`_y_rows`), blocks of rows in
+    parallel; ``speeds`` (ny + 1) gets the largest speed on each row of faces.
+    """
+    bounds = _blocks(rate.shape[1], threads)
     if bounds.size == 2:
-        _y_columns(h, u, v, ghosts, g, dy, rate, speeds, 0, bounds[1])
+        _y_rows(h, u, v, ghosts, g, dy, rate, speeds, 0, bounds[1])
         return
     for b in prange(bounds.size - 1):
-        _y_columns(h, u, v, ghosts, g, dy, rate, speeds, bounds[b], bounds[b + 1])
+        _y_rows(h, u, v, ghosts, g, dy, rate, speeds, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy")
@@ -602,12 +685,13 @@ def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
     flux :func:`x_sweep` put there: its mass flux is then the imposed q exactly, whatever the
     interior state.  Corrects ``rate`` of the first column and ``boundary_mass[0]``.
     """
-    ny = rate.shape[1]
+    ny, nxp = rate.shape[1], h.shape[1]
     i = ghosts - 1
     lower, upper = np.empty((3, 2)), np.empty((3, 2))
+    h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
     for j in range(ny):
         hr, ur = h[row0 + j], u[row0 + j]
-        _reconstruct_cells(h, u, v, row0 + j, i, False, lower, upper)
+        _reconstruct_cells(h_line, u_line, v_line, (row0 + j) * nxp + i, 1, lower, upper)
         mass, normal, tangential, _ = _central_upwind(
             upper[0, 0], upper[1, 0], upper[2, 0], lower[0, 1], lower[1, 1], lower[2, 1], g
         )
@@ -933,10 +1017,11 @@ def _stage(stage, start, dq, c_k, dt_stage, threads):
 @njit(cache=True, error_model="numpy")
 def _scratch(q):
     """The work arrays of :func:`_step` for a state q (3, ny, nx): the stage's rate, the state after
-    the first half step of the sources, the stage, the boundary mass fluxes, the face speeds.
+    the first half step of the sources, the stage, the boundary mass fluxes, the largest speeds on
+    each row's x-faces and on each row of y-faces.
     """
-    ny, nx = q.shape[1], q.shape[2]
-    return np.empty_like(q), np.empty_like(q), np.empty_like(q), np.empty((2, ny)), np.empty(ny), np.empty(nx)
+    ny = q.shape[1]
+    return np.empty_like(q), np.empty_like(q), np.empty_like(q), np.empty((2, ny)), np.empty(ny), np.empty(ny + 1)
 
 
 @njit(cache=True, error_model="numpy")

@@ -65,7 +65,7 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
     ny = h.shape[0] - 2 * G if two_dimensional else 1
     nx = h.shape[1] - 2 * G
     rate = np.empty((3, ny, nx))
-    boundary_mass, speeds_x, speeds_y = np.empty((2, ny)), np.empty(ny), np.empty(nx)
+    boundary_mass, speeds_x, speeds_y = np.empty((2, ny)), np.empty(ny), np.empty(ny + 1)
     speeds = kernels.rate(
         h,
         u,
