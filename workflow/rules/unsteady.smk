@@ -74,30 +74,13 @@ rule x2_fed_chute:
         "../scripts/make_tables.py"
 
 
-rule x3_growth_rates:
-    input:
-        code=table_code("x3_growth_rates"),
-    output:
-        growth=f"{TABLES}/x3_growth_rates.csv",
-        dispersion=f"{TABLES}/x3_dispersion.csv",
-        cutoff=f"{TABLES}/x3_cutoff.csv",
-    log:
-        "logs/tables/x3_growth_rates.log",
-    benchmark:
-        benchmark_file("x3_growth_rates")
-    conda:
-        "../envs/chuteflow.yaml"
-    params:
-        settings=config["x3"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
-
-
 rule x3_roll_waves:
     input:
         code=table_code("x3_roll_waves"),
     output:
+        growth=f"{TABLES}/x3_growth_rates.csv",
+        dispersion=f"{TABLES}/x3_dispersion.csv",
+        cutoff=f"{TABLES}/x3_cutoff.csv",
         train=f"{UNSTEADY}/x3_roll_waves.nc",
         heights=f"{TABLES}/x3_roll_wave_heights.csv",
         speed=f"{TABLES}/x3_roll_wave_speed.csv",

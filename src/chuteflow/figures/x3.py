@@ -1,6 +1,6 @@
 """Figure X3, beyond the paper: roll waves, their growth rates and the viscous cut-off."""
 
-from chuteflow.figures.declaration import Figure, table, tables_of
+from chuteflow.figures.declaration import Figure, tables_of
 
 
 def draw(growth: str, dispersion: str, cutoff: str, train: str):
@@ -64,7 +64,7 @@ def draw(growth: str, dispersion: str, cutoff: str, train: str):
 
 FIGURE = Figure(
     name="x3",
-    tables={**tables_of("x3_growth_rates", "growth", "dispersion", "cutoff"), "train": table("x3_roll_waves", "train")},
+    tables=tables_of("x3_roll_waves", "growth", "dispersion", "cutoff", "train"),
     config=("x3",),
     caption=(
         "Beyond the paper, X3: roll waves and the viscous cut-off (tests §2.2). Steady uniform flow, "

@@ -1,7 +1,7 @@
 """Builders of the time-dependent tables of Figures X1–X4 (beyond the paper).
 
 They read the runs of :mod:`.unsteady_runs` (every case of a figure, at two resolutions, as netCDF) and
-tabulate; X3's builders run their own cases.  The analyses are in :mod:`chuteflow.studies.claims`.
+tabulate; X3's builder runs its own cases.  The analyses are in :mod:`chuteflow.studies.claims`.
 Each run is made at two resolutions, the coarse one with half the cells in each direction, and every
 measured number is given with the fine value, the coarse one and their difference as its
 grid error estimate (which bounds the fine grid's error for any order ≥ 1 in the asymptotic
@@ -194,7 +194,7 @@ def _uniform_flow(settings: Mapping, viscous: bool, material: Material) -> Unifo
     return UniformFlow(settings["h0_mm"] * MM, settings["slope_deg"], viscous, material)
 
 
-def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> dict:
+def _growth_rates(settings: Mapping, material: Material) -> dict:
     """X3(a): measured growth rates of linear eigenmodes against the dispersion relation; its curve; k_c."""
     from chuteflow.unsteady import simulate  # the compiled solver, as in _runs_at_both_resolutions
 
@@ -278,8 +278,11 @@ def x3_growth_rates(settings: Mapping, material: Material, inputs: Mapping) -> d
 
 
 def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dict:
-    """X3(b): the roll-wave train from a periodically forced inflow (viscous), at two resolutions; its
-    wave heights along the chute and its speed over the last two forcing periods, with grid errors.
+    """X3: (a) the growth rates of linear eigenmodes against the dispersion relation
+    (:func:`_growth_rates`); (b) the roll-wave train from a periodically forced inflow (viscous),
+    at two resolutions, its wave heights along the chute and its speed over the last two forcing
+    periods, with grid errors.  One job runs all of X3's cases, as one runs each of X1's, X2's and
+    X4's (:mod:`.unsteady_runs`): a case costs less than a job's start-up.
     """
     waves = settings["roll_waves"]
     flow = _uniform_flow(settings, True, material)
@@ -324,7 +327,7 @@ def x3_roll_waves(settings: Mapping, material: Material, inputs: Mapping) -> dic
             }
         ]
     )
-    return {"train": runs["fine"], "heights": pd.DataFrame(rows), "speed": train}
+    return {**_growth_rates(settings, material), "train": runs["fine"], "heights": pd.DataFrame(rows), "speed": train}
 
 
 def x4_fronts(settings: Mapping, material: Material, inputs: Mapping) -> dict:

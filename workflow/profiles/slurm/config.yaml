@@ -104,7 +104,6 @@ set-resources:
   x1_runs: {runtime: 60, mem_mb: 1000}
   x2_runs: {runtime: 60, mem_mb: 1000}
   x4_runs: {runtime: 60, mem_mb: 1000}
-  x3_growth_rates: {runtime: 60, mem_mb: 1000}
   x3_roll_waves: {runtime: 60, mem_mb: 1000}
   x5_wall_law: {runtime: 18, mem_mb: "1000 * attempt"}
   x4_animation: {runtime: 15, mem_mb: "1000 * attempt"}
