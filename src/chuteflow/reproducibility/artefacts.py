@@ -122,8 +122,9 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     bounding box (``savefig.bbox: tight``) rounded out to whole pixels, are the PNG file.  The
     PDF is drawn with the same box.  Where an artist reaches past the canvas, which the first
     draw leaves out, or where ``savefig`` would paint the figure differently from the canvas
-    (``savefig.facecolor`` or ``savefig.edgecolor`` not ``auto``, ``savefig.transparent``),
-    the PNG is drawn again by ``savefig`` with the box instead.  Through ``savefig`` alone,
+    (``savefig.facecolor`` or ``savefig.edgecolor`` not ``auto``, ``savefig.transparent``, a
+    figure edge, which savefig draws on the box), the PNG is drawn again by ``savefig`` with the
+    box instead.  Through ``savefig`` alone,
     the layout would run again for every file and every file would be drawn twice, once to
     measure its box; a separate layout draw before the files (as until 2026-12-24) cost 0.25 s
     of CPU of Figure X1's 1.8 s of saving.
@@ -136,24 +137,30 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     metadata = {Path(path): _figure_metadata(Path(path), code_version) for path in paths}  # before any drawing
     dpi = figure.dpi
     figure.set_dpi(PNG_DPI)
-    canvas = figure.canvas if isinstance(figure.canvas, FigureCanvasAgg) else FigureCanvasAgg(figure)
-    canvas.draw()
-    figure.set_layout_engine(None)  # not "none", whose placeholder engine still draws once per file
-    content = figure.get_tightbbox(canvas.get_renderer())
-    box = content.padded(rcParams["savefig.pad_inches"])
-    pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
-    drawn = (
-        np.all(content.p0 >= 0.0)
-        and np.all(content.p1 <= figure.get_size_inches())
-        and rcParams["savefig.facecolor"] == rcParams["savefig.edgecolor"] == "auto"
-        and not rcParams["savefig.transparent"]  # else savefig would not draw the canvas as it is
-    )
-    image = _cropped(np.asarray(canvas.buffer_rgba()), pixels, figure.get_facecolor()) if drawn else None
-    figure.set_dpi(dpi)
+    try:
+        canvas = figure.canvas if isinstance(figure.canvas, FigureCanvasAgg) else FigureCanvasAgg(figure)
+        canvas.draw()
+        figure.set_layout_engine(None)  # not "none", whose placeholder engine still draws once per file
+        content = figure.get_tightbbox(canvas.get_renderer())
+        box = content.padded(rcParams["savefig.pad_inches"])
+        pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
+        drawn = (
+            np.all(content.p0 >= 0.0)
+            and np.all(content.p1 <= figure.get_size_inches())
+            and rcParams["savefig.facecolor"] == rcParams["savefig.edgecolor"] == "auto"
+            and not rcParams["savefig.transparent"]
+            and figure.get_linewidth() == 0.0  # else savefig would not draw the canvas as it is
+        )
+        image = _cropped(np.asarray(canvas.buffer_rgba()), pixels, figure.get_facecolor()) if drawn else None
+    finally:
+        figure.set_dpi(dpi)
     box = type(box).from_extents(*(pixels / PNG_DPI))
     for path, tags in metadata.items():
         if path.suffix == ".png" and image is not None:
-            _atomic_replace(path, lambda tmp, tags=tags: imsave(tmp, image, format="png", dpi=PNG_DPI, metadata=tags))
+            _atomic_replace(
+                path,
+                lambda tmp, tags=tags: imsave(tmp, image, format="png", origin="upper", dpi=PNG_DPI, metadata=tags),
+            )
         else:
             save_figure(figure, path, code_version=code_version, bbox_inches=box)
 

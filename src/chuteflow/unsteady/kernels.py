@@ -15,19 +15,20 @@ The flux sweeps are written so that the compiler can vectorise them: a line is s
 passes (reconstruct every cell, then the flux of every face, then each cell's difference),
 each with no dependence from one cell to the next.  The line is the padded fields in C order,
 so that a pass can run over several rows of a narrow channel at once (stencils one cell apart
-along x, one padded row apart along y), and the cells between two rows' ghost cells are
-swept too, their results unused.  Inside such a pass the arrays are read and
+along x, one padded row apart along y), and the ghost cells between two rows' interior cells
+are swept too, their results unused.  Inside such a pass the arrays are read and
 written through views that begin at the pass's first cell, indexed from 0: an index offset by
-a number known only at run time (a thread's first column, or the ghost count passed into a
-threaded loop) keeps numba's negative-index wraparound in the loop, which stops it being
-vectorised.  (With the offsets written out, the threaded y sweep ran at about half the serial
-speed per column: the serial call, whose first column is the constant 0, was compiled without
-the wraparound.)  The loops that dominate a step take a ``threads`` argument and split their
-rows (the flux sweeps and the x viscous stress, the sources, the time-step bound, the stage
-update) or columns (the y viscous stress, whose rows carry from one to the next) into that
-many blocks under ``prange``; with one thread, or a one-dimensional run, they are the
-serial loop and start no thread.  The thread count is passed in, not read with
-``numba.get_num_threads()``: a function that calls that cannot be cached on disk.
+a number known only at run time (a thread's first row or column, a pass's start on the line,
+or the ghost count passed into a threaded loop) keeps numba's negative-index wraparound in the
+loop, which stops it being vectorised.  (With the offsets written out, the threaded y sweep,
+then split by columns, ran at about half the serial speed per column: the serial call, whose
+first column is the constant 0, was compiled without the wraparound.)  The loops that
+dominate a step take a ``threads`` argument and split their rows (the flux sweeps and the x
+viscous stress, the sources, the time-step bound, the stage update) or columns (the y viscous
+stress, whose rows carry from one to the next) into that many blocks under ``prange``; with
+one thread, or a one-dimensional run, they are the serial loop and start no thread.  The thread
+count is passed in, not read with ``numba.get_num_threads()``: a function that calls that
+cannot be cached on disk.
 """
 
 import math
@@ -218,8 +219,8 @@ def _central_upwind(h_l, n_l, t_l, h_r, n_r, t_r, g):
 
 
 LINE_CELLS = 2048
-"""Padded cells a flux sweep takes in one pass (:func:`_x_rows`, :func:`_y_rows`): rows of that
-many cells or more go one at a time, narrower rows several at once."""
+"""About the padded cells a flux sweep takes in one pass (:func:`_x_rows`, :func:`_y_rows`):
+``LINE_CELLS // (nx + 6)`` rows per pass, at least one."""
 
 
 @njit(cache=True, error_model="numpy")

@@ -113,7 +113,8 @@ def test_save_figures_gives_the_png_the_tight_box_with_its_padding(tmp_path, out
     ink = np.argwhere((image[..., :3] != image[0, 0, :3]).any(axis=-1))
     pad = rcParams["savefig.pad_inches"] * PNG_DPI
     assert np.allclose(image[0, 0], [1.0, 1.0, 0.0, 1.0])  # the face colour in the margin
-    assert np.all(np.abs(ink.min(axis=0) - pad) <= 2)  # the padding before the ink, to antialiasing
+    assert np.all(np.abs(ink.min(axis=0) - pad) <= 2)  # the padding above and left of the ink
+    assert np.all(np.abs(np.array(image.shape[:2]) - 1 - ink.max(axis=0) - pad) <= 2)  # below and right
     width_points, height_points = (float(n) for n in _pdf_media_box(tmp_path / "f.pdf")[2:])
     assert abs(width_points / 72 * PNG_DPI - image.shape[1]) < 1.0
     assert abs(height_points / 72 * PNG_DPI - image.shape[0]) < 1.0
@@ -127,14 +128,29 @@ def _pdf_media_box(path):
     return re.search(rb"/MediaBox \[ ?([\d.]+) ([\d.]+) ([\d.]+) ([\d.]+) ?\]", path.read_bytes()).groups()
 
 
-def test_save_figures_leaves_the_png_to_savefig_when_savefig_paints_differently(tmp_path):
-    """With ``savefig.transparent`` the PNG is not the canvas's opaque draw but savefig's."""
+@pytest.mark.parametrize(
+    ("rc", "corner"),
+    [
+        ({"savefig.transparent": True}, [0.0, 0.0, 0.0, 0.0]),  # a transparent margin (its colour unset)
+        ({"savefig.facecolor": "red"}, [1.0, 0.0, 0.0, 1.0]),  # savefig's face colour, not the figure's
+        ({"image.origin": "lower"}, [1.0, 1.0, 1.0, 1.0]),  # the cropped canvas, the right way up
+    ],
+)
+def test_save_figures_paints_the_png_as_savefig_would(tmp_path, rc, corner):
+    """The PNG is what savefig paints: with ``savefig.transparent`` or ``savefig.facecolor`` set
+    it is savefig's own draw, not the canvas's; with ``image.origin: lower`` the crop is not flipped.
+    """
     from matplotlib import rc_context
     from matplotlib.image import imread
+    from matplotlib.patches import Rectangle
 
     figure = plt.figure(figsize=(2.0, 1.0))
-    figure.text(0.5, 0.5, "middle")
-    with rc_context({"savefig.transparent": True}):
+    figure.patches.append(Rectangle((0.1, 0.05), 0.8, 0.1, color="blue", transform=figure.transFigure))
+    figure.text(0.5, 0.95, "top", ha="center", va="top")
+    with rc_context(rc):
         save_figures(figure, [tmp_path / "f.png"])
-    assert imread(tmp_path / "f.png")[0, 0, 3] == 0.0  # a transparent margin, as savefig paints it
+    image = imread(tmp_path / "f.png")
+    assert image[0, 0, 3] == corner[3] and (corner[3] == 0.0 or np.allclose(image[0, 0, :3], corner[:3]))
+    blue = np.argwhere((image[..., 2] > 0.9) & (image[..., 0] < 0.1) & (image[..., 3] > 0.9))
+    assert blue[:, 0].min() > image.shape[0] / 2  # the bar at the bottom of the image, not flipped
     plt.close(figure)

@@ -86,14 +86,17 @@ def test_reflected_state_gives_reflected_rate_exactly():
     assert speed_mirrored == speed
 
 
-def test_transposed_state_gives_transposed_rate():
-    """G is F with the roles of ū and v̄ exchanged (module docstring): on a square grid with closed
-    ends and sidewalls (both mirrors reversing the normal momentum) the transposed state, ū ↔ v̄, has
+@pytest.mark.parametrize(("ny", "nx"), [(7, 7), (450, 4)])
+def test_transposed_state_gives_transposed_rate(ny, nx):
+    """G is F with the roles of ū and v̄ exchanged (module docstring): with closed ends and sidewalls
+    (both mirrors reversing the normal momentum) and Δx = Δy, the transposed state, ū ↔ v̄, has
     the transposed rate with the momentum components exchanged, to round-off (the x and y sweeps
-    add to the rate in the other order).
+    add to the rate in the other order).  On 450 × 4 cells the y sweep takes three passes along
+    the line of padded rows (:data:`.kernels.LINE_CELLS`), carrying each pass's last row to the
+    next, and the x sweep of the transposed state four rows per pass.
     """
     rng = np.random.default_rng(11)
-    q = random_state(rng, 7, 7, True, dry_fraction=0.2)
+    q = random_state(rng, ny, nx, True, dry_fraction=0.2)
     transposed = np.stack([q[0].T, q[2].T, q[1].T])
     rate, speed_x, speed_y, _ = divergence(q, 0.01, 0.01, True, "closed")
     rate_t, speed_x_t, speed_y_t, _ = divergence(transposed, 0.01, 0.01, True, "closed")

@@ -97,7 +97,7 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
     )
 
 
-@pytest.mark.parametrize(("ny", "nx"), [(4, 4), (5, 9), (7, 3), (13, 17), (2, 40)])
+@pytest.mark.parametrize(("ny", "nx"), [(4, 4), (5, 9), (7, 3), (13, 17), (2, 40), (450, 4)])
 def test_every_block_split_gives_the_serial_result_to_the_bit(ny, nx):
     """1 to 7 blocks (more than the rows or columns, too) on random states with dry cells, every
     x-boundary, every wall kind, with and without viscosity: the blocks of a kernel cover its rows
