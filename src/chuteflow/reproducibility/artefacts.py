@@ -124,15 +124,15 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     draw leaves out, or where ``savefig`` would paint the figure differently from the canvas
     (``savefig.facecolor`` or ``savefig.edgecolor`` not ``auto``, ``savefig.transparent``, a
     figure edge, which savefig draws on the box), the PNG is drawn again by ``savefig`` with the
-    box instead.  Through ``savefig`` alone,
-    the layout would run again for every file and every file would be drawn twice, once to
-    measure its box; a separate layout draw before the files (as until 2026-12-24) cost 0.25 s
-    of CPU of Figure X1's 1.8 s of saving.
+    box instead.  Through ``savefig`` alone, the layout would run again for every file and
+    every file would be drawn twice, once to measure its box; a separate layout draw before the
+    files (as until 2026-12-24) cost 0.25 s of CPU of Figure X1's 1.8 s of saving.
     """
     import numpy as np
     from matplotlib import rcParams  # here: the table jobs that import this module draw nothing
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.image import imsave
+    from matplotlib.transforms import Bbox
 
     metadata = {Path(path): _figure_metadata(Path(path), code_version) for path in paths}  # before any drawing
     dpi = figure.dpi
@@ -154,7 +154,7 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
         image = _cropped(np.asarray(canvas.buffer_rgba()), pixels, figure.get_facecolor()) if drawn else None
     finally:
         figure.set_dpi(dpi)
-    box = type(box).from_extents(*(pixels / PNG_DPI))
+    box = Bbox.from_extents(*(pixels / PNG_DPI))
     for path, tags in metadata.items():
         if path.suffix == ".png" and image is not None:
             _atomic_replace(

@@ -235,16 +235,16 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, la
     rate as its two faces' flux difference over Δx.  The passes run along the padded rows as
     one line (the arrays are C-ordered), about :data:`LINE_CELLS` cells at a time: a row
     narrower than that shares a pass with the next rows instead of paying its set-up alone
-    (half the CPU of the sweep on X1's rows of 4 cells).  The cells and faces between two
-    rows' ghost cells are computed and left unused.
+    (half the CPU of the sweep on X1's rows of 4 cells).  The ghost cells between two rows'
+    interior cells, and their faces, are swept and left unused.
     """
     nxp = h.shape[1]
-    rows = max(1, LINE_CELLS // nxp)
+    rows = min(max(1, LINE_CELLS // nxp), last - first)
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
-    work = np.empty((10, (min(rows, last - first) - 1) * nxp + rate.shape[2] + 2))
+    work = np.empty((10, (rows - 1) * nxp + rate.shape[2] + 2))
     for j0 in range(first, last, rows):
         j1 = min(j0 + rows, last)
-        if j1 - j0 < rows and j0 > first:  # a last, shorter pass
+        if j1 - j0 < rows:  # a last, shorter pass
             work = np.empty((10, (j1 - j0 - 1) * nxp + rate.shape[2] + 2))
         start = (row0 + j0) * nxp + ghosts - 1
         _x_pass(h_line, u_line, v_line, start, nxp, g, 1.0 / dx, rate, speeds, boundary_mass, j0, j1, work)
@@ -260,10 +260,7 @@ def _x_pass(h, u, v, start, nxp, g, inverse_dx, rate, speeds, boundary_mass, j0,
     nx = rate.shape[2]
     lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
     _reconstruct_cells(h, u, v, start, 1, lower, upper)
-    for k in range(speed.size - 1):  # the face between line cells start + k and start + k + 1
-        flux[0, k], flux[1, k], flux[2, k], speed[k] = _central_upwind(
-            upper[0, k], upper[1, k], upper[2, k], lower[0, k + 1], lower[1, k + 1], lower[2, k + 1], g
-        )
+    _face_fluxes(upper, 0, lower, 1, g, flux, 0, speed, 0, speed.size - 1)  # face k: cells start + k, + k + 1
     for j in range(j0, j1):
         row = (j - j0) * nxp
         for c in range(3):
