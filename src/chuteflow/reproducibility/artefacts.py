@@ -81,6 +81,10 @@ def read_tables(paths) -> pd.DataFrame:
 PNG_DPI = 200
 """Resolution of the PNG files [dots per inch]."""
 
+SPILL_INCHES = 1.0
+"""How far past the canvas on each side the PNG's draw of :func:`save_figures` reaches [in]
+(the pipeline's figures reach up to 0.67 in past theirs: Figure 2's legend beside its axes)."""
+
 
 def _figure_metadata(path: Path, code_version: str) -> dict:
     """The metadata of the figure file ``path`` (.pdf or .png): ``code_version`` (the hash of the
@@ -114,20 +118,24 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
 
 
 def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
-    """Save ``figure`` to each of ``paths`` (.pdf or .png, see :func:`save_figure`), drawing it
-    once per file and laying it out once.
+    """Save ``figure`` to each of ``paths`` (.pdf or .png, see :func:`save_figure`), laying it out
+    once and drawing it once per file.
 
-    The first draw is the PNG's, on an Agg canvas at :data:`PNG_DPI`: it runs the layout engine
-    (constrained layout), which is then frozen, and its pixels, cropped to the figure's tight
-    bounding box (``savefig.bbox: tight``) rounded out to whole pixels, are the PNG file.  The
-    PDF is drawn with the same box.  Where an artist reaches past the canvas, which the first
-    draw leaves out, or where ``savefig`` would paint the figure differently from the canvas
-    (``savefig.facecolor`` or ``savefig.edgecolor`` not ``auto``, ``savefig.transparent``, a
-    figure edge, which savefig draws on the box), the PNG is drawn again by ``savefig`` with the
-    box instead.  Through ``savefig`` alone, the layout would run again for every file and
-    every file would be drawn twice, once to measure its box; a separate layout draw before the
-    files (as until 2026-12-24) cost 0.25 s of CPU of Figure X1's 1.8 s of saving.
+    The layout engine (constrained layout) runs once at :data:`PNG_DPI` and is then frozen.  The
+    PNG's draw is of the figure with :data:`SPILL_INCHES` more on every side (``savefig`` with
+    that box, as raw RGBA), so ink that reaches past the canvas, such as a legend beside the axes
+    or a title wider than its panel, is drawn too; its pixels, cropped to the figure's tight
+    bounding box (``savefig.bbox: tight``) rounded out to whole pixels, are the PNG file.  The PDF
+    is drawn with the same box.  Where the ink reaches further, or the figure has an edge (which
+    savefig draws on the box), the PNG is drawn again by ``savefig`` with the box instead.
+    Through ``savefig`` alone the layout would run again for every file and every file would be
+    drawn twice, once to measure its box; drawing only the canvas first (as until 2026-12-24)
+    cost a third draw for the 9 of the pipeline's 16 figures whose ink reaches past it.  A figure
+    legend placed by its ``loc`` alone is pinned to the canvas after the layout: savefig would
+    place it on the box being drawn, so that the PNG and the PDF would each have it elsewhere.
     """
+    import io
+
     import numpy as np
     from matplotlib import rcParams  # here: the table jobs that import this module draw nothing
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -139,22 +147,30 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     figure.set_dpi(PNG_DPI)
     try:
         canvas = figure.canvas if isinstance(figure.canvas, FigureCanvasAgg) else FigureCanvasAgg(figure)
-        canvas.draw()
+        engine = figure.get_layout_engine()
+        if engine is not None and figure.axes:  # as Figure.draw runs it
+            engine.execute(figure)
         figure.set_layout_engine(None)  # not "none", whose placeholder engine still draws once per file
-        content = figure.get_tightbbox(canvas.get_renderer())
-        box = content.padded(rcParams["savefig.pad_inches"])
-        pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
-        drawn = (
-            np.all(content.p0 >= 0.0)
-            and np.all(content.p1 <= figure.get_size_inches())
-            and rcParams["savefig.facecolor"] == rcParams["savefig.edgecolor"] == "auto"
-            and not rcParams["savefig.transparent"]
-            and figure.get_linewidth() == 0.0  # else savefig would not draw the canvas as it is
-        )
-        image = _cropped(np.asarray(canvas.buffer_rgba()), pixels, figure.get_facecolor()) if drawn else None
+        for legend in figure.legends:  # anchored to the canvas (after the layout, which then leaves it be)
+            if legend.get_bbox_to_anchor() is figure.bbox:
+                legend.set_bbox_to_anchor((0.0, 0.0, 1.0, 1.0), transform=figure.transFigure)
+        width, height = figure.get_size_inches()
+        drawn = Bbox.from_extents(-SPILL_INCHES, -SPILL_INCHES, width + SPILL_INCHES, height + SPILL_INCHES)
+        raw = io.BytesIO()
+        edged = figure.get_linewidth() > 0.0  # savefig draws the edge on the box it is given
+        if not edged:
+            figure.savefig(raw, format="rgba", dpi=PNG_DPI, bbox_inches=drawn)
+        box = figure.get_tightbbox(canvas.get_renderer()).padded(rcParams["savefig.pad_inches"])
     finally:
         figure.set_dpi(dpi)
+    pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
     box = Bbox.from_extents(*(pixels / PNG_DPI))
+    image = None
+    if not edged and np.all(box.p0 >= drawn.p0) and np.all(box.p1 <= drawn.p1):
+        drawn_pixels = np.frombuffer(raw.getbuffer(), np.uint8).reshape(-1, int(drawn.width * PNG_DPI), 4)
+        x0, y0, x1, y1 = pixels + int(SPILL_INCHES * PNG_DPI)  # from the drawn box's lower left corner
+        top = drawn_pixels.shape[0]  # rows count from the top
+        image = drawn_pixels[top - y1 : top - y0, x0:x1]
     for path, tags in metadata.items():
         if path.suffix == ".png" and image is not None:
             _atomic_replace(
@@ -163,21 +179,3 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
             )
         else:
             save_figure(figure, path, code_version=code_version, bbox_inches=box)
-
-
-def _cropped(image, pixels, facecolor):
-    """The part of an RGBA ``image`` (rows from the top) inside ``pixels`` = (x0, y0, x1, y1), whole
-    pixels from its lower left corner, in ``facecolor`` where the box extends past the image (the
-    tight box of a figure includes ``savefig.pad_inches`` beyond its outermost artists).
-    """
-    import numpy as np
-    from matplotlib.colors import to_rgba
-
-    height, width = image.shape[:2]
-    x0, y0, x1, y1 = pixels
-    top = height - y1  # the image row of the box's top edge
-    out = np.empty((y1 - y0, x1 - x0, 4), np.uint8)
-    out[...] = np.round(255 * np.asarray(to_rgba(facecolor)))
-    rows, columns = slice(max(top, 0), min(height - y0, height)), slice(max(x0, 0), min(x1, width))
-    out[rows.start - top : rows.stop - top, columns.start - x0 : columns.stop - x0] = image[rows, columns]
-    return out

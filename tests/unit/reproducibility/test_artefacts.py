@@ -91,24 +91,33 @@ def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path
         assert b"abc123" in (tmp_path / f"a{suffix}").read_bytes()
 
 
-@pytest.mark.parametrize("outside", [False, True])
-def test_save_figures_gives_the_png_the_tight_box_with_its_padding(tmp_path, outside):
+@pytest.mark.parametrize(
+    ("where", "draws"),
+    [
+        ((0.0, 0.0, "left", "bottom"), 2),  # just inside the canvas's lower left corner
+        ((0.0, 0.0, "right", "top"), 2),  # past the corner, within the PNG draw's spill margin
+        ((-1.0, -0.8, "right", "top"), 3),  # beyond the margin: savefig draws the PNG with the box
+    ],
+)
+def test_save_figures_gives_the_png_the_tight_box_with_its_padding(tmp_path, where, draws):
     """The PNG has the tight box with ``savefig.pad_inches`` of face colour around the ink and the
-    PDF page's size, whether the ink is inside the canvas (the PNG is the first draw, cropped) or
-    reaches past it (the PNG is drawn again with the box, so nothing is cut off).
+    PDF page's size, wherever the ink is: inside the canvas or past it (one draw for the PNG and
+    one for the PDF), or so far past it that savefig draws the PNG again with the box.
     """
     from matplotlib import rcParams
     from matplotlib.image import imread
 
-    from chuteflow.reproducibility.artefacts import PNG_DPI
+    from chuteflow.reproducibility.artefacts import PNG_DPI, SPILL_INCHES
 
     figure = plt.figure(figsize=(2.0, 1.0), facecolor="yellow")
-    corner = {"ha": "right", "va": "top"} if outside else {"ha": "left", "va": "bottom"}
-    figure.text(0.0, 0.0, "edge", **corner)  # below and left of the canvas, or just inside its corner
-    draws = []
-    figure.canvas.mpl_connect("draw_event", draws.append)
+    x, y, across, up = where
+    label = figure.text(x, y, "edge", ha=across, va=up)
+    counted = []
+    figure.canvas.mpl_connect("draw_event", counted.append)
     save_figures(figure, [tmp_path / "f.png", tmp_path / "f.pdf"])
-    assert len(draws) == (3 if outside else 2)
+    assert len(counted) == draws
+    reach = -label.get_window_extent().transformed(figure.dpi_scale_trans.inverted()).x0
+    assert (reach > SPILL_INCHES) == (draws == 3)  # the three cases are what they say
     image = imread(tmp_path / "f.png")
     ink = np.argwhere((image[..., :3] != image[0, 0, :3]).any(axis=-1))
     pad = rcParams["savefig.pad_inches"] * PNG_DPI
@@ -153,4 +162,34 @@ def test_save_figures_paints_the_png_as_savefig_would(tmp_path, rc, corner):
     assert image[0, 0, 3] == corner[3] and (corner[3] == 0.0 or np.allclose(image[0, 0, :3], corner[:3]))
     blue = np.argwhere((image[..., 2] > 0.9) & (image[..., 0] < 0.1) & (image[..., 3] > 0.9))
     assert blue[:, 0].min() > image.shape[0] / 2  # the bar at the bottom of the image, not flipped
+    plt.close(figure)
+
+
+def test_save_figures_keeps_a_figure_legend_where_the_layout_put_it(tmp_path):
+    """A figure legend placed by ``loc`` alone is drawn below the x label, where constrained
+    layout made room for it, and not at the foot of the larger box the PNG is drawn from.
+    """
+    from matplotlib.image import imread
+    from matplotlib.lines import Line2D
+
+    figure, axis = plt.subplots(figsize=(3.0, 2.0), layout="constrained")
+    axis.set_xlabel("the x label", color="blue", fontsize=14)
+    sample = Line2D([], [], color="red", linewidth=4)
+    figure.legend(handles=[sample], labels=["red"], loc="outside lower center", frameon=False)
+    save_figures(figure, [tmp_path / "f.png"])
+    image = imread(tmp_path / "f.png")[..., :3]
+    red = np.flatnonzero(((image[..., 0] > 0.9) & (image[..., 1:] < 0.2).all(axis=-1)).any(axis=1))
+    blue = np.flatnonzero(((image[..., 2] > 0.9) & (image[..., :2] < 0.2).all(axis=-1)).any(axis=1))
+    assert red.size and blue.size and red.min() > blue.max()  # the legend's sample wholly below the label
+    plt.close(figure)
+
+
+def test_save_figures_draws_a_figure_edge_on_the_png_box_as_savefig_does(tmp_path):
+    from matplotlib.image import imread
+
+    figure = plt.figure(figsize=(2.0, 1.0), edgecolor="lime", linewidth=6)
+    figure.text(0.5, 0.5, "edged", ha="center")
+    save_figures(figure, [tmp_path / "f.png"])
+    image = imread(tmp_path / "f.png")
+    assert np.allclose(image[0, 0, :3], [0.0, 1.0, 0.0]) and np.allclose(image[-1, -1, :3], [0.0, 1.0, 0.0])
     plt.close(figure)
