@@ -147,7 +147,29 @@ def animate(viscous: str, inviscid: str, path: str, fps: int) -> None:
         rgba = Image.frombuffer("RGBA", canvas.get_width_height(), bytes(canvas.buffer_rgba()))
         frames.append(rgba.convert("RGB"))  # opaque: RGB quantises to GIF's palette better (as PillowWriter)
     plt.close(figure)
-    frames[0].save(path, save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0)
+    palette = _palette(meshes[0].get_cmap())
+    indexed = [frame.quantize(palette=palette, dither=Image.Dither.NONE) for frame in frames]
+    indexed[0].save(path, save_all=True, append_images=indexed[1:], duration=int(1000 / fps), loop=0)
+
+
+def _palette(colormap, greys: int = 32):
+    """The animation's one GIF palette: 256 − ``greys`` colours of ``colormap`` and ``greys`` greys
+    from black to white, for the strips and for the black-on-white text and edges around them.
+
+    Every frame is mapped onto it without dithering, so a colour of h is the same colour in every
+    frame.  A palette chosen for each frame by median cut (Pillow's default) took 1.0 s of CPU for
+    the 41 frames; with this one the animation takes 0.8–0.9 s instead of 1.7–1.8 s (interleaved,
+    2026-12-24, ``machine_unit_s`` 1.49) and its file is 0.69 instead of 1.13 MB, with a mean
+    error of 0.7 of 255 per channel against the drawn RGB frames.
+    """
+    import numpy as np
+    from PIL import Image
+
+    colours = colormap(np.linspace(0.0, 1.0, 256 - greys))[:, :3]
+    shades = np.repeat(np.linspace(0.0, 1.0, greys)[:, None], 3, axis=1)
+    palette = Image.new("P", (1, 1))
+    palette.putpalette(np.round(255 * np.concatenate([colours, shades])).astype(np.uint8).tobytes())
+    return palette
 
 
 def _words(config) -> dict:

@@ -200,3 +200,21 @@ def test_a_declaration_whose_drawing_does_not_take_its_tables_is_refused():
 def test_a_figure_is_drawn_from_its_declared_tables_only():
     with pytest.raises(ValueError, match="the inputs lack \\['slip_velocity'\\]"):
         draw_figure("fig03", {"profiles": str(TABLES / "fig03_profiles.csv"), "code": "make_figure.py"})
+
+
+def test_the_x4_animation_palette_holds_white_black_and_the_colour_scale():
+    """Every frame of the GIF maps onto one palette: the background and text exactly, and each
+    colour of the strips' scale to within 5 of 255 per channel (224 of its 256 shades).
+    """
+    from PIL import Image
+
+    from chuteflow.figures.x4 import _palette
+
+    colormap = matplotlib.colormaps["magma_r"]
+    palette = _palette(colormap)
+    colours = np.array(palette.getpalette()).reshape(-1, 3)
+    assert len(colours) == 256
+    assert {(255, 255, 255), (0, 0, 0)} <= set(map(tuple, colours))
+    scale = np.round(255 * colormap(np.linspace(0.0, 1.0, 256))[:, :3]).astype(np.uint8)[None]
+    mapped = Image.fromarray(scale).quantize(palette=palette, dither=Image.Dither.NONE).convert("RGB")
+    assert np.abs(np.asarray(mapped, dtype=int) - scale).max() <= 5
