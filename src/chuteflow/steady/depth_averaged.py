@@ -116,16 +116,20 @@ class _WallShear:
 
 
 def _log1p_minus_x_over_x2(x: np.ndarray) -> np.ndarray:
-    """φ(x) = (x − ln(1 + x))/x² for x ≥ 0, accurate as x → 0 (φ(0) = 1/2)."""
+    """φ(x) = (x − ln(1 + x))/x² for x ≥ 0, accurate as x → 0 (φ(0) = 1/2): below x = 0.05 its
+    series, evaluated on those entries only.
+    """
     x = np.asarray(x, dtype=float)
     small = x < 0.05
-    xs = np.where(small, x, 0.0)
-    series = np.zeros_like(xs)
-    for k in range(14, 0, -1):  # φ(x) = Σ_{k≥0} (−x)^k / (k + 2)
+    phi = np.empty_like(x)
+    large = x[~small]
+    phi[~small] = (large - np.log1p(large)) / large**2
+    xs = x[small]
+    series = np.full_like(xs, 1.0 / 16.0)
+    for k in range(13, 0, -1):  # φ(x) = Σ_{k≥0} (−x)^k / (k + 2)
         series = 1.0 / (k + 2) - xs * series
-    series = 0.5 - xs * series
-    xl = np.where(small, 1.0, x)
-    return np.where(small, series, (xl - np.log1p(xl)) / xl**2)
+    phi[small] = 0.5 - xs * series
+    return phi
 
 
 def _log1p_minus_x_over_x2_scalar(x: float) -> float:
@@ -140,13 +144,15 @@ def _log1p_minus_x_over_x2_scalar(x: float) -> float:
     return (x - math.log1p(x)) / x**2
 
 
-def _log_cosh(sigma: np.ndarray) -> np.ndarray:
-    return sigma + np.log1p(np.exp(-2.0 * sigma)) - math.log(2.0)
-
-
-def _log_sinh(sigma: np.ndarray) -> np.ndarray:
-    with np.errstate(divide="ignore"):
-        return sigma + np.log1p(-np.exp(-2.0 * sigma)) - math.log(2.0)
+def _cosh_and_sinh_squared(sigma: np.ndarray, log_delta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(δ cosh²σ, δ sinh²σ, tanh σ) at σ ≥ 0 for δ = e^{log_delta}, finite for any δ: with
+    e = e^{−2σ}, δ cosh²σ = r (1 + e)² and δ sinh²σ = r (1 − e)², r = δ e^{2σ}/4 ≤ 1 where
+    δ cosh²σ = 1 − û ≤ 1, so one exponential of the sum serves both.
+    """
+    e = np.exp(-2.0 * sigma)
+    r = np.exp(2.0 * sigma + (log_delta - 2.0 * math.log(2.0)))
+    plus, minus = 1.0 + e, 1.0 - e
+    return r * plus * plus, r * minus * minus, minus / plus
 
 
 def _acosh_of_exp(log_c: float) -> float:
@@ -168,13 +174,13 @@ class _Slope:
         K = 9.0 * (material.mu2 - material.mu1) * gamma / ((1.0 + gamma) * tan_zeta)
         return cls(gamma=gamma, K=K)
 
-    def dy_dsigma(self, sigma: np.ndarray, log_delta: float) -> np.ndarray:
-        """g(σ) = |dŷ/dσ|/ε of the module docstring."""
-        b = np.exp(log_delta + 2.0 * _log_cosh(sigma))  # 1 − û
+    def deficit_and_dy_dsigma(self, sigma: np.ndarray, log_delta: float) -> tuple[np.ndarray, np.ndarray]:
+        """(1 − û, g(σ) = |dŷ/dσ|/ε) of the module docstring at σ."""
+        b, delta_sinh2, tanh = _cosh_and_sinh_squared(sigma, log_delta)  # b = 1 − û
         gamma_u = self.gamma + (1.0 - b)
-        x = np.exp(log_delta + 2.0 * _log_sinh(sigma)) / gamma_u
-        bracket = gamma_u - (1.0 + self.gamma) * _log1p_minus_x_over_x2(x) * np.tanh(sigma) ** 2
-        return 2.0 * gamma_u / np.sqrt(2.0 * self.K * bracket)
+        x = delta_sinh2 / gamma_u
+        bracket = gamma_u - (1.0 + self.gamma) * _log1p_minus_x_over_x2(x) * tanh * tanh
+        return b, 2.0 * gamma_u / np.sqrt(2.0 * self.K * bracket)
 
     def potential_drop(self, log_b: float, log_delta: float) -> float:
         """ΔG = G(û) − G(û_c) = ε²û'²/2 at a point where 1 − û = e^{log_b} ≥ δ = e^{log_delta}."""
@@ -188,17 +194,15 @@ def _panel_edges(sigma_w: float, panels: int) -> np.ndarray:
     """Panel edges on [0, σ_w]: equal panels in a centre, a middle and a wall segment.
 
     The segment ends move continuously with σ_w, so the quadrature is a smooth function
-    of ln δ and the root finder sees no jumps.
+    of ln δ and the root finder sees no jumps.  Each segment's edges are those of
+    ``np.linspace`` (start + k·step, the end exactly), the three computed at once.
     """
     centre = min(4.0, sigma_w / 3.0)
     wall = max(sigma_w - 4.0, 2.0 * sigma_w / 3.0)
-    return np.concatenate(
-        [
-            np.linspace(0.0, centre, panels + 1)[:-1],
-            np.linspace(centre, wall, panels + 1)[:-1],
-            np.linspace(wall, sigma_w, panels + 1),
-        ]
-    )
+    starts, ends = np.array([0.0, centre, wall]), np.array([centre, wall, sigma_w])
+    edges = np.arange(panels + 1.0) * ((ends - starts) / panels)[:, None] + starts[:, None]
+    edges[:, -1] = ends
+    return np.append(edges[:, :-1], sigma_w)
 
 
 def _nodes_and_weights(edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -219,8 +223,8 @@ class _HalfChannel:
     def integrals(self) -> tuple[float, float]:
         """(∫ g dσ, ∫ (1 − û) g dσ) over the half channel."""
         sigma, weight = _nodes_and_weights(_panel_edges(self.sigma_w, self.panels))
-        g = self.slope.dy_dsigma(sigma, self.log_delta) * weight
-        deficit = np.exp(self.log_delta + 2.0 * _log_cosh(sigma))
+        deficit, g = self.slope.deficit_and_dy_dsigma(sigma, self.log_delta)
+        g = g * weight
         return float(g.sum()), float((deficit * g).sum())
 
 
@@ -358,10 +362,10 @@ class DepthAveragedSolution:
 
         def integral(a: float, b: float) -> float:
             sigma, weight = _nodes_and_weights(np.array([a, b]))
-            return float((slope.dy_dsigma(sigma, self._log_delta) * weight).sum())
+            return float((slope.deficit_and_dy_dsigma(sigma, self._log_delta)[1] * weight).sum())
 
         nodes, weights = _nodes_and_weights(edges)
-        per_panel = (slope.dy_dsigma(nodes, self._log_delta) * weights).reshape(-1, GAUSS_POINTS)
+        per_panel = (slope.deficit_and_dy_dsigma(nodes, self._log_delta)[1] * weights).reshape(-1, GAUSS_POINTS)
         cumulative = np.concatenate([[0.0], np.cumsum(per_panel.sum(axis=1))])
         half_width = cumulative[-1]
         # distance from the nearer wall, in units of ε
@@ -377,7 +381,7 @@ class DepthAveragedSolution:
                 sigma[i] = hi
             else:
                 sigma[i] = brentq(lambda s, lo=lo, gap=gap: integral(lo, s) - gap, lo, hi, xtol=1e-14)
-        deficit = np.exp(self._log_delta + 2.0 * _log_cosh(sigma))
+        deficit = _cosh_and_sinh_squared(sigma, self._log_delta)[0]
         # û ≥ 0 exactly; at a sticking wall 1 − deficit may round to −4e-16
         return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
 
