@@ -6,14 +6,25 @@ figures share (lists, walls, the channels of Figures 5–8) and :func:`caption`,
 workflow calls when it is parsed (nothing here imports matplotlib).
 """
 
+import string
 from collections.abc import Mapping
 
 from chuteflow.physics.walls import Wall
+
+LETTERS = string.ascii_lowercase
+"""Panel letters, in reading order."""
 
 
 def listing(values) -> str:
     """Numbers (``%g``) or names, comma-separated."""
     return ", ".join(f"{v:g}" if isinstance(v, float | int) else str(v) for v in values)
+
+
+def panel_range(letters: str) -> str:
+    """Consecutive panel letters as a caption names them: (a), (a, b) or (a)–(d)."""
+    if len(letters) > 2:
+        return f"({letters[0]})–({letters[-1]})"
+    return f"({', '.join(letters)})"
 
 
 def channels(cases: list[dict]) -> str:

@@ -5,7 +5,9 @@ from chuteflow.figures.declaration import Figure, tables_of
 
 
 def draw(relaxation: str, history: str, profiles: str):
-    """X1: (a) û(ŷ) relaxing onto (4.17) per case; (b) max |û − û_(4.17)| against t with τ."""
+    """X1: (a), (b), … û(ŷ) relaxing onto (4.17), a panel per case; then, a panel per channel,
+    max |û − û_(4.17)| against t with τ.
+    """
     import numpy as np
     import pandas as pd
 
@@ -32,7 +34,7 @@ def draw(relaxation: str, history: str, profiles: str):
             xlabel="$\\hat y$",
             xlim=(0, 1),
             ylim=(0, 1.1),
-            title=f"(a) {_case_label(row.case)}, $\\zeta = {row.slope_deg:g}^\\circ$",
+            title=f"({captions.LETTERS[row.Index]}) {_case_label(row.case)}, $\\zeta = {row.slope_deg:g}^\\circ$",
             ylabel="$\\hat u$",
         )
         axis.title.set_fontsize(8)
@@ -59,7 +61,7 @@ def draw(relaxation: str, history: str, profiles: str):
         axis.set(
             xlabel="t (s)",
             ylabel="max $|\\hat u - \\hat u_{(4.17)}|$",
-            title=f"(b) W = {channel[1:]} mm: solid fine, dashed coarse grid; shaded: fit window",
+            title=f"({captions.LETTERS[len(cases) + column]}) W = {channel[1:]} mm",
         )
         axis.legend(frameon=False, fontsize=7)
     return figure
@@ -76,9 +78,12 @@ def _words(config) -> dict:
     channels = "; ".join(
         f"W = {c['W_mm']:g} mm, h₀ = {c['h0_mm']:g} mm, ζ = {c['slope_deg']:g}°" for c in x1["channels"]
     )
+    cases = 2 * len(x1["channels"])  # each channel with no-slip and with Coulomb walls
     return {
         "x1": {
             **x1,
+            "profile_panels": captions.panel_range(captions.LETTERS[:cases]),
+            "history_panels": captions.panel_range(captions.LETTERS[cases : cases + len(x1["channels"])]),
             "profile_times_s": captions.listing(x1["profile_times_s"]),
             "channels": channels,
             "cells_y": " and ".join(f"{c['cells_y']}" for c in x1["channels"]),
@@ -95,11 +100,12 @@ FIGURE = Figure(
         "Beyond the paper, X1: relaxation to the steady theory (tests §3 against §4). The time-dependent "
         "equations (3.7)–(3.9) in the channels of Figures 10 and 11 ({x1[channels]}), periodic in x, "
         "started from plug flow at ū₀ (4.8), with no-slip walls and {x1[wall]}. "
-        "(a) û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
-        "onto the steady solution of (4.17) (line). (b) the largest deviation from (4.17), "
+        "{x1[profile_panels]} û(ŷ) at t = {x1[profile_times_s]} s and the end (points) converging "
+        "onto the steady solution of (4.17) (line). {x1[history_panels]} the largest deviation from (4.17), "
         "max over ŷ of abs(û − û_(4.17)), against t on {x1[cells_y]} cells "
         "across (solid) and half as many (dashed), with the e-folding time τ fitted on the exponential "
-        "phase; the level it settles at is the grid error (results/tables/x1_relaxation.csv)."
+        "phase (shaded: the fit window); the level it settles at is the grid error "
+        "(results/tables/x1_relaxation.csv)."
     ),
     draw=draw,
     words=_words,

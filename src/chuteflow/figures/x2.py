@@ -5,8 +5,9 @@ from chuteflow.figures.declaration import Figure, table, tables_of
 
 
 def draw(fed_chute: str, centreline: str, stations: str, flux: str):
-    """X2: (a) centreline h(x); (b) ū(y) at stations against (4.17); (c) development length;
-    (d) h∞ on the Figure 9 curve M(h₀) (5.6); (e) h∞ − h₀ with the grid error.
+    """X2: (a), (b) centreline h(x) of each width; (c) ū(y) at stations against (4.17);
+    (d) development length; (e) h∞ on the Figure 9 curve M(h₀) (5.6); (f) h∞ − h₀ with the
+    grid error.
     """
     import numpy as np
     import pandas as pd
@@ -20,10 +21,12 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     widths = list(dict.fromkeys(summary["W_mm"]))
     colours = dict(zip(widths, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
     figure, axes = plt.subplot_mosaic(
-        [["a0", "a1", "b"], ["c", "d", "e"]], figsize=(12.0, 6.8), constrained_layout=True
+        [["centreline0", "centreline1", "stations"], ["development", "theory", "difference"]],
+        figsize=(12.0, 6.8),
+        constrained_layout=True,
     )
     for index, width in enumerate(widths):
-        axis = axes[f"a{index}"]
+        axis = axes[f"centreline{index}"]
         rows = summary[summary["W_mm"] == width]
         shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(rows)))
         for shade, row in zip(shades, rows.itertuples()):
@@ -35,11 +38,13 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         axis.set(
             xlabel="x (m)",
             ylabel="h on the centreline (mm)",
-            title=f"(a) W = {width:g} mm; dotted: $h_0(M)$ of (5.6), dashed: development length",
+            title=(
+                f"({captions.LETTERS[index]}) W = {width:g} mm; dotted: $h_0(M)$ of (5.6), dashed: development length"
+            ),
         )
         axis.title.set_fontsize(8)
         axis.legend(frameon=False, fontsize=6)
-    axis = axes["b"]
+    axis = axes["stations"]
     for width in widths:
         case = summary[summary["W_mm"] == width].iloc[-1]["case"]
         group = profiles[profiles["case"] == case]
@@ -61,14 +66,14 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         ylabel="$\\bar u$ (m s$^{-1}$)",
         xlim=(0, 1),
         ylim=(0, 1.4 * profiles["u_m_s"].max()),  # room for the legend above the profiles
-        title="(b) largest M: points computed, line (4.17) at $h_0(M)$",
+        title="(c) largest M: points, line (4.17) at $h_0(M)$",
     )
     axis.legend(frameon=False, fontsize=6, loc="upper center", ncols=2)
     for width in widths:
         rows = summary[summary["W_mm"] == width]
         label = f"W = {width:g} mm"
-        points = {"color": colours[width], "markersize": 4, "capsize": 2}  # the error-bar style of (c)-(e)
-        axes["c"].errorbar(
+        points = {"color": colours[width], "markersize": 4, "capsize": 2}  # the error-bar style of (d)-(f)
+        axes["development"].errorbar(
             rows["M_kg_s"],
             rows["development_length_m"],
             yerr=rows["development_length_error_m"],
@@ -77,8 +82,8 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
             **points,
         )
         series = curve[(curve["W_mm"] == width) & (curve["slope_deg"] == rows["slope_deg"].iloc[0])]
-        axes["d"].plot(series["h0_mm"], series["M_kg_s"], color=colours[width], label=f"{label}, (5.6) Figure 9")
-        axes["d"].errorbar(
+        axes["theory"].plot(series["h0_mm"], series["M_kg_s"], color=colours[width], label=f"{label}, (5.6) Figure 9")
+        axes["theory"].errorbar(
             rows["h_inf_mm"],
             rows["M_kg_s"],
             xerr=rows["h_inf_error_mm"],
@@ -87,32 +92,32 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
             label=f"{label}, $h_\\infty$ computed",
             **points,
         )
-        axes["e"].errorbar(
+        axes["difference"].errorbar(
             rows["M_kg_s"], rows["difference_mm"], yerr=rows["h_inf_error_mm"], fmt="o", label=label, **points
         )
-    axes["c"].set(
+    axes["development"].set(
         xscale="log",
         xlabel="M (kg s$^{-1}$)",
         ylabel="development length (m)",
-        title="(c) h within 1 % of $h_\\infty$ downstream of it",
+        title="(d) h within 1 % of $h_\\infty$ downstream of it",
     )
-    axes["c"].legend(frameon=False, fontsize=7)
-    axes["d"].set(
+    axes["development"].legend(frameon=False, fontsize=7)
+    axes["theory"].set(
         xlabel="$h_0$, $h_\\infty$ (mm)",
         ylabel="M (kg s$^{-1}$)",
         yscale="log",
         xlim=(0, None),
-        title="(d) $h_\\infty$ on the steady theory's M($h_0$)",
+        title="(e) $h_\\infty$ on the steady theory's M($h_0$)",
     )
-    axes["d"].legend(frameon=False, fontsize=6)
-    axes["e"].axhline(0.0, color="k", linewidth=0.8)
-    axes["e"].set(
+    axes["theory"].legend(frameon=False, fontsize=6)
+    axes["difference"].axhline(0.0, color="k", linewidth=0.8)
+    axes["difference"].set(
         xscale="log",
         xlabel="M (kg s$^{-1}$)",
         ylabel="$h_\\infty - h_0(M)$ (mm)",
-        title="(e) difference, bars: grid error of $h_\\infty$",
+        title="(f) difference, bars: grid error of $h_\\infty$",
     )
-    axes["e"].legend(frameon=False, fontsize=7)
+    axes["difference"].legend(frameon=False, fontsize=7)
     return figure
 
 
@@ -143,10 +148,11 @@ FIGURE = Figure(
     caption=(
         "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
         "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
-        "ζ = {x2[slope_deg]}°, {x2[wall]}, channels {x2[series]}. (a) h(x) on the "
-        "centreline at the end; (b) ū(y) at x = {x2[stations_m]} m with the (4.17) profile at h₀(M) (line); "
-        "(c) the development length (h within 1 % of h∞) against M; (d) h∞ (the width-averaged far-downstream "
-        "thickness) against M, with its grid error bar, on the steady theory's M(h₀) of (5.6)–(5.7) "
+        "ζ = {x2[slope_deg]}°, {x2[wall]}, channels {x2[series]}. (a, b) h(x) on the "
+        "centreline at the end, one panel per width; (c) ū(y) at x = {x2[stations_m]} m for the largest M "
+        "(points) with the (4.17) profile at h₀(M) (line); (d) the development length (h within 1 % of h∞) "
+        "against M; (e) h∞ (the width-averaged far-downstream thickness) against M, with its grid error "
+        "bar, on the steady theory's M(h₀) of (5.6)–(5.7); (f) h∞ − h₀(M) with the grid error of h∞ "
         "(results/tables/fig09_mass_flux.csv and x2_fed_chute.csv)."
     ),
     draw=draw,

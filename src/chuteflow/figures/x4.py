@@ -57,7 +57,7 @@ def draw(speeds: str, fronts: str, viscous: str, inviscid: str):
     axis.set(
         xlabel="t (s)",
         ylabel="front position (m)",
-        title="(b) front; dashed: coarse grid; speeds over the run's second half",
+        title="(b) front position; dashed: coarse grid",
     )
     axis.legend(frameon=False, fontsize=7, loc="upper left")
     return figure
@@ -192,7 +192,8 @@ FIGURE = Figure(
         "(a) h(x, y) at t = 0, T/4, T/2 and T = {x4[end_time_s]} s, "
         "viscous (top) against inviscid (bottom), {x4[wall]}. (b) Front "
         "position (largest x with h > {x4[front_threshold_mm]} mm) against t: viscous and inviscid, "
-        "no-slip walls and {x4[wall]}; dashed: the coarse grid (results/tables/x4_front_speeds.csv)."
+        "no-slip walls and {x4[wall]}; dashed: the coarse grid; the legend gives each front's speed, fitted "
+        "over the run's second half (results/tables/x4_front_speeds.csv)."
     ),
     draw=draw,
     words=_words,

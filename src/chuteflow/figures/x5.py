@@ -1,6 +1,7 @@
 """Figure X5, beyond the paper: one wall law for both theories? (the open question at the end of §7)."""
 
 import itertools
+import re
 
 from chuteflow.figures import captions
 from chuteflow.figures.declaration import Figure, tables_of
@@ -48,7 +49,7 @@ def draw(wall_law: str, profiles: str, sweep: str):
             us = rows["us_depth_averaged"].to_numpy()
             axis.plot(y, np.concatenate([us, us[::-1]]), color=colours[row.case], linestyle="--", linewidth=1.3)
             handles.append(
-                Line2D([], [], color=colours[row.case], label=f"{row.case}: $D_c$ = {per_channel[row.case]:.3f}")
+                Line2D([], [], color=colours[row.case], label=f"{_math(row.case)}: $D_c$ = {per_channel[row.case]:.3f}")
             )
         handles += [
             Line2D([], [], color="0.3", label="full μ(I), $\\hat u(\\hat y, 1)$"),
@@ -59,7 +60,7 @@ def draw(wall_law: str, profiles: str, sweep: str):
             ylabel="$\\hat u_s$",
             xlim=(0, 1),
             ylim=(0, 1.8),
-            title=f"channel of {channel.replace('fig', 'Figure ')}",
+            title=f"({captions.LETTERS[channels.index(channel)]}) channel of {channel.replace('fig', 'Figure ')}",
         )
         axis.legend(handles=handles, loc="lower center", fontsize=7, frameon=True, framealpha=0.9)
     axis = axes["sweep"]
@@ -80,7 +81,7 @@ def draw(wall_law: str, profiles: str, sweep: str):
             "s" if bounded else "*",
             color="tab:blue" if bounded else "tab:red",
             markersize=8 if bounded else 12,
-            label=row.case,
+            label=_math(row.case),
             clip_on=False,
             zorder=5,
         )
@@ -95,22 +96,32 @@ def draw(wall_law: str, profiles: str, sweep: str):
             color=colours[row.case],
             markersize=6,
             markeredgecolor="k",
-            label=row.case,
+            label=_math(row.case),
             zorder=4,
         )
     lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
     styles = itertools.cycle((":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))))
     for row, style in zip(lines.itertuples(index=False), styles):
-        axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=row.case)
+        axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=_math(row.case))
     axis.set(
         xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
         ylabel="discrepancy D of $\\hat u_s$, both channels",
         ylim=(0, None),
-        title="discrepancy of the two theories",
+        title=f"({captions.LETTERS[len(channels)]}) discrepancy of the two theories",
     )
     axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2, fontsize=7, frameon=False)
-    figure.suptitle("Figure X5. One wall law for both theories?  " + x5_answer(cases), fontsize=9)
+    figure.suptitle("Figure X5. One wall law for both theories?  " + _math(x5_answer(cases)), fontsize=9)
     return figure
+
+
+def _math(text: str) -> str:
+    """``text`` with the tables' plain wall angles (``zeta_w = 10 deg``, ``zeta_w1 >= 3.3 deg``) as maths."""
+
+    def angle(match: re.Match) -> str:
+        relation = "\\geq" if match["relation"] == ">=" else "="
+        return f"$\\zeta_{{w{match['index']}}} {relation} {match['value']}^\\circ$"
+
+    return re.sub(r"zeta_w(?P<index>\d?) (?P<relation>>=|=) (?P<value>[-+\d.e]+) deg", angle, text)
 
 
 def _common(row) -> bool:

@@ -145,7 +145,7 @@ def test_figure_x2_draws_the_centreline_of_each_fed_chute_run(drawn):
         stations="x2_stations.csv",
         flux="fig09_mass_flux.csv",
     )
-    panels = [axis for axis in figure_x2.axes if axis.get_title().startswith("(a)")]
+    panels = [axis for axis in figure_x2.axes if axis.get_title().startswith(("(a) W =", "(b) W ="))]
     assert len(panels) == summary["W_mm"].nunique() == 2
     for axis, (_, rows) in zip(panels, summary.groupby("W_mm", sort=False)):
         lines = [line for line in axis.get_lines() if line.get_label().startswith("M = ")]
