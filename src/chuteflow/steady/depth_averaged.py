@@ -368,8 +368,8 @@ class DepthAveragedSolution:
         per_panel = (slope.deficit_and_dy_dsigma(nodes, self._log_delta)[1] * weights).reshape(-1, GAUSS_POINTS)
         cumulative = np.concatenate([[0.0], np.cumsum(per_panel.sum(axis=1))])
         half_width = cumulative[-1]
-        # distance from the nearer wall, in units of ε
-        targets = half_width - np.minimum(y, 1.0 - y).ravel() / self.eps
+        distance = np.minimum(y, 1.0 - y).ravel()  # from the nearer wall
+        targets = half_width - distance / self.eps
         sigma = np.empty_like(targets)
         for i, target in enumerate(np.clip(targets, 0.0, half_width)):
             k = min(int(np.searchsorted(cumulative, target, side="right")) - 1, len(edges) - 2)
@@ -381,9 +381,9 @@ class DepthAveragedSolution:
                 sigma[i] = hi
             else:
                 sigma[i] = brentq(lambda s, lo=lo, gap=gap: integral(lo, s) - gap, lo, hi, xtol=1e-14)
-        deficit = _cosh_and_sinh_squared(sigma, self._log_delta)[0]
-        # û ≥ 0 exactly; at a sticking wall 1 − deficit may round to −4e-16
-        return np.maximum(1.0 - deficit, 0.0).reshape(y.shape)
+        u = np.maximum(1.0 - _cosh_and_sinh_squared(sigma, self._log_delta)[0], 0.0)
+        u[distance == 0.0] = self.u_wall  # exactly: 1 − δ cosh²σ_w is û_w only to round-off (±2e-16)
+        return u.reshape(y.shape)
 
 
 def _case(eps, slope_deg, wall: Wall, material: Material):
