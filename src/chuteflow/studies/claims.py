@@ -377,8 +377,19 @@ def box_scenario(
 
 
 def front_positions(dataset: xr.Dataset, threshold_m: float) -> np.ndarray:
-    """The front (largest x with h > ``threshold_m`` anywhere across) at each output time [m]."""
-    return np.array([front_position(dataset, frame, threshold_m) for frame in range(dataset.sizes["time"])])
+    """The front (largest x with h > ``threshold_m`` anywhere across) at each output time [m].
+
+    Raises ``ValueError`` naming the first time at which there is none: no cell that thick, or
+    the material at the chute's end, so that a longer chute (``length_m``) is needed.
+    """
+    fronts = [front_position(dataset, frame, threshold_m) for frame in range(dataset.sizes["time"])]
+    if None in fronts:
+        time = float(dataset["time"].values[fronts.index(None)])
+        raise ValueError(
+            f"no front inside the chute at t = {time:g} s: no cell has h > {threshold_m:g} m, or the material "
+            f"has reached the end of the chute (x = {float(dataset['x'].values[-1]):g} m); lengthen length_m"
+        )
+    return np.array(fronts)
 
 
 FRONT_SPEED_FROM = 0.5

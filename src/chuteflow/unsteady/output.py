@@ -284,16 +284,19 @@ def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
 
 
 def front_position(dataset: xr.Dataset, frame: int = -1, threshold_m: float = FRONT_THICKNESS_M) -> float | None:
-    """The largest cell-centre x with h > ``threshold_m`` in ``frame``, or ``None``."""
+    """The largest cell-centre x with h > ``threshold_m`` in ``frame``: ``None`` if no cell is that
+    thick, or if the last cell is (the flow fills the domain to its downstream end, as in a
+    periodic or fed chute, so there is no front inside it).
+    """
     return _front(dataset["h"].isel(time=frame).values, dataset["x"].values, threshold_m)
 
 
 def _front(h: np.ndarray, x: np.ndarray, threshold_m: float = FRONT_THICKNESS_M) -> float | None:
-    """The largest of the cell centres ``x`` with ``h`` (on ([y,] x)) above ``threshold_m``, or ``None``."""
+    """:func:`front_position` of ``h`` on ([y,] x) at the cell centres ``x``."""
     wet = h > threshold_m
     if wet.ndim == 2:
         wet = wet.any(axis=0)
-    return float(x[wet].max()) if wet.any() else None
+    return float(x[wet].max()) if wet.any() and not wet[-1] else None
 
 
 def summary(dataset: xr.Dataset, seconds: float | None = None) -> dict:

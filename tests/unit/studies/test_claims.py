@@ -12,6 +12,7 @@ from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.pipeline import unsteady_cases
 from chuteflow.steady.channel import Channel
 from chuteflow.studies import claims
+from chuteflow.unsteady.output import front_position
 from workflow_runs import REPOSITORY
 
 
@@ -149,3 +150,15 @@ def test_the_centreline_is_the_middle_row_or_the_mean_of_the_two():
     even = xr.Dataset({"h": (("time", "y", "x"), h)})
     assert claims.centreline(odd).tolist() == [3.0, 4.0, 5.0]
     assert claims.centreline(even).tolist() == [4.5, 5.5, 6.5]
+
+
+def test_there_is_no_front_where_the_material_reaches_the_end_of_the_chute():
+    x = (np.arange(10) + 0.5) * 0.1
+    h = np.zeros((2, 3, 10))
+    h[0, 1, :3] = 1e-2
+    h[1, :, :] = 1e-2  # the chute full to its end
+    field = _field(h, x, np.arange(3) * 0.01, time=(0.0, 1.0))
+    assert front_position(field, 0, 1e-4) == pytest.approx(0.25)
+    assert front_position(field, 1, 1e-4) is None
+    with pytest.raises(ValueError, match=r"no front inside the chute at t = 1 s.*end of the chute \(x = 0.95 m\)"):
+        claims.front_positions(field, 1e-4)
