@@ -5,10 +5,12 @@ from chuteflow.figures.declaration import Figure, table, tables_of
 
 
 def draw(fed_chute: str, centreline: str, stations: str, flux: str):
-    """X2: (a), (b) centreline h(x) of each width; (c) ū(y) at stations against (4.17);
-    (d) development length; (e) h∞ on the Figure 9 curve M(h₀) (5.6); (f) h∞ − h₀ with the
-    grid error.
+    """X2: a panel of centreline h(x) per width and ū(y) at stations against (4.17) above; the
+    development length, h∞ on the Figure 9 curve M(h₀) (5.6) and h∞ − h₀ with the grid error
+    below (letters as :func:`_panels`).
     """
+    import math
+
     import numpy as np
     import pandas as pd
 
@@ -19,10 +21,14 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     profiles = pd.read_csv(stations)
     curve = pd.read_csv(flux)
     widths = list(dict.fromkeys(summary["W_mm"]))
-    colours = dict(zip(widths, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
+    colours = dict(zip(widths, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    letter = _panels(len(widths))
+    upper = [*(f"centreline{k}" for k in range(len(widths))), "stations"]
+    lower = ["development", "theory", "difference"]
+    columns = math.lcm(len(upper), len(lower))  # each row's panels of equal width
     figure, axes = plt.subplot_mosaic(
-        [["centreline0", "centreline1", "stations"], ["development", "theory", "difference"]],
-        figsize=(12.0, 6.8),
+        [[name for name in row for _ in range(columns // len(row))] for row in (upper, lower)],
+        figsize=(4.0 * len(upper), 6.8),
         constrained_layout=True,
     )
     for index, width in enumerate(widths):
@@ -39,7 +45,8 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
             xlabel="x (m)",
             ylabel="h on the centreline (mm)",
             title=(
-                f"({captions.LETTERS[index]}) W = {width:g} mm; dotted: $h_0(M)$ of (5.6), dashed: development length"
+                f"{letter[f'centreline{index}']} W = {width:g} mm; dotted: $h_0(M)$ of (5.6), "
+                "dashed: development length"
             ),
         )
         axis.title.set_fontsize(8)
@@ -66,13 +73,13 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         ylabel="$\\bar u$ (m s$^{-1}$)",
         xlim=(0, 1),
         ylim=(0, 1.4 * profiles["u_m_s"].max()),  # room for the legend above the profiles
-        title="(c) largest M: points, line (4.17) at $h_0(M)$",
+        title=f"{letter['stations']} largest M: points, line (4.17) at $h_0(M)$",
     )
     axis.legend(frameon=False, fontsize=6, loc="upper center", ncols=2)
     for width in widths:
         rows = summary[summary["W_mm"] == width]
         label = f"W = {width:g} mm"
-        points = {"color": colours[width], "markersize": 4, "capsize": 2}  # the error-bar style of (d)-(f)
+        points = {"color": colours[width], "markersize": 4, "capsize": 2}  # the error-bar style of the lower row
         axes["development"].errorbar(
             rows["M_kg_s"],
             rows["development_length_m"],
@@ -99,7 +106,7 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         xscale="log",
         xlabel="M (kg s$^{-1}$)",
         ylabel="development length (m)",
-        title="(d) h within 1 % of $h_\\infty$ downstream of it",
+        title=f"{letter['development']} h within 1 % of $h_\\infty$ downstream of it",
     )
     axes["development"].legend(frameon=False, fontsize=7)
     axes["theory"].set(
@@ -107,7 +114,7 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         ylabel="M (kg s$^{-1}$)",
         yscale="log",
         xlim=(0, None),
-        title="(e) $h_\\infty$ on the steady theory's M($h_0$)",
+        title=f"{letter['theory']} $h_\\infty$ on the steady theory's M($h_0$)",
     )
     axes["theory"].legend(frameon=False, fontsize=6)
     axes["difference"].axhline(0.0, color="k", linewidth=0.8)
@@ -115,15 +122,22 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
         xscale="log",
         xlabel="M (kg s$^{-1}$)",
         ylabel="$h_\\infty - h_0(M)$ (mm)",
-        title="(f) difference, bars: grid error of $h_\\infty$",
+        title=f"{letter['difference']} difference, bars: grid error of $h_\\infty$",
     )
     axes["difference"].legend(frameon=False, fontsize=7)
     return figure
 
 
+def _panels(widths: int) -> dict[str, str]:
+    """The panel letters of X2 with ``widths`` series, "(a)" …, by panel in reading order."""
+    names = [*(f"centreline{k}" for k in range(widths)), "stations", "development", "theory", "difference"]
+    return {name: f"({captions.LETTERS[k]})" for k, name in enumerate(names)}
+
+
 def _words(config) -> dict:
-    """Section ``x2`` with its wall, stations and series in words."""
+    """Section ``x2`` with its wall, stations, series and panel letters in words."""
     x2 = config["x2"]
+    letter = _panels(len(x2["series"]))
     series = "; ".join(
         f"W = {s['W_mm']:g} mm with M = {captions.listing(s['M_kg_s'])} kg/s on a {s['length_m']:g} m chute"
         for s in x2["series"]
@@ -134,6 +148,8 @@ def _words(config) -> dict:
             "wall": captions.wall_words(x2["wall"]),
             "stations_m": captions.listing(x2["stations_m"]),
             "series": series,
+            "centreline_panels": captions.panel_range(captions.LETTERS[: len(x2["series"])]),
+            **{f"{name}_panel": letter[name] for name in ("stations", "development", "theory", "difference")},
         }
     }
 
@@ -148,11 +164,12 @@ FIGURE = Figure(
     caption=(
         "Beyond the paper, X2: the chute fed at the top (tests Figure 1's 'a steady uniform thickness flow "
         "rapidly develops', and Figure 9). Inflow of mass flux M at x = 0 as plug flow, free outflow, "
-        "ζ = {x2[slope_deg]}°, {x2[wall]}, channels {x2[series]}. (a, b) h(x) on the "
-        "centreline at the end, one panel per width; (c) ū(y) at x = {x2[stations_m]} m for the largest M "
-        "(points) with the (4.17) profile at h₀(M) (line); (d) the development length (h within 1 % of h∞) "
-        "against M; (e) h∞ (the width-averaged far-downstream thickness) against M, with its grid error "
-        "bar, on the steady theory's M(h₀) of (5.6)–(5.7); (f) h∞ − h₀(M) with the grid error of h∞ "
+        "ζ = {x2[slope_deg]}°, {x2[wall]}, channels {x2[series]}. {x2[centreline_panels]} h(x) on the "
+        "centreline at the end, one panel per width; {x2[stations_panel]} ū(y) at x = {x2[stations_m]} m for "
+        "the largest M (points) with the (4.17) profile at h₀(M) (line); {x2[development_panel]} the "
+        "development length (h within 1 % of h∞) against M; {x2[theory_panel]} h∞ (the width-averaged "
+        "far-downstream thickness) against M, with its grid error bar, on the steady theory's M(h₀) of "
+        "(5.6)–(5.7); {x2[difference_panel]} h∞ − h₀(M) with the grid error of h∞ "
         "(results/tables/fig09_mass_flux.csv and x2_fed_chute.csv)."
     ),
     draw=draw,

@@ -218,3 +218,31 @@ def test_the_x4_animation_palette_holds_white_black_and_the_colour_scale():
     scale = np.round(255 * colormap(np.linspace(0.0, 1.0, 256))[:, :3]).astype(np.uint8)[None]
     mapped = Image.fromarray(scale).quantize(palette=palette, dither=Image.Dither.NONE).convert("RGB")
     assert np.abs(np.asarray(mapped, dtype=int) - scale).max() <= 5
+
+
+def test_figure_x2_draws_a_centreline_panel_for_each_of_three_widths(tmp_path):
+    """A config with a third series of X2 gets a third centreline panel and shifted letters."""
+    tables = {}
+    for name in ("x2_fed_chute", "x2_centreline", "x2_stations"):
+        frame = reference(f"{name}.csv")
+        extra = frame[frame["case"].str.startswith("w15_")].assign(case=lambda f: "w30" + f["case"].str[3:])
+        if "W_mm" in extra:
+            extra = extra.assign(W_mm=30.0)
+        tables[name] = tmp_path / f"{name}.csv"
+        pd.concat([frame, extra]).to_csv(tables[name], index=False)
+    drawn_figure = draw_figure(
+        "x2",
+        {
+            "fed_chute": str(tables["x2_fed_chute"]),
+            "centreline": str(tables["x2_centreline"]),
+            "stations": str(tables["x2_stations"]),
+            "flux": str(TABLES / "fig09_mass_flux.csv"),
+        },
+    )
+    titles = [axis.get_title() for axis in drawn_figure.axes]
+    assert [title[:12] for title in titles[:3]] == ["(a) W = 15 m", "(b) W = 100 ", "(c) W = 30 m"]
+    assert [title[:3] for title in titles[3:]] == ["(d)", "(e)", "(f)", "(g)"]
+    plt.close(drawn_figure)
+    x2 = yaml.safe_load((REPOSITORY / "config" / "config.yaml").read_text())["x2"]
+    words = figure("x2").words({"x2": {**x2, "series": [*x2["series"], {**x2["series"][0], "W_mm": 30.0}]}})
+    assert words["x2"]["centreline_panels"] == "(a)–(c)" and words["x2"]["difference_panel"] == "(g)"
