@@ -9,6 +9,7 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     development length, h∞ on the Figure 9 curve M(h₀) (5.6) and h∞ − h₀ with the grid error
     below (letters as :func:`_panels`).
     """
+    import itertools
     import math
 
     import numpy as np
@@ -21,7 +22,7 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     profiles = pd.read_csv(stations)
     curve = pd.read_csv(flux)
     widths = list(dict.fromkeys(summary["W_mm"]))
-    colours = dict(zip(widths, plt.rcParams["axes.prop_cycle"].by_key()["color"]))
+    colours = dict(zip(widths, itertools.cycle(plt.rcParams["axes.prop_cycle"].by_key()["color"])))
     letter = _panels(len(widths))
     upper = [*(f"centreline{k}" for k in range(len(widths))), "stations"]
     lower = ["development", "theory", "difference"]

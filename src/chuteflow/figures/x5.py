@@ -160,7 +160,7 @@ FIGURE = Figure(
     config=("x5",),
     caption=(
         "Beyond the paper, Figure X5: the paper's open question (end of §7), one wall law for both "
-        "theories? Surface velocity û_s of the depth-averaged theory with the Bagnold factor (5.9) "
+        "theories? (a, b) Surface velocity û_s of the depth-averaged theory with the Bagnold factor (5.9) "
         "(dashed) and of the full μ(I)-rheology (6.24)–(6.30), û(ŷ, 1) (solid), in the channels of "
         "Figures 10 and 11, for the wall pairs {x5[pairs]} and the best common wall; (c) the discrepancy "
         "D (RMS of the difference over both channels and the channel width) against the static angle of "

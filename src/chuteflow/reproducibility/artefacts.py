@@ -135,6 +135,7 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     place it on the box being drawn, so that the PNG and the PDF would each have it elsewhere.
     """
     import io
+    import math
 
     import numpy as np
     from matplotlib import rcParams  # here: the table jobs that import this module draw nothing
@@ -154,8 +155,9 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
         for legend in figure.legends:  # anchored to the canvas (after the layout, which then leaves it be)
             if legend.get_bbox_to_anchor() is figure.bbox:
                 legend.set_bbox_to_anchor((0.0, 0.0, 1.0, 1.0), transform=figure.transFigure)
-        width, height = figure.get_size_inches()
-        drawn = Bbox.from_extents(-SPILL_INCHES, -SPILL_INCHES, width + SPILL_INCHES, height + SPILL_INCHES)
+        # whole pixels across and up, so that the raw buffer's shape is known exactly
+        across, up = (math.ceil((size + 2.0 * SPILL_INCHES) * PNG_DPI) for size in figure.get_size_inches())
+        drawn = Bbox.from_bounds(-SPILL_INCHES, -SPILL_INCHES, across / PNG_DPI, up / PNG_DPI)
         raw = io.BytesIO()
         edged = figure.get_linewidth() > 0.0  # savefig draws the edge on the box it is given
         if not edged:
@@ -167,10 +169,9 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     box = Bbox.from_extents(*(pixels / PNG_DPI))
     image = None
     if not edged and np.all(box.p0 >= drawn.p0) and np.all(box.p1 <= drawn.p1):
-        drawn_pixels = np.frombuffer(raw.getbuffer(), np.uint8).reshape(-1, int(drawn.width * PNG_DPI), 4)
-        x0, y0, x1, y1 = pixels + int(SPILL_INCHES * PNG_DPI)  # from the drawn box's lower left corner
-        top = drawn_pixels.shape[0]  # rows count from the top
-        image = drawn_pixels[top - y1 : top - y0, x0:x1]
+        drawn_pixels = np.frombuffer(raw.getbuffer(), np.uint8).reshape(up, across, 4)  # rows from the top
+        x0, y0, x1, y1 = pixels + round(SPILL_INCHES * PNG_DPI)  # from the drawn box's lower left corner
+        image = drawn_pixels[up - y1 : up - y0, x0:x1]
     for path, tags in metadata.items():
         if path.suffix == ".png" and image is not None:
             _atomic_replace(

@@ -193,3 +193,20 @@ def test_save_figures_draws_a_figure_edge_on_the_png_box_as_savefig_does(tmp_pat
     image = imread(tmp_path / "f.png")
     assert np.allclose(image[0, 0, :3], [0.0, 1.0, 0.0]) and np.allclose(image[-1, -1, :3], [0.0, 1.0, 0.0])
     plt.close(figure)
+
+
+@pytest.mark.parametrize("width", [6.2, 3.33, 2.1, 7.2])
+def test_save_figures_takes_any_figure_width(tmp_path, width):
+    """Widths whose spill box is not a whole number of pixels (6.2 in + 2 in at 200 dpi is
+    1639.99… pixels in floating point) give the PNG of savefig's size.
+    """
+    from matplotlib.image import imread
+
+    from chuteflow.reproducibility.artefacts import PNG_DPI
+
+    figure, axis = plt.subplots(figsize=(width, 2.0), layout="constrained")
+    axis.plot([0, 1], [0, 1])
+    save_figures(figure, [tmp_path / "f.png", tmp_path / "f.pdf"])
+    width_points = float(_pdf_media_box(tmp_path / "f.pdf")[2])
+    assert abs(imread(tmp_path / "f.png").shape[1] - width_points / 72 * PNG_DPI) < 1.0
+    plt.close(figure)
