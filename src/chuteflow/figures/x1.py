@@ -17,7 +17,7 @@ def draw(relaxation: str, history: str, profiles: str):
     errors = pd.read_csv(history)
     shapes = pd.read_csv(profiles)
     cases = list(summary["case"])
-    figure = plt.figure(figsize=(11.0, 6.2), constrained_layout=True)
+    figure = plt.figure(figsize=(2.75 * len(cases), 6.2), constrained_layout=True)
     grid = figure.add_gridspec(2, len(cases))
     colours = dict(zip(cases, plt.cm.tab10(np.arange(len(cases)))))
     legend_times = None
@@ -42,7 +42,8 @@ def draw(relaxation: str, history: str, profiles: str):
             axis.legend(frameon=False, fontsize=6, loc="lower center")
             legend_times = times
     for column, channel in enumerate(dict.fromkeys(case.split("_")[0] for case in cases)):
-        axis = figure.add_subplot(grid[1, column * len(cases) // 2 : (column + 1) * len(cases) // 2])
+        below = [k for k, case in enumerate(cases) if case.startswith(channel + "_")]  # its cases' columns
+        axis = figure.add_subplot(grid[1, below[0] : below[-1] + 1])
         for row in summary[summary["case"].str.startswith(channel + "_")].itertuples():
             group = errors[errors["case"] == row.case]
             axis.semilogy(

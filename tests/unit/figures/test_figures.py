@@ -220,22 +220,49 @@ def test_the_x4_animation_palette_holds_white_black_and_the_colour_scale():
     assert np.abs(np.asarray(mapped, dtype=int) - scale).max() <= 5
 
 
-def test_figure_x2_draws_a_centreline_panel_for_each_of_three_widths(tmp_path):
-    """A config with a third series of X2 gets a third centreline panel and shifted letters."""
-    tables = {}
-    for name in ("x2_fed_chute", "x2_centreline", "x2_stations"):
+def _with_a_third_width(tmp_path, names: tuple[str, ...]) -> dict[str, str]:
+    """The reference tables ``names`` with the W = 15 mm cases copied as a third width, W = 30 mm
+    (cases ``w30_…``), as a config with a third channel or series would give: {name: path}.
+    """
+    paths = {}
+    for name in names:
         frame = reference(f"{name}.csv")
         extra = frame[frame["case"].str.startswith("w15_")].assign(case=lambda f: "w30" + f["case"].str[3:])
         if "W_mm" in extra:
             extra = extra.assign(W_mm=30.0)
-        tables[name] = tmp_path / f"{name}.csv"
-        pd.concat([frame, extra]).to_csv(tables[name], index=False)
+        paths[name] = str(tmp_path / f"{name}.csv")
+        pd.concat([frame, extra]).to_csv(paths[name], index=False)
+    return paths
+
+
+def test_figure_x1_draws_the_cases_and_the_history_of_each_of_three_channels(tmp_path):
+    tables = _with_a_third_width(tmp_path, ("x1_relaxation", "x1_error_history", "x1_profiles"))
+    drawn_figure = draw_figure(
+        "x1",
+        {
+            "relaxation": tables["x1_relaxation"],
+            "history": tables["x1_error_history"],
+            "profiles": tables["x1_profiles"],
+        },
+    )
+    titles = [axis.get_title() for axis in drawn_figure.axes]
+    assert [title[:3] for title in titles] == [f"({letter})" for letter in "abcdefghi"]
+    assert [title[4:] for title in titles[6:]] == ["W = 100 mm", "W = 15 mm", "W = 30 mm"]
+    for axis, channel in zip(drawn_figure.axes[6:], ("w100", "w15", "w30")):  # each below its own cases
+        above = [a for a in drawn_figure.axes[:6] if a.get_title()[4:].startswith(f"W = {channel[1:]} mm")]
+        assert axis.get_position().x0 == pytest.approx(above[0].get_position().x0, abs=0.05)
+    plt.close(drawn_figure)
+
+
+def test_figure_x2_draws_a_centreline_panel_for_each_of_three_widths(tmp_path):
+    """A config with a third series of X2 gets a third centreline panel and shifted letters."""
+    tables = _with_a_third_width(tmp_path, ("x2_fed_chute", "x2_centreline", "x2_stations"))
     drawn_figure = draw_figure(
         "x2",
         {
-            "fed_chute": str(tables["x2_fed_chute"]),
-            "centreline": str(tables["x2_centreline"]),
-            "stations": str(tables["x2_stations"]),
+            "fed_chute": tables["x2_fed_chute"],
+            "centreline": tables["x2_centreline"],
+            "stations": tables["x2_stations"],
             "flux": str(TABLES / "fig09_mass_flux.csv"),
         },
     )
