@@ -359,31 +359,52 @@ class DepthAveragedSolution:
             return np.ones_like(y)
         slope = _Slope.at(self.slope_deg, self.material)
         edges = _panel_edges(self._sigma_w, self.panels)
-
-        def integral(a: float, b: float) -> float:
-            sigma, weight = _nodes_and_weights(np.array([a, b]))
-            return float((slope.deficit_and_dy_dsigma(sigma, self._log_delta)[1] * weight).sum())
-
         nodes, weights = _nodes_and_weights(edges)
         per_panel = (slope.deficit_and_dy_dsigma(nodes, self._log_delta)[1] * weights).reshape(-1, GAUSS_POINTS)
         cumulative = np.concatenate([[0.0], np.cumsum(per_panel.sum(axis=1))])
         half_width = cumulative[-1]
         distance = np.minimum(y, 1.0 - y).ravel()  # from the nearer wall
-        targets = half_width - distance / self.eps
-        sigma = np.empty_like(targets)
-        for i, target in enumerate(np.clip(targets, 0.0, half_width)):
-            k = min(int(np.searchsorted(cumulative, target, side="right")) - 1, len(edges) - 2)
-            lo, hi = edges[k], edges[k + 1]
-            gap = target - cumulative[k]
-            if gap <= 0.0:
-                sigma[i] = lo
-            elif target >= cumulative[k + 1]:
-                sigma[i] = hi
-            else:
-                sigma[i] = brentq(lambda s, lo=lo, gap=gap: integral(lo, s) - gap, lo, hi, xtol=1e-14)
+        targets = np.clip(half_width - distance / self.eps, 0.0, half_width)  # ∫₀^σ g dσ at each point
+        k = np.minimum(np.searchsorted(cumulative, targets, side="right") - 1, len(edges) - 2)
+        whole = np.diff(cumulative)[k]
+        sigma = _invert_in_panels(slope, self._log_delta, edges[k], edges[k + 1], targets - cumulative[k], whole)
         u = np.maximum(1.0 - _cosh_and_sinh_squared(sigma, self._log_delta)[0], 0.0)
         u[distance == 0.0] = self.u_wall  # exactly: 1 − δ cosh²σ_w is û_w only to round-off (±2e-16)
         return u.reshape(y.shape)
+
+
+def _invert_in_panels(slope: _Slope, log_delta: float, lo, hi, gap, whole, tolerance: float = 1e-14) -> np.ndarray:
+    """The σ in [lo, hi] (a quadrature panel each, ``whole`` its ∫ g dσ) with ∫_lo^σ g dσ = gap,
+    for all points at once.
+
+    The integral is the panel's Gauss–Legendre rule on [lo, σ], as for the half-width, so σ is
+    the quadrature's own inverse.  It grows strictly with σ (g > 0); Newton's method on it (its
+    derivative is g(σ)) from the linear interpolate, kept inside the shrinking bracket by
+    bisection wherever a step would leave it, converges in a few iterations for all points
+    together.  A point with gap ≤ 0 is at lo, one with gap ≥ ``whole`` at hi.  Raises
+    :class:`DepthAveragedConvergenceError` with the largest residual of each iteration if the
+    steps have not fallen below ``tolerance`` (relative to max(1, σ)) after 100 iterations.
+    """
+    sigma = np.where(gap <= 0.0, lo, hi).astype(float)
+    free = np.flatnonzero((gap > 0.0) & (gap < whole))
+    lo, hi, gap = lo[free], hi[free], gap[free]
+    lower, upper = lo.copy(), hi.copy()
+    root = lo + (hi - lo) * gap / whole[free]
+    history = []
+    for _ in range(100):
+        half = 0.5 * (root - lo)
+        nodes = (lo + half)[:, None] + half[:, None] * _NODES
+        residual = (slope.deficit_and_dy_dsigma(nodes, log_delta)[1] * _WEIGHTS).sum(axis=1) * half - gap
+        history.append(float(np.max(np.abs(residual), initial=0.0)))
+        lower = np.where(residual <= 0.0, root, lower)
+        upper = np.where(residual >= 0.0, root, upper)
+        newton = root - residual / slope.deficit_and_dy_dsigma(root, log_delta)[1]
+        step = np.where((newton > lower) & (newton < upper), newton, 0.5 * (lower + upper)) - root
+        root = root + step
+        if np.all(np.abs(step) <= tolerance * np.maximum(1.0, np.abs(root))):
+            sigma[free] = root
+            return sigma
+    raise DepthAveragedConvergenceError(f"profile inversion did not converge; largest residual by iteration: {history}")
 
 
 def _case(eps, slope_deg, wall: Wall, material: Material):

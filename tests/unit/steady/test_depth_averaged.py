@@ -197,3 +197,29 @@ def test_out_of_range_wall_friction_raises_a_named_error(value, message):
     if not isinstance(value, str):
         with pytest.raises(ValueError, match=re.escape(message)):
             Wall.coulomb(value)
+
+
+def test_the_profile_inversion_gives_the_quadrature_back_and_names_its_residuals_if_it_fails():
+    from chuteflow.steady.depth_averaged import (
+        _NODES,
+        _WEIGHTS,
+        DepthAveragedConvergenceError,
+        _invert_in_panels,
+        _Slope,
+    )
+
+    slope = _Slope.at(26.0, TABLE1)
+    lo, hi = np.array([0.0, 1.0, 2.0, 2.0]), np.array([1.0, 2.0, 3.0, 3.0])
+
+    def integral(a, b):
+        half = 0.5 * (b - a)
+        nodes = (a + half)[:, None] + half[:, None] * _NODES
+        return (slope.deficit_and_dy_dsigma(nodes, -5.0)[1] * _WEIGHTS).sum(axis=1) * half
+
+    whole = integral(lo, hi)
+    gap = np.array([0.3, 0.9, 0.0, 1.0]) * whole  # inside, inside, at the panel's start, at its end
+    sigma = _invert_in_panels(slope, -5.0, lo, hi, gap, whole)
+    np.testing.assert_allclose(integral(lo, sigma), gap, rtol=1e-13, atol=1e-15)
+    assert sigma[2] == 2.0 and sigma[3] == 3.0
+    with pytest.raises(DepthAveragedConvergenceError, match=r"largest residual by iteration: \[[0-9.e+-]+, "):
+        _invert_in_panels(slope, -5.0, lo, hi, gap, whole, tolerance=-1.0)
