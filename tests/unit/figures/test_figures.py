@@ -220,30 +220,27 @@ def test_the_x4_animation_palette_holds_white_black_and_the_colour_scale():
     assert np.abs(np.asarray(mapped, dtype=int) - scale).max() <= 5
 
 
-def _with_a_third_width(tmp_path, names: tuple[str, ...]) -> dict[str, str]:
-    """The reference tables ``names`` with the W = 15 mm cases copied as a third width, W = 30 mm
-    (cases ``w30_…``), as a config with a third channel or series would give: {name: path}.
+def _drawn_with_a_third_width(tmp_path, name: str, **files: str):
+    """Figure ``name`` drawn from the reference tables ``files`` (keyword=file name), the W = 15 mm
+    cases of each table with a ``case`` column copied as a third width, W = 30 mm (cases ``w30_…``),
+    as a config with a third channel or series would give.
     """
-    paths = {}
-    for name in names:
-        frame = reference(f"{name}.csv")
-        extra = frame[frame["case"].str.startswith("w15_")].assign(case=lambda f: "w30" + f["case"].str[3:])
-        if "W_mm" in extra:
-            extra = extra.assign(W_mm=30.0)
-        paths[name] = str(tmp_path / f"{name}.csv")
-        pd.concat([frame, extra]).to_csv(paths[name], index=False)
-    return paths
+    inputs = {}
+    for key, file in files.items():
+        frame = reference(file)
+        inputs[key] = str(TABLES / file)
+        if "case" in frame:
+            extra = frame[frame["case"].str.startswith("w15_")].assign(case=lambda f: "w30" + f["case"].str[3:])
+            if "W_mm" in extra:
+                extra = extra.assign(W_mm=30.0)
+            inputs[key] = str(tmp_path / file)
+            pd.concat([frame, extra]).to_csv(inputs[key], index=False)
+    return draw_figure(name, inputs)
 
 
 def test_figure_x1_draws_the_cases_and_the_history_of_each_of_three_channels(tmp_path):
-    tables = _with_a_third_width(tmp_path, ("x1_relaxation", "x1_error_history", "x1_profiles"))
-    drawn_figure = draw_figure(
-        "x1",
-        {
-            "relaxation": tables["x1_relaxation"],
-            "history": tables["x1_error_history"],
-            "profiles": tables["x1_profiles"],
-        },
+    drawn_figure = _drawn_with_a_third_width(
+        tmp_path, "x1", relaxation="x1_relaxation.csv", history="x1_error_history.csv", profiles="x1_profiles.csv"
     )
     titles = [axis.get_title() for axis in drawn_figure.axes]
     assert [title[:3] for title in titles] == [f"({letter})" for letter in "abcdefghi"]
@@ -256,15 +253,13 @@ def test_figure_x1_draws_the_cases_and_the_history_of_each_of_three_channels(tmp
 
 def test_figure_x2_draws_a_centreline_panel_for_each_of_three_widths(tmp_path):
     """A config with a third series of X2 gets a third centreline panel and shifted letters."""
-    tables = _with_a_third_width(tmp_path, ("x2_fed_chute", "x2_centreline", "x2_stations"))
-    drawn_figure = draw_figure(
+    drawn_figure = _drawn_with_a_third_width(
+        tmp_path,
         "x2",
-        {
-            "fed_chute": tables["x2_fed_chute"],
-            "centreline": tables["x2_centreline"],
-            "stations": tables["x2_stations"],
-            "flux": str(TABLES / "fig09_mass_flux.csv"),
-        },
+        fed_chute="x2_fed_chute.csv",
+        centreline="x2_centreline.csv",
+        stations="x2_stations.csv",
+        flux="fig09_mass_flux.csv",
     )
     titles = [axis.get_title() for axis in drawn_figure.axes]
     assert [title[:12] for title in titles[:3]] == ["(a) W = 15 m", "(b) W = 100 ", "(c) W = 30 m"]
