@@ -1,7 +1,5 @@
 """``python -m chuteflow``: the command line of :mod:`chuteflow.cli`."""
 
-import sys
+from chuteflow.cli import console
 
-from chuteflow.cli import main
-
-sys.exit(main())
+console()

@@ -6,7 +6,9 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
+from chuteflow.base.process import skip_exit_collection  # noqa: E402
 from chuteflow.figures.x4 import animate  # noqa: E402
 
 animate(snakemake.input.viscous, snakemake.input.inviscid, snakemake.output[0], snakemake.params.fps)
 print("wrote", *snakemake.output)
+skip_exit_collection()

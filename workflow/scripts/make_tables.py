@@ -6,6 +6,7 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
+from chuteflow.base.process import skip_exit_collection  # noqa: E402
 from chuteflow.pipeline import build_tables  # noqa: E402
 from chuteflow.reproducibility.artefacts import write_artefact  # noqa: E402
 
@@ -15,3 +16,4 @@ tables = build_tables(
 for name, path in snakemake.output.items():
     write_artefact(tables[name], path)
     print(f"wrote {path}")
+skip_exit_collection()

@@ -518,5 +518,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     return (entry.print_result or _print_report)(result)
 
 
+def console() -> None:
+    """The ``chuteflow`` console script and ``python -m chuteflow``: :func:`main` as a process.
+
+    It exits with main's status, skipping the exit's walk over the objects of the imports
+    (:func:`~chuteflow.base.process.skip_exit_collection`).
+    """
+    from chuteflow.base.process import skip_exit_collection  # noqa: PLC0415
+
+    status = main()
+    skip_exit_collection()
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    console()
