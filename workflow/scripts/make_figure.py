@@ -6,9 +6,11 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
-from chuteflow.base.process import skip_exit_collection  # noqa: E402
-from chuteflow.pipeline.figures import draw_figure  # noqa: E402
-from chuteflow.reproducibility.artefacts import save_figures  # noqa: E402
+from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: E402
+
+with frozen_imports():
+    from chuteflow.pipeline.figures import draw_figure
+    from chuteflow.reproducibility.artefacts import save_figures
 
 figure = draw_figure(snakemake.wildcards.figure, dict(snakemake.input.items()))
 save_figures(figure, snakemake.output, code_version=snakemake.params.code_version)

@@ -6,13 +6,15 @@ from pathlib import Path
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
 sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
 
-from chuteflow.base.process import skip_exit_collection  # noqa: E402
-from chuteflow.pipeline import build_tables  # noqa: E402
-from chuteflow.reproducibility.artefacts import write_artefact  # noqa: E402
+from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: E402
 
-tables = build_tables(
-    snakemake.rule, snakemake.params.settings, snakemake.params.material, dict(snakemake.input.items())
-)
+with frozen_imports():
+    from chuteflow.pipeline import table_builder
+    from chuteflow.reproducibility.artefacts import write_artefact
+
+    build_tables = table_builder(snakemake.rule)
+
+tables = build_tables(snakemake.params.settings, snakemake.params.material, dict(snakemake.input.items()))
 for name, path in snakemake.output.items():
     write_artefact(tables[name], path)
     print(f"wrote {path}")

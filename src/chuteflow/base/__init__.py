@@ -1,1 +1,1 @@
-"""The bottom layer: input checks, Brent root finding, parameter grids and the end of a process; imports nothing else of chuteflow."""
+"""The bottom layer: input checks, Brent root finding, parameter grids, the end of a process; imports no chuteflow."""

@@ -8,6 +8,8 @@ closes its files and frees its memory, as at any exit.
 """
 
 import gc
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 
 def skip_exit_collection() -> None:
@@ -19,3 +21,22 @@ def skip_exit_collection() -> None:
     about 1.7) and 0.2–0.6 s of the CPU of a ``chuteflow simulate`` process.
     """
     gc.freeze()
+
+
+@contextmanager
+def frozen_imports() -> Iterator[None]:
+    """Import inside this block with the garbage collector paused, then freeze what was made.
+
+    The collections that the imports' allocations trigger walk the same objects as the exit,
+    again and again as their number grows, and find nothing to collect.  For the process's own
+    entry points (a job's script, the console script), not for library code: it freezes
+    everything alive, not only what the imports made.
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.freeze()
+        if enabled:
+            gc.enable()

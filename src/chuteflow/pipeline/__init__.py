@@ -15,7 +15,7 @@ imports them when it is parsed, to check the config and the measured data and to
 import ast
 import importlib
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from functools import cache
 from pathlib import Path
 
@@ -214,7 +214,9 @@ def builder_module(rule: str) -> str:
     return builders[rule]
 
 
-def build_tables(rule: str, settings: Mapping, material: Mapping, inputs: Mapping[str, str]) -> dict:
-    """The tables of the table rule ``rule``, keyed like the rule's named outputs."""
+def table_builder(rule: str) -> Callable[[Mapping, Mapping, Mapping[str, str]], dict]:
+    """The function that builds the tables of the table rule ``rule``, keyed like the rule's named
+    outputs, from its settings, the config's material and its inputs; importing its module.
+    """
     builder = getattr(importlib.import_module(builder_module(rule)), rule)
-    return builder(settings, material_from_config(material), inputs)
+    return lambda settings, material, inputs: builder(settings, material_from_config(material), inputs)

@@ -2,7 +2,7 @@
 
 from collections.abc import Mapping
 
-from chuteflow.figures import figure
+from chuteflow.figures import figure, style  # noqa: F401 (style: matplotlib and its settings, which every figure draws with)
 
 
 def draw_figure(name: str, inputs: Mapping[str, str]):
