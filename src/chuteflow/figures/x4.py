@@ -120,7 +120,7 @@ def animate(viscous: str, inviscid: str, path: str, fps: int) -> None:
         axis.set(xlim=(0, x_max), ylabel="y (mm)")
         axis.set_title(name, fontsize=8, loc="left")
     axes[-1].set_xlabel("x (m)")
-    figure.colorbar(meshes[0], ax=list(axes), label="h (mm)")
+    figure.colorbar(meshes[0], ax=list(axes), label="h (mm)", extend="max")  # h above the limit early on, as in X4(a)
     label = figure.suptitle(f"t = {time[0]:.2f} s")
     figure.draw_without_rendering()  # lay out once, then keep the layout for every frame
     figure.set_layout_engine("none")

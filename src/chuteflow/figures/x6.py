@@ -38,7 +38,7 @@ def draw(validity_map: str, channels: str):
         sharey=True,
         constrained_layout=True,
     )
-    for row_axes, wall in zip(axes, walls):
+    for row, (row_axes, wall) in enumerate(zip(axes, walls)):
         rows = table[table["wall"] == wall]
         grid = {
             name: rows.pivot(index="slope_deg", columns="eps", values=name)
@@ -116,7 +116,8 @@ def draw(validity_map: str, channels: str):
                 xlim=(_cell_edges(eps, True)[0], _cell_edges(eps, True)[-1]),
                 ylim=(_cell_edges(zeta, False)[0], _cell_edges(zeta, False)[-1]),
             )
-            axis.set_title(f"{_wall_title(wall)}: {title}", fontsize=8)
+            letter = captions.LETTERS[row * len(VALIDITY_PANELS) + column]
+            axis.set_title(f"({letter}) {_wall_title(wall)}: {title}", fontsize=8)
             if column == 0:
                 axis.set_ylabel("$\\zeta$ (deg)")
     for axis in axes[-1]:
@@ -187,7 +188,8 @@ FIGURE = Figure(
     caption=(
         "Beyond the paper, Figure X6. Where the depth-averaged theory (4.17)–(4.21) agrees with the full "
         "μ(I)-rheology (6.24)–(6.30): relative difference of û_f (5.5), largest difference of the "
-        "depth-averaged profile, and of the Bagnold surface velocity (5.9), for {validity_map[walls]}, "
+        "depth-averaged profile, and of the Bagnold surface velocity (5.9), in one row for each of "
+        "{validity_map[walls]} (panels lettered in reading order), "
         "ε = 10^(k/{validity_map[eps_per_decade]}) in [{validity_map[eps_min]}, {validity_map[eps_max]}] "
         "and ζ = {validity_map[slope_deg]}°; full solves on mesh levels {validity_map[levels]} (the paper's "
         "channels on {full_rheology[levels]}, as in uf_checks). Black lines: relative û_f difference 1 %, "
