@@ -1,7 +1,8 @@
 """Shared drawing: matplotlib's settings for every figure and the helpers several figures use.
 
-Imported by the drawing functions of the figure modules when they run (it imports matplotlib,
-numpy and pandas), never when the workflow is parsed.
+Imported by the drawing functions of the figure modules when they run and by
+:mod:`chuteflow.pipeline.figures`, which figure jobs import (it imports matplotlib, numpy and
+pandas), never when the workflow is parsed.
 """
 
 import matplotlib
