@@ -23,9 +23,8 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     curve = pd.read_csv(flux)
     widths = list(dict.fromkeys(summary["W_mm"]))
     colours = dict(zip(widths, itertools.cycle(plt.rcParams["axes.prop_cycle"].by_key()["color"])))
+    upper, lower = _rows(len(widths))
     letter = _panels(len(widths))
-    upper = [*(f"centreline{k}" for k in range(len(widths))), "stations"]
-    lower = ["development", "theory", "difference"]
     columns = math.lcm(len(upper), len(lower))  # each row's panels of equal width
     figure, axes = plt.subplot_mosaic(
         [[name for name in row for _ in range(columns // len(row))] for row in (upper, lower)],
@@ -129,10 +128,15 @@ def draw(fed_chute: str, centreline: str, stations: str, flux: str):
     return figure
 
 
+def _rows(widths: int) -> tuple[list[str], list[str]]:
+    """The panels of X2's two rows with ``widths`` series, by name, left to right."""
+    return [*(f"centreline{k}" for k in range(widths)), "stations"], ["development", "theory", "difference"]
+
+
 def _panels(widths: int) -> dict[str, str]:
     """The panel letters of X2 with ``widths`` series, "(a)" …, by panel in reading order."""
-    names = [*(f"centreline{k}" for k in range(widths)), "stations", "development", "theory", "difference"]
-    return {name: f"({captions.LETTERS[k]})" for k, name in enumerate(names)}
+    upper, lower = _rows(widths)
+    return {name: f"({captions.LETTERS[k]})" for k, name in enumerate(upper + lower)}
 
 
 def _words(config) -> dict:
