@@ -201,20 +201,18 @@ def test_out_of_range_wall_friction_raises_a_named_error(value, message):
 
 def test_the_profile_inversion_gives_the_quadrature_back_and_names_its_residuals_if_it_fails():
     from chuteflow.steady.depth_averaged import (
-        _NODES,
-        _WEIGHTS,
         DepthAveragedConvergenceError,
         _invert_in_panels,
+        _nodes_and_weights,
         _Slope,
     )
 
     slope = _Slope.at(26.0, TABLE1)
     lo, hi = np.array([0.0, 1.0, 2.0, 2.0]), np.array([1.0, 2.0, 3.0, 3.0])
 
-    def integral(a, b):
-        half = 0.5 * (b - a)
-        nodes = (a + half)[:, None] + half[:, None] * _NODES
-        return (slope.deficit_and_dy_dsigma(nodes, -5.0)[1] * _WEIGHTS).sum(axis=1) * half
+    def integral(a, b):  # the half-width's panel rule, one panel [a_i, b_i] at a time
+        rules = [_nodes_and_weights(np.array([start, end])) for start, end in zip(a, b)]
+        return np.array([(slope.deficit_and_dy_dsigma(nodes, -5.0)[1] * weights).sum() for nodes, weights in rules])
 
     whole = integral(lo, hi)
     gap = np.array([0.3, 0.9, 0.0, 1.0]) * whole  # inside, inside, at the panel's start, at its end
