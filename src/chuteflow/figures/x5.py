@@ -102,7 +102,8 @@ def draw(wall_law: str, profiles: str, sweep: str):
     lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
     styles = itertools.cycle((":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))))
     for row, style in zip(lines.itertuples(index=False), styles):
-        axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=_math(row.case))
+        label = f"{_math(row.case)}: D = {row.discrepancy:.4f}"  # lines closer than their width coincide
+        axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=label)
     axis.set(
         xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
         ylabel="discrepancy D of $\\hat u_s$, both channels",
@@ -166,7 +167,8 @@ FIGURE = Figure(
         "D (RMS of the difference over both channels and the channel width) against the static angle of "
         "a common wall: constant angles {x5[constant_sweep]}, the least-squares fits {x5[fits]} "
         "(chuteflow.physics.walls's rate-strengthening law; depth-averaged fits against the full "
-        "rheology at {x5[full_wall]}), and as lines the pairs of different walls. Full solves on mesh "
+        "rheology at {x5[full_wall]}), and as lines the pairs of different walls, each labelled with its D "
+        "(lines whose D differ by less than their width lie on top of each other). Full solves on mesh "
         "levels {x5[levels]} (values and error estimates from both). The title states the answer "
         "computed from x5_wall_law.csv. For the shipped config it is that the theories agree only for "
         "frictionless walls: no law of this family with wall friction unifies them."
