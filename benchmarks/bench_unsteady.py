@@ -102,7 +102,7 @@ def time_step_limits(mapping: dict) -> dict:
     model = Model.of(scenario)
     grid = model.grid
     h, u, v = pad(initial_state(grid, scenario.initial), model.boundaries)
-    rate, viscous = kernels.time_step_rates(
+    rate, viscous, _ = kernels.time_step_rates(
         h, u, v, grid.two_dimensional, model.boundaries.g_normal, grid.dx, grid.dy, model.nu, 1
     )
     return {

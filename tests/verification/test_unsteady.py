@@ -12,7 +12,7 @@ import pytest
 from chuteflow import TABLE1
 from chuteflow.physics.walls import NO_SLIP, Wall
 from chuteflow.steady.depth_averaged import solve_depth_averaged
-from chuteflow.unsteady import simulate, summary
+from chuteflow.unsteady import kernels, simulate, summary
 from chuteflow.unsteady.exact import CoulombDamBreak
 from chuteflow.unsteady.output import front_position
 from chuteflow.unsteady.stability import (
@@ -152,8 +152,9 @@ def test_steady_uniform_flow_stays_uniform_in_one_dimension():
     assert np.all(ds["h"].values == 0.005)
 
 
-def test_steady_uniform_flow_stays_uniform_between_frictionless_walls():
-    ds = periodic_uniform(0.005, 8, 0.5, width=0.05, cells_y=8, walls="frictionless")
+@pytest.mark.parametrize("viscous_stepping", ["explicit", "implicit"])
+def test_steady_uniform_flow_stays_uniform_between_frictionless_walls(viscous_stepping):
+    ds = periodic_uniform(0.005, 8, 0.5, width=0.05, cells_y=8, walls="frictionless", viscous_stepping=viscous_stepping)
     u0 = TABLE1.uniform_velocity_m_s(26.0, 0.005)
     assert np.abs(ds["u"].values - u0).max() <= 1e-14 * u0
     assert np.abs(ds["v"].values).max() == 0.0 and np.all(ds["h"].values == 0.005)
@@ -225,6 +226,7 @@ EPS, H0 = 0.1, 0.001
 STAR = solve_depth_averaged(EPS, 26.0, Wall.frictionless()).zeta_w_star_deg
 
 
+@pytest.mark.parametrize("viscous_stepping", ["explicit", "implicit"])
 @pytest.mark.parametrize(
     ("wall", "end"),
     [
@@ -233,9 +235,27 @@ STAR = solve_depth_averaged(EPS, 26.0, Wall.frictionless()).zeta_w_star_deg
         pytest.param(Wall.coulomb(STAR + 3.0), 0.6, id="coulomb-sticks"),
     ],
 )
-def test_channel_flow_relaxes_to_the_solution_of_4_17(wall, end):
+def test_channel_flow_relaxes_to_the_solution_of_4_17(wall, end, viscous_stepping):
+    """On 0.16 mm cells across, where the explicit viscous limit binds: the implicit column
+    operator takes the Courant step (at most a quarter of the explicit run's steps; 420 against
+    1890 with no-slip walls) and meets the same tolerance, as the steady state is its fixed point.
+    """
     walls = "no-slip" if wall.is_no_slip else wall.zeta_w_deg
-    ds = periodic_uniform(H0, 4, end, interval=0.1, width=H0 / EPS, cells_y=64, walls=walls, cfl=0.45, length_m=20 * H0)
+    ds = periodic_uniform(
+        H0,
+        4,
+        end,
+        interval=0.1,
+        width=H0 / EPS,
+        cells_y=64,
+        walls=walls,
+        cfl=0.45,
+        length_m=20 * H0,
+        viscous_stepping=viscous_stepping,
+    )
+    wave_speed = math.sqrt(TABLE1.g_normal(26.0) * H0)  # the cross-channel Courant speed (v̄ = 0)
+    courant_steps = end / (kernels.ssp_coefficient(kernels.SSP_RK43) * 0.45 * (H0 / EPS / 64) / wave_speed)
+    assert (ds.attrs["steps"] <= 1.2 * courant_steps) == (viscous_stepping == "implicit"), ds.attrs["steps"]
     steady = solve_depth_averaged(EPS, 26.0, wall)
     u_hat = ds["u"].isel(time=-1).values[:, 0] / TABLE1.uniform_velocity_m_s(26.0, H0)
     error = np.abs(u_hat - steady.depth_averaged_velocity(ds["y"].values * EPS / H0)).max()
@@ -254,7 +274,8 @@ def test_mass_is_conserved_in_periodic_runs():
     assert np.abs(mass / mass[0] - 1.0).max() < 1e-12
 
 
-def test_a_problem_symmetric_in_y_stays_symmetric():
+@pytest.mark.parametrize("viscous_stepping", ["explicit", "implicit"])
+def test_a_problem_symmetric_in_y_stays_symmetric(viscous_stepping):
     ds = simulate(
         {
             "slope_deg": 26.0,
@@ -270,6 +291,7 @@ def test_a_problem_symmetric_in_y_stays_symmetric():
             "initial": {"kind": "box", "thickness_m": 0.01, "x0_m": 0.02, "x1_m": 0.08, "y0_m": 0.03, "y1_m": 0.07},
             "end_time_s": 0.2,
             "output_interval_s": 0.1,
+            "viscous_stepping": viscous_stepping,
         }
     )
     h, u, v = (ds[name].values for name in ("h", "u", "v"))
@@ -453,3 +475,95 @@ def test_each_time_stepping_has_its_order_in_time(time_stepping, order):
     errors = [np.abs(final_thickness(cfl) - reference).max() for cfl in (0.4, 0.2, 0.1)]
     orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     assert np.all(np.abs(orders - order) < 0.1), (errors, orders)
+
+
+# (g) the implicit column operator (viscous_stepping: implicit) ------------------------------
+
+
+@pytest.mark.parametrize("walls", ["no-slip", 3.0])
+def test_the_implicit_column_operator_is_second_order_in_time(walls):
+    """The viscous module docstring: W (SDIRK2) in the Strang splitting W H W is second order. The
+    relaxation of a plug flow between walls on 0.16 mm cells, where the step is the Courant step
+    (the explicit viscous limit would be 4.5 times shorter): errors against cfl 0.0125 fall as cfl²
+    (measured orders 2.00 and 2.02 for both walls).
+    """
+
+    def final_velocity(cfl):
+        ds = periodic_uniform(
+            H0, 4, 0.05, width=H0 / EPS, cells_y=64, walls=walls, cfl=cfl, length_m=20 * H0,
+            viscous_stepping="implicit",
+        )  # fmt: skip
+        return ds["u"].values[-1]
+
+    reference = final_velocity(0.0125)
+    errors = [np.abs(final_velocity(cfl) - reference).max() for cfl in (0.4, 0.2, 0.1)]
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(np.abs(orders - 2.0) < 0.1), (errors, orders)
+
+
+def test_the_implicit_column_operator_stops_the_flow_exactly():
+    """Coulomb friction above the slope decelerates a uniform layer at the analytic rate, through
+    the Newton solve of every column, and stops it exactly (as test (friction) in one dimension).
+    """
+    delta, zeta, u_start = 30.0, 26.0, 0.5
+    ds = simulate(
+        {
+            "slope_deg": zeta,
+            "basal_friction": {"coulomb_deg": delta},
+            "domain": {
+                "length_m": 0.1, "cells_x": 4, "x_boundary": "periodic", "width_m": 0.02, "cells_y": 8,
+                "walls": "frictionless",
+            },
+            "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": u_start},
+            "end_time_s": 1.0,
+            "output_interval_s": 0.1,
+            "viscous_stepping": "implicit",
+        }
+    )  # fmt: skip
+    g = TABLE1.gravity_m_s2
+    deceleration = g * math.cos(math.radians(zeta)) * (math.tan(math.radians(delta)) - math.tan(math.radians(zeta)))
+    expected = np.maximum(u_start - deceleration * ds["time"].values, 0.0)
+    assert np.abs(ds["u"].values - expected[:, None, None]).max() < 1e-12
+    assert np.all(ds["u"].values[-3:] == 0.0) and np.all(ds["v"].values == 0.0)
+
+
+def test_the_column_operator_is_stable_where_the_explicit_mixed_terms_alone_amplify():
+    """The viscous module docstring: on cells 8 times longer than wide (Δx = 5 mm, Δy = 0.16 mm)
+    the explicit remainder of the stress amplifies modes with B > 2A; W H W damps them.  A
+    perturbed channel flow between no-slip walls (v̄ ≠ 0, so the 2 × 2 blocks and the mixed terms
+    act) under ``auto``: W from the first step (a quarter of the explicit run's steps), the
+    cross-channel motion decays, and the two runs differ by their time-stepping errors (measured
+    8.3e-5 of the largest ū and 8.6e-3 of the largest |v̄|; allowed 2.5 times that).
+    """
+    runs = {
+        stepping: simulate(
+            {
+                "slope_deg": 26.0,
+                "domain": {
+                    "length_m": 0.1,
+                    "width_m": 0.01,
+                    "cells_x": 20,
+                    "cells_y": 64,
+                    "x_boundary": "periodic",
+                    "walls": "no-slip",
+                },
+                "initial": {
+                    "kind": "uniform",
+                    "thickness_m": 0.003,
+                    "velocity_m_s": "steady",
+                    "perturbation": {"amplitude": 0.3, "wavelength_m": 0.05},
+                },
+                "end_time_s": 0.5,
+                "output_interval_s": 0.25,
+                "viscous_stepping": stepping,
+            }
+        )  # fmt: skip
+        for stepping in ("explicit", "auto")
+    }
+    explicit, auto = runs["explicit"], runs["auto"]
+    assert auto.attrs["steps"] <= explicit.attrs["steps"] / 3
+    u, v = explicit["u"].values, explicit["v"].values
+    assert np.abs(auto["u"].values - u).max() <= 2.1e-4 * np.abs(u).max()
+    assert np.abs(auto["v"].values - v).max() <= 2.2e-2 * np.abs(v).max()
+    largest_v = np.abs(auto["v"].values).max(axis=(1, 2))
+    assert largest_v[1] > 1e-3 * np.abs(u).max() and largest_v[2] < largest_v[1] / 2

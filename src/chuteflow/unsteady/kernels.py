@@ -464,7 +464,7 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
 
 
 @njit(cache=True, error_model="numpy")
-def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, last):
+def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, first, last):
     """Columns ``first … last − 1`` of :func:`viscous_y`.
 
     Row of faces by row of faces, the inner loop along the contiguous x: ``faces`` holds
@@ -475,6 +475,7 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
     """
     ny, width = rate.shape[1], last - first
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
+    normal = 0.0 if implicit else inverse_dy  # the normal derivatives' factor: 0 where they are implicit
     beneath, faces, coefficients = np.empty((2, width)), np.empty((2, width)), np.empty(width)
     a, b = ghosts + first, ghosts + last  # the block's padded columns
     for m in range(ny + 1):
@@ -484,8 +485,10 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
         sigma_yx, sigma_yy = faces[0], faces[1]
         for k in range(width):  # ν H^{3/2} and σ_yy in one pass, which measured faster than two
             coefficients[k] = nu * _face_power(h_low[k], h_high[k])
-            sigma_yy[k] = coefficients[k] * (v_high[k] - v_low[k]) * inverse_dy
-        if m == 0:  # the wall y = 0 beneath the first row
+            sigma_yy[k] = coefficients[k] * (v_high[k] - v_low[k]) * normal
+        if implicit and (m == 0 or m == ny):
+            sigma_yx[:] = 0.0
+        elif m == 0:  # the wall y = 0 beneath the first row
             u_next = u[high + 1, a:b]  # the second row in from the wall
             for k in range(width):
                 sigma_yx[k] = _wall_stress(h_high[k], u_high[k], u_next[k], nu, dy, walls, wall)
@@ -498,7 +501,7 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, first, la
             v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
             for k in range(width):
                 dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
-                sigma_yx[k] = 0.5 * coefficients[k] * ((u_high[k] - u_low[k]) * inverse_dy + dv_dx)
+                sigma_yx[k] = 0.5 * coefficients[k] * ((u_high[k] - u_low[k]) * normal + dv_dx)
         if m > 0:
             rate_u, rate_v = rate[1, m - 1, first:last], rate[2, m - 1, first:last]
             for k in range(width):
@@ -524,16 +527,43 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, threads):
+def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, threads):
     """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to
-    ``rate[1:]`` (:func:`_viscous_y_columns`), blocks of columns in parallel.
+    ``rate[1:]`` (:func:`_viscous_y_columns`), blocks of columns in parallel.  If ``implicit``,
+    only the mixed term ½νH^{3/2} ∂_x v̄ of σ_yx on the interior faces: the rest is the column
+    operator's (:func:`columns`).
     """
     bounds = _blocks(rate.shape[2], threads)
     if bounds.size == 2:
-        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, 0, bounds[1])
+        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, 0, bounds[1])
         return
     for b in prange(bounds.size - 1):
-        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, rate, bounds[b], bounds[b + 1])
+        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, bounds[b], bounds[b + 1])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _friction_speed(drive, a, damping, mu1, mu2):
+    """The speed s of the implicit friction update of :mod:`.sources`: the root of
+    s + D μ_b(s) = |w| (``drive`` = |w|, ``damping`` = D = Δt g cos ζ, μ_b Pouliquen's (2.5)
+    with a = β h √(g h cos ζ)/𝓛, or Coulomb friction if a = 0), 0 where |w| ≤ D μ₁.
+    """
+    if drive <= damping * mu1:
+        return 0.0
+    if a == 0.0:
+        return drive - damping * mu1
+    b = a + damping * mu2 - drive
+    c = a * (damping * mu1 - drive)
+    root = math.sqrt(max(b * b - 4.0 * c, 0.0))
+    return -2.0 * c / max(b + root, _TINY) if b > 0.0 else 0.5 * (root - b)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _friction_slope(speed, a, damping, mu1, mu2):
+    """ds/d|w| of :func:`_friction_speed` at a moving cell's speed s > 0: 1/(1 + D ∂μ_b/∂s),
+    that is (s + a)²/((s + a)² + D (μ₂ − μ₁) a).
+    """
+    square = (speed + a) * (speed + a)
+    return square / (square + damping * (mu2 - mu1) * a)
 
 
 @njit(cache=True, error_model="numpy")
@@ -547,18 +577,8 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
     u = hu / h + dt * g_along
     v = hv / h
     drive = abs(u) if v == 0.0 else math.hypot(u, v)  # the same number; hypot is slow
-    damping = dt * g_normal
-    if drive <= damping * mu1:
-        speed = 0.0
-    elif speed_scale == 0.0:
-        speed = drive - damping * mu1
-    else:
-        a = speed_scale * _three_halves(h)
-        b = a + damping * mu2 - drive
-        c = a * (damping * mu1 - drive)
-        root = math.sqrt(max(b * b - 4.0 * c, 0.0))
-        speed = -2.0 * c / max(b + root, _TINY) if b > 0.0 else 0.5 * (root - b)
-    ratio = speed / max(drive, _TINY)
+    a = speed_scale * _three_halves(h) if speed_scale != 0.0 else 0.0
+    ratio = _friction_speed(drive, a, dt * g_normal, mu1, mu2) / max(drive, _TINY)
     u *= ratio
     v *= ratio
     if wall_loss > 0.0:
@@ -600,6 +620,325 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
         return
     for b in prange(bounds.size - 1):
         _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, bounds[b], bounds[b + 1])
+
+
+COLUMN_ITERATIONS = 40
+"""Newton iterations of an implicit column solve (:func:`_column_backward_euler`) before it is given up."""
+
+COLUMN_TOLERANCE = 1e-10
+"""max |U − P(Z(U))| of a converged column solve, relative to its largest velocity (or τ g sin ζ):
+far below the error of a time step, which the solve's error (about this residual) adds to.  Where
+the column is stiffer, the tolerance is 16 ε times its largest τ νH^{3/2}/(Δy² h), the residual's
+round-off."""
+
+SDIRK_GAMMA = 1.0 - 1.0 / math.sqrt(2.0)
+"""γ of the two-stage, second-order, L-stable SDIRK method of :func:`_column_step` (Alexander 1977)."""
+
+(
+    INVERSE_H, FRICTION_A, FACE_U, FACE_V, DRIVE_U, DRIVE_V, SLOPE_U, LOWER_U, UPPER_U, SPEED, INVERSE_DRIVE,
+    RESIDUAL_U, RESIDUAL_V, STEP_U, STEP_V, TRIAL_U, TRIAL_V, ELIMINATED, FIRST_STAGE, EXTRAPOLATED,
+) = (*range(17), 17, 23, 25)  # fmt: skip
+"""Rows of a column's work array (each the column's cells + 1 long): per column 1/h and the friction
+a (:func:`_friction_speed`); per τ the face coefficients (:func:`_column_faces`); per evaluation
+Z, the derivatives of its u part, s and 1/|Z| (:func:`_column_drive`, :func:`_column_residual`)
+and G; Newton's step and the line search's trial point; from ELIMINATED on, six rows of the
+block elimination (:func:`_column_newton_step`); the SDIRK stages (:func:`_column_step`), two
+rows each."""
+
+COLUMN_WORK_ROWS = EXTRAPOLATED + 2
+
+
+@njit(cache=True, error_model="numpy")
+def _wall_stress_slopes(h1, u1, u2, nu, dy, walls, wall):
+    """(∂σ/∂ū₁, ∂σ/∂ū₂) of :func:`_wall_stress`: the no-slip stress's, or, where the cap binds,
+    the cap's (which depends on ū₁ through μ_w(û) alone).
+    """
+    if walls == WALL_FRICTIONLESS:
+        return 0.0, 0.0
+    k = nu * _three_halves(h1) / (6.0 * dy)
+    if walls == WALL_NO_SLIP:
+        return 9.0 * k, -k
+    mu_g, mu_slope = wall[0], 0.0
+    if wall[1] != wall[0] and h1 > DRY:
+        scale = wall[3] * _three_halves(h1)
+        speed = abs(u1) / scale
+        mu_g += (wall[1] - wall[0]) * speed / (wall[2] + speed)
+        mu_slope = math.copysign((wall[1] - wall[0]) * wall[2] / ((wall[2] + speed) ** 2 * scale), u1)
+    no_slip, bound = k * (9.0 * u1 - u2), 0.5 * mu_g * h1 * h1
+    if abs(no_slip) <= bound:
+        return 9.0 * k, -k
+    return math.copysign(0.5 * mu_slope * h1 * h1, no_slip), 0.0
+
+
+@njit(cache=True, error_model="numpy")
+def _column_faces(h, tau, nu, dy, fu, fv):
+    """The face coefficients of :func:`_column_drive` for a step τ: τ νH^{3/2}/(2Δy²) of σ_yx and
+    τ νH^{3/2}/Δy² of σ_yy on the interior faces 1 … n − 1 (face j between cells j − 1 and j),
+    and on the two walls 0 and n, where σ_yx is the wall traction, τ ν h^{3/2} 2/Δy² of σ_yy
+    (v̄ = 0 on the wall, half a cell away: the mirrored ghost of :func:`pad_primitive`).
+    """
+    n = h.size
+    scale = tau * nu / (dy * dy)
+    fu[0] = fu[n] = 0.0
+    fv[0] = 2.0 * scale * _three_halves(h[0])
+    fv[n] = 2.0 * scale * _three_halves(h[n - 1])
+    for j in range(1, n):
+        power = _face_power(h[j - 1], h[j])
+        fu[j] = 0.5 * scale * power
+        fv[j] = scale * power
+
+
+@njit(cache=True, error_model="numpy")
+def _column_drive(h, base, u, v, tau, g_along, nu, dy, walls, wall, work):
+    """The drive Z = base + τ (g sin ζ i + ∂_y σ/h) of the backward-Euler column equation U = P(Z)
+    (:func:`_column_backward_euler`) at the velocities (u, v), into the rows DRIVE_U and DRIVE_V
+    of ``work``, with the derivatives of its u part by u_j, u_{j−1} and u_{j+1} (those of its v
+    part are the constant faces of FACE_V).  ``base`` is (u, v) at the start of the solve.
+    """
+    n = h.size
+    inverse, fu, fv = work[INVERSE_H], work[FACE_U], work[FACE_V]
+    zu, zv, au, lu, uu = work[DRIVE_U], work[DRIVE_V], work[SLOPE_U], work[LOWER_U], work[UPPER_U]
+    wall_factor = tau / dy
+    low = wall_factor * _wall_stress(h[0], u[0], u[1], nu, dy, walls, wall)
+    high = -wall_factor * _wall_stress(h[n - 1], u[n - 1], u[n - 2], nu, dy, walls, wall)
+    below_u, below_v = low, fv[0] * v[0]
+    for j in range(n):
+        if j < n - 1:
+            above_u, above_v = fu[j + 1] * (u[j + 1] - u[j]), fv[j + 1] * (v[j + 1] - v[j])
+        else:
+            above_u, above_v = high, -fv[n] * v[n - 1]
+        zu[j] = base[0, j] + tau * g_along + (above_u - below_u) * inverse[j]
+        zv[j] = base[1, j] + (above_v - below_v) * inverse[j]
+        au[j] = -(fu[j] + fu[j + 1]) * inverse[j]
+        lu[j] = fu[j] * inverse[j]
+        uu[j] = fu[j + 1] * inverse[j]
+        below_u, below_v = above_u, above_v
+    slope_1, slope_2 = _wall_stress_slopes(h[0], u[0], u[1], nu, dy, walls, wall)
+    au[0] -= wall_factor * slope_1 * inverse[0]
+    uu[0] -= wall_factor * slope_2 * inverse[0]
+    slope_1, slope_2 = _wall_stress_slopes(h[n - 1], u[n - 1], u[n - 2], nu, dy, walls, wall)
+    au[n - 1] -= wall_factor * slope_1 * inverse[n - 1]
+    lu[n - 1] -= wall_factor * slope_2 * inverse[n - 1]
+
+
+@njit(cache=True, error_model="numpy")
+def _column_residual(h, u, v, damping, mu1, mu2, work):
+    """G = U − P(Z) of the column into the rows RESIDUAL_U and RESIDUAL_V, P the friction update of
+    :func:`_friction_speed` (0 in dry cells), keeping each cell's s and 1/|Z| for Newton's step;
+    returns max |G|, or NaN if G is not finite.
+    """
+    a, zu, zv = work[FRICTION_A], work[DRIVE_U], work[DRIVE_V]
+    speeds, inverse_drives, gu, gv = work[SPEED], work[INVERSE_DRIVE], work[RESIDUAL_U], work[RESIDUAL_V]
+    largest = 0.0
+    finite = True
+    for j in range(h.size):
+        speed = inverse = 0.0
+        if h[j] > DRY:
+            drive = math.sqrt(zu[j] * zu[j] + zv[j] * zv[j])
+            speed = _friction_speed(drive, a[j], damping, mu1, mu2)
+            inverse = 1.0 / drive if speed > 0.0 else 0.0
+        speeds[j], inverse_drives[j] = speed, inverse
+        ratio = speed * inverse
+        gu[j], gv[j] = u[j] - ratio * zu[j], v[j] - ratio * zv[j]
+        largest = max(largest, abs(gu[j]), abs(gv[j]))
+        finite = finite and math.isfinite(gu[j]) and math.isfinite(gv[j])
+    return largest if finite else np.nan
+
+
+@njit(cache=True, error_model="numpy")
+def _column_newton_step(h, damping, mu1, mu2, work, du, dv):
+    """Newton's correction (δu, δv) of the column into (du, dv), which hold G on entry: the solution
+    of (I − J_P J_Z) δ = −G, block-tridiagonal in 2 × 2 blocks, by the block Thomas algorithm.
+
+    J_P is P's (generalised) derivative at Z: 0 where the cell stops or is dry, else
+    (s/|Z|) I + (s' − s/|Z|) n nᵀ, n = Z/|Z|, s' = :func:`_friction_slope`; J_Z couples each
+    cell's u and v to its neighbours' alone (:func:`_column_drive`).
+    """
+    n = h.size
+    inverse_h, a, fv = work[INVERSE_H], work[FRICTION_A], work[FACE_V]
+    zu, zv, au, lu, uu = work[DRIVE_U], work[DRIVE_V], work[SLOPE_U], work[LOWER_U], work[UPPER_U]
+    speeds, inverse_drives = work[SPEED], work[INVERSE_DRIVE]
+    uppers, rhs = work[ELIMINATED : ELIMINATED + 4], work[ELIMINATED + 4 : ELIMINATED + 6]
+    for j in range(n):
+        p11 = p12 = p22 = 0.0
+        if speeds[j] > 0.0:
+            inverse = inverse_drives[j]
+            ratio = speeds[j] * inverse
+            excess = (_friction_slope(speeds[j], a[j], damping, mu1, mu2) - ratio) * inverse * inverse
+            p11, p12, p22 = ratio + excess * zu[j] * zu[j], excess * zu[j] * zv[j], ratio + excess * zv[j] * zv[j]
+        av, lv, uv = -(fv[j] + fv[j + 1]) * inverse_h[j], fv[j] * inverse_h[j], fv[j + 1] * inverse_h[j]
+        # row j: L δ_{j−1} + D δ_j + U δ_{j+1} = −G_j, with D = I − J_P diag(au, av), L, U = −J_P diag(l, u)
+        d11, d12, d21, d22 = 1.0 - p11 * au[j], -p12 * av, -p12 * au[j], 1.0 - p22 * av
+        r1, r2 = -du[j], -dv[j]
+        if j > 0:
+            l11, l12, l21, l22 = -p11 * lu[j], -p12 * lv, -p12 * lu[j], -p22 * lv
+            # D ← D − L C_{j−1}, r ← r − L y_{j−1}, with C = D'⁻¹ U and y = D'⁻¹ r of the row before
+            c11, c12, c21, c22 = uppers[0, j - 1], uppers[1, j - 1], uppers[2, j - 1], uppers[3, j - 1]
+            d11 -= l11 * c11 + l12 * c21
+            d12 -= l11 * c12 + l12 * c22
+            d21 -= l21 * c11 + l22 * c21
+            d22 -= l21 * c12 + l22 * c22
+            r1 -= l11 * rhs[0, j - 1] + l12 * rhs[1, j - 1]
+            r2 -= l21 * rhs[0, j - 1] + l22 * rhs[1, j - 1]
+        scale = 1.0 / (d11 * d22 - d12 * d21)
+        i11, i12, i21, i22 = d22 * scale, -d12 * scale, -d21 * scale, d11 * scale
+        rhs[0, j], rhs[1, j] = i11 * r1 + i12 * r2, i21 * r1 + i22 * r2
+        if j < n - 1:
+            e11, e12, e21, e22 = -p11 * uu[j], -p12 * uv, -p12 * uu[j], -p22 * uv
+            uppers[0, j], uppers[1, j] = i11 * e11 + i12 * e21, i11 * e12 + i12 * e22
+            uppers[2, j], uppers[3, j] = i21 * e11 + i22 * e21, i21 * e12 + i22 * e22
+    du[n - 1], dv[n - 1] = rhs[0, n - 1], rhs[1, n - 1]
+    for j in range(n - 2, -1, -1):
+        du[j] = rhs[0, j] - (uppers[0, j] * du[j + 1] + uppers[1, j] * dv[j + 1])
+        dv[j] = rhs[1, j] - (uppers[2, j] * du[j + 1] + uppers[3, j] * dv[j + 1])
+
+
+@njit(cache=True, error_model="numpy")
+def _column_backward_euler(h, base, tau, params, walls, u, v, work, history, same_step):
+    """Backward Euler over τ of the column operator W (:mod:`.viscous`) for one column of frozen thicknesses h.
+
+    The velocities (u, v) are on entry the first guess and on return the solution of
+
+        U_j = P_j(Z_j(U)),  Z_j = U⁰_j + τ g sin ζ i + (τ/h_j) [σ_{j+1/2} − σ_{j−1/2}]/Δy,
+
+    U⁰ = ``base``, σ the cross-channel stresses (½ν H^{3/2} ∂_y ū, ν H^{3/2} ∂_y v̄) with the
+    wall traction (:func:`_wall_stress`) on the walls, and P_j the implicit friction update of
+    :mod:`.sources` over τ (which stops a cell exactly).  By Newton's method on
+    G(U) = U − P(Z(U)) (semismooth: P is piecewise smooth), the step halved while max |G| does
+    not fall; U is finally set to P(Z(U)), so a cell that friction holds is at rest exactly.
+    Returns the iterations taken, or −1, with max |G| of every iteration in ``history``, if
+    :data:`COLUMN_ITERATIONS` did not reach the tolerance of :data:`COLUMN_TOLERANCE`.
+    The rows INVERSE_H and FRICTION_A of ``work`` are the column's (:func:`_column_block`);
+    ``same_step``: the last call was for this column and τ, so its faces in ``work`` are reused.
+    """
+    n = h.size
+    damping = tau * params[G_NORMAL]
+    g_along, mu1, mu2, nu, dy, wall = params[G_ALONG], params[MU1], params[MU2], params[NU], params[DY], params[WALL:]
+    fu, fv, gu, gv = work[FACE_U], work[FACE_V], work[RESIDUAL_U, :n], work[RESIDUAL_V, :n]
+    step_u, step_v, trial_u, trial_v = work[STEP_U, :n], work[STEP_V, :n], work[TRIAL_U, :n], work[TRIAL_V, :n]
+    if not same_step:
+        _column_faces(h, tau, nu, dy, fu[: n + 1], fv[: n + 1])
+    scale = tau * g_along
+    stiffness = 0.0
+    for j in range(n):
+        scale = max(scale, abs(base[0, j]), abs(base[1, j]))
+        stiffness = max(stiffness, (fu[j] + fu[j + 1] + fv[j] + fv[j + 1]) * work[INVERSE_H, j])
+    tolerance = max(scale, _TINY) * max(COLUMN_TOLERANCE, 16.0 * np.finfo(np.float64).eps * stiffness)
+    _column_drive(h, base, u, v, tau, g_along, nu, dy, walls, wall, work)
+    residual = _column_residual(h, u, v, damping, mu1, mu2, work)
+    for iteration in range(COLUMN_ITERATIONS):
+        history[iteration] = residual
+        if residual <= tolerance:
+            for j in range(n):  # U ← P(Z(U)) = U − G: a held cell is at rest exactly
+                u[j] -= gu[j]
+                v[j] -= gv[j]
+            return iteration
+        step_u[:] = gu
+        step_v[:] = gv
+        _column_newton_step(h, damping, mu1, mu2, work, step_u, step_v)
+        fraction = 1.0
+        for _ in range(30):
+            for j in range(n):
+                wet = h[j] > DRY
+                trial_u[j] = u[j] + fraction * step_u[j] if wet else 0.0
+                trial_v[j] = v[j] + fraction * step_v[j] if wet else 0.0
+            _column_drive(h, base, trial_u, trial_v, tau, g_along, nu, dy, walls, wall, work)
+            trial = _column_residual(h, trial_u, trial_v, damping, mu1, mu2, work)
+            if trial < residual or math.isnan(residual):
+                break
+            fraction *= 0.5
+        residual = trial
+        u[:] = trial_u
+        v[:] = trial_v
+    history[COLUMN_ITERATIONS] = residual
+    return -1
+
+
+@njit(cache=True, error_model="numpy")
+def _column_step(h, start, tau, params, walls, new, work, history):
+    """W_τ of one column: the velocities ``start`` (2, n) after τ of the column operator, into ``new``.
+
+    By the two-stage SDIRK method of Alexander (1977), second order and L-stable (stiff
+    cross-channel modes are damped, not just bounded as by the implicit midpoint rule):
+
+        Y₁ = BE_{γτ}(U⁰),  W_τ U⁰ = BE_{γτ}(U⁰ + (1 − γ)/γ (Y₁ − U⁰)),  γ = 1 − 1/√2,
+
+    BE_τ :func:`_column_backward_euler`.  Where the result turns a cell's velocity against its
+    start or its first stage (friction that stops the cell within the step), the column takes
+    BE_τ(U⁰) instead, which stops it exactly and never reverses a velocity (as in :mod:`.sources`).
+    Returns 0, or −1 if a solve did not converge (its residuals in ``history``).
+    """
+    n = h.size
+    first, extrapolated = work[FIRST_STAGE : FIRST_STAGE + 2, :n], work[EXTRAPOLATED : EXTRAPOLATED + 2, :n]
+    u, v = new[0], new[1]
+    u[:] = start[0]
+    v[:] = start[1]
+    if _column_backward_euler(h, start, SDIRK_GAMMA * tau, params, walls, u, v, work, history, False) < 0:
+        return -1
+    weight = (1.0 - SDIRK_GAMMA) / SDIRK_GAMMA
+    for j in range(n):
+        first[0, j], first[1, j] = u[j], v[j]
+        extrapolated[0, j] = start[0, j] + weight * (u[j] - start[0, j])
+        extrapolated[1, j] = start[1, j] + weight * (v[j] - start[1, j])
+    if _column_backward_euler(h, extrapolated, SDIRK_GAMMA * tau, params, walls, u, v, work, history, True) < 0:
+        return -1
+    for j in range(n):
+        if start[0, j] * u[j] + start[1, j] * v[j] < 0.0 or first[0, j] * u[j] + first[1, j] * v[j] < 0.0:
+            u[:] = start[0]
+            v[:] = start[1]
+            return 0 if _column_backward_euler(h, start, tau, params, walls, u, v, work, history, False) >= 0 else -1
+    return 0
+
+
+@njit(cache=True, error_model="numpy")
+def _column_block(q, tau, params, walls, out, first, last, history):
+    """Columns ``first … last − 1`` of :func:`columns`; 0, or −1 at the first column that failed."""
+    ny = q.shape[1]
+    work = np.empty((COLUMN_WORK_ROWS, ny + 1))
+    h, start, new = np.empty(ny), np.empty((2, ny)), np.empty((2, ny))
+    speed_scale = params[SPEED_SCALE]
+    for i in range(first, last):
+        wet = False
+        for j in range(ny):
+            wet = wet or q[0, j, i] > DRY
+        if not wet:  # a dry column is at rest
+            for j in range(ny):
+                out[0, j, i], out[1, j, i], out[2, j, i] = q[0, j, i], 0.0, 0.0
+            continue
+        for j in range(ny):
+            h[j] = q[0, j, i]
+            inverse = 1.0 / h[j] if h[j] > DRY else 0.0
+            work[INVERSE_H, j] = inverse
+            work[FRICTION_A, j] = speed_scale * _three_halves(h[j]) if speed_scale != 0.0 else 0.0
+            start[0, j], start[1, j] = q[1, j, i] * inverse, q[2, j, i] * inverse
+        if _column_step(h, start, tau, params, walls, new, work, history) < 0:
+            return -1
+        for j in range(ny):
+            out[0, j, i] = h[j]
+            out[1, j, i] = h[j] * new[0, j]
+            out[2, j, i] = h[j] * new[1, j]
+    return 0
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def columns(q, tau, params, walls, out, history, threads):
+    """W_τ (:func:`_column_step`) of every column x = const of the two-dimensional state q into
+    ``out`` (h copied), blocks of columns in parallel; returns 0, or −1 if a column's solve did
+    not converge, with its residuals in ``history`` (length :data:`COLUMN_ITERATIONS` + 1).
+    """
+    bounds = _blocks(q.shape[2], threads)
+    if bounds.size == 2:
+        return _column_block(q, tau, params, walls, out, 0, bounds[1], history)
+    blocks = bounds.size - 1
+    statuses = np.zeros(blocks, dtype=np.int64)
+    histories = np.zeros((blocks, history.size))
+    for b in prange(blocks):
+        statuses[b] = _column_block(q, tau, params, walls, out, bounds[b], bounds[b + 1], histories[b])
+    for b in range(blocks):
+        if statuses[b] < 0:
+            history[:] = histories[b]
+            return -1
+    return 0
 
 
 PERIODIC, CLOSED, INFLOW = 0, 1, 2
@@ -702,11 +1041,28 @@ def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
 
 @njit(cache=True, error_model="numpy")
 def rate(
-    h, u, v, two_dimensional, g_normal, dx, dy, kind, nu, walls, wall, out, boundary_mass, speeds_x, speeds_y, threads
+    h,
+    u,
+    v,
+    two_dimensional,
+    g_normal,
+    dx,
+    dy,
+    kind,
+    nu,
+    walls,
+    wall,
+    implicit,
+    out,
+    boundary_mass,
+    speeds_x,
+    speeds_y,
+    threads,
 ):
     """R(q) into ``out`` (3, ny, nx) from the padded primitive fields: the flux sweeps, with the
     inflow face of an ``INFLOW`` x-boundary (:func:`inflow_face`), plus, if ν > 0, the viscous
-    stress; returns the largest x- and y-face speeds.
+    stress (without the column operator's terms if ``implicit``); returns the largest x- and
+    y-face speeds.
     """
     out[:] = 0.0
     row0 = GHOSTS if two_dimensional else 0
@@ -722,7 +1078,7 @@ def rate(
             h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out, threads
         )
         if two_dimensional:
-            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, out, threads)
+            viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, implicit, out, threads)
     return speeds_x.max(), speed_y
 
 
@@ -772,8 +1128,10 @@ def _face_powers(a, b, out):
 
 @njit(cache=True, error_model="numpy")
 def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last):
-    """(a_x, a_y, the worst Σ_faces H^{3/2}/(Δ² h)) over the interior rows ``first … last − 1`` of
-    :func:`time_step_rates`, the y-faces below them included, and the top wall face with the last row.
+    """(a_x, a_y, the worst Σ_faces H^{3/2}/(Δ² h), the same with Δ² = 2ΔxΔy on the y-faces) over the
+    interior rows ``first … last − 1`` of :func:`time_step_rates`, the y-faces below them included,
+    and the top wall face with the last row.  The last is the bound of the viscous stress left
+    explicit by the column operator (its along-channel and mixed terms, :mod:`.viscous`).
 
     Each row in passes over views indexed from 0 (module docstring): its faces' speeds
     (:func:`_face_speeds`) and H^{3/2} (:func:`_face_powers`) into work arrays, which the
@@ -783,12 +1141,13 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
     nyp, nxp = h.shape
     nx = nxp - 2 * g
     row0 = g if two_dimensional else 0
-    speed_x = speed_y = worst = 0.0
+    speed_x = speed_y = worst = worst_explicit_part = 0.0
     speeds = np.empty(nx + 1)
     sides = np.empty(nx + 1)  # H^{3/2} on the row's x-faces
     below = np.empty(nx)  # on the y-faces below the row (unused in one dimension)
     above = np.empty(nx)  # and above it
     ratios = np.empty(nx)
+    part_ratios = np.empty(nx)
     if nu > 0.0 and two_dimensional:
         _face_powers(h[row0 + first - 1, g : g + nx], h[row0 + first, g : g + nx], below)
     for row in range(row0 + first, row0 + last):
@@ -806,12 +1165,15 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
             if two_dimensional:
                 _face_powers(cells, h[row + 1, g : g + nx], above)
             for k in range(nx):
-                total = (sides[k] + sides[k + 1]) / dx**2
+                total = part = (sides[k] + sides[k + 1]) / dx**2
                 if two_dimensional:
                     total += (below[k] + above[k]) / dy**2
+                    part += (below[k] + above[k]) / (2.0 * dx * dy)
                 ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
+                part_ratios[k] = part / cells[k] if cells[k] > 0.0 else 0.0
             for k in range(nx):
                 worst = max(worst, ratios[k])
+                worst_explicit_part = max(worst_explicit_part, part_ratios[k])
             below, above = above, below
         if two_dimensional:
             last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row
@@ -823,38 +1185,41 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
                 )  # fmt: skip
                 for k in range(nx):
                     speed_y = max(speed_y, speeds[k])
-    return speed_x, speed_y, worst
+    return speed_x, speed_y, worst, worst_explicit_part
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def time_step_rates(h, u, v, two_dimensional, g_normal, dx, dy, nu, threads):
-    """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell) from the padded primitive fields.
+    """(a_x/Δx + a_y/Δy, Σ_faces ν H^{3/2}/(Δ² h) at its worst cell, and the same for the viscous
+    stress that the column operator leaves explicit) from the padded primitive fields.
 
     a_x bounds the one-sided speeds |ū| + √(g' h) of the reconstructed states on every x-face
     by :func:`_face_speed` of the face's two cells and their outer neighbours (an MP5 value
     may pass the two cell values by half a second difference, :mod:`.flux`); the larger of the
     two cells' |ū| + √(g' h) is not a bound, as a face state can pair one cell's ū with the
     other's h.  a_y likewise.  The second number is the viscous bound of
-    :func:`.viscous.viscous_time_step` (0 if ν = 0).  Blocks of rows in parallel
-    (:func:`_time_step_rows`).
+    :func:`.viscous.viscous_time_step` (0 if ν = 0), the third that of the explicit part alone
+    (:func:`_time_step_rows`; the second in one dimension).  Blocks of rows in parallel.
     """
     ny = h.shape[0] - 2 * GHOSTS if two_dimensional else h.shape[0]
     bounds = _blocks(ny, threads)
-    parts = np.empty((bounds.size - 1, 3))
+    parts = np.empty((bounds.size - 1, 4))
     if bounds.size == 2:
-        parts[0, 0], parts[0, 1], parts[0, 2] = _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, 0, ny)
+        parts[0, 0], parts[0, 1], parts[0, 2], parts[0, 3] = _time_step_rows(
+            h, u, v, two_dimensional, g_normal, nu, dx, dy, 0, ny
+        )
     else:
         for b in prange(bounds.size - 1):
-            parts[b, 0], parts[b, 1], parts[b, 2] = _time_step_rows(
+            parts[b, 0], parts[b, 1], parts[b, 2], parts[b, 3] = _time_step_rows(
                 h, u, v, two_dimensional, g_normal, nu, dx, dy, bounds[b], bounds[b + 1]
             )
     for b in range(1, bounds.size - 1):  # a loop, not parts.max(): in a parallel function that is a threaded reduction
-        for k in range(3):
+        for k in range(4):
             parts[0, k] = max(parts[0, k], parts[b, k])
     rate = parts[0, 0] / dx
     if two_dimensional:
         rate += parts[0, 1] / dy
-    return rate, nu * parts[0, 2]
+    return rate, nu * parts[0, 2], nu * parts[0, 3]
 
 
 SSP_RK43 = np.array([[1.0, 0.5], [1.0, 0.5], [1.0 / 3.0, 1.0 / 6.0], [1.0, 0.5]])
@@ -904,7 +1269,7 @@ def stage_times_and_weights(tableau):
     return times, a
 
 
-STEP_OK, STEP_COURANT, STEP_BAD = 0, 1, 2
+STEP_OK, STEP_COURANT, STEP_BAD, STEP_COLUMN = 0, 1, 2, 3
 """Outcomes of a step of :func:`integrate`."""
 
 NEGATIVE_ROUNDOFF = 1e-14
@@ -926,12 +1291,23 @@ NEGATIVE_ROUNDOFF = 1e-14
     AMPLITUDE,
     PERIOD,
     INFLOW_THICKNESS,
+    VISCOUS_STEPPING,
     WALL,
-) = range(15)
+) = range(16)
 """Positions in the ``params`` array of :func:`integrate`: g cos ζ, g sin ζ, μ₁, μ₂, the speed scale
 and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; the Courant number; the inflow
-q, forcing amplitude a and period T; the inflow thickness; from WALL on, the four numbers of the
-wall law of :func:`_wall_stress`."""
+q, forcing amplitude a and period T; the inflow thickness; how the viscous stress is stepped
+(:data:`VISCOUS_AUTO`, ``VISCOUS_EXPLICIT`` or ``VISCOUS_IMPLICIT``); from WALL on, the four
+numbers of the wall law of :func:`_wall_stress`."""
+
+VISCOUS_AUTO, VISCOUS_EXPLICIT, VISCOUS_IMPLICIT = 0, 1, 2
+"""The ``viscous_stepping`` of a run as :func:`stable_time_step` takes it: the column operator W
+(:func:`columns`) for each step where it lets Δt grow by more than :data:`AUTO_GAIN`, never, or
+always."""
+
+AUTO_GAIN = 2.0
+"""The growth of Δt for which ``auto`` takes the column operator: a step with it costs up to about
+this many explicit steps (measured 1.4–2.8 on the channel and box runs of :mod:`.viscous`)."""
 
 MAX_RETRIES = 10
 """Δt halvings before a step is given up."""
@@ -948,10 +1324,13 @@ def inflow_flux(params, t):
 
 @njit(cache=True, error_model="numpy")
 def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, ssp, h, u, v, threads):
-    """The time step of :mod:`.solver` for a tableau with SSP coefficient ``ssp``
-    (:func:`ssp_coefficient`): min(ssp cfl/r, 1/(r/ssp + 1/Δt_ν)), r = a_x/Δx + a_y/Δy, so each
-    forward-Euler stage, of Δt/ssp, is at most at the Courant number ``cfl``, and its Courant
-    number plus Δt/Δt_ν, with the whole Δt (the viscous limit is not stretched), is at most 1.
+    """(Δt, whether the step takes the column operator W) of :mod:`.solver` for a tableau with SSP
+    coefficient ``ssp`` (:func:`ssp_coefficient`).
+
+    Δt = min(ssp cfl/r, 1/(r/ssp + 1/Δt_ν)), r = a_x/Δx + a_y/Δy, so each forward-Euler stage, of
+    Δt/ssp, is at most at the Courant number ``cfl``, and its Courant number plus Δt/Δt_ν, with
+    the whole Δt (the viscous limit is not stretched), is at most 1; Δt_ν is the limit of the
+    whole viscous stress, or, with W, of the part it leaves explicit (:func:`time_step_rates`).
     """
     pad_primitive(
         q,
@@ -965,16 +1344,27 @@ def stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, 
         u,
         v,
     )
-    rate, viscous = time_step_rates(
+    rate, viscous, explicit_part = time_step_rates(
         h, u, v, two_dimensional, params[G_NORMAL], params[DX], params[DY], params[NU], threads
     )
-    combined = rate / ssp + viscous / VISCOUS_SAFETY
-    return min(ssp * params[CFL] / rate if rate > 0.0 else np.inf, 1.0 / combined if combined > 0.0 else np.inf)
+    courant = ssp * params[CFL] / rate if rate > 0.0 else np.inf
+    combined, combined_part = rate / ssp + viscous / VISCOUS_SAFETY, rate / ssp + explicit_part / VISCOUS_SAFETY
+    explicit = min(courant, 1.0 / combined if combined > 0.0 else np.inf)
+    implicit = min(courant, 1.0 / combined_part if combined_part > 0.0 else np.inf)
+    stepping = params[VISCOUS_STEPPING]
+    if stepping == VISCOUS_IMPLICIT or (stepping == VISCOUS_AUTO and implicit > AUTO_GAIN * explicit):
+        return implicit, True
+    return explicit, False
 
 
 @njit(cache=True, error_model="numpy")
-def _half_sources(q, dt, params, out, threads):
-    """S_{Δt/2} of the Strang splitting (:func:`sources` over half the step) with the step's numbers."""
+def _half_sources(q, dt, params, walls, implicit, out, history, threads):
+    """S_{Δt/2} of the Strang splitting (:func:`sources` over half the step) with the step's numbers,
+    or, if ``implicit``, the column operator W_{Δt/2} (:func:`columns`); 0, or −1 if a column's
+    solve failed.
+    """
+    if implicit:
+        return columns(q, 0.5 * dt, params, walls, out, history, threads)
     sources(
         q,
         0.5 * dt,
@@ -987,6 +1377,7 @@ def _half_sources(q, dt, params, out, threads):
         out,
         threads,
     )
+    return 0
 
 
 @njit(cache=True, error_model="numpy")
@@ -1024,10 +1415,12 @@ def _scratch(q):
 
 @njit(cache=True, error_model="numpy")
 def _step(
-    q, t, dt, kind, walls, two_dimensional, supercritical, params, tableau, stages, h, u, v, scratch, out, threads
-):
-    """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`) of q into ``out``: (outcome, volume in
-    through the x-boundaries during the step, per metre of width in one dimension).
+    q, t, dt, kind, walls, two_dimensional, supercritical, params, implicit, tableau, stages, h, u, v, scratch, out,
+    history, threads,
+):  # fmt: skip
+    """One step S_{Δt/2} H_Δt S_{Δt/2} (:mod:`.solver`), or, if ``implicit``, W_{Δt/2} H_Δt W_{Δt/2}
+    with the column operator (:mod:`.viscous`), of q into ``out``: (outcome, volume in through the
+    x-boundaries during the step, per metre of width in one dimension).
 
     ``stages`` is :func:`stage_times_and_weights` of ``tableau`` and ``scratch`` is
     :func:`_scratch`'s arrays, both reused from step to step.
@@ -1036,7 +1429,8 @@ def _step(
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
     dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
     times, final_weights = stages
-    _half_sources(q, dt, params, start, threads)
+    if _half_sources(q, dt, params, walls, implicit, start, history, threads) < 0:
+        return STEP_COLUMN, 0.0
     stage[...] = start
     inflow = 0.0
     for k in range(tableau.shape[0]):
@@ -1065,6 +1459,7 @@ def _step(
             params[NU],
             walls,
             params[WALL:],
+            implicit,
             dq,
             boundary_mass,
             speeds_x,
@@ -1079,7 +1474,8 @@ def _step(
             net += boundary_mass[0, j] - boundary_mass[1, j]
         inflow += final_weights[k] * net * dy
         _stage(stage, start, dq, c_k, dt_stage, threads)
-    _half_sources(stage, dt, params, out, threads)
+    if _half_sources(stage, dt, params, walls, implicit, out, history, threads) < 0:
+        return STEP_COLUMN, 0.0
     largest = 0.0
     for j in range(ny):
         for i in range(nx):
@@ -1098,12 +1494,15 @@ def _step(
 
 
 @njit(cache=True, error_model="numpy")
-def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritical, params, tableau, work, threads):
+def integrate(
+    q, t, target, max_steps, kind, walls, two_dimensional, supercritical, params, tableau, work, history, threads
+):
     """Advance q (in place) from t towards ``target`` by at most ``max_steps`` steps of the largest
     stable Δt (capped at the target), each retried with half Δt up to :data:`MAX_RETRIES` times.
 
     Returns (outcome, t reached, steps taken, inflow volume, last Δt).  On failure q is the
-    state before the failed step and ``work`` holds the last attempt's result.  ``threads``
+    state before the failed step and ``work`` holds the last attempt's result, or, if a column
+    solve failed (``STEP_COLUMN``), ``history`` its residuals (:func:`columns`).  ``threads``
     (at most numba's ``NUMBA_NUM_THREADS``) share the rows or columns of each parallel kernel
     (module docstring); with 1 no thread is started.  The result does not
     depend on it, to the bit: each cell's arithmetic is the same whichever thread does it.
@@ -1120,10 +1519,10 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
     inflow = 0.0
     dt = 0.0
     while target - t > 1e-12 * target and steps < max_steps:
-        dt = min(
-            stable_time_step(q, t, kind, walls, two_dimensional, supercritical, params, ssp, h, u, v, threads),
-            target - t,
+        dt, implicit = stable_time_step(
+            q, t, kind, walls, two_dimensional, supercritical, params, ssp, h, u, v, threads
         )
+        dt = min(dt, target - t)
         outcome = STEP_BAD
         volume = 0.0
         for _ in range(MAX_RETRIES + 1):
@@ -1136,6 +1535,7 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
                 two_dimensional,
                 supercritical,
                 params,
+                implicit,
                 tableau,
                 stages,
                 h,
@@ -1143,6 +1543,7 @@ def integrate(q, t, target, max_steps, kind, walls, two_dimensional, supercritic
                 v,
                 scratch,
                 work,
+                history,
                 threads,
             )
             if outcome == STEP_OK:
@@ -1210,6 +1611,7 @@ def _load() -> None:
                 params,
                 SSP_RK43,
                 np.empty_like(state),
+                np.empty(COLUMN_ITERATIONS + 1),
                 1,
             )
 

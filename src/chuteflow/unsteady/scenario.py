@@ -43,6 +43,11 @@ Schema (angles in degrees, lengths in m, times in s; ``[…]`` marks an optional
                                # ≤ 0.4 guarantees h ≥ 0
     [time_stepping]: ssp_rk43  # ssp_rk43 | ssp_rk3 | ssp_rk2: the Runge–Kutta step of the flux
                                # and viscous stress (chuteflow.unsteady.solver)
+    [viscous_stepping]: auto   # auto | explicit | implicit: implicit solves the cross-channel
+                               # viscous stress with gravity, basal friction and the wall
+                               # traction column by column, so that it does not limit Δt
+                               # (two-dimensional viscous runs); auto takes it for the steps
+                               # where that doubles Δt or more (chuteflow.unsteady.viscous)
 
 Numbers may be written as YAML 1.1 does not read them, ``5e-3`` or ``1e9`` (see
 :func:`~chuteflow.base.checks.number_as_written`).  A grid whose arrays would not fit in the available memory is refused
@@ -70,6 +75,8 @@ INITIAL_KINDS = ("uniform", "dam_break", "box")
 TIME_STEPPING = ("ssp_rk43", "ssp_rk3", "ssp_rk2")
 """The values of ``time_stepping``, the default first: the Runge–Kutta step of :mod:`.solver`
 (SSP-RK(4,3), SSP-RK3 or SSP-RK2)."""
+VISCOUS_STEPPING = ("auto", "explicit", "implicit")
+"""The values of ``viscous_stepping``, the default first (:mod:`.viscous`)."""
 MIN_CELLS = 4
 
 
@@ -149,6 +156,8 @@ class Scenario:
     cfl: float
     time_stepping: str
     """The Runge–Kutta step of :mod:`.solver`, one of :data:`TIME_STEPPING`."""
+    viscous_stepping: str
+    """How the cross-channel viscous stress is stepped, one of :data:`VISCOUS_STEPPING`."""
     mapping_json: str
     """The scenario as given (JSON), recorded in the output."""
 
@@ -344,7 +353,7 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         mapping,
         "",
         {"slope_deg", "domain", "initial", "end_time_s", "output_interval_s"},
-        {"material", "basal_friction", "viscous", "cfl", "time_stepping"},
+        {"material", "basal_friction", "viscous", "cfl", "time_stepping", "viscous_stepping"},
     )
     material = _material(mapping.get("material", {}) or {})
     slope = _number("slope_deg", mapping["slope_deg"], 0.0, 90.0)
@@ -384,6 +393,15 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
     interval = _number("output_interval_s", mapping["output_interval_s"], 0.0, end_time, high_open=False)
     cfl = _number("cfl", mapping.get("cfl", 0.4), 0.0, 1.0)
     time_stepping = _choice("time_stepping", mapping.get("time_stepping", TIME_STEPPING[0]), TIME_STEPPING)
+    viscous_stepping = _choice(
+        "viscous_stepping", mapping.get("viscous_stepping", VISCOUS_STEPPING[0]), VISCOUS_STEPPING
+    )
+    if viscous_stepping == "implicit" and not viscous:
+        raise _key_error("viscous_stepping", "'implicit' needs viscous: true (it steps the viscous stress)")
+    if viscous_stepping == "implicit" and not domain.two_dimensional:
+        raise _key_error(
+            "viscous_stepping", "'implicit' needs a two-dimensional domain (it steps the cross-channel stress)"
+        )
     return Scenario(
         slope_deg=slope,
         material=material,
@@ -395,6 +413,7 @@ def scenario_from_mapping(mapping: Mapping) -> Scenario:
         output_interval_s=interval,
         cfl=cfl,
         time_stepping=time_stepping,
+        viscous_stepping=viscous_stepping,
         mapping_json=json.dumps(mapping, sort_keys=True),
     )
 

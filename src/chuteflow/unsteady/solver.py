@@ -55,7 +55,12 @@ Time step
     The viscous limit is not stretched by C.  Where it binds (cells finer than about 0.7 mm),
     a longer step moves the Strang-split steady state next to a no-slip wall away from (4.17):
     on the 0.16 mm cells of the relaxation test, the wall cell's ū was 1.2e-3 ū₀ off with the
-    stretched limit, against 8.9e-4 without it and 7.6e-4 with SSP-RK3.
+    stretched limit, against 8.9e-4 without it and 7.6e-4 with SSP-RK3.  In two-dimensional
+    viscous runs, a step where the viscous limit would cut Δt by more than
+    ``kernels.AUTO_GAIN`` is instead W_{Δt/2} H_Δt W_{Δt/2}, W the column operator of
+    :mod:`chuteflow.unsteady.viscous` (gravity, friction, the cross-channel stress and the wall
+    traction, implicit), and Δt_ν is then the limit of the stress H keeps explicit
+    (``viscous_stepping`` of the scenario: ``auto``, ``explicit`` or ``implicit``).
     If a stage produces h < 0, a non-finite value, or speeds for which its forward-Euler step
     breaks the Courant condition (Courant number ≥ 1), the step is retried with half the Δt; after
     :data:`MAX_RETRIES` halvings the run stops with :class:`SolverFailure`, naming the
@@ -75,7 +80,13 @@ from chuteflow.unsteady import kernels, viscous
 from chuteflow.unsteady.boundaries import Boundaries, inflow_face, pad
 from chuteflow.unsteady.flux import flux_divergence
 from chuteflow.unsteady.grid import Grid, initial_state
-from chuteflow.unsteady.scenario import TIME_STEPPING, Scenario, load_scenario, scenario_from_mapping
+from chuteflow.unsteady.scenario import (
+    TIME_STEPPING,
+    VISCOUS_STEPPING,
+    Scenario,
+    load_scenario,
+    scenario_from_mapping,
+)
 from chuteflow.unsteady.sources import Sources
 from chuteflow.unsteady.wall_traction import WallTraction
 
@@ -92,6 +103,10 @@ NEGATIVE_ROUNDOFF = kernels.NEGATIVE_ROUNDOFF
 TABLEAUX = {name: getattr(kernels, name.upper()) for name in TIME_STEPPING}
 """The Runge–Kutta step of each ``time_stepping`` of :data:`.scenario.TIME_STEPPING`: the tableau
 of :mod:`.kernels` of that name (``ssp_rk3``: :data:`.kernels.SSP_RK3`), so the names have one home."""
+
+
+VISCOUS_CODES = {name: getattr(kernels, f"VISCOUS_{name.upper()}") for name in VISCOUS_STEPPING}
+"""The kernels' code of each ``viscous_stepping`` of :data:`.scenario.VISCOUS_STEPPING`."""
 
 
 class SolverFailure(RuntimeError):
@@ -111,6 +126,9 @@ class Model:
     cfl: float
     tableau: np.ndarray
     """The Runge–Kutta step of H_Δt (:data:`TABLEAUX`)."""
+    viscous_stepping: int = kernels.VISCOUS_AUTO
+    """``kernels.VISCOUS_AUTO``, ``VISCOUS_EXPLICIT`` or ``VISCOUS_IMPLICIT``: when the steps take the
+    column operator W (:data:`VISCOUS_CODES`)."""
 
     @classmethod
     def of(cls, scenario: Scenario) -> "Model":
@@ -148,7 +166,16 @@ class Model:
             speed_scale=speed_scale,
             wall_mu_g_over_2dy=walls.inviscid,
         )
-        return cls(grid, boundaries, sources, scenario.viscosity, walls, scenario.cfl, TABLEAUX[scenario.time_stepping])
+        return cls(
+            grid,
+            boundaries,
+            sources,
+            scenario.viscosity,
+            walls,
+            scenario.cfl,
+            TABLEAUX[scenario.time_stepping],
+            VISCOUS_CODES[scenario.viscous_stepping],
+        )
 
     def rate(self, q: np.ndarray, t: float) -> "Rate":
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
@@ -162,7 +189,17 @@ class Model:
         left, right = boundary_mass
         if self.nu:
             viscous.add_viscous_rate(
-                dq, h, u, v, self.nu, grid.dx, grid.dy, grid.two_dimensional, self.walls.kind, self.walls.law
+                dq,
+                h,
+                u,
+                v,
+                self.nu,
+                grid.dx,
+                grid.dy,
+                grid.two_dimensional,
+                self.walls.kind,
+                self.walls.law,
+                self.viscous_stepping == kernels.VISCOUS_IMPLICIT,
             )
         return Rate(dq, speed_x, speed_y, float((left.sum() - right.sum()) * grid.dy))
 
@@ -186,6 +223,7 @@ class Model:
                 bounds.inflow_amplitude,
                 bounds.inflow_period,
                 bounds.inflow_thickness,
+                float(self.viscous_stepping),
                 *self.walls.law,
             ]
         )
@@ -203,6 +241,7 @@ class Model:
         """
         bounds = self.boundaries
         work = np.empty_like(q)
+        history = np.zeros(kernels.COLUMN_ITERATIONS + 1)
         outcome, reached, steps, inflow, dt = kernels.integrate(
             q,
             t,
@@ -215,12 +254,17 @@ class Model:
             self.params,
             self.tableau,
             work,
+            history,
             threads,
         )
         if outcome != kernels.STEP_OK:
-            problem = (
-                "Courant condition broken in a stage" if outcome == kernels.STEP_COURANT else _bad_cell(work, self.grid)
-            )
+            if outcome == kernels.STEP_COURANT:
+                problem = "Courant condition broken in a stage"
+            elif outcome == kernels.STEP_COLUMN:
+                residuals = ", ".join(f"{r:.3g}" for r in history)
+                problem = f"the implicit column solve did not converge (max |residual| by iteration: {residuals})"
+            else:
+                problem = _bad_cell(work, self.grid)
             raise SolverFailure(
                 f"step {step_number + steps} at t = {reached:.6g} s: {problem} after {MAX_RETRIES} halvings of the "
                 f"time step (last dt = {dt:.3g} s)"

@@ -1,4 +1,4 @@
-r"""The depth-integrated viscous stress ν h^{3/2} D̄ of (3.1) in (3.8)–(3.9), and the wall traction.
+r"""The depth-integrated viscous stress ν h^{3/2} D̄ of (3.1) in (3.8)–(3.9), the wall traction, and the column operator.
 
 Divided by ρ, the stress has components
 
@@ -24,7 +24,7 @@ Sidewall traction (the tangential stress on y = 0, W)
     The stress on the wall faces is the wall traction of :mod:`.wall_traction` (no-slip (4.19),
     Coulomb (4.11) or the rate-dependent law), added to σ_xy there.
 
-Stability (explicit: the measured time-step limits show it is the cheaper choice)
+Stability of the explicit stress
     For uniform h the discrete operator acting on (ū, v̄) at the Fourier mode (θ_x, θ_y)
     is −νh^{1/2} times [[A + B/2, C], [C, A/2 + B]] with A = 4 sin²(θ_x/2)/Δx²,
     B = 4 sin²(θ_y/2)/Δy² and the cross term C² ≤ AB/4; its largest eigenvalue is at
@@ -40,12 +40,52 @@ Stability (explicit: the measured time-step limits show it is the cheaper choice
     benchmark Δt_ν = 19 ms against an advective limit of 2.6 ms (SSP-RK(4,3) at cfl 0.4;
     1.3 ms with SSP-RK3).  Δt_ν scales with Δ² and the advective limit with Δ, so the
     viscous term shortens the steps only on cells finer than about 0.7 mm (0.3 mm with
-    SSP-RK3); there an implicit solve would pay, elsewhere it would
-    cost a sparse system with h-dependent coefficients per stage for no longer step.
-    ``benchmarks/bench_unsteady.py`` reports both limits.  The term binds hardest in thin
-    flows across narrow channels: in that benchmark's relaxation study (h₀ = 1 mm, W = 10 mm,
-    Δx = 5 mm) the runs take 2.4, 4.5 and 8.8 times the steps of the advective limit on
-    0.31, 0.16 and 0.078 mm cells (measured 2026-12-24).
+    SSP-RK3), hardest in thin flows across narrow channels: in the relaxation study of
+    ``benchmarks/bench_unsteady.py`` (h₀ = 1 mm, W = 10 mm, Δx = 5 mm) explicit runs take
+    2.4, 4.5 and 8.8 times the steps of the advective limit on 0.31, 0.16 and 0.078 mm cells.
+
+The column operator (``viscous_stepping``)
+    There the cross-channel stress is solved implicitly, together with what it balances in a
+    steady channel flow: the step is W_{Δt/2} H_Δt W_{Δt/2} in place of S_{Δt/2} H_Δt S_{Δt/2}
+    (:mod:`.solver`), where W, for each column x = const with h frozen, advances
+
+    .. math::
+
+        \partial_t \bar{\mathbf u} = g\sin\zeta\,\mathbf i
+            - g\cos\zeta\,\mu_b\,\bar{\mathbf u}/|\bar{\mathbf u}|
+            + \frac1h\,\partial_y\big(\tfrac12\nu h^{3/2}\partial_y\bar u,\;
+              \nu h^{3/2}\partial_y\bar v\big)
+
+    with the wall traction (no-slip, Coulomb or the law μ_w(û)) on both walls, and H keeps the
+    flux, ∂_x σ_xx, ∂_x(½νh^{3/2}∂_x v̄) and the mixed derivatives explicit
+    (:func:`add_viscous_rate` with ``implicit``).  W is Alexander's two-stage SDIRK method
+    (second order and L-stable, so stiff cross-channel modes are damped), each stage a
+    backward-Euler solve U = P(Z(U)) of the column, P the friction update of :mod:`.sources`:
+    Newton's method on this semismooth system, with 2 × 2-block tridiagonal systems (ū and v̄
+    couple through the friction's direction), a halving line search, and a last P that stops
+    a held cell exactly (``kernels._column_backward_euler``; a solve that does not converge
+    raises :class:`~chuteflow.unsteady.solver.SolverFailure` with its residual history).
+    Where the result would turn a velocity, the column takes backward Euler over the whole
+    step, which never does.  An x-uniform steady state is a fixed point of W (and H leaves it
+    alone), so the relaxation to (4.17) has no splitting error left: the split explicit routes
+    tried before did not pass its test (``docs/theory.md``).  Δt is then the smaller of the
+    Courant step and the forward-Euler bound of the explicit part, with the y-faces counted at
+    Δ² = 2ΔxΔy (the Gershgorin radius of the mixed terms), which scales as Δy, not Δy².
+
+    ``viscous_stepping: auto`` (the default) takes W for each step where it lets Δt grow by
+    more than ``kernels.AUTO_GAIN`` = 2, since a step with W costs 1.4–2.8 explicit steps (two
+    W half steps of 3–4 column solves, about 200 ns per wet cell each on the shared machine);
+    ``explicit`` never, ``implicit`` always (two-dimensional viscous runs only).  On the
+    shipped grids of Figures X1–X4 ``auto`` steps explicitly, to the bit.  Where the limit
+    binds it pays (2026-12-24, ``machine_unit_s`` 1.73–1.76, CPU of ``simulate``).  X1's
+    channels relaxing for 0.2 s from plug flow between Coulomb walls of 3.3°: W = 15 mm on 128
+    cells across (0.12 mm) 1886 → 351 steps, 0.72 → 0.21 s; on 512 cells (0.03 mm)
+    28476 → 1394 steps, 42.0 → 3.0 s; W = 100 mm on 512 cells 877 → 262 steps, 1.21 → 0.59 s;
+    the velocities agree to 4e-9–2e-7 of the largest.  The relaxation to (4.17) on 0.078 mm
+    cells (h₀ = 1 mm, 0.6–0.7 s, W forced): 7164–8358 → 822–959 steps, 2.6–3.6 → 0.40–0.57 s,
+    with the same distance from (4.17) (3.0e-4 and 2.4e-4 of ū₀).  On square cells the
+    explicit x terms keep Δt near the old limit, and ``auto`` stays explicit (a box release on
+    0.5 mm cells: 1501 against 1951 steps, at 2.8 times the CPU per step).
 """
 
 import numpy as np
@@ -72,6 +112,7 @@ def add_viscous_rate(
     two_dimensional: bool,
     walls: int,
     wall_law: np.ndarray,
+    implicit: bool = False,
 ) -> None:
     """Add the viscous rates of (hū, hv̄) on the interior cells, from the ghost-padded h, ū, v̄, to ``rate[1:]``.
 
@@ -85,7 +126,7 @@ def add_viscous_rate(
     wall_sign = -1.0 if walls == kernels.WALL_NO_SLIP else 1.0
     kernels.viscous_x(h, u, v, g if two_dimensional else 0, g, nu, dx, dy, two_dimensional, wall_sign, rate, threads=1)
     if two_dimensional:
-        kernels.viscous_y(h, u, v, g, nu, dx, dy, walls, wall_law, rate, threads=1)
+        kernels.viscous_y(h, u, v, g, nu, dx, dy, walls, wall_law, implicit, rate, threads=1)
 
 
 def face_powers(h: np.ndarray, two_dimensional: bool) -> tuple[np.ndarray, np.ndarray | None]:

@@ -159,6 +159,27 @@ def test_solver_failure_names_where_and_when():
     assert abs(x - model.grid.x[30]) <= reach * model.grid.dx
 
 
+def test_a_column_solve_that_does_not_converge_fails_with_its_residuals():
+    scenario = scenario_from_mapping(
+        {
+            "slope_deg": 26.0,
+            "domain": {"length_m": 0.1, "cells_x": 8, "width_m": 0.02, "cells_y": 8, "walls": "no-slip"},
+            "initial": {"kind": "uniform", "thickness_m": 0.005},
+            "end_time_s": 1.0,
+            "output_interval_s": 1.0,
+            "viscous_stepping": "implicit",
+        }
+    )
+    model = Model.of(scenario)
+    q = initial_state(model.grid, scenario.initial)
+    q[1, 3, 4] = np.nan
+    expected = r"step 0 at t = 0 s: the implicit column solve did not converge"
+    with pytest.raises(SolverFailure, match=expected) as failure:
+        model.integrate(q, 0.0, 1.0, 1, 0)
+    residuals = re.search(r"by iteration: ([^)]*)\)", str(failure.value)).group(1).split(", ")
+    assert len(residuals) == kernels.COLUMN_ITERATIONS + 1 and all(r == "nan" for r in residuals)
+
+
 def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
     def failing(*_args, **_kwargs):
         raise SolverFailure("step 3 at t = 0.1 s: h = -1 m at x = 0.05 m")

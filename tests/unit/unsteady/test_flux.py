@@ -155,7 +155,7 @@ def test_forward_euler_at_courant_0_4_keeps_thickness_nonnegative(two_dimensiona
     for q in [*dry, *thin_and_thick_states(rng, ny, nx, two_dimensional, 400)]:
         padded = pad(q, bounds)
         rate, *_ = flux_divergence(*padded, dx, dy, two_dimensional, G_NORMAL)
-        speeds, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
+        speeds, _, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
         thickness = q[0] + 0.4 / speeds * rate[0]
         assert thickness.min() >= -4 * EPS * q[0].max()
 
@@ -302,5 +302,5 @@ def test_the_time_step_bounds_the_face_speeds_of_the_flux(two_dimensional):
     for q in states:
         padded = pad(q, bounds)
         _, speed_x, speed_y, _ = flux_divergence(*padded, dx, dy, two_dimensional, G_NORMAL)
-        rate, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
+        rate, _, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
         assert speed_x / dx + speed_y / dy <= rate * (1 + 4 * EPS)

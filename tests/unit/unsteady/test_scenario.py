@@ -181,3 +181,26 @@ def test_walls_are_the_one_wall_type():
     with pytest.raises(ValueError, match="rate-dependent wall law needs viscous: true"):
         inviscid = changed("domain.walls", {"static_deg": 3.0, "dynamic_deg": 12.0, "scale": 0.5})
         scenario_from_mapping({**inviscid, "viscous": False})
+
+
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        ({"viscous": False}, "needs viscous: true"),
+        ({"domain": {"length_m": 0.1, "cells_x": 8}}, "needs a two-dimensional domain"),
+    ],
+)
+def test_implicit_viscous_stepping_needs_a_viscous_two_dimensional_run(change, reason):
+    mapping = {
+        "slope_deg": 26.0,
+        "domain": {"length_m": 0.1, "cells_x": 8, "width_m": 0.02, "cells_y": 4, "walls": "frictionless"},
+        "initial": {"kind": "uniform", "thickness_m": 0.005},
+        "end_time_s": 0.1,
+        "output_interval_s": 0.1,
+        "viscous_stepping": "implicit",
+    }
+    assert scenario_from_mapping(mapping).viscous_stepping == "implicit"
+    with pytest.raises(ValueError, match=f"scenario key viscous_stepping: 'implicit' {reason}"):
+        scenario_from_mapping({**mapping, **change})
+    with pytest.raises(ValueError, match="viscous_stepping"):
+        scenario_from_mapping({**mapping, "viscous_stepping": "crank_nicolson"})

@@ -78,6 +78,7 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
         nu,
         walls,
         WALL_LAW,
+        False,
         rate,
         boundary_mass,
         speeds_x,
@@ -92,9 +93,19 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
     kernels.sources(q, 1e-3, 9.0, 4.0, 0.38, 0.64, 0.5, 2.0, sourced, threads)
     stage = rate.copy()
     kernels._stage(stage, q, rate, 0.25, 1e-3, threads)
-    return [rate, boundary_mass, speeds_x, np.array(speeds), np.array(steps), sourced, stage] + (
-        [speeds_y] if two_dimensional else []
-    )
+    results = [rate, boundary_mass, speeds_x, np.array(speeds), np.array(steps), sourced, stage]
+    if not two_dimensional:
+        return results
+    results.append(speeds_y)
+    if nu > 0.0:  # the column operator, Pouliquen friction, the walls' traction
+        params = np.zeros(kernels.WALL + 4)
+        names = ("G_NORMAL", "G_ALONG", "MU1", "MU2", "SPEED_SCALE", "DX", "DY", "NU")
+        params[[getattr(kernels, name) for name in names]] = [9.0, 4.0, 0.38, 0.64, 0.5, 0.01, 0.005, nu]
+        params[kernels.WALL :] = WALL_LAW
+        columns = np.empty_like(q)
+        status = kernels.columns(q, 1e-3, params, walls, columns, np.zeros(kernels.COLUMN_ITERATIONS + 1), threads)
+        results += [columns, np.array(status)]
+    return results
 
 
 @pytest.mark.parametrize(("ny", "nx"), [(4, 4), (5, 9), (7, 3), (13, 17), (2, 40), (450, 4)])
@@ -129,8 +140,10 @@ def test_a_one_dimensional_run_ignores_the_thread_count():
 
 
 @pytest.mark.skipif(config.NUMBA_NUM_THREADS < 2, reason="needs two of numba's threads")
-def test_the_frames_do_not_depend_on_the_thread_count():
-    runs = [simulate(scenario_from_mapping(CHANNEL), threads=n) for n in range(1, config.NUMBA_NUM_THREADS + 1)]
+@pytest.mark.parametrize("viscous_stepping", ["auto", "implicit"])
+def test_the_frames_do_not_depend_on_the_thread_count(viscous_stepping):
+    channel = {**CHANNEL, "viscous_stepping": viscous_stepping}
+    runs = [simulate(scenario_from_mapping(channel), threads=n) for n in range(1, config.NUMBA_NUM_THREADS + 1)]
     for run in runs[1:]:
         for name in "huv":
             assert np.array_equal(run[name].values, runs[0][name].values)

@@ -51,7 +51,7 @@ def test_each_stage_is_a_convex_combination_with_a_forward_euler_step(name):
     assert kernels.ssp_coefficient(tableau) == pytest.approx(SSP_COEFFICIENT[name], rel=1e-15)
 
 
-def uniform_model(viscous: bool, cells_y: int):
+def uniform_model(viscous: bool, cells_y: int, viscous_stepping: str = "explicit"):
     """A model and its state: uniform flow in a periodic channel, friction at the slope's angle
     (so no source changes the speeds), and the padded work arrays of ``kernels.integrate``.
     """
@@ -71,6 +71,7 @@ def uniform_model(viscous: bool, cells_y: int):
             "initial": {"kind": "uniform", "thickness_m": 0.005, "velocity_m_s": 0.5},
             "end_time_s": 0.1,
             "output_interval_s": 0.1,
+            "viscous_stepping": viscous_stepping if viscous else "auto",
         }
     )
     model = Model.of(scenario)
@@ -79,10 +80,31 @@ def uniform_model(viscous: bool, cells_y: int):
     return model, q, h, np.empty_like(h), np.empty_like(h)
 
 
-def time_step(model, q, h, u, v, ssp):
-    """kernels.stable_time_step of the model's state with SSP coefficient ``ssp``."""
+def time_step(model, q, h, u, v, ssp, implicit=False):
+    """Δt of kernels.stable_time_step for the model's state with SSP coefficient ``ssp``, which
+    takes the column operator if and only if ``implicit``.
+    """
     bounds = model.boundaries
-    return kernels.stable_time_step(q, 0.0, bounds.kind, model.walls.kind, True, False, model.params, ssp, h, u, v, 1)
+    dt, takes_columns = kernels.stable_time_step(
+        q, 0.0, bounds.kind, model.walls.kind, True, False, model.params, ssp, h, u, v, 1
+    )
+    assert takes_columns == implicit
+    return dt
+
+
+@pytest.mark.parametrize("cells_y", [4, 64])
+def test_auto_takes_the_column_operator_where_it_lets_the_step_grow_by_more_than_the_gain(cells_y):
+    """Scenario schema: on 2.5 mm cells across the viscous limit does not bind and ``auto`` steps
+    explicitly; on 0.16 mm cells it would cut the step 5.2-fold, and ``auto`` takes W and the
+    step ``implicit`` takes, within 3 % of the Courant step (the limit of the explicit x terms).
+    """
+    courant = time_step(*uniform_model(viscous=False, cells_y=cells_y), 2.0)
+    explicit = time_step(*uniform_model(True, cells_y, "explicit"), 2.0)
+    implicit = time_step(*uniform_model(True, cells_y, "implicit"), 2.0, implicit=True)
+    binds = implicit > kernels.AUTO_GAIN * explicit
+    assert binds == (cells_y == 64)
+    assert time_step(*uniform_model(True, cells_y, "auto"), 2.0, implicit=binds) == (implicit if binds else explicit)
+    assert 0.97 * courant < implicit <= courant
 
 
 def test_the_courant_limit_is_stretched_by_the_ssp_coefficient_and_the_viscous_limit_is_not():
@@ -112,8 +134,9 @@ def test_a_step_is_refused_once_a_stage_breaks_the_courant_condition(name):
     outcomes = []
     for dt in (0.98 * largest, 1.02 * largest):
         outcome, _ = kernels._step(
-            q, 0.0, dt, model.boundaries.kind, model.walls.kind, True, False, model.params, tableau,
-            kernels.stage_times_and_weights(tableau), h, u, v, kernels._scratch(q), np.empty_like(q), 1,
+            q, 0.0, dt, model.boundaries.kind, model.walls.kind, True, False, model.params, False, tableau,
+            kernels.stage_times_and_weights(tableau), h, u, v, kernels._scratch(q), np.empty_like(q),
+            np.empty(kernels.COLUMN_ITERATIONS + 1), 1,
         )  # fmt: skip
         outcomes.append(outcome)
     assert outcomes == [kernels.STEP_OK, kernels.STEP_COURANT]
