@@ -13,9 +13,11 @@ Prints, and writes to ``results/benchmarks/unsteady.json``:
   (a) the Coulomb dam break (L1 error of h; front position as the h = 1 % h₀ contour, and
       the summary's h > 1e-6 m front against the exact tip),
   (c) growth rates against the dispersion relation (unstable, stable, short wave),
-  (d) relaxation of a channel flow to (4.17) with no-slip and Coulomb walls, with the two
-      Δt limits of its initial plug flow and ``steps_over_advective``, the steps taken over
-      those of the advective limit alone: how much the explicit viscous term costs there.
+  (d) relaxation of a channel flow to (4.17) with no-slip and Coulomb walls, with the Δt
+      limits of its initial plug flow (advective, viscous, and viscous for the part the column
+      operator leaves explicit) and ``steps_over_advective``, the steps taken over those of the
+      advective limit alone: the default ``viscous_stepping: auto``, and with no-slip walls
+      also ``explicit``, which shows what the explicit viscous term costs there.
 
 ``--quick`` drops the finest grid of each study.
 """
@@ -96,18 +98,20 @@ def throughput(viscous: bool) -> dict:
 def time_step_limits(mapping: dict) -> dict:
     """The advective limit and the viscous limit Δt_ν on the initial state of ``mapping``, as the
     solver's time step takes them (:func:`.kernels.time_step_rates`): each forward-Euler stage at
-    the Courant number ``cfl``, and Δt_ν of :mod:`chuteflow.unsteady.viscous`.
+    the Courant number ``cfl``, Δt_ν of :mod:`chuteflow.unsteady.viscous`, and Δt_ν of the part
+    of the stress the column operator leaves explicit.
     """
     scenario = scenario_from_mapping(mapping)
     model = Model.of(scenario)
     grid = model.grid
     h, u, v = pad(initial_state(grid, scenario.initial), model.boundaries)
-    rate, viscous, _ = kernels.time_step_rates(
+    rate, viscous, explicit_part = kernels.time_step_rates(
         h, u, v, grid.two_dimensional, model.boundaries.g_normal, grid.dx, grid.dy, model.nu, 1
     )
     return {
         "advective_dt_s": kernels.ssp_coefficient(model.tableau) * model.cfl / rate,
         "viscous_dt_s": kernels.VISCOUS_SAFETY / viscous if viscous > 0.0 else math.inf,
+        "viscous_explicit_part_dt_s": kernels.VISCOUS_SAFETY / explicit_part if explicit_part > 0.0 else math.inf,
     }
 
 
@@ -191,7 +195,7 @@ def growth_study(thickness: float, wavelength: float, end: float, grids, viscous
     return rows
 
 
-def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
+def relaxation_study(zeta_w, grids, end: float, viscous_stepping: str = "auto") -> list[dict]:
     eps, h0 = 0.1, 0.001
     u0 = TABLE1.uniform_velocity_m_s(26.0, h0)
     steady = solve_depth_averaged(eps, 26.0, Wall.no_slip() if zeta_w is None else Wall.coulomb(zeta_w))
@@ -212,6 +216,7 @@ def relaxation_study(zeta_w, grids, end: float) -> list[dict]:
             "end_time_s": end,
             "output_interval_s": 0.1,
             "cfl": 0.45,
+            "viscous_stepping": viscous_stepping,
         }
         ds, seconds = timed(mapping)
         u_hat = ds["u"].values[:, :, 0] / u0
@@ -253,6 +258,7 @@ def main() -> None:
         "growth_short_wave_h5mm_lambda0.025m": growth_study(0.005, 0.025, 0.3, trim([48, 96, 192, 384])),
         "growth_short_wave_inviscid": growth_study(0.005, 0.025, 0.3, trim([48, 96, 192, 384]), viscous=False),
         "relaxation_no_slip": relaxation_study(None, trim([32, 64, 128]), 0.7),
+        "relaxation_no_slip_explicit": relaxation_study(None, trim([32, 64, 128]), 0.7, "explicit"),
         "relaxation_coulomb_slip": relaxation_study(star - 3.0, trim([32, 64, 128]), 0.8),
         "relaxation_coulomb_sticks": relaxation_study(star + 3.0, trim([32, 64, 128]), 0.7),
     }

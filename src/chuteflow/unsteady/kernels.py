@@ -1164,16 +1164,23 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
             _face_powers(hr[g - 1 : g + nx], hr[g : g + nx + 1], sides)
             if two_dimensional:
                 _face_powers(cells, h[row + 1, g : g + nx], above)
-            for k in range(nx):
-                total = part = (sides[k] + sides[k + 1]) / dx**2
-                if two_dimensional:
-                    total += (below[k] + above[k]) / dy**2
-                    part += (below[k] + above[k]) / (2.0 * dx * dy)
-                ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
-                part_ratios[k] = part / cells[k] if cells[k] > 0.0 else 0.0
-            for k in range(nx):
-                worst = max(worst, ratios[k])
-                worst_explicit_part = max(worst_explicit_part, part_ratios[k])
+            if two_dimensional:
+                for k in range(nx):
+                    along = (sides[k] + sides[k + 1]) / dx**2
+                    total = along + (below[k] + above[k]) / dy**2
+                    part = along + (below[k] + above[k]) / (2.0 * dx * dy)
+                    ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
+                    part_ratios[k] = part / cells[k] if cells[k] > 0.0 else 0.0
+                for k in range(nx):
+                    worst = max(worst, ratios[k])
+                    worst_explicit_part = max(worst_explicit_part, part_ratios[k])
+            else:
+                for k in range(nx):
+                    total = (sides[k] + sides[k + 1]) / dx**2
+                    ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
+                for k in range(nx):
+                    worst = max(worst, ratios[k])
+                worst_explicit_part = worst
             below, above = above, below
         if two_dimensional:
             last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row

@@ -121,6 +121,8 @@ def add_viscous_rate(
     The loops are the compiled
     :func:`.kernels.viscous_x` and :func:`.kernels.viscous_y` (the no-slip wall stress,
     σ_ns = ½ν h₁^{3/2}(9ū₁ − ū₂)/(3Δy), capped at ½ tan ζ_w g cos ζ h₁² for Coulomb walls).
+    With ``implicit``, the part a step with the column operator keeps explicit: without the
+    cross-channel normal derivatives and the wall traction (module docstring).
     """
     g = GHOSTS
     wall_sign = -1.0 if walls == kernels.WALL_NO_SLIP else 1.0

@@ -32,7 +32,8 @@ RUNS = textwrap.dedent(
     for walls in (3.3, "no-slip", "frictionless", {"static_deg": 10.0, "dynamic_deg": 20.0, "scale": 1.0}):
         chute["domain"]["walls"] = walls
         for threads in (1, 2):
-            simulate(chute, threads=threads)
+            for stepping in ("explicit", "implicit"):  # and the column operator
+                simulate({**chute, "viscous_stepping": stepping}, threads=threads)
     for path in sys.argv[1:]:
         scenario = yaml.safe_load(open(path))
         scenario["end_time_s"] = scenario["output_interval_s"] = min(scenario["end_time_s"], 0.05)
