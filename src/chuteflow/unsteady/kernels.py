@@ -667,7 +667,7 @@ def _wall_stress_slopes(h1, u1, u2, nu, dy, walls, wall):
     no_slip, bound = k * (9.0 * u1 - u2), 0.5 * mu_g * h1 * h1
     if abs(no_slip) <= bound:
         return 9.0 * k, -k
-    return math.copysign(0.5 * mu_slope * h1 * h1, no_slip), 0.0
+    return math.copysign(1.0, no_slip) * 0.5 * mu_slope * h1 * h1, 0.0  # mu_slope carries sgn ū₁
 
 
 @njit(cache=True, error_model="numpy")
@@ -826,13 +826,15 @@ def _column_backward_euler(h, base, tau, params, walls, u, v, work, history, sam
     tolerance = max(scale, _TINY) * max(COLUMN_TOLERANCE, 16.0 * np.finfo(np.float64).eps * stiffness)
     _column_drive(h, base, u, v, tau, g_along, nu, dy, walls, wall, work)
     residual = _column_residual(h, u, v, damping, mu1, mu2, work)
-    for iteration in range(COLUMN_ITERATIONS):
+    for iteration in range(COLUMN_ITERATIONS + 1):
         history[iteration] = residual
         if residual <= tolerance:
             for j in range(n):  # U ← P(Z(U)) = U − G: a held cell is at rest exactly
                 u[j] -= gu[j]
                 v[j] -= gv[j]
             return iteration
+        if iteration == COLUMN_ITERATIONS:
+            break
         step_u[:] = gu
         step_v[:] = gv
         _column_newton_step(h, damping, mu1, mu2, work, step_u, step_v)
@@ -850,7 +852,6 @@ def _column_backward_euler(h, base, tau, params, walls, u, v, work, history, sam
         residual = trial
         u[:] = trial_u
         v[:] = trial_v
-    history[COLUMN_ITERATIONS] = residual
     return -1
 
 
@@ -864,8 +865,10 @@ def _column_step(h, start, tau, params, walls, new, work, history):
         Y₁ = BE_{γτ}(U⁰),  W_τ U⁰ = BE_{γτ}(U⁰ + (1 − γ)/γ (Y₁ − U⁰)),  γ = 1 − 1/√2,
 
     BE_τ :func:`_column_backward_euler`.  Where the result turns a cell's velocity against its
-    start or its first stage (friction that stops the cell within the step), the column takes
-    BE_τ(U⁰) instead, which stops it exactly and never reverses a velocity (as in :mod:`.sources`).
+    start or its first stage, the column takes BE_τ(U⁰) instead, first order: that is where
+    friction stops a cell within the step, and the extrapolated second stage can carry it past
+    rest, which backward Euler, like the update of :mod:`.sources`, never does (it stops a held
+    cell exactly); rarely it is viscosity turning a slow cell, which then costs only the order.
     Returns 0, or −1 if a solve did not converge (its residuals in ``history``).
     """
     n = h.size
@@ -1313,8 +1316,9 @@ VISCOUS_AUTO, VISCOUS_EXPLICIT, VISCOUS_IMPLICIT = 0, 1, 2
 always."""
 
 AUTO_GAIN = 2.0
-"""The growth of Δt for which ``auto`` takes the column operator: a step with it costs up to about
-this many explicit steps (measured 1.4–2.8 on the channel and box runs of :mod:`.viscous`)."""
+"""How many times the explicit Δt the step with the column operator must be for ``auto`` to take
+it: such a step cost 1.4–2.8 explicit steps on the channel and box runs of :mod:`.viscous`, the
+lower figure in narrow channels, where auto's choice matters."""
 
 MAX_RETRIES = 10
 """Δt halvings before a step is given up."""

@@ -56,8 +56,8 @@ Time step
     a longer step moves the Strang-split steady state next to a no-slip wall away from (4.17):
     on the 0.16 mm cells of the relaxation test, the wall cell's ū was 1.2e-3 ū₀ off with the
     stretched limit, against 8.9e-4 without it and 7.6e-4 with SSP-RK3.  In two-dimensional
-    viscous runs, a step where the viscous limit would cut Δt by more than
-    ``kernels.AUTO_GAIN`` is instead W_{Δt/2} H_Δt W_{Δt/2}, W the column operator of
+    viscous runs, a step for which the column operator allows a Δt more than
+    ``kernels.AUTO_GAIN`` times the explicit one is instead W_{Δt/2} H_Δt W_{Δt/2}, W the column operator of
     :mod:`chuteflow.unsteady.viscous` (gravity, friction, the cross-channel stress and the wall
     traction, implicit), and Δt_ν is then the limit of the stress H keeps explicit
     (``viscous_stepping`` of the scenario: ``auto``, ``explicit`` or ``implicit``).
@@ -263,6 +263,8 @@ class Model:
             elif outcome == kernels.STEP_COLUMN:
                 residuals = ", ".join(f"{r:.3g}" for r in history)
                 problem = f"the implicit column solve did not converge (max |residual| by iteration: {residuals})"
+                if (bad := _bad_cell(q, self.grid)) is not None:
+                    problem += f", from a {bad}"
             else:
                 problem = _bad_cell(work, self.grid)
             raise SolverFailure(

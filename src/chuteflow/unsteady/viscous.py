@@ -65,8 +65,9 @@ The column operator (``viscous_stepping``)
     couple through the friction's direction), a halving line search, and a last P that stops
     a held cell exactly (``kernels._column_backward_euler``; a solve that does not converge
     raises :class:`~chuteflow.unsteady.solver.SolverFailure` with its residual history).
-    Where the result would turn a velocity, the column takes backward Euler over the whole
-    step, which never does.  An x-uniform steady state is a fixed point of W (and H leaves it
+    Where the result would turn a velocity (friction stopping a cell within the step, which
+    the extrapolated SDIRK stage can carry past rest), the column takes backward Euler over
+    the whole step, which stops a held cell exactly.  An x-uniform steady state is a fixed point of W (and H leaves it
     alone), so the relaxation to (4.17) has no splitting error left: the split explicit routes
     tried before did not pass its test (``docs/theory.md``).  Δt is then the smaller of the
     Courant step and the forward-Euler bound of the explicit part, with the y-faces counted at
@@ -74,7 +75,8 @@ The column operator (``viscous_stepping``)
 
     ``viscous_stepping: auto`` (the default) takes W for each step where it lets Δt grow by
     more than ``kernels.AUTO_GAIN`` = 2, since a step with W costs 1.4–2.8 explicit steps (two
-    W half steps of 3–4 column solves, about 200 ns per wet cell each on the shared machine);
+    W half steps, each two backward-Euler column solves of one or two Newton iterations: about
+    200 ns per wet cell and half step on the shared machine);
     ``explicit`` never, ``implicit`` always (two-dimensional viscous runs only).  On the
     shipped grids of Figures X1–X4 ``auto`` steps explicitly, to the bit.  Where the limit
     binds it pays (2026-12-24, ``machine_unit_s`` 1.73–1.76, CPU of ``simulate``).  X1's
