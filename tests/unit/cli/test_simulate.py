@@ -178,7 +178,8 @@ def test_a_column_solve_that_does_not_converge_fails_with_its_residuals():
         model.integrate(q, 0.0, 1.0, 1, 0)
     residuals = re.search(r"by iteration: ([^)]*)\)", str(failure.value)).group(1).split(", ")
     assert len(residuals) == kernels.COLUMN_ITERATIONS + 1 and all(r == "nan" for r in residuals)
-    assert f"), from a non-finite value at x = {model.grid.x[4]:.6g} m, y = {model.grid.y[3]:.6g} m" in str(failure.value)
+    cell = f"x = {model.grid.x[4]:.6g} m, y = {model.grid.y[3]:.6g} m"
+    assert f"), from a non-finite value at {cell}" in str(failure.value)
 
 
 def test_solver_failure_exits_1(tmp_path, capsys, monkeypatch):
