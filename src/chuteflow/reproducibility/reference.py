@@ -72,6 +72,16 @@ TOLERANCES: tuple[tuple[str, Tolerance], ...] = (
     ("abs_diff", Tolerance(1e-7)),
     # Iteration counts may change by one with the last bits of a residual.
     ("newton_iterations", Tolerance(2.0)),
+    # X5's fitted walls (chuteflow.studies.unification): scipy's least_squares stops once a step
+    # is shorter than xtol = 1e-8 times the norm of the parameter vector (ζ_w1 and ζ_w2 − ζ_w1 in
+    # degrees, ln S), at most 60 in the shipped fits, so a fitted angle is determined to about
+    # 6e-7 degrees: below that, where it stops follows the last bits of the finite-difference
+    # Jacobians (2.8e-9° between two machines with the same packages, 2026-12-24). The
+    # discrepancy it minimises keeps the default tolerance. The number of evaluations follows
+    # the same path of iterates (52 and 49 there), so its size is compared.
+    ("depth_averaged_*_deg", Tolerance(1e-6, 1e-7)),
+    ("full_*_deg", Tolerance(1e-6, 1e-7)),
+    ("evaluations", Tolerance(0.0, factor=1.5)),
     # Everything else: the solvers converge to ~1e-10; finite-element fields to their
     # linear-solver tolerance. 1e-7 relative catches any change of method or parameter.
     ("*", Tolerance(1e-9, 1e-7)),
