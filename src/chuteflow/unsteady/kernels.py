@@ -1317,7 +1317,7 @@ always."""
 
 AUTO_GAIN = 2.0
 """How many times the explicit Δt the step with the column operator must be for ``auto`` to take
-it: such a step cost 1.4–2.8 explicit steps on the channel and box runs of :mod:`.viscous`, the
+it: such a step cost 1.3–2.6 explicit steps on the channel and box runs of :mod:`.viscous`, the
 lower figure in narrow channels, where auto's choice matters."""
 
 MAX_RETRIES = 10

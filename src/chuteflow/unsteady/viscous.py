@@ -74,9 +74,11 @@ The column operator (``viscous_stepping``)
     Δ² = 2ΔxΔy (the Gershgorin radius of the mixed terms), which scales as Δy, not Δy².
 
     ``viscous_stepping: auto`` (the default) takes W for each step where it lets Δt grow by
-    more than ``kernels.AUTO_GAIN`` = 2, since a step with W costs 1.4–2.8 explicit steps (two
-    W half steps, each two backward-Euler column solves of one or two Newton iterations: about
-    200 ns per wet cell and half step on the shared machine);
+    more than ``kernels.AUTO_GAIN`` = 2, since a step with W costs 1.3–2.6 explicit steps (two
+    W half steps, each two backward-Euler column solves of one or two Newton iterations; per
+    step over the first 200 steps, 2026-12-24, ``machine_unit_s`` 1.51: 1.34 and 1.30 times the
+    explicit step on channels of 4 × 128 and 4 × 512 cells, 2.59 and 1.97 on box releases of
+    100 × 40 and 200 × 80 cells);
     ``explicit`` never, ``implicit`` always (two-dimensional viscous runs only).  On the
     shipped grids of Figures X1–X4 ``auto`` steps explicitly, to the bit.  Where the limit
     binds it pays (2026-12-24, ``machine_unit_s`` 1.73–1.76, CPU of ``simulate``).  X1's
