@@ -79,7 +79,10 @@ The column operator (``viscous_stepping``)
     step over the first 200 steps, 2026-12-24, ``machine_unit_s`` 1.51: 1.34 and 1.30 times the
     explicit step on channels of 4 × 128 and 4 × 512 cells, 2.59 and 1.97 on box releases of
     100 × 40 and 200 × 80 cells);
-    ``explicit`` never, ``implicit`` always (two-dimensional viscous runs only).  On the
+    ``explicit`` never, ``implicit`` always (two-dimensional viscous runs only).  Its columns
+    are shared between ``threads`` like the rows of the other sweeps, with the same frames to
+    the bit: a perturbed 16 × 512 channel (W = 15 mm, 0.1 s, 710 steps, all with W) took
+    1.8–2.1 s wall on two threads against 3.0–3.2 s on one (three interleaved pairs).  On the
     shipped grids of Figures X1–X4 ``auto`` steps explicitly, to the bit.  Where the limit
     binds it pays (2026-12-24, ``machine_unit_s`` 1.73–1.76, CPU of ``simulate``).  X1's
     channels relaxing for 0.2 s from plug flow between Coulomb walls of 3.3°: W = 15 mm on 128
