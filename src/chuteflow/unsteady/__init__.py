@@ -5,8 +5,9 @@
 a YAML file) and returns an ``xarray.Dataset``.  The modules, one job each: ``scenario`` (YAML
 → validated frozen dataclass), ``grid`` (cells and state), ``boundaries`` (ghost cells),
 ``flux`` (central-upwind transport), ``viscous`` (the stress (3.1), the wall traction
-(4.11), and the column operator that steps the cross-channel stress implicitly), ``sources`` (gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the time
-loop: Strang splitting of the sources around an SSP Runge–Kutta step), ``output`` (netCDF, Dataset, summary),
+(4.11), and the column operator that steps the cross-channel stress implicitly), ``sources``
+(gravity and implicit basal friction (2.4)–(2.6)), ``solver`` (the time loop: Strang splitting
+of the sources around an SSP Runge–Kutta step), ``output`` (netCDF, Dataset, summary),
 ``stability`` (the linear dispersion relation) and ``kernels`` (their compiled loops); the
 ``chuteflow simulate`` command is :mod:`chuteflow.cli.simulate`.
 
