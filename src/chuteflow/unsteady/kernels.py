@@ -414,22 +414,30 @@ def _face_power(a, b):
 
 
 @njit(cache=True, error_model="numpy")
-def _wall_stress(h1, u1, u2, nu, dy, walls, wall):
-    """σ_xy at a wall, outward sign (:mod:`.wall_traction`): the no-slip stress, capped for friction walls at
-    ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] − wall[0]) û/(wall[2] + û) with
-    û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has wall[0] = wall[1] = tan ζ_w g cos ζ).
+def _wall_traction(h1, u1, u2, nu, dy, walls, wall):
+    """(σ_xy at a wall, ∂σ/∂ū₁, ∂σ/∂ū₂), outward sign (:mod:`.wall_traction`): the no-slip stress,
+    capped for friction walls at ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] −
+    wall[0]) û/(wall[2] + û) with û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has
+    wall[0] = wall[1] = tan ζ_w g cos ζ).  The derivatives (the column operator's Jacobian) are
+    the no-slip stress's or, where the cap binds, the cap's, which depends on ū₁ through μ_w(û).
     """
     if walls == WALL_FRICTIONLESS:
-        return 0.0
+        return 0.0, 0.0, 0.0
     no_slip = nu * _three_halves(h1) * (9.0 * u1 - u2) / (6.0 * dy)
+    slope = nu * _three_halves(h1) / (6.0 * dy)
     if walls == WALL_NO_SLIP:
-        return no_slip
-    mu_g = wall[0]
+        return no_slip, 9.0 * slope, -slope
+    mu_g, mu_slope = wall[0], 0.0
     if wall[1] != wall[0] and h1 > DRY:
-        speed = abs(u1) / (wall[3] * _three_halves(h1))
+        scale = wall[3] * _three_halves(h1)
+        speed = abs(u1) / scale
         mu_g += (wall[1] - wall[0]) * speed / (wall[2] + speed)
+        mu_slope = math.copysign((wall[1] - wall[0]) * wall[2] / ((wall[2] + speed) ** 2 * scale), u1)
     bound = 0.5 * mu_g * h1 * h1
-    return min(max(no_slip, -bound), bound)
+    if abs(no_slip) <= bound:
+        return no_slip, 9.0 * slope, -slope
+    sign = math.copysign(1.0, no_slip)
+    return sign * bound, sign * 0.5 * mu_slope * h1 * h1, 0.0
 
 
 @njit(cache=True, error_model="numpy")
@@ -491,11 +499,11 @@ def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate,
         elif m == 0:  # the wall y = 0 beneath the first row
             u_next = u[high + 1, a:b]  # the second row in from the wall
             for k in range(width):
-                sigma_yx[k] = _wall_stress(h_high[k], u_high[k], u_next[k], nu, dy, walls, wall)
+                sigma_yx[k] = _wall_traction(h_high[k], u_high[k], u_next[k], nu, dy, walls, wall)[0]
         elif m == ny:  # the wall y = W above the last row
             u_next = u[low - 1, a:b]
             for k in range(width):
-                sigma_yx[k] = -_wall_stress(h_low[k], u_low[k], u_next[k], nu, dy, walls, wall)
+                sigma_yx[k] = -_wall_traction(h_low[k], u_low[k], u_next[k], nu, dy, walls, wall)[0]
         else:
             v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
             v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
@@ -649,28 +657,6 @@ COLUMN_WORK_ROWS = EXTRAPOLATED + 2
 
 
 @njit(cache=True, error_model="numpy")
-def _wall_stress_slopes(h1, u1, u2, nu, dy, walls, wall):
-    """(∂σ/∂ū₁, ∂σ/∂ū₂) of :func:`_wall_stress`: the no-slip stress's, or, where the cap binds,
-    the cap's (which depends on ū₁ through μ_w(û) alone).
-    """
-    if walls == WALL_FRICTIONLESS:
-        return 0.0, 0.0
-    k = nu * _three_halves(h1) / (6.0 * dy)
-    if walls == WALL_NO_SLIP:
-        return 9.0 * k, -k
-    mu_g, mu_slope = wall[0], 0.0
-    if wall[1] != wall[0] and h1 > DRY:
-        scale = wall[3] * _three_halves(h1)
-        speed = abs(u1) / scale
-        mu_g += (wall[1] - wall[0]) * speed / (wall[2] + speed)
-        mu_slope = math.copysign((wall[1] - wall[0]) * wall[2] / ((wall[2] + speed) ** 2 * scale), u1)
-    no_slip, bound = k * (9.0 * u1 - u2), 0.5 * mu_g * h1 * h1
-    if abs(no_slip) <= bound:
-        return 9.0 * k, -k
-    return math.copysign(1.0, no_slip) * 0.5 * mu_slope * h1 * h1, 0.0  # mu_slope carries sgn ū₁
-
-
-@njit(cache=True, error_model="numpy")
 def _column_faces(h, tau, nu, dy, fu, fv):
     """The face coefficients of :func:`_column_drive` for a step τ: τ νH^{3/2}/(2Δy²) of σ_yx and
     τ νH^{3/2}/Δy² of σ_yy on the interior faces 1 … n − 1 (face j between cells j − 1 and j),
@@ -699,8 +685,9 @@ def _column_drive(h, base, u, v, tau, g_along, nu, dy, walls, wall, work):
     inverse, fu, fv = work[INVERSE_H], work[FACE_U], work[FACE_V]
     zu, zv, au, lu, uu = work[DRIVE_U], work[DRIVE_V], work[SLOPE_U], work[LOWER_U], work[UPPER_U]
     wall_factor = tau / dy
-    low = wall_factor * _wall_stress(h[0], u[0], u[1], nu, dy, walls, wall)
-    high = -wall_factor * _wall_stress(h[n - 1], u[n - 1], u[n - 2], nu, dy, walls, wall)
+    low, low_1, low_2 = _wall_traction(h[0], u[0], u[1], nu, dy, walls, wall)
+    high, high_1, high_2 = _wall_traction(h[n - 1], u[n - 1], u[n - 2], nu, dy, walls, wall)
+    low, high = wall_factor * low, -wall_factor * high
     below_u, below_v = low, fv[0] * v[0]
     for j in range(n):
         if j < n - 1:
@@ -713,12 +700,10 @@ def _column_drive(h, base, u, v, tau, g_along, nu, dy, walls, wall, work):
         lu[j] = fu[j] * inverse[j]
         uu[j] = fu[j + 1] * inverse[j]
         below_u, below_v = above_u, above_v
-    slope_1, slope_2 = _wall_stress_slopes(h[0], u[0], u[1], nu, dy, walls, wall)
-    au[0] -= wall_factor * slope_1 * inverse[0]
-    uu[0] -= wall_factor * slope_2 * inverse[0]
-    slope_1, slope_2 = _wall_stress_slopes(h[n - 1], u[n - 1], u[n - 2], nu, dy, walls, wall)
-    au[n - 1] -= wall_factor * slope_1 * inverse[n - 1]
-    lu[n - 1] -= wall_factor * slope_2 * inverse[n - 1]
+    au[0] -= wall_factor * low_1 * inverse[0]
+    uu[0] -= wall_factor * low_2 * inverse[0]
+    au[n - 1] -= wall_factor * high_1 * inverse[n - 1]
+    lu[n - 1] -= wall_factor * high_2 * inverse[n - 1]
 
 
 @njit(cache=True, error_model="numpy")
@@ -802,7 +787,7 @@ def _column_backward_euler(h, base, tau, params, walls, u, v, work, history, sam
         U_j = P_j(Z_j(U)),  Z_j = U⁰_j + τ g sin ζ i + (τ/h_j) [σ_{j+1/2} − σ_{j−1/2}]/Δy,
 
     U⁰ = ``base``, σ the cross-channel stresses (½ν H^{3/2} ∂_y ū, ν H^{3/2} ∂_y v̄) with the
-    wall traction (:func:`_wall_stress`) on the walls, and P_j the implicit friction update of
+    wall traction (:func:`_wall_traction`) on the walls, and P_j the implicit friction update of
     :mod:`.sources` over τ (which stops a cell exactly).  By Newton's method on
     G(U) = U − P(Z(U)) (semismooth: P is piecewise smooth), the step halved while max |G| does
     not fall; U is finally set to P(Z(U)), so a cell that friction holds is at rest exactly.
@@ -1167,23 +1152,14 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
             _face_powers(hr[g - 1 : g + nx], hr[g : g + nx + 1], sides)
             if two_dimensional:
                 _face_powers(cells, h[row + 1, g : g + nx], above)
-            if two_dimensional:
-                for k in range(nx):
-                    along = (sides[k] + sides[k + 1]) / dx**2
-                    total = along + (below[k] + above[k]) / dy**2
-                    part = along + (below[k] + above[k]) / (2.0 * dx * dy)
-                    ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
-                    part_ratios[k] = part / cells[k] if cells[k] > 0.0 else 0.0
-                for k in range(nx):
-                    worst = max(worst, ratios[k])
-                    worst_explicit_part = max(worst_explicit_part, part_ratios[k])
-            else:
-                for k in range(nx):
-                    total = (sides[k] + sides[k + 1]) / dx**2
-                    ratios[k] = total / cells[k] if cells[k] > 0.0 else 0.0
-                for k in range(nx):
-                    worst = max(worst, ratios[k])
-                worst_explicit_part = worst
+            for k in range(nx):
+                along = (sides[k] + sides[k + 1]) / dx**2
+                across = below[k] + above[k] if two_dimensional else 0.0
+                ratios[k] = (along + across / dy**2) / cells[k] if cells[k] > 0.0 else 0.0
+                part_ratios[k] = (along + across / (2.0 * dx * dy)) / cells[k] if cells[k] > 0.0 else 0.0
+            for k in range(nx):
+                worst = max(worst, ratios[k])
+                worst_explicit_part = max(worst_explicit_part, part_ratios[k])
             below, above = above, below
         if two_dimensional:
             last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row
@@ -1308,7 +1284,7 @@ NEGATIVE_ROUNDOFF = 1e-14
 and the inviscid wall coefficient of :func:`sources`; Δx, Δy; ν; the Courant number; the inflow
 q, forcing amplitude a and period T; the inflow thickness; how the viscous stress is stepped
 (:data:`VISCOUS_AUTO`, ``VISCOUS_EXPLICIT`` or ``VISCOUS_IMPLICIT``); from WALL on, the four
-numbers of the wall law of :func:`_wall_stress`."""
+numbers of the wall law of :func:`_wall_traction`."""
 
 VISCOUS_AUTO, VISCOUS_EXPLICIT, VISCOUS_IMPLICIT = 0, 1, 2
 """The ``viscous_stepping`` of a run as :func:`stable_time_step` takes it: the column operator W

@@ -17,7 +17,7 @@ With the viscous term (:mod:`.viscous`)
     otherwise it slips with the full Coulomb traction, the discrete form of (4.14)–(4.15)
     and of its scaled form (4.20)–(4.21).  A steady ū(y), v̄ = 0, h = h₀ of the discrete
     scheme therefore solves a second-order finite-volume form of (4.17)–(4.21).
-    The compiled form is ``kernels._wall_stress``, called on the wall faces of
+    The compiled form is ``kernels._wall_traction``, called on the wall faces of
     :func:`.kernels.viscous_y`.
 
 Without it (inviscid runs, :mod:`.sources`)

@@ -13,7 +13,7 @@ from chuteflow.unsteady.solver import check_threads
 
 G = kernels.GHOSTS
 WALL_LAW = np.array([0.05, 0.2, 0.3, 1.5])
-"""A rate-dependent wall law (:func:`.kernels._wall_stress`): μ_w g cos ζ from 0.05 to 0.2."""
+"""A rate-dependent wall law (:func:`.kernels._wall_traction`): μ_w g cos ζ from 0.05 to 0.2."""
 
 CHANNEL = {
     "slope_deg": 26.0,
