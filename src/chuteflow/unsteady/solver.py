@@ -126,7 +126,7 @@ class Model:
     cfl: float
     tableau: np.ndarray
     """The Runge–Kutta step of H_Δt (:data:`TABLEAUX`)."""
-    viscous_stepping: int = kernels.VISCOUS_AUTO
+    viscous_stepping: int
     """``kernels.VISCOUS_AUTO``, ``VISCOUS_EXPLICIT`` or ``VISCOUS_IMPLICIT``: when the steps take the
     column operator W (:data:`VISCOUS_CODES`)."""
 
