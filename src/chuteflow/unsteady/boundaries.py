@@ -98,11 +98,11 @@ def pad(q: np.ndarray, bounds: Boundaries, t: float = 0.0) -> tuple[np.ndarray, 
     return h, u, v
 
 
-def inflow_face(h, u, v, dx: float, rate: np.ndarray, boundary_mass: np.ndarray, bounds: Boundaries) -> None:
+def inflow_face(h, u, dx: float, rate: np.ndarray, boundary_flux: np.ndarray, bounds: Boundaries) -> None:
     """Give the x = 0 face of an inflow boundary its physical flux (module docstring): corrects, in
-    place, the ``rate`` (3, ny, nx) and the x = 0 row of ``boundary_mass`` (2, ny) that
-    :func:`.flux.flux_divergence` computed from the same ghost-padded h, ū, v̄ (the compiled
+    place, the ``rate`` (3, ny, nx) and the x = 0 fluxes ``boundary_flux[:, 0]`` (3, 2, ny) that
+    :func:`.flux.flux_divergence` computed from the same ghost-padded h, ū (the compiled
     :func:`.kernels.inflow_face`).
     """
     row0 = GHOSTS if bounds.two_dimensional else 0
-    kernels.inflow_face(h, u, v, row0, GHOSTS, bounds.g_normal, dx, rate, boundary_mass)
+    kernels.inflow_face(h, u, row0, GHOSTS, bounds.g_normal, dx, rate, boundary_flux)

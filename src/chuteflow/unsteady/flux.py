@@ -106,20 +106,21 @@ def flux_divergence(
     central-upwind flux of its two reconstructed states; an inflow boundary then replaces that
     of its face (:func:`.boundaries.inflow_face`).
 
-    Returns (rate of q, max speed on x-faces, max speed on y-faces, volume flux per unit
-    width through the x = 0 and x = L faces per row, shape (2, ny)).
+    Returns (rate of q, max speed on x-faces, max speed on y-faces, the fluxes of (h, hū, hv̄)
+    through the x = 0 and x = L faces of each row, shape (3, 2, ny): the first component is the
+    volume flux per unit width).
     """
     g = GHOSTS
     ny = h.shape[0] - 2 * g if two_dimensional else h.shape[0]
     nx = h.shape[1] - 2 * g
     rate = np.zeros((3, ny, nx))
     speeds = np.empty(ny)
-    boundary_mass = np.empty((2, ny))
-    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, rate, speeds, boundary_mass, threads=1)
+    boundary_flux = np.empty((3, 2, ny))
+    kernels.x_sweep(h, u, v, g if two_dimensional else 0, g, g_normal, dx, rate, speeds, boundary_flux, threads=1)
     speed_x = float(speeds.max())
     speed_y = 0.0
     if two_dimensional:
         speeds = np.empty(ny + 1)
         kernels.y_sweep(h, u, v, g, g_normal, dy, rate, speeds, threads=1)
         speed_y = float(speeds.max())
-    return rate, speed_x, speed_y, boundary_mass
+    return rate, speed_x, speed_y, boundary_flux

@@ -224,10 +224,10 @@ LINE_CELLS = 2048
 
 
 @njit(cache=True, error_model="numpy")
-def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, last):
+def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, first, last):
     """Rows ``first … last − 1`` of :func:`x_sweep`: add −∂F/∂x to ``rate`` (3, ny, nx) from the
-    padded fields; per row, the largest x-face speed into ``speeds`` and the mass flux through
-    x = 0 and x = L into ``boundary_mass`` (2, ny).
+    padded fields; per row, the largest x-face speed into ``speeds`` and the fluxes of (h, hū, hv̄)
+    through x = 0 and x = L into ``boundary_flux`` (3, 2, ny).
 
     Rows ``row0 … row0 + ny − 1`` of the padded arrays are the interior rows.  In three passes
     without a dependence from one cell to the next, so that the compiler can vectorise each:
@@ -247,11 +247,11 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, first, la
         if j1 - j0 < rows:  # a last, shorter pass
             work = np.empty((10, (j1 - j0 - 1) * nxp + rate.shape[2] + 2))
         start = (row0 + j0) * nxp + ghosts - 1
-        _x_pass(h_line, u_line, v_line, start, nxp, g, 1.0 / dx, rate, speeds, boundary_mass, j0, j1, work)
+        _x_pass(h_line, u_line, v_line, start, nxp, g, 1.0 / dx, rate, speeds, boundary_flux, j0, j1, work)
 
 
 @njit(cache=True, error_model="numpy")
-def _x_pass(h, u, v, start, nxp, g, inverse_dx, rate, speeds, boundary_mass, j0, j1, work):
+def _x_pass(h, u, v, start, nxp, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, work):
     """Rows ``j0 … j1 − 1`` of :func:`_x_rows` in one pass along the padded fields as one line
     (h, u, v, ``reshape(-1)``) from its cell ``start``, the first row's padded cell ghosts − 1,
     to the last row's ghosts + nx: ``work[k]`` holds line cell ``start + k``, and row j's faces
@@ -267,7 +267,7 @@ def _x_pass(h, u, v, start, nxp, g, inverse_dx, rate, speeds, boundary_mass, j0,
             faces, cells = flux[c, row : row + nx + 1], rate[c, j]  # views from 0 (module docstring)
             for k in range(nx):
                 cells[k] += (faces[k] - faces[k + 1]) * inverse_dx
-        boundary_mass[0, j], boundary_mass[1, j] = flux[0, row], flux[0, row + nx]
+            boundary_flux[c, 0, j], boundary_flux[c, 1, j] = faces[0], faces[nx]
         speeds[j] = speed[row : row + nx + 1].max()
 
 
@@ -378,14 +378,14 @@ def _blocks(count, threads):
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, threads):
+def x_sweep(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, threads):
     """Add −∂F/∂x to ``rate`` (3, ny, nx) from the padded fields (:func:`_x_rows`), blocks of rows in parallel."""
     bounds = _blocks(rate.shape[1], threads)
     if bounds.size == 2:
-        _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, 0, bounds[1])
+        _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, 0, bounds[1])
         return
     for b in prange(bounds.size - 1):
-        _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_mass, bounds[b], bounds[b + 1])
+        _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -1004,27 +1004,20 @@ def pad_primitive(q, kind, two_dimensional, g_normal, flux, inflow_thickness, su
 
 
 @njit(cache=True, error_model="numpy")
-def inflow_face(h, u, v, row0, ghosts, g, dx, rate, boundary_mass):
+def inflow_face(h, u, row0, ghosts, g, dx, rate, boundary_flux):
     """Give the x = 0 face of an inflow boundary the physical flux F of the boundary state in the
     first ghost cell (h_b, ū_b = q/h_b, v̄ = 0; :mod:`.boundaries`) in place of the central-upwind
-    flux :func:`x_sweep` put there: its mass flux is then the imposed q exactly, whatever the
-    interior state.  Corrects ``rate`` of the first column and ``boundary_mass[0]``.
+    flux :func:`x_sweep` put there (``boundary_flux[:, 0]``): its mass flux is then the imposed q
+    exactly, whatever the interior state.  Corrects ``rate`` of the first column and
+    ``boundary_flux[:, 0]``.
     """
-    ny, nxp = rate.shape[1], h.shape[1]
     i = ghosts - 1
-    lower, upper = np.empty((3, 2)), np.empty((3, 2))
-    h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
-    for j in range(ny):
-        hr, ur = h[row0 + j], u[row0 + j]
-        _reconstruct_cells(h_line, u_line, v_line, (row0 + j) * nxp + i, 1, lower, upper)
-        mass, normal, tangential, _ = _central_upwind(
-            upper[0, 0], upper[1, 0], upper[2, 0], lower[0, 1], lower[1, 1], lower[2, 1], g
-        )
-        boundary = hr[i] * ur[i]
-        rate[0, j, 0] += (boundary - mass) / dx
-        rate[1, j, 0] += (boundary * ur[i] + 0.5 * g * hr[i] * hr[i] - normal) / dx
-        rate[2, j, 0] -= tangential / dx
-        boundary_mass[0, j] = boundary
+    for j in range(rate.shape[1]):
+        depth, speed = h[row0 + j, i], u[row0 + j, i]
+        boundary = (depth * speed, depth * speed * speed + 0.5 * g * depth * depth, 0.0)
+        for c in range(3):
+            rate[c, j, 0] += (boundary[c] - boundary_flux[c, 0, j]) / dx
+            boundary_flux[c, 0, j] = boundary[c]
 
 
 @njit(cache=True, error_model="numpy")
@@ -1042,7 +1035,7 @@ def rate(
     wall,
     implicit,
     out,
-    boundary_mass,
+    boundary_flux,
     speeds_x,
     speeds_y,
     threads,
@@ -1054,9 +1047,9 @@ def rate(
     """
     out[:] = 0.0
     row0 = GHOSTS if two_dimensional else 0
-    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, out, speeds_x, boundary_mass, threads)
+    x_sweep(h, u, v, row0, GHOSTS, g_normal, dx, out, speeds_x, boundary_flux, threads)
     if kind == INFLOW:
-        inflow_face(h, u, v, row0, GHOSTS, g_normal, dx, out, boundary_mass)
+        inflow_face(h, u, row0, GHOSTS, g_normal, dx, out, boundary_flux)
     speed_y = 0.0
     if two_dimensional:
         y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y, threads)
@@ -1393,11 +1386,11 @@ def _stage(stage, start, dq, c_k, dt_stage, threads):
 @njit(cache=True, error_model="numpy")
 def _scratch(q):
     """The work arrays of :func:`_step` for a state q (3, ny, nx): the stage's rate, the state after
-    the first half step of the sources, the stage, the boundary mass fluxes, the largest speeds on
+    the first half step of the sources, the stage, the x-boundary fluxes, the largest speeds on
     each row's x-faces and on each row of y-faces.
     """
     ny = q.shape[1]
-    return np.empty_like(q), np.empty_like(q), np.empty_like(q), np.empty((2, ny)), np.empty(ny), np.empty(ny + 1)
+    return np.empty_like(q), np.empty_like(q), np.empty_like(q), np.empty((3, 2, ny)), np.empty(ny), np.empty(ny + 1)
 
 
 @njit(cache=True, error_model="numpy")
@@ -1414,7 +1407,7 @@ def _step(
     """
     ny, nx = q.shape[1], q.shape[2]
     dx, dy, g_normal = params[DX], params[DY], params[G_NORMAL]
-    dq, start, stage, boundary_mass, speeds_x, speeds_y = scratch
+    dq, start, stage, boundary_flux, speeds_x, speeds_y = scratch
     times, final_weights = stages
     if _half_sources(q, dt, params, walls, implicit, start, history, threads) < 0:
         return STEP_COLUMN, 0.0
@@ -1448,7 +1441,7 @@ def _step(
             params[WALL:],
             implicit,
             dq,
-            boundary_mass,
+            boundary_flux,
             speeds_x,
             speeds_y,
             threads,
@@ -1458,7 +1451,7 @@ def _step(
             return STEP_COURANT, 0.0
         net = 0.0
         for j in range(ny):
-            net += boundary_mass[0, j] - boundary_mass[1, j]
+            net += boundary_flux[0, 0, j] - boundary_flux[0, 1, j]
         inflow += final_weights[k] * net * dy
         _stage(stage, start, dq, c_k, dt_stage, threads)
     if _half_sources(stage, dt, params, walls, implicit, out, history, threads) < 0:

@@ -181,12 +181,12 @@ class Model:
         """R(q) at time t, with the face speeds and the boundary fluxes (:class:`Rate`)."""
         grid = self.grid
         h, u, v = pad(q, self.boundaries, t)
-        dq, speed_x, speed_y, boundary_mass = flux_divergence(
+        dq, speed_x, speed_y, boundary_flux = flux_divergence(
             h, u, v, grid.dx, grid.dy, grid.two_dimensional, self.boundaries.g_normal
         )
         if self.boundaries.x_boundary == "inflow":
-            inflow_face(h, u, v, grid.dx, dq, boundary_mass, self.boundaries)
-        left, right = boundary_mass
+            inflow_face(h, u, grid.dx, dq, boundary_flux, self.boundaries)
+        left, right = boundary_flux[0]
         if self.nu:
             viscous.add_viscous_rate(
                 dq,

@@ -158,13 +158,16 @@ def test_the_inflow_face_carries_the_imposed_flux(two_dimensional, inflow_thickn
     bounds = Boundaries("inflow", two_dimensional, G_NORMAL, flux, inflow_thickness)
     assert bounds.inflow_supercritical == (inflow_thickness == 0.001)
     h, u, v = pad(q, bounds)
-    rate, _, _, mass = flux_divergence(h, u, v, dx, dx, two_dimensional, G_NORMAL)
+    rate, _, _, fluxes = flux_divergence(h, u, v, dx, dx, two_dimensional, G_NORMAL)
     central = rate.copy()
-    assert np.all(np.abs(mass[0] - flux) > 0.01 * flux)  # the central-upwind blend at x = 0
-    inflow_face(h, u, v, dx, rate, mass, bounds)
-    assert mass.shape == (2, ny)
-    np.testing.assert_allclose(mass[0], flux, rtol=EPS, atol=0)
-    np.testing.assert_allclose(mass[1], h0 * u0, rtol=4 * EPS, atol=0)
+    assert fluxes.shape == (3, 2, ny)
+    assert np.all(np.abs(fluxes[0, 0] - flux) > 0.01 * flux)  # the central-upwind blend at x = 0
+    inflow_face(h, u, dx, rate, fluxes, bounds)
+    h_b = h[G if two_dimensional else 0, G - 1]
+    np.testing.assert_allclose(fluxes[0, 0], flux, rtol=EPS, atol=0)
+    np.testing.assert_allclose(fluxes[1, 0], flux**2 / h_b + 0.5 * G_NORMAL * h_b**2, rtol=4 * EPS)
+    np.testing.assert_array_equal(fluxes[2, 0], 0.0)
+    np.testing.assert_allclose(fluxes[0, 1], h0 * u0, rtol=4 * EPS, atol=0)
     np.testing.assert_allclose(rate[0, :, 0], (flux - h0 * u0) / dx, rtol=1e-12)
     np.testing.assert_allclose(rate[0, :, -1], 0.0, atol=4 * EPS * np.abs(rate[0]).max())
     np.testing.assert_array_equal(rate[:, :, 1:], central[:, :, 1:])

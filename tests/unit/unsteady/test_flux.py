@@ -26,7 +26,7 @@ def state(h, u, v=None):
 
 
 def divergence(q, dx, dy, two_dimensional, x_boundary="periodic"):
-    """Flux_divergence of the padded q: (rate, speed_x, speed_y, mass flux at x = 0 and x = L (2, ny))."""
+    """Flux_divergence of the padded q: (rate, speed_x, speed_y, fluxes through x = 0 and x = L (3, 2, ny))."""
     h, u, v = pad(q, Boundaries(x_boundary, two_dimensional, G_NORMAL))
     return flux_divergence(h, u, v, dx, dy, two_dimensional, G_NORMAL)
 

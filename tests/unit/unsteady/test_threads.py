@@ -65,7 +65,7 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
     ny = h.shape[0] - 2 * G if two_dimensional else 1
     nx = h.shape[1] - 2 * G
     rate = np.empty((3, ny, nx))
-    boundary_mass, speeds_x, speeds_y = np.empty((2, ny)), np.empty(ny), np.empty(ny + 1)
+    boundary_flux, speeds_x, speeds_y = np.empty((3, 2, ny)), np.empty(ny), np.empty(ny + 1)
     speeds = kernels.rate(
         h,
         u,
@@ -80,7 +80,7 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
         WALL_LAW,
         False,
         rate,
-        boundary_mass,
+        boundary_flux,
         speeds_x,
         speeds_y,
         threads,
@@ -93,7 +93,7 @@ def block_results(h, u, v, two_dimensional, kind, walls, nu, threads):
     kernels.sources(q, 1e-3, 9.0, 4.0, 0.38, 0.64, 0.5, 2.0, sourced, threads)
     stage = rate.copy()
     kernels._stage(stage, q, rate, 0.25, 1e-3, threads)
-    results = [rate, boundary_mass, speeds_x, np.array(speeds), np.array(steps), sourced, stage]
+    results = [rate, boundary_flux, speeds_x, np.array(speeds), np.array(steps), sourced, stage]
     if not two_dimensional:
         return results
     results.append(speeds_y)
