@@ -120,27 +120,27 @@ forward-Euler stage to keep it h ≥ 0 at Courant number 1/2.5 = 0.4 (:mod:`.flu
 κ = 1/3 faces never sum to more."""
 
 
-@njit(cache=True, error_model="numpy")
-def _mp5_faces(a, b, c, d, e, lower, upper):
-    """MP5 (:func:`_mp5`) on the lower and upper faces of each cell c[k] of a line, between its
-    neighbours a[k], b[k] before it and d[k], e[k] after it.  A line of zeros (v̄ in one dimension,
-    or in a flow along x) has zero faces, which are set without the arithmetic.
+@njit(cache=True, error_model="numpy", inline="always")
+def _mp5_faces(a, b, c, d, e, lower, upper, count):
+    """MP5 (:func:`_mp5`) on the lower and upper faces of each cell c[k], k < ``count``, of a line,
+    between its neighbours a[k], b[k] before it and d[k], e[k] after it.  A line of zeros (v̄ in one
+    dimension, or in a flow along x) has zero faces, which are set without the arithmetic.
     """
-    for k in range(lower.size):
+    for k in range(count):
         if a[k] != 0.0 or b[k] != 0.0 or c[k] != 0.0 or d[k] != 0.0 or e[k] != 0.0:
             break
     else:
-        lower[:] = 0.0
-        upper[:] = 0.0
+        lower[:count] = 0.0
+        upper[:count] = 0.0
         return
-    for k in range(lower.size):
+    for k in range(count):
         lower[k], upper[k] = _mp5(a[k], b[k], c[k], d[k], e[k])
 
 
 @njit(cache=True, error_model="numpy")
-def _reconstruct_cells(h, n, t, start, step, lower, upper):
-    """The reconstructed (h, normal, tangential velocity) of the cells ``start … start + m − 1``,
-    m = ``lower.shape[1]``, of the padded fields as one line (C order: ``h.reshape(-1)``), on
+def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
+    """The reconstructed (h, normal, tangential velocity) of the cells ``start … start + w − 1``
+    of the padded fields as one line (C order: ``h.reshape(-1)``), on
     their lower faces (``lower[:, k]``, q_{i−1/2}^+) and upper faces (``upper[:, k]``,
     q_{i+1/2}^−), with stencils ``step`` cells apart: 1 along x (the row), a padded row along y
     (the column).  MP5 (:func:`_mp5`), and Koren's κ = 1/3 (:func:`_reconstruct`) for a cell
@@ -153,7 +153,6 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper):
     memory (:func:`_mp5_faces`) with no dependence from one cell to the next, which the compiler
     vectorises.
     """
-    w = lower.shape[1]
     for p, q in ((0, h), (1, n), (2, t)):
         _mp5_faces(
             q[start - 2 * step : start - 2 * step + w],
@@ -163,6 +162,7 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper):
             q[start + 2 * step : start + 2 * step + w],
             lower[p],
             upper[p],
+            w,
         )
     h_before, h_cell, h_after = (
         h[start - step : start - step + w],
@@ -241,34 +241,35 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, first, la
     nxp = h.shape[1]
     rows = min(max(1, LINE_CELLS // nxp), last - first)
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
-    work = np.empty((10, (rows - 1) * nxp + rate.shape[2] + 2))
+    work = np.empty((10, rows, nxp))
     for j0 in range(first, last, rows):
-        j1 = min(j0 + rows, last)
-        if j1 - j0 < rows:  # a last, shorter pass
-            work = np.empty((10, (j1 - j0 - 1) * nxp + rate.shape[2] + 2))
         start = (row0 + j0) * nxp + ghosts - 1
-        _x_pass(h_line, u_line, v_line, start, nxp, g, 1.0 / dx, rate, speeds, boundary_flux, j0, j1, work)
+        _x_pass(h_line, u_line, v_line, start, g, 1.0 / dx, rate, speeds, boundary_flux, j0, min(j0 + rows, last), work)
 
 
 @njit(cache=True, error_model="numpy")
-def _x_pass(h, u, v, start, nxp, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, work):
+def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, work):
     """Rows ``j0 … j1 − 1`` of :func:`_x_rows` in one pass along the padded fields as one line
     (h, u, v, ``reshape(-1)``) from its cell ``start``, the first row's padded cell ghosts − 1,
-    to the last row's ghosts + nx: ``work[k]`` holds line cell ``start + k``, and row j's faces
-    are those of cells ``(j − j0) nxp`` to ``(j − j0) nxp + nx + 1``.
+    to the last row's ghosts + nx.  ``work`` (10, rows, nxp) holds the line row by row:
+    ``work[:, r, k]`` is line cell ``start + r nxp + k``, with its lower and upper faces in
+    rows 0–2 and 3–5 of ``work`` and the flux and largest speed of its upper face, row j0 + r's
+    face k, in rows 6–8 and 9.  The passes take the line as ``work.reshape(10, -1)``; each row's
+    rates read ``work[c, r, k]``, which the compiler vectorises as it does a view from 0 (module
+    docstring), without the view's reference count, which costs more than a short row.
     """
-    nx = rate.shape[2]
-    lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
-    _reconstruct_cells(h, u, v, start, 1, lower, upper)
-    _face_fluxes(upper, 0, lower, 1, g, flux, 0, speed, 0, speed.size - 1)  # face k: cells start + k, + k + 1
+    nx, nxp = rate.shape[2], work.shape[2]
+    count = (j1 - j0 - 1) * nxp + nx + 2
+    line = work.reshape(10, -1)
+    _reconstruct_cells(h, u, v, start, 1, line[0:3], line[3:6], count)
+    _face_fluxes(line[3:6], 0, line[0:3], 1, g, line[6:9], 0, line[9], 0, count - 1)  # face k: cells k, k + 1
     for j in range(j0, j1):
-        row = (j - j0) * nxp
+        r = j - j0
         for c in range(3):
-            faces, cells = flux[c, row : row + nx + 1], rate[c, j]  # views from 0 (module docstring)
             for k in range(nx):
-                cells[k] += (faces[k] - faces[k + 1]) * inverse_dx
-            boundary_flux[c, 0, j], boundary_flux[c, 1, j] = faces[0], faces[nx]
-        speeds[j] = speed[row : row + nx + 1].max()
+                rate[c, j, k] += (work[6 + c, r, k] - work[6 + c, r, k + 1]) * inverse_dx
+            boundary_flux[c, 0, j], boundary_flux[c, 1, j] = work[6 + c, r, 0], work[6 + c, r, nx]
+        speeds[j] = _largest(work, 9, r, nx + 1)
 
 
 @njit(cache=True, error_model="numpy")
@@ -289,50 +290,53 @@ def _y_rows(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     line = (h.reshape(-1), v.reshape(-1), u.reshape(-1))
     inverse_dy = 1.0 / dy
     rows = min(max(1, LINE_CELLS // nxp), last - first)
-    buffers = (np.empty((10, (rows - 1) * nxp + nx)), np.empty((10, (rows - 1) * nxp + nx)))
-    previous = np.empty((10, nx))  # a pass's work (_y_pass), here for the row beneath the first
-    _reconstruct_cells(*line, (ghosts - 1 + first) * nxp + ghosts, nxp, previous[0:3], previous[3:6])
-    offset = 0  # where the last row of ``previous`` begins
+    buffers = (np.empty((10, rows, nxp)), np.empty((10, rows, nxp)))
+    previous = np.empty((10, 1, nxp))  # a pass's work (_y_pass), here for the row beneath the first
+    outer = previous.reshape(10, -1)
+    _reconstruct_cells(*line, (ghosts - 1 + first) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx)
+    beneath = 0  # the row of ``previous`` beneath the next pass
     for index, c0 in enumerate(range(first, last, rows)):
         c1 = min(c0 + rows, last)
-        current = buffers[index % 2] if c1 - c0 == rows else np.empty((10, (c1 - c0 - 1) * nxp + nx))
+        current = buffers[index % 2]
         _y_pass(
-            line, (ghosts + c0) * nxp + ghosts, nxp, g, inverse_dy, rate, speeds, c0, first, current, previous, offset
+            line, (ghosts + c0) * nxp + ghosts, g, inverse_dy, rate, speeds, c0, c1, first, current, previous, beneath
         )
-        previous, offset = current, current.shape[1] - nx
-    top = np.empty((10, nx))  # the row above the last: its lower faces
-    _reconstruct_cells(*line, (ghosts + last) * nxp + ghosts, nxp, top[0:3], top[3:6])
-    _face_fluxes(previous[3:6], offset, top[0:3], 0, g, top[6:9], 0, top[9], 0, nx)
+        previous, beneath = current, c1 - c0 - 1
+    top = np.empty((10, 1, nxp))  # the row above the last: its lower faces
+    outer = top.reshape(10, -1)
+    _reconstruct_cells(*line, (ghosts + last) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx)
+    _face_fluxes(previous.reshape(10, -1)[3:6], beneath * nxp, outer[0:3], 0, g, outer[6:9], 0, outer[9], 0, nx)
     if last == rate.shape[1]:
-        speeds[last] = top[9].max()
-    _cell_row_rates(previous[6:9], offset, top[6:9], 0, inverse_dy, rate, last - 1)
+        speeds[last] = _largest(top, 9, 0, nx)
+    _cell_row_rates(previous, beneath, top, 0, inverse_dy, rate, last - 1)
 
 
 @njit(cache=True, error_model="numpy")
-def _y_pass(line, start, nxp, g, inverse_dy, rate, speeds, c0, first, work, previous, offset):
-    """The rows from ``c0`` of :func:`_y_rows` in one pass along ``line`` (the padded h, normal and
-    tangential velocity, ``reshape(-1)``) from its cell ``start``, the first row's first
+def _y_pass(line, start, g, inverse_dy, rate, speeds, c0, c1, first, work, previous, beneath):
+    """Rows ``c0 … c1 − 1`` of :func:`_y_rows` in one pass along ``line`` (the padded h, normal
+    and tangential velocity, ``reshape(-1)``) from its cell ``start``, the first row's first
     interior cell, to the last row's last (the ghost cells between rows are swept too and left
-    unused): cell k of the pass has its lower and upper faces in ``work[0:3, k]`` and
-    ``work[3:6, k]``, and the flux and largest speed of its face below in ``work[6:9, k]`` and
-    ``work[9, k]``.  The row beneath the pass is that of ``previous`` (the last pass's work)
-    from its column ``offset``.
+    unused).  ``work`` (10, rows, nxp) holds the pass row by row, as :func:`_x_pass`'s does:
+    ``work[:, r, k]`` is row c0 + r's cell k, with its lower and upper faces in rows 0–2 and
+    3–5 and the flux and largest speed of its face below in rows 6–8 and 9.  The row beneath
+    the pass is row ``beneath`` of ``previous`` (the last pass's work).
     """
-    nx, width = rate.shape[2], work.shape[1]
-    lower, upper, flux, speed = work[0:3], work[3:6], work[6:9], work[9]
-    _reconstruct_cells(*line, start, nxp, lower, upper)
-    _face_fluxes(previous[3:6], offset, lower, 0, g, flux, 0, speed, 0, nx)
-    _face_fluxes(upper, 0, lower, nxp, g, flux, nxp, speed, nxp, width - nxp)
-    for r in range((width - nx) // nxp + 1):
-        m = c0 + r
-        speeds[m] = speed[r * nxp : r * nxp + nx].max()
+    nx, nxp = rate.shape[2], work.shape[2]
+    count = (c1 - c0 - 1) * nxp + nx
+    faces, below = work.reshape(10, -1), previous.reshape(10, -1)
+    _reconstruct_cells(*line, start, nxp, faces[0:3], faces[3:6], count)
+    _face_fluxes(below[3:6], beneath * nxp, faces[0:3], 0, g, faces[6:9], 0, faces[9], 0, nx)
+    _face_fluxes(faces[3:6], 0, faces[0:3], nxp, g, faces[6:9], nxp, faces[9], nxp, count - nxp)
+    for m in range(c0, c1):
+        r = m - c0
+        speeds[m] = _largest(work, 9, r, nx)
         if m > first and r == 0:
-            _cell_row_rates(previous[6:9], offset, flux, 0, inverse_dy, rate, m - 1)
+            _cell_row_rates(previous, beneath, work, 0, inverse_dy, rate, m - 1)
         elif m > first:
-            _cell_row_rates(flux, (r - 1) * nxp, flux, r * nxp, inverse_dy, rate, m - 1)
+            _cell_row_rates(work, r - 1, work, r, inverse_dy, rate, m - 1)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _face_fluxes(below, b, above, a, g, flux, f, speed, s, count):
     """The central-upwind flux and largest |speed| (:func:`_central_upwind`) of the faces
     k = 0 … ``count`` − 1 between the reconstructed states ``below[:, b + k]`` beneath them and
@@ -352,13 +356,21 @@ def _face_fluxes(below, b, above, a, g, flux, f, speed, s, count):
 @njit(cache=True, error_model="numpy")
 def _cell_row_rates(low, lo, high, hi, inverse_dy, rate, j):
     """Add (G_{j−1/2} − G_{j+1/2})/Δy to row j of ``rate``: the fluxes of (h, hv̄, hū) on its faces
-    beneath, ``low[:, lo …]``, and above, ``high[:, hi …]``, to (h, hū, hv̄).
+    beneath, row ``lo`` of the work array ``low`` (:func:`_y_pass`), and above, row ``hi`` of
+    ``high``, to (h, hū, hv̄).
     """
-    nx = rate.shape[2]
     for c, component in ((0, 0), (1, 2), (2, 1)):
-        below, above, row = low[c, lo : lo + nx], high[c, hi : hi + nx], rate[component, j]
-        for i in range(nx):
-            row[i] += (below[i] - above[i]) * inverse_dy
+        for i in range(rate.shape[2]):
+            rate[component, j, i] += (low[6 + c, lo, i] - high[6 + c, hi, i]) * inverse_dy
+
+
+@njit(cache=True, error_model="numpy")
+def _largest(work, component, r, count):
+    """max(work[component, r, :count]) of a work array of :func:`_x_pass` or :func:`_y_pass`."""
+    largest = work[component, r, 0]
+    for k in range(1, count):
+        largest = max(largest, work[component, r, k])
+    return largest
 
 
 @njit(cache=True, error_model="numpy")
@@ -413,7 +425,7 @@ def _face_power(a, b):
     return _three_halves(2.0 * a * b / max(a + b, _TINY))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _wall_traction(h1, u1, u2, nu, dy, walls, wall):
     """(σ_xy at a wall, ∂σ/∂ū₁, ∂σ/∂ū₂), outward sign (:mod:`.wall_traction`): the no-slip stress,
     capped for friction walls at ½ μ_w(û) g cos ζ h₁², μ_w(û) g cos ζ = wall[0] + (wall[1] −
@@ -442,80 +454,100 @@ def _wall_traction(h1, u1, u2, nu, dy, walls, wall):
 
 @njit(cache=True, error_model="numpy")
 def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, first, last):
-    """Rows ``first … last − 1`` of :func:`viscous_x`."""
-    nx = rate.shape[2]
-    nyp = h.shape[0]
+    """Rows ``first … last − 1`` of :func:`viscous_x`.
+
+    The x-faces of all the rows in one pass along the padded fields as one line, as
+    :func:`_viscous_y_rows` takes the y-faces: face k of the line lies between line cells
+    ``start + k`` and ``start + k + 1``, and row j's faces are ``(j − first) nxp … + nx``.  The
+    pass takes the ghost rows beyond the walls as they are (``wall_sign`` = 1); with no-slip walls
+    the faces of the rows next to a wall are then taken again with their ghost velocities reversed.
+    """
+    nx, nxp, nyp = rate.shape[2], h.shape[1], h.shape[0]
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
-    a, b = ghosts - 1, ghosts + nx + 1  # the padded columns of the row's faces' two cells
-    for j in range(first, last):
-        row = row0 + j
-        up, down = (row + 1, row - 1) if two_dimensional else (row, row)  # one row in 1-D, where they go unused
-        s_up = wall_sign if up >= nyp - ghosts else 1.0
-        s_down = wall_sign if down < ghosts else 1.0
-        h_row, u_row, v_row, u_up, u_down = h[row, a:b], u[row, a:b], v[row, a:b], u[up, a:b], u[down, a:b]
-        previous_xx = previous_xy = 0.0
-        for k in range(nx + 1):  # the face between the padded columns a + k and a + k + 1
-            coefficient = nu * _face_power(h_row[k], h_row[k + 1])
-            sigma_xx = coefficient * (u_row[k + 1] - u_row[k]) * inverse_dx
-            sigma_xy = 0.0
-            if two_dimensional:
+    count = (last - first - 1) * nxp + nx + 1
+    start = (row0 + first) * nxp + ghosts - 1  # the cell left of the first row's first face
+    h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
+    h_left, h_right = h_line[start : start + count], h_line[start + 1 : start + 1 + count]
+    u_left, u_right = u_line[start : start + count], u_line[start + 1 : start + 1 + count]
+    faces = np.zeros((3, last - first, nxp))  # ν H^{3/2}, σ_xx, σ_xy (0 in one dimension), row by row
+    line = faces.reshape(3, -1)
+    for k in range(count):
+        line[0, k] = nu * _face_power(h_left[k], h_right[k])
+        line[1, k] = line[0, k] * (u_right[k] - u_left[k]) * inverse_dx
+    if two_dimensional:
+        v_left, v_right = v_line[start : start + count], v_line[start + 1 : start + 1 + count]
+        up, down = start + nxp, start - nxp
+        up_left, up_right = u_line[up : up + count], u_line[up + 1 : up + 1 + count]
+        down_left, down_right = u_line[down : down + count], u_line[down + 1 : down + 1 + count]
+        for k in range(count):
+            du_dy = 0.25 * ((up_left[k] - down_left[k]) + (up_right[k] - down_right[k])) * inverse_dy
+            line[2, k] = 0.5 * line[0, k] * (du_dy + (v_right[k] - v_left[k]) * inverse_dx)
+        for j in range(first, last):
+            s_up = wall_sign if row0 + j + 1 >= nyp - ghosts else 1.0
+            s_down = wall_sign if row0 + j - 1 < ghosts else 1.0
+            if s_up == 1.0 and s_down == 1.0:
+                continue
+            for k in range((j - first) * nxp, (j - first) * nxp + nx + 1):
                 du_dy = (
                     0.25
-                    * ((s_up * u_up[k] - s_down * u_down[k]) + (s_up * u_up[k + 1] - s_down * u_down[k + 1]))
+                    * ((s_up * up_left[k] - s_down * down_left[k]) + (s_up * up_right[k] - s_down * down_right[k]))
                     * inverse_dy
                 )
-                sigma_xy = 0.5 * coefficient * (du_dy + (v_row[k + 1] - v_row[k]) * inverse_dx)
-            if k > 0:
-                rate[1, j, k - 1] += (sigma_xx - previous_xx) * inverse_dx
-                rate[2, j, k - 1] += (sigma_xy - previous_xy) * inverse_dx
-            previous_xx, previous_xy = sigma_xx, sigma_xy
+                line[2, k] = 0.5 * line[0, k] * (du_dy + (v_right[k] - v_left[k]) * inverse_dx)
+    for j in range(first, last):
+        r = j - first
+        for i in range(nx):
+            rate[1, j, i] += (faces[1, r, i + 1] - faces[1, r, i]) * inverse_dx
+            rate[2, j, i] += (faces[2, r, i + 1] - faces[2, r, i]) * inverse_dx
 
 
 @njit(cache=True, error_model="numpy")
-def _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, first, last):
-    """Columns ``first … last − 1`` of :func:`viscous_y`.
+def _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, first, last):
+    """Rows ``first … last − 1`` of :func:`viscous_y`, from the rows of y-faces ``first … last``.
 
-    Row of faces by row of faces, the inner loop along the contiguous x: ``faces`` holds
-    (σ_yx, σ_yy) on the current row of faces m and ``beneath`` on the row before it, so that
-    the row of cells m − 1 between them gets their difference.  Each row is two passes the
-    compiler vectorises (each reads few enough arrays for its run-time overlap checks): ν H^{3/2}
-    with σ_yy, then σ_yx, which on the two wall rows is the wall traction.
+    As the flux sweeps do (:func:`_x_rows`), the faces are taken along the padded fields as one
+    line (C order), all rows in one pass the compiler vectorises, the ghost columns between rows
+    swept too and left unused: face k of the line lies between line cells ``start + k`` and
+    ``start + k + nxp``.  The pass computes ν H^{3/2}, σ_yy and the interior σ_yx on every face;
+    the wall rows' σ_yx is then the wall traction, and each row of cells gets the difference of
+    its two rows of faces.  A narrow channel's rows share the pass, instead of each paying its
+    own array views (whose reference counts measured 40 % of X1's step).
     """
-    ny, width = rate.shape[1], last - first
+    nx, nxp = rate.shape[2], h.shape[1]
+    ny = rate.shape[1]
     inverse_dx, inverse_dy = 1.0 / dx, 1.0 / dy
     normal = 0.0 if implicit else inverse_dy  # the normal derivatives' factor: 0 where they are implicit
-    beneath, faces, coefficients = np.empty((2, width)), np.empty((2, width)), np.empty(width)
-    a, b = ghosts + first, ghosts + last  # the block's padded columns
-    for m in range(ny + 1):
-        low, high = ghosts - 1 + m, ghosts + m  # the padded rows beneath and above the face
-        h_low, h_high, u_low, u_high = h[low, a:b], h[high, a:b], u[low, a:b], u[high, a:b]
-        v_low, v_high = v[low, a:b], v[high, a:b]
-        sigma_yx, sigma_yy = faces[0], faces[1]
-        for k in range(width):  # ν H^{3/2} and σ_yy in one pass, which measured faster than two
-            coefficients[k] = nu * _face_power(h_low[k], h_high[k])
-            sigma_yy[k] = coefficients[k] * (v_high[k] - v_low[k]) * normal
-        if implicit and (m == 0 or m == ny):
-            sigma_yx[:] = 0.0
-        elif m == 0:  # the wall y = 0 beneath the first row
-            u_next = u[high + 1, a:b]  # the second row in from the wall
-            for k in range(width):
-                sigma_yx[k] = _wall_traction(h_high[k], u_high[k], u_next[k], nu, dy, walls, wall)[0]
-        elif m == ny:  # the wall y = W above the last row
-            u_next = u[low - 1, a:b]
-            for k in range(width):
-                sigma_yx[k] = -_wall_traction(h_low[k], u_low[k], u_next[k], nu, dy, walls, wall)[0]
-        else:
-            v_low_left, v_low_right = v[low, a - 1 : b - 1], v[low, a + 1 : b + 1]
-            v_high_left, v_high_right = v[high, a - 1 : b - 1], v[high, a + 1 : b + 1]
-            for k in range(width):
-                dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
-                sigma_yx[k] = 0.5 * coefficients[k] * ((u_high[k] - u_low[k]) * normal + dv_dx)
-        if m > 0:
-            rate_u, rate_v = rate[1, m - 1, first:last], rate[2, m - 1, first:last]
-            for k in range(width):
-                rate_u[k] += (faces[0, k] - beneath[0, k]) * inverse_dy
-                rate_v[k] += (faces[1, k] - beneath[1, k]) * inverse_dy
-        beneath, faces = faces, beneath
+    count = (last - first) * nxp + nx
+    start = (ghosts - 1 + first) * nxp + ghosts  # the cell beneath the first face
+    above = start + nxp
+    h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
+    h_low, h_high = h_line[start : start + count], h_line[above : above + count]
+    u_low, u_high = u_line[start : start + count], u_line[above : above + count]
+    v_low, v_high = v_line[start : start + count], v_line[above : above + count]
+    v_low_left, v_low_right = v_line[start - 1 : start - 1 + count], v_line[start + 1 : start + 1 + count]
+    v_high_left, v_high_right = v_line[above - 1 : above - 1 + count], v_line[above + 1 : above + 1 + count]
+    faces = np.empty((2, last - first + 1, nxp))  # σ_yx, σ_yy, row of faces by row
+    line = faces.reshape(2, -1)
+    for k in range(count):
+        coefficient = nu * _face_power(h_low[k], h_high[k])
+        line[1, k] = coefficient * (v_high[k] - v_low[k]) * normal
+        dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
+        line[0, k] = 0.5 * coefficient * ((u_high[k] - u_low[k]) * normal + dv_dx)
+    for m in (0, ny):  # the walls y = 0 (beneath row 0) and y = W (above row ny − 1)
+        if first <= m <= last:
+            row = (m - first) * nxp
+            for k in range(row, row + nx):
+                if implicit:
+                    line[0, k] = 0.0
+                elif m == 0:  # the first row and the second row in from the wall
+                    line[0, k] = _wall_traction(h_high[k], u_high[k], u_high[k + nxp], nu, dy, walls, wall)[0]
+                else:
+                    line[0, k] = -_wall_traction(h_low[k], u_low[k], u_low[k - nxp], nu, dy, walls, wall)[0]
+    for j in range(first, last):
+        r = j - first
+        for i in range(nx):
+            rate[1, j, i] += (faces[0, r + 1, i] - faces[0, r, i]) * inverse_dy
+            rate[2, j, i] += (faces[1, r + 1, i] - faces[1, r, i]) * inverse_dy
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -537,16 +569,16 @@ def viscous_x(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rat
 @njit(cache=True, error_model="numpy", parallel=True)
 def viscous_y(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, threads):
     """Add the y-face part of the viscous rates, with the wall traction on the wall faces, to
-    ``rate[1:]`` (:func:`_viscous_y_columns`), blocks of columns in parallel.  If ``implicit``,
-    only the mixed term ½νH^{3/2} ∂_x v̄ of σ_yx on the interior faces: the rest is the column
-    operator's (:func:`columns`).
+    ``rate[1:]`` (:func:`_viscous_y_rows`), blocks of rows in parallel (a row of faces between
+    two blocks computed by both).  If ``implicit``, only the mixed term ½νH^{3/2} ∂_x v̄ of σ_yx
+    on the interior faces: the rest is the column operator's (:func:`columns`).
     """
-    bounds = _blocks(rate.shape[2], threads)
+    bounds = _blocks(rate.shape[1], threads)
     if bounds.size == 2:
-        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, 0, bounds[1])
+        _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, 0, bounds[1])
         return
     for b in prange(bounds.size - 1):
-        _viscous_y_columns(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, bounds[b], bounds[b + 1])
+        _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, bounds[b], bounds[b + 1])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -1091,7 +1123,7 @@ def _face_speed(h0, h1, h2, h3, n0, n1, n2, n3, g_normal):
     return speed
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _face_speeds(h0, h1, h2, h3, n0, n1, n2, n3, g_normal, out):
     """:func:`_face_speed` of each face k of a line of faces into ``out[k]``, from the views h0 … h3
     (thicknesses) and n0 … n3 (normal velocities) of the face's four cells, indexed from 0.
@@ -1100,7 +1132,7 @@ def _face_speeds(h0, h1, h2, h3, n0, n1, n2, n3, g_normal, out):
         out[k] = _face_speed(h0[k], h1[k], h2[k], h3[k], n0[k], n1[k], n2[k], n3[k], g_normal)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _face_powers(a, b, out):
     """:func:`_face_power` of the faces between the cells ``a[k]`` and ``b[k]`` into ``out[k]``."""
     for k in range(out.size):
