@@ -1123,19 +1123,36 @@ def _face_speed(h0, h1, h2, h3, n0, n1, n2, n3, g_normal):
     return speed
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _face_speeds(h0, h1, h2, h3, n0, n1, n2, n3, g_normal, out):
-    """:func:`_face_speed` of each face k of a line of faces into ``out[k]``, from the views h0 … h3
-    (thicknesses) and n0 … n3 (normal velocities) of the face's four cells, indexed from 0.
+@njit(cache=True, error_model="numpy")
+def _face_speeds(h, n, start, step, count, g_normal, out):
+    """:func:`_face_speed` of the faces k < ``count`` of a line of faces into ``out[k]``: face k lies
+    between cells ``start + k + step`` and ``start + k + 2 step`` of the padded thicknesses ``h``
+    and normal velocities ``n`` as one line (``reshape(-1)``), its four cells ``step`` apart.
     """
-    for k in range(out.size):
+    second, third, fourth = start + step, start + 2 * step, start + 3 * step
+    h0, h1, h2, h3 = (
+        h[start : start + count],
+        h[second : second + count],
+        h[third : third + count],
+        h[fourth : fourth + count],
+    )
+    n0, n1, n2, n3 = (
+        n[start : start + count],
+        n[second : second + count],
+        n[third : third + count],
+        n[fourth : fourth + count],
+    )
+    for k in range(count):
         out[k] = _face_speed(h0[k], h1[k], h2[k], h3[k], n0[k], n1[k], n2[k], n3[k], g_normal)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _face_powers(a, b, out):
-    """:func:`_face_power` of the faces between the cells ``a[k]`` and ``b[k]`` into ``out[k]``."""
-    for k in range(out.size):
+@njit(cache=True, error_model="numpy")
+def _face_powers(h, start, step, count, out):
+    """:func:`_face_power` of the faces k < ``count`` between cells ``start + k`` and
+    ``start + k + step`` of the padded thicknesses ``h`` as one line into ``out[k]``.
+    """
+    a, b = h[start : start + count], h[start + step : start + step + count]
+    for k in range(count):
         out[k] = _face_power(a[k], b[k])
 
 
@@ -1146,56 +1163,48 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
     and the top wall face with the last row.  The last is the bound of the viscous stress left
     explicit by the column operator (its along-channel and mixed terms, :mod:`.viscous`).
 
-    Each row in passes over views indexed from 0 (module docstring): its faces' speeds
-    (:func:`_face_speeds`) and H^{3/2} (:func:`_face_powers`) into work arrays, which the
-    compiler vectorises, then the maxima, taken in the order of the faces.
+    The faces of all the rows in passes along the padded fields as one line, as the flux sweeps
+    take them (:func:`_x_pass`): their speeds (:func:`_face_speeds`) and H^{3/2}
+    (:func:`_face_powers`) into a work array of rows, which the compiler vectorises, then the
+    maxima row by row.
     """
     g = GHOSTS
     nyp, nxp = h.shape
     nx = nxp - 2 * g
     row0 = g if two_dimensional else 0
-    speed_x = speed_y = worst = worst_explicit_part = 0.0
-    speeds = np.empty(nx + 1)
-    sides = np.empty(nx + 1)  # H^{3/2} on the row's x-faces
-    below = np.empty(nx)  # on the y-faces below the row (unused in one dimension)
-    above = np.empty(nx)  # and above it
-    ratios = np.empty(nx)
-    part_ratios = np.empty(nx)
-    if nu > 0.0 and two_dimensional:
-        _face_powers(h[row0 + first - 1, g : g + nx], h[row0 + first, g : g + nx], below)
-    for row in range(row0 + first, row0 + last):
-        hr, ur = h[row], u[row]
-        _face_speeds(
-            hr[g - 2 : g - 1 + nx], hr[g - 1 : g + nx], hr[g : g + 1 + nx], hr[g + 1 : g + 2 + nx],
-            ur[g - 2 : g - 1 + nx], ur[g - 1 : g + nx], ur[g : g + 1 + nx], ur[g + 1 : g + 2 + nx],
-            g_normal, speeds,
-        )  # fmt: skip
-        for k in range(nx + 1):
-            speed_x = max(speed_x, speeds[k])
-        if nu > 0.0:
-            cells = hr[g : g + nx]
-            _face_powers(hr[g - 1 : g + nx], hr[g : g + nx + 1], sides)
-            if two_dimensional:
-                _face_powers(cells, h[row + 1, g : g + nx], above)
-            for k in range(nx):
-                along = (sides[k] + sides[k + 1]) / dx**2
-                across = below[k] + above[k] if two_dimensional else 0.0
-                ratios[k] = (along + across / dy**2) / cells[k] if cells[k] > 0.0 else 0.0
-                part_ratios[k] = (along + across / (2.0 * dx * dy)) / cells[k] if cells[k] > 0.0 else 0.0
-            for k in range(nx):
-                worst = max(worst, ratios[k])
-                worst_explicit_part = max(worst_explicit_part, part_ratios[k])
-            below, above = above, below
+    rows = last - first
+    h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
+    work = np.zeros((4, rows + 1, nxp))  # x-face speeds, y-face speeds, x-face and y-face H^{3/2}, by row
+    line = work.reshape(4, -1)
+    x_start, x_count = (row0 + first) * nxp + g - 2, (rows - 1) * nxp + nx + 1  # x-face k of row r: r nxp + k
+    _face_speeds(h_line, u_line, x_start, 1, x_count, g_normal, line[0])
+    top_wall = two_dimensional and last == nyp - 2 * g  # the block's last row is next to the wall y = W
+    y_rows = rows + 1 if top_wall else rows  # rows of y-faces: those below the rows, and the wall's
+    y_start, y_count = (row0 + first - 2) * nxp + g, (y_rows - 1) * nxp + nx  # y-face k below row r: r nxp + k
+    if two_dimensional:
+        _face_speeds(h_line, v_line, y_start, nxp, y_count, g_normal, line[1])
+    if nu > 0.0:
+        _face_powers(h_line, x_start + 1, 1, x_count, line[2])
         if two_dimensional:
-            last_face = row + 1 if row == nyp - g - 1 else row  # the top wall face goes with the last row
-            for face in range(row, last_face + 1):
-                _face_speeds(
-                    h[face - 2, g : g + nx], h[face - 1, g : g + nx], h[face, g : g + nx], h[face + 1, g : g + nx],
-                    v[face - 2, g : g + nx], v[face - 1, g : g + nx], v[face, g : g + nx], v[face + 1, g : g + nx],
-                    g_normal, speeds[:nx],
-                )  # fmt: skip
-                for k in range(nx):
-                    speed_y = max(speed_y, speeds[k])
+            _face_powers(h_line, y_start + nxp, nxp, rows * nxp + nx, line[3])
+    speed_x = speed_y = worst = worst_explicit_part = 0.0
+    for r in range(rows):
+        for k in range(nx + 1):
+            speed_x = max(speed_x, work[0, r, k])
+    for r in range(y_rows if two_dimensional else 0):
+        for k in range(nx):
+            speed_y = max(speed_y, work[1, r, k])
+    if nu > 0.0:
+        for r in range(rows):
+            row = row0 + first + r
+            for k in range(nx):
+                depth = h[row, g + k]
+                along = (work[2, r, k] + work[2, r, k + 1]) / dx**2
+                across = work[3, r, k] + work[3, r + 1, k] if two_dimensional else 0.0
+                ratio = (along + across / dy**2) / depth if depth > 0.0 else 0.0
+                part_ratio = (along + across / (2.0 * dx * dy)) / depth if depth > 0.0 else 0.0
+                worst = max(worst, ratio)
+                worst_explicit_part = max(worst_explicit_part, part_ratio)
     return speed_x, speed_y, worst, worst_explicit_part
 
 
