@@ -11,22 +11,25 @@ the first run after an install compiles (about 30 s of CPU on the shared two-cor
 later imports load it, and numba's import with the type registries it loads then is most of a
 run's start-up (0.8–1.0 s of CPU there).
 
-The flux sweeps are written so that the compiler can vectorise them: a line is swept in
-passes (reconstruct every cell, then the flux of every face, then each cell's difference),
-each with no dependence from one cell to the next.  The line is the padded fields in C order,
-so that a pass can run over several rows of a narrow channel at once (stencils one cell apart
-along x, one padded row apart along y), and the ghost cells between two rows' interior cells
-are swept too, their results unused.  Inside such a pass the arrays are read and
-written through views that begin at the pass's first cell, indexed from 0: an index offset by
-a number known only at run time (a thread's first row or column, a pass's start on the line,
-or the ghost count passed into a threaded loop) keeps numba's negative-index wraparound in the
-loop, which stops it being vectorised.  (With the offsets written out, the threaded y sweep,
-then split by columns, ran at about half the serial speed per column: the serial call, whose
-first column is the constant 0, was compiled without the wraparound.)  The loops that
-dominate a step take a ``threads`` argument and split their rows (the flux sweeps and the x
-viscous stress, the sources, the time-step bound, the stage update) or columns (the y viscous
-stress, whose rows carry from one to the next) into that many blocks under ``prange``; with
-one thread, or a one-dimensional run, they are the serial loop and start no thread.  The thread
+The flux sweeps, the viscous stresses and the time-step bound are written so that the compiler
+can vectorise them: a line is swept in passes (for the flux: reconstruct every cell, then the
+flux of every face, then each cell's difference), each with no dependence from one cell to the
+next.  The line is the padded fields in C order, so that a pass runs over several rows of a
+narrow channel at once (stencils one cell apart along x, one padded row apart along y), and the
+ghost cells between two rows' interior cells are swept too, their results unused.  Inside such
+a pass the arrays are read and written through views that begin at the pass's first cell,
+indexed from 0: an index offset by a number known only at run time (a thread's first row or
+column, a pass's start on the line, or the ghost count passed into a threaded loop) keeps
+numba's negative-index wraparound in the loop, which stops it being vectorised (4–6 ns a cell
+against 0.6 for the view, measured on a row's rate update).  A pass's work array is shaped
+(quantities, rows, padded row), and a row's results are read back as ``work[c, r, k]``, which
+vectorises as the view does, without one: each view's creation and release are two atomic
+reference counts, which a row of a narrow channel pays for more than for its arithmetic (43 %
+of X1's step, 4 cells by 64 rows, when each row took its own views).  The loops that dominate
+a step take a ``threads`` argument and split their rows (the flux sweeps, the viscous stresses,
+the sources, the time-step bound, the stage update) or columns (the column operator) into that
+many blocks under ``prange``; with one thread, or a one-dimensional run, they are the serial
+loop and start no thread.  The thread
 count is passed in, not read with ``numba.get_num_threads()``: a function that calls that
 cannot be cached on disk.
 """
@@ -169,11 +172,16 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
         h[start : start + w],
         h[start + step : start + step + w],
     )
-    for k in range(w):
-        low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h_cell[k]
+    kept, over_budget = 0, 1  # a cell's MP5 faces kept, or moved towards Koren's; else Koren's
+    faces = np.empty(w, dtype=np.int8)
+    for k in range(w):  # which: a pass the compiler vectorises, the rare others after it
+        low, high = lower[0, k], upper[0, k]
         usable = min(low, high) >= 0.0 and min(h_before[k], h_cell[k], h_after[k]) > DRY
-        if usable and low + high <= budget:
+        faces[k] = (kept if low + high <= POSITIVITY_BUDGET * h_cell[k] else over_budget) if usable else 2
+    for k in range(w):
+        if faces[k] == kept:
             continue
+        low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h_cell[k]
         if h_before[k] == 0.0 and h_cell[k] == 0.0 and h_after[k] == 0.0:  # a dry bed, where Koren's faces are zero
             lower[0, k] = lower[1, k] = lower[2, k] = upper[0, k] = upper[1, k] = upper[2, k] = 0.0
             continue
@@ -181,7 +189,7 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
         koren = _reconstruct(
             h_before[k], h_cell[k], h_after[k], n[j - step], n[j], n[j + step], t[j - step], t[j], t[j + step]
         )
-        if usable:  # over budget, which Koren's sum is not: move h towards Koren's
+        if faces[k] == over_budget:  # which Koren's sum is not: move h towards Koren's
             share = (budget - koren[0] - koren[3]) / (low + high - koren[0] - koren[3])
             lower[0, k], upper[0, k] = koren[0] + share * (low - koren[0]), koren[3] + share * (high - koren[3])
         else:
