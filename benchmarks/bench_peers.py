@@ -6,7 +6,7 @@ Runs the peer benchmarks of ``../shared/peers/clawpack`` (see its README for PyC
 as they are, from the repository root: ``compare.py`` (the 1-D and 2-D dam breaks, Ritter's
 exact solution, fresh processes, interleaved, medians of the CPU of the time loop) and
 ``compare_roll_waves.py`` (the 1-D viscous roll waves with Pouliquen friction, errors against
-each code's 4000-cell reference).  Their tables are printed and written, with
+each code's reference on :data:`ROLL_WAVE_REFERENCE_CELLS` cells).  Their tables are printed and written, with
 ``../shared/bench/machine_unit.py``'s ``machine_unit_s`` of the same sitting, to
 ``results/benchmarks/peers.md``.  For the roll waves this script adds the ratio compare.py gives
 for the dam breaks: chuteflow's CPU over PyClaw's CPU at the same error, on PyClaw's
@@ -35,6 +35,14 @@ REPOSITORY = Path(__file__).resolve().parents[1]
 PEERS = REPOSITORY / ".." / "shared" / "peers" / "clawpack"
 MACHINE_UNIT = REPOSITORY / ".." / "shared" / "bench" / "machine_unit.py"
 OUT = REPOSITORY / "results" / "benchmarks" / "peers.md"
+
+ROLL_WAVE_REFERENCE_CELLS = 8000
+"""The roll waves' reference grid (``compare_roll_waves.py --reference``; its default is 4000).
+On 4000 cells PyClaw's own reference is no closer to the converged waves than its 2000-cell run
+is to it: the two codes' references differed by 4.1e-4 there, 2.0e-4 on 8000 cells, while
+chuteflow's moved by 1.2e-5 (2026-12-25). Against PyClaw's 4000-cell reference every error
+below about 4e-4 is that reference's own, and the CPU ratio at PyClaw's 2000-cell error cannot
+be resolved; on 8000 cells it can."""
 
 
 def run(command: list[str]) -> str:
@@ -74,7 +82,7 @@ def roll_wave_summary(rows) -> str:
     for reference, mine, theirs in (("PyClaw's", 3, 2), ("chuteflow's", 2, 3)):
         curve = [(row[1], row[theirs]) for row in peer]
         lines += [
-            f"\nroll waves, both errors against {reference} 4000-cell reference:\n",
+            f"\nroll waves, both errors against {reference} {ROLL_WAVE_REFERENCE_CELLS}-cell reference:\n",
             "| cells | chuteflow error | PyClaw error | chuteflow order | PyClaw order | "
             "CPU ratio same grid | CPU ratio at chuteflow's error |",
             "|---|---|---|---|---|---|---|",
@@ -199,6 +207,8 @@ def main(argv=None) -> None:
                 python,
                 "--cells",
                 cells,
+                "--reference",
+                str(ROLL_WAVE_REFERENCE_CELLS),
                 "--repeats",
                 str(args.repeats),
             ]
