@@ -440,6 +440,7 @@ def _wall_traction(h1, u1, u2, nu, dy, walls, wall):
     wall[0]) û/(wall[2] + û) with û = |ū₁|/ū₀(h₁), ū₀ = wall[3] h^{3/2} (4.8) (a Coulomb wall has
     wall[0] = wall[1] = tan ζ_w g cos ζ).  The derivatives (the column operator's Jacobian) are
     the no-slip stress's or, where the cap binds, the cap's, which depends on ū₁ through μ_w(û).
+    ``wall`` holds the four numbers, as an array or a tuple.
     """
     if walls == WALL_FRICTIONLESS:
         return 0.0, 0.0, 0.0
@@ -466,7 +467,7 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
 
     The x-faces of all the rows in one pass along the padded fields as one line, as
     :func:`_viscous_y_rows` takes the y-faces: face k of the line lies between line cells
-    ``start + k`` and ``start + k + 1``, and row j's faces are ``(j − first) nxp … + nx``.  The
+    ``start + k`` and ``start + k + 1``, and row j's faces are ``faces[:, j − first, 0 … nx]``.  The
     pass takes the ghost rows beyond the walls as they are (``wall_sign`` = 1); with no-slip walls
     the faces of the rows next to a wall are then taken again with their ghost velocities reversed.
     """
@@ -477,8 +478,10 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
     h_left, h_right = h_line[start : start + count], h_line[start + 1 : start + 1 + count]
     u_left, u_right = u_line[start : start + count], u_line[start + 1 : start + 1 + count]
-    faces = np.zeros((3, last - first, nxp))  # ν H^{3/2}, σ_xx, σ_xy (0 in one dimension), row by row
+    faces = np.empty((3, last - first, nxp))  # ν H^{3/2}, σ_xx, σ_xy (0 in one dimension), row by row
     line = faces.reshape(3, -1)
+    if not two_dimensional:
+        line[2, :count] = 0.0
     for k in range(count):
         line[0, k] = nu * _face_power(h_left[k], h_right[k])
         line[1, k] = line[0, k] * (u_right[k] - u_left[k]) * inverse_dx
@@ -541,6 +544,7 @@ def _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, fi
         line[1, k] = coefficient * (v_high[k] - v_low[k]) * normal
         dv_dx = 0.25 * ((v_low_right[k] - v_low_left[k]) + (v_high_right[k] - v_high_left[k])) * inverse_dx
         line[0, k] = 0.5 * coefficient * ((u_high[k] - u_low[k]) * normal + dv_dx)
+    law = (wall[0], wall[1], wall[2], wall[3])  # a tuple: passing the array to each wall cell's call counts references
     for m in (0, ny):  # the walls y = 0 (beneath row 0) and y = W (above row ny − 1)
         if first <= m <= last:
             row = (m - first) * nxp
@@ -548,9 +552,9 @@ def _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, fi
                 if implicit:
                     line[0, k] = 0.0
                 elif m == 0:  # the first row and the second row in from the wall
-                    line[0, k] = _wall_traction(h_high[k], u_high[k], u_high[k + nxp], nu, dy, walls, wall)[0]
+                    line[0, k] = _wall_traction(h_high[k], u_high[k], u_high[k + nxp], nu, dy, walls, law)[0]
                 else:
-                    line[0, k] = -_wall_traction(h_low[k], u_low[k], u_low[k - nxp], nu, dy, walls, wall)[0]
+                    line[0, k] = -_wall_traction(h_low[k], u_low[k], u_low[k - nxp], nu, dy, walls, law)[0]
     for j in range(first, last):
         r = j - first
         for i in range(nx):
