@@ -17,7 +17,7 @@ CHECKOUT`` times the same parts in fresh copies of another checkout too (an olde
 with ``git worktree add``), the two alternating ``--repeats`` times, so that both see the same
 machine load.  A fresh copy keeps the checkout's numba cache (``__pycache__`` of the compiled
 kernels, file dates kept): it times the pipeline as a user reruns it after the one-off
-compilation of an install, which the cold run of a new clone adds once (about 30 s of CPU).
+compilation of an install, which the cold run of a new clone adds once (about 90 s of CPU).
 """
 
 import argparse

@@ -7,7 +7,8 @@ Lin's anti-diffusion term),
 :mod:`.sources` (the implicit gravity and friction update of (2.4)–(2.6) and its midpoint
 step). The arrays are the ghost-padded fields of :mod:`.boundaries`; the result arrays cover
 the interior cells. ``cache=True`` keeps the compiled code on disk beside this file, so only
-the first run after an install compiles (about 30 s of CPU on the shared two-core machine);
+the first run after an install compiles (about 90 s of CPU on the shared two-core machine,
+2026-12-25: 89 s, against 77 s before the line passes of that day);
 later imports load it, and numba's import with the type registries it loads then is most of a
 run's start-up (0.8–1.0 s of CPU there).
 
@@ -1348,8 +1349,7 @@ always."""
 
 AUTO_GAIN = 2.0
 """How many times the explicit Δt the step with the column operator must be for ``auto`` to take
-it: such a step cost 1.3–2.6 explicit steps on the channel and box runs of :mod:`.viscous`, the
-lower figure in narrow channels, where auto's choice matters."""
+it: such a step cost 1.4–1.7 explicit steps on the channel and box runs of :mod:`.viscous`."""
 
 MAX_RETRIES = 10
 """Δt halvings before a step is given up."""

@@ -74,11 +74,12 @@ The column operator (``viscous_stepping``)
     Δ² = 2ΔxΔy (the Gershgorin radius of the mixed terms), which scales as Δy, not Δy².
 
     ``viscous_stepping: auto`` (the default) takes W for each step where it lets Δt grow by
-    more than ``kernels.AUTO_GAIN`` = 2, since a step with W costs 1.3–2.6 explicit steps (two
+    more than ``kernels.AUTO_GAIN`` = 2, since a step with W costs 1.4–1.7 explicit steps (two
     W half steps, each two backward-Euler column solves of one or two Newton iterations; per
-    step over the first 200 steps, 2026-12-24, ``machine_unit_s`` 1.51: 1.34 and 1.30 times the
-    explicit step on channels of 4 × 128 and 4 × 512 cells, 2.59 and 1.97 on box releases of
-    100 × 40 and 200 × 80 cells);
+    step over the first 200 steps, 2026-12-25, ``machine_unit_s`` 1.38: 1.67 and 1.65 times the
+    explicit step on X1's 15 mm Coulomb channel at 4 × 128 and 4 × 512 cells, 1.53 and 1.36 on
+    X4's viscous box release between Coulomb walls at 100 × 40 and 200 × 80 cells; the
+    figures were 1.3–2.6 on 2026-12-24, before the explicit kernels swept all rows in one pass);
     ``explicit`` never, ``implicit`` always (two-dimensional viscous runs only).  Its columns
     are shared between ``threads`` like the rows of the other sweeps, with the same frames to
     the bit: a perturbed 16 × 512 channel (W = 15 mm, 0.1 s, 710 steps, all with W) took
