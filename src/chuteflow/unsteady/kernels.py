@@ -173,14 +173,14 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
         h[start : start + w],
         h[start + step : start + step + w],
     )
-    kept, over_budget = 0, 1  # a cell's MP5 faces kept, or moved towards Koren's; else Koren's
-    faces = np.empty(w, dtype=np.int8)
+    kept, over_budget, koren_only = 0, 1, 2  # a cell's MP5 faces kept, moved towards Koren's, or Koren's
+    choice = np.empty(w, dtype=np.int8)
     for k in range(w):  # which: a pass the compiler vectorises, the rare others after it
         low, high = lower[0, k], upper[0, k]
         usable = min(low, high) >= 0.0 and min(h_before[k], h_cell[k], h_after[k]) > DRY
-        faces[k] = (kept if low + high <= POSITIVITY_BUDGET * h_cell[k] else over_budget) if usable else 2
+        choice[k] = (kept if low + high <= POSITIVITY_BUDGET * h_cell[k] else over_budget) if usable else koren_only
     for k in range(w):
-        if faces[k] == kept:
+        if choice[k] == kept:
             continue
         low, high, budget = lower[0, k], upper[0, k], POSITIVITY_BUDGET * h_cell[k]
         if h_before[k] == 0.0 and h_cell[k] == 0.0 and h_after[k] == 0.0:  # a dry bed, where Koren's faces are zero
@@ -190,7 +190,7 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
         koren = _reconstruct(
             h_before[k], h_cell[k], h_after[k], n[j - step], n[j], n[j + step], t[j - step], t[j], t[j + step]
         )
-        if faces[k] == over_budget:  # which Koren's sum is not: move h towards Koren's
+        if choice[k] == over_budget:  # which Koren's sum is not: move h towards Koren's
             share = (budget - koren[0] - koren[3]) / (low + high - koren[0] - koren[3])
             lower[0, k], upper[0, k] = koren[0] + share * (low - koren[0]), koren[3] + share * (high - koren[3])
         else:
@@ -262,16 +262,16 @@ def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, 
     (h, u, v, ``reshape(-1)``) from its cell ``start``, the first row's padded cell ghosts − 1,
     to the last row's ghosts + nx.  ``work`` (10, rows, nxp) holds the line row by row:
     ``work[:, r, k]`` is line cell ``start + r nxp + k``, with its lower and upper faces in
-    rows 0–2 and 3–5 of ``work`` and the flux and largest speed of its upper face, row j0 + r's
-    face k, in rows 6–8 and 9.  The passes take the line as ``work.reshape(10, -1)``; each row's
+    quantities 0–2 and 3–5 and the flux and largest speed of its upper face, row j0 + r's
+    face k, in quantities 6–8 and 9.  The passes take the line as ``work.reshape(10, -1)``; each row's
     rates read ``work[c, r, k]``, which the compiler vectorises as it does a view from 0 (module
     docstring), without the view's reference count, which costs more than a short row.
     """
     nx, nxp = rate.shape[2], work.shape[2]
     count = (j1 - j0 - 1) * nxp + nx + 2
-    line = work.reshape(10, -1)
-    _reconstruct_cells(h, u, v, start, 1, line[0:3], line[3:6], count)
-    _face_fluxes(line[3:6], 0, line[0:3], 1, g, line[6:9], 0, line[9], 0, count - 1)  # face k: cells k, k + 1
+    cells = work.reshape(10, -1)  # the pass's cells as one line
+    _reconstruct_cells(h, u, v, start, 1, cells[0:3], cells[3:6], count)
+    _face_fluxes(cells[3:6], 0, cells[0:3], 1, g, cells[6:9], 0, cells[9], 0, count - 1)  # face k: cells k, k + 1
     for j in range(j0, j1):
         r = j - j0
         for c in range(3):
@@ -326,16 +326,16 @@ def _y_pass(line, start, g, inverse_dy, rate, speeds, c0, c1, first, work, previ
     and tangential velocity, ``reshape(-1)``) from its cell ``start``, the first row's first
     interior cell, to the last row's last (the ghost cells between rows are swept too and left
     unused).  ``work`` (10, rows, nxp) holds the pass row by row, as :func:`_x_pass`'s does:
-    ``work[:, r, k]`` is row c0 + r's cell k, with its lower and upper faces in rows 0–2 and
-    3–5 and the flux and largest speed of its face below in rows 6–8 and 9.  The row beneath
+    ``work[:, r, k]`` is row c0 + r's cell k, with its lower and upper faces in quantities 0–2
+    and 3–5 and the flux and largest speed of its face below in quantities 6–8 and 9.  The row beneath
     the pass is row ``beneath`` of ``previous`` (the last pass's work).
     """
     nx, nxp = rate.shape[2], work.shape[2]
     count = (c1 - c0 - 1) * nxp + nx
-    faces, below = work.reshape(10, -1), previous.reshape(10, -1)
-    _reconstruct_cells(*line, start, nxp, faces[0:3], faces[3:6], count)
-    _face_fluxes(below[3:6], beneath * nxp, faces[0:3], 0, g, faces[6:9], 0, faces[9], 0, nx)
-    _face_fluxes(faces[3:6], 0, faces[0:3], nxp, g, faces[6:9], nxp, faces[9], nxp, count - nxp)
+    cells, below = work.reshape(10, -1), previous.reshape(10, -1)  # the pass's cells as one line
+    _reconstruct_cells(*line, start, nxp, cells[0:3], cells[3:6], count)
+    _face_fluxes(below[3:6], beneath * nxp, cells[0:3], 0, g, cells[6:9], 0, cells[9], 0, nx)
+    _face_fluxes(cells[3:6], 0, cells[0:3], nxp, g, cells[6:9], nxp, cells[9], nxp, count - nxp)
     for m in range(c0, c1):
         r = m - c0
         speeds[m] = _largest(work, 9, r, nx)
@@ -375,10 +375,14 @@ def _cell_row_rates(low, lo, high, hi, inverse_dy, rate, j):
 
 @njit(cache=True, error_model="numpy")
 def _largest(work, component, r, count):
-    """max(work[component, r, :count]) of a work array of :func:`_x_pass` or :func:`_y_pass`."""
+    """max(work[component, r, :count]) of a work array of :func:`_x_pass` or :func:`_y_pass`, NaN
+    if any is (as numpy's ``max``: a NaN speed is the step's to report, :func:`_step`).
+    """
     largest = work[component, r, 0]
     for k in range(1, count):
-        largest = max(largest, work[component, r, k])
+        value = work[component, r, k]
+        if value > largest or math.isnan(value):
+            largest = value
     return largest
 
 
@@ -523,7 +527,7 @@ def _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, fi
     ``start + k + nxp``.  The pass computes ν H^{3/2}, σ_yy and the interior σ_yx on every face;
     the wall rows' σ_yx is then the wall traction, and each row of cells gets the difference of
     its two rows of faces.  A narrow channel's rows share the pass, instead of each paying its
-    own array views (whose reference counts measured 40 % of X1's step).
+    own array views (whose reference counts measured 43 % of X1's step).
     """
     nx, nxp = rate.shape[2], h.shape[1]
     ny = rate.shape[1]
@@ -674,7 +678,8 @@ def sources(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, o
     :meth:`.sources.Sources.step` (backward Euler over Δt where the half step stops the cell
     or turns its velocity); h is copied.  ``wall_coefficient`` is
     tan ζ_w g cos ζ/(2Δy) of inviscid Coulomb walls, applied to the first and last rows.
-    Blocks of rows in parallel (:func:`_source_rows`).
+    Blocks of rows in parallel (:func:`_source_rows`); ``out`` must not be ``q`` (a row's cells
+    that turn are redone from ``q`` after the row is written).
     """
     bounds = _blocks(q.shape[1], threads)
     if bounds.size == 2:
@@ -1185,10 +1190,9 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
     and the top wall face with the last row.  The last is the bound of the viscous stress left
     explicit by the column operator (its along-channel and mixed terms, :mod:`.viscous`).
 
-    The faces of all the rows in passes along the padded fields as one line, as the flux sweeps
-    take them (:func:`_x_pass`): their speeds (:func:`_face_speeds`) and H^{3/2}
-    (:func:`_face_powers`) into a work array of rows, which the compiler vectorises, then the
-    maxima row by row.
+    The faces of all the block's rows in one pass per quantity along the padded fields as one line
+    (:func:`_x_pass`): their speeds (:func:`_face_speeds`) and H^{3/2} (:func:`_face_powers`)
+    into a work array of rows, which the compiler vectorises, then the maxima row by row.
     """
     g = GHOSTS
     nyp, nxp = h.shape
@@ -1196,7 +1200,7 @@ def _time_step_rows(h, u, v, two_dimensional, g_normal, nu, dx, dy, first, last)
     row0 = g if two_dimensional else 0
     rows = last - first
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
-    work = np.zeros((4, rows + 1, nxp))  # x-face speeds, y-face speeds, x-face and y-face H^{3/2}, by row
+    work = np.empty((4, rows + 1, nxp))  # x-face speeds, y-face speeds, x-face and y-face H^{3/2}, by row
     line = work.reshape(4, -1)
     x_start, x_count = (row0 + first) * nxp + g - 2, (rows - 1) * nxp + nx + 1  # x-face k of row r: r nxp + k
     _face_speeds(h_line, u_line, x_start, 1, x_count, g_normal, line[0])

@@ -304,3 +304,17 @@ def test_the_time_step_bounds_the_face_speeds_of_the_flux(two_dimensional):
         _, speed_x, speed_y, _ = flux_divergence(*padded, dx, dy, two_dimensional, G_NORMAL)
         rate, _, _ = kernels.time_step_rates(*padded, two_dimensional, G_NORMAL, dx, dy, 0.0, 1)
         assert speed_x / dx + speed_y / dy <= rate * (1 + 4 * EPS)
+
+
+def test_the_largest_speed_of_a_row_is_nan_if_any_is():
+    """kernels._largest, as numpy's max: a NaN face speed reaches the step, which names the bad cell
+    (Python's max would keep whichever came first).
+    """
+    work = np.zeros((10, 2, 8))
+    work[9, 1, :5] = [0.5, 2.0, 1.0, 3.0, 0.25]
+    assert kernels._largest(work, 9, 1, 5) == 3.0
+    assert kernels._largest(work, 9, 1, 3) == 2.0
+    for position in range(5):
+        nan_row = work.copy()
+        nan_row[9, 1, position] = np.nan
+        assert np.isnan(kernels._largest(nan_row, 9, 1, 5)), position
