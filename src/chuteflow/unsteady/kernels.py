@@ -466,6 +466,18 @@ def _wall_traction(h1, u1, u2, nu, dy, walls, wall):
     return sign * bound, sign * 0.5 * mu_slope * h1 * h1, 0.0
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _shear_xy(
+    coefficient, up_left, up_right, down_left, down_right, v_left, v_right, s_up, s_down, inverse_dx, inverse_dy
+):
+    """σ_xy = ½ νH^{3/2} (∂ū/∂y + ∂v̄/∂x) on an x-face of :func:`_viscous_x_rows` from ū of the four
+    cells above and below it and v̄ of its two, the rows beyond a wall taken with the signs
+    ``s_up`` and ``s_down`` (1 elsewhere, which multiplies exactly).
+    """
+    du_dy = 0.25 * ((s_up * up_left - s_down * down_left) + (s_up * up_right - s_down * down_right)) * inverse_dy
+    return 0.5 * coefficient * (du_dy + (v_right - v_left) * inverse_dx)
+
+
 @njit(cache=True, error_model="numpy")
 def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, first, last):
     """Rows ``first … last − 1`` of :func:`viscous_x`.
@@ -496,20 +508,20 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
         up_left, up_right = u_line[up : up + count], u_line[up + 1 : up + 1 + count]
         down_left, down_right = u_line[down : down + count], u_line[down + 1 : down + 1 + count]
         for k in range(count):
-            du_dy = 0.25 * ((up_left[k] - down_left[k]) + (up_right[k] - down_right[k])) * inverse_dy
-            line[2, k] = 0.5 * line[0, k] * (du_dy + (v_right[k] - v_left[k]) * inverse_dx)
+            line[2, k] = _shear_xy(
+                line[0, k], up_left[k], up_right[k], down_left[k], down_right[k], v_left[k], v_right[k],
+                1.0, 1.0, inverse_dx, inverse_dy,
+            )  # fmt: skip
         for j in range(first, last):
             s_up = wall_sign if row0 + j + 1 >= nyp - ghosts else 1.0
             s_down = wall_sign if row0 + j - 1 < ghosts else 1.0
             if s_up == 1.0 and s_down == 1.0:
                 continue
             for k in range((j - first) * nxp, (j - first) * nxp + nx + 1):
-                du_dy = (
-                    0.25
-                    * ((s_up * up_left[k] - s_down * down_left[k]) + (s_up * up_right[k] - s_down * down_right[k]))
-                    * inverse_dy
-                )
-                line[2, k] = 0.5 * line[0, k] * (du_dy + (v_right[k] - v_left[k]) * inverse_dx)
+                line[2, k] = _shear_xy(
+                    line[0, k], up_left[k], up_right[k], down_left[k], down_right[k], v_left[k], v_right[k],
+                    s_up, s_down, inverse_dx, inverse_dy,
+                )  # fmt: skip
     for j in range(first, last):
         r = j - first
         for i in range(nx):
