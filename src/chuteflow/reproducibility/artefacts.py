@@ -130,7 +130,11 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     savefig draws on the box), the PNG is drawn again by ``savefig`` with the box instead.
     Through ``savefig`` alone the layout would run again for every file and every file would be
     drawn twice, once to measure its box; drawing only the canvas first (as until 2026-12-24)
-    cost a third draw for the 9 of the pipeline's 16 figures whose ink reaches past it.  A figure
+    cost a third draw for the 9 of the pipeline's 16 figures whose ink reaches past it.  The tight
+    box is measured on the layout's renderer, before the draw: matplotlib caches the extents of
+    text (and mathtext's parses) per renderer, and the draw's renderer is a new one (its canvas is
+    the larger box), so measuring after it laid out all text once more (X1–X4's figures: 829 →
+    624 text layouts, 156 → 117 mathtext parses, the same bytes in all 33 files).  A figure
     legend placed by its ``loc`` alone is pinned to the canvas after the layout: savefig would
     place it on the box being drawn, so that the PNG and the PDF would each have it elsewhere.
     """
@@ -158,11 +162,11 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
         # whole pixels across and up, so that the raw buffer's shape is known exactly
         across, up = (math.ceil((size + 2.0 * SPILL_INCHES) * PNG_DPI) for size in figure.get_size_inches())
         drawn = Bbox.from_bounds(-SPILL_INCHES, -SPILL_INCHES, across / PNG_DPI, up / PNG_DPI)
+        box = figure.get_tightbbox(canvas.get_renderer()).padded(rcParams["savefig.pad_inches"])
         raw = io.BytesIO()
         edged = figure.get_linewidth() > 0.0  # savefig draws the edge on the box it is given
         if not edged:
             figure.savefig(raw, format="rgba", dpi=PNG_DPI, bbox_inches=drawn)
-        box = figure.get_tightbbox(canvas.get_renderer()).padded(rcParams["savefig.pad_inches"])
     finally:
         figure.set_dpi(dpi)
     pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
