@@ -9,8 +9,9 @@ step). The arrays are the ghost-padded fields of :mod:`.boundaries`; the result 
 the interior cells. ``cache=True`` keeps the compiled code on disk beside this file, so only
 the first run after an install compiles (about 90 s of CPU on the shared two-core machine,
 2026-12-25: 89 s, against 77 s before the line passes of that day);
-later imports load it, and numba's import with the type registries it loads then is most of a
-run's start-up (0.8–1.0 s of CPU there).
+later imports load it (:func:`_load`), and numba's import and the loading of the machine code
+are most of a run's start-up (0.5–0.8 s of CPU for the whole of a small ``chuteflow simulate``
+there, 2026-12-25, at ``machine_unit_s`` 1.8).
 
 The flux sweeps, the viscous stresses and the time-step bound are written so that the compiler
 can vectorise them: a line is swept in passes (for the flux: reconstruct every cell, then the
@@ -43,6 +44,9 @@ import numpy as np
 from numba import njit, prange
 
 _TINY = np.finfo(np.float64).tiny
+_EPSILON = np.finfo(np.float64).eps
+"""Constants of float64 for the compiled code (``np.finfo`` inside it needs numba's array-math
+module at load: :func:`_maximum`)."""
 DRY = 1e-10
 """DRY_THICKNESS_M of :mod:`.grid` (a cell with h at most this is dry); repeated as a compile-time constant."""
 
@@ -384,6 +388,17 @@ def _largest(work, component, r, count):
         if value > largest or math.isnan(value):
             largest = value
     return largest
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _maximum(values):
+    """max(values) of a 1-D array, NaN if any is (:func:`_largest`).
+
+    Not ``values.max()``: the loop's cached code would then need numba's array-math module
+    (``numba.np.arraymath``) at load, whose import takes scipy.linalg and with it every numpy
+    submodule (0.39 s of CPU, 2026-12-25), for the few maxima of a step.
+    """
+    return _largest(values.reshape((1, 1, values.size)), 0, 0, values.size)
 
 
 @njit(cache=True, error_model="numpy")
@@ -879,7 +894,7 @@ def _column_backward_euler(h, base, tau, params, walls, u, v, work, history, sam
     for j in range(n):
         scale = max(scale, abs(base[0, j]), abs(base[1, j]))
         stiffness = max(stiffness, (fu[j] + fu[j + 1] + fv[j] + fv[j + 1]) * work[INVERSE_H, j])
-    tolerance = max(scale, _TINY) * max(COLUMN_TOLERANCE, 16.0 * np.finfo(np.float64).eps * stiffness)
+    tolerance = max(scale, _TINY) * max(COLUMN_TOLERANCE, 16.0 * _EPSILON * stiffness)
     _column_drive(h, base, u, v, tau, g_along, nu, dy, walls, wall, work)
     residual = _column_residual(h, u, v, damping, mu1, mu2, work)
     for iteration in range(COLUMN_ITERATIONS + 1):
@@ -1124,14 +1139,14 @@ def rate(
     speed_y = 0.0
     if two_dimensional:
         y_sweep(h, u, v, GHOSTS, g_normal, dy, out, speeds_y, threads)
-        speed_y = speeds_y.max()
+        speed_y = _maximum(speeds_y)
     if nu > 0.0:
         viscous_x(
             h, u, v, row0, GHOSTS, nu, dx, dy, two_dimensional, -1.0 if walls == WALL_NO_SLIP else 1.0, out, threads
         )
         if two_dimensional:
             viscous_y(h, u, v, GHOSTS, nu, dx, dy, walls, wall, implicit, out, threads)
-    return speeds_x.max(), speed_y
+    return _maximum(speeds_x), speed_y
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -1321,7 +1336,8 @@ def stage_times_and_weights(tableau):
     a = np.zeros(stages)
     times = np.zeros(stages)
     for k in range(stages):
-        times[k] = a.sum()
+        for j in range(stages):  # a.sum(), as numba sums: in order
+            times[k] += a[j]
         a *= tableau[k, 0]
         a[k] += tableau[k, 1]
     return times, a
@@ -1646,14 +1662,50 @@ def _cache_locked():
             fcntl.flock(handle, fcntl.LOCK_UN)
 
 
+@contextmanager
+def _lowering_deferred():
+    """Load cached machine code without first installing numba's lowering registries.
+
+    Before it reads the cache, numba's ``Cache.load_overload`` refreshes the CPU target: it
+    imports and installs every registry of lowering implementations (numba.np, numba.cpython, the
+    typed containers, jitclass and more) and refreshes the typing context.  That is 0.2–0.3 s of
+    CPU, a quarter of a process that runs the loop (2026-12-25, interleaved, median of 8: 0.95
+    against 1.19 s for importing this module), and only compiling needs it.  Loading needs
+    numba's runtime (NRT), which the loop allocates with; this initialises it.  A cache miss
+    still returns ``None`` and numba's compiler then refreshes the target itself
+    (``numba.core.compiler.CompilerBase``), so compiling is unchanged.  The method replaced for
+    the duration is numba's own less the refresh (numba 0.68, pinned in ``constraints.txt``);
+    with a numba that lacks the private methods it calls, nothing is replaced.
+    """
+    from numba.core.caching import Cache  # noqa: PLC0415
+    from numba.core.runtime import nrt  # noqa: PLC0415
+
+    if not all(hasattr(Cache, name) for name in ("_guard_against_spurious_io_errors", "_load_overload")):
+        yield
+        return
+
+    def load_overload(cache, signature, target_context):
+        nrt.rtsys.initialize(target_context)
+        with cache._guard_against_spurious_io_errors():  # noqa: SLF001 (numba's own method, less the refresh)
+            return cache._load_overload(signature, target_context)  # noqa: SLF001
+
+    numba_load_overload = Cache.load_overload
+    Cache.load_overload = load_overload
+    try:
+        yield
+    finally:
+        Cache.load_overload = numba_load_overload
+
+
 def _load() -> None:
     """Load (or, with an empty cache, compile) the time loop at import, as a Fortran extension is
     loaded at import: a run's first step then costs what the others do.  One step of a small
-    dry-bed state in each dimensionality, under :func:`_cache_locked`.
+    dry-bed state in each dimensionality, under :func:`_cache_locked` and
+    :func:`_lowering_deferred`.
     """
     params = np.zeros(WALL + 4)
     params[G_NORMAL], params[DX], params[DY], params[CFL], params[PERIOD] = 9.0, 1.0, 1.0, 0.4, np.inf
-    with _cache_locked():
+    with _cache_locked(), _lowering_deferred():
         for rows, two_dimensional in ((1, False), (4, True)):
             state = np.zeros((3, rows, 4))
             state[0, :, 0] = 1.0
