@@ -7,9 +7,9 @@ scenario (JSON) and the package version.
 
 A run has one file, which also holds ``steps`` (the steps taken since t = 0) on (time):
 :class:`FrameFile` writes it frame by frame as ``chuteflow simulate`` computes them,
-:class:`RunFrames` all at once for the pipeline, both with scipy's netCDF 3 module alone (so
-neither imports xarray and pandas, once about half of the command's start-up), and the bytes
-are those xarray writes for the same Dataset.  The Dataset :func:`simulate
+:class:`RunFrames` all at once for the pipeline, both with :mod:`chuteflow.reproducibility.netcdf3`
+alone (so neither imports xarray and pandas, once about half of the command's start-up, nor
+``scipy.io``), and the bytes are those xarray's scipy engine writes for the same Dataset.  The Dataset :func:`simulate
 <chuteflow.unsteady.solver.simulate>` returns has the total step count and the wall time as
 attributes instead.  xarray is imported by the functions that return or take a Dataset.
 """
@@ -24,8 +24,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.io import netcdf_file
 
+from chuteflow.reproducibility import netcdf3
 from chuteflow.reproducibility.artefacts import write_dataset
 from chuteflow.reproducibility.provenance import VERSION
 from chuteflow.unsteady.grid import Grid, velocities
@@ -38,9 +38,6 @@ if TYPE_CHECKING:
 
 FRONT_THICKNESS_M = 1e-6
 """The front is the largest x with h above this thickness."""
-
-NETCDF_VERSION = 2
-"""scipy's netCDF 3 variant: 2 is the 64-bit-offset format, as xarray's scipy engine writes it."""
 
 
 def load_xarray() -> None:
@@ -80,9 +77,9 @@ class RunFrames:
     scenario: Scenario
 
     def to_netcdf(self, path: str | Path, engine: str = "scipy") -> None:
-        """Write the file (netCDF 3; ``engine`` is xarray's name for it, and the only one)."""
+        """Write the file (netCDF 3; ``engine`` is xarray's name for the writer of these bytes, and the only one)."""
         if engine != "scipy":
-            raise ValueError(f"engine = {engine!r}: a run's file is written by scipy's netCDF 3 module only")
+            raise ValueError(f"engine = {engine!r}: a run's file is netCDF 3, the bytes of xarray's 'scipy' engine")
         _write_file(path, *self._variables())
 
     def dataset(self) -> xr.Dataset:
@@ -162,15 +159,9 @@ class FrameFile:
 
     def __init__(self, path: Path, grid: Grid, scenario: Scenario):
         self.path, self.grid, self.scenario = Path(path), grid, scenario
-        with netcdf_file(self.path, "r", mmap=True) as reader:  # mapped: only the header is read
-            self.layout = [
-                (name, var.data.dtype.newbyteorder(">"), var.data.shape[1:])
-                for name, var in reader.variables.items()
-                if var.isrec
-            ]
-            self.records = reader._recs  # noqa: SLF001 (the record count of the header)
-            self.record_size = reader._recsize  # noqa: SLF001 (bytes per record)
-            self.records_start = _records_start(reader)
+        header = netcdf3.header(self.path)
+        self.layout = [(name, var.dtype, var.shape) for name, var in header.variables.items() if var.is_record]
+        self.records, self.record_size, self.records_start = header.records, header.record_size, header.records_start
         if sum(dtype.itemsize * math.prod(shape) for _, dtype, shape in self.layout) != self.record_size:
             raise ValueError(f"{self.path}: its records are padded; a run's file has 8- and 4-byte values only")
 
@@ -187,10 +178,10 @@ class FrameFile:
         from chuteflow.unsteady.solver import Frame
 
         grid = Grid.of(scenario.domain)
-        with netcdf_file(path, "r", mmap=True) as reader:  # mapped: only the last frame is read
-            if _text(reader._attributes.get("scenario")) != scenario.mapping_json:  # noqa: SLF001
-                raise ValueError(f"--resume: {path} holds a run of another scenario")
-            last = {name: reader.variables[name][-1].copy() for name in ("time", "h", "u", "v", "steps", "mass_in")}
+        header = netcdf3.header(path)
+        if header.attributes.get("scenario") != scenario.mapping_json:
+            raise ValueError(f"--resume: {path} holds a run of another scenario")
+        last = netcdf3.records(path, header)[-1]  # mapped: only the last frame is read
         h, u, v = (np.asarray(last[name], dtype=float).reshape(grid.ny, grid.nx) for name in "huv")
         frame = Frame(
             float(last["time"]),
@@ -221,29 +212,21 @@ class FrameFile:
 
     def last_time(self) -> float:
         """The time of the last frame in the file."""
-        with netcdf_file(self.path, "r", mmap=True) as reader:
-            return float(reader.variables["time"][-1])
+        return float(netcdf3.records(self.path, netcdf3.header(self.path))["time"][-1])
 
     def summary(self, seconds: float) -> dict:
         """:func:`summary` of the frames in the file, read one at a time, with ``seconds`` as the run time."""
-        with netcdf_file(self.path, "r", mmap=True) as reader:
-            return _file_summary(reader.variables, seconds)
-
-
-def _file_summary(variables: dict, seconds: float) -> dict:
-    """:func:`_summary` of the netCDF ``variables`` of a memory-mapped :class:`FrameFile` (its own
-    function, so that no array into the map is left when the file is closed).
-    """
-    h = variables["h"]
-    return _summary(
-        variables["time"][-1],
-        int(variables["steps"][-1]),
-        variables["mass"][:],
-        variables["mass_in"][:],
-        (h[k] for k in range(h.shape[0])),
-        variables["x"][:],
-        seconds,
-    )
+        header = netcdf3.header(self.path)
+        frames = netcdf3.records(self.path, header)  # mapped: a frame is read when it is used
+        return _summary(
+            frames["time"][-1],
+            int(frames["steps"][-1]),
+            frames["mass"],
+            frames["mass_in"],
+            (frames["h"][k] for k in range(len(frames))),
+            netcdf3.fixed(self.path, header, "x"),
+            seconds,
+        )
 
 
 def _write_file(path: str | Path, coords: dict, data: dict, attrs: dict) -> None:
@@ -252,41 +235,22 @@ def _write_file(path: str | Path, coords: dict, data: dict, attrs: dict) -> None
     the variables use them, each float variable's ``_FillValue`` NaN of its own type after its
     other attributes).
     """
-    variables = {**data, **coords}
+    variables = {}
     dimensions = {}
-    for dims, values, _ in variables.values():
-        for axis, dim in enumerate((dims,) if isinstance(dims, str) else dims):
-            dimensions.setdefault(dim, None if dim == "time" else np.shape(values)[axis])
-    with netcdf_file(path, "w", version=NETCDF_VERSION) as writer:
-        writer._attributes.update(attrs)  # noqa: SLF001 (scipy's global attributes)
-        for dim, size in dimensions.items():
-            writer.createDimension(dim, size)
-        for name, (dims, values, variable_attrs) in variables.items():
-            values = np.asarray(values)
-            variable = writer.createVariable(name, values.dtype, (dims,) if isinstance(dims, str) else dims)
-            for key, value in variable_attrs.items():
-                setattr(variable, key, value)
-            if values.dtype.kind == "f":
-                variable._FillValue = values.dtype.type(np.nan)  # noqa: SLF001 (as xarray writes floats)
-            variable[:] = values
-
-
-def _records_start(reader: netcdf_file) -> int:
-    """Offset of the first record in the file of a memory-mapped ``reader`` (the records of its
-    record variables are views into the map; the first variable's begins there).
-    """
-    start = reader._mm_buf.__array_interface__["data"][0]  # noqa: SLF001 (the map as an array)
-    return min(var.data.__array_interface__["data"][0] - start for var in reader.variables.values() if var.isrec)
+    for name, (dims, values, variable_attrs) in {**data, **coords}.items():
+        dims = (dims,) if isinstance(dims, str) else dims
+        values = np.asarray(values)
+        for axis, dim in enumerate(dims):
+            dimensions.setdefault(dim, None if dim == "time" else values.shape[axis])
+        if values.dtype.kind == "f":  # as xarray writes floats
+            variable_attrs = {**variable_attrs, "_FillValue": values.dtype.type(np.nan)}
+        variables[name] = (dims, values, variable_attrs)
+    netcdf3.write(path, dimensions, variables, attrs)
 
 
 def _one_frame(frame: Frame, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:
     """:func:`_frame_variables` of the single ``frame``."""
     return _frame_variables([frame.t], frame.q[None], [frame.net_inflow], [frame.steps], grid, scenario)
-
-
-def _text(attribute) -> str | None:
-    """A text attribute as scipy reads it (bytes) as ``str``."""
-    return attribute.decode() if isinstance(attribute, bytes) else attribute
 
 
 def write_netcdf(dataset: xr.Dataset, path: str | Path) -> Path:
