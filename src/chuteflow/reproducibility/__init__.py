@@ -1,1 +1,3 @@
-"""Reproducibility tooling: atomic artefact I/O, the netCDF classic format, the import graph, provenance and the reference check."""
+"""Reproducibility tooling: atomic artefact I/O, the netCDF classic format, the import graph,
+provenance and the reference check.
+"""

@@ -87,10 +87,13 @@ def write(
     """Write the CDF-2 file of ``variables`` (name → (dimension names, values, attributes)) at
     ``path``.  ``dimensions`` gives each name its length, ``None`` for the unlimited one, which
     is then each record variable's first dimension (every variable has at least one); the
-    record variables have one count of records.  Attributes are text (UTF-8) or int32, float32 or float64
-    values.  The variables are stored in the order scipy stores them (fixed-size variables by
+    record variables have one count of records.  Attributes are text (UTF-8) or int32, float32
+    or float64 values.  The variables are stored in the order scipy stores them (fixed-size variables by
     decreasing shape, then the record variables as given), so that the bytes are scipy's.
     """
+    scalars = [name for name, (dims, _, _) in variables.items() if not dims]
+    if scalars:
+        raise ValueError(f"variables {scalars} have no dimension; each is written with at least one")
     dimension_ids = {name: index for index, name in enumerate(dimensions)}
     arrays = {name: _values(name, values) for name, (_, values, _) in variables.items()}
     recorded = {name for name, (dims, _, _) in variables.items() if dimensions[dims[0]] is None}
@@ -137,20 +140,21 @@ def header(path: str | Path) -> Header:
     """The header of the classic (CDF-1 or CDF-2) file at ``path``."""
     with open(path, "rb") as stream:
         reader = _Reader(stream)
-        if stream.read(3) != MAGIC:
+        magic = stream.read(4)
+        if len(magic) < 4 or magic[:3] != MAGIC:
             raise ValueError(f"{path}: not a netCDF classic file")
-        version = stream.read(1)[0]
+        version = magic[3]
         if version not in (1, 2):
             raise ValueError(f"{path}: netCDF classic version {version}; 1 and 2 are read")
         records = reader.int()
         dimensions = {}
-        for _ in reader.list(DIMENSION):
+        for _ in reader.entries(DIMENSION):
             name = reader.name()
             dimensions[name] = reader.int() or None
         attributes = reader.attributes()
         names = list(dimensions)
         variables = {}
-        for _ in reader.list(VARIABLE):
+        for _ in reader.entries(VARIABLE):
             name = reader.name()
             dims = tuple(names[reader.int()] for _ in range(reader.int()))
             variable_attributes = reader.attributes()
@@ -229,7 +233,7 @@ class _Reader:
     def int(self) -> int:
         return int.from_bytes(self.stream.read(4), "big", signed=True)
 
-    def list(self, tag: int) -> range:
+    def entries(self, tag: int) -> range:
         found, count = self.int(), self.int()
         if found not in (0, tag):
             raise ValueError(f"netCDF header: list tag {found} where {tag} (or an empty list) belongs")
@@ -243,7 +247,7 @@ class _Reader:
 
     def attributes(self) -> dict:
         attributes = {}
-        for _ in self.list(ATTRIBUTE):
+        for _ in self.entries(ATTRIBUTE):
             name = self.name()
             dtype, count = TYPES[self.int()], self.int()
             data = self.stream.read(count * dtype.itemsize)

@@ -83,6 +83,10 @@ def test_what_is_not_written_is_refused_by_name(tmp_path):
             {"a": (("time",), np.zeros(2), {}), "b": (("time",), np.zeros(3), {})},
             {},
         )
+    with pytest.raises(ValueError, match=r"variables \['t'\] have no dimension"):
+        netcdf3.write(tmp_path / "f.nc", {}, {"t": ((), np.float64(1.0), {})}, {})
     (tmp_path / "text.nc").write_text("not netCDF")
-    with pytest.raises(ValueError, match="not a netCDF classic file"):
-        netcdf3.header(tmp_path / "text.nc")
+    (tmp_path / "short.nc").write_bytes(b"CDF")
+    for name in ("text.nc", "short.nc"):
+        with pytest.raises(ValueError, match="not a netCDF classic file"):
+            netcdf3.header(tmp_path / name)
