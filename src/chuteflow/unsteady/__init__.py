@@ -15,9 +15,8 @@ Importing the package loads neither the compiled kernels (numba) nor xarray, so 
 which only reads or analyses runs (the table and figure jobs) does not pay for the compiler.
 The solver's names, ``simulate`` among them, are imported from :mod:`.solver` when they are
 first used: ``from chuteflow.unsteady import simulate`` loads the compiled time loop, as
-importing a Fortran extension loads it, and xarray, whose Dataset it returns, with the set-up
-xarray itself leaves to its first Dataset (:func:`.output.load_xarray`), so that the first run
-costs what the others do.
+importing a Fortran extension loads it, and xarray, whose Dataset it returns, and makes one
+tiny run (:func:`.solver.warm_up`), so that the first run of a process costs what the others do.
 """
 
 import importlib
@@ -48,6 +47,6 @@ def __getattr__(name: str):
     if name in _SOLVER_NAMES:
         solver = importlib.import_module("chuteflow.unsteady.solver")
         if name == "simulate":
-            importlib.import_module("chuteflow.unsteady.output").load_xarray()
+            solver.warm_up()
         return getattr(solver, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -40,18 +40,6 @@ FRONT_THICKNESS_M = 1e-6
 """The front is the largest x with h above this thickness."""
 
 
-def load_xarray() -> None:
-    """Import xarray and build a one-cell Dataset.
-
-    xarray leaves part of its set-up to its first Dataset (among it, looking for the optional
-    array libraries it wraps, such as dask): 0.7–1.1 ms of CPU (2026-12-24), which would
-    otherwise fall on the first :func:`to_dataset` of a process and so on its first run only.
-    """
-    import xarray as xr
-
-    xr.Dataset({"h": ("x", np.zeros(1))}, coords={"x": ("x", np.zeros(1))})
-
-
 def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
     """The fields of ``run`` with coordinates, units and provenance attributes."""
     import xarray as xr

@@ -450,3 +450,27 @@ def run(scenario: Scenario, progress: ProgressCallback | None = None, threads: i
         time.perf_counter() - clock,
         Grid.of(scenario.domain),
     )
+
+
+WARM_UP = {
+    "slope_deg": 26.0,
+    "basal_friction": {"coulomb_deg": 20.0},
+    "viscous": False,
+    "domain": {"length_m": 0.08, "cells_x": 8, "x_boundary": "closed"},
+    "initial": {"kind": "dam_break", "thickness_m": 0.01, "dam_position_m": 0.04},
+    "end_time_s": 1e-3,
+    "output_interval_s": 1e-3,
+}
+"""A run of two steps, a 1-D dam break on 8 cells, which :func:`warm_up` makes once."""
+
+
+def warm_up() -> None:
+    """Run :data:`WARM_UP` through :func:`simulate` once, so that the first run of a process costs
+    what the others do: the set-up that numpy, xarray and Python leave to a first call (xarray,
+    for one, looks for its optional array libraries, such as dask, when it builds its first
+    Dataset) otherwise falls on it.  At 200 cells of the peers' dam break the first
+    :func:`simulate` of a process took 2.5–2.9 ms against 1.6–2.2 ms for the second, and after
+    this run 1.6–2.2 ms against 1.4–2.0 (2026-12-25, four processes each); the run itself costs
+    about 2 ms of the start-up.
+    """
+    simulate(WARM_UP)
