@@ -21,7 +21,7 @@ FLOAT_FORMAT = "%.12g"
 """Digits written for floating-point table entries."""
 
 
-def _atomic_replace(path: Path, write) -> None:
+def atomic_write(path: Path, write) -> None:
     """Write through ``write(temporary_path)`` and rename, so no half-written file is ever seen."""
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
@@ -42,7 +42,7 @@ def write_table(frame: pd.DataFrame, path: str | os.PathLike) -> None:
     written as numbers too, so every float of every table has the same format.
     """
     numeric = frame.infer_objects()
-    _atomic_replace(Path(path), lambda tmp: numeric.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
+    atomic_write(Path(path), lambda tmp: numeric.to_csv(tmp, index=False, float_format=FLOAT_FORMAT))
 
 
 NETCDF_ENGINE = "scipy"
@@ -53,7 +53,7 @@ def write_dataset(dataset, path: str | os.PathLike) -> None:
     """Write ``dataset`` as netCDF 3 (:data:`NETCDF_ENGINE`), atomically: an ``xarray.Dataset``, or
     any object with its ``to_netcdf(path, engine=...)`` (a run's frames, written without xarray).
     """
-    _atomic_replace(Path(path), lambda tmp: dataset.to_netcdf(tmp, engine=NETCDF_ENGINE))
+    atomic_write(Path(path), lambda tmp: dataset.to_netcdf(tmp, engine=NETCDF_ENGINE))
 
 
 def read_dataset(path: str | os.PathLike):
@@ -111,7 +111,7 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
     path = Path(path)
     metadata = _figure_metadata(path, code_version)
     options = {"dpi": PNG_DPI} if path.suffix == ".png" else {}
-    _atomic_replace(
+    atomic_write(
         path,
         lambda tmp: figure.savefig(tmp, format=path.suffix[1:], metadata=metadata, bbox_inches=bbox_inches, **options),
     )
@@ -178,7 +178,7 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
         image = drawn_pixels[up - y1 : up - y0, x0:x1]
     for path, tags in metadata.items():
         if path.suffix == ".png" and image is not None:
-            _atomic_replace(
+            atomic_write(
                 path,
                 lambda tmp, tags=tags: imsave(tmp, image, format="png", origin="upper", dpi=PNG_DPI, metadata=tags),
             )

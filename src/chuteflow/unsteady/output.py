@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from chuteflow.reproducibility import netcdf3
-from chuteflow.reproducibility.artefacts import write_dataset
+from chuteflow.reproducibility.artefacts import atomic_write, write_dataset
 from chuteflow.reproducibility.provenance import VERSION
 from chuteflow.unsteady.grid import Grid, velocities
 from chuteflow.unsteady.scenario import Scenario
@@ -155,9 +155,11 @@ class FrameFile:
 
     @classmethod
     def create(cls, path: str | Path, frame: Frame, grid: Grid, scenario: Scenario) -> FrameFile:
-        """A new file at ``path`` (replacing any; its folder made if missing) holding ``frame``."""
-        Path(path).parent.mkdir(parents=True, exist_ok=True)
-        _write_file(path, *_one_frame(frame, grid, scenario))
+        """A new file at ``path`` (replacing any; its folder made if missing) holding ``frame``,
+        written atomically: a run stopped, or killed, while it is written leaves no file or the
+        old one, never a part of a header.
+        """
+        atomic_write(Path(path), lambda temporary: _write_file(temporary, *_one_frame(frame, grid, scenario)))
         return cls(Path(path), grid, scenario)
 
     @classmethod
@@ -169,7 +171,10 @@ class FrameFile:
         header = netcdf3.header(path)
         if header.attributes.get("scenario") != scenario.mapping_json:
             raise ValueError(f"--resume: {path} holds a run of another scenario")
-        last = netcdf3.records(path, header)[-1]  # mapped: only the last frame is read
+        frames = netcdf3.records(path, header)  # mapped: only the last frame is read
+        if not len(frames):
+            raise ValueError(f"--resume: {path} holds no complete frame; run without --resume to start again")
+        last = frames[-1]
         h, u, v = (np.asarray(last[name], dtype=float).reshape(grid.ny, grid.nx) for name in "huv")
         frame = Frame(
             float(last["time"]),

@@ -300,3 +300,42 @@ def test_resume_overwrites_what_a_kill_left_after_the_counted_records(tmp_path, 
         assert resumed["time"].values.tolist() == [0.0, 0.025, 0.05]
         for name in ("h", "u", "v", "mass", "mass_in", "steps"):
             assert np.allclose(resumed[name].values, reference[name].values, rtol=1e-12, atol=0.0), name
+
+
+def test_resume_refuses_a_file_of_another_scenario_or_without_a_complete_frame(tmp_path, capsys):
+    scenario, other, out = tmp_path / "run.yaml", tmp_path / "other.yaml", tmp_path / "run.nc"
+    scenario.write_text(SCENARIO)
+    other.write_text(SCENARIO.replace("end_time_s: 0.05", "end_time_s: 0.075"))
+    assert main(["simulate", str(scenario), "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["simulate", str(other), "--out", str(out), "--resume"]) == 2
+    assert f"--resume: {out} holds a run of another scenario" in capsys.readouterr().err
+    data = bytearray(out.read_bytes())
+    data[4:8] = (0).to_bytes(4, "big")  # the record count: no frame completed
+    out.write_bytes(bytes(data))
+    assert main(["simulate", str(scenario), "--out", str(out), "--resume"]) == 2
+    assert "holds no complete frame; run without --resume" in capsys.readouterr().err
+
+
+def test_a_file_stopped_while_it_is_created_is_never_seen_in_part(tmp_path, monkeypatch):
+    """The first frame and the header are written atomically (FrameFile.create): the old file stays."""
+    from chuteflow.unsteady import output
+
+    path = tmp_path / "run.yaml"
+    path.write_text(SCENARIO)
+    scenario = load_scenario(path)
+    first = next(solver.frames(scenario))
+    path.unlink()
+    out = tmp_path / "run.nc"
+    out.write_bytes(b"an earlier file")
+
+    def stopped(path, *variables):
+        with open(path, "wb") as stream:
+            stream.write(b"CDF\x02\x00\x00")  # a part of a header
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(output, "_write_file", stopped)
+    with pytest.raises(KeyboardInterrupt):
+        FrameFile.create(out, first, Grid.of(scenario.domain), scenario)
+    assert out.read_bytes() == b"an earlier file"
+    assert [path.name for path in tmp_path.iterdir()] == ["run.nc"]
