@@ -7,9 +7,10 @@ scenario (JSON) and the package version.
 
 A run has one file, which also holds ``steps`` (the steps taken since t = 0) on (time):
 :class:`FrameFile` writes it frame by frame as ``chuteflow simulate`` computes them,
-:class:`RunFrames` all at once for the pipeline, both with :mod:`chuteflow.reproducibility.netcdf3`
-alone (so neither imports xarray and pandas, once about half of the command's start-up, nor
-``scipy.io``), and the bytes are those xarray's scipy engine writes for the same Dataset.  The Dataset :func:`simulate
+:class:`RunFrames` all at once for the pipeline, both with
+:mod:`chuteflow.reproducibility.netcdf3` alone (so neither imports xarray and pandas, once
+about half of the command's start-up, nor ``scipy.io``), and the bytes are those xarray's
+scipy engine writes for the same Dataset.  The Dataset :func:`simulate
 <chuteflow.unsteady.solver.simulate>` returns has the total step count and the wall time as
 attributes instead.  xarray is imported by the functions that return or take a Dataset.
 """
@@ -65,7 +66,9 @@ class RunFrames:
     scenario: Scenario
 
     def to_netcdf(self, path: str | Path, engine: str = "scipy") -> None:
-        """Write the file (netCDF 3; ``engine`` is xarray's name for the writer of these bytes, and the only one)."""
+        """Write the file (netCDF 3; ``engine`` is xarray's name for the writer of these bytes,
+        and the only one).
+        """
         if engine != "scipy":
             raise ValueError(f"engine = {engine!r}: a run's file is netCDF 3, the bytes of xarray's 'scipy' engine")
         _write_file(path, *self._variables())
