@@ -175,7 +175,9 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     if not edged and np.all(box.p0 >= drawn.p0) and np.all(box.p1 <= drawn.p1):
         drawn_pixels = np.frombuffer(raw.getbuffer(), np.uint8).reshape(up, across, 4)  # rows from the top
         x0, y0, x1, y1 = pixels + round(SPILL_INCHES * PNG_DPI)  # from the drawn box's lower left corner
-        image = drawn_pixels[up - y1 : up - y0, x0:x1]
+        # as a memoryview of bytes, which imsave takes as RGBA as it is (an array it maps through a
+        # colour map first: 70 ms more for a 2424 x 1384 figure, the same bytes)
+        image = memoryview(np.ascontiguousarray(drawn_pixels[up - y1 : up - y0, x0:x1]))
     for path, tags in metadata.items():
         if path.suffix == ".png" and image is not None:
             atomic_write(
