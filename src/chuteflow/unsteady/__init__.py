@@ -44,9 +44,12 @@ def __dir__() -> list[str]:
 
 
 def __getattr__(name: str):
+    """A solver name on its first use, kept as the package's own from then on (so that the
+    solver is imported, and :func:`.solver.warm_up` run, once)."""
     if name in _SOLVER_NAMES:
         solver = importlib.import_module("chuteflow.unsteady.solver")
         if name == "simulate":
             solver.warm_up()
-        return getattr(solver, name)
+        globals()[name] = getattr(solver, name)
+        return globals()[name]
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -32,6 +32,20 @@ def test_importing_simulate_loads_the_compiled_time_loop():
     assert result.stdout.split() == ["True", "True"]
 
 
+def test_the_first_use_of_simulate_warms_up_once():
+    code = (
+        "import chuteflow.unsteady as package, chuteflow.unsteady.solver as solver\n"
+        "calls = []\n"
+        "warm_up = solver.warm_up\n"
+        "solver.warm_up = lambda: calls.append(1) or warm_up()\n"
+        "package.simulate; package.simulate\n"
+        "from chuteflow.unsteady import simulate\n"
+        "print(len(calls), simulate is solver.simulate)"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.split() == ["1", "True"]
+
+
 SCENARIO = {
     "slope_deg": 26.0,
     "basal_friction": "pouliquen",
