@@ -95,7 +95,7 @@ def write(
     if scalars:
         raise ValueError(f"variables {scalars} have no dimension; each is written with at least one")
     dimension_ids = {name: index for index, name in enumerate(dimensions)}
-    arrays = {name: _values(name, values) for name, (_, values, _) in variables.items()}
+    arrays = {name: _values(f"variable {name!r}", values) for name, (_, values, _) in variables.items()}
     recorded = {name for name, (dims, _, _) in variables.items() if dimensions[dims[0]] is None}
     lengths = {len(arrays[name]) for name in recorded}
     if len(lengths) > 1:
@@ -192,11 +192,12 @@ def fixed(path: str | Path, file_header: Header, name: str) -> np.ndarray:
     return np.fromfile(path, variable.dtype, count, offset=variable.begin).reshape(variable.shape)
 
 
-def _values(name: str, values) -> np.ndarray:
+def _values(label: str, values) -> np.ndarray:
+    """``values`` as a big-endian array of a :data:`WRITTEN` type; ``label`` names them in the error."""
     array = np.asarray(values)
     dtype = array.dtype.newbyteorder(">")
     if dtype not in WRITTEN:
-        raise ValueError(f"variable {name!r}: dtype {array.dtype}; int32, float32 and float64 are written")
+        raise ValueError(f"{label}: dtype {array.dtype}; int32, float32 and float64 are written")
     return array.astype(dtype)
 
 
