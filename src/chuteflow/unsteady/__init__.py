@@ -45,7 +45,8 @@ def __dir__() -> list[str]:
 
 def __getattr__(name: str):
     """A solver name on its first use, kept as the package's own from then on (so that the
-    solver is imported, and :func:`.solver.warm_up` run, once)."""
+    solver is imported, and :func:`.solver.warm_up` run, once).
+    """
     if name in _SOLVER_NAMES:
         solver = importlib.import_module("chuteflow.unsteady.solver")
         if name == "simulate":
