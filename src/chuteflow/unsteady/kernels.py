@@ -396,7 +396,9 @@ def _maximum(values):
 
     Not ``values.max()``: the loop's cached code would then need numba's array-math module
     (``numba.np.arraymath``) at load, whose import takes scipy.linalg and with it every numpy
-    submodule (0.39 s of CPU, 2026-12-25), for the few maxima of a step.
+    submodule (0.39 s of CPU, 2026-12-25), for the few maxima of a step.  Any numpy function or
+    array method of that module in a kernel brings it back; ``test_kernel_cache.UNNEEDED`` is
+    what notices.
     """
     return _largest(values.reshape((1, 1, values.size)), 0, 0, values.size)
 
@@ -676,7 +678,8 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
 @njit(cache=True, error_model="numpy")
 def _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, first, last):
     """Rows ``first … last − 1`` of :func:`sources`: per row, the midpoint step of every cell in a
-    pass the compiler vectorises, then backward Euler over Δt in the cells where it turned.
+    pass the compiler vectorises, then backward Euler over Δt in the wet cells where it turned
+    (dry cells are (0, 0) in the first pass, as backward Euler would give them).
     """
     ny, nx = q.shape[1], q.shape[2]
     turned = np.empty(nx, dtype=np.bool_)
@@ -688,9 +691,11 @@ def _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficie
             half_u, half_v = _backward_euler(
                 h, hu, hv, 0.5 * dt, g_normal, g_along, mu1, mu2, speed_scale, 0.5 * dt * wall * h
             )
-            out[1, j, i] = new_u = 2.0 * half_u - hu
-            out[2, j, i] = new_v = 2.0 * half_v - hv
-            turned[i] = half_u * new_u + half_v * new_v <= 0.0
+            wet = h > DRY
+            new_u, new_v = 2.0 * half_u - hu, 2.0 * half_v - hv
+            out[1, j, i] = new_u if wet else 0.0  # a dry cell's backward Euler is (0, 0): no redo
+            out[2, j, i] = new_v if wet else 0.0
+            turned[i] = wet & (half_u * new_u + half_v * new_v <= 0.0)
         for i in range(nx):
             if turned[i]:
                 h, hu, hv = q[0, j, i], q[1, j, i], q[2, j, i]
@@ -1662,6 +1667,10 @@ def _cache_locked():
             fcntl.flock(handle, fcntl.LOCK_UN)
 
 
+DEFERRING_NUMBA = "0.68."
+"""The numba release whose ``Cache.load_overload`` :func:`_lowering_deferred` replaces."""
+
+
 @contextmanager
 def _lowering_deferred():
     """Load cached machine code without first installing numba's lowering registries.
@@ -1674,13 +1683,17 @@ def _lowering_deferred():
     numba's runtime (NRT), which the loop allocates with; this initialises it.  A cache miss
     still returns ``None`` and numba's compiler then refreshes the target itself
     (``numba.core.compiler.CompilerBase``), so compiling is unchanged.  The method replaced for
-    the duration is numba's own less the refresh (numba 0.68, pinned in ``constraints.txt``);
-    with a numba that lacks the private methods it calls, nothing is replaced.
+    the duration is numba 0.68's own less the refresh (:data:`DEFERRING_NUMBA`, the version
+    pinned in ``constraints.txt``); with another numba nothing is replaced, and
+    ``tests/unit/unsteady/test_kernel_cache.py`` fails, so that a new pin is checked against
+    numba's method before it is deferred again.  (The interleaved times above are of the import
+    alone, without bytecode caching of the package's own modules.)
     """
+    import numba  # noqa: PLC0415
     from numba.core.caching import Cache  # noqa: PLC0415
     from numba.core.runtime import nrt  # noqa: PLC0415
 
-    if not all(hasattr(Cache, name) for name in ("_guard_against_spurious_io_errors", "_load_overload")):
+    if not numba.__version__.startswith(DEFERRING_NUMBA):
         yield
         return
 

@@ -461,7 +461,7 @@ WARM_UP = {
     "end_time_s": 1e-3,
     "output_interval_s": 1e-3,
 }
-"""A run of two steps, a 1-D dam break on 8 cells, which :func:`warm_up` makes once."""
+"""A run of one step (two frames), a 1-D dam break on 8 cells, which :func:`warm_up` makes once."""
 
 
 def warm_up() -> None:
