@@ -678,8 +678,9 @@ def _backward_euler(h, hu, hv, dt, g_normal, g_along, mu1, mu2, speed_scale, wal
 @njit(cache=True, error_model="numpy")
 def _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficient, out, first, last):
     """Rows ``first … last − 1`` of :func:`sources`: per row, the midpoint step of every cell in a
-    pass the compiler vectorises, then backward Euler over Δt in the wet cells where it turned
-    (dry cells are (0, 0) in the first pass, as backward Euler would give them).
+    pass the compiler vectorises, then backward Euler over Δt in the cells where it turned.  Dry
+    cells (h = 0: half = new = 0) are among them; keeping them out of the second pass by a
+    select in the first was 7–10 % slower on a half-dry row (800 and 3200 cells, 2026-12-25).
     """
     ny, nx = q.shape[1], q.shape[2]
     turned = np.empty(nx, dtype=np.bool_)
@@ -691,11 +692,9 @@ def _source_rows(q, dt, g_normal, g_along, mu1, mu2, speed_scale, wall_coefficie
             half_u, half_v = _backward_euler(
                 h, hu, hv, 0.5 * dt, g_normal, g_along, mu1, mu2, speed_scale, 0.5 * dt * wall * h
             )
-            wet = h > DRY
-            new_u, new_v = 2.0 * half_u - hu, 2.0 * half_v - hv
-            out[1, j, i] = new_u if wet else 0.0  # a dry cell's backward Euler is (0, 0): no redo
-            out[2, j, i] = new_v if wet else 0.0
-            turned[i] = wet & (half_u * new_u + half_v * new_v <= 0.0)
+            out[1, j, i] = new_u = 2.0 * half_u - hu
+            out[2, j, i] = new_v = 2.0 * half_v - hv
+            turned[i] = half_u * new_u + half_v * new_v <= 0.0  # dry cells too: redone as (0, 0)
         for i in range(nx):
             if turned[i]:
                 h, hu, hv = q[0, j, i], q[1, j, i], q[2, j, i]
