@@ -27,7 +27,16 @@ against 0.6 for the view, measured on a row's rate update).  A pass's work array
 (quantities, rows, padded row), and a row's results are read back as ``work[c, r, k]``, which
 vectorises as the view does, without one: each view's creation and release are two atomic
 reference counts, which a row of a narrow channel pays for more than for its arithmetic (43 %
-of X1's step, 4 cells by 64 rows, when each row took its own views).  The loops that dominate
+of X1's step, 4 cells by 64 rows, when each row took its own views).  The views that remain
+are a pass's: the shifted cells of the reconstruction's stencil, and the work array's rows.  The
+functions that make them (:func:`_reconstruct_cells`, :func:`_x_pass`, :func:`_y_pass`) allocate
+nothing and are given every array by their callers, which hold it for the call, so they are
+compiled without numba's reference counting (``_nrt=False``, an option of the numba release
+pinned in ``constraints.txt``).  On a channel of 4 × 8 cells their views had made 58 % of the
+atomic reference counts of a step (1336 of about 2300, counted with gdb), and those counts
+about half of its CPU (perf, 2026-12-25).  Indexing the stencil from a run-time offset instead
+of through views was slower: scalar with a signed offset (3.4 against 0.3 ns a cell), and
+vectorised worse with an unsigned one.  The loops that dominate
 a step take a ``threads`` argument and split their rows (the flux sweeps, the viscous stresses,
 the sources, the time-step bound, the stage update) or columns (the column operator) into that
 many blocks under ``prange``; with one thread, or a one-dimensional run, they are the serial
@@ -145,8 +154,8 @@ def _mp5_faces(a, b, c, d, e, lower, upper, count):
         lower[k], upper[k] = _mp5(a[k], b[k], c[k], d[k], e[k])
 
 
-@njit(cache=True, error_model="numpy")
-def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _reconstruct_cells(h, n, t, start, step, lower, upper, w, choice):
     """The reconstructed (h, normal, tangential velocity) of the cells ``start … start + w − 1``
     of the padded fields as one line (C order: ``h.reshape(-1)``), on
     their lower faces (``lower[:, k]``, q_{i−1/2}^+) and upper faces (``upper[:, k]``,
@@ -159,7 +168,9 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
 
     The cells run along the line in both directions, so each pass is a loop over contiguous
     memory (:func:`_mp5_faces`) with no dependence from one cell to the next, which the compiler
-    vectorises.
+    vectorises.  ``choice`` (int8, at least ``w``) is the caller's scratch for which cells leave
+    MP5: the function is compiled without reference counting and so allocates nothing (module
+    docstring).
     """
     for p, q in ((0, h), (1, n), (2, t)):
         _mp5_faces(
@@ -178,7 +189,6 @@ def _reconstruct_cells(h, n, t, start, step, lower, upper, w):
         h[start + step : start + step + w],
     )
     kept, over_budget, koren_only = 0, 1, 2  # a cell's MP5 faces kept, moved towards Koren's, or Koren's
-    choice = np.empty(w, dtype=np.int8)
     for k in range(w):  # which: a pass the compiler vectorises, the rare others after it
         low, high = lower[0, k], upper[0, k]
         usable = min(low, high) >= 0.0 and min(h_before[k], h_cell[k], h_after[k]) > DRY
@@ -255,13 +265,28 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, first, la
     rows = min(max(1, LINE_CELLS // nxp), last - first)
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
     work = np.empty((10, rows, nxp))
+    choice = np.empty(rows * nxp, dtype=np.int8)
     for j0 in range(first, last, rows):
         start = (row0 + j0) * nxp + ghosts - 1
-        _x_pass(h_line, u_line, v_line, start, g, 1.0 / dx, rate, speeds, boundary_flux, j0, min(j0 + rows, last), work)
+        _x_pass(
+            h_line,
+            u_line,
+            v_line,
+            start,
+            g,
+            1.0 / dx,
+            rate,
+            speeds,
+            boundary_flux,
+            j0,
+            min(j0 + rows, last),
+            work,
+            choice,
+        )
 
 
-@njit(cache=True, error_model="numpy")
-def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, work):
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, work, choice):
     """Rows ``j0 … j1 − 1`` of :func:`_x_rows` in one pass along the padded fields as one line
     (h, u, v, ``reshape(-1)``) from its cell ``start``, the first row's padded cell ghosts − 1,
     to the last row's ghosts + nx.  ``work`` (10, rows, nxp) holds the line row by row:
@@ -270,11 +295,12 @@ def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, 
     face k, in quantities 6–8 and 9.  The passes take the line as ``work.reshape(10, -1)``; each row's
     rates read ``work[c, r, k]``, which the compiler vectorises as it does a view from 0 (module
     docstring), without the view's reference count, which costs more than a short row.
+    ``choice`` is the reconstruction's scratch (:func:`_reconstruct_cells`).
     """
     nx, nxp = rate.shape[2], work.shape[2]
     count = (j1 - j0 - 1) * nxp + nx + 2
     cells = work.reshape(10, -1)  # the pass's cells as one line
-    _reconstruct_cells(h, u, v, start, 1, cells[0:3], cells[3:6], count)
+    _reconstruct_cells(h, u, v, start, 1, cells[0:3], cells[3:6], count, choice)
     _face_fluxes(cells[3:6], 0, cells[0:3], 1, g, cells[6:9], 0, cells[9], 0, count - 1)  # face k: cells k, k + 1
     for j in range(j0, j1):
         r = j - j0
@@ -304,40 +330,54 @@ def _y_rows(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     inverse_dy = 1.0 / dy
     rows = min(max(1, LINE_CELLS // nxp), last - first)
     buffers = (np.empty((10, rows, nxp)), np.empty((10, rows, nxp)))
+    choice = np.empty(rows * nxp, dtype=np.int8)
     previous = np.empty((10, 1, nxp))  # a pass's work (_y_pass), here for the row beneath the first
     outer = previous.reshape(10, -1)
-    _reconstruct_cells(*line, (ghosts - 1 + first) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx)
+    _reconstruct_cells(*line, (ghosts - 1 + first) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx, choice)
     beneath = 0  # the row of ``previous`` beneath the next pass
     for index, c0 in enumerate(range(first, last, rows)):
         c1 = min(c0 + rows, last)
         current = buffers[index % 2]
         _y_pass(
-            line, (ghosts + c0) * nxp + ghosts, g, inverse_dy, rate, speeds, c0, c1, first, current, previous, beneath
+            line,
+            (ghosts + c0) * nxp + ghosts,
+            g,
+            inverse_dy,
+            rate,
+            speeds,
+            c0,
+            c1,
+            first,
+            current,
+            previous,
+            beneath,
+            choice,
         )
         previous, beneath = current, c1 - c0 - 1
     top = np.empty((10, 1, nxp))  # the row above the last: its lower faces
     outer = top.reshape(10, -1)
-    _reconstruct_cells(*line, (ghosts + last) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx)
+    _reconstruct_cells(*line, (ghosts + last) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx, choice)
     _face_fluxes(previous.reshape(10, -1)[3:6], beneath * nxp, outer[0:3], 0, g, outer[6:9], 0, outer[9], 0, nx)
     if last == rate.shape[1]:
         speeds[last] = _largest(top, 9, 0, nx)
     _cell_row_rates(previous, beneath, top, 0, inverse_dy, rate, last - 1)
 
 
-@njit(cache=True, error_model="numpy")
-def _y_pass(line, start, g, inverse_dy, rate, speeds, c0, c1, first, work, previous, beneath):
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _y_pass(line, start, g, inverse_dy, rate, speeds, c0, c1, first, work, previous, beneath, choice):
     """Rows ``c0 … c1 − 1`` of :func:`_y_rows` in one pass along ``line`` (the padded h, normal
     and tangential velocity, ``reshape(-1)``) from its cell ``start``, the first row's first
     interior cell, to the last row's last (the ghost cells between rows are swept too and left
     unused).  ``work`` (10, rows, nxp) holds the pass row by row, as :func:`_x_pass`'s does:
     ``work[:, r, k]`` is row c0 + r's cell k, with its lower and upper faces in quantities 0–2
     and 3–5 and the flux and largest speed of its face below in quantities 6–8 and 9.  The row beneath
-    the pass is row ``beneath`` of ``previous`` (the last pass's work).
+    the pass is row ``beneath`` of ``previous`` (the last pass's work).  ``choice`` is the
+    reconstruction's scratch (:func:`_reconstruct_cells`).
     """
     nx, nxp = rate.shape[2], work.shape[2]
     count = (c1 - c0 - 1) * nxp + nx
     cells, below = work.reshape(10, -1), previous.reshape(10, -1)  # the pass's cells as one line
-    _reconstruct_cells(*line, start, nxp, cells[0:3], cells[3:6], count)
+    _reconstruct_cells(*line, start, nxp, cells[0:3], cells[3:6], count, choice)
     _face_fluxes(below[3:6], beneath * nxp, cells[0:3], 0, g, cells[6:9], 0, cells[9], 0, nx)
     _face_fluxes(cells[3:6], 0, cells[0:3], nxp, g, cells[6:9], nxp, cells[9], nxp, count - nxp)
     for m in range(c0, c1):
