@@ -29,8 +29,10 @@ vectorises as the view does, without one: each view's creation and release are t
 reference counts, which a row of a narrow channel pays for more than for its arithmetic (43 %
 of X1's step, 4 cells by 64 rows, when each row took its own views).  The views that remain
 are a pass's: the shifted cells of the reconstruction's stencil, and the work array's rows.  The
-functions that make them (:func:`_reconstruct_cells`, :func:`_x_pass`, :func:`_y_pass`) allocate
-nothing and are given every array by their callers, which hold it for the call, so they are
+functions that make them (:func:`_reconstruct_cells`, :func:`_x_pass`, :func:`_y_pass`, and so
+:func:`_y_block`, :func:`_viscous_x_faces` and :func:`_viscous_y_faces`, the viscous stresses'
+line passes) allocate nothing and are given every array by their callers, which hold it for the
+call, so they are
 compiled without numba's reference counting (``_nrt=False``, an option of the numba release
 pinned in ``constraints.txt``).  On a channel of 4 × 8 cells their views had made 58 % of the
 atomic reference counts of a step (1336 of about 2300, counted with gdb), and those counts
@@ -325,13 +327,25 @@ def _y_rows(h, u, v, ghosts, g, dy, rate, speeds, first, last):
     reconstructed once; the row beneath ``first`` and the row above ``last − 1`` are
     reconstructed for the block's outer faces.
     """
+    nxp = h.shape[1]
+    rows = min(max(1, LINE_CELLS // nxp), last - first)
+    _y_block(
+        h, u, v, ghosts, g, dy, rate, speeds, first, last,
+        (np.empty((10, rows, nxp)), np.empty((10, rows, nxp))),
+        np.empty((10, 1, nxp)), np.empty((10, 1, nxp)), np.empty(rows * nxp, dtype=np.int8),
+    )  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _y_block(h, u, v, ghosts, g, dy, rate, speeds, first, last, buffers, previous, top, choice):
+    """:func:`_y_rows` with its work arrays, compiled without reference counting (module
+    docstring): the two that alternate between passes (``buffers``), ``previous`` and ``top`` for
+    the row beneath ``first`` and the row above ``last − 1``, and the reconstruction's scratch.
+    """
     nxp, nx = h.shape[1], rate.shape[2]
     line = (h.reshape(-1), v.reshape(-1), u.reshape(-1))
     inverse_dy = 1.0 / dy
-    rows = min(max(1, LINE_CELLS // nxp), last - first)
-    buffers = (np.empty((10, rows, nxp)), np.empty((10, rows, nxp)))
-    choice = np.empty(rows * nxp, dtype=np.int8)
-    previous = np.empty((10, 1, nxp))  # a pass's work (_y_pass), here for the row beneath the first
+    rows = buffers[0].shape[1]
     outer = previous.reshape(10, -1)
     _reconstruct_cells(*line, (ghosts - 1 + first) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx, choice)
     beneath = 0  # the row of ``previous`` beneath the next pass
@@ -354,8 +368,7 @@ def _y_rows(h, u, v, ghosts, g, dy, rate, speeds, first, last):
             choice,
         )
         previous, beneath = current, c1 - c0 - 1
-    top = np.empty((10, 1, nxp))  # the row above the last: its lower faces
-    outer = top.reshape(10, -1)
+    outer = top.reshape(10, -1)  # the row above the last: its lower faces
     _reconstruct_cells(*line, (ghosts + last) * nxp + ghosts, nxp, outer[0:3], outer[3:6], nx, choice)
     _face_fluxes(previous.reshape(10, -1)[3:6], beneath * nxp, outer[0:3], 0, g, outer[6:9], 0, outer[9], 0, nx)
     if last == rate.shape[1]:
@@ -537,7 +550,15 @@ def _shear_xy(
 
 @njit(cache=True, error_model="numpy")
 def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, first, last):
-    """Rows ``first … last − 1`` of :func:`viscous_x`.
+    """Rows ``first … last − 1`` of :func:`viscous_x`: :func:`_viscous_x_faces` with its work array."""
+    faces = np.empty((3, last - first, h.shape[1]))  # ν H^{3/2}, σ_xx, σ_xy (0 in one dimension), row by row
+    _viscous_x_faces(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, first, last, faces)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _viscous_x_faces(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sign, rate, first, last, faces):
+    """Rows ``first … last − 1`` of :func:`viscous_x`, the x-faces' ν H^{3/2}, σ_xx and σ_xy in
+    ``faces`` (3, rows, padded row); compiled without reference counting (module docstring).
 
     The x-faces of all the rows in one pass along the padded fields as one line, as
     :func:`_viscous_y_rows` takes the y-faces: face k of the line lies between line cells
@@ -552,7 +573,6 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
     h_left, h_right = h_line[start : start + count], h_line[start + 1 : start + 1 + count]
     u_left, u_right = u_line[start : start + count], u_line[start + 1 : start + 1 + count]
-    faces = np.empty((3, last - first, nxp))  # ν H^{3/2}, σ_xx, σ_xy (0 in one dimension), row by row
     line = faces.reshape(3, -1)
     if not two_dimensional:
         line[2, :count] = 0.0
@@ -588,7 +608,16 @@ def _viscous_x_rows(h, u, v, row0, ghosts, nu, dx, dy, two_dimensional, wall_sig
 
 @njit(cache=True, error_model="numpy")
 def _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, first, last):
-    """Rows ``first … last − 1`` of :func:`viscous_y`, from the rows of y-faces ``first … last``.
+    """Rows ``first … last − 1`` of :func:`viscous_y`: :func:`_viscous_y_faces` with its work array."""
+    faces = np.empty((2, last - first + 1, h.shape[1]))  # σ_yx, σ_yy, row of faces by row
+    _viscous_y_faces(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, first, last, faces)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _viscous_y_faces(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, first, last, faces):
+    """Rows ``first … last − 1`` of :func:`viscous_y`, from the rows of y-faces ``first … last``,
+    whose σ_yx and σ_yy go to ``faces`` (2, rows + 1, padded row); compiled without reference
+    counting (module docstring).
 
     As the flux sweeps do (:func:`_x_rows`), the faces are taken along the padded fields as one
     line (C order), all rows in one pass the compiler vectorises, the ghost columns between rows
@@ -611,7 +640,6 @@ def _viscous_y_rows(h, u, v, ghosts, nu, dx, dy, walls, wall, implicit, rate, fi
     v_low, v_high = v_line[start : start + count], v_line[above : above + count]
     v_low_left, v_low_right = v_line[start - 1 : start - 1 + count], v_line[start + 1 : start + 1 + count]
     v_high_left, v_high_right = v_line[above - 1 : above - 1 + count], v_line[above + 1 : above + 1 + count]
-    faces = np.empty((2, last - first + 1, nxp))  # σ_yx, σ_yy, row of faces by row
     line = faces.reshape(2, -1)
     for k in range(count):
         coefficient = nu * _face_power(h_low[k], h_high[k])
