@@ -32,8 +32,7 @@ are a pass's: the shifted cells of the reconstruction's stencil, and the work ar
 functions that make them (:func:`_reconstruct_cells`, :func:`_x_pass`, :func:`_y_pass`, and so
 :func:`_y_block`, :func:`_viscous_x_faces` and :func:`_viscous_y_faces`, the viscous stresses'
 line passes) allocate nothing and are given every array by their callers, which hold it for the
-call, so they are
-compiled without numba's reference counting (``_nrt=False``, an option of the numba release
+call, so they are compiled without numba's reference counting (``_nrt=False``, an option of the numba release
 pinned in ``constraints.txt``).  On a channel of 4 × 8 cells their views had made 58 % of the
 atomic reference counts of a step (1336 of about 2300, counted with gdb), and those counts
 about half of its CPU (perf, 2026-12-25).  Indexing the stencil from a run-time offset instead
