@@ -166,10 +166,12 @@ def header(path: str | Path) -> Header:
     return Header(records, dimensions, attributes, variables)
 
 
-def records(path: str | Path, file_header: Header) -> np.ndarray:
+def records(path: str | Path, file_header: Header | None = None) -> np.ndarray:
     """The counted records of the file at ``path`` as a read-only memory map of one structured
-    value per record, a field per record variable (``records(...)["h"][-1]``: the last record's h).
+    value per record, a field per record variable (``records(...)["h"][-1]``: the last record's h);
+    ``file_header`` is its :func:`header`, read if not given.
     """
+    file_header = header(path) if file_header is None else file_header
     recorded = {name: v for name, v in file_header.variables.items() if v.is_record}
     start = file_header.records_start
     record = np.dtype(

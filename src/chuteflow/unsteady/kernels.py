@@ -32,18 +32,17 @@ are a pass's: the shifted cells of the reconstruction's stencil, and the work ar
 functions that make them (:func:`_reconstruct_cells`, :func:`_x_pass`, :func:`_y_pass`, and so
 :func:`_y_block`, :func:`_viscous_x_faces` and :func:`_viscous_y_faces`, the viscous stresses'
 line passes) allocate nothing and are given every array by their callers, which hold it for the
-call, so they are compiled without numba's reference counting (``_nrt=False``, an option of the numba release
-pinned in ``constraints.txt``).  On a channel of 4 × 8 cells their views had made 58 % of the
-atomic reference counts of a step (1336 of about 2300, counted with gdb), and those counts
-about half of its CPU (perf, 2026-12-25).  Indexing the stencil from a run-time offset instead
-of through views was slower: scalar with a signed offset (3.4 against 0.3 ns a cell), and
-vectorised worse with an unsigned one.  The loops that dominate
-a step take a ``threads`` argument and split their rows (the flux sweeps, the viscous stresses,
-the sources, the time-step bound, the stage update) or columns (the column operator) into that
-many blocks under ``prange``; with one thread, or a one-dimensional run, they are the serial
-loop and start no thread.  The thread
-count is passed in, not read with ``numba.get_num_threads()``: a function that calls that
-cannot be cached on disk.
+call, so they are compiled without numba's reference counting (``_nrt=False``, an option of the
+numba release pinned in ``constraints.txt``).  On a channel of 4 × 8 cells their views had made
+58 % of the atomic reference counts of a step (1336 of about 2300, counted with gdb), and those
+counts about half of its CPU (perf, 2026-12-25).  Indexing the stencil from a run-time offset
+instead of through views was slower: scalar with a signed offset (3.4 against 0.3 ns a cell),
+and vectorised worse with an unsigned one.  The loops that dominate a step take a ``threads``
+argument and split their rows (the flux sweeps, the viscous stresses, the sources, the time-step
+bound, the stage update) or columns (the column operator) into that many blocks under
+``prange``; with one thread, or a one-dimensional run, they are the serial loop and start no
+thread.  The thread count is passed in, not read with ``numba.get_num_threads()``: a function
+that calls that cannot be cached on disk.
 """
 
 import math

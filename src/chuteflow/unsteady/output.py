@@ -208,7 +208,7 @@ class FrameFile:
 
     def last_time(self) -> float:
         """The time of the last frame in the file."""
-        return float(netcdf3.records(self.path, netcdf3.header(self.path))["time"][-1])
+        return float(netcdf3.records(self.path)["time"][-1])
 
     def summary(self, seconds: float) -> dict:
         """:func:`summary` of the frames in the file, read one at a time, with ``seconds`` as the run time."""

@@ -63,7 +63,7 @@ def test_a_scipy_file_is_read_back_value_for_value(tmp_path, version):
         assert header.record_size == reader._recsize
 
 
-def test_a_file_without_records_reads_as_none(tmp_path):
+def test_a_file_without_records_reads_as_no_records(tmp_path):
     path = tmp_path / "empty.nc"
     netcdf3.write(
         path, {"time": None, "x": 2}, {"time": (("time",), np.zeros(0), {}), "x": (("x",), np.ones(2), {})}, {}
