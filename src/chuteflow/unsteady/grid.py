@@ -18,6 +18,13 @@ WORKING_ARRAYS = 60
 fields, reconstruction and flux temporaries), rounded up from the measured peak resident memory
 of the realistic-scale benchmark (``benchmarks/bench_realistic_chute.py``)."""
 
+UNCHECKED_BYTES = 2**24
+"""A grid whose arrays need less memory than this (16 MiB: 1-D grids of up to about 35 000 cells,
+2-D grids up to about 180 × 180) is not checked against the available memory
+(:meth:`Grid.check_memory`).  Reading ``/proc/meminfo`` took 0.09–0.19 ms in a fresh process,
+about a twelfth of the whole ``simulate()`` of the peers' 200-cell dam break (2026-12-25,
+``machine_unit_s`` 1.3–1.9)."""
+
 DRY_THICKNESS_M = 1e-10
 """Below this thickness a cell is dry: its velocity is zero."""
 
@@ -54,7 +61,11 @@ class Grid:
         return WORKING_ARRAYS * 8 * rows * (self.nx + padding)
 
     def check_memory(self) -> None:
-        """Refuse, before anything is allocated, a grid whose arrays would not fit in the available memory."""
+        """Refuse, before anything is allocated, a grid whose arrays would not fit in the available memory
+        (a grid that needs less than :data:`UNCHECKED_BYTES` is let through unread).
+        """
+        if self.working_bytes < UNCHECKED_BYTES:
+            return
         available = available_memory_bytes()
         if available is not None and self.working_bytes > available:
             size = f"{self.nx} × {self.ny}" if self.two_dimensional else f"{self.nx}"

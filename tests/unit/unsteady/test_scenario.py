@@ -6,7 +6,8 @@ import pytest
 
 from chuteflow.base.checks import number_as_written
 from chuteflow.physics.walls import Wall
-from chuteflow.unsteady import load_scenario, scenario_from_mapping, simulate
+from chuteflow.unsteady import grid, load_scenario, scenario_from_mapping, simulate
+from chuteflow.unsteady.grid import Grid
 from chuteflow.unsteady.scenario import Scenario
 from workflow_runs import REPOSITORY
 
@@ -166,6 +167,26 @@ def test_a_grid_too_large_for_memory_is_refused_before_allocation():
     mapping["domain"].update(cells_x=100_000, cells_y=100_000)
     with pytest.raises(ValueError, match=r"100000 × 100000 cells need about [\d.]+ TB of memory, but .* is available"):
         simulate(mapping)
+
+
+def test_only_grids_above_the_unchecked_size_read_the_available_memory(monkeypatch):
+    reads = []
+
+    def nothing_available():
+        reads.append(True)
+        return 0
+
+    monkeypatch.setattr(grid, "available_memory_bytes", nothing_available)
+    small = Grid(nx=200, ny=1, dx=0.015, dy=1.0, two_dimensional=False)
+    assert small.working_bytes < grid.UNCHECKED_BYTES
+    small.check_memory()
+    assert reads == []
+    cells = grid.UNCHECKED_BYTES // (grid.WORKING_ARRAYS * 8)  # with its ghost cells, just above
+    large = Grid(nx=cells, ny=1, dx=1e-4, dy=1.0, two_dimensional=False)
+    assert large.working_bytes >= grid.UNCHECKED_BYTES
+    with pytest.raises(ValueError, match=rf"{cells} cells need about [\d.]+ MB of memory, but 0 B is available"):
+        large.check_memory()
+    assert reads == [True]
 
 
 def test_walls_are_the_one_wall_type():
