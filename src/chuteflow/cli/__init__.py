@@ -410,6 +410,9 @@ class Command:
     """Plain-text printer returning the exit status; ``None``: a key-value table, status 0."""
     failed: Callable[[dict], bool] = lambda result: False
     """Whether a result (also printed with ``--json``) means exit status 1."""
+    imports: tuple[str, ...] = ()
+    """Modules that :func:`console` imports before the command runs, with the garbage collector
+    paused (:func:`~chuteflow.base.process.frozen_imports`): the solver that ``run`` would import."""
 
 
 COMMANDS: dict[str, Command] = {
@@ -425,6 +428,7 @@ COMMANDS: dict[str, Command] = {
         "run a time-dependent scenario of (3.7)-(3.9) and write its fields as netCDF",
         _add_simulate_arguments,
         _simulate,
+        imports=("chuteflow.unsteady.solver", "chuteflow.unsteady.output"),
     ),
     "fit": Command(
         "fit the wall friction of either theory to measured surface velocities and/or "
@@ -498,11 +502,15 @@ def _error_line(command: str, error: ValueError) -> str:
     return f"chuteflow {command}: error: {option + ': ' if option else ''}{message}"
 
 
+def _named_command(argv: Sequence[str]) -> str | None:
+    """The sub-command that ``argv`` names, if any."""
+    return next((word for word in argv if word in COMMANDS), None)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    named = next((word for word in argv if word in COMMANDS), None)
-    args = build_parser(named).parse_args(argv)
+    args = build_parser(_named_command(argv)).parse_args(argv)
     entry = COMMANDS[args.command]
     try:
         result = entry.run(args)
@@ -521,11 +529,23 @@ def main(argv: Sequence[str] | None = None) -> int:
 def console() -> None:
     """The ``chuteflow`` console script and ``python -m chuteflow``: :func:`main` as a process.
 
-    It exits with main's status, skipping the exit's walk over the objects of the imports
-    (:func:`~chuteflow.base.process.skip_exit_collection`).
+    The command's :attr:`Command.imports` are made first, with the garbage collector paused
+    (:func:`~chuteflow.base.process.frozen_imports`): the collections that numba's import
+    triggers walk its objects again and again, and find nothing to collect.  That took 0.04–0.08
+    s of the CPU of a ``chuteflow simulate`` process of 800 cells (medians of two sets of 8 and
+    10 interleaved pairs: 0.667 against 0.711 s, and 0.775 against 0.852 s; 2026-12-25,
+    ``machine_unit_s`` 1.7–1.8).  It exits with main's status, skipping the exit's walk over
+    the objects of the imports (:func:`~chuteflow.base.process.skip_exit_collection`).
     """
-    from chuteflow.base.process import skip_exit_collection  # noqa: PLC0415
+    import importlib  # noqa: PLC0415
 
+    from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: PLC0415
+
+    named = _named_command(sys.argv[1:])
+    if named is not None and COMMANDS[named].imports:
+        with frozen_imports():
+            for module in COMMANDS[named].imports:
+                importlib.import_module(module)
     status = main()
     skip_exit_collection()
     sys.exit(status)

@@ -92,6 +92,24 @@ def test_simulate_imports_neither_xarray_nor_pandas(tmp_path):
     assert result.stdout.splitlines()[-1] == "['numba']"
 
 
+def test_the_console_imports_what_simulate_loads_with_the_collector_paused(tmp_path):
+    """console() makes the command's declared imports (Command.imports) with the collector paused;
+    the run then loads no package but chuteflow's and the standard library's.
+    """
+    scenario = tmp_path / "run.yaml"
+    scenario.write_text(SCENARIO)
+    code = (
+        "import gc, importlib, sys; from chuteflow.cli import COMMANDS, main; "
+        "[importlib.import_module(name) for name in COMMANDS['simulate'].imports]; "
+        "before = set(sys.modules); "
+        f"main(['simulate', {str(scenario)!r}, '--out', {str(tmp_path / 'run.nc')!r}]); "
+        "new = {name.split('.')[0] for name in set(sys.modules) - before}; "
+        "print(sorted(new - set(sys.stdlib_module_names) - {'chuteflow'}))"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.splitlines()[-1] == "[]"
+
+
 def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys):
     scenario = tmp_path / "bad.yaml"
     scenario.write_text(SCENARIO.replace("end_time_s", "end_tim_s"))
