@@ -13,6 +13,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+# "axes.titley": titles at the top of their axes, as matplotlib places them when nothing (ticks, a
+# label or an offset text) is above the axes, which is so in every figure here (their pixels are
+# the same with and without it, all 16, 2026-12-25).  Left to itself, matplotlib measured every
+# tick label of every axes at each layout and draw to find out: 9 % of saving Figure X1 (1.08
+# against 1.19 s, medians of five interleaved pairs in fresh processes, machine_unit_s about 1.7).
 plt.rcParams.update(
     {
         "font.family": "DejaVu Sans",
@@ -21,6 +26,7 @@ plt.rcParams.update(
         "legend.fontsize": 8,
         "figure.dpi": 100,
         "savefig.bbox": "tight",
+        "axes.titley": 1.0,
         "svg.hashsalt": "chuteflow",
     }
 )
