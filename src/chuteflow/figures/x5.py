@@ -16,7 +16,8 @@ def draw(wall_law: str, profiles: str, sweep: str):
     (c): the discrepancy D against the common wall's static angle: the constant sweep (line,
     with its error estimate), the common fits (star; square when ζ_w1 is bounded below), the
     given pairs of one wall for both (diamonds, in their colours), and as horizontal lines the
-    rows whose walls differ or are no-slip.  The answer
+    rows whose walls differ or are no-slip (rows closer than :data:`COINCIDENT` of the axis as
+    one line, whose legend entry names each).  The answer
     computed from the table is the figure's title.
     """
     import numpy as np
@@ -100,10 +101,13 @@ def draw(wall_law: str, profiles: str, sweep: str):
             zorder=4,
         )
     lines = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
+    lines = lines.sort_values("discrepancy")
+    low, high = axis.get_ylim()
     styles = itertools.cycle((":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))))
-    for row, style in zip(lines.itertuples(index=False), styles):
-        label = f"{_math(row.case)}: D = {row.discrepancy:.4f}"  # lines closer than their width coincide
-        axis.axhline(row.discrepancy, color="0.35", linestyle=style, linewidth=1.0, label=label)
+    for group, style in zip(_coincident(lines["discrepancy"].to_numpy(), COINCIDENT * (high - low)), styles):
+        rows = lines.iloc[group]
+        label = "\n".join(f"{_math(case)}: D = {value:.4f}" for case, value in zip(rows["case"], rows["discrepancy"]))
+        axis.axhline(rows["discrepancy"].mean(), color="0.35", linestyle=style, linewidth=1.0, label=label)
     axis.set(
         xlabel="static wall-friction angle $\\zeta_{w1}$ of the common wall (deg)",
         ylabel="discrepancy D of $\\hat u_s$, both channels",
@@ -113,6 +117,23 @@ def draw(wall_law: str, profiles: str, sweep: str):
     axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2, fontsize=7, frameon=False)
     figure.suptitle("Figure X5. One wall law for both theories?  " + _math(x5_answer(cases)), fontsize=9)
     return figure
+
+
+COINCIDENT = 0.005
+"""Horizontal lines of panel (c) closer than this fraction of its D axis are drawn as one, with
+one legend entry naming each (about a line's width: in the pipeline's figure three rows lay
+within 2·10⁻⁴ of D ≈ 0.118, and their three line styles merged into one line)."""
+
+
+def _coincident(values, tolerance: float) -> list[list[int]]:
+    """Groups of the indices of ascending ``values``, each within ``tolerance`` of its group's first."""
+    groups: list[list[int]] = []
+    for index, value in enumerate(values):
+        if groups and value - values[groups[-1][0]] <= tolerance:
+            groups[-1].append(index)
+        else:
+            groups.append([index])
+    return groups
 
 
 def _math(text: str) -> str:

@@ -155,6 +155,27 @@ def test_figure_x2_draws_the_centreline_of_each_fed_chute_run(drawn):
             assert_line(line, group["x_m"], group["h_mm"])
 
 
+def test_figure_x5_draws_coincident_discrepancies_as_one_line_naming_each(drawn):
+    """Panel (c)'s rows of differing walls: one horizontal line per group within COINCIDENT of the
+    axis, at the group's mean, its legend entry one line per row.
+    """
+    from chuteflow.figures.x5 import COINCIDENT, _coincident, _common, _math
+
+    assert _coincident([0.1180, 0.1180, 0.1182, 0.1966], 0.0015) == [[0, 1, 2], [3]]
+    assert _coincident([0.0, 0.001, 0.002], 0.0015) == [[0, 1], [2]]  # within the group's first, not chained
+    cases = reference("x5_wall_law.csv")
+    sweep = drawn("x5", wall_law="x5_wall_law.csv", profiles="x5_profiles.csv", sweep="x5_sweep.csv").axes[2]
+    horizontal = [line for line in sweep.get_lines() if len(set(line.get_ydata())) == 1 and "D =" in line.get_label()]
+    entries = [line.get_label().split("\n") for line in horizontal]
+    differing = cases[~cases.apply(_common, axis=1) | cases["depth_averaged_static_deg"].isna()]
+    expected = [f"{_math(case)}: D = {value:.4f}" for case, value in zip(differing["case"], differing["discrepancy"])]
+    assert sorted(row for entry in entries for row in entry) == sorted(expected)
+    assert max(len(entry) for entry in entries) == 3  # the shipped config's three rows at D = 0.118
+    low, high = sweep.get_ylim()
+    heights = sorted(line.get_ydata()[0] for line in horizontal)
+    assert all(b - a > COINCIDENT * (high - low) for a, b in zip(heights, heights[1:]))
+
+
 def test_the_registry_holds_the_sixteen_figures_each_drawn_by_its_own_module():
     assert sorted(FIGURES) == [f"fig{n:02d}" for n in range(2, 12)] + [f"x{n}" for n in range(1, 7)]
     for name, declared in FIGURES.items():
