@@ -62,7 +62,7 @@ class Grid:
 
     def check_memory(self) -> None:
         """Refuse, before anything is allocated, a grid whose arrays would not fit in the available memory
-        (a grid that needs less than :data:`UNCHECKED_BYTES` is let through unread).
+        (a grid that needs less than :data:`UNCHECKED_BYTES` is run without reading the available memory).
         """
         if self.working_bytes < UNCHECKED_BYTES:
             return
