@@ -64,13 +64,14 @@ class Grid:
         """Refuse, before anything is allocated, a grid whose arrays would not fit in the available memory
         (a grid that needs less than :data:`UNCHECKED_BYTES` is run without reading the available memory).
         """
-        if self.working_bytes < UNCHECKED_BYTES:
+        needed = self.working_bytes
+        if needed < UNCHECKED_BYTES:
             return
         available = available_memory_bytes()
-        if available is not None and self.working_bytes > available:
+        if available is not None and needed > available:
             size = f"{self.nx} × {self.ny}" if self.two_dimensional else f"{self.nx}"
             raise ValueError(
-                f"scenario key domain: {size} cells need about {_bytes(self.working_bytes)} of memory, "
+                f"scenario key domain: {size} cells need about {_bytes(needed)} of memory, "
                 f"but {_bytes(available)} is available"
             )
 
