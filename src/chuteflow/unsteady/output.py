@@ -43,10 +43,7 @@ FRONT_THICKNESS_M = 1e-6
 
 def to_dataset(run: Run, scenario: Scenario) -> xr.Dataset:
     """The fields of ``run`` with coordinates, units and provenance attributes."""
-    import xarray as xr
-
-    coords, data, attrs = _frame_variables(run.times, run.frames, run.net_inflow, None, run.grid, scenario)
-    dataset = xr.Dataset(data, coords=coords, attrs=attrs)
+    dataset = _dataset(*_frame_variables(run.times, run.frames, run.net_inflow, None, run.grid, scenario))
     dataset.attrs.update(steps=int(run.steps[-1]), wall_seconds=run.seconds)
     return dataset
 
@@ -75,14 +72,46 @@ class RunFrames:
 
     def dataset(self) -> xr.Dataset:
         """The Dataset the file holds (what reading it gives)."""
-        import xarray as xr
-
-        coords, data, attrs = self._variables()
-        return xr.Dataset(data, coords=coords, attrs=attrs)
+        return _dataset(*self._variables())
 
     def _variables(self) -> tuple[dict, dict, dict]:
         run = self.run
         return _frame_variables(run.times, run.frames, run.net_inflow, run.steps, run.grid, self.scenario)
+
+
+DIRECT_XARRAY = "2026.9."
+"""The xarray release (``constraints.txt``) whose ``Dataset._construct_direct`` :func:`_dataset` calls."""
+
+
+def _dataset(coords: dict, data: dict, attrs: dict) -> xr.Dataset:
+    """``xarray.Dataset(data, coords=coords, attrs=attrs)`` of the variables of :func:`_frame_variables`.
+
+    The public constructor merges and aligns its arguments and builds each coordinate's index
+    through that machinery: 0.45 ms in a warm process, and 1.4–1.6 ms after 50 ms of idling, as
+    in the first run of a process (2026-12-25, ``machine_unit_s`` 1.5–2.0, the 200-cell dam break
+    of ``benchmarks/bench_peers.py``).  These variables agree by construction (one length per
+    dimension, each dimension a coordinate), so with the xarray release :data:`DIRECT_XARRAY`
+    they are joined as xarray joins the Datasets it derives: public ``Variable``,
+    ``IndexVariable`` and ``PandasIndex`` objects, put together by the private
+    ``Dataset._construct_direct`` (0.6–0.85 ms after the same idling).  In the peers' own
+    ``chuteflow_run.py`` on 200 cells, :func:`~chuteflow.unsteady.solver.simulate` then took
+    2.03 ms against 2.64 ms, medians of 16 interleaved processes.  With any other release the
+    public constructor builds the Dataset, and ``tests/unit/unsteady/test_output.py`` fails until
+    the two have been checked identical there (variables, their order, indexes and attributes).
+    """
+    import xarray as xr
+
+    if not xr.__version__.startswith(DIRECT_XARRAY):
+        return xr.Dataset(data, coords=coords, attrs=attrs)
+    from xarray.indexes import PandasIndex
+
+    variables = {name: xr.Variable(dims, values, meta) for name, (dims, values, meta) in data.items()}
+    variables.update((name, xr.IndexVariable(dims, values, meta)) for name, (dims, values, meta) in coords.items())
+    indexes = {name: PandasIndex(values, name) for name, (_, values, _) in coords.items()}
+    sizes = {}  # in the order the variables first use them, as the constructor orders them
+    for variable in variables.values():
+        sizes.update(zip(variable.dims, variable.shape, strict=True))
+    return xr.Dataset._construct_direct(variables, set(coords), sizes, dict(attrs), indexes)  # noqa: SLF001
 
 
 def _frame_variables(times, frames, net_inflow, steps, grid: Grid, scenario: Scenario) -> tuple[dict, dict, dict]:

@@ -9,7 +9,7 @@ import yaml
 
 from chuteflow.cli import main
 from chuteflow.unsteady import scenario_from_mapping
-from chuteflow.unsteady.output import RunFrames
+from chuteflow.unsteady.output import DIRECT_XARRAY, RunFrames, _frame_variables, to_dataset
 from chuteflow.unsteady.solver import run
 
 
@@ -82,6 +82,29 @@ def test_a_run_written_at_once_is_the_file_chuteflow_simulate_writes_frame_by_fr
     xr.testing.assert_identical(xr.load_dataset(tmp_path / "at_once.nc", engine="scipy"), frames.dataset())
     with pytest.raises(ValueError, match="engine = 'netcdf4'"):
         frames.to_netcdf(tmp_path / "other.nc", engine="netcdf4")
+
+
+ONE_DIMENSIONAL = {"length_m": 0.1, "cells_x": 10, "x_boundary": "closed"}
+
+
+@pytest.mark.parametrize("domain", [ONE_DIMENSIONAL, SCENARIO["domain"]], ids=["1-D", "2-D"])
+def test_a_runs_dataset_is_the_one_xarrays_constructor_builds(domain):
+    """``_dataset`` joins the variables through xarray's private ``Dataset._construct_direct`` for
+    the release pinned in constraints.txt: the result, its indexes included, is the Dataset of
+    the public constructor, and a new release fails here until that has been checked again.
+    """
+    mapping = {**SCENARIO, "domain": domain}
+    scenario = scenario_from_mapping(mapping)
+    result = run(scenario)
+    coords, data, attrs = _frame_variables(result.times, result.frames, result.net_inflow, None, result.grid, scenario)
+    public = xr.Dataset(data, coords=coords, attrs=attrs)
+    public.attrs.update(steps=int(result.steps[-1]), wall_seconds=result.seconds)
+    dataset = to_dataset(result, scenario)
+    xr.testing.assert_identical(dataset, public)
+    assert list(dataset.variables) == list(public.variables) and list(dataset.dims) == list(public.dims)
+    assert all(dataset.xindexes[name].equals(public.xindexes[name]) for name in public.xindexes)
+    assert "x" not in dataset.sel(x=0.05, method="nearest").h.dims  # the index selects by label
+    assert xr.__version__.startswith(DIRECT_XARRAY), f"xarray {xr.__version__}: check _dataset against it, then pin"
 
 
 def test_the_solver_names_are_listed_before_they_are_loaded():
