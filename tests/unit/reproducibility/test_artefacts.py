@@ -78,13 +78,18 @@ def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path
         axis.set(xlabel="$\\hat y$", title="a title")
         return figure
 
+    from matplotlib.mathtext import MathTextParser
+
+    parses = MathTextParser._parse_cached.cache_info  # the cache of every parser: parses made are misses
     for name in ("a", "b"):
         figure = drawn()
         draws = []
         figure.canvas.mpl_connect("draw_event", draws.append)
+        before = parses().misses
         save_figures(figure, [tmp_path / f"{name}.pdf", tmp_path / f"{name}.png"], code_version="abc123")
         assert figure.get_layout_engine() is None  # frozen after the one layout
         assert len(draws) == 2  # the PNG's draw, which lays it out, then the PDF's: no measuring draw per file
+        assert parses().misses - before == 2  # the label once in pixels (layout and draw) and once as paths
         plt.close(figure)
     for suffix in (".pdf", ".png"):
         assert (tmp_path / f"a{suffix}").read_bytes() == (tmp_path / f"b{suffix}").read_bytes()
