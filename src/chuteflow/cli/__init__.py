@@ -534,8 +534,9 @@ def console() -> None:
     triggers walk its objects again and again, and find nothing to collect.  That took 0.04–0.08
     s of the CPU of a ``chuteflow simulate`` process of 800 cells (medians of two sets of 8 and
     10 interleaved pairs: 0.667 against 0.711 s, and 0.775 against 0.852 s; 2026-12-25,
-    ``machine_unit_s`` 1.7–1.8).  It exits with main's status, skipping the exit's walk over
-    the objects of the imports (:func:`~chuteflow.base.process.skip_exit_collection`).
+    ``machine_unit_s`` 1.7–1.8).  The arguments are parsed first, so that ``--help`` and a bad
+    option are answered without them.  It exits with main's status, skipping the exit's walk
+    over the objects of the imports (:func:`~chuteflow.base.process.skip_exit_collection`).
     """
     import importlib  # noqa: PLC0415
 
@@ -543,6 +544,7 @@ def console() -> None:
 
     named = _named_command(sys.argv[1:])
     if named is not None and COMMANDS[named].imports:
+        build_parser(named).parse_args(sys.argv[1:])  # --help and bad options answer before the imports
         with frozen_imports():
             for module in COMMANDS[named].imports:
                 importlib.import_module(module)

@@ -110,6 +110,18 @@ def test_the_console_imports_what_simulate_loads_with_the_collector_paused(tmp_p
     assert result.stdout.splitlines()[-1] == "[]"
 
 
+@pytest.mark.parametrize(("option", "status"), [("--help", 0), ("--cfll", 2)])
+def test_the_console_answers_help_and_a_bad_option_without_the_solver(tmp_path, option, status):
+    """The arguments are parsed before the command's imports: no compiler is loaded for them."""
+    code = (
+        "import sys; from chuteflow.cli import console; "
+        f"sys.argv = ['chuteflow', 'simulate', 'run.yaml', '--out', 'run.nc', {option!r}]\n"
+        "try:\n    console()\nexcept SystemExit as stop:\n    print(stop.code, 'numba' in sys.modules)"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path)
+    assert result.stdout.split()[-2:] == [str(status), "False"], result.stdout + result.stderr
+
+
 def test_bad_scenario_exits_2_with_one_line(tmp_path, capsys):
     scenario = tmp_path / "bad.yaml"
     scenario.write_text(SCENARIO.replace("end_time_s", "end_tim_s"))
