@@ -118,7 +118,8 @@ def save_figure(figure, path: str | os.PathLike, *, code_version: str = "unknown
 
 
 def _canvas_sharing_parses(figure):
-    """An Agg canvas for ``figure`` whose renderers all parse mathtext with its first one's parser.
+    """An Agg canvas for ``figure`` whose renderers all parse mathtext with its first one's parser
+    (it becomes the figure's canvas; :func:`save_figures` gives the figure its own back).
 
     matplotlib caches a mathtext parse per parser, and each Agg renderer has a parser of its
     own, so the draw of :func:`save_figures` (a renderer of the larger box) parsed every
@@ -171,7 +172,7 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
     from matplotlib.transforms import Bbox
 
     metadata = {Path(path): _figure_metadata(Path(path), code_version) for path in paths}  # before any drawing
-    dpi = figure.dpi
+    dpi, own_canvas = figure.dpi, figure.canvas
     figure.set_dpi(PNG_DPI)
     try:
         canvas = _canvas_sharing_parses(figure)
@@ -192,6 +193,7 @@ def save_figures(figure, paths, *, code_version: str = "unknown") -> None:
             figure.savefig(raw, format="rgba", dpi=PNG_DPI, bbox_inches=drawn)
     finally:
         figure.set_dpi(dpi)
+        figure.set_canvas(own_canvas)  # back with its pyplot manager, window or notebook
     pixels = np.concatenate([np.floor(box.p0 * PNG_DPI), np.ceil(box.p1 * PNG_DPI)]).astype(int)
     box = Bbox.from_extents(*(pixels / PNG_DPI))
     image = None

@@ -90,6 +90,7 @@ def test_save_figures_lays_out_once_and_writes_the_same_bytes_each_time(tmp_path
         assert figure.get_layout_engine() is None  # frozen after the one layout
         assert len(draws) == 2  # the PNG's draw, which lays it out, then the PDF's: no measuring draw per file
         assert parses().misses - before == 2  # the label once in pixels (layout and draw) and once as paths
+        assert figure.canvas.manager is not None and plt.fignum_exists(figure.number)  # still pyplot's
         plt.close(figure)
     for suffix in (".pdf", ".png"):
         assert (tmp_path / f"a{suffix}").read_bytes() == (tmp_path / f"b{suffix}").read_bytes()
