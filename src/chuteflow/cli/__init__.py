@@ -502,15 +502,21 @@ def _error_line(command: str, error: ValueError) -> str:
     return f"chuteflow {command}: error: {option + ': ' if option else ''}{message}"
 
 
-def _named_command(argv: Sequence[str]) -> str | None:
-    """The sub-command that ``argv`` names, if any."""
-    return next((word for word in argv if word in COMMANDS), None)
+def _parse(argv: Sequence[str]) -> argparse.Namespace:
+    """The arguments of ``argv``, parsed by the parser of the sub-command it names (``--help`` and a
+    bad option exit here, as argparse does).
+    """
+    named = next((word for word in argv if word in COMMANDS), None)
+    return build_parser(named).parse_args(argv)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = build_parser(_named_command(argv)).parse_args(argv)
+    return _run(_parse(list(sys.argv[1:] if argv is None else argv)))
+
+
+def _run(args: argparse.Namespace) -> int:
+    """Run the parsed command ``args``; return the exit status."""
     entry = COMMANDS[args.command]
     try:
         result = entry.run(args)
@@ -529,26 +535,25 @@ def main(argv: Sequence[str] | None = None) -> int:
 def console() -> None:
     """The ``chuteflow`` console script and ``python -m chuteflow``: :func:`main` as a process.
 
-    The command's :attr:`Command.imports` are made first, with the garbage collector paused
+    The arguments are parsed first, so that ``--help`` and a bad option are answered without the
+    command's :attr:`Command.imports`.  Those are made next, with the garbage collector paused
     (:func:`~chuteflow.base.process.frozen_imports`): the collections that numba's import
     triggers walk its objects again and again, and find nothing to collect.  That took 0.04–0.08
     s of the CPU of a ``chuteflow simulate`` process of 800 cells (medians of two sets of 8 and
     10 interleaved pairs: 0.667 against 0.711 s, and 0.775 against 0.852 s; 2026-12-25,
-    ``machine_unit_s`` 1.7–1.8).  The arguments are parsed first, so that ``--help`` and a bad
-    option are answered without them.  It exits with main's status, skipping the exit's walk
+    ``machine_unit_s`` 1.7–1.8).  It exits with the command's status, skipping the exit's walk
     over the objects of the imports (:func:`~chuteflow.base.process.skip_exit_collection`).
     """
     import importlib  # noqa: PLC0415
 
     from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: PLC0415
 
-    named = _named_command(sys.argv[1:])
-    if named is not None and COMMANDS[named].imports:
-        build_parser(named).parse_args(sys.argv[1:])  # --help and bad options answer before the imports
+    args = _parse(sys.argv[1:])
+    if COMMANDS[args.command].imports:
         with frozen_imports():
-            for module in COMMANDS[named].imports:
+            for module in COMMANDS[args.command].imports:
                 importlib.import_module(module)
-    status = main()
+    status = _run(args)
     skip_exit_collection()
     sys.exit(status)
 

@@ -99,7 +99,7 @@ def test_the_console_imports_what_simulate_loads_with_the_collector_paused(tmp_p
     scenario = tmp_path / "run.yaml"
     scenario.write_text(SCENARIO)
     code = (
-        "import gc, importlib, sys; from chuteflow.cli import COMMANDS, main; "
+        "import importlib, sys; from chuteflow.cli import COMMANDS, main; "
         "[importlib.import_module(name) for name in COMMANDS['simulate'].imports]; "
         "before = set(sys.modules); "
         f"main(['simulate', {str(scenario)!r}, '--out', {str(tmp_path / 'run.nc')!r}]); "
