@@ -9,6 +9,7 @@ as a dry run, without a second of start-up per module); two real dry runs tie it
 """
 
 import contextlib
+import re
 import shutil
 from collections import Counter
 from functools import cache
@@ -52,6 +53,16 @@ def package_modules(source_root: Path) -> list[str]:
     )
 
 
+def adapter_script(job_rule) -> str | None:
+    """The name of the adapter script (workflow/scripts) a rule's job runs: the one its shell
+    command starts (``adapter`` of workflow/rules/common.smk), or its ``script:``.
+    """
+    if job_rule.script is not None:
+        return Path(job_rule.script).name
+    started = re.search(r"workflow/scripts/(\w+\.py) ", job_rule.shellcmd or "")
+    return started and started[1]
+
+
 def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
     """Jobs whose code runs ``module``, and every job downstream of one of them.
 
@@ -61,15 +72,15 @@ def expected_after_editing(module: str, dag, workdir: Path) -> Counter:
     source_root = workdir / "src"
     runs_it = set()
     for job in dag.jobs:
-        script = job.rule.script
+        script = adapter_script(job.rule)
         if script is None:
             continue
         entry = None
-        if Path(script).name == "make_tables.py":
+        if script == "make_tables.py":
             entry = builder_module(job.rule.name)
-        elif Path(script).name == "make_figure.py":
+        elif script == "make_figure.py":
             entry = figure(job.wildcards_dict["figure"]).module
-        if module in modules_run_by(workdir / "workflow" / "rules" / script, entry, source_root):
+        if module in modules_run_by(workdir / "workflow" / "scripts" / script, entry, source_root):
             runs_it.add(job)
     pending, affected = list(runs_it), set(runs_it)
     while pending:

@@ -1,3 +1,4 @@
+import json
 import sys
 from pathlib import Path
 
@@ -55,6 +56,50 @@ def code(script, *modules):
     """
     path = f"{SCRIPTS}/{script}"
     return [path] + module_files([*script_imports(path, SOURCES), *modules], SOURCES)
+
+
+PYTHON = "python" if workflow.deployment_settings.deployment_method else sys.executable
+"""The Python of the jobs: Snakemake's own, or that of a job's software environment
+(--use-conda, containers), as Snakemake picks it for a ``script:``."""
+
+
+def adapter(script):
+    """The shell command of a job run by the adapter ``script`` (workflow/scripts): its
+    arguments (the params ``job`` of :func:`job_params`) on its command line, its output and
+    tracebacks to its log.
+
+    A ``shell:`` command, not ``script:``: Snakemake's script preamble imports Snakemake into
+    every job to unpickle its arguments, about 0.09 s of CPU a job (twelve empty jobs, four
+    interleaved pairs, 2026-12-25: 2.5 against 1.45 s, ``machine_unit_s`` 0.9).
+    """
+    return f'"{PYTHON}" {SCRIPTS}/{script} {{params.job:q}} > {{log:q}} 2>&1'
+
+
+def job_params(rule_name, **params):
+    """The params of the job of ``rule_name`` that runs an :func:`adapter`: ``params`` (each a
+    value or a function of the wildcards), and ``job``, the job's arguments as one JSON text,
+    its rule's name (a table job's builder), wildcards, named inputs but ``code`` (the sources
+    it runs, inputs so that an edit re-runs it), named outputs, and the values of ``params``.
+    """
+
+    def job(wildcards, input, output):
+        values = {
+            name: value(wildcards) if callable(value) else value
+            for name, value in params.items()
+        }
+        return json.dumps(
+            {
+                "rule": rule_name,
+                "wildcards": dict(wildcards.items()),
+                "input": {
+                    name: files for name, files in input.items() if name != "code"
+                },
+                "output": dict(output.items()),
+                "params": values,
+            }
+        )
+
+    return {**params, "job": job}
 
 
 def table_code(rule_name):

@@ -13,10 +13,13 @@ rule fig02_profiles:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["fig02"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig02_profiles",
+            settings=config["fig02"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig03_profiles:
@@ -32,10 +35,13 @@ rule fig03_profiles:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["fig03"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig03_profiles",
+            settings=config["fig03"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig04a_critical_wall_friction:
@@ -50,10 +56,13 @@ rule fig04a_critical_wall_friction:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["fig04a"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig04a_critical_wall_friction",
+            settings=config["fig04a"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig04b_critical_wall_friction:
@@ -68,10 +77,13 @@ rule fig04b_critical_wall_friction:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["fig04b"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig04b_critical_wall_friction",
+            settings=config["fig04b"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig05_cross_sections:
@@ -88,10 +100,13 @@ rule fig05_cross_sections:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["cross_sections"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig05_cross_sections",
+            settings=config["cross_sections"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule depth_averaged_convergence:
@@ -106,10 +121,16 @@ rule depth_averaged_convergence:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["depth_averaged_convergence"], **config["cross_sections"]},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "depth_averaged_convergence",
+            settings={
+                **config["depth_averaged_convergence"],
+                **config["cross_sections"],
+            },
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule uf_checks:
@@ -130,7 +151,10 @@ rule uf_checks:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "uf_checks",
+            settings={},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")

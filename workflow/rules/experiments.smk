@@ -15,10 +15,13 @@ rule measurements:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["experiments"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "measurements",
+            settings=config["experiments"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig09_mass_flux:
@@ -34,10 +37,13 @@ rule fig09_mass_flux:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["fig09"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig09_mass_flux",
+            settings=config["fig09"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule experiment_misfit:
@@ -53,10 +59,13 @@ rule experiment_misfit:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["experiments"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "experiment_misfit",
+            settings=config["experiments"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule experiment_fit:
@@ -72,7 +81,10 @@ rule experiment_fit:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["experiment_fit"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "experiment_fit",
+            settings=config["experiment_fit"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")

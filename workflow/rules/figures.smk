@@ -34,10 +34,13 @@ rule figure:
     conda:
         "../envs/chuteflow.yaml"
     params:
+        **job_params(
+            "figure",
+            code_version=lambda wildcards: code_hash(FIGURE_CODE[wildcards.figure])[0],
+        ),
         caption=lambda wildcards: FIGURE_CAPTIONS[wildcards.figure],
-        code_version=lambda wildcards: code_hash(FIGURE_CODE[wildcards.figure])[0],
-    script:
-        "../scripts/make_figure.py"
+    shell:
+        adapter("make_figure.py")
 
 
 rule x4_animation:
@@ -46,7 +49,7 @@ rule x4_animation:
         viscous=FIGURE_TABLES["x4"]["viscous"],
         inviscid=FIGURE_TABLES["x4"]["inviscid"],
     output:
-        report(
+        gif=report(
             f"{FIGURES_DIR}/x4.gif",
             caption="../report/figure.rst",
             category="Figures",
@@ -59,13 +62,17 @@ rule x4_animation:
     conda:
         "../envs/chuteflow.yaml"
     params:
+        **job_params("x4_animation", fps=config["x4"]["animation_fps"]),
         caption=animation_caption(config),
-        fps=config["x4"]["animation_fps"],
-    script:
-        "../scripts/make_animation.py"
+    shell:
+        adapter("make_animation.py")
 
 
 MANIFEST_JOBS = manifest_jobs()
+
+
+# The one job run through script:, whose arguments are pickled into the job's script: every
+# job's provenance, 0.1 MB of JSON, more than a command line may hold (128 KiB).
 
 
 rule manifest:

@@ -15,10 +15,13 @@ rule full_rheology_case:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=full_case_settings,
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "full_rheology_case",
+            settings=full_case_settings,
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig06_cross_sections:
@@ -38,10 +41,13 @@ rule fig06_cross_sections:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig06_cross_sections",
+            settings={},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig07_depth_averaged:
@@ -57,10 +63,13 @@ rule fig07_depth_averaged:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["cross_sections"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig07_depth_averaged",
+            settings=config["cross_sections"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule fig08_width_averaged:
@@ -76,10 +85,13 @@ rule fig08_width_averaged:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["cross_sections"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "fig08_width_averaged",
+            settings=config["cross_sections"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule full_rheology_convergence:
@@ -99,10 +111,13 @@ rule full_rheology_convergence:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "full_rheology_convergence",
+            settings={},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule surface_velocity:
@@ -121,7 +136,10 @@ rule surface_velocity:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=lambda wildcards: config[wildcards.figure],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "surface_velocity",
+            settings=lambda wildcards: config[wildcards.figure],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")

@@ -20,7 +20,10 @@ rule x5_wall_law:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=X5_SETTINGS,
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "x5_wall_law",
+            settings=X5_SETTINGS,
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")

@@ -26,10 +26,13 @@ for run_rule, cases in UNSTEADY_CASES.items():  # x1_runs, x2_runs, x4_runs
         conda:
             "../envs/chuteflow.yaml"
         params:
-            settings=cases,
-            material=config["material"],
-        script:
-            "../scripts/make_tables.py"
+            **job_params(
+                run_rule,
+                settings=cases,
+                material=config["material"],
+            ),
+        shell:
+            adapter("make_tables.py")
 
 
 rule x1_relaxation:
@@ -47,10 +50,13 @@ rule x1_relaxation:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["x1"], "cases": UNSTEADY_CASES["x1_runs"]},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "x1_relaxation",
+            settings={**config["x1"], "cases": UNSTEADY_CASES["x1_runs"]},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule x2_fed_chute:
@@ -68,10 +74,13 @@ rule x2_fed_chute:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["x2"], "cases": UNSTEADY_CASES["x2_runs"]},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "x2_fed_chute",
+            settings={**config["x2"], "cases": UNSTEADY_CASES["x2_runs"]},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule x3_roll_waves:
@@ -91,10 +100,13 @@ rule x3_roll_waves:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=config["x3"],
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "x3_roll_waves",
+            settings=config["x3"],
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule x4_fronts:
@@ -111,7 +123,10 @@ rule x4_fronts:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={**config["x4"], "cases": UNSTEADY_CASES["x4_runs"]},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "x4_fronts",
+            settings={**config["x4"], "cases": UNSTEADY_CASES["x4_runs"]},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")

@@ -17,10 +17,13 @@ rule validity_column:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings=validity_column_settings,
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "validity_column",
+            settings=validity_column_settings,
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")
 
 
 rule x6_validity_map:
@@ -42,7 +45,10 @@ rule x6_validity_map:
     conda:
         "../envs/chuteflow.yaml"
     params:
-        settings={"channels": validity_channels()},
-        material=config["material"],
-    script:
-        "../scripts/make_tables.py"
+        **job_params(
+            "x6_validity_map",
+            settings={"channels": validity_channels()},
+            material=config["material"],
+        ),
+    shell:
+        adapter("make_tables.py")

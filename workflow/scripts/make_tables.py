@@ -1,21 +1,26 @@
-"""Snakemake adapter: build the tables (or netCDF fields) of one rule with chuteflow and write them atomically."""
+"""Snakemake adapter: build the tables (or netCDF fields) of one rule with chuteflow and write them atomically.
 
+``make_tables.py JOB``, the shell command of its rule (``adapter`` in workflow/rules/common.smk),
+with JOB the rule's name, its named inputs and outputs and its params as JSON.
+"""
+
+import json
 import sys
 from pathlib import Path
 
-sys.stderr = sys.stdout = open(snakemake.log[0], "w")  # tracebacks included
-sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # this repository's package
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))  # this repository's package
 
 from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: E402
 
+job = json.loads(sys.argv[1])
 with frozen_imports():
     from chuteflow.pipeline import table_builder
     from chuteflow.reproducibility.artefacts import write_artefact
 
-    build_tables = table_builder(snakemake.rule)
+    build_tables = table_builder(job["rule"])
 
-tables = build_tables(snakemake.params.settings, snakemake.params.material, dict(snakemake.input.items()))
-for name, path in snakemake.output.items():
+tables = build_tables(job["params"]["settings"], job["params"]["material"], job["input"])
+for name, path in job["output"].items():
     write_artefact(tables[name], path)
     print(f"wrote {path}")
 skip_exit_collection()
