@@ -54,12 +54,10 @@ def package_modules(source_root: Path) -> list[str]:
 
 
 def adapter_script(job_rule) -> str | None:
-    """The name of the adapter script (workflow/scripts) a rule's job runs: the one its shell
-    command starts (``adapter`` of workflow/rules/common.smk), or its ``script:``.
+    """The name of the adapter script (workflow/scripts) that a rule's shell command starts
+    (``adapter`` of workflow/rules/common.smk), or ``None`` (the rule ``all``).
     """
-    if job_rule.script is not None:
-        return Path(job_rule.script).name
-    started = re.search(r"workflow/scripts/(\w+\.py) ", job_rule.shellcmd or "")
+    started = re.search(r"workflow/scripts/(\w+\.py)\b", job_rule.shellcmd or "")
     return started and started[1]
 
 

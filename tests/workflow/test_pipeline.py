@@ -1,12 +1,14 @@
 """End-to-end runs of the Snakemake workflow on a small configuration in temporary directories."""
 
 import contextlib
+import json
 import os
 import re
 import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import matplotlib.image
 import numpy as np
@@ -301,6 +303,18 @@ def test_a_malformed_measured_file_stops_every_run_naming_every_bad_cell(complet
     assert "measurements" in planned(workflow_dag(workdir))
 
 
+def test_a_run_started_through_the_console_script_finds_the_cold_run_up_to_date(completed_copy):
+    """The cold run was made by ``python -m snakemake``; the console script ``snakemake`` (the
+    README's command) runs Snakemake under ``python3``.  The jobs' commands name no
+    interpreter (``adapter`` of workflow/rules/common.smk), so nothing is re-run: a job whose
+    command text changed would be.
+    """
+    console_script = Path(sys.executable).with_name("snakemake")
+    run = subprocess.run([str(console_script), "--dry-run"], cwd=completed_copy, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "Nothing to be done" in run.stdout + run.stderr, (run.stdout + run.stderr)[-3000:]
+
+
 def test_a_failing_jobs_log_reaches_the_console(workdir):
     """The default profile sets show-failed-logs: the traceback is printed, not only the log's path."""
     builders = workdir / "src" / "chuteflow" / "pipeline" / "depth_averaged.py"
@@ -321,6 +335,53 @@ def test_the_report_builds_with_every_figure_captioned(completed_copy):
     for number in range(2, 12):
         assert f"Paper Figure {number}." in html
     assert "Beyond the paper, Figure X6." in html
+
+
+def test_every_jobs_arguments_name_its_own_rule(workdir):
+    """A table job's adapter builds the tables of the rule its arguments name (``job_params`` of
+    workflow/rules/common.smk takes the name apart from the rule's header): each job of the
+    default target names its own, and its inputs and outputs are the job's, by name.
+    """
+    jobs = [job for job in workflow_dag(workdir).jobs if "job" in job.rule.params.keys()]
+    assert {job.rule.name for job in jobs} >= {"fig02_profiles", "x1_runs", "figure", "x4_animation", "manifest"}
+    for job in jobs:
+        arguments = json.loads(job.params.job)
+        assert arguments["rule"] == job.rule.name
+        assert arguments["output"] == dict(job.output.items())
+        assert arguments["input"] == {name: files for name, files in job.input.items() if name != "code"}
+
+
+LONG_ARGUMENTS_WORKFLOW = """configfile: "config/config.yaml"
+
+
+include: "rules/common.smk"
+
+
+rule long_arguments:
+    output:
+        tally="tally.txt",
+    log:
+        "tally.log",
+    params:
+        **job_params("long_arguments", entries=["an entry of a long list"] * 10000),
+    shell:
+        adapter("count_entries.py")
+"""
+COUNT_ENTRIES = """import json, sys
+job = json.load(sys.stdin)
+open(job["output"]["tally"], "w").write(str(len(job["params"]["entries"])))
+"""
+
+
+def test_a_job_takes_arguments_longer_than_a_command_line_may_be(workdir):
+    """A job's arguments reach its adapter on standard input (``adapter`` of
+    workflow/rules/common.smk): 0.26 MB of them, twice what one argument may hold.
+    """
+    (workdir / "workflow" / "Long.smk").write_text(LONG_ARGUMENTS_WORKFLOW)
+    (workdir / "workflow" / "scripts" / "count_entries.py").write_text(COUNT_ENTRIES)
+    run = snakemake(workdir, "--snakefile", "workflow/Long.smk", "tally.txt")
+    assert run.returncode == 0, run.stdout[-3000:]
+    assert (workdir / "tally.txt").read_text() == "10000"
 
 
 def test_workflow_is_lint_clean_and_formatted():

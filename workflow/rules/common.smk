@@ -1,7 +1,9 @@
 import json
+import shlex
 import sys
 from pathlib import Path
 
+from snakemake.settings.types import DeploymentMethod
 from snakemake.utils import validate
 
 # Jobs and the workflow itself run the package from this repository's src/, the same files
@@ -58,21 +60,32 @@ def code(script, *modules):
     return [path] + module_files([*script_imports(path, SOURCES), *modules], SOURCES)
 
 
-PYTHON = "python" if workflow.deployment_settings.deployment_method else sys.executable
-"""The Python of the jobs: Snakemake's own, or that of a job's software environment
-(--use-conda, containers), as Snakemake picks it for a ``script:``."""
+# The Python of the jobs (:func:`adapter`): that of the job's conda environment under
+# --use-conda (each job has one), as Snakemake picks it for a script, else Snakemake's own. It
+# is given to every job's shell as CHUTEFLOW_JOB_PYTHON, ahead of the command (with Snakemake's
+# own prefix, the shell's strict mode): in the command, its path would re-run every job when
+# Snakemake is started another way (`.venv/bin/snakemake` runs python3, `python -m snakemake`
+# python), since Snakemake re-runs a job whose command changed.
+JOB_PYTHON = (
+    "python"
+    if DeploymentMethod.CONDA in workflow.deployment_settings.deployment_method
+    else sys.executable
+)
+shell.prefix(f"set -euo pipefail; CHUTEFLOW_JOB_PYTHON={shlex.quote(JOB_PYTHON)}; ")
 
 
 def adapter(script):
     """The shell command of a job run by the adapter ``script`` (workflow/scripts): its
-    arguments (the params ``job`` of :func:`job_params`) on its command line, its output and
+    arguments (the params ``job`` of :func:`job_params`) on its standard input, its output and
     tracebacks to its log.
 
     A ``shell:`` command, not ``script:``: Snakemake's script preamble imports Snakemake into
     every job to unpickle its arguments, about 0.09 s of CPU a job (twelve empty jobs, four
-    interleaved pairs, 2026-12-25: 2.5 against 1.45 s, ``machine_unit_s`` 0.9).
+    interleaved pairs, 2026-12-25: 1.45 s as shell commands against 2.5 s through ``script:``,
+    ``machine_unit_s`` 0.9).  On standard input, not as an argument, because an argument holds
+    at most 128 KiB (the manifest's are 0.1 MB and grow with the jobs).
     """
-    return f'"{PYTHON}" {SCRIPTS}/{script} {{params.job:q}} > {{log:q}} 2>&1'
+    return f'"$CHUTEFLOW_JOB_PYTHON" {SCRIPTS}/{script} <<< {{params.job:q}} > {{log:q}} 2>&1'
 
 
 def job_params(rule_name, **params):

@@ -71,22 +71,18 @@ rule x4_animation:
 MANIFEST_JOBS = manifest_jobs()
 
 
-# The one job run through script:, whose arguments are pickled into the job's script: every
-# job's provenance, 0.1 MB of JSON, more than a command line may hold (128 KiB).
-
-
 rule manifest:
     input:
         MANIFEST_CODE,
         all_outputs(),
         [job["benchmark"] for job in MANIFEST_JOBS],
     output:
-        "results/manifest.json",
+        manifest="results/manifest.json",
     log:
         "logs/manifest.log",
     conda:
         "../envs/chuteflow.yaml"
     params:
-        jobs=MANIFEST_JOBS,
-    script:
-        "../scripts/make_manifest.py"
+        **job_params("manifest", jobs=MANIFEST_JOBS),
+    shell:
+        adapter("make_manifest.py")

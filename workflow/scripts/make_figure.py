@@ -1,6 +1,6 @@
 """Snakemake adapter: draw one figure from its tables and save it as PDF and PNG.
 
-``make_figure.py JOB``, the shell command of the figure rule (``adapter`` in
+``make_figure.py < JOB``, the shell command of the figure rule (``adapter`` in
 workflow/rules/common.smk), with JOB the figure's wildcard, tables, outputs and code version as JSON.
 """
 
@@ -12,7 +12,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))  # this rep
 
 from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: E402
 
-job = json.loads(sys.argv[1])
+job = json.load(sys.stdin)
 with frozen_imports():
     from chuteflow.pipeline.figures import draw_figure
     from chuteflow.reproducibility.artefacts import save_figures

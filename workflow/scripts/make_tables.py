@@ -1,6 +1,6 @@
 """Snakemake adapter: build the tables (or netCDF fields) of one rule with chuteflow and write them atomically.
 
-``make_tables.py JOB``, the shell command of its rule (``adapter`` in workflow/rules/common.smk),
+``make_tables.py < JOB``, the shell command of its rule (``adapter`` in workflow/rules/common.smk),
 with JOB the rule's name, its named inputs and outputs and its params as JSON.
 """
 
@@ -12,7 +12,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))  # this rep
 
 from chuteflow.base.process import frozen_imports, skip_exit_collection  # noqa: E402
 
-job = json.loads(sys.argv[1])
+job = json.load(sys.stdin)
 with frozen_imports():
     from chuteflow.pipeline import table_builder
     from chuteflow.reproducibility.artefacts import write_artefact

@@ -8,8 +8,8 @@ cores: 2
 scheduler: greedy
 # A killed run leaves its jobs marked incomplete; re-run them instead of stopping.
 rerun-incomplete: true
-# A job's shell command carries its arguments as JSON (adapter in workflow/rules/common.smk), up
-# to a few kB: `snakemake -p` prints them.
+# A job's shell command carries its arguments as JSON (adapter in workflow/rules/common.smk),
+# up to 0.1 MB for the manifest: `snakemake -p` prints them.
 printshellcmds: false
 # A failing job's log is printed on the console, not only its path.
 show-failed-logs: true

@@ -33,7 +33,9 @@ slurm-keep-successful-logs: true
 retries: 1
 # A failing job's log (its traceback) is printed on the console with the SLURM log's path.
 show-failed-logs: true
-printshellcmds: true
+# A job's shell command carries its arguments as JSON (adapter in workflow/rules/common.smk),
+# up to 0.1 MB for the manifest: `-p` prints them.
+printshellcmds: false
 rerun-incomplete: true
 # Shared file systems can show a job's outputs late on the submitting node.
 latency-wait: 60
