@@ -95,7 +95,11 @@ def _dataset(coords: dict, data: dict, attrs: dict) -> xr.Dataset:
     ``IndexVariable`` and ``PandasIndex`` objects, put together by the private
     ``Dataset._construct_direct`` (0.6–0.85 ms after the same idling).  In the peers' own
     ``chuteflow_run.py`` on 200 cells, :func:`~chuteflow.unsteady.solver.simulate` then took
-    2.03 ms against 2.64 ms, medians of 16 interleaved processes.  With any other release the
+    2.03 ms against 2.64 ms, medians of 16 interleaved processes.  Each coordinate variable is
+    made by its index (``Index.create_variables``), so that the two share one ``pandas.Index``
+    as in the Datasets xarray builds, instead of each building its own: at 200 cells 1.06
+    against 1.12 ms, medians of 30 interleaved processes, faster in 22 of the 30 pairs
+    (2026-12-25, ``machine_unit_s`` about 0.95).  With any other release the
     public constructor builds the Dataset, and ``tests/unit/unsteady/test_output.py`` fails until
     the two have been checked identical there (variables, their order, indexes and attributes).
     """
@@ -106,8 +110,9 @@ def _dataset(coords: dict, data: dict, attrs: dict) -> xr.Dataset:
     from xarray.indexes import PandasIndex
 
     variables = {name: xr.Variable(dims, values, meta) for name, (dims, values, meta) in data.items()}
-    variables.update((name, xr.IndexVariable(dims, values, meta)) for name, (dims, values, meta) in coords.items())
     indexes = {name: PandasIndex(values, name) for name, (_, values, _) in coords.items()}
+    for name, (dims, values, meta) in coords.items():  # each wraps its index's pandas.Index, as xarray's own do
+        variables.update(indexes[name].create_variables({name: xr.Variable(dims, values, meta)}))
     sizes = {}  # in the order the variables first use them, as the constructor orders them
     for variable in variables.values():
         sizes.update(zip(variable.dims, variable.shape, strict=True))
