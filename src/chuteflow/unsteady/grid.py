@@ -123,24 +123,30 @@ def inverse_thickness(h: np.ndarray) -> np.ndarray:
 
 
 def initial_state(grid: Grid, initial: Initial) -> np.ndarray:
-    """Q at t = 0 for the ``initial`` section of the scenario."""
-    x = grid.x[None, :]
-    y = grid.y[:, None]
-    h = np.full((grid.ny, grid.nx), initial.thickness_m)
-    u = np.zeros_like(h)
+    """Q at t = 0 for the ``initial`` section of the scenario.
+
+    Filled in place with few numpy calls: on small grids each call, not the arithmetic, is the
+    cost (a run's set-up is its first work after the imports, with cold caches).
+    """
+    q = np.zeros((3, grid.ny, grid.nx))
+    h, hu = q[0], q[1]
+    x = grid.x
     if initial.kind == "uniform":
-        u[:] = initial.velocity_m_s
+        h[:] = initial.thickness_m
+        u = initial.velocity_m_s
         if initial.wavelength_m is not None:
             phase = 2.0 * math.pi * x / initial.wavelength_m
-            h = h * (1.0 + initial.amplitude * np.sin(phase))
+            h *= 1.0 + initial.amplitude * np.sin(phase)
             u = u + initial.velocity_amplitude_m_s * np.sin(phase + math.radians(initial.velocity_phase_deg))
+        hu[:] = h * u
     elif initial.kind == "dam_break":
-        h = np.where(x < initial.dam_position_m, h, 0.0)
+        h[:, x < initial.dam_position_m] = initial.thickness_m
     else:
         x0, x1 = initial.box_x_m
         inside = (x >= x0) & (x <= x1)
         if initial.box_y_m is not None:
             y0, y1 = initial.box_y_m
+            y = grid.y[:, None]
             inside = inside & (y >= y0) & (y <= y1)
-        h = np.where(inside, h, 0.0)
-    return np.stack([h, h * u, np.zeros_like(h)])
+        h[np.broadcast_to(inside, h.shape)] = initial.thickness_m
+    return q
