@@ -71,6 +71,8 @@ JOB_PYTHON = (
     if DeploymentMethod.CONDA in workflow.deployment_settings.deployment_method
     else sys.executable
 )
+# The commands are bash's (the strict mode, the here-string of :func:`adapter`), the shell
+# Snakemake runs them with.
 shell.prefix(f"set -euo pipefail; CHUTEFLOW_JOB_PYTHON={shlex.quote(JOB_PYTHON)}; ")
 
 
