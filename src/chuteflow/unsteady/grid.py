@@ -148,5 +148,5 @@ def initial_state(grid: Grid, initial: Initial) -> np.ndarray:
             y0, y1 = initial.box_y_m
             y = grid.y[:, None]
             inside = inside & (y >= y0) & (y <= y1)
-        h[np.broadcast_to(inside, h.shape)] = initial.thickness_m
+        h[:] = np.where(inside, initial.thickness_m, 0.0)
     return q
