@@ -99,7 +99,10 @@ def _dataset(coords: dict, data: dict, attrs: dict) -> xr.Dataset:
     made by its index (``Index.create_variables``), so that the two share one ``pandas.Index``
     as in the Datasets xarray builds, instead of each building its own: at 200 cells 1.06
     against 1.12 ms, medians of 30 interleaved processes, faster in 22 of the 30 pairs
-    (2026-12-25, ``machine_unit_s`` about 0.95).  With any other release the
+    (2026-12-25, ``machine_unit_s`` about 0.95).  Each index wraps the named ``pandas.Index`` of
+    the values, with their dtype, as ``PandasIndex(values, name)`` derives them
+    (``fastpath=True``), not through that derivation's casts and copy: at 200 cells 1.23 against
+    1.27 ms, 30 interleaved pairs, faster in 21 (2026-12-25, ``machine_unit_s`` 1.15).  With any other release the
     public constructor builds the Dataset, and ``tests/unit/unsteady/test_output.py`` fails until
     the two have been checked identical there (variables, their order, indexes and attributes).
     """
@@ -107,10 +110,14 @@ def _dataset(coords: dict, data: dict, attrs: dict) -> xr.Dataset:
 
     if not xr.__version__.startswith(DIRECT_XARRAY):
         return xr.Dataset(data, coords=coords, attrs=attrs)
+    import pandas as pd
     from xarray.indexes import PandasIndex
 
     variables = {name: xr.Variable(dims, values, meta) for name, (dims, values, meta) in data.items()}
-    indexes = {name: PandasIndex(values, name) for name, (_, values, _) in coords.items()}
+    indexes = {  # the named pandas.Index and dtype that PandasIndex(values, name) derives from float values
+        name: PandasIndex(pd.Index(values, name=name), name, values.dtype, fastpath=True)
+        for name, (_, values, _) in coords.items()
+    }
     for name, (dims, values, meta) in coords.items():  # each wraps its index's pandas.Index, as xarray's own do
         variables.update(indexes[name].create_variables({name: xr.Variable(dims, values, meta)}))
     sizes = {}  # in the order the variables first use them, as the constructor orders them

@@ -102,7 +102,11 @@ def test_a_runs_dataset_is_the_one_xarrays_constructor_builds(domain):
     dataset = to_dataset(result, scenario)
     xr.testing.assert_identical(dataset, public)
     assert list(dataset.variables) == list(public.variables) and list(dataset.dims) == list(public.dims)
-    assert all(dataset.xindexes[name].equals(public.xindexes[name]) for name in public.xindexes)
+    for name, index in public.xindexes.items():
+        made = dataset.xindexes[name]
+        assert type(made) is type(index) and made.equals(index) and made.dim == index.dim
+        assert type(made.index) is type(index.index) and made.index.name == index.index.name == name
+        assert made.index.dtype == index.index.dtype and made.coord_dtype == index.coord_dtype
     assert "x" not in dataset.sel(x=0.05, method="nearest").h.dims  # the index selects by label
     assert xr.__version__.startswith(DIRECT_XARRAY), f"xarray {xr.__version__}: check _dataset against it, then pin"
 
