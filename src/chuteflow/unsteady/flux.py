@@ -84,6 +84,18 @@ Flux
     near a sidewall is several times the physical ν h^{1/2} of (3.1) and would spoil
     the cross-channel profile of (4.17); with contact upwinding a flow ū(y), v̄ = 0,
     h = h₀ has zero flux across every y-face, exactly.
+
+Dry bed
+    A cell with h = 0 between two others with h = 0 has zero face states (Koren's, from three
+    zero thicknesses and velocities), and a face between two zero states has zero flux and
+    speed, which the central-upwind formula gives exactly.  So the x-sweep reconstructs a
+    line of cells only from two before its first non-zero h to two after its last, and sets
+    the fluxes and speeds beyond them to zero (:func:`.kernels._x_pass`): the same rates, bit
+    for bit, for less work where a flow has not yet reached (an avalanche released on a dry
+    chute, the dam break's bed ahead of its front).  On the peers' 1-D dam break, with the
+    set-up of the Dataset made cheaper alongside, ``simulate()`` took 1.26 against 1.39 ms on
+    200 cells (30 interleaved pairs, faster in 24) and 5.38 against 6.51 ms on 800 (10 pairs,
+    all faster; 2026-12-25, ``machine_unit_s`` 1.17–1.22).
 """
 
 import numpy as np

@@ -264,7 +264,7 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, first, la
     nxp = h.shape[1]
     rows = min(max(1, LINE_CELLS // nxp), last - first)
     h_line, u_line, v_line = h.reshape(-1), u.reshape(-1), v.reshape(-1)
-    work = np.empty((10, rows, nxp))
+    work = np.empty((10 + 1, rows, nxp))  # one quantity more, for the window of _x_pass
     choice = np.empty(rows * nxp, dtype=np.int8)
     for j0 in range(first, last, rows):
         start = (row0 + j0) * nxp + ghosts - 1
@@ -289,19 +289,31 @@ def _x_rows(h, u, v, row0, ghosts, g, dx, rate, speeds, boundary_flux, first, la
 def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, work, choice):
     """Rows ``j0 … j1 − 1`` of :func:`_x_rows` in one pass along the padded fields as one line
     (h, u, v, ``reshape(-1)``) from its cell ``start``, the first row's padded cell ghosts − 1,
-    to the last row's ghosts + nx.  ``work`` (10, rows, nxp) holds the line row by row:
+    to the last row's ghosts + nx.  ``work`` (11, rows, nxp) holds the line row by row:
     ``work[:, r, k]`` is line cell ``start + r nxp + k``, with its lower and upper faces in
     quantities 0–2 and 3–5 and the flux and largest speed of its upper face, row j0 + r's
-    face k, in quantities 6–8 and 9.  The passes take the line as ``work.reshape(10, -1)``; each row's
-    rates read ``work[c, r, k]``, which the compiler vectorises as it does a view from 0 (module
-    docstring), without the view's reference count, which costs more than a short row.
-    ``choice`` is the reconstruction's scratch (:func:`_reconstruct_cells`).
+    face k, in quantities 6–8 and 9.  The passes take the line as a (10, line) view of the
+    work array; each row's rates read ``work[c, r, k]``, which the compiler vectorises as it
+    does a view from 0 (module docstring), without the view's reference count, which costs more
+    than a short row.  ``choice`` is the reconstruction's scratch (:func:`_reconstruct_cells`).
+
+    Only the line's cells from two before its first non-zero h to two after its last
+    (:func:`_wet_window`) are reconstructed, and only their faces' fluxes computed: beyond them
+    every face state is zero (a cell's faces are, when it and both neighbours have h = 0) and
+    so is every flux and speed, which are set.  The window is the line's cells as one view
+    that begins at the window's first cell (the eleventh quantity is its room).
     """
     nx, nxp = rate.shape[2], work.shape[2]
     count = (j1 - j0 - 1) * nxp + nx + 2
-    cells = work.reshape(10, -1)  # the pass's cells as one line
-    _reconstruct_cells(h, u, v, start, 1, cells[0:3], cells[3:6], count, choice)
-    _face_fluxes(cells[3:6], 0, cells[0:3], 1, g, cells[6:9], 0, cells[9], 0, count - 1)  # face k: cells k, k + 1
+    line = work.shape[1] * nxp
+    flat = work.reshape(-1)
+    first, last = _wet_window(h, start, count)
+    window = flat[first : first + 10 * line].reshape(10, line)  # window[:, k] is line cell first + k
+    _reconstruct_cells(h, u, v, start + first, 1, window[0:3], window[3:6], last - first, choice)
+    _face_fluxes(window[3:6], 0, window[0:3], 1, g, window[6:9], 0, window[9], 0, last - first - 1)
+    cells = flat[: 10 * line].reshape(10, line)  # faces first … last − 2 are computed, the others zero
+    cells[6:10, :first] = 0.0
+    cells[6:10, max(last - 1, first) : count - 1] = 0.0
     for j in range(j0, j1):
         r = j - j0
         for c in range(3):
@@ -309,6 +321,28 @@ def _x_pass(h, u, v, start, g, inverse_dx, rate, speeds, boundary_flux, j0, j1, 
                 rate[c, j, k] += (work[6 + c, r, k] - work[6 + c, r, k + 1]) * inverse_dx
             boundary_flux[c, 0, j], boundary_flux[c, 1, j] = work[6 + c, r, 0], work[6 + c, r, nx]
         speeds[j] = _largest(work, 9, r, nx + 1)
+
+
+@njit(cache=True, error_model="numpy", _nrt=False)
+def _wet_window(h, start, count):
+    """(first, last): the cells ``first … last − 1`` of the ``count`` line cells from ``start``
+    whose faces can carry a flux, from two before the first cell of the line, or of its
+    neighbours before and after it, with h ≠ 0 (NaN too) to two after the last; (0, 0) if
+    there is none.
+    """
+    wet = count + 1  # the first cell, from −1 on, with h ≠ 0
+    for k in range(-1, count + 1):
+        if h[start + k] != 0.0:
+            wet = k
+            break
+    if wet > count:
+        return 0, 0
+    last = wet  # the last such cell
+    for k in range(count, wet, -1):
+        if h[start + k] != 0.0:
+            last = k
+            break
+    return max(wet - 2, 0), min(last + 3, count)
 
 
 @njit(cache=True, error_model="numpy")

@@ -318,3 +318,35 @@ def test_the_largest_speed_of_a_row_is_nan_if_any_is():
         nan_row = work.copy()
         nan_row[9, 1, position] = np.nan
         assert np.isnan(kernels._largest(nan_row, 9, 1, 5)), position
+
+
+def x_rates(q, x_boundary):
+    """The x-sweep's rates (kernels.x_sweep) of the rows of q, swept in one line (one thread)."""
+    ny, nx = q.shape[1:]
+    two_dimensional = ny > 1
+    h, u, v = pad(q, Boundaries(x_boundary, two_dimensional, G_NORMAL))
+    rate = np.zeros((3, ny, nx))
+    row0 = kernels.GHOSTS if two_dimensional else 0
+    kernels.x_sweep(h, u, v, row0, kernels.GHOSTS, G_NORMAL, 0.01, rate, np.zeros(ny), np.zeros((3, 2, ny)), 1)
+    return rate
+
+
+@pytest.mark.parametrize("x_boundary", ["closed", "periodic"])
+def test_a_rows_rates_do_not_depend_on_the_dry_cells_its_sweep_skips(x_boundary):
+    """kernels._x_pass computes the fluxes only between two cells before a line's first non-zero h
+    and two after its last (``_wet_window``).  A row's x-rates are its own, so the rates of a row
+    with wet patches on a dry bed, swept alone (the window skips the dry ends), equal bit for bit
+    those of the same row swept in one line between two rows wet everywhere (no cell is
+    skipped), with the patches at the ends of the row, next to them and in its middle.
+    """
+    rng = np.random.default_rng(4)
+    nx = 40
+    for wet in ([(0, 3), (20, 24)], [(2, 6)], [(15, 16)], [(30, 38)], [(37, 40)], [(1, 2), (38, 39)]):
+        patches = np.zeros(nx)
+        for first, last in wet:
+            patches[first:last] = rng.uniform(0.002, 0.01, last - first)
+        wet_everywhere = rng.uniform(0.002, 0.01, (2, nx))
+        rows = state(np.stack([wet_everywhere[0], patches, wet_everywhere[1]]), rng.normal(0.0, 0.5, (3, nx)))
+        alone, together = x_rates(rows[:, 1:2], x_boundary)[:, 0], x_rates(rows, x_boundary)[:, 1]
+        assert np.any(alone != 0.0) and np.all(alone == together), wet
+        assert np.array_equal(np.signbit(alone), np.signbit(together)), wet
