@@ -86,9 +86,9 @@ Flux
     h = h₀ has zero flux across every y-face, exactly.
 
 Dry bed
-    A cell with h = 0 between two others with h = 0 has zero face states (Koren's, from three
-    zero thicknesses and velocities), and a face between two zero states has zero flux and
-    speed, which the central-upwind formula gives exactly.  So the x-sweep reconstructs a
+    A cell with h = 0 between two others with h = 0 has zero face states, whatever its
+    velocities (the reconstruction's dry bed), and a face between two zero states has zero flux
+    and speed, which the central-upwind formula gives exactly.  So the x-sweep reconstructs a
     line of cells only from two before its first non-zero h to two after its last, and sets
     the fluxes and speeds beyond them to zero (:func:`.kernels._x_pass`): the same rates, bit
     for bit, for less work where a flow has not yet reached (an avalanche released on a dry

@@ -337,16 +337,20 @@ def test_a_rows_rates_do_not_depend_on_the_dry_cells_its_sweep_skips(x_boundary)
     and two after its last (``_wet_window``).  A row's x-rates are its own, so the rates of a row
     with wet patches on a dry bed, swept alone (the window skips the dry ends), equal bit for bit
     those of the same row swept in one line between two rows wet everywhere (no cell is
-    skipped), with the patches at the ends of the row, next to them and in its middle.
+    skipped), with the patches at the ends of the row, next to them and in its middle, and with
+    a NaN momentum in a dry cell (the dry bed's faces are zero whatever its velocities).
     """
     rng = np.random.default_rng(4)
     nx = 40
-    for wet in ([(0, 3), (20, 24)], [(2, 6)], [(15, 16)], [(30, 38)], [(37, 40)], [(1, 2), (38, 39)]):
+    patch_sets = [[(0, 3), (20, 24)], [(2, 6)], [(15, 16)], [(30, 38)], [(37, 40)], [(1, 2), (38, 39)]]
+    for wet, nan_cell in [*((patches, None) for patches in patch_sets), ([(30, 38)], 10)]:
         patches = np.zeros(nx)
         for first, last in wet:
             patches[first:last] = rng.uniform(0.002, 0.01, last - first)
         wet_everywhere = rng.uniform(0.002, 0.01, (2, nx))
         rows = state(np.stack([wet_everywhere[0], patches, wet_everywhere[1]]), rng.normal(0.0, 0.5, (3, nx)))
+        if nan_cell is not None:
+            rows[1, 1, nan_cell] = np.nan  # hū of a dry cell
         alone, together = x_rates(rows[:, 1:2], x_boundary)[:, 0], x_rates(rows, x_boundary)[:, 1]
-        assert np.any(alone != 0.0) and np.all(alone == together), wet
+        assert np.any(alone != 0.0) and np.array_equal(alone, together, equal_nan=True), wet
         assert np.array_equal(np.signbit(alone), np.signbit(together)), wet
