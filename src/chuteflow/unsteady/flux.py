@@ -92,10 +92,9 @@ Dry bed
     line of cells only from two before its first non-zero h to two after its last, and sets
     the fluxes and speeds beyond them to zero (:func:`.kernels._x_pass`): the same rates, bit
     for bit, for less work where a flow has not yet reached (an avalanche released on a dry
-    chute, the dam break's bed ahead of its front).  On the peers' 1-D dam break, with the
-    set-up of the Dataset made cheaper alongside, ``simulate()`` took 1.26 against 1.39 ms on
-    200 cells (30 interleaved pairs, faster in 24) and 5.38 against 6.51 ms on 800 (10 pairs,
-    all faster; 2026-12-25, ``machine_unit_s`` 1.17–1.22).
+    chute, the dam break's bed ahead of its front).  On the peers' 1-D dam break, over its
+    first 40 steps (best of 30 repeats, two sets each), a step took 14.7 against 16.8 µs on 200
+    cells and 38.5 against 49.4 µs on 800 (2026-12-25, ``machine_unit_s`` about 1.2).
 """
 
 import numpy as np
